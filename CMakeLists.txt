@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.22)
+project(swarmsense VERSION 0.1.0 LANGUAGES CXX)
+
+# Options carry the project prefix.
+option(SWARMSENSE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SWARMSENSE_WERROR "Treat warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Determinism: no fused multiply-add contraction, never -ffast-math.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(SWARMSENSE_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Dependencies, all from Debian's packages (see scripts/setup.sh).
+find_package(mujoco 2.2 CONFIG REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Core: world, sensors, controller, evolution, evaluator (no GL, no FFmpeg).
+add_library(swarmsense_core STATIC
+  src/core/rng.cc
+  src/core/files.cc
+  src/config/config_node.cc
+  src/control/ctrnn.cc
+  src/evolution/genome.cc
+  src/evolution/ga.cc
+  src/evolution/checkpoint.cc
+  src/physics/mujoco_runtime.cc
+  src/physics/mjcf_composer.cc
+  src/physics/diff_drive.cc
+  src/sensors/cone_sensor.cc
+  src/sensors/wall_sensor.cc
+  src/sensors/sensor_mount.cc
+  src/eval/thread_pool.cc
+  src/eval/trial.cc
+  src/eval/evaluator.cc
+  src/run/experiment_config.cc
+  src/run/run_dir.cc
+  src/run/evolution_run.cc
+  src/run/post_evaluation.cc
+)
+target_include_directories(swarmsense_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swarmsense_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp tinyxml2::tinyxml2
+                                             Threads::Threads)
+target_compile_definitions(swarmsense_core PUBLIC
+  SWARMSENSE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Scenarios: one folder per task, built on the core.
+add_library(swarmsense_scenarios STATIC
+  scenarios/registry.cc
+  scenarios/foraging/foraging_config.cc
+  scenarios/foraging/foraging_world.cc
+  scenarios/foraging/foraging_scenario.cc
+)
+target_link_libraries(swarmsense_scenarios PUBLIC swarmsense_core)
+
+# The command-line tool wires core and scenarios together.
+add_executable(swarmsense
+  src/cli/main.cc
+  src/cli/cli_args.cc
+  src/cli/commands.cc
+  src/cli/bench_command.cc
+)
+target_link_libraries(swarmsense PRIVATE swarmsense_scenarios)
+
+if(SWARMSENSE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,86 @@
+#include "scenarios/foraging/foraging_config.h"
+
+#include <cmath>
+
+#include "src/core/files.h"
+#include "src/core/input_error.h"
+
+namespace swarmsense {
+
+static constexpr double kDeg = M_PI / 180;
+
+// Relative paths in configs are relative to the swarmsense source folder.
+static std::string DataPath(const std::string& path) {
+  return !path.empty() && path[0] == '/' ? path : std::string(SWARMSENSE_SOURCE_DIR) + "/" + path;
+}
+
+ForagingConfig ReadForagingConfig(ConfigNode& root) {
+  ForagingConfig c;
+  c.setup_name = root.Choice("setup", "dynamic", {"fixed", "genome", "dynamic"});
+  c.setup = c.setup_name == "fixed"    ? SensorSetup::kFixed
+            : c.setup_name == "genome" ? SensorSetup::kGenome
+                                       : SensorSetup::kDynamic;
+  const std::string fidelity = root.Choice("fidelity", "kinematic", {"kinematic", "wheeled"});
+  c.fidelity = fidelity == "kinematic" ? Fidelity::kKinematic : Fidelity::kWheeled;
+  // controller
+  ConfigNode controller = root.Child("controller");
+  c.hidden = static_cast<int>(controller.Integer("hidden", c.setup == SensorSetup::kDynamic ? 3 : 6, 1, 100));
+  c.ctrnn.euler_step = controller.Number("euler_step", c.ctrnn.euler_step, 1e-6, 10);
+  // trial
+  ConfigNode trial = root.Child("trial");
+  c.steps = static_cast<int>(trial.Integer("steps", c.steps, 1, 10000000));
+  c.control_dt = trial.Number("control_dt", c.control_dt, 1e-3, 10);
+  // arena
+  ConfigNode arena = root.Child("arena");
+  c.arena_size = arena.Number("size", c.arena_size, 0.5, 1000);
+  c.wall_thickness = arena.Number("wall_thickness", c.wall_thickness, 0.001, 10);
+  c.wall_height = arena.Number("wall_height", c.wall_height, 0.01, 10);
+  c.preys = static_cast<int>(arena.Integer("preys", c.preys, 1, 10000));
+  // robot
+  ConfigNode robot = root.Child("robot");
+  const std::string kinematic_model =
+      robot.Text("kinematic_model", "models/foraging_robot_kinematic.xml");
+  const std::string wheeled_model = robot.Text("wheeled_model", "models/foraging_robot_wheeled.xml");
+  const std::string model_key =
+      c.fidelity == Fidelity::kKinematic ? "kinematic_model" : "wheeled_model";
+  c.model_path = DataPath(c.fidelity == Fidelity::kKinematic ? kinematic_model : wheeled_model);
+  if (!PathExists(c.model_path))
+    throw InputError(robot.Where(model_key) + ": MJCF model file not found: " + c.model_path);
+  c.max_speed = robot.Number("max_speed", c.max_speed, 1e-4, 100);
+  c.wheel_noise = robot.Number("wheel_noise", c.wheel_noise, 0, 1);
+  c.consume_radius = robot.Number("consume_radius", c.consume_radius, 0, 100);
+  // sensors
+  ConfigNode sensors = root.Child("sensors");
+  ConfigNode prey = sensors.Child("prey");
+  c.prey_sensors = static_cast<int>(prey.Integer("count", c.prey_sensors, 1, 64));
+  c.prey_range = prey.Number("range", c.prey_range, 1e-3, 1000);
+  c.prey_opening = prey.Number("opening_deg", c.prey_opening / kDeg, 0, 360) * kDeg;
+  c.prey_occlusion = prey.Flag("occlusion", c.prey_occlusion);
+  ConfigNode wall = sensors.Child("wall");
+  c.wall_sensors = static_cast<int>(wall.Integer("count", c.wall_sensors, 0, 64));
+  c.wall_range = wall.Number("range", c.wall_range, 1e-3, 1000);
+  c.wall_opening = wall.Number("opening_deg", c.wall_opening / kDeg, 0, 360) * kDeg;
+  c.wall_rays = static_cast<int>(wall.Integer("rays", c.wall_rays, 1, 100));
+  // fitness
+  ConfigNode fitness = root.Child("fitness");
+  c.bootstrap_distance = fitness.Number("bootstrap_distance", c.bootstrap_distance, 1e-3, 1000);
+  c.bootstrap_weight = fitness.Number("bootstrap_weight", c.bootstrap_weight, 0, 1);
+  c.collision_penalty = fitness.Number("collision_penalty", c.collision_penalty, 0, 1);
+  // physics: the MuJoCo step must divide the control step
+  ConfigNode physics = root.Child("physics");
+  const double kinematic_dt = physics.Number("kinematic_timestep", 0.02, 1e-4, 1);
+  const double wheeled_dt = physics.Number("wheeled_timestep", 0.01, 1e-4, 1);
+  c.timestep = c.fidelity == Fidelity::kKinematic ? kinematic_dt : wheeled_dt;
+  const double ratio = c.control_dt / c.timestep;
+  if (std::fabs(ratio - std::round(ratio)) > 1e-9 || ratio < 1)
+    throw InputError(physics.Where(std::string(FidelityName(c.fidelity)) + "_timestep") +
+                     ": must divide trial.control_dt (" + std::to_string(c.control_dt) +
+                     " s) a whole number of times");
+  // options that reproduce quirks of the original code
+  ConfigNode compat = root.Child("jbot_compat");
+  c.ctrnn.output_accumulation = compat.Flag("output_accumulation", false);
+  c.stop_while_picking = compat.Flag("stop_while_picking", false);
+  return c;
+}
+
+}  // namespace swarmsense

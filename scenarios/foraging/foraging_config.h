@@ -1,0 +1,62 @@
+// Configuration of experiment A (thesis ch. 3): one robot foraging preys in a walled arena,
+// with fixed, genome-encoded or dynamic prey sensors. Defaults are the thesis' values; see
+// scenarios/foraging/README.md for every key.
+#pragma once
+
+#include <string>
+
+#include "src/config/config_node.h"
+#include "src/control/ctrnn.h"
+#include "src/physics/diff_drive.h"
+
+namespace swarmsense {
+
+// How the prey sensors' range and opening are set.
+enum class SensorSetup {
+  kFixed,    // config values for the whole trial
+  kGenome,   // two extra genes, fixed for the trial
+  kDynamic,  // two extra network outputs, every control step
+};
+
+struct ForagingConfig {
+  SensorSetup setup = SensorSetup::kDynamic;
+  std::string setup_name = "dynamic";
+  Fidelity fidelity = Fidelity::kKinematic;
+  // controller
+  int hidden = 3;
+  CtrnnOptions ctrnn;
+  // trial
+  int steps = 3000;
+  double control_dt = 0.1;  // s
+  // arena
+  double arena_size = 8.0;       // m, inner side of the square
+  double wall_thickness = 0.05;  // m
+  double wall_height = 0.1;      // m
+  int preys = 35;
+  // robot
+  std::string model_path;  // MJCF of the robot for the fidelity
+  double max_speed = 0.1;       // m/s per wheel
+  double wheel_noise = 0.05;    // sd of the multiplicative wheel-speed noise
+  double consume_radius = 0.15;  // m, centre to centre
+  bool stop_while_picking = false;  // jbot_compat.stop_while_picking
+  // sensors (angles in radians here, degrees in the file)
+  int prey_sensors = 4;
+  double prey_range = 3.0;
+  double prey_opening = 90 * M_PI / 180;
+  bool prey_occlusion = false;
+  int wall_sensors = 4;
+  double wall_range = 0.5;
+  double wall_opening = 90 * M_PI / 180;
+  int wall_rays = 7;
+  // fitness (eq. 3.3-3.5)
+  double bootstrap_distance = 1.5;  // m
+  double bootstrap_weight = 5e-6;
+  double collision_penalty = 1e-6;
+  // physics
+  double timestep = 0.02;  // s, MuJoCo step for the fidelity
+};
+
+// Reads the scenario's keys from the config root (throws InputError on bad input).
+ForagingConfig ReadForagingConfig(ConfigNode& root);
+
+}  // namespace swarmsense

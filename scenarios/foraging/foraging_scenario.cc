@@ -1,0 +1,221 @@
+#include "scenarios/foraging/foraging_scenario.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scenarios/foraging/foraging_episode.h"
+#include "src/sensors/cone_sensor.h"
+
+namespace swarmsense {
+
+namespace {
+
+constexpr double kPreyMargin = 0.05;  // m, closest a prey centre comes to a wall's inner face
+
+ForagingEpisode& Cast(Episode& e) { return static_cast<ForagingEpisode&>(e); }
+const ForagingEpisode& Cast(const Episode& e) { return static_cast<const ForagingEpisode&>(e); }
+
+}  // namespace
+
+ForagingScenario::ForagingScenario(const ForagingConfig& config)
+    : config_(config), world_(BuildForagingWorld(config)) {
+  layout_.inputs = config.prey_sensors + config.wall_sensors;
+  layout_.hidden = config.hidden;
+  layout_.outputs = config.setup == SensorSetup::kDynamic ? 5 : 3;
+  layout_.extra_genes = config.setup == SensorSetup::kGenome ? 2 : 0;
+}
+
+std::vector<std::string> ForagingScenario::GeneRoles() const {
+  std::vector<std::string> inputs, outputs = {"left", "right", "actuator"}, extra;
+  for (int k = 0; k < config_.prey_sensors; ++k) inputs.push_back("prey" + std::to_string(k));
+  for (int k = 0; k < config_.wall_sensors; ++k) inputs.push_back("wall" + std::to_string(k));
+  if (config_.setup == SensorSetup::kDynamic) outputs.insert(outputs.end(), {"range", "opening"});
+  if (config_.setup == SensorSetup::kGenome) extra = {"sensor opening gene", "sensor range gene"};
+  return CtrnnGeneRoles(layout_, inputs, outputs, extra);
+}
+
+std::vector<std::string> ForagingScenario::TermNames() const {
+  return {"preys", "bootstrap", "collision_penalty", "collision_steps", "mean_range",
+          "mean_opening_deg"};
+}
+
+double ForagingScenario::WorstFitness() const {
+  // below the lowest fitness a sound trial can reach: no prey, always far, always colliding
+  const double diagonal = config_.arena_size * std::sqrt(2.0);
+  const double far = std::max(0.0, (diagonal - config_.bootstrap_distance) / config_.bootstrap_distance);
+  return -config_.steps * (config_.collision_penalty + config_.bootstrap_weight * far) - 1.0;
+}
+
+std::unique_ptr<Episode> ForagingScenario::NewEpisode() const {
+  auto episode = std::make_unique<ForagingEpisode>();
+  episode->data = MakeData(world_.model.get());
+  episode->preys.resize(config_.preys);
+  episode->inputs.resize(layout_.inputs);
+  return episode;
+}
+
+// A uniform position inside the arena, not within consuming distance of the robot.
+static Vec2 FreePosition(const ForagingConfig& c, Rng& rng, const Vec2& robot) {
+  const double half = 0.5 * c.arena_size - kPreyMargin;
+  Vec2 p;
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    p = Vec2(rng.Uniform(-half, half), rng.Uniform(-half, half));
+    if ((p - robot).norm() > c.consume_radius) break;
+  }
+  return p;
+}
+
+void ForagingScenario::Begin(Episode& episode, std::span<const double> genome,
+                             uint64_t seed) const {
+  ForagingEpisode& ep = Cast(episode);
+  const mjModel* m = world_.model.get();
+  mjData* d = ep.data.get();
+  // fresh state, streams and controller
+  mj_resetData(m, d);
+  ep.step = 0;
+  ep.world_rng = Rng(DeriveSeed(seed, RngPurpose::kTrialWorld, {}));
+  ep.noise_rng = Rng(DeriveSeed(seed, RngPurpose::kTrialNoise, {}));
+  ep.network = Ctrnn(layout_, config_.ctrnn, genome);
+  // robot at the centre with a random heading, preys uniform
+  world_.robot.SetPose(m, d, {0, 0, ep.world_rng.Uniform(-M_PI, M_PI)});
+  for (int i = 0; i < config_.preys; ++i)
+    ep.preys[i] = FreePosition(config_, ep.world_rng, Vec2::Zero());
+  // sensor limits of the setup
+  ep.range = config_.prey_range;
+  ep.opening = config_.prey_opening;
+  if (config_.setup == SensorSetup::kGenome) {
+    const size_t n = genome.size();
+    ep.range = (genome[n - 1] + 10) / 20 * config_.prey_range;
+    ep.opening = (genome[n - 2] + 10) / 20 * config_.prey_opening;
+  }
+  ep.range_used = ep.range;
+  ep.opening_used = ep.opening;
+  // accumulators
+  ep.wheel_left = ep.wheel_right = 0;
+  ep.actuator_active = false;
+  ep.preys_consumed = ep.collision_steps = 0;
+  ep.bootstrap = ep.range_sum = ep.opening_sum = 0;
+  mj_forward(m, d);
+  ep.closest_prey = 0;
+}
+
+// Readings of every sensor at the robot's current pose (the input layout in the header).
+static void Sense(const ForagingConfig& c, const ForagingWorld& w, ForagingEpisode& ep,
+                  const Pose2& pose) {
+  const mjModel* m = w.model.get();
+  const mjData* d = ep.data.get();
+  Occlusion occlusion;
+  if (c.prey_occlusion) occlusion = {m, d, w.wall_groups, w.sensor_height};
+  ep.range_used = ep.range;
+  ep.opening_used = ep.opening;
+  // the rotation and the cone's half-angle once for all sensors
+  const Rotation2 rotation(pose.heading);
+  const double cos_half = std::cos(0.5 * ep.opening);
+  for (size_t k = 0; k < w.prey_mounts.size(); ++k) {
+    const SensorMount& mount = w.prey_mounts[k];
+    const ConeQuery cone{MountOrigin(pose, rotation, mount), rotation * mount.axis, ep.range, cos_half};
+    ep.inputs[k] = ProximityReading(ClosestInCone(cone, ep.preys, occlusion), ep.range);
+  }
+  const size_t first_wall = w.prey_mounts.size();
+  for (size_t k = 0; k < w.wall_mounts.size(); ++k)
+    ep.inputs[first_wall + k] =
+        ReadRaySensor(m, d, MountOrigin(pose, rotation, w.wall_mounts[k]), rotation.c, rotation.s,
+                      w.sensor_height, w.wall_sensors[k], w.obstacles);
+}
+
+// Wheel speed of an output in [0, 1], with multiplicative noise, clamped to the maximum.
+static double WheelSpeed(const ForagingConfig& c, double output, Rng& noise) {
+  const double v = (output - 0.5) * 2 * c.max_speed * (1 + noise.Normal() * c.wheel_noise);
+  return std::clamp(v, -c.max_speed, c.max_speed);
+}
+
+// Consumes the closest prey within reach of `robot`, replacing it; true if one was eaten.
+static bool Consume(const ForagingConfig& c, ForagingEpisode& ep, const Vec2& robot) {
+  int closest = -1;
+  double best = c.consume_radius;
+  for (int i = 0; i < c.preys; ++i) {
+    const double d = (ep.preys[i] - robot).norm();
+    if (d <= best) best = d, closest = i;
+  }
+  if (closest < 0) return false;
+  ep.preys[closest] = FreePosition(c, ep.world_rng, robot);
+  ++ep.preys_consumed;
+  return true;
+}
+
+void ForagingScenario::Step(Episode& episode) const {
+  ForagingEpisode& ep = Cast(episode);
+  const mjModel* m = world_.model.get();
+  mjData* d = ep.data.get();
+  const Pose2 pose = world_.robot.GetPose(d);
+  // sense and think
+  Sense(config_, world_, ep, pose);
+  const std::span<const double> out = ep.network.Step(ep.inputs);
+  // act: wheels, prey actuator, sensor limits for the next step
+  ep.wheel_left = WheelSpeed(config_, out[0], ep.noise_rng);
+  ep.wheel_right = WheelSpeed(config_, out[1], ep.noise_rng);
+  ep.actuator_active = out[2] > 0.5;
+  const bool consumed = ep.actuator_active && Consume(config_, ep, pose.position());
+  if (config_.stop_while_picking && ep.actuator_active && !consumed) ep.wheel_left = ep.wheel_right = 0;
+  if (config_.setup == SensorSetup::kDynamic) {
+    ep.range = out[3] * config_.prey_range;
+    ep.opening = out[4] * config_.prey_opening;
+  }
+  // simulate, noting any contact with a wall
+  bool touched_wall = false;
+  for (int i = 0; i < world_.substeps; ++i) {
+    world_.robot.Drive(d, ep.wheel_left, ep.wheel_right);
+    mj_step(m, d);
+    touched_wall = touched_wall || TouchesGroup(m, d, world_.robot.base_body(), kWallGroup);
+  }
+  // score at the new position
+  const Vec2 robot = world_.robot.GetPose(d).position();
+  double closest2 = INFINITY;
+  for (const Vec2& prey : ep.preys) closest2 = std::min(closest2, (prey - robot).squaredNorm());
+  ep.closest_prey = std::sqrt(closest2);
+  ep.bootstrap += (config_.bootstrap_distance - ep.closest_prey) / config_.bootstrap_distance *
+                  config_.bootstrap_weight;
+  ep.collision_steps += touched_wall ? 1 : 0;
+  ep.range_sum += ep.range_used;
+  ep.opening_sum += ep.opening_used;
+  ++ep.step;
+}
+
+std::string ForagingScenario::Problem(const Episode& episode) const {
+  return SimulationProblem(world_.model.get(), Cast(episode).data.get());
+}
+
+TrialResult ForagingScenario::Result(const Episode& episode) const {
+  const ForagingEpisode& ep = Cast(episode);
+  const double steps = std::max(1, ep.step);
+  const double penalty = ep.collision_steps * config_.collision_penalty;
+  TrialResult r;
+  r.terms = {static_cast<double>(ep.preys_consumed), ep.bootstrap, penalty,
+             static_cast<double>(ep.collision_steps), ep.range_sum / steps,
+             ep.opening_sum / steps * 180 / M_PI};
+  r.fitness = ep.preys_consumed + ep.bootstrap - penalty;
+  return r;
+}
+
+std::vector<std::string> ForagingScenario::TraceColumns() const {
+  std::vector<std::string> columns = {"step",       "time",        "x",          "y",
+                                      "heading",    "wheel_left",  "wheel_right", "actuator",
+                                      "range",      "opening_deg", "closest_prey"};
+  for (int k = 0; k < config_.prey_sensors; ++k) columns.push_back("prey_" + std::to_string(k));
+  for (int k = 0; k < config_.wall_sensors; ++k) columns.push_back("wall_" + std::to_string(k));
+  columns.insert(columns.end(), {"preys", "fitness"});
+  return columns;
+}
+
+void ForagingScenario::TraceRow(const Episode& episode, std::vector<double>* row) const {
+  const ForagingEpisode& ep = Cast(episode);
+  const Pose2 pose = world_.robot.GetPose(ep.data.get());
+  *row = {static_cast<double>(ep.step), ep.step * config_.control_dt, pose.x, pose.y, pose.heading,
+          ep.wheel_left, ep.wheel_right, ep.actuator_active ? 1.0 : 0.0, ep.range_used,
+          ep.opening_used * 180 / M_PI, ep.closest_prey};
+  row->insert(row->end(), ep.inputs.begin(), ep.inputs.end());
+  row->push_back(ep.preys_consumed);
+  row->push_back(Result(episode).fitness);
+}
+
+}  // namespace swarmsense

@@ -1,0 +1,71 @@
+// Experiment A (thesis ch. 3): one robot forages preys for `trial.steps` control steps.
+//
+// Network inputs (8 with the thesis' sensors), each in [0, 1]:
+//   [0 .. P-1]      prey sensors k at k*360/P deg: (range_now - d) / range_now of the closest
+//                   prey inside the current range and opening, 0 if none
+//   [P .. P+W-1]    wall sensors k at k*360/W deg: mean over 7 rays of (0.5 - dist) / 0.5
+// Network outputs, each in [0, 1]:
+//   [0] left wheel, [1] right wheel: v = (o - 0.5) * 2 * max_speed, then 5 % noise, clamped
+//   [2] prey actuator: active when > 0.5; consumes the closest prey within 0.15 m
+//   [3] range, [4] opening (dynamic setup only): range = o * 3 m, opening = o * 90 deg,
+//       applied from the next step's sensing
+// Genome-encoded setup: 2 extra genes after the network's, read from the end:
+//   range = (g_last + 10) / 20 * 3 m, opening = (g_second_last + 10) / 20 * 90 deg.
+//
+// One control step: sense -> network -> wheels, actuator (consume), limits -> physics
+// substeps (wall contact noted) -> fitness terms at the new position.
+// Fitness (eq. 3.3-3.5): preys + sum_s (1.5 - C_s) / 1.5 * 5e-6 - 1e-6 * (steps touching a wall).
+#pragma once
+
+#include <memory>
+
+#include "scenarios/foraging/foraging_config.h"
+#include "scenarios/foraging/foraging_world.h"
+#include "src/eval/scenario.h"
+
+namespace swarmsense {
+
+// Fitness terms, in the order of TrialResult::terms.
+enum ForagingTerm {
+  kTermPreys,             // preys consumed (phi)
+  kTermBootstrap,         // Psi, eq. 3.4
+  kTermCollisionPenalty,  // Theta, eq. 3.5
+  kTermCollisionSteps,    // control steps in contact with a wall
+  kTermMeanRange,         // m, mean prey-sensor range over the trial
+  kTermMeanOpening,       // deg, mean prey-sensor opening over the trial
+  kForagingTermCount
+};
+
+class ForagingScenario : public Scenario {
+ public:
+  explicit ForagingScenario(const ForagingConfig& config);
+
+  std::string Name() const override { return "foraging"; }
+  std::string Setup() const override { return config_.setup_name; }
+  int GenomeLength() const override { return layout_.GenomeLength(); }
+  std::vector<std::string> GeneRoles() const override;
+  int TrialSteps() const override { return config_.steps; }
+  std::vector<std::string> TermNames() const override;
+  double WorstFitness() const override;
+
+  std::unique_ptr<Episode> NewEpisode() const override;
+  void Begin(Episode& episode, std::span<const double> genome, uint64_t seed) const override;
+  void Step(Episode& episode) const override;
+  std::string Problem(const Episode& episode) const override;
+  TrialResult Result(const Episode& episode) const override;
+
+  std::string SceneXml() const override { return world_.display_xml; }
+  std::vector<std::string> TraceColumns() const override;
+  void TraceRow(const Episode& episode, std::vector<double>* row) const override;
+
+  const ForagingConfig& config() const { return config_; }
+  const ForagingWorld& world() const { return world_; }
+  const CtrnnLayout& layout() const { return layout_; }
+
+ private:
+  ForagingConfig config_;
+  ForagingWorld world_;
+  CtrnnLayout layout_;
+};
+
+}  // namespace swarmsense

@@ -1,0 +1,95 @@
+#include "scenarios/foraging/foraging_world.h"
+
+#include <cmath>
+
+#include "src/core/files.h"
+#include "src/physics/mjcf_composer.h"
+#include "src/sensors/cone_sensor.h"
+
+namespace swarmsense {
+
+static std::string ModelPath(const std::string& file) {
+  return std::string(SWARMSENSE_SOURCE_DIR) + "/models/" + file;
+}
+
+// Floor and four walls around a square of inner side `arena_size`.
+static std::string ArenaXml(const ForagingConfig& c) {
+  const double half = 0.5 * c.arena_size, t = 0.5 * c.wall_thickness, h = 0.5 * c.wall_height;
+  const std::string outer = ExactDouble(half + 2 * t), centre = ExactDouble(half + t);
+  const std::string t_s = ExactDouble(t), h_s = ExactDouble(h);
+  auto wall = [&](const char* name, const std::string& x, const std::string& y, bool east_west) {
+    const std::string size = east_west ? t_s + " " + outer + " " + h_s : outer + " " + t_s + " " + h_s;
+    return "<geom name=\"" + std::string(name) + "\" class=\"wall\" pos=\"" + x + " " + y + " " +
+           h_s + "\" size=\"" + size + "\"/>";
+  };
+  return "<geom name=\"floor\" class=\"floor\" size=\"" + outer + " " + outer + " 0.1\"/>" +
+         wall("wall_east", centre, "0", true) + wall("wall_west", "-" + centre, "0", true) +
+         wall("wall_north", "0", centre, false) + wall("wall_south", "0", "-" + centre, false);
+}
+
+// Arena, robot and (for display) preys, without sensor sites.
+static MjcfComposer ComposeBodies(const ForagingConfig& c, bool with_preys) {
+  // the skeleton: options, contact buffers sized from the scene, light, arena
+  const int bodies = (with_preys ? c.preys : 0) + 6;
+  const std::string skeleton =
+      "<mujoco model=\"foraging\"><compiler angle=\"radian\"/>"
+      "<option timestep=\"" + ExactDouble(c.timestep) + "\" integrator=\"Euler\"/>"
+      "<size nconmax=\"" + std::to_string(20 + 4 * bodies) + "\" njmax=\"" +
+      std::to_string(100 + 12 * bodies) + "\"/>"
+      "<visual><global offwidth=\"1280\" offheight=\"720\"/></visual>"
+      "<worldbody><light pos=\"0 0 6\" dir=\"0 0 -1\" directional=\"true\"/>" + ArenaXml(c) +
+      "</worldbody></mujoco>";
+  MjcfComposer scene(skeleton, "foraging scene");
+  // arena classes, the robot, the preys (mocap bodies: they add no qpos)
+  scene.AddInstance(ModelPath("arena.xml"), "");
+  scene.AddInstance(c.model_path, "r0_");
+  for (int i = 0; with_preys && i < c.preys; ++i)
+    scene.AddInstance(ModelPath("prey.xml"), "p" + std::to_string(i) + "_");
+  return scene;
+}
+
+// One site per sensor: prey sensors at the centre, wall sensors on the perimeter.
+static std::string SensorSites(const ForagingConfig& c, double body_radius) {
+  std::string sites;
+  for (int k = 0; k < c.prey_sensors; ++k)
+    sites += SensorSiteXml("r0_prey_sensor_" + std::to_string(k), Vec2::Zero(),
+                           EvenDirection(k, c.prey_sensors), 0);
+  for (int k = 0; k < c.wall_sensors; ++k) {
+    const double direction = EvenDirection(k, c.wall_sensors);
+    sites += SensorSiteXml("r0_wall_sensor_" + std::to_string(k),
+                           body_radius * Vec2(std::cos(direction), std::sin(direction)), direction,
+                           0);
+  }
+  return sites;
+}
+
+std::string ForagingSceneXml(const ForagingConfig& c, bool with_preys) {
+  MjcfComposer scene = ComposeBodies(c, with_preys);
+  // the perimeter's radius comes from the compiled robot model
+  ModelPtr probe = CompileMjcf(scene.Xml(), "foraging_probe.xml", c.model_path);
+  const double radius = DiffDrive(probe.get(), "r0_", c.fidelity, c.model_path).body_radius();
+  scene.AppendToBody("r0_base", SensorSites(c, radius));
+  return scene.Xml();
+}
+
+ForagingWorld BuildForagingWorld(const ForagingConfig& c) {
+  ForagingWorld w;
+  w.xml = ForagingSceneXml(c, false);
+  w.display_xml = ForagingSceneXml(c, true);
+  w.model = CompileMjcf(w.xml, "foraging.xml", "foraging scene (" + c.model_path + ")");
+  const mjModel* m = w.model.get();
+  w.robot = DiffDrive(m, "r0_", c.fidelity, c.model_path);
+  // ids looked up once
+  for (int k = 0; k < c.prey_sensors; ++k)
+    w.prey_mounts.push_back(MountFromSite(m, "r0_prey_sensor_" + std::to_string(k), "foraging scene"));
+  for (int k = 0; k < c.wall_sensors; ++k) {
+    w.wall_mounts.push_back(MountFromSite(m, "r0_wall_sensor_" + std::to_string(k), "foraging scene"));
+    w.wall_sensors.emplace_back(w.wall_mounts.back().direction, c.wall_range, c.wall_opening, c.wall_rays);
+  }
+  w.obstacles = RayObstacles(m, w.wall_groups);
+  w.sensor_height = m->body_pos[3 * w.robot.base_body() + 2];
+  w.substeps = static_cast<int>(std::lround(c.control_dt / c.timestep));
+  return w;
+}
+
+}  // namespace swarmsense

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian packages swarmsense needs (only those missing), with apt-get, through
+# sudo when not root. Fetches nothing else from outside.
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libtinyxml2-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libosmesa6-dev libassimp-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo=()
+if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+# try with the current package lists first; refresh them if that fails
+if ! "${sudo[@]}" apt-get install -y --no-install-recommends "${missing[@]}"; then
+  "${sudo[@]}" apt-get update
+  "${sudo[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
+fi

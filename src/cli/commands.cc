@@ -1,0 +1,174 @@
+#include "src/cli/commands.h"
+
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "scenarios/registry.h"
+#include "src/core/files.h"
+#include "src/core/input_error.h"
+#include "src/eval/trial.h"
+#include "src/run/evolution_run.h"
+#include "src/run/post_evaluation.h"
+
+namespace swarmsense {
+
+namespace {
+
+// Flags that override config keys, for evolve.
+const std::vector<std::pair<std::string, std::string>> kScaleFlags = {
+    {"generations", "evolution.generations"}, {"population", "evolution.population"},
+    {"samples", "evolution.samples"},         {"steps", "trial.steps"},
+    {"threads", "threads"},                   {"seed", "seed"},
+    {"hidden", "controller.hidden"},          {"fidelity", "fidelity"}};
+
+Experiment Load(const std::string& path, const ConfigOverrides& overrides) {
+  return LoadExperiment(path, overrides, ScenarioNames(), MakeScenario);
+}
+
+// The genome to evaluate: --genome FILE, else the run's best.txt.
+GenomeFile ChosenGenome(const CliArgs& args, const RunPaths& paths, const Experiment& e) {
+  const std::string path = args.Get("genome", paths.best_genome());
+  GenomeFile file = LoadGenomeFile(path, e.evolution.gene_limit);
+  if (static_cast<int>(file.genes.size()) != e.scenario->GenomeLength())
+    throw InputError(path + ": genome has " + std::to_string(file.genes.size()) +
+                     " genes, but " + e.scenario_name + "/" + e.scenario->Setup() + " needs " +
+                     std::to_string(e.scenario->GenomeLength()));
+  return file;
+}
+
+// A run folder's own config, with optional --threads / --fidelity on top.
+Experiment LoadRun(const CliArgs& args, const RunPaths& paths) {
+  RequireRunDir(paths);
+  ConfigOverrides overrides;
+  for (const char* flag : {"threads", "fidelity"})
+    if (args.Has(flag)) overrides.push_back({flag, args.Get(flag, "")});
+  return Load(paths.config(), overrides);
+}
+
+std::string DefaultOutDir(const std::string& config, const Experiment& e) {
+  return "runs/" + std::filesystem::path(config).stem().string() + "-seed" + std::to_string(e.seed);
+}
+
+}  // namespace
+
+int CommandEvolve(const CliArgs& args) {
+  EvolveOptions options;
+  options.progress = &std::cout;
+  if (args.Has("resume")) {
+    // continue a run from its own config and checkpoint
+    args.Check({"resume", "threads"}, 0, 0);
+    const RunPaths paths(args.Get("resume", ""));
+    const Experiment e = LoadRun(args, paths);
+    const Checkpoint c = ResumeEvolution(e, paths, options);
+    std::cout << "run " << paths.dir << ": " << c.generations_done << " generations, best fitness "
+              << c.best_fitness << " (generation " << c.best_generation << ")\n";
+    return 0;
+  }
+  std::vector<std::string> allowed = {"out"};
+  for (const auto& [flag, key] : kScaleFlags) allowed.push_back(flag);
+  args.Check(allowed, 1, 1);
+  // the config with the scale flags on top; every error surfaces before any output exists
+  ConfigOverrides overrides;
+  for (const auto& [flag, key] : kScaleFlags)
+    if (args.Has(flag)) overrides.push_back({key, args.Get(flag, "")});
+  const Experiment e = Load(args.positional[0], overrides);
+  const RunPaths paths(args.Get("out", DefaultOutDir(args.positional[0], e)));
+  std::cout << "evolving " << e.scenario_name << "/" << e.scenario->Setup() << " ("
+            << e.scenario->GenomeLength() << " genes) into " << paths.dir << "\n";
+  const Checkpoint c = StartEvolution(e, paths, options);
+  std::cout << "run " << paths.dir << ": best fitness " << c.best_fitness << " (generation "
+            << c.best_generation << "), genome " << paths.best_genome() << "\n";
+  return 0;
+}
+
+int CommandEvaluate(const CliArgs& args) {
+  args.Check({"samples", "genome", "threads", "fidelity", "out"}, 1, 1);
+  const RunPaths paths(args.positional[0]);
+  const Experiment e = LoadRun(args, paths);
+  const int samples = static_cast<int>(args.Integer("samples", 100, 1, 10000000));
+  const GenomeFile genome = ChosenGenome(args, paths, e);
+  // every trial on fresh seeds, then the table and its summary
+  ThreadPool pool(e.threads);
+  const std::vector<TrialResult> trials = PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
+  const std::string csv = args.Get("out", paths.evaluation_csv());
+  const std::string summary_path = csv.size() > 4 && csv.substr(csv.size() - 4) == ".csv"
+                                       ? csv.substr(0, csv.size() - 4) + "_summary.yaml"
+                                       : csv + "_summary.yaml";
+  const std::string summary =
+      EvaluationSummary(*e.scenario, trials, args.Get("genome", paths.best_genome()));
+  WriteFileAtomically(csv, EvaluationCsv(*e.scenario, trials));
+  WriteFileAtomically(summary_path, summary);
+  std::cout << summary << "wrote " << csv << " and " << summary_path << "\n";
+  return 0;
+}
+
+int CommandReplay(const CliArgs& args) {
+  args.Check({"sample", "seed", "genome", "trace", "fidelity"}, 1, 1);
+  const RunPaths paths(args.positional[0]);
+  const Experiment e = LoadRun(args, paths);
+  const GenomeFile genome = ChosenGenome(args, paths, e);
+  // the seed of post-evaluation sample K, unless one is given
+  const int sample = static_cast<int>(args.Integer("sample", 0, 0, 100000000));
+  const uint64_t seed = args.Has("seed") ? std::stoull(args.Get("seed", "0"))
+                                         : PostEvaluationSeed(e.seed, sample);
+  // one trial, a trace row per control step
+  std::ostringstream trace;
+  const std::vector<std::string> columns = e.scenario->TraceColumns();
+  for (size_t i = 0; i < columns.size(); ++i) trace << (i ? "," : "") << columns[i];
+  trace << "\n";
+  std::vector<double> row;
+  auto episode = e.scenario->NewEpisode();
+  const TrialResult result = RunTrial(*e.scenario, *episode, genome.genes, seed, [&](const Episode& ep) {
+    e.scenario->TraceRow(ep, &row);
+    for (size_t i = 0; i < row.size(); ++i) trace << (i ? "," : "") << ExactDouble(row[i]);
+    trace << "\n";
+  });
+  if (args.Has("trace")) WriteFileAtomically(args.Get("trace", ""), trace.str());
+  // the result, as evaluate would report it
+  std::cout << "seed " << seed << "  fitness " << ExactDouble(result.fitness);
+  const std::vector<std::string> names = e.scenario->TermNames();
+  for (size_t i = 0; i < names.size(); ++i) std::cout << "  " << names[i] << " " << result.terms[i];
+  std::cout << (result.failed ? "  FAILED: " + result.failure : "") << "\n";
+  if (args.Has("trace")) std::cout << "wrote " << args.Get("trace", "") << "\n";
+  return 0;
+}
+
+int CommandScene(const CliArgs& args) {
+  args.Check({"fidelity", "out"}, 1, 1);
+  ConfigOverrides overrides;
+  if (args.Has("fidelity")) overrides.push_back({"fidelity", args.Get("fidelity", "")});
+  const Experiment e = Load(args.positional[0], overrides);
+  const std::string xml = e.scenario->SceneXml();
+  if (args.Has("out")) {
+    WriteFileAtomically(args.Get("out", ""), xml);
+    std::cout << "wrote " << args.Get("out", "") << "\n";
+  } else {
+    std::cout << xml;
+  }
+  return 0;
+}
+
+int CommandHelp() {
+  std::cout <<
+      R"(swarmsense: evolutionary swarm robotics on MuJoCo
+
+  swarmsense evolve CONFIG [--generations N] [--population N] [--samples N] [--steps N]
+                           [--threads N] [--seed N] [--hidden N] [--fidelity F] [--out DIR]
+      evolve controllers; writes DIR (default runs/<config>-seed<seed>)
+  swarmsense evolve --resume RUN_DIR [--threads N]
+      continue an interrupted run from its last complete generation
+  swarmsense evaluate RUN_DIR [--samples 100] [--genome FILE] [--threads N] [--fidelity F]
+                              [--out FILE.csv]
+      post-evaluate the run's best genome on fresh seeds (RUN_DIR/evaluation.csv + summary)
+  swarmsense replay RUN_DIR [--sample K | --seed S] [--genome FILE] [--trace FILE.csv]
+      re-run post-evaluation sample K exactly and write a per-step trace
+  swarmsense scene CONFIG [--fidelity F] [--out FILE.xml]
+      print the MJCF scene the config assembles (it loads in MuJoCo's simulate)
+  swarmsense bench [CONFIG] [--seconds S] [--threads N]
+      control steps per second in each fidelity, beside raw mj_step
+)";
+  return 0;
+}
+
+}  // namespace swarmsense

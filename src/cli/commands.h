@@ -1,0 +1,16 @@
+// The swarmsense commands; each returns the process exit code and throws InputError on bad
+// input (main prints it and exits with 2).
+#pragma once
+
+#include "src/cli/cli_args.h"
+
+namespace swarmsense {
+
+int CommandEvolve(const CliArgs& args);    // evolve CONFIG [flags] | evolve --resume RUN_DIR
+int CommandEvaluate(const CliArgs& args);  // evaluate RUN_DIR [--samples N] [--genome FILE]
+int CommandReplay(const CliArgs& args);    // replay RUN_DIR [--sample K] --trace FILE
+int CommandBench(const CliArgs& args);     // bench [CONFIG] [--seconds S]
+int CommandScene(const CliArgs& args);  // scene CONFIG [--out FILE]
+int CommandHelp();
+
+}  // namespace swarmsense

@@ -1,0 +1,67 @@
+// Strict, typed reading of YAML configs.
+//
+// A ConfigNode wraps one YAML map. Each typed read names its key, default and allowed
+// values; the value (or the default) is recorded in an "effective" tree, so the config with
+// every default filled in can be written next to the results without listing keys twice.
+// Finish() rejects keys nobody read. Every error is an InputError naming the file, line,
+// full key path and what is allowed, e.g.
+//   configs/foraging/dynamic.yaml:7: evolution.population: must be an integer in [6, 100000],
+//   got 'many'
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace swarmsense {
+
+class ConfigNode {
+ public:
+  // The root map of a parsed document; `file` is used in messages.
+  ConfigNode(YAML::Node node, std::string file);
+
+  // A number in [lo, hi]; `def` when the key is absent.
+  double Number(const std::string& key, double def, double lo, double hi);
+  // An integer in [lo, hi]; `def` when the key is absent.
+  int64_t Integer(const std::string& key, int64_t def, int64_t lo, int64_t hi);
+  // true / false.
+  bool Flag(const std::string& key, bool def);
+  // One of `allowed`.
+  std::string Choice(const std::string& key, const std::string& def,
+                     const std::vector<std::string>& allowed);
+  // Any text (file paths, names).
+  std::string Text(const std::string& key, const std::string& def);
+  // The nested map under `key` (an empty map when absent).
+  ConfigNode Child(const std::string& key);
+  // True when `key` is present in the file.
+  bool Has(const std::string& key) const;
+
+  // Throws InputError for the first key in this map or a child map that nobody read.
+  void Finish() const;
+  // The effective tree: every key read, with defaults filled in.
+  YAML::Node Effective() const;
+  // Where this map is, for messages: "file:line: path".
+  std::string Where(const std::string& key) const;
+
+ private:
+  struct State;
+  explicit ConfigNode(std::shared_ptr<State> state);
+  std::optional<std::string> Lookup(const std::string& key);  // marks key as known
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const;
+  std::shared_ptr<State> state_;
+};
+
+// Parses YAML text; syntax errors become InputError with file and line.
+YAML::Node ParseYaml(const std::string& text, const std::string& file);
+
+// Sets "a.b.c" = value in `root`, creating maps on the way (command-line overrides).
+void SetYamlPath(YAML::Node root, const std::string& dotted_key, const std::string& value);
+
+// Emits a YAML tree as text (block style).
+std::string EmitYaml(const YAML::Node& node);
+
+}  // namespace swarmsense

@@ -1,0 +1,34 @@
+#include "src/eval/evaluator.h"
+
+#include "src/eval/trial.h"
+
+namespace swarmsense {
+
+Evaluator::Evaluator(const Scenario& scenario, ThreadPool& pool)
+    : scenario_(scenario), pool_(pool) {
+  for (int w = 0; w < pool.size(); ++w) episodes_.push_back(scenario.NewEpisode());
+}
+
+std::vector<TrialResult> Evaluator::Run(std::span<const Genome> genomes,
+                                        std::span<const uint64_t> seeds) {
+  const int samples = static_cast<int>(seeds.size());
+  std::vector<TrialResult> results(genomes.size() * seeds.size());
+  pool_.ParallelFor(static_cast<int>(results.size()), [&](int index, int worker) {
+    results[index] =
+        RunTrial(scenario_, *episodes_[worker], genomes[index / samples], seeds[index % samples]);
+  });
+  return results;
+}
+
+std::vector<double> MeanFitness(std::span<const TrialResult> results, int samples) {
+  std::vector<double> mean(results.size() / samples, 0.0);
+  for (size_t g = 0; g < mean.size(); ++g) {
+    // summed in sample order: the same bits whatever thread ran each trial
+    double sum = 0;
+    for (int s = 0; s < samples; ++s) sum += results[g * samples + s].fitness;
+    mean[g] = sum / samples;
+  }
+  return mean;
+}
+
+}  // namespace swarmsense

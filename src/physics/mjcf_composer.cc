@@ -1,0 +1,126 @@
+#include "src/physics/mjcf_composer.h"
+
+#include <tinyxml2.h>
+
+#include <cstring>
+#include <functional>
+
+#include "src/core/files.h"
+#include "src/core/input_error.h"
+
+namespace swarmsense {
+
+using tinyxml2::XMLDocument;
+using tinyxml2::XMLElement;
+using tinyxml2::XMLNode;
+
+// Attributes that hold an element's own name or a reference to a named element.
+static const char* const kNameAttributes[] = {
+    "name",   "joint",  "joint1", "joint2", "jointinparent", "body",      "body1",
+    "body2",  "site",   "geom",   "geom1",  "geom2",         "tendon",    "tendon1",
+    "tendon2", "objname", "target", "actuator", "cranksite", "slidersite"};
+
+// Sections copied once per instance (they name the instance's elements).
+static const char* const kInstanceSections[] = {"actuator", "sensor", "contact", "tendon",
+                                                "equality"};
+// Sections copied once per model file (shared classes and assets).
+static const char* const kSharedSections[] = {"default", "asset"};
+
+static void PrefixNames(XMLElement* element, const std::string& prefix) {
+  for (const char* attribute : kNameAttributes)
+    if (const char* value = element->Attribute(attribute))
+      element->SetAttribute(attribute, (prefix + value).c_str());
+  for (XMLElement* child = element->FirstChildElement(); child;
+       child = child->NextSiblingElement())
+    PrefixNames(child, prefix);
+}
+
+MjcfComposer::MjcfComposer(const std::string& scene_xml, const std::string& source)
+    : scene_(std::make_unique<XMLDocument>()), source_(source) {
+  if (scene_->Parse(scene_xml.c_str(), scene_xml.size()) != tinyxml2::XML_SUCCESS ||
+      !scene_->FirstChildElement("mujoco"))
+    throw InputError(source + ": scene is not an MJCF document: " +
+                     std::string(scene_->ErrorStr()));
+}
+
+MjcfComposer::~MjcfComposer() = default;
+MjcfComposer::MjcfComposer(MjcfComposer&&) noexcept = default;
+
+XMLElement* MjcfComposer::Section(const char* name) {
+  XMLElement* root = scene_->FirstChildElement("mujoco");
+  if (XMLElement* section = root->FirstChildElement(name)) return section;
+  // defaults and assets go just before the first worldbody (after compiler and options)
+  XMLElement* section = scene_->NewElement(name);
+  XMLElement* worldbody = root->FirstChildElement("worldbody");
+  const bool early = std::strcmp(name, "default") == 0 || std::strcmp(name, "asset") == 0;
+  if (early && worldbody && worldbody->PreviousSibling())
+    root->InsertAfterChild(worldbody->PreviousSibling(), section);
+  else if (early)
+    root->InsertFirstChild(section);
+  else
+    root->InsertEndChild(section);
+  return section;
+}
+
+void MjcfComposer::AddInstance(const std::string& model_path, const std::string& prefix) {
+  // the model file must be an MJCF document of its own
+  XMLDocument model;
+  const std::string text = ReadFileOrThrow(model_path, "MJCF model");
+  if (model.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+    throw InputError(model_path + ":" + std::to_string(model.ErrorLineNum()) +
+                     ": not valid XML: " + model.ErrorStr());
+  const XMLElement* root = model.FirstChildElement("mujoco");
+  if (!root) throw InputError(model_path + ": not an MJCF model (no <mujoco> root element)");
+  // shared parts, once per file
+  if (files_with_shared_parts_.insert(model_path).second) {
+    for (const char* name : kSharedSections)
+      for (const XMLElement* s = root->FirstChildElement(name); s; s = s->NextSiblingElement(name))
+        for (const XMLElement* c = s->FirstChildElement(); c; c = c->NextSiblingElement())
+          Section(name)->InsertEndChild(c->DeepClone(scene_.get()));
+  }
+  // bodies of the worldbody, then the sections that refer to them
+  for (const XMLElement* wb = root->FirstChildElement("worldbody"); wb;
+       wb = wb->NextSiblingElement("worldbody"))
+    for (const XMLElement* body = wb->FirstChildElement("body"); body;
+         body = body->NextSiblingElement("body")) {
+      XMLElement* copy = body->DeepClone(scene_.get())->ToElement();
+      PrefixNames(copy, prefix);
+      Section("worldbody")->InsertEndChild(copy);
+    }
+  for (const char* name : kInstanceSections)
+    for (const XMLElement* s = root->FirstChildElement(name); s; s = s->NextSiblingElement(name))
+      for (const XMLElement* c = s->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        XMLElement* copy = c->DeepClone(scene_.get())->ToElement();
+        PrefixNames(copy, prefix);
+        Section(name)->InsertEndChild(copy);
+      }
+}
+
+void MjcfComposer::AppendToBody(const std::string& body_name, const std::string& element_xml) {
+  // find the body anywhere in the worldbody tree
+  std::function<XMLElement*(XMLElement*)> find = [&](XMLElement* e) -> XMLElement* {
+    for (XMLElement* c = e->FirstChildElement("body"); c; c = c->NextSiblingElement("body")) {
+      const char* name = c->Attribute("name");
+      if (name && body_name == name) return c;
+      if (XMLElement* found = find(c)) return found;
+    }
+    return nullptr;
+  };
+  XMLElement* body = find(Section("worldbody"));
+  if (!body) throw InputError(source_ + ": no body named '" + body_name + "' in the scene");
+  XMLDocument fragment;
+  const std::string wrapped = "<fragment>" + element_xml + "</fragment>";
+  if (fragment.Parse(wrapped.c_str(), wrapped.size()) != tinyxml2::XML_SUCCESS)
+    throw InputError(source_ + ": bad MJCF fragment: " + std::string(fragment.ErrorStr()));
+  const XMLElement* root = fragment.FirstChildElement("fragment");
+  for (const XMLElement* c = root->FirstChildElement(); c; c = c->NextSiblingElement())
+    body->InsertEndChild(c->DeepClone(scene_.get()));
+}
+
+std::string MjcfComposer::Xml() const {
+  tinyxml2::XMLPrinter printer;
+  scene_->Print(&printer);
+  return printer.CStr();
+}
+
+}  // namespace swarmsense

@@ -1,0 +1,157 @@
+#include "src/run/evolution_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "src/core/files.h"
+#include "src/core/input_error.h"
+#include "src/core/rng.h"
+#include "src/eval/evaluator.h"
+
+namespace swarmsense {
+
+uint64_t EvolutionSampleSeed(uint64_t master, int generation, int sample) {
+  return DeriveSeed(master, RngPurpose::kEvolutionSample,
+                    {static_cast<uint64_t>(generation), static_cast<uint64_t>(sample)});
+}
+
+// Best, mean, worst and sample sd of one generation's genome fitnesses.
+static GenerationStats Summarise(int generation, const std::vector<double>& fitness) {
+  GenerationStats s;
+  s.generation = generation;
+  s.best = s.worst = fitness[0];
+  double sum = 0;
+  for (double f : fitness) {
+    s.best = std::max(s.best, f);
+    s.worst = std::min(s.worst, f);
+    sum += f;
+  }
+  s.mean = sum / fitness.size();
+  double squares = 0;
+  for (double f : fitness) squares += (f - s.mean) * (f - s.mean);
+  s.sd = fitness.size() > 1 ? std::sqrt(squares / (fitness.size() - 1)) : 0.0;
+  return s;
+}
+
+static std::string FormatDuration(double seconds) {
+  char text[32];
+  const long s = std::lround(seconds);
+  std::snprintf(text, sizeof(text), "%ldh%02ldm%02lds", s / 3600, (s / 60) % 60, s % 60);
+  return text;
+}
+
+static void WriteGenome(const Experiment& e, const std::string& path, const Genome& genome,
+                        double fitness, int generation) {
+  GenomeFile file;
+  file.header = {{"scenario", e.scenario_name},
+                 {"setup", e.scenario->Setup()},
+                 {"seed", std::to_string(e.seed)},
+                 {"generation", std::to_string(generation)},
+                 {"fitness", ExactDouble(fitness)}};
+  file.genes = genome;
+  WriteFileAtomically(path, FormatGenomeFile(file, e.scenario->GeneRoles()));
+}
+
+// Runs generations checkpoint.generations_done .. end, updating `c` and the run folder.
+static Checkpoint RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoint c,
+                                 const EvolveOptions& options, RunLog& log) {
+  const EvolutionConfig& evo = e.evolution;
+  ThreadPool pool(e.threads);
+  Evaluator evaluator(*e.scenario, pool);
+  log.Line("threads " + std::to_string(pool.size()));
+  const auto session_start = std::chrono::steady_clock::now();
+  int done_here = 0;
+  while (c.generations_done < evo.generations && done_here != options.stop_after) {
+    const int g = c.generations_done;
+    const auto start = std::chrono::steady_clock::now();
+    // every genome sees the same samples
+    std::vector<uint64_t> seeds(evo.samples);
+    for (int s = 0; s < evo.samples; ++s) seeds[s] = EvolutionSampleSeed(e.seed, g, s);
+    const std::vector<TrialResult> results = evaluator.Run(c.population, seeds);
+    const std::vector<double> fitness = MeanFitness(results, evo.samples);
+    // statistics, failures, ranking
+    GenerationStats stats = Summarise(g, fitness);
+    for (size_t i = 0; i < results.size(); ++i) {
+      if (!results[i].failed) continue;
+      if (++stats.failed <= 10)
+        log.Line("generation " + std::to_string(g) + " genome " +
+                 std::to_string(i / evo.samples) + " sample " + std::to_string(i % evo.samples) +
+                 " seed " + std::to_string(results[i].seed) + " failed: " + results[i].failure);
+    }
+    const std::vector<int> ranking = RankByFitness(fitness);
+    // the generation's best genome, and the run's best so far
+    const Genome& best = c.population[ranking[0]];
+    WriteGenome(e, paths.generation_genome(g), best, fitness[ranking[0]], g);
+    if (c.best_generation < 0 || fitness[ranking[0]] > c.best_fitness) {
+      c.best = best;
+      c.best_fitness = fitness[ranking[0]];
+      c.best_generation = g;
+      WriteGenome(e, paths.best_genome(), best, c.best_fitness, g);
+    }
+    // breed, then record the generation atomically
+    c.population = NextGeneration(c.population, ranking, evo, e.seed, g);
+    c.evaluations += static_cast<int64_t>(results.size());
+    stats.evaluations = c.evaluations;
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    c.history.push_back(stats);
+    c.generations_done = g + 1;
+    WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
+    WriteFileAtomically(paths.generations_csv(), GenerationsCsv(c.history));
+    ++done_here;
+    // progress: generation, fitness, speed, time left
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count();
+    const double eta = elapsed / done_here * (evo.generations - c.generations_done);
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "gen %d/%d  best %.4f  mean %.4f  %.0f trials/s  ETA %s%s", g + 1,
+                  evo.generations, stats.best, stats.mean, results.size() / stats.seconds,
+                  FormatDuration(eta).c_str(),
+                  stats.failed ? ("  failed " + std::to_string(stats.failed)).c_str() : "");
+    log.Line(line);
+    if (options.progress) *options.progress << line << std::endl;
+  }
+  if (c.generations_done == evo.generations)
+    log.Line("finished: best fitness " + ExactDouble(c.best_fitness) + " in generation " +
+             std::to_string(c.best_generation));
+  return c;
+}
+
+Checkpoint StartEvolution(const Experiment& e, const RunPaths& paths,
+                          const EvolveOptions& options) {
+  CreateRunDir(paths);
+  WriteFileAtomically(paths.config(), EmitYaml(e.effective));
+  RunLog log(paths.log());
+  log.Line("new run of " + e.source + " (" + e.scenario_name + ", " + e.scenario->Setup() +
+           "), seed " + std::to_string(e.seed) + ", genome length " +
+           std::to_string(e.scenario->GenomeLength()));
+  Checkpoint c;
+  c.population = InitialPopulation(e.evolution, e.scenario->GenomeLength(), e.seed);
+  WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
+  return RunGenerations(e, paths, std::move(c), options, log);
+}
+
+Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
+                           const EvolveOptions& options) {
+  RequireRunDir(paths);
+  Checkpoint c = ParseCheckpoint(ReadFileOrThrow(paths.checkpoint(), "checkpoint"),
+                                 paths.checkpoint());
+  // the checkpoint must fit the run's config
+  const int length = e.scenario->GenomeLength();
+  if (static_cast<int>(c.population.size()) != e.evolution.population)
+    throw InputError(paths.checkpoint() + ": holds " + std::to_string(c.population.size()) +
+                     " genomes but the config's population is " +
+                     std::to_string(e.evolution.population));
+  for (const Genome& genome : c.population)
+    if (static_cast<int>(genome.size()) != length)
+      throw InputError(paths.checkpoint() + ": genome of " + std::to_string(genome.size()) +
+                       " genes, the config needs " + std::to_string(length));
+  RunLog log(paths.log());
+  log.Line("resumed after generation " + std::to_string(c.generations_done));
+  // generations.csv may lag the checkpoint if the process died in between
+  WriteFileAtomically(paths.generations_csv(), GenerationsCsv(c.history));
+  return RunGenerations(e, paths, std::move(c), options, log);
+}
+
+}  // namespace swarmsense

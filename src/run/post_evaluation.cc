@@ -1,0 +1,83 @@
+#include "src/run/post_evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "src/core/files.h"
+#include "src/core/rng.h"
+#include "src/eval/evaluator.h"
+
+namespace swarmsense {
+
+uint64_t PostEvaluationSeed(uint64_t master, int sample) {
+  return DeriveSeed(master, RngPurpose::kPostEvaluation, {static_cast<uint64_t>(sample)});
+}
+
+Statistics Describe(std::vector<double> values) {
+  Statistics s;
+  if (values.empty()) return s;
+  const size_t n = values.size();
+  double sum = 0;
+  for (double v : values) sum += v;
+  s.mean = sum / n;
+  double squares = 0;
+  for (double v : values) squares += (v - s.mean) * (v - s.mean);
+  s.sd = n > 1 ? std::sqrt(squares / (n - 1)) : 0.0;
+  // order statistics
+  std::sort(values.begin(), values.end());
+  s.min = values.front();
+  s.max = values.back();
+  s.median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  return s;
+}
+
+std::vector<TrialResult> PostEvaluate(const Scenario& scenario, const Genome& genome, int samples,
+                                      uint64_t seed, ThreadPool& pool) {
+  std::vector<uint64_t> seeds(samples);
+  for (int k = 0; k < samples; ++k) seeds[k] = PostEvaluationSeed(seed, k);
+  Evaluator evaluator(scenario, pool);
+  return evaluator.Run(std::span<const Genome>(&genome, 1), seeds);
+}
+
+std::string EvaluationCsv(const Scenario& scenario, const std::vector<TrialResult>& trials) {
+  std::ostringstream out;
+  out << "sample,seed,fitness";
+  for (const std::string& name : scenario.TermNames()) out << "," << name;
+  out << ",failed\n";
+  for (size_t k = 0; k < trials.size(); ++k) {
+    out << k << "," << trials[k].seed << "," << ExactDouble(trials[k].fitness);
+    for (double term : trials[k].terms) out << "," << ExactDouble(term);
+    out << "," << (trials[k].failed ? 1 : 0) << "\n";
+  }
+  return out.str();
+}
+
+std::string EvaluationSummary(const Scenario& scenario, const std::vector<TrialResult>& trials,
+                              const std::string& genome_path) {
+  std::ostringstream out;
+  out << "# post-evaluation of " << genome_path << "\n";
+  out << "samples: " << trials.size() << "\n";
+  out << "failed: "
+      << std::count_if(trials.begin(), trials.end(), [](const TrialResult& t) { return t.failed; })
+      << "\n";
+  // fitness first, then every term, each with the same five statistics
+  auto block = [&out](const std::string& name, std::vector<double> values) {
+    const Statistics s = Describe(std::move(values));
+    out << name << ": {mean: " << ExactDouble(s.mean) << ", sd: " << ExactDouble(s.sd)
+        << ", median: " << ExactDouble(s.median) << ", min: " << ExactDouble(s.min)
+        << ", max: " << ExactDouble(s.max) << "}\n";
+  };
+  std::vector<double> fitness;
+  for (const TrialResult& t : trials) fitness.push_back(t.fitness);
+  block("fitness", fitness);
+  const std::vector<std::string> names = scenario.TermNames();
+  for (size_t i = 0; i < names.size(); ++i) {
+    std::vector<double> values;
+    for (const TrialResult& t : trials) values.push_back(t.terms.at(i));
+    block(names[i], values);
+  }
+  return out.str();
+}
+
+}  // namespace swarmsense

@@ -1,0 +1,48 @@
+// The folder of one evolutionary run, and its log.
+//
+//   RUN_DIR/config.yaml          effective config (every default filled in); --resume reads it
+//   RUN_DIR/generations.csv      generation,best,mean,worst,sd,evaluations,failed,seconds
+//   RUN_DIR/genomes/gen_NNNNNN.txt  best genome of each generation (text, see genome.h)
+//   RUN_DIR/best.txt             best genome of the run (highest generation-best fitness)
+//   RUN_DIR/checkpoint.txt       written atomically after every generation
+//   RUN_DIR/log.txt              what happened, with times (appended)
+//   RUN_DIR/evaluation.csv, evaluation_summary.yaml   written by `swarmsense evaluate`
+#pragma once
+
+#include <fstream>
+#include <string>
+
+namespace swarmsense {
+
+struct RunPaths {
+  explicit RunPaths(std::string run_dir) : dir(std::move(run_dir)) {}
+  std::string dir;
+  std::string config() const { return dir + "/config.yaml"; }
+  std::string generations_csv() const { return dir + "/generations.csv"; }
+  std::string genomes_dir() const { return dir + "/genomes"; }
+  std::string generation_genome(int generation) const;
+  std::string best_genome() const { return dir + "/best.txt"; }
+  std::string checkpoint() const { return dir + "/checkpoint.txt"; }
+  std::string log() const { return dir + "/log.txt"; }
+  std::string evaluation_csv() const { return dir + "/evaluation.csv"; }
+  std::string evaluation_summary() const { return dir + "/evaluation_summary.yaml"; }
+};
+
+// Makes a new run folder; throws InputError if `dir` exists and is not empty (nothing that
+// existed before is ever overwritten).
+void CreateRunDir(const RunPaths& paths);
+
+// Throws InputError unless `dir` is a run folder (config.yaml and checkpoint.txt present).
+void RequireRunDir(const RunPaths& paths);
+
+// Appends timestamped lines to a run's log.txt.
+class RunLog {
+ public:
+  explicit RunLog(const std::string& path);
+  void Line(const std::string& text);
+
+ private:
+  std::ofstream out_;
+};
+
+}  // namespace swarmsense
