@@ -1,7 +1,21 @@
+# Every tests/**/*_test.cc goes into one GoogleTest binary; every tests/**/*_test.sh is a
+# ctest case run with the swarmsense binary and the source folder as arguments.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_executable(swarmsense_tests
-  dummy_test.cc
-)
-target_link_libraries(swarmsense_tests PRIVATE swarmsense_scenarios GTest::gtest_main)
-gtest_discover_tests(swarmsense_tests DISCOVERY_TIMEOUT 60)
+
+file(GLOB_RECURSE SWARMSENSE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+add_executable(swarmsense_tests ${SWARMSENSE_TEST_SOURCES})
+target_link_libraries(swarmsense_tests PRIVATE swarmsense_scenarios GTest::gtest_main GTest::gmock)
+target_compile_definitions(swarmsense_tests PRIVATE
+  SWARMSENSE_BINARY="$<TARGET_FILE:swarmsense>")
+add_dependencies(swarmsense_tests swarmsense)
+gtest_discover_tests(swarmsense_tests DISCOVERY_TIMEOUT 120
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+file(GLOB_RECURSE SWARMSENSE_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.sh)
+foreach(script ${SWARMSENSE_TEST_SCRIPTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME script.${name}
+           COMMAND bash ${script} $<TARGET_FILE:swarmsense> ${CMAKE_SOURCE_DIR}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
