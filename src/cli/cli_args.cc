@@ -1,6 +1,8 @@
 #include "src/cli/cli_args.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 
 #include "src/core/input_error.h"
 
@@ -55,6 +57,22 @@ long CliArgs::Integer(const std::string& flag, long def, long lo, long hi) const
   if (used != text.size() || text.empty() || value < lo || value > hi)
     throw InputError("--" + flag + " must be an integer in [" + std::to_string(lo) + ", " +
                      std::to_string(hi) + "], got '" + text + "'");
+  return value;
+}
+
+}  // namespace swarmsense
+
+namespace swarmsense {
+
+uint64_t CliArgs::Unsigned(const std::string& flag, uint64_t def) const {
+  if (!Has(flag)) return def;
+  const std::string text = Get(flag, "");
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE)
+    throw InputError("--" + flag + " must be an integer in [0, 18446744073709551615], got '" +
+                     text + "'");
   return value;
 }
 

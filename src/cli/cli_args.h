@@ -1,6 +1,7 @@
 // Command-line parsing: `swarmsense COMMAND [POSITIONAL...] [--flag value ...]`.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ struct CliArgs {
   std::string Get(const std::string& flag, const std::string& def) const;
   // An integer flag in [lo, hi]; throws InputError naming the flag.
   long Integer(const std::string& flag, long def, long lo, long hi) const;
+  // A non-negative 64-bit integer flag (seeds); throws InputError naming the flag.
+  uint64_t Unsigned(const std::string& flag, uint64_t def) const;
 };
 
 // Splits argv; every flag takes one value. Throws InputError for a flag without a value.

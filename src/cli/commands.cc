@@ -110,8 +110,7 @@ int CommandReplay(const CliArgs& args) {
   const GenomeFile genome = ChosenGenome(args, paths, e);
   // the seed of post-evaluation sample K, unless one is given
   const int sample = static_cast<int>(args.Integer("sample", 0, 0, 100000000));
-  const uint64_t seed = args.Has("seed") ? std::stoull(args.Get("seed", "0"))
-                                         : PostEvaluationSeed(e.seed, sample);
+  const uint64_t seed = args.Unsigned("seed", PostEvaluationSeed(e.seed, sample));
   // one trial, a trace row per control step
   std::ostringstream trace;
   const std::vector<std::string> columns = e.scenario->TraceColumns();
