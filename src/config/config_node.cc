@@ -60,6 +60,7 @@ std::optional<std::string> ConfigNode::Lookup(const std::string& key) {
   state_->known.push_back(key);
   const std::optional<YAML::Node> value = Get(state_->node, key);
   if (!value) return std::nullopt;
+  if (value->IsNull()) Fail(key, "has no value");
   if (!value->IsScalar()) Fail(key, "must be a single value, not a list or map");
   return value->Scalar();
 }
@@ -200,7 +201,7 @@ void SetYamlPath(YAML::Node root, const std::string& dotted_key, const std::stri
     chain.back()[parts[i]] = next;
     chain.push_back(chain.back()[parts[i]]);
   }
-  chain.back()[parts.back()] = value;
+  chain.back()[parts.back()] = YAML::Node(value);  // a fresh node: no file position
 }
 
 std::string EmitYaml(const YAML::Node& node) {
