@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "scenarios/foraging/foraging_episode.h"
 #include "src/sensors/cone_sensor.h"
@@ -195,6 +196,34 @@ TrialResult ForagingScenario::Result(const Episode& episode) const {
              ep.opening_sum / steps * 180 / M_PI};
   r.fitness = ep.preys_consumed + ep.bootstrap - penalty;
   return r;
+}
+
+const mjData* ForagingScenario::PhysicsState(const Episode& episode) const {
+  return Cast(episode).data.get();
+}
+
+void ForagingScenario::View(const Episode& episode, SceneView* view) const {
+  const ForagingEpisode& ep = Cast(episode);
+  const Pose2 pose = world_.robot.GetPose(ep.data.get());
+  *view = SceneView();
+  // the prey sensors with the limits of the last sensing, then the wall sensors
+  for (const SensorMount& mount : world_.prey_mounts)
+    view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction,
+                             ep.range_used, ep.opening_used, 0});
+  for (const SensorMount& mount : world_.wall_mounts)
+    view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction,
+                             config_.wall_range, config_.wall_opening, 1});
+  // preys are the display scene's mocap bodies 0 .. preys-1
+  for (int i = 0; i < config_.preys; ++i) view->markers.push_back({i, ep.preys[i], true});
+  view->robots.push_back(pose.position());
+  const double half = 0.5 * config_.arena_size + config_.wall_thickness;
+  view->frame_half_extent = Vec2(half, half);
+  view->time = ep.step * config_.control_dt;
+  view->fitness = Result(episode).fitness;
+  char caption[128];
+  std::snprintf(caption, sizeof(caption), "preys %d  range %.2f m  opening %.0f deg",
+                ep.preys_consumed, ep.range_used, ep.opening_used * 180 / M_PI);
+  view->caption = caption;
 }
 
 std::vector<std::string> ForagingScenario::TraceColumns() const {

@@ -55,6 +55,8 @@ class ForagingScenario : public Scenario {
   TrialResult Result(const Episode& episode) const override;
 
   std::string SceneXml() const override { return world_.display_xml; }
+  const mjData* PhysicsState(const Episode& episode) const override;
+  void View(const Episode& episode, SceneView* view) const override;
   std::vector<std::string> TraceColumns() const override;
   void TraceRow(const Episode& episode, std::vector<double>* row) const override;
 

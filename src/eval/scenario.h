@@ -14,7 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "src/eval/scene_view.h"
 #include "src/evolution/genome.h"
+
+struct mjData_;
+typedef struct mjData_ mjData;
 
 namespace swarmsense {
 
@@ -62,8 +66,13 @@ class Scenario {
   // The trial's result so far (at the end: its final result).
   virtual TrialResult Result(const Episode& episode) const = 0;
 
-  // The assembled MJCF scene (for `swarmsense scene` and renderers).
+  // The display scene as MJCF (`swarmsense scene`, renderers): the physics scene plus task
+  // objects as mocap bodies, so an episode's qpos and qvel apply to it unchanged.
   virtual std::string SceneXml() const = 0;
+  // The episode's MuJoCo state.
+  virtual const mjData* PhysicsState(const Episode& episode) const = 0;
+  // What to draw of the episode at its current step.
+  virtual void View(const Episode& episode, SceneView* view) const = 0;
 
   // Columns and one row of a per-step trace (replay --trace).
   virtual std::vector<std::string> TraceColumns() const = 0;

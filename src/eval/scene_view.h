@@ -1,0 +1,45 @@
+// What a renderer draws of an episode, as plain data: scenarios fill it, renderers/ read it,
+// and nothing here depends on GL. Positions are world-frame metres, angles radians.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "src/physics/pose2.h"
+
+namespace swarmsense {
+
+struct SceneView {
+  // A sensor's field of view at this step: a circular sector.
+  struct Sector {
+    Vec2 origin = Vec2::Zero();
+    double direction = 0;  // axis, world frame
+    double range = 0;      // m
+    double opening = 0;    // full opening angle
+    int kind = 0;          // 0 target sensor (prey, resource), 1 wall sensor, 2 robot sensor
+  };
+  // Where a display-model mocap body (a task object: prey, resource) sits at this step.
+  struct Marker {
+    int mocap = 0;  // mocap index in the display model
+    Vec2 position = Vec2::Zero();
+    bool visible = true;
+  };
+  // A message exchanged at this step.
+  struct Link {
+    Vec2 from = Vec2::Zero(), to = Vec2::Zero();
+  };
+
+  std::vector<Sector> sectors;
+  std::vector<Marker> markers;
+  std::vector<Link> links;
+  std::vector<Vec2> estimates;  // estimated target positions (collective sensors)
+  std::vector<Vec2> robots;     // robot centres (trails, framing)
+  std::vector<int> carrying;    // indices into `robots` of robots carrying something
+  Vec2 frame_center = Vec2::Zero();          // the region a top-down view should show
+  Vec2 frame_half_extent = Vec2(1.0, 1.0);   // m
+  double time = 0;     // s
+  double fitness = 0;  // so far
+  std::string caption;  // scenario-specific text, e.g. "range 1.95 m  opening 45 deg"
+};
+
+}  // namespace swarmsense
