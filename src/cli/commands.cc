@@ -127,7 +127,8 @@ int CommandReplay(const CliArgs& args) {
   // the result, as evaluate would report it
   std::cout << "seed " << seed << "  fitness " << ExactDouble(result.fitness);
   const std::vector<std::string> names = e.scenario->TermNames();
-  for (size_t i = 0; i < names.size(); ++i) std::cout << "  " << names[i] << " " << result.terms[i];
+  for (size_t i = 0; i < names.size(); ++i)
+    std::cout << "  " << names[i] << " " << ExactDouble(result.terms[i]);
   std::cout << (result.failed ? "  FAILED: " + result.failure : "") << "\n";
   if (args.Has("trace")) std::cout << "wrote " << args.Get("trace", "") << "\n";
   return 0;

@@ -1,0 +1,521 @@
+// Bad input through the swarmsense binary: exit code 2, one exact message on stderr naming
+// the file, line or flag, and nothing created or overwritten.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "src/core/files.h"
+#include "tests/test_util.h"
+
+namespace swarmsense {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::SourcePath;
+using testing::TempDir;
+
+std::string Read(const std::string& path) { return ReadFileOrThrow(path, "test file"); }
+
+void Write(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  ASSERT_TRUE(out.good()) << path;
+}
+
+std::string Quote(const std::string& word) {
+  std::string q = "'";
+  for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct Outcome {
+  int code = -1;
+  std::string out, err;
+};
+
+// Runs `swarmsense ARGS...`, stdout and stderr captured in files beside `scratch`.
+Outcome Swarmsense(const std::vector<std::string>& args, const std::string& scratch) {
+  std::string command = Quote(SWARMSENSE_BINARY);
+  for (const std::string& a : args) command.append(" ").append(Quote(a));
+  const std::string out = scratch + ".stdout", err = scratch + ".stderr";
+  command.append(" >").append(Quote(out)).append(" 2>").append(Quote(err)).append(" </dev/null");
+  const int status = std::system(command.c_str());
+  Outcome o;
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  o.out = Read(out);
+  o.err = Read(err);
+  fs::remove(out);
+  fs::remove(err);
+  return o;
+}
+
+// Every file below `dir` with its bytes.
+std::map<std::string, std::string> Snapshot(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    files[fs::relative(entry.path(), dir).string()] =
+        entry.is_regular_file() ? Read(entry.path().string()) : "<dir>";
+  return files;
+}
+
+// `text` with the first `from` replaced by `to` (the test fails if `from` is absent).
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "'" << from << "' not in the config";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// 1-based line of the first line of `text` that starts with `line_start`.
+int LineOf(const std::string& text, const std::string& line_start) {
+  std::istringstream in(text);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (line.rfind(line_start, 0) == 0) return n;
+  }
+  ADD_FAILURE() << "no line starts with '" << line_start << "'";
+  return -1;
+}
+
+// Scale flags of a tiny run; the population only when asked (a --population flag would hide
+// a bad population in the file).
+const std::vector<std::string> kSmall = {"--generations", "1", "--samples", "1",
+                                         "--steps",       "20", "--threads", "1"};
+
+std::vector<std::string> Evolve(const std::string& config, const std::string& out,
+                                std::vector<std::string> extra = {}, bool population = true) {
+  std::vector<std::string> args = {"evolve", config};
+  args.insert(args.end(), kSmall.begin(), kSmall.end());
+  if (population) args.insert(args.end(), {"--population", "10"});
+  args.insert(args.end(), {"--out", out});
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+// A tiny finished run shared by the tests that need one, made on first use (ctest runs every
+// test in its own process); the tests that damage a run copy it first.
+class BadInput : public ::testing::Test {
+ protected:
+  static void TearDownTestSuite() {
+    if (root_) fs::remove_all(*root_);
+    delete root_;
+    root_ = nullptr;
+    delete run_files_;
+    run_files_ = nullptr;
+  }
+  static std::string Run() {
+    if (!root_) {
+      root_ = new std::string(fs::temp_directory_path() /
+                              ("swarmsense_badinput_run_" + std::to_string(::getpid())));
+      fs::remove_all(*root_);
+      fs::create_directories(*root_);
+      const std::string run = *root_ + "/run";
+      const Outcome o =
+          Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), run), *root_ + "/setup");
+      EXPECT_EQ(o.code, 0) << o.err;
+      EXPECT_TRUE(PathExists(run + "/best.txt"));
+      run_files_ = new std::map<std::string, std::string>(Snapshot(run));
+    }
+    return *root_ + "/run";
+  }
+
+  void TearDown() override {
+    // no test may have touched the shared run
+    if (run_files_) {
+      EXPECT_EQ(Snapshot(Run()), *run_files_) << "the shared run folder was changed";
+    }
+  }
+
+  // The dynamic config with `from` replaced by `to`, written to the test's folder.
+  std::string BadConfig(const std::string& from, const std::string& to) {
+    const std::string path = tmp_.path("bad.yaml");
+    config_text_ = Replace(Read(SourcePath("configs/foraging/dynamic.yaml")), from, to);
+    Write(path, config_text_);
+    return path;
+  }
+
+  // Runs evolve on `config` into a fresh --out, expects exit 2 with exactly `message` and
+  // no output folder.
+  void ExpectEvolveFails(const std::string& config, const std::string& message,
+                         std::vector<std::string> extra = {}) {
+    const std::string out = tmp_.path("out");
+    const Outcome o = Swarmsense(Evolve(config, out, extra, false), tmp_.path("cli"));
+    EXPECT_EQ(o.code, 2) << o.err;
+    EXPECT_EQ(o.err, "swarmsense: " + message + "\n");
+    EXPECT_FALSE(PathExists(out)) << "an output folder was created for a bad config";
+  }
+
+  TempDir tmp_;
+  std::string config_text_;
+  static std::string* root_;
+  static std::map<std::string, std::string>* run_files_;
+};
+std::string* BadInput::root_ = nullptr;
+std::map<std::string, std::string>* BadInput::run_files_ = nullptr;
+
+TEST_F(BadInput, SharedRunIsValid) {
+  // the good case, so that the failures below are the bad input's doing
+  const Outcome o = Swarmsense({"evaluate", Run(), "--samples", "2", "--out",
+                                tmp_.path("eval.csv")},
+                               tmp_.path("cli"));
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_TRUE(PathExists(tmp_.path("eval.csv")));
+  EXPECT_TRUE(PathExists(tmp_.path("eval_summary.yaml")));
+}
+
+TEST_F(BadInput, UnknownYamlKey) {
+  const std::string path = BadConfig("  population: 100\n", "  population: 100\n  popsize: 50\n");
+  const int line = LineOf(config_text_, "  popsize:");
+  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
+                              ": unknown key 'evolution.popsize'; allowed here: elites, "
+                              "gene_limit, generations, initial_sd, mutation_rate, mutation_sd, "
+                              "population, samples");
+}
+
+TEST_F(BadInput, UnknownTopLevelKey) {
+  const std::string path = BadConfig("seed: 1\n", "seed: 1\nsede: 2\n");
+  const int line = LineOf(config_text_, "sede:");
+  const Outcome o = Swarmsense(Evolve(path, tmp_.path("out")), tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err.rfind("swarmsense: " + path + ":" + std::to_string(line) +
+                            ": unknown key 'sede'; allowed here: ",
+                        0),
+            0u)
+      << o.err;
+  for (const char* key : {"arena", "evolution", "fidelity", "scenario", "seed", "setup", "threads"})
+    EXPECT_NE(o.err.find(key), std::string::npos) << key << " not listed in: " << o.err;
+  EXPECT_FALSE(PathExists(tmp_.path("out")));
+}
+
+TEST_F(BadInput, WrongType) {
+  const std::string path = BadConfig("  population: 100", "  population: many");
+  const int line = LineOf(config_text_, "  population:");
+  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
+                              ": evolution.population: must be an integer in [2, 100000], got "
+                              "'many'");
+}
+
+// A bad value given by a flag is the command line's fault, not the file's: the message must
+// not point at the line of the file whose (good) value the flag replaced.
+TEST_F(BadInput, WrongTypeOnTheCommandLine) {
+  const std::string out = tmp_.path("out");
+  // a key the file lacks
+  const std::string lacking = BadConfig("  population: 100\n", "");
+  const Outcome n = Swarmsense({"evolve", lacking, "--population", "many", "--out", out},
+                               tmp_.path("cli"));
+  EXPECT_EQ(n.code, 2);
+  EXPECT_EQ(n.err, "swarmsense: " + lacking +
+                       " (command line): evolution.population: must be an integer in [2, "
+                       "100000], got 'many'\n");
+  EXPECT_FALSE(PathExists(out));
+  // a key the file has (population: 100 on line 11)
+  const std::string config = SourcePath("configs/foraging/dynamic.yaml");
+  const Outcome o = Swarmsense({"evolve", config, "--population", "many", "--out", out},
+                               tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: " + config +
+                       " (command line): evolution.population: must be an integer in [2, "
+                       "100000], got 'many'\n");
+  EXPECT_FALSE(PathExists(out));
+}
+
+TEST_F(BadInput, OutOfRangeValue) {
+  const std::string path = BadConfig("  mutation_rate: 0.1", "  mutation_rate: 2");
+  const int line = LineOf(config_text_, "  mutation_rate:");
+  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
+                              ": evolution.mutation_rate: must be in [0, 1], got 2");
+}
+
+TEST_F(BadInput, ElitesNotBelowPopulation) {
+  const std::string path = BadConfig("  elites: 5", "  elites: 100");
+  const int line = LineOf(config_text_, "  elites:");
+  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
+                              ": evolution.elites: must be an integer in [1, 99], got 100");
+}
+
+TEST_F(BadInput, UnknownSetup) {
+  const std::string path = BadConfig("setup: dynamic", "setup: dynamc");
+  const int line = LineOf(config_text_, "setup:");
+  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
+                              ": setup: unknown value 'dynamc'; allowed: fixed, genome, dynamic");
+}
+
+TEST_F(BadInput, UnknownFidelity) {
+  const std::string path = BadConfig("fidelity: kinematic ", "fidelity: wheely ");
+  const int line = LineOf(config_text_, "fidelity:");
+  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
+                              ": fidelity: unknown value 'wheely'; allowed: kinematic, wheeled");
+}
+
+TEST_F(BadInput, UnknownFidelityFlag) {
+  const std::string config = SourcePath("configs/foraging/dynamic.yaml");
+  ExpectEvolveFails(config, config +
+                                " (command line): fidelity: unknown value 'wheely'; allowed: "
+                                "kinematic, wheeled",
+                    {"--fidelity", "wheely"});
+}
+
+TEST_F(BadInput, UnknownScenario) {
+  const std::string path = BadConfig("scenario: foraging", "scenario: forage");
+  const int line = LineOf(config_text_, "scenario:");
+  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
+                              ": scenario: unknown value 'forage'; allowed: foraging");
+}
+
+TEST_F(BadInput, MissingScenarioKey) {
+  const std::string path = BadConfig("scenario: foraging\n", "");
+  ExpectEvolveFails(path, path + ": scenario: is required; allowed: foraging");
+}
+
+TEST_F(BadInput, MissingConfigFile) {
+  const std::string path = tmp_.path("nope.yaml");
+  ExpectEvolveFails(path, path + ": cannot read config file (No such file or directory)");
+}
+
+TEST_F(BadInput, YamlSyntaxError) {
+  const std::string path = BadConfig("  population: 100", "  population: [100");
+  const Outcome o = Swarmsense(Evolve(path, tmp_.path("out")), tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err.rfind("swarmsense: " + path + ":", 0), 0u) << o.err;
+  EXPECT_NE(o.err.find(": YAML syntax error: "), std::string::npos) << o.err;
+  EXPECT_FALSE(PathExists(tmp_.path("out")));
+}
+
+TEST_F(BadInput, MissingMjcfModel) {
+  const std::string path =
+      BadConfig("robot:\n", "robot:\n  kinematic_model: models/nope.xml\n");
+  const int line = LineOf(config_text_, "  kinematic_model:");
+  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
+                              ": robot.kinematic_model: MJCF model file not found: " +
+                              SourcePath("models/nope.xml"));
+}
+
+TEST_F(BadInput, EvaluateOnAFolderThatIsNotARun) {
+  const std::string dir = tmp_.path("not_a_run");
+  fs::create_directories(dir);
+  Write(dir + "/notes.txt", "hello\n");
+  const Outcome o = Swarmsense({"evaluate", dir, "--samples", "2"}, tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: " + dir + ": not a swarmsense run folder (" + dir +
+                       "/config.yaml is missing)\n");
+  EXPECT_EQ(Snapshot(dir), (std::map<std::string, std::string>{{"notes.txt", "hello\n"}}));
+  // a folder with a config but no checkpoint is no run either
+  Write(dir + "/config.yaml", Read(Run() + "/config.yaml"));
+  const Outcome p = Swarmsense({"replay", dir, "--sample", "0"}, tmp_.path("cli"));
+  EXPECT_EQ(p.code, 2);
+  EXPECT_EQ(p.err, "swarmsense: " + dir + ": not a swarmsense run folder (" + dir +
+                       "/checkpoint.txt is missing)\n");
+  // no folder at all
+  const Outcome q = Swarmsense({"evaluate", tmp_.path("absent")}, tmp_.path("cli"));
+  EXPECT_EQ(q.code, 2);
+  EXPECT_EQ(q.err, "swarmsense: " + tmp_.path("absent") + ": no such run folder\n");
+  EXPECT_FALSE(PathExists(tmp_.path("absent")));
+}
+
+TEST_F(BadInput, CorruptCheckpointOnResume) {
+  const std::string dir = tmp_.path("run");
+  fs::copy(Run(), dir, fs::copy_options::recursive);
+  std::string checkpoint = Read(dir + "/checkpoint.txt");
+  const size_t at = checkpoint.find("evaluations 10\n");
+  ASSERT_NE(at, std::string::npos) << checkpoint.substr(0, 200);
+  checkpoint.replace(at, 15, "evaluations 11\n");
+  Write(dir + "/checkpoint.txt", checkpoint);
+  const std::map<std::string, std::string> before = Snapshot(dir);
+
+  const Outcome o = Swarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: " + dir +
+                       "/checkpoint.txt: corrupt checkpoint: checksum mismatch (truncated or "
+                       "edited)\n");
+  EXPECT_EQ(Snapshot(dir), before) << "a rejected resume changed the run folder";
+
+  // truncated: no checksum line left
+  Write(dir + "/checkpoint.txt", checkpoint.substr(0, checkpoint.size() / 3));
+  const std::map<std::string, std::string> truncated = Snapshot(dir);
+  const Outcome p = Swarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
+  EXPECT_EQ(p.code, 2);
+  EXPECT_EQ(p.err, "swarmsense: " + dir + "/checkpoint.txt: corrupt checkpoint: no checksum line\n");
+  EXPECT_EQ(Snapshot(dir), truncated);
+}
+
+TEST_F(BadInput, ResumeTakesNoScaleFlags) {
+  const Outcome o =
+      Swarmsense({"evolve", "--resume", Run(), "--population", "20"}, tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: unknown flag --population for 'evolve'; allowed: --resume, "
+                   "--threads\n");
+}
+
+// best.txt of the shared run with line `line_start...` replaced by `replacement`.
+std::string EditedGenome(const std::string& run, const std::string& line_start,
+                         const std::string& replacement, int* line) {
+  std::istringstream in(Read(run + "/best.txt"));
+  std::string text;
+  int n = 0;
+  *line = -1;
+  for (std::string l; std::getline(in, l);) {
+    ++n;
+    if (*line < 0 && l.rfind(line_start, 0) == 0) {
+      *line = n;
+      if (replacement.empty()) continue;
+      l = replacement;
+    }
+    text += l + "\n";
+  }
+  EXPECT_GT(*line, 0) << "no line starts with " << line_start;
+  return text;
+}
+
+TEST_F(BadInput, CorruptGenomeFile) {
+  int line = 0;
+  const std::string genome = tmp_.path("bad_genome.txt");
+  Write(genome, EditedGenome(Run(), "5 ", "5 abc  # a gene that is no number", &line));
+  for (const std::string command : {"evaluate", "replay"}) {
+    SCOPED_TRACE(command);
+    const Outcome o = Swarmsense({command, Run(), "--genome", genome}, tmp_.path("cli"));
+    EXPECT_EQ(o.code, 2);
+    EXPECT_EQ(o.err, "swarmsense: " + genome + ":" + std::to_string(line) +
+                         ": not a valid genome file: gene value 'abc' is not a number\n");
+  }
+  EXPECT_FALSE(PathExists(Run() + "/evaluation.csv"));
+}
+
+TEST_F(BadInput, GenomeThatAnnouncesMoreGenesThanItHolds) {
+  int line = 0;
+  const std::string genome = tmp_.path("short_genome.txt");
+  const std::string text = EditedGenome(Run(), "58 ", "", &line);
+  Write(genome, text);
+  const int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  const Outcome o = Swarmsense({"evaluate", Run(), "--genome", genome}, tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: " + genome + ":" + std::to_string(lines + 1) +
+                       ": not a valid genome file: it announces 59 genes but holds 58\n");
+  EXPECT_FALSE(PathExists(Run() + "/evaluation.csv"));
+}
+
+TEST_F(BadInput, GenomeWithTheWrongNumberOfGenes) {
+  const std::string genome = tmp_.path("three_genes.txt");
+  Write(genome, "# swarmsense genome\nscenario: foraging\nsetup: dynamic\ngenes: 3\n0 0.5\n1 -1\n2 2\n");
+  const std::string trace = tmp_.path("trace.csv");
+  for (const std::string command : {"evaluate", "replay"}) {
+    SCOPED_TRACE(command);
+    std::vector<std::string> args = {command, Run(), "--genome", genome};
+    if (command == "replay") args.insert(args.end(), {"--trace", trace});
+    const Outcome o = Swarmsense(args, tmp_.path("cli"));
+    EXPECT_EQ(o.code, 2);
+    EXPECT_EQ(o.err, "swarmsense: " + genome +
+                         ": genome has 3 genes, but foraging/dynamic needs 59\n");
+  }
+  EXPECT_FALSE(PathExists(Run() + "/evaluation.csv"));
+  EXPECT_FALSE(PathExists(trace));
+}
+
+TEST_F(BadInput, GeneOutsideTheLimit) {
+  int line = 0;
+  const std::string genome = tmp_.path("big_gene.txt");
+  Write(genome, EditedGenome(Run(), "0 ", "0 12.5", &line));
+  const Outcome o = Swarmsense({"evaluate", Run(), "--genome", genome}, tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: " + genome + ":" + std::to_string(line) +
+                       ": not a valid genome file: gene 0 = 12.5 is outside [-10, 10]\n");
+}
+
+TEST_F(BadInput, MissingGenomeFile) {
+  const std::string genome = tmp_.path("absent.txt");
+  const Outcome o = Swarmsense({"evaluate", Run(), "--genome", genome}, tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err,
+            "swarmsense: " + genome + ": cannot read genome file (No such file or directory)\n");
+}
+
+TEST_F(BadInput, OutIntoANonEmptyFolder) {
+  const std::string dir = tmp_.path("occupied");
+  fs::create_directories(dir + "/sub");
+  Write(dir + "/keep.txt", "precious\n");
+  Write(dir + "/sub/also.txt", "also precious\n");
+  const std::map<std::string, std::string> before = Snapshot(dir);
+  const Outcome o = Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
+                               tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: " + dir +
+                       ": output folder already exists and is not empty; choose another --out, "
+                       "or continue that run with `swarmsense evolve --resume " +
+                       dir + "`\n");
+  EXPECT_EQ(Snapshot(dir), before) << "files in the --out folder were touched";
+  // an existing run is refused the same way (TearDown checks it is untouched)
+  const Outcome p = Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), Run()),
+                               tmp_.path("cli"));
+  EXPECT_EQ(p.code, 2);
+  EXPECT_NE(p.err.find("output folder already exists and is not empty"), std::string::npos)
+      << p.err;
+}
+
+TEST_F(BadInput, OutIntoAnEmptyFolderIsFine) {
+  const std::string dir = tmp_.path("empty");
+  fs::create_directories(dir);
+  const Outcome o = Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
+                               tmp_.path("cli"));
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_TRUE(PathExists(dir + "/checkpoint.txt"));
+}
+
+TEST_F(BadInput, UnknownFlag) {
+  const std::string out = tmp_.path("out");
+  const Outcome o = Swarmsense({"evolve", SourcePath("configs/foraging/dynamic.yaml"),
+                                "--popsize", "10", "--out", out},
+                               tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: unknown flag --popsize for 'evolve'; allowed: --out, "
+                   "--generations, --population, --samples, --steps, --threads, --seed, "
+                   "--hidden, --fidelity\n");
+  EXPECT_FALSE(PathExists(out));
+  const Outcome p = Swarmsense({"evaluate", Run(), "--sample", "3"}, tmp_.path("cli"));
+  EXPECT_EQ(p.code, 2);
+  EXPECT_EQ(p.err, "swarmsense: unknown flag --sample for 'evaluate'; allowed: --samples, "
+                   "--genome, --threads, --fidelity, --out\n");
+}
+
+TEST_F(BadInput, FlagWithoutValueAndBadInteger) {
+  const Outcome o = Swarmsense({"evolve", SourcePath("configs/foraging/dynamic.yaml"), "--out"},
+                               tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: flag --out needs a value\n");
+  const Outcome p = Swarmsense({"evaluate", Run(), "--samples", "0"}, tmp_.path("cli"));
+  EXPECT_EQ(p.code, 2);
+  EXPECT_EQ(p.err, "swarmsense: --samples must be an integer in [1, 10000000], got '0'\n");
+  const Outcome q = Swarmsense({"replay", Run(), "--sample", "x3"}, tmp_.path("cli"));
+  EXPECT_EQ(q.code, 2);
+  EXPECT_EQ(q.err, "swarmsense: --sample must be an integer in [0, 100000000], got 'x3'\n");
+}
+
+TEST_F(BadInput, WrongNumberOfArguments) {
+  const Outcome o = Swarmsense({"evaluate"}, tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: 'evaluate' takes 1 argument(s), got 0 (see `swarmsense help`)\n");
+}
+
+TEST_F(BadInput, UnknownCommand) {
+  const Outcome o = Swarmsense({"evolv", SourcePath("configs/foraging/dynamic.yaml")},
+                               tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: unknown command 'evolv'; allowed: evolve, evaluate, replay, "
+                   "scene, bench, help\n");
+  EXPECT_EQ(o.out, "");
+  // help is no error
+  const Outcome h = Swarmsense({"help"}, tmp_.path("cli"));
+  EXPECT_EQ(h.code, 0);
+  EXPECT_NE(h.out.find("swarmsense evolve CONFIG"), std::string::npos);
+  EXPECT_EQ(h.err, "");
+}
+
+}  // namespace
+}  // namespace swarmsense

@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# kill -9 an evolution twice and resume it each time: the result must be the files of an
+# uninterrupted run of the same command (the `seconds` column of generations.csv aside).
+# Then: resuming a finished run is a no-op that exits 0 and keeps every file.
+#
+#   bash kill_resume_test.sh SWARMSENSE_BINARY SOURCE_DIR
+set -u
+
+BIN=${1:?usage: kill_resume_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+SRC=${2:?usage: kill_resume_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+CONFIG=$SRC/configs/foraging/dynamic.yaml
+GENERATIONS=6
+FLAGS=(--population 20 --generations "$GENERATIONS" --samples 2 --steps 300 --threads 2)
+
+TMP=$(mktemp -d)
+PID=
+cleanup() {
+  if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
+  rm -rf "$TMP"
+}
+trap cleanup EXIT
+
+fail() {
+  echo "FAIL (kill_resume_test): $*" >&2
+  for f in "$TMP"/*.log; do [ -f "$f" ] && { echo "--- $f" >&2; cat "$f" >&2; }; done
+  exit 1
+}
+
+# generations_done of a run folder's checkpoint ("" while there is none)
+generations_done() {
+  sed -n 's/^generations_done \([0-9][0-9]*\)$/\1/p' "$1/checkpoint.txt" 2>/dev/null
+}
+
+# Waits until RUN's checkpoint shows >= N generations done while PID runs, then kill -9s it
+# and checks it is gone and the run is unfinished.
+kill_after() {
+  local run=$1 want=$2 waited=0 n
+  while :; do
+    n=$(generations_done "$run")
+    if [ -n "$n" ] && [ "$n" -ge "$want" ]; then break; fi
+    kill -0 "$PID" 2>/dev/null || fail "evolve ended before $want generations were done"
+    waited=$((waited + 1))
+    [ "$waited" -lt 2400 ] || fail "no $want generations after 120 s"
+    sleep 0.05
+  done
+  kill -9 "$PID"
+  wait "$PID" 2>/dev/null
+  local rc=$?
+  [ "$rc" -eq 137 ] || fail "evolve exited with $rc, not killed by SIGKILL (137)"
+  if kill -0 "$PID" 2>/dev/null; then fail "process $PID still alive after kill -9"; fi
+  if ps -p "$PID" >/dev/null 2>&1; then fail "process $PID still listed after kill -9"; fi
+  PID=
+  n=$(generations_done "$run")
+  [ -n "$n" ] || fail "no readable checkpoint after kill -9"
+  [ "$n" -lt "$GENERATIONS" ] || fail "the run finished before kill -9 (make it bigger)"
+  echo "killed $run with $n of $GENERATIONS generations done"
+}
+
+KILLED=$TMP/killed
+REFERENCE=$TMP/reference
+
+# 1. start, kill -9 after >= 2 generations
+"$BIN" evolve "$CONFIG" "${FLAGS[@]}" --out "$KILLED" >"$TMP/start.log" 2>&1 &
+PID=$!
+kill_after "$KILLED" 2
+
+# 2. resume, kill -9 again after >= 4 generations
+"$BIN" evolve --resume "$KILLED" >"$TMP/resume1.log" 2>&1 &
+PID=$!
+kill_after "$KILLED" 4
+
+# 3. resume to the end
+"$BIN" evolve --resume "$KILLED" >"$TMP/resume2.log" 2>&1 || fail "final resume exited with $?"
+[ "$(generations_done "$KILLED")" = "$GENERATIONS" ] ||
+  fail "resumed run has $(generations_done "$KILLED") generations, not $GENERATIONS"
+grep -q "^run $KILLED: $GENERATIONS generations" "$TMP/resume2.log" ||
+  fail "resume did not report $GENERATIONS generations"
+
+# 4. the uninterrupted reference
+"$BIN" evolve "$CONFIG" "${FLAGS[@]}" --out "$REFERENCE" >"$TMP/reference.log" 2>&1 ||
+  fail "reference run exited with $?"
+
+# 5. same results
+[ "$(wc -l <"$KILLED/generations.csv")" -eq $((GENERATIONS + 1)) ] ||
+  fail "generations.csv of the resumed run has $(wc -l <"$KILLED/generations.csv") lines"
+cut -d, -f1-7 "$KILLED/generations.csv" >"$TMP/killed.csv"
+cut -d, -f1-7 "$REFERENCE/generations.csv" >"$TMP/reference.csv"
+diff "$TMP/killed.csv" "$TMP/reference.csv" >"$TMP/csv.diff" ||
+  fail "generations.csv differs from the uninterrupted run: $(cat "$TMP/csv.diff")"
+diff "$KILLED/best.txt" "$REFERENCE/best.txt" >/dev/null ||
+  fail "best.txt differs from the uninterrupted run"
+diff -r "$KILLED/genomes" "$REFERENCE/genomes" >/dev/null ||
+  fail "genomes/ differs from the uninterrupted run"
+diff "$KILLED/config.yaml" "$REFERENCE/config.yaml" >/dev/null ||
+  fail "config.yaml differs from the uninterrupted run"
+# the checkpoints agree except for the seconds in the history lines (7th field)
+strip_seconds() { awk '/^history /{h=$2; print; next} h>0 {$7="S"; h--} {print}' "$1" | grep -v '^checksum '; }
+diff <(strip_seconds "$KILLED/checkpoint.txt") <(strip_seconds "$REFERENCE/checkpoint.txt") \
+  >/dev/null || fail "checkpoint.txt differs from the uninterrupted run (seconds aside)"
+LEFT=$(find "$KILLED" -name '*.tmp')
+[ -z "$LEFT" ] || fail "temporary files left behind: $LEFT"
+
+# 6. resuming a finished run: exit 0, nothing changes
+snapshot() { (cd "$1" && find . -type f ! -name log.txt | sort | xargs md5sum); }
+snapshot "$REFERENCE" >"$TMP/before.md5"
+"$BIN" evolve --resume "$REFERENCE" >"$TMP/noop.log" 2>&1 || fail "resuming a finished run exited with $?"
+snapshot "$REFERENCE" >"$TMP/after.md5"
+diff "$TMP/before.md5" "$TMP/after.md5" >/dev/null || fail "resuming a finished run changed files"
+grep -q '^gen ' "$TMP/noop.log" && fail "resuming a finished run ran generations again"
+grep -q "^run $REFERENCE: $GENERATIONS generations" "$TMP/noop.log" ||
+  fail "resuming a finished run did not report $GENERATIONS generations"
+
+echo "PASS kill_resume_test"

@@ -1,0 +1,303 @@
+// Interrupting a run and resuming it ends with the files an uninterrupted run writes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scenarios/registry.h"
+#include "src/config/config_node.h"
+#include "src/core/files.h"
+#include "src/core/input_error.h"
+#include "src/run/evolution_run.h"
+#include "src/run/experiment_config.h"
+#include "src/run/run_dir.h"
+#include "tests/test_util.h"
+
+namespace swarmsense {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::SourcePath;
+using testing::TempDir;
+
+constexpr int kGenerations = 5;
+
+Experiment FiveGenerations(int threads) {
+  return LoadExperiment(SourcePath("configs/foraging/dynamic.yaml"),
+                        {{"evolution.population", "10"},
+                         {"evolution.elites", "2"},
+                         {"evolution.generations", std::to_string(kGenerations)},
+                         {"evolution.samples", "2"},
+                         {"trial.steps", "150"},
+                         {"threads", std::to_string(threads)}},
+                        ScenarioNames(), MakeScenario);
+}
+
+// The run's own config, as `swarmsense evolve --resume` loads it.
+Experiment FromRunDir(const RunPaths& paths, const ConfigOverrides& overrides = {}) {
+  return LoadExperiment(paths.config(), overrides, ScenarioNames(), MakeScenario);
+}
+
+std::string Read(const std::string& path) { return ReadFileOrThrow(path, "test file"); }
+
+std::string WithoutSecondsColumn(const std::string& csv) {
+  std::string out;
+  std::istringstream in(csv);
+  for (std::string line; std::getline(in, line);) {
+    const size_t comma = line.rfind(',');
+    out += (comma == std::string::npos ? line : line.substr(0, comma)) + "\n";
+  }
+  return out;
+}
+
+// Every file below `dir` (relative name -> bytes), log.txt left out (it has times).
+std::map<std::string, std::string> Files(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string name = fs::relative(entry.path(), dir).string();
+    if (name != "log.txt") files[name] = Read(entry.path().string());
+  }
+  return files;
+}
+
+Checkpoint LoadCheckpoint(const RunPaths& paths) {
+  return ParseCheckpoint(Read(paths.checkpoint()), paths.checkpoint());
+}
+
+uint64_t Bits(double x) { return std::bit_cast<uint64_t>(x); }
+
+// Checks `resumed` ended exactly as `reference` (seconds aside).
+void ExpectSameRun(const RunPaths& resumed, const RunPaths& reference) {
+  // generations.csv, best.txt, genomes/ and config.yaml byte for byte (seconds column aside)
+  EXPECT_EQ(WithoutSecondsColumn(Read(resumed.generations_csv())),
+            WithoutSecondsColumn(Read(reference.generations_csv())));
+  std::map<std::string, std::string> a = Files(resumed.dir), b = Files(reference.dir);
+  std::vector<std::string> names_a, names_b;
+  for (const auto& [name, bytes] : a) names_a.push_back(name);
+  for (const auto& [name, bytes] : b) names_b.push_back(name);
+  EXPECT_EQ(names_a, names_b) << "the resumed folder holds other files";
+  for (const auto& [name, bytes] : b) {
+    if (name == "generations.csv" || name == "checkpoint.txt") continue;  // hold seconds
+    EXPECT_EQ(a[name], bytes) << name;
+  }
+  // the checkpoint, field by field (its history holds the seconds too)
+  const Checkpoint x = LoadCheckpoint(resumed), y = LoadCheckpoint(reference);
+  EXPECT_EQ(x.generations_done, kGenerations);
+  EXPECT_EQ(x.generations_done, y.generations_done);
+  EXPECT_EQ(x.evaluations, y.evaluations);
+  EXPECT_EQ(x.population, y.population);
+  EXPECT_EQ(x.best, y.best);
+  EXPECT_EQ(Bits(x.best_fitness), Bits(y.best_fitness));
+  EXPECT_EQ(x.best_generation, y.best_generation);
+  ASSERT_EQ(x.history.size(), y.history.size());
+  for (size_t g = 0; g < x.history.size(); ++g) {
+    EXPECT_EQ(x.history[g].generation, y.history[g].generation);
+    EXPECT_EQ(Bits(x.history[g].best), Bits(y.history[g].best)) << "generation " << g;
+    EXPECT_EQ(Bits(x.history[g].mean), Bits(y.history[g].mean)) << "generation " << g;
+    EXPECT_EQ(Bits(x.history[g].worst), Bits(y.history[g].worst)) << "generation " << g;
+    EXPECT_EQ(Bits(x.history[g].sd), Bits(y.history[g].sd)) << "generation " << g;
+    EXPECT_EQ(x.history[g].evaluations, y.history[g].evaluations) << "generation " << g;
+    EXPECT_EQ(x.history[g].failed, y.history[g].failed) << "generation " << g;
+  }
+}
+
+// An uninterrupted 5-generation run shared by the tests of this file, made on first use.
+class Resume : public ::testing::Test {
+ protected:
+  static void TearDownTestSuite() {
+    if (reference_dir_) fs::remove_all(*reference_dir_);
+    delete reference_dir_;
+    reference_dir_ = nullptr;
+  }
+  static RunPaths Reference() {
+    if (!reference_dir_) {
+      reference_dir_ = new std::string(
+          fs::temp_directory_path() / ("swarmsense_resume_reference_" + std::to_string(::getpid())));
+      fs::remove_all(*reference_dir_);
+      const Checkpoint c = StartEvolution(FiveGenerations(1), RunPaths(*reference_dir_), {});
+      EXPECT_EQ(c.generations_done, kGenerations);
+    }
+    return RunPaths(*reference_dir_);
+  }
+  static std::string* reference_dir_;
+};
+std::string* Resume::reference_dir_ = nullptr;
+
+TEST_F(Resume, ReferenceRunIsComplete) {
+  const RunPaths ref = Reference();
+  const Checkpoint c = LoadCheckpoint(ref);
+  EXPECT_EQ(c.generations_done, kGenerations);
+  EXPECT_EQ(c.history.size(), static_cast<size_t>(kGenerations));
+  EXPECT_EQ(c.evaluations, kGenerations * 10 * 2);
+  EXPECT_EQ(c.population.size(), 10u);
+  EXPECT_GE(c.best_generation, 0);
+  EXPECT_LT(c.best_generation, kGenerations);
+  for (int g = 0; g < kGenerations; ++g) EXPECT_TRUE(PathExists(ref.generation_genome(g))) << g;
+  EXPECT_FALSE(PathExists(ref.generation_genome(kGenerations)));
+  EXPECT_TRUE(PathExists(ref.best_genome()));
+  // config.yaml holds every default and reads back to itself
+  const std::string config = Read(ref.config());
+  EXPECT_NE(config.find("population: 10"), std::string::npos) << config;
+  EXPECT_EQ(EmitYaml(FromRunDir(ref).effective), config);
+}
+
+TEST_F(Resume, StopAfterTwoThenResumeMatchesUninterrupted) {
+  TempDir tmp;
+  const RunPaths paths(tmp.path("run"));
+  EvolveOptions stop;
+  stop.stop_after = 2;
+  const Checkpoint first = StartEvolution(FiveGenerations(1), paths, stop);
+  EXPECT_EQ(first.generations_done, 2);
+  // the folder after the interruption: two generations recorded, no more
+  const Checkpoint on_disk = LoadCheckpoint(paths);
+  EXPECT_EQ(on_disk.generations_done, 2);
+  EXPECT_EQ(on_disk.history.size(), 2u);
+  EXPECT_TRUE(PathExists(paths.generation_genome(1)));
+  EXPECT_FALSE(PathExists(paths.generation_genome(2)));
+  std::istringstream csv(Read(paths.generations_csv()));
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 3);
+
+  const Checkpoint last = ResumeEvolution(FromRunDir(paths), paths, {});
+  EXPECT_EQ(last.generations_done, kGenerations);
+  ExpectSameRun(paths, Reference());
+}
+
+TEST_F(Resume, ManyInterruptionsWithOtherThreadCounts) {
+  // one generation per session, each session with another thread count
+  TempDir tmp;
+  const RunPaths paths(tmp.path("run"));
+  EvolveOptions one;
+  one.stop_after = 1;
+  EXPECT_EQ(StartEvolution(FiveGenerations(1), paths, one).generations_done, 1);
+  // resume's --threads: an override on top of the run's config.yaml (which keeps threads: 1)
+  const int threads[] = {2, 8, 1, 2};
+  for (int session = 0; session < 4; ++session) {
+    const Experiment e = FromRunDir(paths, {{"threads", std::to_string(threads[session])}});
+    EXPECT_EQ(e.threads, threads[session]);
+    EXPECT_EQ(ResumeEvolution(e, paths, one).generations_done, session + 2);
+  }
+  ExpectSameRun(paths, Reference());
+}
+
+TEST_F(Resume, KilledBetweenGenomeAndCheckpointWrites) {
+  // generation 2's genome files (and generations.csv) are on disk but the checkpoint still
+  // says 2 generations: the state a kill leaves between those writes
+  TempDir tmp;
+  const RunPaths paths(tmp.path("run"));
+  EvolveOptions stop;
+  stop.stop_after = 2;
+  StartEvolution(FiveGenerations(1), paths, stop);
+  const std::string checkpoint_after_2 = Read(paths.checkpoint());
+  stop.stop_after = 1;
+  EXPECT_EQ(ResumeEvolution(FromRunDir(paths), paths, stop).generations_done, 3);
+  ASSERT_TRUE(PathExists(paths.generation_genome(2)));
+  WriteFileAtomically(paths.checkpoint(), checkpoint_after_2);
+  EXPECT_EQ(LoadCheckpoint(paths).generations_done, 2);
+
+  EXPECT_EQ(ResumeEvolution(FromRunDir(paths), paths, {}).generations_done, kGenerations);
+  ExpectSameRun(paths, Reference());
+}
+
+TEST_F(Resume, LaggingGenerationsCsvIsRepaired) {
+  // killed after the checkpoint but before generations.csv was rewritten
+  TempDir tmp;
+  const RunPaths paths(tmp.path("run"));
+  EvolveOptions stop;
+  stop.stop_after = 3;
+  StartEvolution(FiveGenerations(1), paths, stop);
+  const std::string csv = Read(paths.generations_csv());
+  std::istringstream in(csv);
+  std::string header, row0;
+  std::getline(in, header);
+  std::getline(in, row0);
+  WriteFileAtomically(paths.generations_csv(), header + "\n" + row0 + "\n");
+
+  ResumeEvolution(FromRunDir(paths), paths, {});
+  ExpectSameRun(paths, Reference());
+}
+
+TEST_F(Resume, ResumingAFinishedRunChangesNothing) {
+  TempDir tmp;
+  const RunPaths paths(tmp.path("run"));
+  StartEvolution(FiveGenerations(1), paths, {});
+  const std::map<std::string, std::string> before = Files(paths.dir);
+  const Checkpoint c = ResumeEvolution(FromRunDir(paths), paths, {});
+  EXPECT_EQ(c.generations_done, kGenerations);
+  EXPECT_EQ(Files(paths.dir), before) << "a finished run was changed by --resume";
+  ExpectSameRun(paths, Reference());
+}
+
+TEST_F(Resume, CheckpointThatDoesNotFitTheConfigIsRejected) {
+  TempDir tmp;
+  const RunPaths paths(tmp.path("run"));
+  EvolveOptions stop;
+  stop.stop_after = 1;
+  StartEvolution(FiveGenerations(1), paths, stop);
+  const std::string checkpoint = Read(paths.checkpoint());
+  // another population size
+  try {
+    ResumeEvolution(FromRunDir(paths, {{"evolution.population", "12"}}), paths, {});
+    ADD_FAILURE() << "no InputError for a population mismatch";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("holds 10 genomes but the config's population is 12"),
+              std::string::npos)
+        << error.what();
+  }
+  // another genome length (more hidden neurons)
+  try {
+    ResumeEvolution(FromRunDir(paths, {{"controller.hidden", "4"}}), paths, {});
+    ADD_FAILURE() << "no InputError for a genome length mismatch";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("genome of 59 genes"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_EQ(Read(paths.checkpoint()), checkpoint);
+}
+
+TEST_F(Resume, CorruptCheckpointIsRejected) {
+  TempDir tmp;
+  const RunPaths paths(tmp.path("run"));
+  EvolveOptions stop;
+  stop.stop_after = 1;
+  StartEvolution(FiveGenerations(1), paths, stop);
+  const std::string good = Read(paths.checkpoint());
+  const Experiment e = FromRunDir(paths);
+  // an edited value, a truncated file, a missing checksum
+  std::string edited = good;
+  const size_t at = edited.find("generations_done 1");
+  ASSERT_NE(at, std::string::npos);
+  edited[at + 17] = '4';
+  for (const std::string& bad : {edited, good.substr(0, good.size() / 2),
+                                 good.substr(0, good.rfind("checksum "))}) {
+    WriteFileAtomically(paths.checkpoint(), bad);
+    try {
+      ResumeEvolution(e, paths, {});
+      ADD_FAILURE() << "no InputError for a corrupt checkpoint";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(paths.checkpoint() + ": corrupt checkpoint"),
+                std::string::npos)
+          << error.what();
+    }
+    EXPECT_EQ(Read(paths.checkpoint()), bad) << "a rejected checkpoint was rewritten";
+    EXPECT_FALSE(PathExists(paths.generation_genome(1)));
+  }
+}
+
+TEST_F(Resume, StartRefusesAFolderThatHoldsARun) {
+  // StartEvolution never overwrites: the reference folder is not empty
+  const std::map<std::string, std::string> before = Files(Reference().dir);
+  EXPECT_THROW(StartEvolution(FiveGenerations(1), Reference(), {}), InputError);
+  EXPECT_EQ(Files(Reference().dir), before);
+}
+
+}  // namespace
+}  // namespace swarmsense
