@@ -41,6 +41,8 @@ add_library(swarmsense_core STATIC
   src/sensors/cone_sensor.cc
   src/sensors/wall_sensor.cc
   src/sensors/sensor_mount.cc
+  src/sensors/triangulation.cc
+  src/comm/neighbor_grid.cc
   src/eval/thread_pool.cc
   src/eval/trial.cc
   src/eval/evaluator.cc

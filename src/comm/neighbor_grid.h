@@ -1,0 +1,40 @@
+// Neighbour search on the plane with a uniform grid: who is within `radius` of robot i?
+//
+// Build() bins n positions into square cells of side `cell_size` (>= the query radius) in
+// O(n log n); a query looks at the 3 x 3 cells around the robot, so a swarm of n robots costs
+// O(n k) for k neighbours each instead of O(n^2). Works on an unbounded plane (cells are
+// sorted keys, not a fixed array). Neighbours come in increasing index order.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "src/physics/pose2.h"
+
+namespace swarmsense {
+
+class NeighborGrid {
+ public:
+  explicit NeighborGrid(double cell_size = 1.0) : cell_size_(cell_size) {}
+
+  // Bins `positions` (m, world); keeps a copy.
+  void Build(std::span<const Vec2> positions);
+  // Indices j != i with |p_j - p_i| <= radius, in increasing order; radius <= cell_size.
+  void Neighbors(int i, double radius, std::vector<int>* out) const;
+
+  double cell_size() const { return cell_size_; }
+
+ private:
+  struct Entry {
+    int64_t key;  // cell key, then index: a total order
+    int index;
+  };
+  int64_t KeyOf(int64_t cx, int64_t cy) const;
+  int64_t CellOf(double coordinate) const;
+  double cell_size_;
+  std::vector<Vec2> positions_;
+  std::vector<Entry> entries_;  // sorted by (key, index)
+};
+
+}  // namespace swarmsense
