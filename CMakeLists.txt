@@ -38,6 +38,7 @@ add_library(swarmsense_core STATIC
   src/physics/mujoco_runtime.cc
   src/physics/mjcf_composer.cc
   src/physics/diff_drive.cc
+  src/physics/scene_xml.cc
   src/sensors/cone_sensor.cc
   src/sensors/wall_sensor.cc
   src/sensors/sensor_mount.cc
@@ -72,10 +73,14 @@ add_executable(swarmsense
   src/cli/cli_args.cc
   src/cli/commands.cc
   src/cli/bench_command.cc
+  src/cli/render_commands.cc
 )
-target_link_libraries(swarmsense PRIVATE swarmsense_scenarios)
+target_link_libraries(swarmsense PRIVATE swarmsense_scenarios swarmsense_renderers)
 
 if(SWARMSENSE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Renderers (OSMesa, FFmpeg), after the tests so that they can link the test binary.
+add_subdirectory(renderers)

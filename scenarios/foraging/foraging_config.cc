@@ -9,11 +9,6 @@ namespace swarmsense {
 
 static constexpr double kDeg = M_PI / 180;
 
-// Relative paths in configs are relative to the swarmsense source folder.
-static std::string DataPath(const std::string& path) {
-  return !path.empty() && path[0] == '/' ? path : std::string(SWARMSENSE_SOURCE_DIR) + "/" + path;
-}
-
 ForagingConfig ReadForagingConfig(ConfigNode& root) {
   ForagingConfig c;
   c.setup_name = root.Choice("setup", "dynamic", {"fixed", "genome", "dynamic"});
@@ -43,7 +38,7 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   const std::string wheeled_model = robot.Text("wheeled_model", "models/foraging_robot_wheeled.xml");
   const std::string model_key =
       c.fidelity == Fidelity::kKinematic ? "kinematic_model" : "wheeled_model";
-  c.model_path = DataPath(c.fidelity == Fidelity::kKinematic ? kinematic_model : wheeled_model);
+  c.model_path = ResolveDataPath(c.fidelity == Fidelity::kKinematic ? kinematic_model : wheeled_model);
   if (!PathExists(c.model_path))
     throw InputError(robot.Where(model_key) + ": MJCF model file not found: " + c.model_path);
   c.max_speed = robot.Number("max_speed", c.max_speed, 1e-4, 100);

@@ -4,6 +4,7 @@
 
 #include "src/core/files.h"
 #include "src/physics/mjcf_composer.h"
+#include "src/physics/scene_xml.h"
 #include "src/sensors/cone_sensor.h"
 
 namespace swarmsense {
@@ -12,34 +13,13 @@ static std::string ModelPath(const std::string& file) {
   return std::string(SWARMSENSE_SOURCE_DIR) + "/models/" + file;
 }
 
-// Floor and four walls around a square of inner side `arena_size`.
-static std::string ArenaXml(const ForagingConfig& c) {
-  const double half = 0.5 * c.arena_size, t = 0.5 * c.wall_thickness, h = 0.5 * c.wall_height;
-  const std::string outer = ExactDouble(half + 2 * t), centre = ExactDouble(half + t);
-  const std::string t_s = ExactDouble(t), h_s = ExactDouble(h);
-  auto wall = [&](const char* name, const std::string& x, const std::string& y, bool east_west) {
-    const std::string size = east_west ? t_s + " " + outer + " " + h_s : outer + " " + t_s + " " + h_s;
-    return "<geom name=\"" + std::string(name) + "\" class=\"wall\" pos=\"" + x + " " + y + " " +
-           h_s + "\" size=\"" + size + "\"/>";
-  };
-  return "<geom name=\"floor\" class=\"floor\" size=\"" + outer + " " + outer + " 0.1\"/>" +
-         wall("wall_east", centre, "0", true) + wall("wall_west", "-" + centre, "0", true) +
-         wall("wall_north", "0", centre, false) + wall("wall_south", "0", "-" + centre, false);
-}
-
 // Arena, robot and (for display) preys, without sensor sites.
 static MjcfComposer ComposeBodies(const ForagingConfig& c, bool with_preys) {
-  // the skeleton: options, contact buffers sized from the scene, light, arena
+  // the skeleton with the walled arena
   const int bodies = (with_preys ? c.preys : 0) + 6;
-  const std::string skeleton =
-      "<mujoco model=\"foraging\"><compiler angle=\"radian\"/>"
-      "<option timestep=\"" + ExactDouble(c.timestep) + "\" integrator=\"Euler\"/>"
-      "<size nconmax=\"" + std::to_string(20 + 4 * bodies) + "\" njmax=\"" +
-      std::to_string(100 + 12 * bodies) + "\"/>"
-      "<visual><global offwidth=\"1280\" offheight=\"720\"/></visual>"
-      "<worldbody><light pos=\"0 0 6\" dir=\"0 0 -1\" directional=\"true\"/>" + ArenaXml(c) +
-      "</worldbody></mujoco>";
-  MjcfComposer scene(skeleton, "foraging scene");
+  MjcfComposer scene(SceneSkeletonXml("foraging", c.timestep, bodies,
+                                      WalledArenaXml(c.arena_size, c.wall_thickness, c.wall_height)),
+                     "foraging scene");
   // arena classes, the robot, the preys (mocap bodies: they add no qpos)
   scene.AddInstance(ModelPath("arena.xml"), "");
   scene.AddInstance(c.model_path, "r0_");

@@ -136,6 +136,39 @@ std::string ConfigNode::Choice(const std::string& key, const std::string& def,
   return result;
 }
 
+std::vector<int64_t> ConfigNode::IntegerList(const std::string& key,
+                                             const std::vector<int64_t>& def, int64_t lo,
+                                             int64_t hi) {
+  state_->known.push_back(key);
+  std::vector<int64_t> result = def;
+  const std::string allowed = "a list of integers in [" + std::to_string(lo) + ", " +
+                              std::to_string(hi) + "], e.g. [5, 10, 20]";
+  if (const std::optional<YAML::Node> value = Get(state_->node, key)) {
+    // every element a plain integer in range
+    if (!value->IsSequence() || value->size() == 0) Fail(key, "must be " + allowed);
+    result.clear();
+    for (const YAML::Node& element : *value) {
+      const std::string text = element.IsScalar() ? element.Scalar() : "";
+      size_t used = 0;
+      int64_t number = 0;
+      try {
+        number = std::stoll(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (text.empty() || used != text.size() || number < lo || number > hi)
+        Fail(key, "must be " + allowed + ", got '" + text + "'");
+      result.push_back(number);
+    }
+  }
+  // recorded as a flow sequence
+  YAML::Node list(YAML::NodeType::Sequence);
+  list.SetStyle(YAML::EmitterStyle::Flow);
+  for (int64_t number : result) list.push_back(std::to_string(number));
+  state_->effective[key] = list;
+  return result;
+}
+
 std::string ConfigNode::Text(const std::string& key, const std::string& def) {
   std::string result = def;
   if (const std::optional<std::string> value = Lookup(key)) result = *value;

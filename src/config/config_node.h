@@ -33,6 +33,9 @@ class ConfigNode {
   // One of `allowed`.
   std::string Choice(const std::string& key, const std::string& def,
                      const std::vector<std::string>& allowed);
+  // A list of integers, each in [lo, hi], at least one; `def` when the key is absent.
+  std::vector<int64_t> IntegerList(const std::string& key, const std::vector<int64_t>& def,
+                                   int64_t lo, int64_t hi);
   // Any text (file paths, names).
   std::string Text(const std::string& key, const std::string& def);
   // The nested map under `key` (an empty map when absent).

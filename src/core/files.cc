@@ -57,6 +57,10 @@ void MakeDirectories(const std::string& path) {
   if (ec) throw std::runtime_error(path + ": cannot create folder (" + ec.message() + ")");
 }
 
+std::string ResolveDataPath(const std::string& path) {
+  return !path.empty() && path[0] == '/' ? path : std::string(SWARMSENSE_SOURCE_DIR) + "/" + path;
+}
+
 std::string ExactDouble(double value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);

@@ -19,6 +19,10 @@ bool PathExists(const std::string& path);
 // Creates a folder and its parents; throws std::runtime_error on failure.
 void MakeDirectories(const std::string& path);
 
+// A data path from a config: absolute paths as they are, relative ones against the swarmsense
+// source folder (where models/ and configs/ live).
+std::string ResolveDataPath(const std::string& path);
+
 // Formats a double so that reading it back gives the same bits (shortest round-trip form).
 std::string ExactDouble(double value);
 

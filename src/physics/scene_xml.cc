@@ -1,0 +1,33 @@
+#include "src/physics/scene_xml.h"
+
+#include "src/core/files.h"
+
+namespace swarmsense {
+
+std::string SceneSkeletonXml(const std::string& model_name, double timestep, int bodies,
+                             const std::string& worldbody_xml) {
+  return "<mujoco model=\"" + model_name + "\"><compiler angle=\"radian\"/>"
+         "<option timestep=\"" + ExactDouble(timestep) + "\" integrator=\"Euler\"/>"
+         "<size nconmax=\"" + std::to_string(20 + 4 * bodies) + "\" njmax=\"" +
+         std::to_string(100 + 12 * bodies) + "\"/>"
+         "<visual><global offwidth=\"1280\" offheight=\"720\"/></visual>"
+         "<worldbody><light pos=\"0 0 6\" dir=\"0 0 -1\" directional=\"true\"/>" + worldbody_xml +
+         "</worldbody></mujoco>";
+}
+
+std::string WalledArenaXml(double inner_size, double thickness, double height) {
+  const double half = 0.5 * inner_size, t = 0.5 * thickness, h = 0.5 * height;
+  const std::string outer = ExactDouble(half + 2 * t), centre = ExactDouble(half + t);
+  const std::string t_s = ExactDouble(t), h_s = ExactDouble(h);
+  // one box per side, long enough to close the corners
+  auto wall = [&](const char* name, const std::string& x, const std::string& y, bool east_west) {
+    const std::string size = east_west ? t_s + " " + outer + " " + h_s : outer + " " + t_s + " " + h_s;
+    return "<geom name=\"" + std::string(name) + "\" class=\"wall\" pos=\"" + x + " " + y + " " +
+           h_s + "\" size=\"" + size + "\"/>";
+  };
+  return "<geom name=\"floor\" class=\"floor\" size=\"" + outer + " " + outer + " 0.1\"/>" +
+         wall("wall_east", centre, "0", true) + wall("wall_west", "-" + centre, "0", true) +
+         wall("wall_north", "0", centre, false) + wall("wall_south", "0", "-" + centre, false);
+}
+
+}  // namespace swarmsense
