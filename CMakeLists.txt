@@ -73,9 +73,8 @@ add_executable(swarmsense
   src/cli/cli_args.cc
   src/cli/commands.cc
   src/cli/bench_command.cc
-  src/cli/render_commands.cc
 )
-target_link_libraries(swarmsense PRIVATE swarmsense_scenarios swarmsense_renderers)
+target_link_libraries(swarmsense PRIVATE swarmsense_scenarios)
 
 if(SWARMSENSE_BUILD_TESTS)
   enable_testing()
@@ -83,4 +82,3 @@ if(SWARMSENSE_BUILD_TESTS)
 endif()
 
 # Renderers (OSMesa, FFmpeg), after the tests so that they can link the test binary.
-add_subdirectory(renderers)
