@@ -64,6 +64,9 @@ add_library(swarmsense_scenarios STATIC
   scenarios/foraging/foraging_config.cc
   scenarios/foraging/foraging_world.cc
   scenarios/foraging/foraging_scenario.cc
+  scenarios/predator_prey/predator_prey_config.cc
+  scenarios/predator_prey/predator_prey_world.cc
+  scenarios/predator_prey/predator_prey_scenario.cc
 )
 target_link_libraries(swarmsense_scenarios PUBLIC swarmsense_core)
 

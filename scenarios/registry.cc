@@ -1,14 +1,17 @@
 #include "scenarios/registry.h"
 
 #include "scenarios/foraging/foraging_scenario.h"
+#include "scenarios/predator_prey/predator_prey_scenario.h"
 #include "src/core/input_error.h"
 
 namespace swarmsense {
 
-std::vector<std::string> ScenarioNames() { return {"foraging"}; }
+std::vector<std::string> ScenarioNames() { return {"foraging", "predator_prey"}; }
 
 std::unique_ptr<Scenario> MakeScenario(const std::string& name, ConfigNode& root) {
   if (name == "foraging") return std::make_unique<ForagingScenario>(ReadForagingConfig(root));
+  if (name == "predator_prey")
+    return std::make_unique<PredatorPreyScenario>(ReadPredatorPreyConfig(root));
   throw InputError("unknown scenario '" + name + "'");
 }
 

@@ -67,7 +67,8 @@ static Vec2 FreePosition(const ForagingConfig& c, Rng& rng, const Vec2& robot) {
 }
 
 void ForagingScenario::Begin(Episode& episode, std::span<const double> genome,
-                             uint64_t seed) const {
+                             const TrialId& trial) const {
+  const uint64_t seed = trial.seed;
   ForagingEpisode& ep = Cast(episode);
   const mjModel* m = world_.model.get();
   mjData* d = ep.data.get();

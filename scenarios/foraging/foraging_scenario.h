@@ -49,12 +49,13 @@ class ForagingScenario : public Scenario {
   double WorstFitness() const override;
 
   std::unique_ptr<Episode> NewEpisode() const override;
-  void Begin(Episode& episode, std::span<const double> genome, uint64_t seed) const override;
+  void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;
   void Step(Episode& episode) const override;
   std::string Problem(const Episode& episode) const override;
   TrialResult Result(const Episode& episode) const override;
 
-  std::string SceneXml() const override { return world_.display_xml; }
+  std::string SceneXml(int) const override { return world_.display_xml; }
+  const mjModel* PhysicsModel(const Episode&) const override { return world_.model.get(); }
   const mjData* PhysicsState(const Episode& episode) const override;
   void View(const Episode& episode, SceneView* view) const override;
   std::vector<std::string> TraceColumns() const override;

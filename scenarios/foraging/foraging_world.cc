@@ -15,9 +15,8 @@ static std::string ModelPath(const std::string& file) {
 
 // Arena, robot and (for display) preys, without sensor sites.
 static MjcfComposer ComposeBodies(const ForagingConfig& c, bool with_preys) {
-  // the skeleton with the walled arena
-  const int bodies = (with_preys ? c.preys : 0) + 6;
-  MjcfComposer scene(SceneSkeletonXml("foraging", c.timestep, bodies,
+  // the skeleton with the walled arena, room for one robot's contacts
+  MjcfComposer scene(SceneSkeletonXml("foraging", c.timestep, 1,
                                       WalledArenaXml(c.arena_size, c.wall_thickness, c.wall_height)),
                      "foraging scene");
   // arena classes, the robot, the preys (mocap bodies: they add no qpos)

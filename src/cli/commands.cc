@@ -37,13 +37,14 @@ GenomeFile ChosenGenome(const CliArgs& args, const RunPaths& paths, const Experi
   return file;
 }
 
-// A run folder's own config, with optional --threads / --fidelity on top.
+// A run folder's own config (or --config FILE, e.g. the scaled scene for the run's genome),
+// with optional --threads / --fidelity on top.
 Experiment LoadRun(const CliArgs& args, const RunPaths& paths) {
   RequireRunDir(paths);
   ConfigOverrides overrides;
   for (const char* flag : {"threads", "fidelity"})
     if (args.Has(flag)) overrides.push_back({flag, args.Get(flag, "")});
-  return Load(paths.config(), overrides);
+  return Load(args.Get("config", paths.config()), overrides);
 }
 
 std::string DefaultOutDir(const std::string& config, const Experiment& e) {
@@ -83,15 +84,21 @@ int CommandEvolve(const CliArgs& args) {
 }
 
 int CommandEvaluate(const CliArgs& args) {
-  args.Check({"samples", "genome", "threads", "fidelity", "out"}, 1, 1);
+  args.Check({"samples", "genome", "config", "threads", "fidelity", "out"}, 1, 1);
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);
-  const int samples = static_cast<int>(args.Integer("samples", 100, 1, 10000000));
+  // --samples per condition (one condition for most scenarios)
+  const int samples = static_cast<int>(args.Integer("samples", 100, 1, 10000000)) *
+                      e.scenario->Conditions();
   const GenomeFile genome = ChosenGenome(args, paths, e);
   // every trial on fresh seeds, then the table and its summary
   ThreadPool pool(e.threads);
   const std::vector<TrialResult> trials = PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
-  const std::string csv = args.Get("out", paths.evaluation_csv());
+  const std::string default_csv =
+      args.Has("config") ? paths.dir + "/evaluation_" +
+                               std::filesystem::path(args.Get("config", "")).stem().string() + ".csv"
+                         : paths.evaluation_csv();
+  const std::string csv = args.Get("out", default_csv);
   const std::string summary_path = csv.size() > 4 && csv.substr(csv.size() - 4) == ".csv"
                                        ? csv.substr(0, csv.size() - 4) + "_summary.yaml"
                                        : csv + "_summary.yaml";
@@ -104,7 +111,7 @@ int CommandEvaluate(const CliArgs& args) {
 }
 
 int CommandReplay(const CliArgs& args) {
-  args.Check({"sample", "seed", "genome", "trace", "fidelity"}, 1, 1);
+  args.Check({"sample", "seed", "genome", "config", "trace", "fidelity"}, 1, 1);
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);
   const GenomeFile genome = ChosenGenome(args, paths, e);
@@ -118,7 +125,8 @@ int CommandReplay(const CliArgs& args) {
   trace << "\n";
   std::vector<double> row;
   auto episode = e.scenario->NewEpisode();
-  const TrialResult result = RunTrial(*e.scenario, *episode, genome.genes, seed, [&](const Episode& ep) {
+  const TrialId trial(seed, sample);
+  const TrialResult result = RunTrial(*e.scenario, *episode, genome.genes, trial, [&](const Episode& ep) {
     e.scenario->TraceRow(ep, &row);
     for (size_t i = 0; i < row.size(); ++i) trace << (i ? "," : "") << ExactDouble(row[i]);
     trace << "\n";
@@ -158,15 +166,32 @@ int CommandHelp() {
       evolve controllers; writes DIR (default runs/<config>-seed<seed>)
   swarmsense evolve --resume RUN_DIR [--threads N]
       continue an interrupted run from its last complete generation
-  swarmsense evaluate RUN_DIR [--samples 100] [--genome FILE] [--threads N] [--fidelity F]
-                              [--out FILE.csv]
-      post-evaluate the run's best genome on fresh seeds (RUN_DIR/evaluation.csv + summary)
-  swarmsense replay RUN_DIR [--sample K | --seed S] [--genome FILE] [--trace FILE.csv]
-      re-run post-evaluation sample K exactly and write a per-step trace
+  swarmsense evaluate RUN_DIR [--samples 100] [--genome FILE] [--config FILE] [--threads N]
+                              [--fidelity F] [--out FILE.csv]
+      post-evaluate the run's best genome on fresh seeds, N per condition (e.g. per
+      (robots, preys) combination); writes RUN_DIR/evaluation.csv and a summary
+  swarmsense replay RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]
+                            [--trace FILE.csv]
+      re-run post-evaluation sample K exactly (its seed and condition); per-step trace
   swarmsense scene CONFIG [--fidelity F] [--out FILE.xml]
       print the MJCF scene the config assembles (it loads in MuJoCo's simulate)
-  swarmsense bench [CONFIG] [--seconds S] [--threads N]
-      control steps per second in each fidelity, beside raw mj_step
+  swarmsense bench [CONFIG] [--seconds S] [--threads N] [--fidelity F] [--sample K]
+      control steps per second in each fidelity, beside raw mj_step (sample K's condition;
+      default the last, e.g. 20 robots, 10 preys)
+  swarmsense render RUN_DIR [--sample K | --seed S] [--genome FILE] [--seconds T] [--fidelity F]
+                            [--size 1280x720] [--fps 30] [--speed X] [--codec libx264]
+                            [LOOK FLAGS] -o FILE.mp4
+      replay trial K exactly (as replay does) into an H.264 MP4 (off-screen, no display);
+      --speed X = simulated seconds per video second, --seconds T = only the first T s
+  swarmsense snapshot RUN_DIR [--sample K | --seed S] [--genome FILE] --at 40,55,85,100
+                              [--size WxH] [LOOK FLAGS] -o DIR
+      PNG stills of trial K at the given control steps (DIR/step_000040.png, ...)
+      LOOK FLAGS: --quality fast|nice, --sectors on|off, --wall-sectors on|off, --trails on|off,
+      --trail-seconds S, --links on|off, --estimates on|off, --text on|off, --style FILE.yaml
+      (a file with a render: section with the same keys, see renderers/render_style.h)
+  swarmsense bench-render [CONFIG] [--frames N] [--threads 1] [--png DIR]
+      frames per second of simulate + render + encode at 640x480 and 1280x720 for experiment A
+      and a 20-robot scene; --threads 1: one core; --png: each row's last frame
 )";
   return 0;
 }

@@ -46,14 +46,16 @@ Ctrnn::Ctrnn(const CtrnnLayout& layout, const CtrnnOptions& options,
 }
 
 void Ctrnn::Reset() {
+  activation_valid_ = false;
   std::fill(state_.begin(), state_.end(), 0.0);
   std::fill(output_.begin(), output_.end(), 0.0);
 }
 
 std::span<const double> Ctrnn::Step(std::span<const double> inputs) {
   const int in = layout_.inputs, hid = layout_.hidden, out = layout_.outputs;
-  // activations of the old states
-  for (int k = 0; k < hid; ++k) activation_[k] = Sigmoid(state_[k] + bias_[k]);
+  // activations of the old states (kept from the last step; computed after a reset)
+  if (!activation_valid_)
+    for (int k = 0; k < hid; ++k) activation_[k] = Sigmoid(state_[k] + bias_[k]);
   // derivative of every hidden state from old states only
   for (int i = 0; i < hid; ++i) {
     double sum = -state_[i];
@@ -64,6 +66,7 @@ std::span<const double> Ctrnn::Step(std::span<const double> inputs) {
   // Euler step, then activations of the new states
   for (int i = 0; i < hid; ++i) state_[i] += options_.euler_step / tau_[i] * delta_[i];
   for (int k = 0; k < hid; ++k) activation_[k] = Sigmoid(state_[k] + bias_[k]);
+  activation_valid_ = true;
   // outputs (optionally with the original code's accumulated sum)
   for (int m = 0; m < out; ++m) {
     double sum = options_.output_accumulation ? output_[m] : 0.0;

@@ -68,6 +68,7 @@ class Ctrnn {
   CtrnnOptions options_;
   std::vector<double> w_in_, w_hh_, bias_, tau_, w_ho_, bias_out_;  // decoded genes
   std::vector<double> state_, activation_, delta_, output_;         // per-trial state
+  bool activation_valid_ = false;  // activation_ = Z(state_ + bias_) already
 };
 
 }  // namespace swarmsense

@@ -14,8 +14,9 @@ std::vector<TrialResult> Evaluator::Run(std::span<const Genome> genomes,
   const int samples = static_cast<int>(seeds.size());
   std::vector<TrialResult> results(genomes.size() * seeds.size());
   pool_.ParallelFor(static_cast<int>(results.size()), [&](int index, int worker) {
-    results[index] =
-        RunTrial(scenario_, *episodes_[worker], genomes[index / samples], seeds[index % samples]);
+    const int sample = index % samples;
+    results[index] = RunTrial(scenario_, *episodes_[worker], genomes[index / samples],
+                              TrialId(seeds[sample], sample));
   });
   return results;
 }

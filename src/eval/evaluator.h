@@ -18,7 +18,7 @@ class Evaluator {
  public:
   Evaluator(const Scenario& scenario, ThreadPool& pool);
 
-  // Result of genome g with seed s at index g * seeds.size() + s.
+  // Result of genome g with seed s (sample index s) at index g * seeds.size() + s.
   std::vector<TrialResult> Run(std::span<const Genome> genomes, std::span<const uint64_t> seeds);
 
  private:

@@ -17,14 +17,25 @@
 #include "src/eval/scene_view.h"
 #include "src/evolution/genome.h"
 
+struct mjModel_;
+typedef struct mjModel_ mjModel;
 struct mjData_;
 typedef struct mjData_ mjData;
 
 namespace swarmsense {
 
+// Which trial to run: its seed and the index of the sample it was drawn for. A scenario with
+// several conditions (e.g. (robots, preys) combinations) runs condition sample % Conditions().
+struct TrialId {
+  TrialId(uint64_t trial_seed, int sample_index = 0) : seed(trial_seed), sample(sample_index) {}
+  uint64_t seed;
+  int sample;
+};
+
 // The outcome of one trial.
 struct TrialResult {
   uint64_t seed = 0;          // the trial's seed: replaying it gives the same result
+  int sample = 0;             // its sample index (and so its condition)
   double fitness = 0;         // the task's fitness (worst fitness if the trial failed)
   std::vector<double> terms;  // fitness terms and task counts, named by Scenario::TermNames()
   bool failed = false;        // the simulation went bad (NaN, MuJoCo warning)
@@ -54,11 +65,15 @@ class Scenario {
   virtual std::vector<std::string> TermNames() const = 0;
   // Fitness given to a failed trial: below anything a sound trial can reach.
   virtual double WorstFitness() const = 0;
+  // Conditions a sample can be run under (sample k runs condition k % Conditions()), and a
+  // name for each, e.g. "5 robots, 2 preys".
+  virtual int Conditions() const { return 1; }
+  virtual std::string ConditionName(int condition) const { return condition == 0 ? "all" : "?"; }
 
   // A fresh episode (allocates its mjData).
   virtual std::unique_ptr<Episode> NewEpisode() const = 0;
-  // Starts a trial of `genome` with `seed` (resets everything in the episode).
-  virtual void Begin(Episode& episode, std::span<const double> genome, uint64_t seed) const = 0;
+  // Starts trial `trial` of `genome` (resets everything in the episode).
+  virtual void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const = 0;
   // One control step: sense, think, act, simulate, score.
   virtual void Step(Episode& episode) const = 0;
   // Empty while sound; else what went wrong.
@@ -66,10 +81,12 @@ class Scenario {
   // The trial's result so far (at the end: its final result).
   virtual TrialResult Result(const Episode& episode) const = 0;
 
-  // The display scene as MJCF (`swarmsense scene`, renderers): the physics scene plus task
-  // objects as mocap bodies, so an episode's qpos and qvel apply to it unchanged.
-  virtual std::string SceneXml() const = 0;
-  // The episode's MuJoCo state.
+  // The display scene of a condition as MJCF (`swarmsense scene`, renderers): its physics
+  // scene plus task objects as mocap bodies, so an episode's qpos and qvel apply unchanged.
+  virtual std::string SceneXml(int condition) const = 0;
+  std::string SceneXml() const { return SceneXml(0); }
+  // The episode's MuJoCo model (its condition's) and state.
+  virtual const mjModel* PhysicsModel(const Episode& episode) const = 0;
   virtual const mjData* PhysicsState(const Episode& episode) const = 0;
   // What to draw of the episode at its current step.
   virtual void View(const Episode& episode, SceneView* view) const = 0;

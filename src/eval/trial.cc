@@ -3,8 +3,8 @@
 namespace swarmsense {
 
 TrialResult RunTrial(const Scenario& scenario, Episode& episode, std::span<const double> genome,
-                     uint64_t seed, const StepObserver& observer) {
-  scenario.Begin(episode, genome, seed);
+                     const TrialId& trial, const StepObserver& observer) {
+  scenario.Begin(episode, genome, trial);
   const int steps = scenario.TrialSteps();
   std::string problem;
   for (int s = 0; s < steps && problem.empty(); ++s) {
@@ -13,7 +13,8 @@ TrialResult RunTrial(const Scenario& scenario, Episode& episode, std::span<const
     problem = scenario.Problem(episode);
   }
   TrialResult result = scenario.Result(episode);
-  result.seed = seed;
+  result.seed = trial.seed;
+  result.sample = trial.sample;
   if (!problem.empty()) {
     // a bad simulation scores the worst fitness; the run goes on
     result.failed = true;

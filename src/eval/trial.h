@@ -10,9 +10,9 @@ namespace swarmsense {
 // Called after every control step (replay traces, renderers).
 using StepObserver = std::function<void(const Episode&)>;
 
-// Runs a whole trial of `genome` with `seed` in `episode`. A trial that goes bad stops early
-// and gets the scenario's worst fitness, with `failed` set and the reason recorded.
+// Runs a whole trial of `genome` in `episode`. A trial that goes bad stops early and gets the
+// scenario's worst fitness, with `failed` set and the reason recorded.
 TrialResult RunTrial(const Scenario& scenario, Episode& episode, std::span<const double> genome,
-                     uint64_t seed, const StepObserver& observer = nullptr);
+                     const TrialId& trial, const StepObserver& observer = nullptr);
 
 }  // namespace swarmsense

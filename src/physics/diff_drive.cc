@@ -18,6 +18,16 @@ static int Require(const mjModel* m, mjtObj type, const std::string& name,
   return id;
 }
 
+// Position of `geom` in the frame of its ancestor `body`, from the model's local frames.
+static void PositionInBody(const mjModel* m, int geom, int body, mjtNum out[3]) {
+  mju_copy3(out, m->geom_pos + 3 * geom);
+  for (int b = m->geom_bodyid[geom]; b != body && b > 0; b = m->body_parentid[b]) {
+    mjtNum rotated[3];
+    mju_rotVecQuat(rotated, out, m->body_quat + 4 * b);
+    mju_add3(out, rotated, m->body_pos + 3 * b);
+  }
+}
+
 DiffDrive::DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidelity,
                      const std::string& source)
     : fidelity_(fidelity) {
@@ -40,13 +50,12 @@ DiffDrive::DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidel
     right_motor_ = Require(m, mjOBJ_ACTUATOR, prefix + "right_motor", source, "actuator");
     base_z_ = m->qpos0[qpos_ + 2];
   }
-  // geometry from the model at its initial configuration
+  // geometry from the model's body tree (no mjData: large scenes have many robots)
   const int left = Require(m, mjOBJ_GEOM, prefix + "left_wheel", source, "geom");
   const int right = Require(m, mjOBJ_GEOM, prefix + "right_wheel", source, "geom");
-  DataPtr d = MakeData(m);
-  mj_kinematics(m, d.get());
-  const mjtNum* pl = d->geom_xpos + 3 * left;
-  const mjtNum* pr = d->geom_xpos + 3 * right;
+  mjtNum pl[3], pr[3];
+  PositionInBody(m, left, base_body_, pl);
+  PositionInBody(m, right, base_body_, pr);
   wheel_base_ = std::hypot(pl[0] - pr[0], pl[1] - pr[1]);
   wheel_radius_ = m->geom_size[3 * left];
   body_radius_ = m->geom_size[3 * m->body_geomadr[base_body_]];

@@ -4,12 +4,12 @@
 
 namespace swarmsense {
 
-std::string SceneSkeletonXml(const std::string& model_name, double timestep, int bodies,
+std::string SceneSkeletonXml(const std::string& model_name, double timestep, int robots,
                              const std::string& worldbody_xml) {
   return "<mujoco model=\"" + model_name + "\"><compiler angle=\"radian\"/>"
          "<option timestep=\"" + ExactDouble(timestep) + "\" integrator=\"Euler\"/>"
-         "<size nconmax=\"" + std::to_string(20 + 4 * bodies) + "\" njmax=\"" +
-         std::to_string(100 + 12 * bodies) + "\"/>"
+         "<size nconmax=\"" + std::to_string(20 + 8 * robots) + "\" njmax=\"" +
+         std::to_string(100 + 24 * robots) + "\"/>"
          "<visual><global offwidth=\"1280\" offheight=\"720\"/></visual>"
          "<worldbody><light pos=\"0 0 6\" dir=\"0 0 -1\" directional=\"true\"/>" + worldbody_xml +
          "</worldbody></mujoco>";

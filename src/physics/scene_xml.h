@@ -5,10 +5,12 @@
 
 namespace swarmsense {
 
-// A <mujoco> skeleton: radian angles, Euler at `timestep`, contact buffers sized for
-// `bodies` bodies (MuJoCo 2.2.2's fixed buffers overflow otherwise), an off-screen buffer for
-// renderers, a light, and `worldbody_xml` inside the worldbody.
-std::string SceneSkeletonXml(const std::string& model_name, double timestep, int bodies,
+// A <mujoco> skeleton: radian angles, Euler at `timestep`, contact buffers sized for `robots`
+// robots, an off-screen buffer for renderers, a light, and `worldbody_xml` in the worldbody.
+// MuJoCo 2.2.2's buffers are fixed (they overflow, or cost memory quadratically in njmax): a
+// robot gets room for 8 contacts (4 with the ground, 4 with walls and neighbours) and 24
+// constraint rows (ground contacts with friction take 4 rows each).
+std::string SceneSkeletonXml(const std::string& model_name, double timestep, int robots,
                              const std::string& worldbody_xml);
 
 // Floor and four walls (classes "floor" and "wall" of models/arena.xml) around a square of

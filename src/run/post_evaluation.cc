@@ -53,6 +53,26 @@ std::string EvaluationCsv(const Scenario& scenario, const std::vector<TrialResul
   return out.str();
 }
 
+// "name: {mean: .., sd: .., median: .., min: .., max: ..}" for the fitness and every term.
+static void SummaryBlock(std::ostringstream& out, const Scenario& scenario,
+                         const std::vector<const TrialResult*>& trials, const std::string& indent) {
+  auto line = [&](const std::string& name, std::vector<double> values) {
+    const Statistics s = Describe(std::move(values));
+    out << indent << name << ": {mean: " << ExactDouble(s.mean) << ", sd: " << ExactDouble(s.sd)
+        << ", median: " << ExactDouble(s.median) << ", min: " << ExactDouble(s.min)
+        << ", max: " << ExactDouble(s.max) << "}\n";
+  };
+  std::vector<double> fitness;
+  for (const TrialResult* t : trials) fitness.push_back(t->fitness);
+  line("fitness", fitness);
+  const std::vector<std::string> names = scenario.TermNames();
+  for (size_t i = 0; i < names.size(); ++i) {
+    std::vector<double> values;
+    for (const TrialResult* t : trials) values.push_back(t->terms.at(i));
+    line(names[i], values);
+  }
+}
+
 std::string EvaluationSummary(const Scenario& scenario, const std::vector<TrialResult>& trials,
                               const std::string& genome_path) {
   std::ostringstream out;
@@ -61,21 +81,18 @@ std::string EvaluationSummary(const Scenario& scenario, const std::vector<TrialR
   out << "failed: "
       << std::count_if(trials.begin(), trials.end(), [](const TrialResult& t) { return t.failed; })
       << "\n";
-  // fitness first, then every term, each with the same five statistics
-  auto block = [&out](const std::string& name, std::vector<double> values) {
-    const Statistics s = Describe(std::move(values));
-    out << name << ": {mean: " << ExactDouble(s.mean) << ", sd: " << ExactDouble(s.sd)
-        << ", median: " << ExactDouble(s.median) << ", min: " << ExactDouble(s.min)
-        << ", max: " << ExactDouble(s.max) << "}\n";
-  };
-  std::vector<double> fitness;
-  for (const TrialResult& t : trials) fitness.push_back(t.fitness);
-  block("fitness", fitness);
-  const std::vector<std::string> names = scenario.TermNames();
-  for (size_t i = 0; i < names.size(); ++i) {
-    std::vector<double> values;
-    for (const TrialResult& t : trials) values.push_back(t.terms.at(i));
-    block(names[i], values);
+  std::vector<const TrialResult*> all;
+  for (const TrialResult& t : trials) all.push_back(&t);
+  SummaryBlock(out, scenario, all, "");
+  if (scenario.Conditions() == 1) return out.str();
+  // the same statistics per condition
+  out << "conditions:\n";
+  for (int c = 0; c < scenario.Conditions(); ++c) {
+    std::vector<const TrialResult*> some;
+    for (const TrialResult& t : trials)
+      if (t.sample % scenario.Conditions() == c) some.push_back(&t);
+    out << "  \"" << scenario.ConditionName(c) << "\":\n    samples: " << some.size() << "\n";
+    SummaryBlock(out, scenario, some, "    ");
   }
   return out.str();
 }

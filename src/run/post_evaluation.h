@@ -5,7 +5,9 @@
 //
 //   evaluation.csv:           sample,seed,fitness,<scenario terms...>,failed
 //   evaluation_summary.yaml:  samples, failed, and mean / sd / median / min / max of the fitness
-//                             and of every term
+//                             and of every term; for a scenario with several conditions, the
+//                             same per condition under `conditions:` (sample k ran condition
+//                             k % Conditions())
 #pragma once
 
 #include <string>
@@ -25,7 +27,7 @@ struct Statistics {
 };
 Statistics Describe(std::vector<double> values);
 
-// Runs `samples` trials of `genome` on the pool.
+// Runs `samples` trials of `genome` on the pool (sample k with PostEvaluationSeed(seed, k)).
 std::vector<TrialResult> PostEvaluate(const Scenario& scenario, const Genome& genome, int samples,
                                       uint64_t seed, ThreadPool& pool);
 

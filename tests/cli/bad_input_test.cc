@@ -268,12 +268,12 @@ TEST_F(BadInput, UnknownScenario) {
   const std::string path = BadConfig("scenario: foraging", "scenario: forage");
   const int line = LineOf(config_text_, "scenario:");
   ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": scenario: unknown value 'forage'; allowed: foraging");
+                              ": scenario: unknown value 'forage'; allowed: foraging, predator_prey");
 }
 
 TEST_F(BadInput, MissingScenarioKey) {
   const std::string path = BadConfig("scenario: foraging\n", "");
-  ExpectEvolveFails(path, path + ": scenario: is required; allowed: foraging");
+  ExpectEvolveFails(path, path + ": scenario: is required; allowed: foraging, predator_prey");
 }
 
 TEST_F(BadInput, MissingConfigFile) {
@@ -481,7 +481,7 @@ TEST_F(BadInput, UnknownFlag) {
   const Outcome p = Swarmsense({"evaluate", Run(), "--sample", "3"}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
   EXPECT_EQ(p.err, "swarmsense: unknown flag --sample for 'evaluate'; allowed: --samples, "
-                   "--genome, --threads, --fidelity, --out\n");
+                   "--genome, --config, --threads, --fidelity, --out\n");
 }
 
 TEST_F(BadInput, FlagWithoutValueAndBadInteger) {

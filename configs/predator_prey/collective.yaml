@@ -1,0 +1,51 @@
+# Experiment B, collective sensors (thesis ch. 4.2): predators share prey sightings over
+# local situated communication (3 m) and read "collective" prey sensors built from the
+# estimates. Thesis' scale: 9 samples per genome (one per combination of robots {5, 10, 20}
+# x preys {2, 5, 10}), 5,000 steps, 500 generations, 10 hidden neurons.
+# Shrink it with flags: --generations 20 --steps 1000.
+scenario: predator_prey
+setup: collective          # collective | onboard | ideal
+fidelity: kinematic        # kinematic | wheeled
+seed: 1
+threads: 0
+evolution:
+  population: 100
+  elites: 5
+  generations: 500
+  samples: 9               # sample k runs combination k % 9 (robots-major order)
+  mutation_rate: 0.1
+  mutation_sd: 1.0
+  initial_sd: 2.0
+controller:
+  hidden: 10
+trial:
+  steps: 5000              # 500 s
+combinations:
+  robots: [5, 10, 20]
+  preys: [2, 5, 10]
+arena:
+  size: 10.0               # m, walled square
+predator:
+  max_speed: 0.1           # m/s
+  wheel_noise: 0.05
+  capture_radius: 0.15     # m, centre to centre
+  start_square: 0.5        # m, predators start uniformly inside it, at the centre
+  prey_clearance: 1.0      # m, preys start this far from the square, reappear this far from predators
+prey:
+  max_speed: 0.15          # m/s
+  robot_sensor_range: 0.5  # m
+  wall_sensor_range: 0.2   # m
+  spin_steps: 3
+sensors:
+  eyes: {range: 0.8, opening_deg: 90, direction_deg: 15}
+  collective: {range: 3.0, opening_deg: 90}
+  robot: {range: 3.0, opening_deg: 90}
+  wall: {range: 0.5, opening_deg: 90, rays: 7}
+communication:
+  range: 3.0               # m
+  assumed_distance: 0.55   # m, a lone observer's estimate along its bearing
+fitness:
+  bootstrap_weight: 1.0e-5
+jbot_compat:
+  output_accumulation: false
+  exact_triangulation: false

@@ -1,0 +1,104 @@
+#include "scenarios/predator_prey/predator_prey_config.h"
+
+#include <cmath>
+
+#include "src/core/files.h"
+#include "src/core/input_error.h"
+
+namespace swarmsense {
+
+static constexpr double kDeg = M_PI / 180;
+
+// A model path for the fidelity, checked to exist.
+static std::string ModelFor(ConfigNode& node, Fidelity fidelity, const std::string& stem) {
+  const std::string kinematic = node.Text("kinematic_model", "models/" + stem + "_kinematic.xml");
+  const std::string wheeled = node.Text("wheeled_model", "models/" + stem + "_wheeled.xml");
+  const bool is_kinematic = fidelity == Fidelity::kKinematic;
+  const std::string path = ResolveDataPath(is_kinematic ? kinematic : wheeled);
+  if (!PathExists(path))
+    throw InputError(node.Where(is_kinematic ? "kinematic_model" : "wheeled_model") +
+                     ": MJCF model file not found: " + path);
+  return path;
+}
+
+static void ReadSensors(ConfigNode sensors, PredatorPreyConfig& c) {
+  ConfigNode eyes = sensors.Child("eyes");
+  c.eye_range = eyes.Number("range", c.eye_range, 1e-3, 100);
+  c.eye_opening = eyes.Number("opening_deg", c.eye_opening / kDeg, 1e-3, 180) * kDeg;
+  c.eye_direction = eyes.Number("direction_deg", c.eye_direction / kDeg, 0, 90) * kDeg;
+  ConfigNode collective = sensors.Child("collective");
+  c.collective_range = collective.Number("range", c.collective_range, 1e-3, 1000);
+  c.collective_opening = collective.Number("opening_deg", c.collective_opening / kDeg, 1e-3, 360) * kDeg;
+  ConfigNode robot = sensors.Child("robot");
+  c.robot_range = robot.Number("range", c.robot_range, 1e-3, 1000);
+  c.robot_opening = robot.Number("opening_deg", c.robot_opening / kDeg, 1e-3, 360) * kDeg;
+  ConfigNode wall = sensors.Child("wall");
+  c.wall_range = wall.Number("range", c.wall_range, 1e-3, 100);
+  c.wall_opening = wall.Number("opening_deg", c.wall_opening / kDeg, 0, 360) * kDeg;
+  c.wall_rays = static_cast<int>(wall.Integer("rays", c.wall_rays, 1, 100));
+  ConfigNode ideal = sensors.Child("ideal");
+  c.ideal_range = ideal.Number("range", c.ideal_range, 1e-3, 1000);
+  c.ideal_opening = ideal.Number("opening_deg", c.ideal_opening / kDeg, 1e-3, 360) * kDeg;
+}
+
+PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
+  PredatorPreyConfig c;
+  c.setup_name = root.Choice("setup", "collective", {"collective", "onboard", "ideal"});
+  c.sensing = c.setup_name == "collective" ? PreySensing::kCollective
+              : c.setup_name == "onboard"  ? PreySensing::kOnboard
+                                           : PreySensing::kIdeal;
+  c.fidelity = root.Choice("fidelity", "kinematic", {"kinematic", "wheeled"}) == "kinematic"
+                   ? Fidelity::kKinematic
+                   : Fidelity::kWheeled;
+  ConfigNode controller = root.Child("controller");
+  c.hidden = static_cast<int>(controller.Integer("hidden", c.hidden, 1, 100));
+  c.ctrnn.euler_step = controller.Number("euler_step", c.ctrnn.euler_step, 1e-6, 10);
+  // trial and its (robots, preys) combinations
+  ConfigNode trial = root.Child("trial");
+  c.steps = static_cast<int>(trial.Integer("steps", c.steps, 1, 10000000));
+  c.control_dt = trial.Number("control_dt", c.control_dt, 1e-3, 10);
+  ConfigNode combos = root.Child("combinations");
+  const std::vector<int64_t> robots = combos.IntegerList("robots", {5, 10, 20}, 1, 10000);
+  const std::vector<int64_t> preys = combos.IntegerList("preys", {2, 5, 10}, 1, 10000);
+  for (int64_t r : robots)
+    for (int64_t p : preys) c.combinations.push_back({static_cast<int>(r), static_cast<int>(p)});
+  ConfigNode arena = root.Child("arena");
+  c.arena_size = arena.Number("size", c.arena_size, 1, 1000);
+  c.wall_thickness = arena.Number("wall_thickness", c.wall_thickness, 0.001, 10);
+  c.wall_height = arena.Number("wall_height", c.wall_height, 0.01, 10);
+  // predators and preys
+  ConfigNode predator = root.Child("predator");
+  c.predator_model = ModelFor(predator, c.fidelity, "epuck");
+  c.predator_speed = predator.Number("max_speed", c.predator_speed, 1e-4, 100);
+  c.wheel_noise = predator.Number("wheel_noise", c.wheel_noise, 0, 1);
+  c.capture_radius = predator.Number("capture_radius", c.capture_radius, 0, 100);
+  c.start_square = predator.Number("start_square", c.start_square, 0, 1000);
+  c.prey_clearance = predator.Number("prey_clearance", c.prey_clearance, 0, 1000);
+  ConfigNode prey = root.Child("prey");
+  c.prey_model = ModelFor(prey, c.fidelity, "prey_robot");
+  c.prey_speed = prey.Number("max_speed", c.prey_speed, 1e-4, 100);
+  c.prey_robot_range = prey.Number("robot_sensor_range", c.prey_robot_range, 1e-3, 100);
+  c.prey_wall_range = prey.Number("wall_sensor_range", c.prey_wall_range, 1e-3, 100);
+  c.prey_spin_steps = static_cast<int>(prey.Integer("spin_steps", c.prey_spin_steps, 0, 1000));
+  ReadSensors(root.Child("sensors"), c);
+  ConfigNode comm = root.Child("communication");
+  c.comm_range = comm.Number("range", c.comm_range, 0, 1000);
+  c.assumed_distance = comm.Number("assumed_distance", c.assumed_distance, 0, 100);
+  ConfigNode fitness = root.Child("fitness");
+  c.bootstrap_weight = fitness.Number("bootstrap_weight", c.bootstrap_weight, 0, 1);
+  // physics: the MuJoCo step must divide the control step
+  ConfigNode physics = root.Child("physics");
+  const double kinematic_dt = physics.Number("kinematic_timestep", 0.1, 1e-4, 1);
+  const double wheeled_dt = physics.Number("wheeled_timestep", 0.01, 1e-4, 1);
+  c.timestep = c.fidelity == Fidelity::kKinematic ? kinematic_dt : wheeled_dt;
+  const double ratio = c.control_dt / c.timestep;
+  if (std::fabs(ratio - std::round(ratio)) > 1e-9 || ratio < 1)
+    throw InputError(physics.Where(std::string(FidelityName(c.fidelity)) + "_timestep") +
+                     ": must divide trial.control_dt a whole number of times");
+  ConfigNode compat = root.Child("jbot_compat");
+  c.ctrnn.output_accumulation = compat.Flag("output_accumulation", false);
+  c.exact_triangulation = compat.Flag("exact_triangulation", false);
+  return c;
+}
+
+}  // namespace swarmsense

@@ -1,0 +1,76 @@
+// Configuration of experiment B (thesis ch. 4.2): a swarm of predators catches fleeing preys,
+// with onboard, collective or ideal prey sensors. Defaults are the thesis' values; see
+// scenarios/predator_prey/README.md for every key and the choices SPEC leaves open.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "src/config/config_node.h"
+#include "src/control/ctrnn.h"
+#include "src/physics/diff_drive.h"
+
+namespace swarmsense {
+
+// Which prey sensors the predators have.
+enum class PreySensing {
+  kCollective,  // 2 onboard eyes + 4 collective sensors fed by situated communication
+  kOnboard,     // 2 onboard eyes only
+  kIdeal,       // 4 direct 3 m prey sensors all around, no eyes, no communication
+};
+
+// One (robots, preys) combination; sample k of a generation uses combination k % count.
+struct Combination {
+  int robots = 5;
+  int preys = 2;
+};
+
+struct PredatorPreyConfig {
+  PreySensing sensing = PreySensing::kCollective;
+  std::string setup_name = "collective";
+  Fidelity fidelity = Fidelity::kKinematic;
+  // controller
+  int hidden = 10;
+  CtrnnOptions ctrnn;
+  // trial
+  int steps = 5000;
+  double control_dt = 0.1;  // s
+  std::vector<Combination> combinations;  // robots-major order of the two lists
+  // arena
+  double arena_size = 10.0;  // m
+  double wall_thickness = 0.05;
+  double wall_height = 0.1;
+  // predators
+  std::string predator_model;
+  double predator_speed = 0.1;    // m/s
+  double wheel_noise = 0.05;
+  double capture_radius = 0.15;   // m, centre to centre
+  double start_square = 0.5;      // m, side of the start square at the centre
+  double prey_clearance = 1.0;    // m, preys start and reappear this far from any predator
+  // preys
+  std::string prey_model;
+  double prey_speed = 0.15;            // m/s
+  double prey_robot_range = 0.5;       // m, its 4 robot sensors (90 deg each)
+  double prey_wall_range = 0.2;        // m, its 2 wall sensors at +-15 deg
+  int prey_spin_steps = 3;             // keeps spinning this long after the way is clear
+  // predator sensors (angles in radians here, degrees in the file)
+  double eye_range = 0.8, eye_opening = 90 * M_PI / 180, eye_direction = 15 * M_PI / 180;
+  double collective_range = 3.0, collective_opening = 90 * M_PI / 180;
+  double robot_range = 3.0, robot_opening = 90 * M_PI / 180;
+  double wall_range = 0.5, wall_opening = 90 * M_PI / 180;
+  int wall_rays = 7;
+  double ideal_range = 3.0, ideal_opening = 90 * M_PI / 180;
+  // communication
+  double comm_range = 3.0;         // m
+  double assumed_distance = 0.55;  // m, a lone observer's estimate along its bearing
+  bool exact_triangulation = false;  // jbot_compat.exact_triangulation
+  // fitness (eq. 4.2-4.3)
+  double bootstrap_weight = 1e-5;
+  // physics
+  double timestep = 0.1;  // s
+};
+
+// Reads the scenario's keys from the config root (throws InputError on bad input).
+PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root);
+
+}  // namespace swarmsense

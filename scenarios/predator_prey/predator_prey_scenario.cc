@@ -1,0 +1,392 @@
+#include "scenarios/predator_prey/predator_prey_scenario.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "scenarios/predator_prey/predator_prey_episode.h"
+#include "src/sensors/cone_sensor.h"
+#include "src/sensors/triangulation.h"
+
+namespace swarmsense {
+
+namespace {
+
+PredatorPreyEpisode& Cast(Episode& e) { return static_cast<PredatorPreyEpisode&>(e); }
+const PredatorPreyEpisode& Cast(const Episode& e) { return static_cast<const PredatorPreyEpisode&>(e); }
+
+constexpr double kWallMargin = 0.1;  // m, closest a robot centre is placed to a wall's face
+
+// A cone of `mount` on a robot at `pose` (with its rotation), `range`, cos(opening / 2).
+ConeQuery Cone(const Pose2& pose, const Rotation2& rotation, const SensorMount& mount,
+               double range, double cos_half) {
+  return {MountOrigin(pose, rotation, mount), rotation * mount.axis, range, cos_half};
+}
+
+// Distance from `p` to the axis-aligned square of side `side` centred at the origin.
+double DistanceToSquare(const Vec2& p, double side) {
+  const double h = 0.5 * side;
+  return (p - p.cwiseMax(Vec2(-h, -h)).cwiseMin(Vec2(h, h))).norm();
+}
+
+}  // namespace
+
+PredatorPreyScenario::PredatorPreyScenario(const PredatorPreyConfig& config)
+    : config_(config), world_(BuildPredatorPreyWorld(config)) {
+  layout_.inputs = static_cast<int>(InputNames().size());
+  layout_.hidden = config.hidden;
+  layout_.outputs = 2;
+}
+
+std::vector<std::string> PredatorPreyScenario::InputNames() const {
+  std::vector<std::string> names;
+  const auto add = [&names](const std::string& kind, int count) {
+    for (int k = 0; k < count; ++k) names.push_back(kind + std::to_string(k));
+  };
+  if (config_.sensing == PreySensing::kIdeal) {
+    add("prey", 4);
+  } else {
+    names.insert(names.end(), {"eye_left", "eye_right"});
+    if (config_.sensing == PreySensing::kCollective) add("collective", 4);
+  }
+  add("robot", 4);
+  add("wall", 4);
+  return names;
+}
+
+std::vector<std::string> PredatorPreyScenario::GeneRoles() const {
+  return CtrnnGeneRoles(layout_, InputNames(), {"left", "right"}, {});
+}
+
+std::vector<std::string> PredatorPreyScenario::TermNames() const {
+  return {"preys", "bootstrap", "robots", "preys_present"};
+}
+
+std::string PredatorPreyScenario::ConditionName(int condition) const {
+  const Combination& c = config_.combinations.at(condition);
+  return std::to_string(c.robots) + " robots, " + std::to_string(c.preys) + " preys";
+}
+
+std::unique_ptr<Episode> PredatorPreyScenario::NewEpisode() const {
+  auto episode = std::make_unique<PredatorPreyEpisode>();
+  for (const PredatorPreyVariant& v : world_.variants) episode->variant_data.push_back(MakeData(v.model.get()));
+  return episode;
+}
+
+// A uniform position in the arena at least `clearance` from every predator.
+static Vec2 FreePreyPosition(const PredatorPreyConfig& c, Rng& rng, std::span<const Vec2> predators) {
+  const double half = 0.5 * c.arena_size - kWallMargin;
+  Vec2 p;
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    p = Vec2(rng.Uniform(-half, half), rng.Uniform(-half, half));
+    bool free = true;
+    for (const Vec2& q : predators) free = free && (p - q).norm() >= c.prey_clearance;
+    if (free) break;
+  }
+  return p;
+}
+
+void PredatorPreyScenario::Begin(Episode& episode, std::span<const double> genome,
+                                 const TrialId& trial) const {
+  PredatorPreyEpisode& ep = Cast(episode);
+  // the combination of this sample, its scene and fresh streams
+  ep.variant = trial.sample % Conditions();
+  const PredatorPreyVariant& v = world_.variants[ep.variant];
+  const mjModel* m = v.model.get();
+  ep.data = ep.variant_data[ep.variant].get();
+  mj_resetData(m, ep.data);
+  ep.step = 0;
+  ep.world_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialWorld, {}));
+  ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
+  const int robots = v.combination.robots, preys = v.combination.preys;
+  ep.networks.assign(robots, Ctrnn(layout_, config_.ctrnn, genome));
+  // predators in the start square, random headings; preys away from it
+  const double h = 0.5 * config_.start_square;
+  std::vector<Vec2> starts;
+  for (const DiffDrive& predator : v.predators) {
+    const Pose2 pose{ep.world_rng.Uniform(-h, h), ep.world_rng.Uniform(-h, h),
+                     ep.world_rng.Uniform(-M_PI, M_PI)};
+    predator.SetPose(m, ep.data, pose);
+    starts.push_back(pose.position());
+  }
+  ep.prey_states.assign(preys, PreyState());
+  for (int j = 0; j < preys; ++j) {
+    Vec2 p;
+    const double half = 0.5 * config_.arena_size - kWallMargin;
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      p = Vec2(ep.world_rng.Uniform(-half, half), ep.world_rng.Uniform(-half, half));
+      if (DistanceToSquare(p, config_.start_square) >= config_.prey_clearance) break;
+    }
+    v.preys[j].SetPose(m, ep.data, {p.x(), p.y(), ep.world_rng.Uniform(-M_PI, M_PI)});
+    ep.prey_states[j].spin_direction = ep.world_rng.Uniform() < 0.5 ? -1 : 1;
+  }
+  // per-robot buffers and accumulators
+  ep.channel.Reset(robots, config_.comm_range);
+  ep.robot_grid = NeighborGrid(config_.robot_range);
+  ep.inputs.assign(robots * layout_.inputs, 0.0);
+  ep.wheels.assign(2 * robots, 0.0);
+  ep.sightings.assign(robots, PreySighting());
+  ep.estimates.assign(robots, {});
+  ep.eye_max.assign(robots, 0.0);
+  ep.prey_wheels.assign(2 * preys, 0.0);
+  ep.captured = 0;
+  ep.bootstrap_sum = 0;
+  mj_forward(m, ep.data);
+}
+
+// Poses of every robot now, and the predators' neighbour grid.
+static void ReadPoses(const PredatorPreyVariant& v, PredatorPreyEpisode& ep) {
+  ep.predators.clear();
+  ep.predator_positions.clear();
+  for (const DiffDrive& robot : v.predators) {
+    ep.predators.push_back(robot.GetPose(ep.data));
+    ep.predator_positions.push_back(ep.predators.back().position());
+  }
+  ep.preys.clear();
+  ep.prey_positions.clear();
+  for (const DiffDrive& robot : v.preys) {
+    ep.preys.push_back(robot.GetPose(ep.data));
+    ep.prey_positions.push_back(ep.preys.back().position());
+  }
+  ep.robot_grid.Build(ep.predator_positions);
+}
+
+// The prey in either eye's view whose bearing is closest to the robot's heading.
+static PreySighting BestSighting(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
+                                 const PredatorPreyEpisode& ep, const Pose2& pose) {
+  PreySighting best;
+  double best_off = INFINITY;
+  const double half = 0.5 * c.eye_opening;
+  for (size_t j = 0; j < ep.prey_positions.size(); ++j) {
+    // in range, then inside one of the eyes' cones (eyes sit at the centre)
+    const Vec2 offset = ep.prey_positions[j] - pose.position();
+    if (offset.squaredNorm() >= c.eye_range * c.eye_range) continue;
+    const double bearing = WrapAngle(std::atan2(offset.y(), offset.x()) - pose.heading);
+    bool seen = false;
+    for (const SensorMount& eye : w.eyes) seen = seen || std::fabs(WrapAngle(bearing - eye.direction)) < half;
+    if (seen && std::fabs(bearing) < best_off) best_off = std::fabs(bearing), best = {static_cast<int>(j), bearing};
+  }
+  return best;
+}
+
+// Estimated prey positions (world) from this robot's own sighting and last step's messages.
+static void EstimatePreys(const PredatorPreyConfig& c, PredatorPreyEpisode& ep, int r) {
+  const Pose2& me = ep.predators[r];
+  const Rotation2 rotation(me.heading);
+  // bearing lines in the world frame, tagged by prey
+  thread_local std::vector<std::pair<int, Bearing>> lines;
+  lines.clear();
+  if (ep.sightings[r].prey >= 0)
+    lines.push_back({ep.sightings[r].prey, {me.position(), me.Direction(ep.sightings[r].bearing)}});
+  for (const Received<PreySighting>& m : ep.channel.Inbox(r)) {
+    const Vec2 origin = me.position() + rotation * m.sender_position;
+    const double angle = me.heading + m.sender_heading + m.payload.bearing;
+    lines.push_back({m.payload.prey, {origin, Vec2(std::cos(angle), std::sin(angle))}});
+  }
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  // one estimate per prey
+  ep.estimates[r].clear();
+  thread_local std::vector<Bearing> group;
+  for (size_t i = 0; i < lines.size();) {
+    group.clear();
+    const int prey = lines[i].first;
+    for (; i < lines.size() && lines[i].first == prey; ++i) group.push_back(lines[i].second);
+    const bool exact = c.exact_triangulation && group.size() >= 2;
+    ep.estimates[r].push_back(exact ? ep.prey_positions[prey] : EstimateFromBearings(group, c.assumed_distance));
+  }
+}
+
+// Every input of predator r (layout in the header), and its sighting for this step.
+static void SensePredator(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
+                          const PredatorPreyVariant& v, PredatorPreyEpisode& ep, int r, int inputs) {
+  const Pose2& pose = ep.predators[r];
+  const Rotation2 rotation(pose.heading);
+  double* in = ep.inputs.data() + r * inputs;
+  int k = 0;
+  // prey sensing of the setup
+  if (c.sensing == PreySensing::kIdeal) {
+    ep.eye_max[r] = 0;
+    for (const SensorMount& mount : w.ideal) {
+      in[k] = ProximityReading(ClosestInCone(Cone(pose, rotation, mount, c.ideal_range, w.cos_half_ideal), ep.prey_positions), c.ideal_range);
+      ep.eye_max[r] = std::max(ep.eye_max[r], in[k++]);
+    }
+  } else {
+    for (const SensorMount& eye : w.eyes)
+      in[k++] = BearingReading(BestAlignedInCone(Cone(pose, rotation, eye, c.eye_range, w.cos_half_eye), ep.prey_positions), c.eye_opening);
+    ep.eye_max[r] = std::max(in[0], in[1]);
+    ep.sightings[r] = BestSighting(c, w, ep, pose);
+  }
+  if (c.sensing == PreySensing::kCollective) {
+    EstimatePreys(c, ep, r);
+    for (const SensorMount& mount : w.collective)
+      in[k++] = ProximityReading(ClosestInCone(Cone(pose, rotation, mount, c.collective_range, w.cos_half_collective), ep.estimates[r]), c.collective_range);
+  }
+  // other predators nearby (neighbour grid, not all pairs), then walls
+  thread_local std::vector<int> near;
+  thread_local std::vector<Vec2> others;
+  ep.robot_grid.Neighbors(r, c.robot_range, &near);
+  others.clear();
+  for (int j : near) others.push_back(ep.predator_positions[j]);
+  for (const SensorMount& mount : w.robot)
+    in[k++] = ProximityReading(ClosestInCone(Cone(pose, rotation, mount, c.robot_range, w.cos_half_robot), others), c.robot_range);
+  for (size_t s = 0; s < w.wall.size(); ++s)
+    in[k++] = ReadRaySensor(v.model.get(), ep.data, MountOrigin(pose, rotation, w.wall[s]), rotation.c,
+                            rotation.s, w.sensor_height, w.wall_rays[s], v.obstacles);
+}
+
+// SPEC's flee rule: still when no predator is sensed; spin while blocked (and a few steps
+// more); else run straight ahead.
+static void PreyDecides(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
+                        const PredatorPreyVariant& v, PredatorPreyEpisode& ep, int j) {
+  const Pose2& pose = ep.preys[j];
+  const Rotation2 rotation(pose.heading);
+  bool any = false, ahead = false;
+  for (size_t s = 0; s < w.prey_robot.size(); ++s) {
+    const bool seen = ClosestInCone(Cone(pose, rotation, w.prey_robot[s], c.prey_robot_range, w.cos_half_prey_robot),
+                                    ep.predator_positions).target >= 0;
+    any = any || seen;
+    ahead = ahead || (seen && s == 0);
+  }
+  bool wall = false;
+  for (size_t s = 0; s < w.prey_wall.size(); ++s)
+    wall = wall || ReadRaySensor(v.model.get(), ep.data, MountOrigin(pose, rotation, w.prey_wall[s]), rotation.c,
+                                 rotation.s, w.sensor_height, w.prey_wall_rays[s], v.obstacles) > 0;
+  PreyState& state = ep.prey_states[j];
+  double left = 0, right = 0;
+  if (!any) {
+    state.spin_left = 0;
+  } else if (ahead || wall || state.spin_left > 0) {
+    state.spin_left = (ahead || wall) ? c.prey_spin_steps : state.spin_left - 1;
+    left = -state.spin_direction * c.prey_speed;
+    right = state.spin_direction * c.prey_speed;
+  } else {
+    left = right = c.prey_speed;
+  }
+  ep.prey_wheels[2 * j] = left;
+  ep.prey_wheels[2 * j + 1] = right;
+}
+
+// Wheel speed of an output in [0, 1], with multiplicative noise, clamped to the maximum.
+static double WheelSpeed(const PredatorPreyConfig& c, double output, Rng& noise) {
+  const double v = (output - 0.5) * 2 * c.predator_speed * (1 + noise.Normal() * c.wheel_noise);
+  return std::clamp(v, -c.predator_speed, c.predator_speed);
+}
+
+void PredatorPreyScenario::Step(Episode& episode) const {
+  PredatorPreyEpisode& ep = Cast(episode);
+  const PredatorPreyVariant& v = world_.variants[ep.variant];
+  const mjModel* m = v.model.get();
+  const int robots = v.combination.robots, preys = v.combination.preys;
+  // poses, then last step's messages arrive
+  ReadPoses(v, ep);
+  if (config_.sensing == PreySensing::kCollective) ep.channel.Deliver(ep.predators);
+  // every predator senses (and broadcasts what it saw), then thinks
+  for (int r = 0; r < robots; ++r) {
+    SensePredator(config_, world_, v, ep, r, layout_.inputs);
+    if (config_.sensing == PreySensing::kCollective && ep.sightings[r].prey >= 0)
+      ep.channel.Post(r, ep.predators[r], ep.sightings[r]);
+  }
+  for (int r = 0; r < robots; ++r) {
+    const auto out = ep.networks[r].Step(std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
+    ep.wheels[2 * r] = WheelSpeed(config_, out[0], ep.noise_rng);
+    ep.wheels[2 * r + 1] = WheelSpeed(config_, out[1], ep.noise_rng);
+  }
+  for (int j = 0; j < preys; ++j) PreyDecides(config_, world_, v, ep, j);
+  // physics
+  for (int i = 0; i < world_.substeps; ++i) {
+    for (int r = 0; r < robots; ++r) v.predators[r].Drive(ep.data, ep.wheels[2 * r], ep.wheels[2 * r + 1]);
+    for (int j = 0; j < preys; ++j) v.preys[j].Drive(ep.data, ep.prey_wheels[2 * j], ep.prey_wheels[2 * j + 1]);
+    mj_step(m, ep.data);
+  }
+  // captures at the new positions; a captured prey reappears away from every predator
+  std::vector<Vec2> predators_now;
+  for (const DiffDrive& robot : v.predators) predators_now.push_back(robot.GetPose(ep.data).position());
+  for (int j = 0; j < preys; ++j) {
+    const Vec2 prey = v.preys[j].GetPose(ep.data).position();
+    bool caught = false;
+    for (const Vec2& p : predators_now) caught = caught || (p - prey).norm() <= config_.capture_radius;
+    if (!caught) continue;
+    ++ep.captured;
+    const Vec2 p = FreePreyPosition(config_, ep.world_rng, predators_now);
+    v.preys[j].SetPose(m, ep.data, {p.x(), p.y(), ep.world_rng.Uniform(-M_PI, M_PI)});
+    ep.prey_states[j].spin_left = 0;
+  }
+  // bootstrap: the best eye reading of every robot this step
+  for (int r = 0; r < robots; ++r) ep.bootstrap_sum += ep.eye_max[r];
+  ++ep.step;
+}
+
+std::string PredatorPreyScenario::Problem(const Episode& episode) const {
+  const PredatorPreyEpisode& ep = Cast(episode);
+  return SimulationProblem(world_.variants[ep.variant].model.get(), ep.data);
+}
+
+TrialResult PredatorPreyScenario::Result(const Episode& episode) const {
+  const PredatorPreyEpisode& ep = Cast(episode);
+  const Combination& combination = world_.variants[ep.variant].combination;
+  const double bootstrap = ep.bootstrap_sum * config_.bootstrap_weight;
+  TrialResult r;
+  r.terms = {static_cast<double>(ep.captured), bootstrap, static_cast<double>(combination.robots),
+             static_cast<double>(combination.preys)};
+  r.fitness = (ep.captured + bootstrap) / combination.robots;
+  return r;
+}
+
+std::string PredatorPreyScenario::SceneXml(int condition) const {
+  return world_.variants.at(condition % Conditions()).xml;
+}
+
+const mjModel* PredatorPreyScenario::PhysicsModel(const Episode& episode) const {
+  return world_.variants[Cast(episode).variant].model.get();
+}
+
+const mjData* PredatorPreyScenario::PhysicsState(const Episode& episode) const {
+  return Cast(episode).data;
+}
+
+void PredatorPreyScenario::View(const Episode& episode, SceneView* view) const {
+  const PredatorPreyEpisode& ep = Cast(episode);
+  const PredatorPreyVariant& v = world_.variants[ep.variant];
+  *view = SceneView();
+  // target sensors of every predator (eyes or ideal sensors), links, estimates
+  for (const DiffDrive& robot : v.predators) {
+    const Pose2 pose = robot.GetPose(ep.data);
+    view->robots.push_back(pose.position());
+    for (const SensorMount& mount : config_.sensing == PreySensing::kIdeal ? world_.ideal : world_.eyes)
+      view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction,
+                               config_.sensing == PreySensing::kIdeal ? config_.ideal_range : config_.eye_range,
+                               config_.sensing == PreySensing::kIdeal ? config_.ideal_opening : config_.eye_opening, 0});
+  }
+  for (int r = 0; r < v.combination.robots && r < static_cast<int>(ep.estimates.size()); ++r) {
+    for (const Received<PreySighting>& m : ep.channel.Inbox(r))
+      view->links.push_back({ep.predator_positions.at(m.sender), ep.predator_positions.at(r)});
+    for (const Vec2& estimate : ep.estimates[r]) view->estimates.push_back(estimate);
+  }
+  const double half = 0.5 * config_.arena_size + config_.wall_thickness;
+  view->frame_half_extent = Vec2(half, half);
+  view->time = ep.step * config_.control_dt;
+  view->fitness = Result(episode).fitness;
+  char caption[128];
+  std::snprintf(caption, sizeof(caption), "%s  %d robots  %d preys  captured %d", config_.setup_name.c_str(),
+                v.combination.robots, v.combination.preys, ep.captured);
+  view->caption = caption;
+}
+
+std::vector<std::string> PredatorPreyScenario::TraceColumns() const {
+  std::vector<std::string> columns = {"step", "time", "captured", "fitness"};
+  // robot 0's pose, wheels and inputs
+  for (const char* name : {"x0", "y0", "heading0", "wheel_left0", "wheel_right0"}) columns.push_back(name);
+  for (const std::string& name : InputNames()) columns.push_back(name + "_0");
+  return columns;
+}
+
+void PredatorPreyScenario::TraceRow(const Episode& episode, std::vector<double>* row) const {
+  const PredatorPreyEpisode& ep = Cast(episode);
+  const Pose2 pose = world_.variants[ep.variant].predators[0].GetPose(ep.data);
+  *row = {static_cast<double>(ep.step), ep.step * config_.control_dt, static_cast<double>(ep.captured),
+          Result(episode).fitness, pose.x, pose.y, pose.heading, ep.wheels[0], ep.wheels[1]};
+  row->insert(row->end(), ep.inputs.begin(), ep.inputs.begin() + layout_.inputs);
+}
+
+}  // namespace swarmsense

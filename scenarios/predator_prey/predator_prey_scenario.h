@@ -1,0 +1,81 @@
+// Experiment B (thesis ch. 4.2): a homogeneous swarm of predators catches fleeing preys for
+// `trial.steps` control steps, in one (robots, preys) combination per sample.
+//
+// Predator inputs, each in [0, 1], in this order (by setup):
+//   collective: [0] eye left (+15 deg), [1] eye right (-15 deg): (45 deg - |off axis|) / 45 deg
+//               of the best-aligned prey within 0.8 m; [2..5] collective prey sensors at
+//               0/90/180/270 deg: (3 - d) / 3 of the closest *estimated* prey; [6..9] robot
+//               sensors (3 m); [10..13] wall sensors (0.5 m, 7 rays)            -> 14 inputs
+//   onboard:    eyes [0, 1], robot sensors [2..5], wall sensors [6..9]         -> 10 inputs
+//   ideal:      prey sensors [0..3] (3 m, see preys directly), robot [4..7], wall [8..11] -> 12
+// Outputs: [0] left wheel, [1] right wheel: v = (o - 0.5) * 2 * 0.1 m/s, 5 % noise, clamped.
+//
+// Collective sensing: each predator that sees preys in its eyes broadcasts one sighting (the
+// prey closest to its heading, with its bearing) to the predators within 3 m; a receiver
+// groups what it received last step and what it sees now by prey, and estimates each prey:
+// one observer -> 0.55 m along the bearing; two or more -> least-squares intersection of the
+// bearing lines (jbot_compat.exact_triangulation: the true position). Its collective sensors
+// then read the estimates exactly as an onboard cone sensor would.
+//
+// A step: poses -> deliver last step's messages -> every predator senses and posts -> networks
+// -> preys decide -> physics -> captures (a predator's centre within 0.15 m of a prey's) and
+// replacements -> bootstrap. Fitness (eq. 4.2-4.3): (captured + 1e-5 * sum_t sum_r
+// max(PL, PR)) / robots.
+#pragma once
+
+#include <memory>
+
+#include "scenarios/predator_prey/predator_prey_config.h"
+#include "scenarios/predator_prey/predator_prey_world.h"
+#include "src/eval/scenario.h"
+
+namespace swarmsense {
+
+// Terms of TrialResult, in order.
+enum PredatorPreyTerm {
+  kPpTermCaptured,   // preys consumed (NP)
+  kPpTermBootstrap,  // 1e-5 * sum of max(PL, PR), before dividing by the robots
+  kPpTermRobots,     // NR
+  kPpTermPreys,      // preys in the arena
+  kPredatorPreyTermCount
+};
+
+class PredatorPreyScenario : public Scenario {
+ public:
+  explicit PredatorPreyScenario(const PredatorPreyConfig& config);
+
+  std::string Name() const override { return "predator_prey"; }
+  std::string Setup() const override { return config_.setup_name; }
+  int GenomeLength() const override { return layout_.GenomeLength(); }
+  std::vector<std::string> GeneRoles() const override;
+  int TrialSteps() const override { return config_.steps; }
+  std::vector<std::string> TermNames() const override;
+  double WorstFitness() const override { return -1.0; }
+  int Conditions() const override { return static_cast<int>(config_.combinations.size()); }
+  std::string ConditionName(int condition) const override;
+
+  std::unique_ptr<Episode> NewEpisode() const override;
+  void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;
+  void Step(Episode& episode) const override;
+  std::string Problem(const Episode& episode) const override;
+  TrialResult Result(const Episode& episode) const override;
+
+  std::string SceneXml(int condition) const override;
+  const mjModel* PhysicsModel(const Episode& episode) const override;
+  const mjData* PhysicsState(const Episode& episode) const override;
+  void View(const Episode& episode, SceneView* view) const override;
+  std::vector<std::string> TraceColumns() const override;
+  void TraceRow(const Episode& episode, std::vector<double>* row) const override;
+
+  const PredatorPreyConfig& config() const { return config_; }
+  const PredatorPreyWorld& world() const { return world_; }
+  // Names of the network inputs, in order.
+  std::vector<std::string> InputNames() const;
+
+ private:
+  PredatorPreyConfig config_;
+  PredatorPreyWorld world_;
+  CtrnnLayout layout_;
+};
+
+}  // namespace swarmsense

@@ -1,0 +1,55 @@
+// The compiled worlds of experiment B: one MuJoCo scene per (robots, preys) combination, each
+// compiled once, with every id the task needs looked up once.
+//
+// A scene: the walled arena (models/arena.xml classes), `robots` predators
+// (models/epuck_<fidelity>.xml, prefixes "r0_", "r1_", ...) and `preys` prey robots
+// (models/prey_robot_<fidelity>.xml, prefixes "q0_", ...). Every predator's base carries one
+// site per sensor, named "<prefix><kind>_<k>" with kind eye, collective, robot, wall or ideal
+// (only those its setup uses); every prey's base carries "q<j>_wall_<k>" for its two wall
+// sensors. All predators share the same mounts, read once from r0.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scenarios/predator_prey/predator_prey_config.h"
+#include "src/physics/diff_drive.h"
+#include "src/physics/mujoco_runtime.h"
+#include "src/sensors/sensor_mount.h"
+#include "src/sensors/wall_sensor.h"
+
+namespace swarmsense {
+
+// One compiled scene.
+struct PredatorPreyVariant {
+  Combination combination;
+  std::string xml;
+  ModelPtr model;
+  std::vector<DiffDrive> predators;
+  std::vector<DiffDrive> preys;
+  RayObstacles obstacles;  // walls, for every ray sensor
+};
+
+struct PredatorPreyWorld {
+  std::vector<PredatorPreyVariant> variants;  // one per configured combination, same order
+  // predator sensor mounts (robot frame), the same on every predator
+  std::vector<SensorMount> eyes, collective, robot, wall, ideal;
+  std::vector<RaySensor> wall_rays;       // rays of each predator wall sensor
+  std::vector<SensorMount> prey_wall;     // the prey's 2 wall sensors
+  std::vector<RaySensor> prey_wall_rays;
+  std::vector<SensorMount> prey_robot;    // the prey's 4 robot sensors (centre, 90 deg apart)
+  // cosines of half the openings, computed once
+  double cos_half_eye = 0, cos_half_collective = 0, cos_half_robot = 0, cos_half_ideal = 0,
+         cos_half_prey_robot = 0;
+  mjtByte wall_groups[mjNGROUP] = {0, 1, 0, 0, 0, 0};
+  double sensor_height = 0;  // m, z of every ray
+  int substeps = 1;
+};
+
+// Assembles and compiles every variant; throws InputError on a bad model file.
+PredatorPreyWorld BuildPredatorPreyWorld(const PredatorPreyConfig& config);
+
+// The MJCF of one combination.
+std::string PredatorPreySceneXml(const PredatorPreyConfig& config, const Combination& combination);
+
+}  // namespace swarmsense

@@ -1,0 +1,274 @@
+// Experiment B: sample combinations, start positions, collective sensing, the prey's flee rule,
+// captures, and determinism across threads. Predators run a genome of zeros: every output is
+// Z(0) = 0.5, so both wheels get (0.5 - 0.5) * 2 * 0.1 = 0 m/s and the predators stand still
+// wherever a test puts them.
+#include "scenarios/predator_prey/predator_prey_scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scenarios/predator_prey/predator_prey_episode.h"
+#include "scenarios/registry.h"
+#include "src/eval/evaluator.h"
+#include "src/eval/trial.h"
+#include "src/run/experiment_config.h"
+#include "src/sensors/cone_sensor.h"
+#include "tests/test_util.h"
+
+namespace swarmsense {
+namespace {
+
+Experiment Load(const std::string& setup, ConfigOverrides extra = {}) {
+  extra.push_back({"trial.steps", "50"});
+  return LoadExperiment(testing::SourcePath("configs/predator_prey/" + setup + ".yaml"), extra,
+                        ScenarioNames(), MakeScenario);
+}
+
+const PredatorPreyScenario& Pp(const Experiment& e) {
+  return dynamic_cast<const PredatorPreyScenario&>(*e.scenario);
+}
+
+// Places every predator and prey by hand (far corners for the ones a test does not use).
+class Placement {
+ public:
+  Placement(const Experiment& e, PredatorPreyEpisode& ep) : s_(Pp(e)), ep_(ep) {}
+  void Predator(int i, double x, double y, double heading) {
+    Variant().predators[i].SetPose(Variant().model.get(), ep_.data, {x, y, heading});
+  }
+  void Prey(int j, double x, double y, double heading) {
+    Variant().preys[j].SetPose(Variant().model.get(), ep_.data, {x, y, heading});
+  }
+  // Everybody not placed yet goes to a spot of their own along the south wall, 1 m apart.
+  void ParkOthers(int first_predator, int first_prey) {
+    int spot = 0;
+    for (int i = first_predator; i < Variant().combination.robots; ++i) Predator(i, -4.5 + spot++, -4.6, 0);
+    for (int j = first_prey; j < Variant().combination.preys; ++j) Prey(j, -4.5 + 0.5 + spot++, 4.6, 0);
+    mj_forward(Variant().model.get(), ep_.data);
+  }
+  const PredatorPreyVariant& Variant() const { return s_.world().variants[ep_.variant]; }
+
+ private:
+  const PredatorPreyScenario& s_;
+  PredatorPreyEpisode& ep_;
+};
+
+TEST(PredatorPrey, GenomeLengthsOfTheThreeSetups) {
+  // inputs: 14 / 10 / 12, 10 hidden, 2 outputs: in*10 + 100 + 10 + 10 + 20 + 2
+  EXPECT_EQ(Load("collective").scenario->GenomeLength(), 14 * 10 + 142);
+  EXPECT_EQ(Load("onboard").scenario->GenomeLength(), 10 * 10 + 142);
+  EXPECT_EQ(Load("ideal").scenario->GenomeLength(), 12 * 10 + 142);
+}
+
+TEST(PredatorPrey, SampleKRunsCombinationKModNine) {
+  const Experiment e = Load("collective");
+  ASSERT_EQ(e.scenario->Conditions(), 9);
+  const int robots[] = {5, 5, 5, 10, 10, 10, 20, 20, 20}, preys[] = {2, 5, 10, 2, 5, 10, 2, 5, 10};
+  auto episode = e.scenario->NewEpisode();
+  const Genome genome(e.scenario->GenomeLength(), 0.0);
+  for (int k = 0; k < 18; ++k) {
+    e.scenario->Begin(*episode, genome, TrialId(100 + k, k));
+    auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+    const PredatorPreyVariant& v = Pp(e).world().variants[ep.variant];
+    EXPECT_EQ(v.combination.robots, robots[k % 9]) << "sample " << k;
+    EXPECT_EQ(v.combination.preys, preys[k % 9]) << "sample " << k;
+    // the compiled scene holds exactly those robots: world + one body per robot (kinematic)
+    EXPECT_EQ(e.scenario->PhysicsModel(ep)->nbody, 1 + robots[k % 9] + preys[k % 9]);
+    EXPECT_EQ(e.scenario->ConditionName(k % 9),
+              std::to_string(robots[k % 9]) + " robots, " + std::to_string(preys[k % 9]) + " preys");
+    // predators inside the 0.5 x 0.5 m start square, preys at least 1 m away from it
+    for (const DiffDrive& p : v.predators) {
+      const Pose2 pose = p.GetPose(ep.data);
+      EXPECT_LE(std::fabs(pose.x), 0.25);
+      EXPECT_LE(std::fabs(pose.y), 0.25);
+    }
+    for (const DiffDrive& q : v.preys) {
+      const Pose2 pose = q.GetPose(ep.data);
+      EXPECT_GE(std::max(std::fabs(pose.x), std::fabs(pose.y)), 0.25 + 1.0 - 1e-12);
+      EXPECT_LE(std::max(std::fabs(pose.x), std::fabs(pose.y)), 4.9);
+    }
+  }
+}
+
+// Predators 0 and 1 see prey 0 at the origin along perpendicular bearings; predator 2, 1.8 m
+// away, sees nothing itself and hears both.
+void TwoObserversAndAListener(const Experiment& e, PredatorPreyEpisode& ep) {
+  Placement place(e, ep);
+  place.Prey(0, 0, 0, 0);
+  place.Predator(0, -0.6, 0, 0);          // prey dead ahead, 0.6 m
+  place.Predator(1, 0, -0.6, M_PI / 2);   // prey dead ahead, 0.6 m
+  place.Predator(2, -1.5, 1.0, 0);        // 1.80 m from the prey: beyond its 0.8 m eyes
+  place.ParkOthers(3, 1);
+}
+
+TEST(PredatorPrey, CollectiveReadingEqualsAnOnboardConeReadingOfTheTriangulatedPrey) {
+  const Experiment e = Load("collective");
+  auto episode = e.scenario->NewEpisode();
+  auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+  const Genome genome(e.scenario->GenomeLength(), 0.0);
+  e.scenario->Begin(ep, genome, TrialId(5, 0));  // 5 robots, 2 preys
+  TwoObserversAndAListener(e, ep);
+  // step 1: the observers see and broadcast; step 2: the listener receives
+  e.scenario->Step(ep);
+  e.scenario->Step(ep);
+  ASSERT_EQ(ep.estimates[2].size(), 1u);
+  EXPECT_NEAR(ep.estimates[2][0].x(), 0.0, 1e-9);
+  EXPECT_NEAR(ep.estimates[2][0].y(), 0.0, 1e-9);
+  // the listener's front collective sensor (input 2) reads (3 - d) / 3, d = |(1.5, -1)|
+  const double d = std::sqrt(1.5 * 1.5 + 1.0);
+  const double* in = ep.inputs.data() + 2 * 14;  // robot 2 of 14 inputs each
+  EXPECT_NEAR(in[2], (3 - d) / 3, 1e-9);
+  // exactly what an onboard cone sensor at its centre would read of a prey there
+  const ConeQuery front{Vec2(-1.5, 1.0), Vec2(1, 0), 3.0, std::cos(M_PI / 4)};
+  const Vec2 prey[] = {Vec2(0, 0)};
+  EXPECT_DOUBLE_EQ(in[2], ProximityReading(ClosestInCone(front, prey), 3.0));
+  EXPECT_EQ(in[0], 0.0);  // its own eyes see nothing
+  for (int k = 3; k < 6; ++k) EXPECT_EQ(in[k], 0.0) << "collective sensor " << k - 2;
+}
+
+TEST(PredatorPrey, ALoneObserverPlacesThePrey55CentimetresAlongItsBearing) {
+  const Experiment e = Load("collective");
+  auto episode = e.scenario->NewEpisode();
+  auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+  const Genome genome(e.scenario->GenomeLength(), 0.0);
+  e.scenario->Begin(ep, genome, TrialId(5, 0));
+  Placement place(e, ep);
+  place.Prey(0, 0, 0, 0);
+  place.Predator(0, -0.6, 0, 0);
+  place.Predator(1, -1.5, 1.0, 0);
+  place.ParkOthers(2, 1);
+  e.scenario->Step(ep);
+  e.scenario->Step(ep);
+  // the listener's estimate: 0.55 m from (-0.6, 0) towards the prey
+  ASSERT_EQ(ep.estimates[1].size(), 1u);
+  EXPECT_NEAR(ep.estimates[1][0].x(), -0.05, 1e-9);
+  EXPECT_NEAR(ep.estimates[1][0].y(), 0.0, 1e-9);
+}
+
+TEST(PredatorPrey, OnboardSetupSharesNothing) {
+  const Experiment e = Load("onboard");
+  auto episode = e.scenario->NewEpisode();
+  auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+  e.scenario->Begin(ep, Genome(e.scenario->GenomeLength(), 0.0), TrialId(5, 0));
+  TwoObserversAndAListener(e, ep);
+  e.scenario->Step(ep);
+  e.scenario->Step(ep);
+  EXPECT_TRUE(ep.estimates[2].empty());
+  EXPECT_TRUE(ep.channel.Inbox(2).empty());
+  // yet the observers' eyes see the prey dead ahead: (45 - 15) / 45 for the eyes at +-15 deg
+  EXPECT_NEAR(ep.inputs[0], 30.0 / 45.0, 1e-9);
+  EXPECT_NEAR(ep.inputs[1], 30.0 / 45.0, 1e-9);
+}
+
+// The decision of prey 0 after one step with predators placed around it.
+struct PreyCase {
+  double prey_x, prey_y, prey_heading;
+  double predator_x, predator_y;
+};
+std::pair<double, double> PreyWheels(const PreyCase& c, int* spin_direction = nullptr) {
+  const Experiment e = Load("collective");
+  auto episode = e.scenario->NewEpisode();
+  auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+  e.scenario->Begin(ep, Genome(e.scenario->GenomeLength(), 0.0), TrialId(9, 0));
+  Placement place(e, ep);
+  place.Prey(0, c.prey_x, c.prey_y, c.prey_heading);
+  place.Predator(0, c.predator_x, c.predator_y, 0);
+  place.ParkOthers(1, 1);
+  e.scenario->Step(ep);
+  if (spin_direction) *spin_direction = ep.prey_states[0].spin_direction;
+  return {ep.prey_wheels[0], ep.prey_wheels[1]};
+}
+
+TEST(PredatorPrey, PreyStandsStillWhenNoPredatorIsNear) {
+  const auto [left, right] = PreyWheels({0, 0, 0, -0.6, 0});  // 0.6 m > its 0.5 m sensors
+  EXPECT_EQ(left, 0.0);
+  EXPECT_EQ(right, 0.0);
+}
+
+TEST(PredatorPrey, PreyRunsStraightFromAPredatorBehindIt) {
+  const auto [left, right] = PreyWheels({0, 0, 0, -0.3, 0});  // behind, 0.3 m
+  EXPECT_EQ(left, 0.15);
+  EXPECT_EQ(right, 0.15);
+}
+
+TEST(PredatorPrey, PreySpinsWhenAPredatorIsAhead) {
+  int direction = 0;
+  const auto [left, right] = PreyWheels({0, 0, 0, 0.3, 0}, &direction);  // ahead, 0.3 m
+  ASSERT_TRUE(direction == 1 || direction == -1);
+  EXPECT_EQ(left, -direction * 0.15);
+  EXPECT_EQ(right, direction * 0.15);
+}
+
+TEST(PredatorPrey, PreySpinsWhenAWallIsAheadAndAPredatorBehind) {
+  // facing the east wall (inner face at x = 5) from 0.1 m, a predator 0.3 m behind
+  int direction = 0;
+  const auto [left, right] = PreyWheels({4.9, 0, 0, 4.6, 0}, &direction);
+  EXPECT_EQ(left, -direction * 0.15);
+  EXPECT_EQ(right, direction * 0.15);
+}
+
+TEST(PredatorPrey, PreyKeepsSpinningThreeStepsAfterTheWayIsClear) {
+  // a predator ahead makes it spin; the spin is kept for spin_steps = 3 more steps once the
+  // predator leaves the front sensor (here: moved behind the prey by hand), then it runs
+  const Experiment e = Load("collective");
+  auto episode = e.scenario->NewEpisode();
+  auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+  e.scenario->Begin(ep, Genome(e.scenario->GenomeLength(), 0.0), TrialId(9, 0));
+  Placement place(e, ep);
+  place.Prey(0, 0, 0, 0);
+  place.Predator(0, 0.3, 0, 0);
+  place.ParkOthers(1, 1);
+  e.scenario->Step(ep);
+  ASSERT_NE(ep.prey_wheels[0], ep.prey_wheels[1]);
+  std::vector<bool> spinning;
+  for (int s = 0; s < 5; ++s) {
+    // keep the predator 0.3 m straight behind the prey, wherever it turned
+    const Pose2 prey = place.Variant().preys[0].GetPose(ep.data);
+    place.Predator(0, prey.x - 0.3 * std::cos(prey.heading), prey.y - 0.3 * std::sin(prey.heading), 0);
+    mj_forward(place.Variant().model.get(), ep.data);
+    e.scenario->Step(ep);
+    spinning.push_back(ep.prey_wheels[0] != ep.prey_wheels[1]);
+  }
+  EXPECT_EQ(spinning, (std::vector<bool>{true, true, true, false, false}));
+}
+
+TEST(PredatorPrey, CaptureCountsAndTheCapturedPreyReappearsAwayFromPredators) {
+  const Experiment e = Load("collective");
+  auto episode = e.scenario->NewEpisode();
+  auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+  e.scenario->Begin(ep, Genome(e.scenario->GenomeLength(), 0.0), TrialId(3, 0));
+  Placement place(e, ep);
+  place.Prey(0, 0.12, 0, 0);   // 0.12 m from predator 0: within the 0.15 m capture radius
+  place.Predator(0, 0, 0, 0);
+  place.ParkOthers(1, 1);
+  e.scenario->Step(ep);
+  EXPECT_EQ(ep.captured, 1);
+  const Vec2 prey = place.Variant().preys[0].GetPose(ep.data).position();
+  for (const DiffDrive& p : place.Variant().predators)
+    EXPECT_GE((p.GetPose(ep.data).position() - prey).norm(), 1.0 - 0.02);
+  // fitness (eq. 4.2): (captured + 1e-5 * sum of max eye readings) / robots
+  const TrialResult r = e.scenario->Result(ep);
+  EXPECT_NEAR(r.fitness, (1 + r.terms[kPpTermBootstrap]) / 5, 1e-15);
+  EXPECT_EQ(r.terms[kPpTermRobots], 5);
+  EXPECT_EQ(r.terms[kPpTermPreys], 2);
+}
+
+TEST(PredatorPrey, SameResultsWithOneAndTwoThreads) {
+  const Experiment e = Load("collective", {{"trial.steps", "60"}});
+  std::vector<Genome> genomes = InitialPopulation(e.evolution, e.scenario->GenomeLength(), 4);
+  genomes.resize(3);
+  std::vector<uint64_t> seeds;
+  for (int k = 0; k < 9; ++k) seeds.push_back(1000 + k);
+  ThreadPool one(1), two(2);
+  const std::vector<TrialResult> a = Evaluator(*e.scenario, one).Run(genomes, seeds);
+  const std::vector<TrialResult> b = Evaluator(*e.scenario, two).Run(genomes, seeds);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].fitness, b[i].fitness) << "trial " << i;
+    EXPECT_EQ(a[i].terms, b[i].terms) << "trial " << i;
+    EXPECT_EQ(a[i].sample, static_cast<int>(i % 9));
+  }
+}
+
+}  // namespace
+}  // namespace swarmsense
