@@ -75,9 +75,11 @@ add_executable(swarmsense
   src/cli/main.cc
   src/cli/cli_args.cc
   src/cli/commands.cc
+  src/cli/run_selection.cc
   src/cli/bench_command.cc
+  src/cli/render_commands.cc
 )
-target_link_libraries(swarmsense PRIVATE swarmsense_scenarios)
+target_link_libraries(swarmsense PRIVATE swarmsense_scenarios swarmsense_renderers)
 
 if(SWARMSENSE_BUILD_TESTS)
   enable_testing()
@@ -85,3 +87,4 @@ if(SWARMSENSE_BUILD_TESTS)
 endif()
 
 # Renderers (OSMesa, FFmpeg), after the tests so that they can link the test binary.
+add_subdirectory(renderers)

@@ -1,5 +1,7 @@
 #include "src/cli/commands.h"
 
+#include "src/cli/run_selection.h"
+
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -21,31 +23,6 @@ const std::vector<std::pair<std::string, std::string>> kScaleFlags = {
     {"samples", "evolution.samples"},         {"steps", "trial.steps"},
     {"threads", "threads"},                   {"seed", "seed"},
     {"hidden", "controller.hidden"},          {"fidelity", "fidelity"}};
-
-Experiment Load(const std::string& path, const ConfigOverrides& overrides) {
-  return LoadExperiment(path, overrides, ScenarioNames(), MakeScenario);
-}
-
-// The genome to evaluate: --genome FILE, else the run's best.txt.
-GenomeFile ChosenGenome(const CliArgs& args, const RunPaths& paths, const Experiment& e) {
-  const std::string path = args.Get("genome", paths.best_genome());
-  GenomeFile file = LoadGenomeFile(path, e.evolution.gene_limit);
-  if (static_cast<int>(file.genes.size()) != e.scenario->GenomeLength())
-    throw InputError(path + ": genome has " + std::to_string(file.genes.size()) +
-                     " genes, but " + e.scenario_name + "/" + e.scenario->Setup() + " needs " +
-                     std::to_string(e.scenario->GenomeLength()));
-  return file;
-}
-
-// A run folder's own config (or --config FILE, e.g. the scaled scene for the run's genome),
-// with optional --threads / --fidelity on top.
-Experiment LoadRun(const CliArgs& args, const RunPaths& paths) {
-  RequireRunDir(paths);
-  ConfigOverrides overrides;
-  for (const char* flag : {"threads", "fidelity"})
-    if (args.Has(flag)) overrides.push_back({flag, args.Get(flag, "")});
-  return Load(args.Get("config", paths.config()), overrides);
-}
 
 std::string DefaultOutDir(const std::string& config, const Experiment& e) {
   return "runs/" + std::filesystem::path(config).stem().string() + "-seed" + std::to_string(e.seed);
@@ -73,7 +50,7 @@ int CommandEvolve(const CliArgs& args) {
   ConfigOverrides overrides;
   for (const auto& [flag, key] : kScaleFlags)
     if (args.Has(flag)) overrides.push_back({key, args.Get(flag, "")});
-  const Experiment e = Load(args.positional[0], overrides);
+  const Experiment e = LoadConfig(args.positional[0], overrides);
   const RunPaths paths(args.Get("out", DefaultOutDir(args.positional[0], e)));
   std::cout << "evolving " << e.scenario_name << "/" << e.scenario->Setup() << " ("
             << e.scenario->GenomeLength() << " genes) into " << paths.dir << "\n";
@@ -115,9 +92,8 @@ int CommandReplay(const CliArgs& args) {
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);
   const GenomeFile genome = ChosenGenome(args, paths, e);
-  // the seed of post-evaluation sample K, unless one is given
-  const int sample = static_cast<int>(args.Integer("sample", 0, 0, 100000000));
-  const uint64_t seed = args.Unsigned("seed", PostEvaluationSeed(e.seed, sample));
+  // post-evaluation sample K (its seed and condition), unless a seed is given
+  const TrialId trial = ChosenTrial(args, e);
   // one trial, a trace row per control step
   std::ostringstream trace;
   const std::vector<std::string> columns = e.scenario->TraceColumns();
@@ -125,7 +101,6 @@ int CommandReplay(const CliArgs& args) {
   trace << "\n";
   std::vector<double> row;
   auto episode = e.scenario->NewEpisode();
-  const TrialId trial(seed, sample);
   const TrialResult result = RunTrial(*e.scenario, *episode, genome.genes, trial, [&](const Episode& ep) {
     e.scenario->TraceRow(ep, &row);
     for (size_t i = 0; i < row.size(); ++i) trace << (i ? "," : "") << ExactDouble(row[i]);
@@ -133,11 +108,7 @@ int CommandReplay(const CliArgs& args) {
   });
   if (args.Has("trace")) WriteFileAtomically(args.Get("trace", ""), trace.str());
   // the result, as evaluate would report it
-  std::cout << "seed " << seed << "  fitness " << ExactDouble(result.fitness);
-  const std::vector<std::string> names = e.scenario->TermNames();
-  for (size_t i = 0; i < names.size(); ++i)
-    std::cout << "  " << names[i] << " " << ExactDouble(result.terms[i]);
-  std::cout << (result.failed ? "  FAILED: " + result.failure : "") << "\n";
+  PrintTrialResult(*e.scenario, result);
   if (args.Has("trace")) std::cout << "wrote " << args.Get("trace", "") << "\n";
   return 0;
 }
@@ -146,7 +117,7 @@ int CommandScene(const CliArgs& args) {
   args.Check({"fidelity", "out"}, 1, 1);
   ConfigOverrides overrides;
   if (args.Has("fidelity")) overrides.push_back({"fidelity", args.Get("fidelity", "")});
-  const Experiment e = Load(args.positional[0], overrides);
+  const Experiment e = LoadConfig(args.positional[0], overrides);
   const std::string xml = e.scenario->SceneXml();
   if (args.Has("out")) {
     WriteFileAtomically(args.Get("out", ""), xml);
@@ -178,13 +149,13 @@ int CommandHelp() {
   swarmsense bench [CONFIG] [--seconds S] [--threads N] [--fidelity F] [--sample K]
       control steps per second in each fidelity, beside raw mj_step (sample K's condition;
       default the last, e.g. 20 robots, 10 preys)
-  swarmsense render RUN_DIR [--sample K | --seed S] [--genome FILE] [--seconds T] [--fidelity F]
-                            [--size 1280x720] [--fps 30] [--speed X] [--codec libx264]
-                            [LOOK FLAGS] -o FILE.mp4
+  swarmsense render RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]
+                            [--seconds T] [--fidelity F] [--size 1280x720] [--fps 30]
+                            [--speed X] [--codec libx264] [LOOK FLAGS] -o FILE.mp4
       replay trial K exactly (as replay does) into an H.264 MP4 (off-screen, no display);
       --speed X = simulated seconds per video second, --seconds T = only the first T s
-  swarmsense snapshot RUN_DIR [--sample K | --seed S] [--genome FILE] --at 40,55,85,100
-                              [--size WxH] [LOOK FLAGS] -o DIR
+  swarmsense snapshot RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]
+                              --at 40,55,85,100 [--size WxH] [LOOK FLAGS] -o DIR
       PNG stills of trial K at the given control steps (DIR/step_000040.png, ...)
       LOOK FLAGS: --quality fast|nice, --sectors on|off, --wall-sectors on|off, --trails on|off,
       --trail-seconds S, --links on|off, --estimates on|off, --text on|off, --style FILE.yaml

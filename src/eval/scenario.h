@@ -27,7 +27,7 @@ namespace swarmsense {
 // Which trial to run: its seed and the index of the sample it was drawn for. A scenario with
 // several conditions (e.g. (robots, preys) combinations) runs condition sample % Conditions().
 struct TrialId {
-  TrialId(uint64_t trial_seed, int sample_index = 0) : seed(trial_seed), sample(sample_index) {}
+  explicit TrialId(uint64_t trial_seed, int sample_index = 0) : seed(trial_seed), sample(sample_index) {}
   uint64_t seed;
   int sample;
 };

@@ -46,7 +46,7 @@ TEST(FailedTrial, GetsWorstFitnessAndReason) {
   const Experiment e = UnstableExperiment(dir);
   auto episode = e.scenario->NewEpisode();
   const Genome genome = InitialPopulation(e.evolution, e.scenario->GenomeLength(), 1)[0];
-  const TrialResult r = RunTrial(*e.scenario, *episode, genome, 77);
+  const TrialResult r = RunTrial(*e.scenario, *episode, genome, TrialId(77));
   EXPECT_TRUE(r.failed);
   EXPECT_EQ(r.fitness, e.scenario->WorstFitness());
   EXPECT_THAT(r.failure, HasSubstr("MuJoCo warning"));

@@ -59,7 +59,7 @@ struct Trial {
   Trial(const ForagingScenario& s, const std::vector<double>& genome, uint64_t seed = 1,
         Pose2 pose = {0, 0, 0})
       : scenario(s), owned(s.NewEpisode()), ep(static_cast<ForagingEpisode&>(*owned)) {
-    s.Begin(ep, genome, seed);
+    s.Begin(ep, genome, TrialId(seed));
     s.world().robot.SetPose(s.world().model.get(), ep.data.get(), pose);
     mj_forward(s.world().model.get(), ep.data.get());
     std::fill(ep.preys.begin(), ep.preys.end(), kParked);
@@ -401,10 +401,10 @@ TEST(ForagingScenario, SameSeedSameTrialOtherSeedOtherTrial) {
   std::vector<double> genome(s.GenomeLength());
   for (double& g : genome) g = std::clamp(2 * rng.Normal(), -10.0, 10.0);
   auto first = s.NewEpisode(), second = s.NewEpisode();
-  const TrialResult a = RunTrial(s, *first, genome, 7);
-  const TrialResult b = RunTrial(s, *second, genome, 7);
-  const TrialResult again = RunTrial(s, *first, genome, 7);  // a reused episode
-  const TrialResult other = RunTrial(s, *first, genome, 8);
+  const TrialResult a = RunTrial(s, *first, genome, TrialId(7));
+  const TrialResult b = RunTrial(s, *second, genome, TrialId(7));
+  const TrialResult again = RunTrial(s, *first, genome, TrialId(7));  // a reused episode
+  const TrialResult other = RunTrial(s, *first, genome, TrialId(8));
   for (const TrialResult* r : {&a, &b, &again, &other}) {
     EXPECT_FALSE(r->failed) << r->failure;
     ASSERT_EQ(r->terms.size(), static_cast<size_t>(kForagingTermCount));
@@ -425,9 +425,9 @@ TEST(ForagingScenario, BeginRandomisesHeadingAndPreysFromTheSeed) {
   const ForagingScenario s(Config(SensorSetup::kFixed));
   const std::vector<double> genome(s.GenomeLength(), 0.0);
   auto e1 = s.NewEpisode(), e2 = s.NewEpisode(), e3 = s.NewEpisode();
-  s.Begin(*e1, genome, 5);
-  s.Begin(*e2, genome, 5);
-  s.Begin(*e3, genome, 6);
+  s.Begin(*e1, genome, TrialId(5));
+  s.Begin(*e2, genome, TrialId(5));
+  s.Begin(*e3, genome, TrialId(6));
   auto& a = static_cast<ForagingEpisode&>(*e1);
   auto& b = static_cast<ForagingEpisode&>(*e2);
   auto& c = static_cast<ForagingEpisode&>(*e3);

@@ -1,0 +1,53 @@
+// Replaying one trial of a scenario into pictures: a video, or stills at chosen steps.
+//
+// The trial runs exactly as RunTrial (and so `swarmsense replay`) runs it with the same
+// genome and TrialId (seed and sample); the renderer sees its initial state (step 0) and the
+// state after every control step, and notes each for trails.
+#pragma once
+
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "renderers/episode_renderer.h"
+#include "renderers/video_writer.h"
+#include "src/eval/scenario.h"
+
+namespace swarmsense {
+
+// Called with each state of a replayed trial (step 0, 1, ..., as episode.step says).
+using StateObserver = std::function<void(const Episode& episode, const SceneView& view)>;
+
+// Replays the trial, showing every state to `renderer` (trails) and then to `on_state`.
+TrialResult ReplayForRendering(const Scenario& scenario, std::span<const double> genome,
+                               const TrialId& trial, EpisodeRenderer& renderer,
+                               const StateObserver& on_state);
+
+// What part of a trial a video shows, and how fast.
+struct VideoPlan {
+  double seconds = 0;  // simulated seconds from the start; 0 = the whole trial
+  int fps = 30;        // video frames per second
+  double speed = 1;    // simulated seconds per video second
+};
+
+struct VideoReport {
+  TrialResult trial;     // the whole trial's result (as `replay` prints it)
+  int frames = 0;        // video frames written
+  int rendered = 0;      // distinct states rendered
+  double simulated = 0;  // s of simulated time shown
+};
+
+// Records the trial as a video into `writer` (whose fps must be plan.fps); Finish() is the
+// caller's. Frame k shows the state nearest to simulated time k * speed / fps.
+VideoReport RecordVideo(const Scenario& scenario, std::span<const double> genome,
+                        const TrialId& trial, const VideoPlan& plan, EpisodeRenderer& renderer,
+                        VideoWriter& writer);
+
+// Renders the states after the control steps in `steps` (0 = the initial state) and hands
+// each picture to `on_frame` in step order; returns the trial's result.
+TrialResult RecordStills(const Scenario& scenario, std::span<const double> genome,
+                         const TrialId& trial, const std::vector<int>& steps,
+                         EpisodeRenderer& renderer,
+                         const std::function<void(int step, const Image& image)>& on_frame);
+
+}  // namespace swarmsense

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# render and snapshot through the binary on a tiny run: an MP4 ffprobe reads back with the
+# frames, size and duration asked, PNG stills at the asked steps, the replayed trial's seed
+# and fitness, and bad input (unknown encoder, unwritable path, bad size, unknown flag) as
+# exit code 2 with a message and no file where the output should be.
+#
+#   bash render_cli_test.sh SWARMSENSE_BINARY SOURCE_DIR
+set -u
+
+BIN=${1:?usage: render_cli_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+SRC=${2:?usage: render_cli_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+fail() {
+  echo "FAIL (render_cli_test): $*" >&2
+  exit 1
+}
+
+RUN=$TMP/run
+"$BIN" evolve "$SRC/configs/foraging/dynamic.yaml" --population 6 --generations 1 --samples 1 \
+  --steps 60 --threads 2 --out "$RUN" >"$TMP/evolve.log" 2>&1 ||
+  fail "evolve exited with $?: $(cat "$TMP/evolve.log")"
+
+# --- render: a 6 s trial at 2x and 10 fps is 30 frames, 3 s -----------------------------------
+"$BIN" render "$RUN" --sample 1 --speed 2 --fps 10 --size 160x120 -o "$TMP/trial.mp4" \
+  </dev/null >"$TMP/render.log" 2>&1 || fail "render exited with $?: $(cat "$TMP/render.log")"
+[ -s "$TMP/trial.mp4" ] || fail "no trial.mp4"
+PROBE=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries \
+  stream=codec_name,pix_fmt,width,height,nb_read_frames -show_entries format=duration \
+  -of default=nw=1 "$TMP/trial.mp4")
+for want in codec_name=h264 pix_fmt=yuv420p width=160 height=120 nb_read_frames=30 \
+  duration=3.000000; do
+  grep -qx "$want" <<<"$PROBE" || fail "ffprobe lacks $want: $PROBE"
+done
+# the trial is replay's sample 1: the same result line (seed, fitness, every term)
+"$BIN" replay "$RUN" --sample 1 >"$TMP/replay.log" 2>&1 || fail "replay exited with $?"
+[ "$(head -n 1 "$TMP/render.log")" = "$(head -n 1 "$TMP/replay.log")" ] ||
+  fail "render ran another trial: '$(head -n 1 "$TMP/render.log")' vs '$(head -n 1 "$TMP/replay.log")'"
+ls "$TMP" | grep -q part && fail "a temporary file was left: $(ls "$TMP")"
+# the same trial gives the same video, byte for byte, with its index first (+faststart)
+"$BIN" render "$RUN" --sample 1 --speed 2 --fps 10 --size 160x120 -o "$TMP/again.mp4" \
+  </dev/null >/dev/null 2>&1 || fail "second render failed"
+cmp -s "$TMP/trial.mp4" "$TMP/again.mp4" || fail "two renders of one trial differ"
+MOOV=$(grep -abo moov "$TMP/trial.mp4" | head -n 1 | cut -d: -f1)
+MDAT=$(grep -abo mdat "$TMP/trial.mp4" | head -n 1 | cut -d: -f1)
+[ -n "$MOOV" ] && [ -n "$MDAT" ] && [ "$MOOV" -lt "$MDAT" ] || fail "moov ($MOOV) is not before mdat ($MDAT)"
+
+# --- snapshot ---------------------------------------------------------------------------------
+"$BIN" snapshot "$RUN" --sample 1 --at 40,5,20 --size 160x120 --trails off -o "$TMP/frames" \
+  >"$TMP/snapshot.log" 2>&1 || fail "snapshot exited with $?: $(cat "$TMP/snapshot.log")"
+for step in 000005 000020 000040; do
+  FILE=$TMP/frames/step_$step.png
+  [ "$(head -c 4 "$FILE" | tail -c 3)" = "PNG" ] || fail "$FILE is not a PNG"
+done
+[ "$(ls "$TMP/frames" | wc -l)" -eq 3 ] || fail "snapshot wrote $(ls "$TMP/frames")"
+
+# --- bad input: exit 2, a message, no output file ---------------------------------------------
+expect_2() {  # expect_2 NAME OUTPUT COMMAND...
+  local name=$1 out=$2
+  shift 2
+  "$@" </dev/null >"$TMP/$name.log" 2>&1
+  local code=$?
+  [ $code -eq 2 ] || fail "$name: exit code $code, not 2: $(cat "$TMP/$name.log")"
+  grep -q "^swarmsense: " "$TMP/$name.log" || fail "$name: no message: $(cat "$TMP/$name.log")"
+  [ -e "$out" ] && fail "$name: $out exists"
+  ls "$(dirname "$out")" 2>/dev/null | grep -q part && fail "$name: a temporary file was left"
+  return 0
+}
+expect_2 codec "$TMP/codec.mp4" "$BIN" render "$RUN" --codec nope -o "$TMP/codec.mp4"
+grep -q "unknown video encoder 'nope'" "$TMP/codec.log" || fail "codec: $(cat "$TMP/codec.log")"
+expect_2 path "$TMP/no/such/dir/a.mp4" "$BIN" render "$RUN" -o "$TMP/no/such/dir/a.mp4"
+grep -q "cannot write $TMP/no/such/dir/a.mp4" "$TMP/path.log" || fail "path: $(cat "$TMP/path.log")"
+expect_2 size "$TMP/size.mp4" "$BIN" render "$RUN" --size 161x120 -o "$TMP/size.mp4"
+expect_2 flag "$TMP/flag.mp4" "$BIN" render "$RUN" --shadows on -o "$TMP/flag.mp4"
+expect_2 switch "$TMP/switch.mp4" "$BIN" render "$RUN" --trails maybe -o "$TMP/switch.mp4"
+expect_2 no_output "$TMP/none.mp4" "$BIN" render "$RUN"
+expect_2 at "$TMP/at" "$BIN" snapshot "$RUN" --at 5,61 -o "$TMP/at"
+printf 'render:\n  shadows: true\n' >"$TMP/style.yaml"
+expect_2 style "$TMP/style.mp4" "$BIN" render "$RUN" --style "$TMP/style.yaml" -o "$TMP/style.mp4"
+grep -q "style.yaml" "$TMP/style.log" || fail "style: $(cat "$TMP/style.log")"
+echo "render_cli_test: ok"
