@@ -61,6 +61,7 @@ target_compile_definitions(swarmsense_core PUBLIC
 # Scenarios: one folder per task, built on the core.
 add_library(swarmsense_scenarios STATIC
   scenarios/registry.cc
+  scenarios/common/scenario_config.cc
   scenarios/foraging/foraging_config.cc
   scenarios/foraging/foraging_world.cc
   scenarios/foraging/foraging_scenario.cc

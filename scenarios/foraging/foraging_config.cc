@@ -1,5 +1,7 @@
 #include "scenarios/foraging/foraging_config.h"
 
+#include "scenarios/common/scenario_config.h"
+
 #include <cmath>
 
 #include "src/core/files.h"
@@ -15,8 +17,7 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   c.setup = c.setup_name == "fixed"    ? SensorSetup::kFixed
             : c.setup_name == "genome" ? SensorSetup::kGenome
                                        : SensorSetup::kDynamic;
-  const std::string fidelity = root.Choice("fidelity", "kinematic", {"kinematic", "wheeled"});
-  c.fidelity = fidelity == "kinematic" ? Fidelity::kKinematic : Fidelity::kWheeled;
+  c.fidelity = ReadFidelity(root);
   // controller
   ConfigNode controller = root.Child("controller");
   c.hidden = static_cast<int>(controller.Integer("hidden", c.setup == SensorSetup::kDynamic ? 3 : 6, 1, 100));
@@ -33,14 +34,7 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   c.preys = static_cast<int>(arena.Integer("preys", c.preys, 1, 10000));
   // robot
   ConfigNode robot = root.Child("robot");
-  const std::string kinematic_model =
-      robot.Text("kinematic_model", "models/foraging_robot_kinematic.xml");
-  const std::string wheeled_model = robot.Text("wheeled_model", "models/foraging_robot_wheeled.xml");
-  const std::string model_key =
-      c.fidelity == Fidelity::kKinematic ? "kinematic_model" : "wheeled_model";
-  c.model_path = ResolveDataPath(c.fidelity == Fidelity::kKinematic ? kinematic_model : wheeled_model);
-  if (!PathExists(c.model_path))
-    throw InputError(robot.Where(model_key) + ": MJCF model file not found: " + c.model_path);
+  c.model_path = ReadModelPath(robot, c.fidelity, "foraging_robot");
   c.max_speed = robot.Number("max_speed", c.max_speed, 1e-4, 100);
   c.wheel_noise = robot.Number("wheel_noise", c.wheel_noise, 0, 1);
   c.consume_radius = robot.Number("consume_radius", c.consume_radius, 0, 100);
@@ -61,16 +55,7 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   c.bootstrap_distance = fitness.Number("bootstrap_distance", c.bootstrap_distance, 1e-3, 1000);
   c.bootstrap_weight = fitness.Number("bootstrap_weight", c.bootstrap_weight, 0, 1);
   c.collision_penalty = fitness.Number("collision_penalty", c.collision_penalty, 0, 1);
-  // physics: the MuJoCo step must divide the control step
-  ConfigNode physics = root.Child("physics");
-  const double kinematic_dt = physics.Number("kinematic_timestep", 0.02, 1e-4, 1);
-  const double wheeled_dt = physics.Number("wheeled_timestep", 0.01, 1e-4, 1);
-  c.timestep = c.fidelity == Fidelity::kKinematic ? kinematic_dt : wheeled_dt;
-  const double ratio = c.control_dt / c.timestep;
-  if (std::fabs(ratio - std::round(ratio)) > 1e-9 || ratio < 1)
-    throw InputError(physics.Where(std::string(FidelityName(c.fidelity)) + "_timestep") +
-                     ": must divide trial.control_dt (" + std::to_string(c.control_dt) +
-                     " s) a whole number of times");
+  c.timestep = ReadTimestep(root, c.fidelity, c.control_dt, 0.02, 0.01);
   // options that reproduce quirks of the original code
   ConfigNode compat = root.Child("jbot_compat");
   c.ctrnn.output_accumulation = compat.Flag("output_accumulation", false);

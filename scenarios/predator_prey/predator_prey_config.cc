@@ -1,5 +1,7 @@
 #include "scenarios/predator_prey/predator_prey_config.h"
 
+#include "scenarios/common/scenario_config.h"
+
 #include <cmath>
 
 #include "src/core/files.h"
@@ -8,18 +10,6 @@
 namespace swarmsense {
 
 static constexpr double kDeg = M_PI / 180;
-
-// A model path for the fidelity, checked to exist.
-static std::string ModelFor(ConfigNode& node, Fidelity fidelity, const std::string& stem) {
-  const std::string kinematic = node.Text("kinematic_model", "models/" + stem + "_kinematic.xml");
-  const std::string wheeled = node.Text("wheeled_model", "models/" + stem + "_wheeled.xml");
-  const bool is_kinematic = fidelity == Fidelity::kKinematic;
-  const std::string path = ResolveDataPath(is_kinematic ? kinematic : wheeled);
-  if (!PathExists(path))
-    throw InputError(node.Where(is_kinematic ? "kinematic_model" : "wheeled_model") +
-                     ": MJCF model file not found: " + path);
-  return path;
-}
 
 static void ReadSensors(ConfigNode sensors, PredatorPreyConfig& c) {
   ConfigNode eyes = sensors.Child("eyes");
@@ -47,9 +37,7 @@ PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
   c.sensing = c.setup_name == "collective" ? PreySensing::kCollective
               : c.setup_name == "onboard"  ? PreySensing::kOnboard
                                            : PreySensing::kIdeal;
-  c.fidelity = root.Choice("fidelity", "kinematic", {"kinematic", "wheeled"}) == "kinematic"
-                   ? Fidelity::kKinematic
-                   : Fidelity::kWheeled;
+  c.fidelity = ReadFidelity(root);
   ConfigNode controller = root.Child("controller");
   c.hidden = static_cast<int>(controller.Integer("hidden", c.hidden, 1, 100));
   c.ctrnn.euler_step = controller.Number("euler_step", c.ctrnn.euler_step, 1e-6, 10);
@@ -68,14 +56,14 @@ PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
   c.wall_height = arena.Number("wall_height", c.wall_height, 0.01, 10);
   // predators and preys
   ConfigNode predator = root.Child("predator");
-  c.predator_model = ModelFor(predator, c.fidelity, "epuck");
+  c.predator_model = ReadModelPath(predator, c.fidelity, "epuck");
   c.predator_speed = predator.Number("max_speed", c.predator_speed, 1e-4, 100);
   c.wheel_noise = predator.Number("wheel_noise", c.wheel_noise, 0, 1);
   c.capture_radius = predator.Number("capture_radius", c.capture_radius, 0, 100);
   c.start_square = predator.Number("start_square", c.start_square, 0, 1000);
   c.prey_clearance = predator.Number("prey_clearance", c.prey_clearance, 0, 1000);
   ConfigNode prey = root.Child("prey");
-  c.prey_model = ModelFor(prey, c.fidelity, "prey_robot");
+  c.prey_model = ReadModelPath(prey, c.fidelity, "prey_robot");
   c.prey_speed = prey.Number("max_speed", c.prey_speed, 1e-4, 100);
   c.prey_robot_range = prey.Number("robot_sensor_range", c.prey_robot_range, 1e-3, 100);
   c.prey_wall_range = prey.Number("wall_sensor_range", c.prey_wall_range, 1e-3, 100);
@@ -86,15 +74,7 @@ PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
   c.assumed_distance = comm.Number("assumed_distance", c.assumed_distance, 0, 100);
   ConfigNode fitness = root.Child("fitness");
   c.bootstrap_weight = fitness.Number("bootstrap_weight", c.bootstrap_weight, 0, 1);
-  // physics: the MuJoCo step must divide the control step
-  ConfigNode physics = root.Child("physics");
-  const double kinematic_dt = physics.Number("kinematic_timestep", 0.1, 1e-4, 1);
-  const double wheeled_dt = physics.Number("wheeled_timestep", 0.01, 1e-4, 1);
-  c.timestep = c.fidelity == Fidelity::kKinematic ? kinematic_dt : wheeled_dt;
-  const double ratio = c.control_dt / c.timestep;
-  if (std::fabs(ratio - std::round(ratio)) > 1e-9 || ratio < 1)
-    throw InputError(physics.Where(std::string(FidelityName(c.fidelity)) + "_timestep") +
-                     ": must divide trial.control_dt a whole number of times");
+  c.timestep = ReadTimestep(root, c.fidelity, c.control_dt, 0.1, 0.01);
   ConfigNode compat = root.Child("jbot_compat");
   c.ctrnn.output_accumulation = compat.Flag("output_accumulation", false);
   c.exact_triangulation = compat.Flag("exact_triangulation", false);

@@ -1,0 +1,24 @@
+// Config keys every robot scenario reads the same way: the fidelity, the physics time step
+// that goes with it, and the robot model file of that fidelity.
+#pragma once
+
+#include <string>
+
+#include "src/config/config_node.h"
+#include "src/physics/diff_drive.h"
+
+namespace swarmsense {
+
+// `fidelity: kinematic | wheeled` at the config's root.
+Fidelity ReadFidelity(ConfigNode& root);
+
+// `physics: {kinematic_timestep, wheeled_timestep}`: the MuJoCo step of `fidelity`, which must
+// divide `control_dt` a whole number of times (InputError otherwise).
+double ReadTimestep(ConfigNode& root, Fidelity fidelity, double control_dt,
+                    double kinematic_default, double wheeled_default);
+
+// `<node>.kinematic_model` / `<node>.wheeled_model` (default models/<stem>_<fidelity>.xml):
+// the resolved path of `fidelity`'s model, which must exist (InputError otherwise).
+std::string ReadModelPath(ConfigNode& node, Fidelity fidelity, const std::string& stem);
+
+}  // namespace swarmsense
