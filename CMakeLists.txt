@@ -44,6 +44,7 @@ add_library(swarmsense_core STATIC
   src/sensors/sensor_mount.cc
   src/sensors/triangulation.cc
   src/comm/neighbor_grid.cc
+  src/memory/observation_memory.cc
   src/eval/thread_pool.cc
   src/eval/trial.cc
   src/eval/evaluator.cc
@@ -68,6 +69,9 @@ add_library(swarmsense_scenarios STATIC
   scenarios/predator_prey/predator_prey_config.cc
   scenarios/predator_prey/predator_prey_world.cc
   scenarios/predator_prey/predator_prey_scenario.cc
+  scenarios/nest_foraging/nest_foraging_config.cc
+  scenarios/nest_foraging/nest_foraging_world.cc
+  scenarios/nest_foraging/nest_foraging_scenario.cc
 )
 target_link_libraries(swarmsense_scenarios PUBLIC swarmsense_core)
 

@@ -1,0 +1,60 @@
+// Configuration of experiment C (thesis ch. 4.3): a swarm forages resources from clusters into
+// a nest on an unbounded plane, sensing clusters onboard (5 m), through memories shared over
+// situated communication, or ideally (120 m). Defaults are SPEC's values; every choice the
+// thesis leaves open is a key here, documented in scenarios/nest_foraging/README.md.
+#pragma once
+
+#include <string>
+
+#include "src/config/config_node.h"
+#include "src/control/ctrnn.h"
+#include "src/physics/diff_drive.h"
+
+namespace swarmsense {
+
+enum class ResourceSensing {
+  kCollective,  // onboard sensors + memory + virtual sensors, memories shared within 20 m
+  kOnboard,     // onboard sensors + memory + virtual sensors, nothing shared
+  kIdeal,       // 4 resource sensors of 120 m all around, no memory
+};
+
+struct NestForagingConfig {
+  ResourceSensing sensing = ResourceSensing::kCollective;
+  std::string setup_name = "collective";
+  Fidelity fidelity = Fidelity::kKinematic;
+  // controller
+  int hidden = 10;
+  CtrnnOptions ctrnn;
+  // trial
+  int steps = 5000;
+  double control_dt = 0.1;  // s
+  int robots = 10;
+  // world (m)
+  double area = 120.0;            // side of the square around the nest where clusters appear
+  double nest_radius = 3.0;
+  double cluster_radius = 1.5;
+  int min_units = 5, max_units = 15;
+  // robot
+  std::string model;
+  double max_speed = 1.0;   // m/s
+  double wheel_noise = 0.05;
+  // sensors (angles in radians here, degrees in the file)
+  double onboard_range = 5.0, onboard_opening = 90 * M_PI / 180, onboard_direction = 15 * M_PI / 180;
+  double virtual_range = 120.0, virtual_opening = 90 * M_PI / 180;
+  double robot_range = 20.0, robot_opening = 90 * M_PI / 180;
+  double nest_range = 120.0, nest_opening = 90 * M_PI / 180;
+  double ideal_range = 120.0, ideal_opening = 90 * M_PI / 180;
+  double units_scale = 15.0;  // units input = units / units_scale
+  // memory and communication
+  double seconds_per_unit = 20.0;  // an entry expires units * this after it was observed
+  double comm_range = 20.0;
+  // fitness (eq. 4.4-4.5)
+  double cluster_weight = 1e-6, nest_weight = 1e-5;
+  // physics
+  double timestep = 0.1;
+};
+
+// Reads the scenario's keys from the config root (throws InputError on bad input).
+NestForagingConfig ReadNestForagingConfig(ConfigNode& root);
+
+}  // namespace swarmsense

@@ -1,0 +1,324 @@
+#include "scenarios/nest_foraging/nest_foraging_scenario.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "scenarios/nest_foraging/nest_foraging_episode.h"
+#include "src/sensors/cone_sensor.h"
+
+namespace swarmsense {
+
+namespace {
+
+NestForagingEpisode& Cast(Episode& e) { return static_cast<NestForagingEpisode&>(e); }
+const NestForagingEpisode& Cast(const Episode& e) { return static_cast<const NestForagingEpisode&>(e); }
+
+// A cone of `mount` on a robot at `pose` (with its rotation).
+ConeQuery Cone(const Pose2& pose, const Rotation2& rotation, const SensorMount& mount,
+               double range, double cos_half) {
+  return {MountOrigin(pose, rotation, mount), rotation * mount.axis, range, cos_half};
+}
+
+}  // namespace
+
+NestForagingScenario::NestForagingScenario(const NestForagingConfig& config)
+    : config_(config), world_(BuildNestForagingWorld(config)) {
+  layout_.inputs = static_cast<int>(InputNames().size());
+  layout_.hidden = config.hidden;
+  layout_.outputs = 3;
+}
+
+std::vector<std::string> NestForagingScenario::InputNames() const {
+  std::vector<std::string> names;
+  const auto add = [&names](const std::string& kind, int count, bool with_units) {
+    for (int k = 0; k < count; ++k) {
+      names.push_back(kind + std::to_string(k));
+      if (with_units) names.push_back(kind + std::to_string(k) + "_units");
+    }
+  };
+  if (config_.sensing == ResourceSensing::kIdeal) {
+    add("resource", 4, true);
+  } else {
+    names.insert(names.end(), {"onboard_left", "onboard_left_units", "onboard_right", "onboard_right_units"});
+    add("virtual", 4, true);
+  }
+  add("robot", 4, false);
+  add("nest", 4, false);
+  names.push_back("carrying");
+  return names;
+}
+
+std::vector<std::string> NestForagingScenario::GeneRoles() const {
+  return CtrnnGeneRoles(layout_, InputNames(), {"left", "right", "gripper"}, {});
+}
+
+std::vector<std::string> NestForagingScenario::TermNames() const {
+  return {"foraged", "bootstrap_cluster", "bootstrap_nest", "clusters_depleted"};
+}
+
+double NestForagingScenario::WorstFitness() const {
+  // below any sound trial: every robot far beyond the square for the whole trial
+  const double far = 10.0;  // robots move at most steps * dt * max_speed; 10 S is generous
+  return -config_.steps * config_.robots * std::max(config_.cluster_weight, config_.nest_weight) *
+             (far + 1) - 1.0;
+}
+
+std::unique_ptr<Episode> NestForagingScenario::NewEpisode() const {
+  auto episode = std::make_unique<NestForagingEpisode>();
+  episode->data = MakeData(world_.model.get());
+  return episode;
+}
+
+// A new cluster uniform in the square, clear of the nest, with min..max units.
+static ResourceCluster NewCluster(const NestForagingConfig& c, Rng& rng, int id) {
+  ResourceCluster cluster;
+  cluster.id = id;
+  const double half = 0.5 * c.area;
+  do cluster.position = Vec2(rng.Uniform(-half, half), rng.Uniform(-half, half));
+  while (cluster.position.norm() < c.nest_radius + c.cluster_radius);
+  cluster.units = c.min_units + static_cast<int>(rng.Below(c.max_units - c.min_units + 1));
+  return cluster;
+}
+
+void NestForagingScenario::Begin(Episode& episode, std::span<const double> genome,
+                                 const TrialId& trial) const {
+  NestForagingEpisode& ep = Cast(episode);
+  const mjModel* m = world_.model.get();
+  mj_resetData(m, ep.data.get());
+  ep.step = 0;
+  ep.world_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialWorld, {}));
+  ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
+  const int n = config_.robots;
+  ep.networks.assign(n, Ctrnn(layout_, config_.ctrnn, genome));
+  // robots uniform in the nest (their centres within nest_radius - body radius), the cluster
+  const double r = std::max(0.0, config_.nest_radius - world_.robots[0].body_radius());
+  for (const DiffDrive& robot : world_.robots) {
+    const double radius = r * std::sqrt(ep.world_rng.Uniform());
+    const double angle = ep.world_rng.Uniform(-M_PI, M_PI);
+    robot.SetPose(m, ep.data.get(), {radius * std::cos(angle), radius * std::sin(angle),
+                                     ep.world_rng.Uniform(-M_PI, M_PI)});
+  }
+  ep.cluster = NewCluster(config_, ep.world_rng, 0);
+  // buffers and accumulators
+  ep.robot_grid = NeighborGrid(config_.robot_range);
+  ep.channel.Reset(n, config_.comm_range);
+  ep.memories.assign(n, ObservationMemory());
+  ep.carrying.assign(n, 0);
+  ep.inputs.assign(n * layout_.inputs, 0.0);
+  ep.wheels.assign(2 * n, 0.0);
+  ep.gripper.assign(n, 0);
+  ep.foraged = ep.clusters_depleted = 0;
+  ep.bootstrap_cluster = ep.bootstrap_nest = 0;
+  mj_forward(m, ep.data.get());
+}
+
+// Proximity and units of the closest of `targets` in a cone (units from `units_of`).
+template <typename UnitsOf>
+static void ReadResourceCone(const ConeQuery& cone, std::span<const Vec2> targets,
+                             double units_scale, UnitsOf units_of, double* out) {
+  const ConeHit hit = ClosestInCone(cone, targets);
+  out[0] = ProximityReading(hit, cone.range);
+  out[1] = hit.target < 0 ? 0.0 : std::min(1.0, units_of(hit.target) / units_scale);
+}
+
+// Every input of robot r (layout in the header); remembers the cluster when it sees it.
+static void SenseRobot(const NestForagingConfig& c, const NestForagingWorld& w,
+                       NestForagingEpisode& ep, int r, int inputs) {
+  const Pose2& pose = ep.poses[r];
+  const Rotation2 rotation(pose.heading);
+  double* in = ep.inputs.data() + r * inputs;
+  int k = 0;
+  const Vec2 cluster[] = {ep.cluster.position};
+  const auto cluster_units = [&ep](int) { return static_cast<double>(ep.cluster.units); };
+  if (c.sensing == ResourceSensing::kIdeal) {
+    // the cluster itself, all around, 120 m
+    for (const SensorMount& mount : w.ideal) {
+      ReadResourceCone(Cone(pose, rotation, mount, c.ideal_range, w.cos_half_ideal), cluster,
+                       c.units_scale, cluster_units, in + k);
+      k += 2;
+    }
+  } else {
+    // onboard: the cluster within 5 m, remembered when seen
+    bool seen = false;
+    for (const SensorMount& mount : w.onboard) {
+      ReadResourceCone(Cone(pose, rotation, mount, c.onboard_range, w.cos_half_onboard), cluster,
+                       c.units_scale, cluster_units, in + k);
+      seen = seen || in[k] > 0;
+      k += 2;
+    }
+    const double now = ep.step * c.control_dt;
+    if (seen) ep.memories[r].Remember({ep.cluster.id, now, ep.cluster.units, ep.cluster.position});
+    // virtual: the closest remembered cluster in each cone
+    thread_local std::vector<Vec2> remembered;
+    remembered.clear();
+    const std::span<const Observation> entries = ep.memories[r].entries();
+    for (const Observation& e : entries) remembered.push_back(e.position);
+    const auto remembered_units = [&entries](int i) { return static_cast<double>(entries[i].units); };
+    for (const SensorMount& mount : w.virtual_sensors) {
+      ReadResourceCone(Cone(pose, rotation, mount, c.virtual_range, w.cos_half_virtual), remembered,
+                       c.units_scale, remembered_units, in + k);
+      k += 2;
+    }
+  }
+  // other robots nearby (neighbour grid), the nest, the gripper's load
+  thread_local std::vector<int> near;
+  thread_local std::vector<Vec2> others;
+  ep.robot_grid.Neighbors(r, c.robot_range, &near);
+  others.clear();
+  for (int j : near) others.push_back(ep.positions[j]);
+  for (const SensorMount& mount : w.robot)
+    in[k++] = ProximityReading(ClosestInCone(Cone(pose, rotation, mount, c.robot_range, w.cos_half_robot), others), c.robot_range);
+  const Vec2 nest[] = {Vec2::Zero()};
+  for (const SensorMount& mount : w.nest)
+    in[k++] = ProximityReading(ClosestInCone(Cone(pose, rotation, mount, c.nest_range, w.cos_half_nest), nest), c.nest_range);
+  in[k++] = ep.carrying[r] ? 1.0 : 0.0;
+}
+
+// Wheel speed of an output in [0, 1], with multiplicative noise, clamped to the maximum.
+static double WheelSpeed(const NestForagingConfig& c, double output, Rng& noise) {
+  const double v = (output - 0.5) * 2 * c.max_speed * (1 + noise.Normal() * c.wheel_noise);
+  return std::clamp(v, -c.max_speed, c.max_speed);
+}
+
+// Deposits in the nest, then picks from the cluster, robot by robot in index order.
+static void DepositAndPick(const NestForagingConfig& c, NestForagingEpisode& ep,
+                           const std::vector<Vec2>& positions) {
+  for (size_t r = 0; r < positions.size(); ++r) {
+    if (ep.carrying[r] && positions[r].norm() <= c.nest_radius) {
+      ep.carrying[r] = 0;
+      ++ep.foraged;
+    }
+    if (!ep.gripper[r] || ep.carrying[r] || (positions[r] - ep.cluster.position).norm() > c.cluster_radius)
+      continue;
+    ep.carrying[r] = 1;
+    // the last unit removes the cluster; a new one appears at random
+    if (--ep.cluster.units == 0) {
+      ++ep.clusters_depleted;
+      ep.cluster = NewCluster(c, ep.world_rng, ep.cluster.id + 1);
+    }
+  }
+}
+
+void NestForagingScenario::Step(Episode& episode) const {
+  NestForagingEpisode& ep = Cast(episode);
+  const mjModel* m = world_.model.get();
+  mjData* d = ep.data.get();
+  const int n = config_.robots;
+  const double now = ep.step * config_.control_dt;
+  // poses; last step's memories arrive; old entries expire
+  ep.poses.clear();
+  ep.positions.clear();
+  for (const DiffDrive& robot : world_.robots) {
+    ep.poses.push_back(robot.GetPose(d));
+    ep.positions.push_back(ep.poses.back().position());
+  }
+  ep.robot_grid.Build(ep.positions);
+  const bool sharing = config_.sensing == ResourceSensing::kCollective;
+  if (sharing) ep.channel.Deliver(ep.poses);
+  for (int r = 0; r < n; ++r) {
+    if (sharing)
+      for (const Received<std::vector<Observation>>& message : ep.channel.Inbox(r))
+        ep.memories[r].Merge(message.payload);
+    ep.memories[r].Expire(now, config_.seconds_per_unit);
+  }
+  // sense, broadcast, think
+  for (int r = 0; r < n; ++r) {
+    SenseRobot(config_, world_, ep, r, layout_.inputs);
+    if (sharing && !ep.memories[r].entries().empty())
+      ep.channel.Post(r, ep.poses[r], std::vector<Observation>(ep.memories[r].entries().begin(),
+                                                                 ep.memories[r].entries().end()));
+  }
+  for (int r = 0; r < n; ++r) {
+    const auto out = ep.networks[r].Step(std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
+    ep.wheels[2 * r] = WheelSpeed(config_, out[0], ep.noise_rng);
+    ep.wheels[2 * r + 1] = WheelSpeed(config_, out[1], ep.noise_rng);
+    ep.gripper[r] = out[2] > 0.5;
+  }
+  // physics
+  for (int i = 0; i < world_.substeps; ++i) {
+    for (int r = 0; r < n; ++r) world_.robots[r].Drive(d, ep.wheels[2 * r], ep.wheels[2 * r + 1]);
+    mj_step(m, d);
+  }
+  // the task at the new positions, then the bootstrap terms
+  std::vector<Vec2> positions;
+  for (const DiffDrive& robot : world_.robots) positions.push_back(robot.GetPose(d).position());
+  DepositAndPick(config_, ep, positions);
+  const double s = config_.area;
+  for (int r = 0; r < n; ++r) {
+    if (ep.carrying[r])
+      ep.bootstrap_nest += (s - positions[r].norm()) / s * config_.nest_weight;
+    else
+      ep.bootstrap_cluster += (s - (positions[r] - ep.cluster.position).norm()) / s * config_.cluster_weight;
+  }
+  ++ep.step;
+}
+
+std::string NestForagingScenario::Problem(const Episode& episode) const {
+  return SimulationProblem(world_.model.get(), Cast(episode).data.get());
+}
+
+TrialResult NestForagingScenario::Result(const Episode& episode) const {
+  const NestForagingEpisode& ep = Cast(episode);
+  TrialResult r;
+  r.terms = {static_cast<double>(ep.foraged), ep.bootstrap_cluster, ep.bootstrap_nest,
+             static_cast<double>(ep.clusters_depleted)};
+  r.fitness = ep.foraged + ep.bootstrap_cluster + ep.bootstrap_nest;
+  return r;
+}
+
+const mjData* NestForagingScenario::PhysicsState(const Episode& episode) const {
+  return Cast(episode).data.get();
+}
+
+void NestForagingScenario::View(const Episode& episode, SceneView* view) const {
+  const NestForagingEpisode& ep = Cast(episode);
+  *view = SceneView();
+  // robots, their onboard sensors, what they carry and remember
+  Vec2 lo = ep.cluster.position.cwiseMin(Vec2::Zero()), hi = ep.cluster.position.cwiseMax(Vec2::Zero());
+  for (int r = 0; r < config_.robots; ++r) {
+    const Pose2 pose = world_.robots[r].GetPose(ep.data.get());
+    view->robots.push_back(pose.position());
+    lo = lo.cwiseMin(pose.position());
+    hi = hi.cwiseMax(pose.position());
+    for (const SensorMount& mount : world_.onboard)
+      view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction,
+                               config_.onboard_range, config_.onboard_opening, 0});
+    if (r < static_cast<int>(ep.carrying.size()) && ep.carrying[r]) view->carrying.push_back(r);
+    if (r < static_cast<int>(ep.memories.size()))
+      for (const Observation& e : ep.memories[r].entries()) view->estimates.push_back(e.position);
+    if (r < static_cast<int>(ep.positions.size()))
+      for (const Received<std::vector<Observation>>& m : ep.channel.Inbox(r))
+        view->links.push_back({ep.positions.at(m.sender), ep.positions.at(r)});
+  }
+  // the nest (mocap 0) and the cluster (mocap 1); the frame follows swarm, nest and cluster
+  view->markers.push_back({0, Vec2::Zero(), true});
+  view->markers.push_back({1, ep.cluster.position, true});
+  view->frame_center = 0.5 * (lo + hi);
+  view->frame_half_extent = (0.5 * (hi - lo) + Vec2(5, 5)).cwiseMax(Vec2(10, 10));
+  view->time = ep.step * config_.control_dt;
+  view->fitness = Result(episode).fitness;
+  char caption[128];
+  std::snprintf(caption, sizeof(caption), "%s  foraged %d  cluster %d units", config_.setup_name.c_str(),
+                ep.foraged, ep.cluster.units);
+  view->caption = caption;
+}
+
+std::vector<std::string> NestForagingScenario::TraceColumns() const {
+  std::vector<std::string> columns = {"step", "time", "foraged", "fitness", "cluster_x", "cluster_y",
+                                      "cluster_units", "x0", "y0", "heading0", "carrying0", "memory0"};
+  for (const std::string& name : InputNames()) columns.push_back(name + "_0");
+  return columns;
+}
+
+void NestForagingScenario::TraceRow(const Episode& episode, std::vector<double>* row) const {
+  const NestForagingEpisode& ep = Cast(episode);
+  const Pose2 pose = world_.robots[0].GetPose(ep.data.get());
+  *row = {static_cast<double>(ep.step), ep.step * config_.control_dt, static_cast<double>(ep.foraged),
+          Result(episode).fitness, ep.cluster.position.x(), ep.cluster.position.y(),
+          static_cast<double>(ep.cluster.units), pose.x, pose.y, pose.heading,
+          static_cast<double>(ep.carrying[0]), static_cast<double>(ep.memories[0].entries().size())};
+  row->insert(row->end(), ep.inputs.begin(), ep.inputs.begin() + layout_.inputs);
+}
+
+}  // namespace swarmsense

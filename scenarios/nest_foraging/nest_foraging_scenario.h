@@ -1,0 +1,79 @@
+// Experiment C (thesis ch. 4.3): a swarm of 1 m robots forages resource units from one cluster
+// at a time into a nest, for `trial.steps` control steps, on an unbounded plane.
+//
+// Robot inputs, each in [0, 1], in this order:
+//   collective / onboard: [0, 1] onboard resource sensor left (+15 deg): (5 - d) / 5 of the
+//     cluster in its 5 m, 90 deg cone, and its units left / 15; [2, 3] the same, right
+//     (-15 deg); [4..11] 4 virtual resource sensors at 0/90/180/270 deg, 120 m, reading the
+//     robot's memory (proximity, units / 15 of the closest remembered cluster in the cone)
+//   ideal: [0..7] 4 resource sensors at 0/90/180/270 deg, 120 m, seeing the cluster directly
+//   then: 4 robot sensors (20 m), 4 nest sensors (120 m), 1 carrying (1 when carrying)
+//   -> 21 inputs (collective, onboard) or 17 (ideal)
+// Outputs: [0] left wheel, [1] right wheel (v = (o - 0.5) * 2 * 1 m/s, 5 % noise),
+//   [2] gripper, active when > 0.5.
+//
+// Memory (collective and onboard): a robot that sees the cluster with its onboard sensors
+// remembers (time, units, global position); entries expire units * 20 s after they were
+// observed; in the collective setup every robot broadcasts its memory each step to the robots
+// within 20 m, which merge it (newer observation wins) at the next step.
+//
+// A step: poses -> memories received and expired -> sense (and remember) -> broadcast ->
+// networks -> physics -> deposits (a carrying robot's centre in the nest) and picks (gripper
+// active, not carrying, centre in the cluster disc; the last unit removes the cluster and a
+// new one appears) -> bootstrap. Fitness (eq. 4.4-4.5): foraged + sum_t sum_r B_rt,
+// B = (S - DC) / S * 1e-6 when not carrying, (S - DN) / S * 1e-5 when carrying, S = 120 m.
+#pragma once
+
+#include <memory>
+
+#include "scenarios/nest_foraging/nest_foraging_config.h"
+#include "scenarios/nest_foraging/nest_foraging_world.h"
+#include "src/eval/scenario.h"
+
+namespace swarmsense {
+
+enum NestForagingTerm {
+  kNfTermForaged,           // units delivered to the nest (FR)
+  kNfTermBootstrapCluster,  // the not-carrying part of the bootstrap sum
+  kNfTermBootstrapNest,     // the carrying part
+  kNfTermClustersDepleted,  // clusters emptied during the trial
+  kNestForagingTermCount
+};
+
+class NestForagingScenario : public Scenario {
+ public:
+  explicit NestForagingScenario(const NestForagingConfig& config);
+
+  std::string Name() const override { return "nest_foraging"; }
+  std::string Setup() const override { return config_.setup_name; }
+  int GenomeLength() const override { return layout_.GenomeLength(); }
+  std::vector<std::string> GeneRoles() const override;
+  int TrialSteps() const override { return config_.steps; }
+  std::vector<std::string> TermNames() const override;
+  double WorstFitness() const override;
+
+  std::unique_ptr<Episode> NewEpisode() const override;
+  void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;
+  void Step(Episode& episode) const override;
+  std::string Problem(const Episode& episode) const override;
+  TrialResult Result(const Episode& episode) const override;
+
+  std::string SceneXml(int) const override { return world_.display_xml; }
+  const mjModel* PhysicsModel(const Episode&) const override { return world_.model.get(); }
+  const mjData* PhysicsState(const Episode& episode) const override;
+  void View(const Episode& episode, SceneView* view) const override;
+  std::vector<std::string> TraceColumns() const override;
+  void TraceRow(const Episode& episode, std::vector<double>* row) const override;
+
+  const NestForagingConfig& config() const { return config_; }
+  const NestForagingWorld& world() const { return world_; }
+  // Names of the network inputs, in order.
+  std::vector<std::string> InputNames() const;
+
+ private:
+  NestForagingConfig config_;
+  NestForagingWorld world_;
+  CtrnnLayout layout_;
+};
+
+}  // namespace swarmsense

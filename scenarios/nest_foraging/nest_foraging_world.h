@@ -1,0 +1,38 @@
+// The compiled world of experiment C: an unbounded plane with `trial.robots` robots
+// (models/forager_<fidelity>.xml, prefixes "r0_", "r1_", ...), each with one site per sensor
+// ("<prefix><kind>_<k>", kind onboard, virtual, robot, nest or ideal). The nest and the
+// resource cluster are task state; the display scene adds them as mocap bodies (nest = mocap 0,
+// cluster = mocap 1, models/nest.xml and models/resource_cluster.xml), so an episode's qpos
+// and qvel apply to it unchanged.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scenarios/nest_foraging/nest_foraging_config.h"
+#include "src/physics/diff_drive.h"
+#include "src/physics/mujoco_runtime.h"
+#include "src/sensors/sensor_mount.h"
+
+namespace swarmsense {
+
+struct NestForagingWorld {
+  std::string xml;          // the physics scene
+  std::string display_xml;  // with nest and cluster markers
+  ModelPtr model;
+  std::vector<DiffDrive> robots;
+  // sensor mounts (robot frame), the same on every robot
+  std::vector<SensorMount> onboard, virtual_sensors, robot, nest, ideal;
+  // cosines of half the openings
+  double cos_half_onboard = 0, cos_half_virtual = 0, cos_half_robot = 0, cos_half_nest = 0,
+         cos_half_ideal = 0;
+  int substeps = 1;
+};
+
+// The scene's MJCF, with or without the display markers.
+std::string NestForagingSceneXml(const NestForagingConfig& config, bool with_markers);
+
+// Assembles and compiles the world; throws InputError on a bad model file.
+NestForagingWorld BuildNestForagingWorld(const NestForagingConfig& config);
+
+}  // namespace swarmsense

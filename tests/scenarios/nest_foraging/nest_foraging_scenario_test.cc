@@ -1,0 +1,168 @@
+// Experiment C: memory exchange range, virtual sensors, the cluster lifecycle, the nest and
+// the fitness terms. Robots run a genome of zeros: wheels at (0.5 - 0.5) * 2 * 1 m/s = 0, so
+// they stay where a test puts them, and the gripper output Z(0) = 0.5 is not > 0.5 (inactive)
+// unless a test sets the gripper's output bias (the last gene) to +10.
+#include "scenarios/nest_foraging/nest_foraging_scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scenarios/nest_foraging/nest_foraging_episode.h"
+#include "scenarios/registry.h"
+#include "src/eval/evaluator.h"
+#include "src/run/experiment_config.h"
+#include "src/sensors/cone_sensor.h"
+#include "tests/test_util.h"
+
+namespace swarmsense {
+namespace {
+
+Experiment Load(const std::string& setup, int robots = 2) {
+  return LoadExperiment(testing::SourcePath("configs/nest_foraging/" + setup + ".yaml"),
+                        {{"trial.steps", "50"}, {"trial.robots", std::to_string(robots)}},
+                        ScenarioNames(), MakeScenario);
+}
+
+struct Trial {
+  explicit Trial(const std::string& setup, bool gripper = false) : e(Load(setup)) {
+    episode = e.scenario->NewEpisode();
+    Genome genome(e.scenario->GenomeLength(), 0.0);
+    if (gripper) genome.back() = 10;  // the gripper's output bias
+    e.scenario->Begin(*episode, genome, TrialId(11));
+  }
+  NestForagingEpisode& ep() { return static_cast<NestForagingEpisode&>(*episode); }
+  const NestForagingScenario& s() const { return dynamic_cast<const NestForagingScenario&>(*e.scenario); }
+  void Place(int r, double x, double y, double heading) {
+    s().world().robots[r].SetPose(s().world().model.get(), ep().data.get(), {x, y, heading});
+    mj_forward(s().world().model.get(), ep().data.get());
+  }
+  void Step() { e.scenario->Step(*episode); }
+  const double* Inputs(int r) { return ep().inputs.data() + r * static_cast<int>(s().InputNames().size()); }
+  Experiment e;
+  std::unique_ptr<Episode> episode;
+};
+
+TEST(NestForaging, GenomeLengths) {
+  // 21 inputs (17 ideal), 10 hidden, 3 outputs: in * 10 + 100 + 10 + 10 + 30 + 3
+  EXPECT_EQ(Load("collective").scenario->GenomeLength(), 21 * 10 + 153);
+  EXPECT_EQ(Load("onboard").scenario->GenomeLength(), 21 * 10 + 153);
+  EXPECT_EQ(Load("ideal").scenario->GenomeLength(), 17 * 10 + 153);
+}
+
+// Robot 0 sees a 10-unit cluster 3 m ahead; robot 1 is `distance` m to its left, facing away.
+void SeenByOneHeardByTheOther(Trial& t, double distance) {
+  t.ep().cluster = {4, Vec2(3, 0), 10};
+  t.Place(0, 0, 0, 0);
+  t.Place(1, 0, distance, M_PI);
+  t.Step();  // robot 0 sees, remembers and broadcasts
+  t.Step();  // robot 1 receives (if in range) and merges
+}
+
+TEST(NestForaging, RobotsExchangeMemoriesWithin20MetresOnly) {
+  Trial near("collective");
+  SeenByOneHeardByTheOther(near, 19.9);
+  ASSERT_EQ(near.ep().memories[0].entries().size(), 1u);
+  ASSERT_EQ(near.ep().memories[1].entries().size(), 1u);
+  EXPECT_EQ(near.ep().memories[1].entries()[0].object, 4);
+  EXPECT_EQ(near.ep().memories[1].entries()[0].units, 10);
+  EXPECT_EQ(near.ep().memories[1].entries()[0].position, Vec2(3, 0));
+  Trial far("collective");
+  SeenByOneHeardByTheOther(far, 20.1);
+  EXPECT_EQ(far.ep().memories[0].entries().size(), 1u);
+  EXPECT_TRUE(far.ep().memories[1].entries().empty());
+}
+
+TEST(NestForaging, OnboardSetupExchangesNothing) {
+  Trial t("onboard");
+  SeenByOneHeardByTheOther(t, 2.0);
+  EXPECT_EQ(t.ep().memories[0].entries().size(), 1u);
+  EXPECT_TRUE(t.ep().memories[1].entries().empty());
+}
+
+TEST(NestForaging, VirtualSensorReadsTheMemoryLikeAnOnboardSensorAt120Metres) {
+  // robot 0 remembers the cluster at (3, 0), the cluster moves away, the robot is carried to
+  // (-50, 0) facing it: the remembered cluster is 53 m ahead
+  Trial t("onboard");
+  t.ep().cluster = {4, Vec2(3, 0), 10};
+  t.Place(0, 0, 0, 0);
+  t.Place(1, 0, 30, 0);
+  t.Step();
+  t.ep().cluster = {4, Vec2(0, -58), 10};
+  t.Place(0, -50, 0, 0);
+  t.Step();
+  const double* in = t.Inputs(0);
+  EXPECT_EQ(in[0], 0.0);  // the onboard sensors see nothing now
+  EXPECT_NEAR(in[4], (120.0 - 53.0) / 120.0, 1e-12);  // front virtual sensor
+  EXPECT_NEAR(in[5], 10.0 / 15.0, 1e-12);
+  const ConeQuery front{Vec2(-50, 0), Vec2(1, 0), 120.0, std::cos(M_PI / 4)};
+  const Vec2 remembered[] = {Vec2(3, 0)};
+  EXPECT_DOUBLE_EQ(in[4], ProximityReading(ClosestInCone(front, remembered), 120.0));
+  for (int k = 6; k < 12; ++k) EXPECT_EQ(in[k], 0.0) << "virtual input " << k;
+}
+
+TEST(NestForaging, PickingTheLastUnitReplacesTheClusterAndTheNestCountsItOnce) {
+  Trial t("collective", /*gripper=*/true);
+  t.ep().cluster = {7, Vec2(30, 30), 1};
+  t.Place(0, 30.5, 30, 0);  // inside the 1.5 m cluster disc
+  t.Place(1, -40, -40, 0);
+  t.Step();
+  EXPECT_TRUE(t.ep().carrying[0]);
+  EXPECT_EQ(t.ep().clusters_depleted, 1);
+  EXPECT_EQ(t.ep().cluster.id, 8);
+  EXPECT_LE(std::fabs(t.ep().cluster.position.x()), 60.0);
+  EXPECT_LE(std::fabs(t.ep().cluster.position.y()), 60.0);
+  EXPECT_GE(t.ep().cluster.units, 5);
+  EXPECT_LE(t.ep().cluster.units, 15);
+  // into the nest: one unit foraged, once
+  t.ep().cluster.position = Vec2(50, -50);
+  t.Place(0, 1, 0, 0);
+  t.Step();
+  EXPECT_EQ(t.ep().foraged, 1);
+  EXPECT_FALSE(t.ep().carrying[0]);
+  t.Step();
+  EXPECT_EQ(t.ep().foraged, 1);
+}
+
+TEST(NestForaging, FitnessTermsOfAScriptedTwoRobotTrajectory) {
+  // robot 0 carries, 10 m from the nest; robot 1 does not, 20 m from the cluster; 5 steps
+  Trial t("collective");
+  t.ep().cluster = {2, Vec2(0, 40), 9};
+  t.Place(0, 10, 0, 0);
+  t.Place(1, 0, 20, M_PI);
+  t.ep().carrying[0] = 1;
+  for (int s = 0; s < 5; ++s) t.Step();
+  const TrialResult r = t.e.scenario->Result(*t.episode);
+  EXPECT_EQ(r.terms[kNfTermForaged], 0);
+  EXPECT_NEAR(r.terms[kNfTermBootstrapNest], 5 * (120.0 - 10) / 120 * 1e-5, 1e-18);
+  EXPECT_NEAR(r.terms[kNfTermBootstrapCluster], 5 * (120.0 - 20) / 120 * 1e-6, 1e-18);
+  EXPECT_NEAR(r.fitness, 5 * (110.0 / 120 * 1e-5 + 100.0 / 120 * 1e-6), 1e-18);
+}
+
+TEST(NestForaging, RobotsStartInTheNest) {
+  const Experiment e = Load("collective", 10);
+  auto episode = e.scenario->NewEpisode();
+  e.scenario->Begin(*episode, Genome(e.scenario->GenomeLength(), 0.0), TrialId(5));
+  auto& ep = static_cast<NestForagingEpisode&>(*episode);
+  const auto& s = dynamic_cast<const NestForagingScenario&>(*e.scenario);
+  for (const DiffDrive& robot : s.world().robots)
+    EXPECT_LE(robot.GetPose(ep.data.get()).position().norm(), 3.0 - 0.5 + 1e-12);
+  EXPECT_GE(ep.cluster.position.norm(), 4.5);
+}
+
+TEST(NestForaging, SameResultsWithOneAndTwoThreads) {
+  const Experiment e = Load("collective", 10);
+  std::vector<Genome> genomes = InitialPopulation(e.evolution, e.scenario->GenomeLength(), 3);
+  genomes.resize(3);
+  const std::vector<uint64_t> seeds = {1, 2, 3, 4};
+  ThreadPool one(1), two(2);
+  const std::vector<TrialResult> a = Evaluator(*e.scenario, one).Run(genomes, seeds);
+  const std::vector<TrialResult> b = Evaluator(*e.scenario, two).Run(genomes, seeds);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].fitness, b[i].fitness) << "trial " << i;
+    EXPECT_EQ(a[i].terms, b[i].terms) << "trial " << i;
+  }
+}
+
+}  // namespace
+}  // namespace swarmsense
