@@ -58,10 +58,12 @@ std::vector<std::string> NestForagingScenario::TermNames() const {
 }
 
 double NestForagingScenario::WorstFitness() const {
-  // below any sound trial: every robot far beyond the square for the whole trial
-  const double far = 10.0;  // robots move at most steps * dt * max_speed; 10 S is generous
+  // below any sound trial: B >= -D / S per robot and step, and no distance D to the nest or a
+  // cluster exceeds the square's half-diagonal plus the farthest a robot can drive
+  const double reach = config_.steps * config_.control_dt * config_.max_speed;
+  const double far = (std::sqrt(0.5) * config_.area + config_.nest_radius + reach) / config_.area;
   return -config_.steps * config_.robots * std::max(config_.cluster_weight, config_.nest_weight) *
-             (far + 1) - 1.0;
+             far - 1.0;
 }
 
 std::unique_ptr<Episode> NestForagingScenario::NewEpisode() const {
