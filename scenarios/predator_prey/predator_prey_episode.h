@@ -35,7 +35,7 @@ struct PredatorPreyEpisode : Episode {
   // poses at the start of this step's sensing
   std::vector<Pose2> predators, preys;
   std::vector<Vec2> predator_positions, prey_positions;
-  NeighborGrid robot_grid{3.0};       // predators, for robot sensors
+  NeighborGrid robot_grid{3.0};       // predators, for robot sensors and the preys' sensing
   SituatedChannel<PreySighting> channel;
   // per predator: network inputs (row-major), wheel speeds, what it saw and estimated
   std::vector<double> inputs;

@@ -122,7 +122,7 @@ void PredatorPreyScenario::Begin(Episode& episode, std::span<const double> genom
   }
   // per-robot buffers and accumulators
   ep.channel.Reset(robots, config_.comm_range);
-  ep.robot_grid = NeighborGrid(config_.robot_range);
+  ep.robot_grid = NeighborGrid(std::max(config_.robot_range, config_.prey_robot_range));
   ep.inputs.assign(robots * layout_.inputs, 0.0);
   ep.wheels.assign(2 * robots, 0.0);
   ep.sightings.assign(robots, PreySighting());
@@ -241,10 +241,16 @@ static void PreyDecides(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
                         const PredatorPreyVariant& v, PredatorPreyEpisode& ep, int j) {
   const Pose2& pose = ep.preys[j];
   const Rotation2 rotation(pose.heading);
+  // predators within reach of its robot sensors (neighbour grid, not all robots)
+  thread_local std::vector<int> near;
+  thread_local std::vector<Vec2> predators;
+  ep.robot_grid.Near(pose.position(), c.prey_robot_range, &near);
+  predators.clear();
+  for (int i : near) predators.push_back(ep.predator_positions[i]);
   bool any = false, ahead = false;
   for (size_t s = 0; s < w.prey_robot.size(); ++s) {
     const bool seen = ClosestInCone(Cone(pose, rotation, w.prey_robot[s], c.prey_robot_range, w.cos_half_prey_robot),
-                                    ep.predator_positions).target >= 0;
+                                    predators).target >= 0;
     any = any || seen;
     ahead = ahead || (seen && s == 0);
   }

@@ -25,8 +25,12 @@ void NeighborGrid::Build(std::span<const Vec2> positions) {
 }
 
 void NeighborGrid::Neighbors(int i, double radius, std::vector<int>* out) const {
+  Near(positions_[i], radius, out);
+  std::erase(*out, i);
+}
+
+void NeighborGrid::Near(const Vec2& p, double radius, std::vector<int>* out) const {
   out->clear();
-  const Vec2& p = positions_[i];
   const int64_t cx = CellOf(p.x()), cy = CellOf(p.y());
   // the 3 x 3 block of cells around the robot's cell
   for (int64_t dx = -1; dx <= 1; ++dx)
@@ -35,7 +39,7 @@ void NeighborGrid::Neighbors(int i, double radius, std::vector<int>* out) const 
       auto it = std::lower_bound(entries_.begin(), entries_.end(), key,
                                  [](const Entry& e, int64_t k) { return e.key < k; });
       for (; it != entries_.end() && it->key == key; ++it)
-        if (it->index != i && (positions_[it->index] - p).squaredNorm() <= radius * radius)
+        if ((positions_[it->index] - p).squaredNorm() <= radius * radius)
           out->push_back(it->index);
     }
   std::sort(out->begin(), out->end());

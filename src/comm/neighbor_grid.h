@@ -22,6 +22,8 @@ class NeighborGrid {
   void Build(std::span<const Vec2> positions);
   // Indices j != i with |p_j - p_i| <= radius, in increasing order; radius <= cell_size.
   void Neighbors(int i, double radius, std::vector<int>* out) const;
+  // Indices j with |p_j - point| <= radius, in increasing order; radius <= cell_size.
+  void Near(const Vec2& point, double radius, std::vector<int>* out) const;
 
   double cell_size() const { return cell_size_; }
 

@@ -26,6 +26,16 @@ TEST(NeighborGrid, FindsExactlyThoseWithinRadius) {
   }
 }
 
+TEST(NeighborGrid, NearAPointThatIsNoRobot) {
+  // robots at 0.4 m and 0.6 m from (1, 1), and one at 0.5 m exactly
+  const std::vector<Vec2> points = {Vec2(1.4, 1), Vec2(1, 0.4), Vec2(0.5, 1), Vec2(-3, -3)};
+  NeighborGrid grid(0.5);
+  grid.Build(points);
+  std::vector<int> found;
+  grid.Near(Vec2(1, 1), 0.5, &found);
+  EXPECT_EQ(found, (std::vector<int>{0, 2}));
+}
+
 TEST(SituatedChannel, RangeIsSharp) {
   // sender at the origin; receivers at 2.99 m and 3.01 m
   SituatedChannel<int> channel(3, 3.0);
