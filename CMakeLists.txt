@@ -63,6 +63,7 @@ target_compile_definitions(swarmsense_core PUBLIC
 add_library(swarmsense_scenarios STATIC
   scenarios/registry.cc
   scenarios/common/scenario_config.cc
+  scenarios/common/robot_sites.cc
   scenarios/foraging/foraging_config.cc
   scenarios/foraging/foraging_world.cc
   scenarios/foraging/foraging_scenario.cc

@@ -115,7 +115,7 @@ static void Sense(const ForagingConfig& c, const ForagingWorld& w, ForagingEpiso
   const double cos_half = std::cos(0.5 * ep.opening);
   for (size_t k = 0; k < w.prey_mounts.size(); ++k) {
     const SensorMount& mount = w.prey_mounts[k];
-    const ConeQuery cone{MountOrigin(pose, rotation, mount), rotation * mount.axis, ep.range, cos_half};
+    const ConeQuery cone = MountedCone(pose, rotation, mount, ep.range, cos_half);
     ep.inputs[k] = ProximityReading(ClosestInCone(cone, ep.preys, occlusion), ep.range);
   }
   const size_t first_wall = w.prey_mounts.size();
@@ -123,12 +123,6 @@ static void Sense(const ForagingConfig& c, const ForagingWorld& w, ForagingEpiso
     ep.inputs[first_wall + k] =
         ReadRaySensor(m, d, MountOrigin(pose, rotation, w.wall_mounts[k]), rotation.c, rotation.s,
                       w.sensor_height, w.wall_sensors[k], w.obstacles);
-}
-
-// Wheel speed of an output in [0, 1], with multiplicative noise, clamped to the maximum.
-static double WheelSpeed(const ForagingConfig& c, double output, Rng& noise) {
-  const double v = (output - 0.5) * 2 * c.max_speed * (1 + noise.Normal() * c.wheel_noise);
-  return std::clamp(v, -c.max_speed, c.max_speed);
 }
 
 // Consumes the closest prey within reach of `robot`, replacing it; true if one was eaten.
@@ -154,8 +148,8 @@ void ForagingScenario::Step(Episode& episode) const {
   Sense(config_, world_, ep, pose);
   const std::span<const double> out = ep.network.Step(ep.inputs);
   // act: wheels, prey actuator, sensor limits for the next step
-  ep.wheel_left = WheelSpeed(config_, out[0], ep.noise_rng);
-  ep.wheel_right = WheelSpeed(config_, out[1], ep.noise_rng);
+  ep.wheel_left = WheelCommand(out[0], config_.max_speed, config_.wheel_noise, ep.noise_rng);
+  ep.wheel_right = WheelCommand(out[1], config_.max_speed, config_.wheel_noise, ep.noise_rng);
   ep.actuator_active = out[2] > 0.5;
   const bool consumed = ep.actuator_active && Consume(config_, ep, pose.position());
   if (config_.stop_while_picking && ep.actuator_active && !consumed) ep.wheel_left = ep.wheel_right = 0;

@@ -14,12 +14,6 @@ namespace {
 NestForagingEpisode& Cast(Episode& e) { return static_cast<NestForagingEpisode&>(e); }
 const NestForagingEpisode& Cast(const Episode& e) { return static_cast<const NestForagingEpisode&>(e); }
 
-// A cone of `mount` on a robot at `pose` (with its rotation).
-ConeQuery Cone(const Pose2& pose, const Rotation2& rotation, const SensorMount& mount,
-               double range, double cos_half) {
-  return {MountOrigin(pose, rotation, mount), rotation * mount.axis, range, cos_half};
-}
-
 }  // namespace
 
 NestForagingScenario::NestForagingScenario(const NestForagingConfig& config)
@@ -136,7 +130,7 @@ static void SenseRobot(const NestForagingConfig& c, const NestForagingWorld& w,
   if (c.sensing == ResourceSensing::kIdeal) {
     // the cluster itself, all around, 120 m
     for (const SensorMount& mount : w.ideal) {
-      ReadResourceCone(Cone(pose, rotation, mount, c.ideal_range, w.cos_half_ideal), cluster,
+      ReadResourceCone(MountedCone(pose, rotation, mount, c.ideal_range, w.cos_half_ideal), cluster,
                        c.units_scale, cluster_units, in + k);
       k += 2;
     }
@@ -144,7 +138,7 @@ static void SenseRobot(const NestForagingConfig& c, const NestForagingWorld& w,
     // onboard: the cluster within 5 m, remembered when seen
     bool seen = false;
     for (const SensorMount& mount : w.onboard) {
-      ReadResourceCone(Cone(pose, rotation, mount, c.onboard_range, w.cos_half_onboard), cluster,
+      ReadResourceCone(MountedCone(pose, rotation, mount, c.onboard_range, w.cos_half_onboard), cluster,
                        c.units_scale, cluster_units, in + k);
       seen = seen || in[k] > 0;
       k += 2;
@@ -158,7 +152,7 @@ static void SenseRobot(const NestForagingConfig& c, const NestForagingWorld& w,
     for (const Observation& e : entries) remembered.push_back(e.position);
     const auto remembered_units = [&entries](int i) { return static_cast<double>(entries[i].units); };
     for (const SensorMount& mount : w.virtual_sensors) {
-      ReadResourceCone(Cone(pose, rotation, mount, c.virtual_range, w.cos_half_virtual), remembered,
+      ReadResourceCone(MountedCone(pose, rotation, mount, c.virtual_range, w.cos_half_virtual), remembered,
                        c.units_scale, remembered_units, in + k);
       k += 2;
     }
@@ -170,17 +164,11 @@ static void SenseRobot(const NestForagingConfig& c, const NestForagingWorld& w,
   others.clear();
   for (int j : near) others.push_back(ep.positions[j]);
   for (const SensorMount& mount : w.robot)
-    in[k++] = ProximityReading(ClosestInCone(Cone(pose, rotation, mount, c.robot_range, w.cos_half_robot), others), c.robot_range);
+    in[k++] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.robot_range, w.cos_half_robot), others), c.robot_range);
   const Vec2 nest[] = {Vec2::Zero()};
   for (const SensorMount& mount : w.nest)
-    in[k++] = ProximityReading(ClosestInCone(Cone(pose, rotation, mount, c.nest_range, w.cos_half_nest), nest), c.nest_range);
+    in[k++] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.nest_range, w.cos_half_nest), nest), c.nest_range);
   in[k++] = ep.carrying[r] ? 1.0 : 0.0;
-}
-
-// Wheel speed of an output in [0, 1], with multiplicative noise, clamped to the maximum.
-static double WheelSpeed(const NestForagingConfig& c, double output, Rng& noise) {
-  const double v = (output - 0.5) * 2 * c.max_speed * (1 + noise.Normal() * c.wheel_noise);
-  return std::clamp(v, -c.max_speed, c.max_speed);
 }
 
 // Deposits in the nest, then picks from the cluster, robot by robot in index order.
@@ -233,8 +221,8 @@ void NestForagingScenario::Step(Episode& episode) const {
   }
   for (int r = 0; r < n; ++r) {
     const auto out = ep.networks[r].Step(std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
-    ep.wheels[2 * r] = WheelSpeed(config_, out[0], ep.noise_rng);
-    ep.wheels[2 * r + 1] = WheelSpeed(config_, out[1], ep.noise_rng);
+    ep.wheels[2 * r] = WheelCommand(out[0], config_.max_speed, config_.wheel_noise, ep.noise_rng);
+    ep.wheels[2 * r + 1] = WheelCommand(out[1], config_.max_speed, config_.wheel_noise, ep.noise_rng);
     ep.gripper[r] = out[2] > 0.5;
   }
   // physics

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "scenarios/common/robot_sites.h"
 #include "src/core/files.h"
 #include "src/physics/mjcf_composer.h"
 #include "src/physics/scene_xml.h"
@@ -11,40 +12,18 @@ namespace swarmsense {
 
 namespace {
 
-std::string Prefix(int i) { return "r" + std::to_string(i) + "_"; }
-
-std::vector<double> Even(int count) {
-  std::vector<double> directions;
-  for (int k = 0; k < count; ++k) directions.push_back(EvenDirection(k, count));
-  return directions;
-}
-
-// Sites of one kind at `directions`, all at the robot's centre.
-std::string Sites(const std::string& prefix, const std::string& kind,
-                  const std::vector<double>& directions) {
-  std::string xml;
-  for (size_t k = 0; k < directions.size(); ++k)
-    xml += SensorSiteXml(prefix + kind + "_" + std::to_string(k), Vec2::Zero(), directions[k], 0);
-  return xml;
-}
+constexpr const char* kSource = "nest-foraging scene";
 
 std::string RobotSites(const NestForagingConfig& c, const std::string& prefix) {
   std::string xml;
   if (c.sensing == ResourceSensing::kIdeal) {
-    xml += Sites(prefix, "ideal", Even(4));
+    xml += SensorSitesXml(prefix, "ideal", EvenDirections(4), 0);
   } else {
-    xml += Sites(prefix, "onboard", {c.onboard_direction, -c.onboard_direction});
-    xml += Sites(prefix, "virtual", Even(4));
+    xml += SensorSitesXml(prefix, "onboard", {c.onboard_direction, -c.onboard_direction}, 0);
+    xml += SensorSitesXml(prefix, "virtual", EvenDirections(4), 0);
   }
-  xml += Sites(prefix, "robot", Even(4)) + Sites(prefix, "nest", Even(4));
+  xml += SensorSitesXml(prefix, "robot", EvenDirections(4), 0) + SensorSitesXml(prefix, "nest", EvenDirections(4), 0);
   return xml;
-}
-
-std::vector<SensorMount> Mounts(const mjModel* m, const std::string& kind, int count) {
-  std::vector<SensorMount> mounts;
-  for (int k = 0; k < count; ++k)
-    mounts.push_back(MountFromSite(m, "r0_" + kind + "_" + std::to_string(k), "nest-foraging scene"));
-  return mounts;
 }
 
 }  // namespace
@@ -58,8 +37,8 @@ std::string NestForagingSceneXml(const NestForagingConfig& c, bool with_markers)
                      "nest-foraging scene");
   scene.AddInstance(ResolveDataPath("models/arena.xml"), "");
   for (int i = 0; i < c.robots; ++i) {
-    scene.AddInstance(c.model, Prefix(i));
-    scene.AppendToBody(Prefix(i) + "base", RobotSites(c, Prefix(i)));
+    scene.AddInstance(c.model, RobotPrefix('r', i));
+    scene.AppendToBody(RobotPrefix('r', i) + "base", RobotSites(c, RobotPrefix('r', i)));
   }
   if (with_markers) {
     scene.AddInstance(ResolveDataPath("models/nest.xml"), "nest_");
@@ -74,16 +53,16 @@ NestForagingWorld BuildNestForagingWorld(const NestForagingConfig& c) {
   w.display_xml = NestForagingSceneXml(c, true);
   w.model = CompileMjcf(w.xml, "nest_foraging.xml", "nest-foraging scene (" + c.model + ")");
   const mjModel* m = w.model.get();
-  for (int i = 0; i < c.robots; ++i) w.robots.emplace_back(m, Prefix(i), c.fidelity, c.model);
+  for (int i = 0; i < c.robots; ++i) w.robots.emplace_back(m, RobotPrefix('r', i), c.fidelity, c.model);
   // mounts, the same on every robot, and the cones' half-angles
   if (c.sensing == ResourceSensing::kIdeal) {
-    w.ideal = Mounts(m, "ideal", 4);
+    w.ideal = ReadMounts(m, "r0_", "ideal", 4, kSource);
   } else {
-    w.onboard = Mounts(m, "onboard", 2);
-    w.virtual_sensors = Mounts(m, "virtual", 4);
+    w.onboard = ReadMounts(m, "r0_", "onboard", 2, kSource);
+    w.virtual_sensors = ReadMounts(m, "r0_", "virtual", 4, kSource);
   }
-  w.robot = Mounts(m, "robot", 4);
-  w.nest = Mounts(m, "nest", 4);
+  w.robot = ReadMounts(m, "r0_", "robot", 4, kSource);
+  w.nest = ReadMounts(m, "r0_", "nest", 4, kSource);
   w.cos_half_onboard = std::cos(0.5 * c.onboard_opening);
   w.cos_half_virtual = std::cos(0.5 * c.virtual_opening);
   w.cos_half_robot = std::cos(0.5 * c.robot_opening);

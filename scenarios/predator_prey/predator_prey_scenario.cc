@@ -17,12 +17,6 @@ const PredatorPreyEpisode& Cast(const Episode& e) { return static_cast<const Pre
 
 constexpr double kWallMargin = 0.1;  // m, closest a robot centre is placed to a wall's face
 
-// A cone of `mount` on a robot at `pose` (with its rotation), `range`, cos(opening / 2).
-ConeQuery Cone(const Pose2& pose, const Rotation2& rotation, const SensorMount& mount,
-               double range, double cos_half) {
-  return {MountOrigin(pose, rotation, mount), rotation * mount.axis, range, cos_half};
-}
-
 // Distance from `p` to the axis-aligned square of side `side` centred at the origin.
 double DistanceToSquare(const Vec2& p, double side) {
   const double h = 0.5 * side;
@@ -208,19 +202,19 @@ static void SensePredator(const PredatorPreyConfig& c, const PredatorPreyWorld& 
   if (c.sensing == PreySensing::kIdeal) {
     ep.eye_max[r] = 0;
     for (const SensorMount& mount : w.ideal) {
-      in[k] = ProximityReading(ClosestInCone(Cone(pose, rotation, mount, c.ideal_range, w.cos_half_ideal), ep.prey_positions), c.ideal_range);
+      in[k] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.ideal_range, w.cos_half_ideal), ep.prey_positions), c.ideal_range);
       ep.eye_max[r] = std::max(ep.eye_max[r], in[k++]);
     }
   } else {
     for (const SensorMount& eye : w.eyes)
-      in[k++] = BearingReading(BestAlignedInCone(Cone(pose, rotation, eye, c.eye_range, w.cos_half_eye), ep.prey_positions), c.eye_opening);
+      in[k++] = BearingReading(BestAlignedInCone(MountedCone(pose, rotation, eye, c.eye_range, w.cos_half_eye), ep.prey_positions), c.eye_opening);
     ep.eye_max[r] = std::max(in[0], in[1]);
     ep.sightings[r] = BestSighting(c, w, ep, pose);
   }
   if (c.sensing == PreySensing::kCollective) {
     EstimatePreys(c, ep, r);
     for (const SensorMount& mount : w.collective)
-      in[k++] = ProximityReading(ClosestInCone(Cone(pose, rotation, mount, c.collective_range, w.cos_half_collective), ep.estimates[r]), c.collective_range);
+      in[k++] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.collective_range, w.cos_half_collective), ep.estimates[r]), c.collective_range);
   }
   // other predators nearby (neighbour grid, not all pairs), then walls
   thread_local std::vector<int> near;
@@ -229,7 +223,7 @@ static void SensePredator(const PredatorPreyConfig& c, const PredatorPreyWorld& 
   others.clear();
   for (int j : near) others.push_back(ep.predator_positions[j]);
   for (const SensorMount& mount : w.robot)
-    in[k++] = ProximityReading(ClosestInCone(Cone(pose, rotation, mount, c.robot_range, w.cos_half_robot), others), c.robot_range);
+    in[k++] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.robot_range, w.cos_half_robot), others), c.robot_range);
   for (size_t s = 0; s < w.wall.size(); ++s)
     in[k++] = ReadRaySensor(v.model.get(), ep.data, MountOrigin(pose, rotation, w.wall[s]), rotation.c,
                             rotation.s, w.sensor_height, w.wall_rays[s], v.obstacles);
@@ -249,7 +243,7 @@ static void PreyDecides(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
   for (int i : near) predators.push_back(ep.predator_positions[i]);
   bool any = false, ahead = false;
   for (size_t s = 0; s < w.prey_robot.size(); ++s) {
-    const bool seen = ClosestInCone(Cone(pose, rotation, w.prey_robot[s], c.prey_robot_range, w.cos_half_prey_robot),
+    const bool seen = ClosestInCone(MountedCone(pose, rotation, w.prey_robot[s], c.prey_robot_range, w.cos_half_prey_robot),
                                     predators).target >= 0;
     any = any || seen;
     ahead = ahead || (seen && s == 0);
@@ -273,12 +267,6 @@ static void PreyDecides(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
   ep.prey_wheels[2 * j + 1] = right;
 }
 
-// Wheel speed of an output in [0, 1], with multiplicative noise, clamped to the maximum.
-static double WheelSpeed(const PredatorPreyConfig& c, double output, Rng& noise) {
-  const double v = (output - 0.5) * 2 * c.predator_speed * (1 + noise.Normal() * c.wheel_noise);
-  return std::clamp(v, -c.predator_speed, c.predator_speed);
-}
-
 void PredatorPreyScenario::Step(Episode& episode) const {
   PredatorPreyEpisode& ep = Cast(episode);
   const PredatorPreyVariant& v = world_.variants[ep.variant];
@@ -295,8 +283,8 @@ void PredatorPreyScenario::Step(Episode& episode) const {
   }
   for (int r = 0; r < robots; ++r) {
     const auto out = ep.networks[r].Step(std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
-    ep.wheels[2 * r] = WheelSpeed(config_, out[0], ep.noise_rng);
-    ep.wheels[2 * r + 1] = WheelSpeed(config_, out[1], ep.noise_rng);
+    ep.wheels[2 * r] = WheelCommand(out[0], config_.predator_speed, config_.wheel_noise, ep.noise_rng);
+    ep.wheels[2 * r + 1] = WheelCommand(out[1], config_.predator_speed, config_.wheel_noise, ep.noise_rng);
   }
   for (int j = 0; j < preys; ++j) PreyDecides(config_, world_, v, ep, j);
   // physics

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "scenarios/common/robot_sites.h"
 #include "src/core/files.h"
 #include "src/physics/mjcf_composer.h"
 #include "src/physics/scene_xml.h"
@@ -13,34 +14,17 @@ namespace {
 
 constexpr double kPreyWallDirection = 15 * M_PI / 180;  // the prey's wall sensors at +-15 deg
 
-std::string Prefix(char kind, int i) { return std::string(1, kind) + std::to_string(i) + "_"; }
-
-// Sites of one kind at `directions`, at the centre or on the perimeter (`radius`).
-std::string Sites(const std::string& prefix, const std::string& kind,
-                  const std::vector<double>& directions, double radius) {
-  std::string xml;
-  for (size_t k = 0; k < directions.size(); ++k)
-    xml += SensorSiteXml(prefix + kind + "_" + std::to_string(k),
-                         radius * Vec2(std::cos(directions[k]), std::sin(directions[k])),
-                         directions[k], 0);
-  return xml;
-}
-
-std::vector<double> Even(int count) {
-  std::vector<double> directions;
-  for (int k = 0; k < count; ++k) directions.push_back(EvenDirection(k, count));
-  return directions;
-}
+constexpr const char* kSource = "predator-prey scene";
 
 // Every predator site its setup uses.
 std::string PredatorSites(const PredatorPreyConfig& c, const std::string& prefix, double radius) {
   std::string xml;
   if (c.sensing != PreySensing::kIdeal)
-    xml += Sites(prefix, "eye", {c.eye_direction, -c.eye_direction}, 0);
-  if (c.sensing == PreySensing::kCollective) xml += Sites(prefix, "collective", Even(4), 0);
-  if (c.sensing == PreySensing::kIdeal) xml += Sites(prefix, "ideal", Even(4), 0);
-  xml += Sites(prefix, "robot", Even(4), 0);
-  xml += Sites(prefix, "wall", Even(4), radius);
+    xml += SensorSitesXml(prefix, "eye", {c.eye_direction, -c.eye_direction}, 0);
+  if (c.sensing == PreySensing::kCollective) xml += SensorSitesXml(prefix, "collective", EvenDirections(4), 0);
+  if (c.sensing == PreySensing::kIdeal) xml += SensorSitesXml(prefix, "ideal", EvenDirections(4), 0);
+  xml += SensorSitesXml(prefix, "robot", EvenDirections(4), 0);
+  xml += SensorSitesXml(prefix, "wall", EvenDirections(4), radius);
   return xml;
 }
 
@@ -48,14 +32,6 @@ std::string PredatorSites(const PredatorPreyConfig& c, const std::string& prefix
 double BodyRadius(const std::string& model_path, Fidelity fidelity) {
   ModelPtr probe = LoadMjcfFile(model_path);
   return DiffDrive(probe.get(), "", fidelity, model_path).body_radius();
-}
-
-std::vector<SensorMount> Mounts(const mjModel* m, const std::string& prefix, const std::string& kind,
-                                int count) {
-  std::vector<SensorMount> mounts;
-  for (int k = 0; k < count; ++k)
-    mounts.push_back(MountFromSite(m, prefix + kind + "_" + std::to_string(k), "predator-prey scene"));
-  return mounts;
 }
 
 }  // namespace
@@ -70,13 +46,13 @@ std::string PredatorPreySceneXml(const PredatorPreyConfig& c, const Combination&
   const double predator_radius = BodyRadius(c.predator_model, c.fidelity);
   const double prey_radius = BodyRadius(c.prey_model, c.fidelity);
   for (int i = 0; i < combination.robots; ++i) {
-    scene.AddInstance(c.predator_model, Prefix('r', i));
-    scene.AppendToBody(Prefix('r', i) + "base", PredatorSites(c, Prefix('r', i), predator_radius));
+    scene.AddInstance(c.predator_model, RobotPrefix('r', i));
+    scene.AppendToBody(RobotPrefix('r', i) + "base", PredatorSites(c, RobotPrefix('r', i), predator_radius));
   }
   for (int j = 0; j < combination.preys; ++j) {
-    scene.AddInstance(c.prey_model, Prefix('q', j));
-    scene.AppendToBody(Prefix('q', j) + "base",
-                       Sites(Prefix('q', j), "wall", {kPreyWallDirection, -kPreyWallDirection}, prey_radius));
+    scene.AddInstance(c.prey_model, RobotPrefix('q', j));
+    scene.AppendToBody(RobotPrefix('q', j) + "base",
+                       SensorSitesXml(RobotPrefix('q', j), "wall", {kPreyWallDirection, -kPreyWallDirection}, prey_radius));
   }
   return scene.Xml();
 }
@@ -90,25 +66,25 @@ PredatorPreyWorld BuildPredatorPreyWorld(const PredatorPreyConfig& c) {
     v.xml = PredatorPreySceneXml(c, combination);
     v.model = CompileMjcf(v.xml, "predator_prey.xml", "predator-prey scene (" + c.predator_model + ")");
     for (int i = 0; i < combination.robots; ++i)
-      v.predators.emplace_back(v.model.get(), Prefix('r', i), c.fidelity, c.predator_model);
+      v.predators.emplace_back(v.model.get(), RobotPrefix('r', i), c.fidelity, c.predator_model);
     for (int j = 0; j < combination.preys; ++j)
-      v.preys.emplace_back(v.model.get(), Prefix('q', j), c.fidelity, c.prey_model);
+      v.preys.emplace_back(v.model.get(), RobotPrefix('q', j), c.fidelity, c.prey_model);
     v.obstacles = RayObstacles(v.model.get(), w.wall_groups);
     w.variants.push_back(std::move(v));
   }
   // sensor mounts, the same on every robot: read from the first predator and prey
   const mjModel* m = w.variants.front().model.get();
-  if (c.sensing != PreySensing::kIdeal) w.eyes = Mounts(m, "r0_", "eye", 2);
-  if (c.sensing == PreySensing::kCollective) w.collective = Mounts(m, "r0_", "collective", 4);
-  if (c.sensing == PreySensing::kIdeal) w.ideal = Mounts(m, "r0_", "ideal", 4);
-  w.robot = Mounts(m, "r0_", "robot", 4);
-  w.wall = Mounts(m, "r0_", "wall", 4);
+  if (c.sensing != PreySensing::kIdeal) w.eyes = ReadMounts(m, "r0_", "eye", 2, kSource);
+  if (c.sensing == PreySensing::kCollective) w.collective = ReadMounts(m, "r0_", "collective", 4, kSource);
+  if (c.sensing == PreySensing::kIdeal) w.ideal = ReadMounts(m, "r0_", "ideal", 4, kSource);
+  w.robot = ReadMounts(m, "r0_", "robot", 4, kSource);
+  w.wall = ReadMounts(m, "r0_", "wall", 4, kSource);
   for (const SensorMount& mount : w.wall)
     w.wall_rays.emplace_back(mount.direction, c.wall_range, c.wall_opening, c.wall_rays);
-  w.prey_wall = Mounts(m, "q0_", "wall", 2);
+  w.prey_wall = ReadMounts(m, "q0_", "wall", 2, kSource);
   for (const SensorMount& mount : w.prey_wall)
     w.prey_wall_rays.emplace_back(mount.direction, c.prey_wall_range, c.wall_opening, c.wall_rays);
-  for (double direction : Even(4))
+  for (double direction : EvenDirections(4))
     w.prey_robot.push_back({Vec2::Zero(), direction, Vec2(std::cos(direction), std::sin(direction))});
   w.cos_half_eye = std::cos(0.5 * c.eye_opening);
   w.cos_half_collective = std::cos(0.5 * c.collective_opening);

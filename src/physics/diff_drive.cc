@@ -1,11 +1,17 @@
 #include "src/physics/diff_drive.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "src/core/input_error.h"
 #include "src/physics/mujoco_runtime.h"
 
 namespace swarmsense {
+
+double WheelCommand(double output, double max_speed, double noise, Rng& rng) {
+  const double v = (output - 0.5) * 2 * max_speed * (1 + rng.Normal() * noise);
+  return std::clamp(v, -max_speed, max_speed);
+}
 
 const char* FidelityName(Fidelity fidelity) {
   return fidelity == Fidelity::kKinematic ? "kinematic" : "wheeled";

@@ -15,11 +15,16 @@
 
 #include <string>
 
+#include "src/core/rng.h"
 #include "src/physics/pose2.h"
 
 namespace swarmsense {
 
 enum class Fidelity { kKinematic, kWheeled };
+
+// Wheel speed (m/s) of a network output o in [0, 1] (SPEC): v = (o - 0.5) * 2 * max_speed,
+// times 1 + N(0, 1) * noise, clamped to +-max_speed. Draws one normal from `rng` every call.
+double WheelCommand(double output, double max_speed, double noise, Rng& rng);
 
 // "kinematic" / "wheeled".
 const char* FidelityName(Fidelity fidelity);

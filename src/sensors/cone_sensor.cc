@@ -55,6 +55,11 @@ ConeQuery ConeQuery::Of(const Pose2& pose, const ConeSensor& sensor) {
           std::cos(0.5 * sensor.opening)};
 }
 
+ConeQuery MountedCone(const Pose2& pose, const Rotation2& rotation, const SensorMount& mount,
+                      double range, double cos_half) {
+  return {MountOrigin(pose, rotation, mount), rotation * mount.axis, range, cos_half};
+}
+
 ConeHit ClosestInCone(const ConeQuery& cone, std::span<const Vec2> targets,
                       const Occlusion& occlusion) {
   return SearchCone(cone, targets, occlusion,

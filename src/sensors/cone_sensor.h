@@ -13,6 +13,7 @@
 #include <span>
 
 #include "src/physics/pose2.h"
+#include "src/sensors/sensor_mount.h"
 
 namespace swarmsense {
 
@@ -47,6 +48,10 @@ struct ConeQuery {
   // The cone of `sensor` on a robot at `pose` (sensor at the robot's centre).
   static ConeQuery Of(const Pose2& pose, const ConeSensor& sensor);
 };
+
+// The cone of a sensor at `mount` on a robot at `pose` (rotation precomputed), world frame.
+ConeQuery MountedCone(const Pose2& pose, const Rotation2& rotation, const SensorMount& mount,
+                      double range, double cos_half);
 
 // Closest target inside the cone.
 ConeHit ClosestInCone(const ConeQuery& cone, std::span<const Vec2> targets,
