@@ -7,6 +7,18 @@
 
 namespace swarmsense {
 
+void ReadController(ConfigNode& root, int default_hidden, int* hidden, CtrnnOptions* options) {
+  ConfigNode controller = root.Child("controller");
+  *hidden = static_cast<int>(controller.Integer("hidden", default_hidden, 1, 100));
+  options->euler_step = controller.Number("euler_step", options->euler_step, 1e-6, 10);
+}
+
+void ReadCone(ConfigNode node, double* range, double* opening) {
+  constexpr double kDeg = M_PI / 180;
+  *range = node.Number("range", *range, 1e-3, 100000);
+  *opening = node.Number("opening_deg", *opening / kDeg, 1e-3, 360) * kDeg;
+}
+
 Fidelity ReadFidelity(ConfigNode& root) {
   return root.Choice("fidelity", "kinematic", {"kinematic", "wheeled"}) == "kinematic"
              ? Fidelity::kKinematic

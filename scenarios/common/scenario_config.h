@@ -5,9 +5,18 @@
 #include <string>
 
 #include "src/config/config_node.h"
+#include "src/control/ctrnn.h"
 #include "src/physics/diff_drive.h"
 
 namespace swarmsense {
+
+// `controller: {hidden, euler_step}`: the hidden layer's size (default `default_hidden`) and
+// the CTRNN's integration step, into `hidden` and `options`.
+void ReadController(ConfigNode& root, int default_hidden, int* hidden, CtrnnOptions* options);
+
+// `{range, opening_deg}` of one cone-sensor kind, into `range` (m) and `opening` (rad); the
+// values already there are the defaults.
+void ReadCone(ConfigNode node, double* range, double* opening);
 
 // `fidelity: kinematic | wheeled` at the config's root.
 Fidelity ReadFidelity(ConfigNode& root);

@@ -19,9 +19,7 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
                                        : SensorSetup::kDynamic;
   c.fidelity = ReadFidelity(root);
   // controller
-  ConfigNode controller = root.Child("controller");
-  c.hidden = static_cast<int>(controller.Integer("hidden", c.setup == SensorSetup::kDynamic ? 3 : 6, 1, 100));
-  c.ctrnn.euler_step = controller.Number("euler_step", c.ctrnn.euler_step, 1e-6, 10);
+  ReadController(root, c.setup == SensorSetup::kDynamic ? 3 : 6, &c.hidden, &c.ctrnn);
   // trial
   ConfigNode trial = root.Child("trial");
   c.steps = static_cast<int>(trial.Integer("steps", c.steps, 1, 10000000));

@@ -7,12 +7,6 @@ namespace swarmsense {
 
 static constexpr double kDeg = M_PI / 180;
 
-// range and opening_deg of one sensor kind
-static void ReadCone(ConfigNode node, double* range, double* opening) {
-  *range = node.Number("range", *range, 1e-3, 100000);
-  *opening = node.Number("opening_deg", *opening / kDeg, 1e-3, 360) * kDeg;
-}
-
 NestForagingConfig ReadNestForagingConfig(ConfigNode& root) {
   NestForagingConfig c;
   c.setup_name = root.Choice("setup", "collective", {"collective", "onboard", "ideal"});
@@ -20,9 +14,7 @@ NestForagingConfig ReadNestForagingConfig(ConfigNode& root) {
               : c.setup_name == "onboard"  ? ResourceSensing::kOnboard
                                            : ResourceSensing::kIdeal;
   c.fidelity = ReadFidelity(root);
-  ConfigNode controller = root.Child("controller");
-  c.hidden = static_cast<int>(controller.Integer("hidden", c.hidden, 1, 100));
-  c.ctrnn.euler_step = controller.Number("euler_step", c.ctrnn.euler_step, 1e-6, 10);
+  ReadController(root, c.hidden, &c.hidden, &c.ctrnn);
   ConfigNode trial = root.Child("trial");
   c.steps = static_cast<int>(trial.Integer("steps", c.steps, 1, 10000000));
   c.control_dt = trial.Number("control_dt", c.control_dt, 1e-3, 10);

@@ -16,19 +16,13 @@ static void ReadSensors(ConfigNode sensors, PredatorPreyConfig& c) {
   c.eye_range = eyes.Number("range", c.eye_range, 1e-3, 100);
   c.eye_opening = eyes.Number("opening_deg", c.eye_opening / kDeg, 1e-3, 180) * kDeg;
   c.eye_direction = eyes.Number("direction_deg", c.eye_direction / kDeg, 0, 90) * kDeg;
-  ConfigNode collective = sensors.Child("collective");
-  c.collective_range = collective.Number("range", c.collective_range, 1e-3, 1000);
-  c.collective_opening = collective.Number("opening_deg", c.collective_opening / kDeg, 1e-3, 360) * kDeg;
-  ConfigNode robot = sensors.Child("robot");
-  c.robot_range = robot.Number("range", c.robot_range, 1e-3, 1000);
-  c.robot_opening = robot.Number("opening_deg", c.robot_opening / kDeg, 1e-3, 360) * kDeg;
+  ReadCone(sensors.Child("collective"), &c.collective_range, &c.collective_opening);
+  ReadCone(sensors.Child("robot"), &c.robot_range, &c.robot_opening);
   ConfigNode wall = sensors.Child("wall");
   c.wall_range = wall.Number("range", c.wall_range, 1e-3, 100);
   c.wall_opening = wall.Number("opening_deg", c.wall_opening / kDeg, 0, 360) * kDeg;
   c.wall_rays = static_cast<int>(wall.Integer("rays", c.wall_rays, 1, 100));
-  ConfigNode ideal = sensors.Child("ideal");
-  c.ideal_range = ideal.Number("range", c.ideal_range, 1e-3, 1000);
-  c.ideal_opening = ideal.Number("opening_deg", c.ideal_opening / kDeg, 1e-3, 360) * kDeg;
+  ReadCone(sensors.Child("ideal"), &c.ideal_range, &c.ideal_opening);
 }
 
 PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
@@ -38,9 +32,7 @@ PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
               : c.setup_name == "onboard"  ? PreySensing::kOnboard
                                            : PreySensing::kIdeal;
   c.fidelity = ReadFidelity(root);
-  ConfigNode controller = root.Child("controller");
-  c.hidden = static_cast<int>(controller.Integer("hidden", c.hidden, 1, 100));
-  c.ctrnn.euler_step = controller.Number("euler_step", c.ctrnn.euler_step, 1e-6, 10);
+  ReadController(root, c.hidden, &c.hidden, &c.ctrnn);
   // trial and its (robots, preys) combinations
   ConfigNode trial = root.Child("trial");
   c.steps = static_cast<int>(trial.Integer("steps", c.steps, 1, 10000000));
