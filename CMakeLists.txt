@@ -45,6 +45,7 @@ add_library(swarmsense_core STATIC
   src/sensors/triangulation.cc
   src/comm/neighbor_grid.cc
   src/memory/observation_memory.cc
+  src/stats/mann_whitney.cc
   src/eval/thread_pool.cc
   src/eval/trial.cc
   src/eval/evaluator.cc
@@ -52,6 +53,7 @@ add_library(swarmsense_core STATIC
   src/run/run_dir.cc
   src/run/evolution_run.cc
   src/run/post_evaluation.cc
+  src/run/transfer.cc
 )
 target_include_directories(swarmsense_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmsense_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp tinyxml2::tinyxml2

@@ -12,6 +12,7 @@
 #include "src/eval/trial.h"
 #include "src/run/evolution_run.h"
 #include "src/run/post_evaluation.h"
+#include "src/run/transfer.h"
 
 namespace swarmsense {
 
@@ -113,6 +114,40 @@ int CommandReplay(const CliArgs& args) {
   return 0;
 }
 
+int CommandTransfer(const CliArgs& args) {
+  args.Check({"to", "samples", "genome", "threads"}, 1, 1);
+  const RunPaths paths(args.positional[0]);
+  // the evolved fidelity first, then every --to fidelity, all on the same seeds
+  const Experiment evolved = LoadRun(args, paths);
+  const std::string home = evolved.effective["fidelity"].as<std::string>();
+  std::vector<std::string> fidelities = {home};
+  std::stringstream list(args.Get("to", ""));
+  for (std::string f; std::getline(list, f, ',');)
+    if (!f.empty()) fidelities.push_back(f);
+  if (fidelities.size() == 1) throw InputError("transfer needs --to F[,F...], e.g. --to wheeled");
+  std::vector<Experiment> experiments;
+  for (const std::string& f : fidelities) {
+    ConfigOverrides overrides = {{"fidelity", f}};
+    if (args.Has("threads")) overrides.push_back({"threads", args.Get("threads", "")});
+    experiments.push_back(LoadConfig(paths.config(), overrides));
+  }
+  const GenomeFile genome = ChosenGenome(args, paths, evolved);
+  const int samples = static_cast<int>(args.Integer("samples", 100, 1, 10000000)) *
+                      evolved.scenario->Conditions();
+  // post-evaluate in each fidelity, compare with the evolved one
+  ThreadPool pool(evolved.threads);
+  std::vector<TransferRow> rows;
+  for (size_t i = 0; i < experiments.size(); ++i) {
+    const Experiment& e = experiments[i];
+    std::vector<TrialResult> trials = PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
+    WriteFileAtomically(paths.dir + "/transfer_" + fidelities[i] + ".csv", EvaluationCsv(*e.scenario, trials));
+    rows.push_back(CompareTransfer(fidelities[i], std::move(trials), rows.empty() ? nullptr : &rows[0]));
+  }
+  WriteFileAtomically(paths.dir + "/transfer.csv", TransferCsv(rows));
+  std::cout << TransferTable(rows) << "wrote " << paths.dir << "/transfer.csv and transfer_<fidelity>.csv\n";
+  return 0;
+}
+
 int CommandScene(const CliArgs& args) {
   args.Check({"fidelity", "out"}, 1, 1);
   ConfigOverrides overrides;
@@ -144,6 +179,9 @@ int CommandHelp() {
   swarmsense replay RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]
                             [--trace FILE.csv]
       re-run post-evaluation sample K exactly (its seed and condition); per-step trace
+  swarmsense transfer RUN_DIR --to F[,F...] [--samples 100] [--genome FILE] [--threads N]
+      post-evaluate the best genome in other fidelities on the same seeds; drop and
+      Mann-Whitney U against the fidelity it evolved in (RUN_DIR/transfer.csv)
   swarmsense scene CONFIG [--fidelity F] [--out FILE.xml]
       print the MJCF scene the config assembles (it loads in MuJoCo's simulate)
   swarmsense bench [CONFIG] [--seconds S] [--threads N] [--fidelity F] [--sample K]

@@ -10,6 +10,7 @@ int CommandEvolve(const CliArgs& args);    // evolve CONFIG [flags] | evolve --r
 int CommandEvaluate(const CliArgs& args);  // evaluate RUN_DIR [--samples N] [--genome FILE]
 int CommandReplay(const CliArgs& args);    // replay RUN_DIR [--sample K] --trace FILE
 int CommandBench(const CliArgs& args);     // bench [CONFIG] [--seconds S]
+int CommandTransfer(const CliArgs& args);  // transfer RUN_DIR --to F[,F...]
 int CommandScene(const CliArgs& args);  // scene CONFIG [--out FILE]
 int CommandHelp();
 

@@ -16,14 +16,15 @@ int main(int argc, char** argv) {
     if (args.command == "replay") return CommandReplay(args);
     if (args.command == "bench") return CommandBench(args);
     if (args.command == "scene") return CommandScene(args);
+    if (args.command == "transfer") return CommandTransfer(args);
     if (args.command == "render") return CommandRender(args);
     if (args.command == "snapshot") return CommandSnapshot(args);
     if (args.command == "bench-render") return CommandBenchRender(args);
     if (args.command == "help" || args.command == "--help" || args.command.empty())
       return CommandHelp();
     throw InputError("unknown command '" + args.command +
-                     "'; allowed: evolve, evaluate, replay, scene, render, snapshot, bench, "
-                     "bench-render, help");
+                     "'; allowed: evolve, evaluate, replay, transfer, scene, render, snapshot, "
+                     "bench, bench-render, help");
   } catch (const InputError& e) {
     std::cerr << "swarmsense: " << e.what() << "\n";
     return 2;

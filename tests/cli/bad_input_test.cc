@@ -508,7 +508,7 @@ TEST_F(BadInput, UnknownCommand) {
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown command 'evolv'; allowed: evolve, evaluate, replay, "
-                   "scene, render, snapshot, bench, bench-render, help\n");
+                   "transfer, scene, render, snapshot, bench, bench-render, help\n");
   EXPECT_EQ(o.out, "");
   // help is no error
   const Outcome h = Swarmsense({"help"}, tmp_.path("cli"));
