@@ -37,6 +37,8 @@ add_library(swarmsense_core STATIC
   src/evolution/checkpoint.cc
   src/physics/mujoco_runtime.cc
   src/physics/mjcf_composer.cc
+  src/physics/water.cc
+  src/physics/hull_hydrostatics.cc
   src/physics/diff_drive.cc
   src/physics/scene_xml.cc
   src/sensors/cone_sensor.cc

@@ -20,17 +20,34 @@ void ReadCone(ConfigNode node, double* range, double* opening) {
 }
 
 Fidelity ReadFidelity(ConfigNode& root) {
-  return root.Choice("fidelity", "kinematic", {"kinematic", "wheeled"}) == "kinematic"
-             ? Fidelity::kKinematic
-             : Fidelity::kWheeled;
+  const std::string name = root.Choice("fidelity", "kinematic", FidelityNames());
+  return FidelityFromName(name, root.Where("fidelity"));
+}
+
+Water ReadWater(ConfigNode& root) {
+  ConfigNode node = root.Child("water");
+  Water water;
+  water.density = node.Number("density", water.density, 1, 2000);
+  water.viscosity = node.Number("viscosity", water.viscosity, 0, 1);
+  water.current_x = node.Number("current_x", water.current_x, -10, 10);
+  water.current_y = node.Number("current_y", water.current_y, -10, 10);
+  water.wave_amplitude = node.Number("wave_amplitude", water.wave_amplitude, 0, 2);
+  water.wave_period = node.Number("wave_period", water.wave_period, 0.5, 30);
+  water.wave_direction = node.Number("wave_direction_deg", 0, -360, 360) * M_PI / 180;
+  return water;
+}
+
+std::string FidelityOptionAttributes(Fidelity fidelity, const Water& water) {
+  return fidelity == Fidelity::kAquatic ? WaterOptionAttributes(water) : "";
 }
 
 double ReadTimestep(ConfigNode& root, Fidelity fidelity, double control_dt,
                     double kinematic_default, double wheeled_default) {
   ConfigNode physics = root.Child("physics");
-  const double kinematic = physics.Number("kinematic_timestep", kinematic_default, 1e-4, 1);
-  const double wheeled = physics.Number("wheeled_timestep", wheeled_default, 1e-4, 1);
-  const double timestep = fidelity == Fidelity::kKinematic ? kinematic : wheeled;
+  const double steps[] = {physics.Number("kinematic_timestep", kinematic_default, 1e-4, 1),
+                          physics.Number("wheeled_timestep", wheeled_default, 1e-4, 1),
+                          physics.Number("aquatic_timestep", wheeled_default, 1e-4, 1)};
+  const double timestep = steps[static_cast<int>(fidelity)];
   // the physics steps must fill a control step exactly
   const double ratio = control_dt / timestep;
   if (std::fabs(ratio - std::round(ratio)) > 1e-9 || ratio < 1)
@@ -41,13 +58,13 @@ double ReadTimestep(ConfigNode& root, Fidelity fidelity, double control_dt,
 }
 
 std::string ReadModelPath(ConfigNode& node, Fidelity fidelity, const std::string& stem) {
-  const std::string kinematic = node.Text("kinematic_model", "models/" + stem + "_kinematic.xml");
-  const std::string wheeled = node.Text("wheeled_model", "models/" + stem + "_wheeled.xml");
-  const bool is_kinematic = fidelity == Fidelity::kKinematic;
-  const std::string path = ResolveDataPath(is_kinematic ? kinematic : wheeled);
-  if (!PathExists(path))
-    throw InputError(node.Where(is_kinematic ? "kinematic_model" : "wheeled_model") +
-                     ": MJCF model file not found: " + path);
+  std::string chosen, key;
+  for (const std::string& name : FidelityNames()) {
+    const std::string path = node.Text(name + "_model", "models/" + stem + "_" + name + ".xml");
+    if (name == FidelityName(fidelity)) chosen = path, key = name + "_model";
+  }
+  const std::string path = ResolveDataPath(chosen);
+  if (!PathExists(path)) throw InputError(node.Where(key) + ": MJCF model file not found: " + path);
   return path;
 }
 

@@ -18,15 +18,23 @@ void ReadController(ConfigNode& root, int default_hidden, int* hidden, CtrnnOpti
 // values already there are the defaults.
 void ReadCone(ConfigNode node, double* range, double* opening);
 
-// `fidelity: kinematic | wheeled` at the config's root.
+// `fidelity: kinematic | wheeled | aquatic` at the config's root.
 Fidelity ReadFidelity(ConfigNode& root);
 
-// `physics: {kinematic_timestep, wheeled_timestep}`: the MuJoCo step of `fidelity`, which must
-// divide `control_dt` a whole number of times (InputError otherwise).
+// `water: {density, viscosity, current_x, current_y, wave_amplitude, wave_period,
+// wave_direction_deg}` at the config's root (used by the aquatic fidelity; src/physics/water.h).
+Water ReadWater(ConfigNode& root);
+
+// The scene's <option> attributes for `fidelity`: the water's for the aquatic one, else none.
+std::string FidelityOptionAttributes(Fidelity fidelity, const Water& water);
+
+// `physics: {kinematic_timestep, wheeled_timestep, aquatic_timestep}`: the MuJoCo step of
+// `fidelity` (aquatic defaults to the wheeled default), which must divide `control_dt` a whole
+// number of times (InputError otherwise).
 double ReadTimestep(ConfigNode& root, Fidelity fidelity, double control_dt,
                     double kinematic_default, double wheeled_default);
 
-// `<node>.kinematic_model` / `<node>.wheeled_model` (default models/<stem>_<fidelity>.xml):
+// `<node>.<fidelity>_model` (default models/<stem>_<fidelity>.xml):
 // the resolved path of `fidelity`'s model, which must exist (InputError otherwise).
 std::string ReadModelPath(ConfigNode& node, Fidelity fidelity, const std::string& stem);
 

@@ -18,6 +18,7 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
             : c.setup_name == "genome" ? SensorSetup::kGenome
                                        : SensorSetup::kDynamic;
   c.fidelity = ReadFidelity(root);
+  c.water = ReadWater(root);
   // controller
   ReadController(root, c.setup == SensorSetup::kDynamic ? 3 : 6, &c.hidden, &c.ctrnn);
   // trial

@@ -22,6 +22,7 @@ struct ForagingConfig {
   SensorSetup setup = SensorSetup::kDynamic;
   std::string setup_name = "dynamic";
   Fidelity fidelity = Fidelity::kKinematic;
+  Water water;  // the aquatic fidelity's
   // controller
   int hidden = 3;
   CtrnnOptions ctrnn;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "scenarios/common/scenario_config.h"
 #include "src/core/files.h"
 #include "src/physics/mjcf_composer.h"
 #include "src/physics/scene_xml.h"
@@ -17,7 +18,9 @@ static std::string ModelPath(const std::string& file) {
 static MjcfComposer ComposeBodies(const ForagingConfig& c, bool with_preys) {
   // the skeleton with the walled arena, room for one robot's contacts
   MjcfComposer scene(SceneSkeletonXml("foraging", c.timestep, 1,
-                                      WalledArenaXml(c.arena_size, c.wall_thickness, c.wall_height)),
+                                      WalledArenaXml(c.arena_size, c.wall_thickness, c.wall_height,
+                                                     c.fidelity == Fidelity::kAquatic),
+                                      FidelityOptionAttributes(c.fidelity, c.water)),
                      "foraging scene");
   // arena classes, the robot, the preys (mocap bodies: they add no qpos)
   scene.AddInstance(ModelPath("arena.xml"), "");
@@ -57,7 +60,7 @@ ForagingWorld BuildForagingWorld(const ForagingConfig& c) {
   w.display_xml = ForagingSceneXml(c, true);
   w.model = CompileMjcf(w.xml, "foraging.xml", "foraging scene (" + c.model_path + ")");
   const mjModel* m = w.model.get();
-  w.robot = DiffDrive(m, "r0_", c.fidelity, c.model_path);
+  w.robot = DiffDrive(m, "r0_", c.fidelity, c.model_path, c.water);
   // ids looked up once
   for (int k = 0; k < c.prey_sensors; ++k)
     w.prey_mounts.push_back(MountFromSite(m, "r0_prey_sensor_" + std::to_string(k), "foraging scene"));

@@ -14,6 +14,7 @@ NestForagingConfig ReadNestForagingConfig(ConfigNode& root) {
               : c.setup_name == "onboard"  ? ResourceSensing::kOnboard
                                            : ResourceSensing::kIdeal;
   c.fidelity = ReadFidelity(root);
+  c.water = ReadWater(root);
   ReadController(root, c.hidden, &c.hidden, &c.ctrnn);
   ConfigNode trial = root.Child("trial");
   c.steps = static_cast<int>(trial.Integer("steps", c.steps, 1, 10000000));

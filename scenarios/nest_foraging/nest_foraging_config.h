@@ -22,6 +22,7 @@ struct NestForagingConfig {
   ResourceSensing sensing = ResourceSensing::kCollective;
   std::string setup_name = "collective";
   Fidelity fidelity = Fidelity::kKinematic;
+  Water water;  // the aquatic fidelity's
   // controller
   int hidden = 10;
   CtrnnOptions ctrnn;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "scenarios/common/robot_sites.h"
+#include "scenarios/common/scenario_config.h"
 #include "src/core/files.h"
 #include "src/physics/mjcf_composer.h"
 #include "src/physics/scene_xml.h"
@@ -30,10 +31,9 @@ std::string RobotSites(const NestForagingConfig& c, const std::string& prefix) {
 
 std::string NestForagingSceneXml(const NestForagingConfig& c, bool with_markers) {
   // an unbounded plane (drawn over the foraging square and a margin), then the robots
-  const std::string half = ExactDouble(c.area);
   MjcfComposer scene(SceneSkeletonXml("nest_foraging", c.timestep, c.robots,
-                                      "<geom name=\"floor\" class=\"floor\" size=\"" + half + " " +
-                                          half + " 0.1\"/>"),
+                                      GroundXml(c.area, c.fidelity == Fidelity::kAquatic),
+                                      FidelityOptionAttributes(c.fidelity, c.water)),
                      "nest-foraging scene");
   scene.AddInstance(ResolveDataPath("models/arena.xml"), "");
   for (int i = 0; i < c.robots; ++i) {
@@ -53,7 +53,7 @@ NestForagingWorld BuildNestForagingWorld(const NestForagingConfig& c) {
   w.display_xml = NestForagingSceneXml(c, true);
   w.model = CompileMjcf(w.xml, "nest_foraging.xml", "nest-foraging scene (" + c.model + ")");
   const mjModel* m = w.model.get();
-  for (int i = 0; i < c.robots; ++i) w.robots.emplace_back(m, RobotPrefix('r', i), c.fidelity, c.model);
+  for (int i = 0; i < c.robots; ++i) w.robots.emplace_back(m, RobotPrefix('r', i), c.fidelity, c.model, c.water);
   // mounts, the same on every robot, and the cones' half-angles
   if (c.sensing == ResourceSensing::kIdeal) {
     w.ideal = ReadMounts(m, "r0_", "ideal", 4, kSource);

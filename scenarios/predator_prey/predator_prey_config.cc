@@ -32,6 +32,7 @@ PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
               : c.setup_name == "onboard"  ? PreySensing::kOnboard
                                            : PreySensing::kIdeal;
   c.fidelity = ReadFidelity(root);
+  c.water = ReadWater(root);
   ReadController(root, c.hidden, &c.hidden, &c.ctrnn);
   // trial and its (robots, preys) combinations
   ConfigNode trial = root.Child("trial");

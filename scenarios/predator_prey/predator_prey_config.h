@@ -29,6 +29,7 @@ struct PredatorPreyConfig {
   PreySensing sensing = PreySensing::kCollective;
   std::string setup_name = "collective";
   Fidelity fidelity = Fidelity::kKinematic;
+  Water water;  // the aquatic fidelity's
   // controller
   int hidden = 10;
   CtrnnOptions ctrnn;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "scenarios/common/robot_sites.h"
+#include "scenarios/common/scenario_config.h"
 #include "src/core/files.h"
 #include "src/physics/mjcf_composer.h"
 #include "src/physics/scene_xml.h"
@@ -39,7 +40,9 @@ double BodyRadius(const std::string& model_path, Fidelity fidelity) {
 std::string PredatorPreySceneXml(const PredatorPreyConfig& c, const Combination& combination) {
   MjcfComposer scene(SceneSkeletonXml("predator_prey", c.timestep,
                                       combination.robots + combination.preys,
-                                      WalledArenaXml(c.arena_size, c.wall_thickness, c.wall_height)),
+                                      WalledArenaXml(c.arena_size, c.wall_thickness, c.wall_height,
+                                                     c.fidelity == Fidelity::kAquatic),
+                                      FidelityOptionAttributes(c.fidelity, c.water)),
                      "predator-prey scene");
   scene.AddInstance(ResolveDataPath("models/arena.xml"), "");
   // predators, then preys, each with its sensor sites
@@ -66,9 +69,9 @@ PredatorPreyWorld BuildPredatorPreyWorld(const PredatorPreyConfig& c) {
     v.xml = PredatorPreySceneXml(c, combination);
     v.model = CompileMjcf(v.xml, "predator_prey.xml", "predator-prey scene (" + c.predator_model + ")");
     for (int i = 0; i < combination.robots; ++i)
-      v.predators.emplace_back(v.model.get(), RobotPrefix('r', i), c.fidelity, c.predator_model);
+      v.predators.emplace_back(v.model.get(), RobotPrefix('r', i), c.fidelity, c.predator_model, c.water);
     for (int j = 0; j < combination.preys; ++j)
-      v.preys.emplace_back(v.model.get(), RobotPrefix('q', j), c.fidelity, c.prey_model);
+      v.preys.emplace_back(v.model.get(), RobotPrefix('q', j), c.fidelity, c.prey_model, c.water);
     v.obstacles = RayObstacles(v.model.get(), w.wall_groups);
     w.variants.push_back(std::move(v));
   }

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "scenarios/registry.h"
+#include "src/physics/diff_drive.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/cli/commands.h"
 #include "src/eval/thread_pool.h"
@@ -27,9 +28,10 @@ double Seconds(Clock::time_point since) {
 constexpr int kBenchTrialSteps = 1000;
 
 // What the scenario handed to MuJoCo before each mj_step of one trial: qvel (the kinematic
-// fidelity's commands) and ctrl (the wheeled fidelity's).
+// fidelity's commands), ctrl (the wheeled and aquatic fidelities') and xfrc_applied (the
+// aquatic hulls' buoyancy).
 struct Recording {
-  std::vector<std::vector<mjtNum>> qvel, ctrl;
+  std::vector<std::vector<mjtNum>> qvel, ctrl, xfrc;
   int control_steps = 0;
 };
 Recording* g_recording = nullptr;  // the bench's recorder, one recording pass at a time
@@ -37,6 +39,7 @@ Recording* g_recording = nullptr;  // the bench's recorder, one recording pass a
 void RecordControls(const mjModel* m, mjData* d) {
   g_recording->qvel.emplace_back(d->qvel, d->qvel + m->nv);
   g_recording->ctrl.emplace_back(d->ctrl, d->ctrl + m->nu);
+  g_recording->xfrc.emplace_back(d->xfrc_applied, d->xfrc_applied + 6 * m->nbody);
 }
 
 // Control steps per second of the full scenario step, always the same trial, in an episode
@@ -63,6 +66,7 @@ Recording Record(const Scenario& scenario, const Genome& genome, const TrialId& 
   scenario.Begin(*episode, genome, trial);
   recording.qvel.clear();
   recording.ctrl.clear();
+  recording.xfrc.clear();
   recording.control_steps = std::min(scenario.TrialSteps(), kBenchTrialSteps);
   for (int s = 0; s < recording.control_steps; ++s) scenario.Step(*episode);
   mjcb_control = nullptr;
@@ -70,8 +74,8 @@ Recording Record(const Scenario& scenario, const Genome& genome, const TrialId& 
   return recording;
 }
 
-// Control steps per second of raw physics along the recorded trial: qvel and ctrl as the
-// scenario set them, then mj_step, nothing else.
+// Control steps per second of raw physics along the recorded trial: qvel, ctrl and applied
+// forces as the scenario set them, then mj_step, nothing else.
 double RawSteps(const Scenario& scenario, Episode* episode, const Genome& genome,
                 const TrialId& trial, const Recording& recording, double seconds) {
   scenario.Begin(*episode, genome, trial);
@@ -87,6 +91,7 @@ double RawSteps(const Scenario& scenario, Episode* episode, const Genome& genome
     for (size_t i = 0; i < substeps; ++i) {
       std::copy(recording.qvel[i].begin(), recording.qvel[i].end(), d->qvel);
       std::copy(recording.ctrl[i].begin(), recording.ctrl[i].end(), d->ctrl);
+      std::copy(recording.xfrc[i].begin(), recording.xfrc[i].end(), d->xfrc_applied);
       mj_step(m, d.get());
     }
     steps += recording.control_steps;
@@ -118,7 +123,7 @@ int CommandBench(const CliArgs& args) {
                                                      : args.positional[0];
   const double seconds = static_cast<double>(args.Integer("seconds", 3, 1, 3600));
   const int threads = ResolveThreads(static_cast<int>(args.Integer("threads", 0, 0, 1024)));
-  std::vector<std::string> fidelities = {"kinematic", "wheeled"};
+  std::vector<std::string> fidelities = FidelityNames();
   if (args.Has("fidelity")) fidelities = {args.Get("fidelity", "")};
   std::printf("swarmsense bench: %s, %.0f s per measurement, %d threads\n", config.c_str(), seconds,
               threads);

@@ -13,8 +13,22 @@ double WheelCommand(double output, double max_speed, double noise, Rng& rng) {
   return std::clamp(v, -max_speed, max_speed);
 }
 
+const std::vector<std::string>& FidelityNames() {
+  static const std::vector<std::string> names = {"kinematic", "wheeled", "aquatic"};
+  return names;
+}
+
 const char* FidelityName(Fidelity fidelity) {
-  return fidelity == Fidelity::kKinematic ? "kinematic" : "wheeled";
+  return FidelityNames()[static_cast<int>(fidelity)].c_str();
+}
+
+Fidelity FidelityFromName(const std::string& name, const std::string& where) {
+  const std::vector<std::string>& names = FidelityNames();
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<Fidelity>(i);
+  std::string allowed;
+  for (const std::string& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
+  throw InputError(where + ": unknown fidelity '" + name + "' (allowed: " + allowed + ")");
 }
 
 static int Require(const mjModel* m, mjtObj type, const std::string& name,
@@ -34,11 +48,31 @@ static void PositionInBody(const mjModel* m, int geom, int body, mjtNum out[3]) 
   }
 }
 
+// The base's single free joint (wheeled and aquatic fidelities).
+static int FreeJoint(const mjModel* m, int base_body, const std::string& source, const char* what) {
+  if (m->body_jntnum[base_body] != 1 || m->jnt_type[m->body_jntadr[base_body]] != mjJNT_FREE)
+    throw InputError(source + ": the " + what + " robot's base needs exactly one free joint");
+  return m->body_jntadr[base_body];
+}
+
+// Distance between two named geoms or sites of the robot, in the base's frame.
+static double Spacing(const mjModel* m, mjtObj type, int a, int b, int base_body) {
+  mjtNum pa[3], pb[3];
+  if (type == mjOBJ_GEOM) {
+    PositionInBody(m, a, base_body, pa);
+    PositionInBody(m, b, base_body, pb);
+  } else {
+    mju_copy3(pa, m->site_pos + 3 * a);  // thruster sites sit on the base itself
+    mju_copy3(pb, m->site_pos + 3 * b);
+  }
+  return std::hypot(pa[0] - pb[0], pa[1] - pb[1]);
+}
+
 DiffDrive::DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidelity,
-                     const std::string& source)
+                     const std::string& source, const Water& water)
     : fidelity_(fidelity) {
   base_body_ = Require(m, mjOBJ_BODY, prefix + "base", source, "body");
-  // joints of the fidelity
+  // joints and actuators of the fidelity
   if (fidelity == Fidelity::kKinematic) {
     const int jx = Require(m, mjOBJ_JOINT, prefix + "x", source, "slide joint");
     const int jy = Require(m, mjOBJ_JOINT, prefix + "y", source, "slide joint");
@@ -48,23 +82,49 @@ DiffDrive::DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidel
     if (m->jnt_qposadr[jy] != qpos_ + 1 || m->jnt_qposadr[jyaw] != qpos_ + 2)
       throw InputError(source + ": joints x, y, yaw must be declared in this order");
   } else {
-    if (m->body_jntnum[base_body_] != 1 || m->jnt_type[m->body_jntadr[base_body_]] != mjJNT_FREE)
-      throw InputError(source + ": the wheeled robot's base needs exactly one free joint");
-    qpos_ = m->jnt_qposadr[m->body_jntadr[base_body_]];
-    dof_ = m->jnt_dofadr[m->body_jntadr[base_body_]];
-    left_motor_ = Require(m, mjOBJ_ACTUATOR, prefix + "left_motor", source, "actuator");
-    right_motor_ = Require(m, mjOBJ_ACTUATOR, prefix + "right_motor", source, "actuator");
+    const int joint = FreeJoint(m, base_body_, source, FidelityName(fidelity));
+    qpos_ = m->jnt_qposadr[joint];
+    dof_ = m->jnt_dofadr[joint];
+    const char* motor = fidelity == Fidelity::kWheeled ? "motor" : "thruster";
+    left_motor_ = Require(m, mjOBJ_ACTUATOR, prefix + "left_" + motor, source, "actuator");
+    right_motor_ = Require(m, mjOBJ_ACTUATOR, prefix + "right_" + motor, source, "actuator");
     base_z_ = m->qpos0[qpos_ + 2];
   }
-  // geometry from the model's body tree (no mjData: large scenes have many robots)
-  const int left = Require(m, mjOBJ_GEOM, prefix + "left_wheel", source, "geom");
-  const int right = Require(m, mjOBJ_GEOM, prefix + "right_wheel", source, "geom");
-  mjtNum pl[3], pr[3];
-  PositionInBody(m, left, base_body_, pl);
-  PositionInBody(m, right, base_body_, pr);
-  wheel_base_ = std::hypot(pl[0] - pr[0], pl[1] - pr[1]);
-  wheel_radius_ = m->geom_size[3 * left];
-  body_radius_ = m->geom_size[3 * m->body_geomadr[base_body_]];
+  // wheel base from the wheels, else from the thrusters (no mjData: large scenes have many robots)
+  const int left = mj_name2id(m, mjOBJ_GEOM, (prefix + "left_wheel").c_str());
+  const int right = mj_name2id(m, mjOBJ_GEOM, (prefix + "right_wheel").c_str());
+  if (fidelity != Fidelity::kAquatic && left >= 0 && right >= 0) {
+    wheel_base_ = Spacing(m, mjOBJ_GEOM, left, right, base_body_);
+    wheel_radius_ = m->geom_size[3 * left];
+  } else {
+    const char* what = fidelity == Fidelity::kAquatic ? "site" : "geom left_wheel/right_wheel or site";
+    const int ls = Require(m, mjOBJ_SITE, prefix + "left_thruster", source, what);
+    const int rs = Require(m, mjOBJ_SITE, prefix + "right_thruster", source, what);
+    wheel_base_ = Spacing(m, mjOBJ_SITE, ls, rs, base_body_);
+  }
+  // the body's radius: its first geom's
+  const int body_geom = m->body_geomadr[base_body_];
+  body_radius_ = m->geom_size[3 * body_geom];
+  if (m->geom_type[body_geom] == mjGEOM_CAPSULE) body_radius_ += m->geom_size[3 * body_geom + 1];
+  if (fidelity == Fidelity::kAquatic) SetUpThrusters(m, prefix, water, source);
+}
+
+void DiffDrive::SetUpThrusters(const mjModel* m, const std::string& prefix, const Water& water,
+                               const std::string& source) {
+  // MuJoCo's equivalent inertia box of the base: s_x = sqrt(6 (I_y + I_z - I_x) / m), ...
+  const mjtNum* inertia = m->body_inertia + 3 * base_body_;
+  const double mass = m->body_mass[base_body_];
+  double box[3];
+  for (int i = 0; i < 3; ++i)
+    box[i] = std::sqrt(std::max(mjMINVAL, inertia[(i + 1) % 3] + inertia[(i + 2) % 3] - inertia[i]) /
+                       mass * 6.0);
+  // surge drag: rho s_y s_z / 2 v|v| + 3 pi mu d v, d the box's mean side
+  drag_quadratic_ = 0.5 * water.density * box[1] * box[2];
+  drag_linear_ = 3 * M_PI * water.viscosity * (box[0] + box[1] + box[2]) / 3;
+  if (!m->actuator_ctrllimited[left_motor_])
+    throw InputError(source + ": the thruster actuators need a ctrlrange (the maximal thrust)");
+  max_thrust_ = m->actuator_ctrlrange[2 * left_motor_ + 1];
+  hydrostatics_ = HullHydrostatics(m, base_body_, prefix, water, source);
 }
 
 Pose2 DiffDrive::GetPose(const mjData* d) const {
@@ -84,7 +144,7 @@ void DiffDrive::SetPose(const mjModel* m, mjData* d, const Pose2& pose) const {
     for (int i = 0; i < 3; ++i) d->qvel[dof_ + i] = 0;
     return;
   }
-  // free joint: position at the model's height, yaw-only orientation, all of it at rest
+  // free joint: position at the model's height (the aquatic hull at its waterline), yaw-only orientation, all of it at rest
   q[0] = pose.x;
   q[1] = pose.y;
   q[2] = base_z_;
@@ -107,9 +167,16 @@ void DiffDrive::Drive(mjData* d, double v_left, double v_right) const {
     d->qvel[dof_ + 2] = (v_right - v_left) / wheel_base_;
     return;
   }
-  // wheel rim speed to wheel angular velocity
-  d->ctrl[left_motor_] = v_left / wheel_radius_;
-  d->ctrl[right_motor_] = v_right / wheel_radius_;
+  if (fidelity_ == Fidelity::kWheeled) {
+    // wheel rim speed to wheel angular velocity
+    d->ctrl[left_motor_] = v_left / wheel_radius_;
+    d->ctrl[right_motor_] = v_right / wheel_radius_;
+    return;
+  }
+  // aquatic: the thrust that holds each side's set-point, and the water's lift
+  d->ctrl[left_motor_] = std::clamp(ThrustFor(v_left), -max_thrust_, max_thrust_);
+  d->ctrl[right_motor_] = std::clamp(ThrustFor(v_right), -max_thrust_, max_thrust_);
+  hydrostatics_.Apply(d, qpos_, dof_);
 }
 
 }  // namespace swarmsense

@@ -5,9 +5,11 @@
 namespace swarmsense {
 
 std::string SceneSkeletonXml(const std::string& model_name, double timestep, int robots,
-                             const std::string& worldbody_xml) {
+                             const std::string& worldbody_xml,
+                             const std::string& option_attributes) {
   return "<mujoco model=\"" + model_name + "\"><compiler angle=\"radian\"/>"
-         "<option timestep=\"" + ExactDouble(timestep) + "\" integrator=\"Euler\"/>"
+         "<option timestep=\"" + ExactDouble(timestep) + "\" integrator=\"Euler\" " +
+         option_attributes + "/>"
          "<size nconmax=\"" + std::to_string(20 + 8 * robots) + "\" njmax=\"" +
          std::to_string(100 + 24 * robots) + "\"/>"
          "<visual><global offwidth=\"1280\" offheight=\"720\"/></visual>"
@@ -15,17 +17,25 @@ std::string SceneSkeletonXml(const std::string& model_name, double timestep, int
          "</worldbody></mujoco>";
 }
 
-std::string WalledArenaXml(double inner_size, double thickness, double height) {
-  const double half = 0.5 * inner_size, t = 0.5 * thickness, h = 0.5 * height;
+std::string GroundXml(double half, bool water) {
+  const std::string size = ExactDouble(half) + " " + ExactDouble(half) + " 0.1";
+  return water ? "<geom name=\"water\" class=\"water\" size=\"" + size + "\"/>"
+               : "<geom name=\"floor\" class=\"floor\" size=\"" + size + "\"/>";
+}
+
+std::string WalledArenaXml(double inner_size, double thickness, double height, bool water) {
+  const double half = 0.5 * inner_size, t = 0.5 * thickness;
+  const double depth = water ? 0.5 : 0;  // a pool's walls reach below the hulls
+  const double h = 0.5 * (height + depth);
   const std::string outer = ExactDouble(half + 2 * t), centre = ExactDouble(half + t);
   const std::string t_s = ExactDouble(t), h_s = ExactDouble(h);
   // one box per side, long enough to close the corners
   auto wall = [&](const char* name, const std::string& x, const std::string& y, bool east_west) {
     const std::string size = east_west ? t_s + " " + outer + " " + h_s : outer + " " + t_s + " " + h_s;
     return "<geom name=\"" + std::string(name) + "\" class=\"wall\" pos=\"" + x + " " + y + " " +
-           h_s + "\" size=\"" + size + "\"/>";
+           ExactDouble(h - depth) + "\" size=\"" + size + "\"/>";
   };
-  return "<geom name=\"floor\" class=\"floor\" size=\"" + outer + " " + outer + " 0.1\"/>" +
+  return GroundXml(half + 2 * t, water) +
          wall("wall_east", centre, "0", true) + wall("wall_west", "-" + centre, "0", true) +
          wall("wall_north", "0", centre, false) + wall("wall_south", "0", "-" + centre, false);
 }

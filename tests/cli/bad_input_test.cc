@@ -253,14 +253,14 @@ TEST_F(BadInput, UnknownFidelity) {
   const std::string path = BadConfig("fidelity: kinematic ", "fidelity: wheely ");
   const int line = LineOf(config_text_, "fidelity:");
   ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": fidelity: unknown value 'wheely'; allowed: kinematic, wheeled");
+                              ": fidelity: unknown value 'wheely'; allowed: kinematic, wheeled, aquatic");
 }
 
 TEST_F(BadInput, UnknownFidelityFlag) {
   const std::string config = SourcePath("configs/foraging/dynamic.yaml");
   ExpectEvolveFails(config, config +
                                 " (command line): fidelity: unknown value 'wheely'; allowed: "
-                                "kinematic, wheeled",
+                                "kinematic, wheeled, aquatic",
                     {"--fidelity", "wheely"});
 }
 
