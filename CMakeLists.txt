@@ -68,6 +68,7 @@ add_library(swarmsense_scenarios STATIC
   scenarios/registry.cc
   scenarios/common/scenario_config.cc
   scenarios/common/robot_sites.cc
+  scenarios/common/thrust_view.cc
   scenarios/foraging/foraging_config.cc
   scenarios/foraging/foraging_world.cc
   scenarios/foraging/foraging_scenario.cc
@@ -77,6 +78,9 @@ add_library(swarmsense_scenarios STATIC
   scenarios/nest_foraging/nest_foraging_config.cc
   scenarios/nest_foraging/nest_foraging_world.cc
   scenarios/nest_foraging/nest_foraging_scenario.cc
+  scenarios/intruder/intruder_config.cc
+  scenarios/intruder/intruder_world.cc
+  scenarios/intruder/intruder_scenario.cc
 )
 target_link_libraries(swarmsense_scenarios PUBLIC swarmsense_core)
 

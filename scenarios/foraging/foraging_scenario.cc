@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/common/thrust_view.h"
 #include "scenarios/foraging/foraging_episode.h"
 #include "src/sensors/cone_sensor.h"
 
@@ -211,6 +212,7 @@ void ForagingScenario::View(const Episode& episode, SceneView* view) const {
   // preys are the display scene's mocap bodies 0 .. preys-1
   for (int i = 0; i < config_.preys; ++i) view->markers.push_back({i, ep.preys[i], true});
   view->robots.push_back(pose.position());
+  AddThrusts(world_.robot, ep.data.get(), view);
   const double half = 0.5 * config_.arena_size + config_.wall_thickness;
   view->frame_half_extent = Vec2(half, half);
   view->time = ep.step * config_.control_dt;

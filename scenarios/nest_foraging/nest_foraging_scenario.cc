@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/common/thrust_view.h"
 #include "scenarios/nest_foraging/nest_foraging_episode.h"
 #include "src/sensors/cone_sensor.h"
 
@@ -269,6 +270,7 @@ void NestForagingScenario::View(const Episode& episode, SceneView* view) const {
   for (int r = 0; r < config_.robots; ++r) {
     const Pose2 pose = world_.robots[r].GetPose(ep.data.get());
     view->robots.push_back(pose.position());
+    AddThrusts(world_.robots[r], ep.data.get(), view);
     lo = lo.cwiseMin(pose.position());
     hi = hi.cwiseMax(pose.position());
     for (const SensorMount& mount : world_.onboard)

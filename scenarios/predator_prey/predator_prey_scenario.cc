@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/common/thrust_view.h"
 #include "scenarios/predator_prey/predator_prey_episode.h"
 #include "src/sensors/cone_sensor.h"
 #include "src/sensors/triangulation.h"
@@ -347,6 +348,7 @@ void PredatorPreyScenario::View(const Episode& episode, SceneView* view) const {
   for (const DiffDrive& robot : v.predators) {
     const Pose2 pose = robot.GetPose(ep.data);
     view->robots.push_back(pose.position());
+    AddThrusts(robot, ep.data, view);
     for (const SensorMount& mount : config_.sensing == PreySensing::kIdeal ? world_.ideal : world_.eyes)
       view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction,
                                config_.sensing == PreySensing::kIdeal ? config_.ideal_range : config_.eye_range,

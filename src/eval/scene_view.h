@@ -28,10 +28,18 @@ struct SceneView {
   struct Link {
     Vec2 from = Vec2::Zero(), to = Vec2::Zero();
   };
+  // A thruster's push at this step (aquatic fidelity), drawn as an arrow from the thruster.
+  struct Thrust {
+    Vec2 origin = Vec2::Zero();  // the thruster, world frame
+    double z = 0;                // its height, m
+    double direction = 0;        // the push's direction, world frame
+    double fraction = 0;         // thrust / maximal thrust, in [-1, 1]
+  };
 
   std::vector<Sector> sectors;
   std::vector<Marker> markers;
   std::vector<Link> links;
+  std::vector<Thrust> thrusts;
   std::vector<Vec2> estimates;  // estimated target positions (collective sensors)
   std::vector<Vec2> robots;     // robot centres (trails, framing)
   std::vector<int> carrying;    // indices into `robots` of robots carrying something

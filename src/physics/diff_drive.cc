@@ -101,6 +101,7 @@ DiffDrive::DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidel
     const int ls = Require(m, mjOBJ_SITE, prefix + "left_thruster", source, what);
     const int rs = Require(m, mjOBJ_SITE, prefix + "right_thruster", source, what);
     wheel_base_ = Spacing(m, mjOBJ_SITE, ls, rs, base_body_);
+    if (fidelity == Fidelity::kAquatic) left_site_ = ls, right_site_ = rs;
   }
   // the body's radius: its first geom's
   const int body_geom = m->body_geomadr[base_body_];

@@ -79,6 +79,8 @@ class DiffDrive {
   double max_thrust() const { return max_thrust_; }  // N per thruster (aquatic)
   int left_actuator() const { return left_motor_; }  // motor or thruster actuator, or -1
   int right_actuator() const { return right_motor_; }
+  int left_thruster_site() const { return left_site_; }  // aquatic, else -1
+  int right_thruster_site() const { return right_site_; }
   const HullHydrostatics& hydrostatics() const { return hydrostatics_; }
   Fidelity fidelity() const { return fidelity_; }
 
@@ -91,6 +93,7 @@ class DiffDrive {
   int base_body_ = -1;
   int qpos_ = -1, dof_ = -1;           // first qpos / dof address of the base's joints
   int left_motor_ = -1, right_motor_ = -1;
+  int left_site_ = -1, right_site_ = -1;
   double base_z_ = 0;                  // initial height of the base (wheeled)
   double wheel_base_ = 0, wheel_radius_ = 0, body_radius_ = 0;
   double drag_quadratic_ = 0, drag_linear_ = 0, max_thrust_ = 0;  // aquatic

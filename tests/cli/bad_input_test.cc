@@ -268,12 +268,12 @@ TEST_F(BadInput, UnknownScenario) {
   const std::string path = BadConfig("scenario: foraging", "scenario: forage");
   const int line = LineOf(config_text_, "scenario:");
   ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": scenario: unknown value 'forage'; allowed: foraging, predator_prey, nest_foraging");
+                              ": scenario: unknown value 'forage'; allowed: foraging, predator_prey, nest_foraging, intruder");
 }
 
 TEST_F(BadInput, MissingScenarioKey) {
   const std::string path = BadConfig("scenario: foraging\n", "");
-  ExpectEvolveFails(path, path + ": scenario: is required; allowed: foraging, predator_prey, nest_foraging");
+  ExpectEvolveFails(path, path + ": scenario: is required; allowed: foraging, predator_prey, nest_foraging, intruder");
 }
 
 TEST_F(BadInput, MissingConfigFile) {

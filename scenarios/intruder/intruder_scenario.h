@@ -1,0 +1,81 @@
+// The intruder task (thesis ch. 5, conclusion): a swarm of aquatic drones detects and follows
+// an intruder boat for `trial.steps` control steps.
+//
+// Drone inputs, each in [0, 1], in this order (by setup):
+//   collective: [0..3] intruder sensors at 0/90/180/270 deg: (10 - d) / 10 m if the intruder
+//               is in the 90 deg cone; [4..7] collective sensors: (40 - d) / 40 m of the
+//               intruder's position as the drone's neighbours (20 m) saw it; [8..11] robot
+//               sensors (10 m, the closest other drone per cone)                   -> 12 inputs
+//   onboard:    intruder sensors [0..3], robot sensors [4..7]                       -> 8 inputs
+// Outputs: [0] left, [1] right speed set-point: v = (o - 0.5) * 2 * 1.5 m/s, 5 % noise,
+// clamped (wheel rim speeds in the kinematic fidelity, thrusts in the aquatic one: diff_drive.h).
+//
+// Collective sensing: each drone that senses the intruder broadcasts where it is (relative to
+// itself) to the drones within 20 m; a receiver turns last step's messages into world-frame
+// positions of the intruder, and its collective sensors read those (and its own sighting)
+// exactly as onboard cone sensors would.
+//
+// The intruder cruises at 0.9 m/s towards a random waypoint in the area, steering with a
+// proportional heading rule; on reaching it (3 m) it picks the next.
+//
+// Fitness: the fraction of steps at which the intruder was within 10 m of at least one drone,
+// plus 0.01 * the mean over steps of max(0, 1 - closest drone / 40 m) (a bootstrap).
+#pragma once
+
+#include <memory>
+
+#include "scenarios/intruder/intruder_config.h"
+#include "scenarios/intruder/intruder_world.h"
+#include "src/eval/scenario.h"
+
+namespace swarmsense {
+
+// Terms of TrialResult, in order.
+enum IntruderTerm {
+  kIntruderTermCovered,        // fraction of steps the intruder was within a drone's range
+  kIntruderTermCloseness,      // mean of max(0, 1 - closest / closeness_range)
+  kIntruderTermFirstDetection, // s until it was first within range (the trial's length if never)
+  kIntruderTermCount
+};
+
+class IntruderScenario : public Scenario {
+ public:
+  explicit IntruderScenario(const IntruderConfig& config);
+
+  std::string Name() const override { return "intruder"; }
+  std::string Setup() const override { return config_.setup_name; }
+  int GenomeLength() const override { return layout_.GenomeLength(); }
+  std::vector<std::string> GeneRoles() const override;
+  int TrialSteps() const override { return config_.steps; }
+  std::vector<std::string> TermNames() const override;
+  double WorstFitness() const override { return -1.0; }
+
+  std::unique_ptr<Episode> NewEpisode() const override;
+  void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;
+  void Step(Episode& episode) const override;
+  std::string Problem(const Episode& episode) const override;
+  TrialResult Result(const Episode& episode) const override;
+
+  std::string SceneXml(int condition) const override;
+  const mjModel* PhysicsModel(const Episode& episode) const override;
+  const mjData* PhysicsState(const Episode& episode) const override;
+  void View(const Episode& episode, SceneView* view) const override;
+
+  std::vector<std::string> TraceColumns() const override;
+  void TraceRow(const Episode& episode, std::vector<double>* row) const override;
+
+  const IntruderConfig& config() const { return config_; }
+  const IntruderWorld& world() const { return world_; }
+  // Names of the network inputs, in order.
+  std::vector<std::string> InputNames() const;
+  // The intruder's set-points (m/s) steering from `pose` towards `waypoint` at `cruise`.
+  static void SteerTowards(const Pose2& pose, const Vec2& waypoint, double cruise,
+                           double* left, double* right);
+
+ private:
+  IntruderConfig config_;
+  IntruderWorld world_;
+  CtrnnLayout layout_;
+};
+
+}  // namespace swarmsense

@@ -1,0 +1,58 @@
+#include "scenarios/intruder/intruder_world.h"
+
+#include <cmath>
+
+#include "scenarios/common/robot_sites.h"
+#include "scenarios/common/scenario_config.h"
+#include "src/core/files.h"
+#include "src/physics/mjcf_composer.h"
+#include "src/physics/scene_xml.h"
+
+namespace swarmsense {
+
+namespace {
+
+constexpr const char* kSource = "intruder scene";
+
+std::string DroneSites(const IntruderConfig& c, const std::string& prefix) {
+  std::string xml = SensorSitesXml(prefix, "intruder", EvenDirections(4), 0);
+  if (c.sensing == IntruderSensing::kCollective) xml += SensorSitesXml(prefix, "collective", EvenDirections(4), 0);
+  return xml + SensorSitesXml(prefix, "robot", EvenDirections(4), 0);
+}
+
+}  // namespace
+
+std::string IntruderSceneXml(const IntruderConfig& c) {
+  // open water (drawn over the area and a margin), the drones, the intruder
+  MjcfComposer scene(SceneSkeletonXml("intruder", c.timestep, c.drones + 1,
+                                      GroundXml(c.area_size, true),
+                                      FidelityOptionAttributes(c.fidelity, c.water)),
+                     kSource);
+  scene.AddInstance(ResolveDataPath("models/arena.xml"), "");
+  for (int i = 0; i < c.drones; ++i) {
+    scene.AddInstance(c.drone_model, RobotPrefix('r', i));
+    scene.AppendToBody(RobotPrefix('r', i) + "base", DroneSites(c, RobotPrefix('r', i)));
+  }
+  scene.AddInstance(c.intruder_model, RobotPrefix('q', 0));
+  return scene.Xml();
+}
+
+IntruderWorld BuildIntruderWorld(const IntruderConfig& c) {
+  IntruderWorld w;
+  w.xml = IntruderSceneXml(c);
+  w.model = CompileMjcf(w.xml, "intruder.xml", "intruder scene (" + c.drone_model + ")");
+  const mjModel* m = w.model.get();
+  for (int i = 0; i < c.drones; ++i) w.drones.emplace_back(m, RobotPrefix('r', i), c.fidelity, c.drone_model, c.water);
+  w.intruder = DiffDrive(m, RobotPrefix('q', 0), c.fidelity, c.intruder_model, c.water);
+  // mounts, the same on every drone, and the cones' half-angles
+  w.intruder_sensors = ReadMounts(m, "r0_", "intruder", 4, kSource);
+  if (c.sensing == IntruderSensing::kCollective) w.collective = ReadMounts(m, "r0_", "collective", 4, kSource);
+  w.robot = ReadMounts(m, "r0_", "robot", 4, kSource);
+  w.cos_half_intruder = std::cos(0.5 * c.intruder_opening);
+  w.cos_half_collective = std::cos(0.5 * c.collective_opening);
+  w.cos_half_robot = std::cos(0.5 * c.robot_opening);
+  w.substeps = static_cast<int>(std::lround(c.control_dt / c.timestep));
+  return w;
+}
+
+}  // namespace swarmsense

@@ -1,0 +1,34 @@
+// The compiled world of the intruder task: open water, `drones` drones
+// (models/drone_<fidelity>.xml, prefixes "r0_", "r1_", ...) and one intruder boat
+// (models/intruder_<fidelity>.xml, prefix "q0_"). Every drone's base carries the sites
+// "<prefix><kind>_<k>" of its sensors, kind intruder, collective (collective setup) or robot,
+// 4 each at 0/90/180/270 deg; all drones share the mounts, read once from r0.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scenarios/intruder/intruder_config.h"
+#include "src/physics/diff_drive.h"
+#include "src/physics/mujoco_runtime.h"
+#include "src/sensors/sensor_mount.h"
+
+namespace swarmsense {
+
+struct IntruderWorld {
+  std::string xml;
+  ModelPtr model;
+  std::vector<DiffDrive> drones;
+  DiffDrive intruder;
+  std::vector<SensorMount> intruder_sensors, collective, robot;
+  double cos_half_intruder = 0, cos_half_collective = 0, cos_half_robot = 0;
+  int substeps = 1;
+};
+
+// Assembles and compiles the scene; throws InputError on a bad model file.
+IntruderWorld BuildIntruderWorld(const IntruderConfig& config);
+
+// The scene's MJCF.
+std::string IntruderSceneXml(const IntruderConfig& config);
+
+}  // namespace swarmsense
