@@ -13,6 +13,11 @@ void ReadController(ConfigNode& root, int default_hidden, int* hidden, CtrnnOpti
   options->euler_step = controller.Number("euler_step", options->euler_step, 1e-6, 10);
 }
 
+void ReadTrialLength(ConfigNode& trial, int* steps, double* control_dt) {
+  *steps = static_cast<int>(trial.Integer("steps", *steps, 1, 10000000));
+  *control_dt = trial.Number("control_dt", *control_dt, 1e-3, 10);
+}
+
 void ReadCone(ConfigNode node, double* range, double* opening) {
   constexpr double kDeg = M_PI / 180;
   *range = node.Number("range", *range, 1e-3, 100000);

@@ -14,6 +14,10 @@ namespace swarmsense {
 // the CTRNN's integration step, into `hidden` and `options`.
 void ReadController(ConfigNode& root, int default_hidden, int* hidden, CtrnnOptions* options);
 
+// `trial: {steps, control_dt}` from the config's `trial` node (which may hold more keys): the
+// control steps of a trial and their length (s); the values already there are the defaults.
+void ReadTrialLength(ConfigNode& trial, int* steps, double* control_dt);
+
 // `{range, opening_deg}` of one cone-sensor kind, into `range` (m) and `opening` (rad); the
 // values already there are the defaults.
 void ReadCone(ConfigNode node, double* range, double* opening);

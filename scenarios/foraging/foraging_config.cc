@@ -23,8 +23,7 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   ReadController(root, c.setup == SensorSetup::kDynamic ? 3 : 6, &c.hidden, &c.ctrnn);
   // trial
   ConfigNode trial = root.Child("trial");
-  c.steps = static_cast<int>(trial.Integer("steps", c.steps, 1, 10000000));
-  c.control_dt = trial.Number("control_dt", c.control_dt, 1e-3, 10);
+  ReadTrialLength(trial, &c.steps, &c.control_dt);
   // arena
   ConfigNode arena = root.Child("arena");
   c.arena_size = arena.Number("size", c.arena_size, 0.5, 1000);

@@ -13,8 +13,7 @@ IntruderConfig ReadIntruderConfig(ConfigNode& root) {
   ReadController(root, c.hidden, &c.hidden, &c.ctrnn);
   // trial and area
   ConfigNode trial = root.Child("trial");
-  c.steps = static_cast<int>(trial.Integer("steps", c.steps, 1, 10000000));
-  c.control_dt = trial.Number("control_dt", c.control_dt, 1e-3, 10);
+  ReadTrialLength(trial, &c.steps, &c.control_dt);
   c.area_size = root.Child("area").Number("size", c.area_size, 1, 100000);
   // the swarm and the intruder
   ConfigNode drones = root.Child("drones");

@@ -17,8 +17,7 @@ NestForagingConfig ReadNestForagingConfig(ConfigNode& root) {
   c.water = ReadWater(root);
   ReadController(root, c.hidden, &c.hidden, &c.ctrnn);
   ConfigNode trial = root.Child("trial");
-  c.steps = static_cast<int>(trial.Integer("steps", c.steps, 1, 10000000));
-  c.control_dt = trial.Number("control_dt", c.control_dt, 1e-3, 10);
+  ReadTrialLength(trial, &c.steps, &c.control_dt);
   c.robots = static_cast<int>(trial.Integer("robots", c.robots, 1, 10000));
   // the world: nest, clusters and the square they appear in
   ConfigNode world = root.Child("world");

@@ -36,8 +36,7 @@ PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
   ReadController(root, c.hidden, &c.hidden, &c.ctrnn);
   // trial and its (robots, preys) combinations
   ConfigNode trial = root.Child("trial");
-  c.steps = static_cast<int>(trial.Integer("steps", c.steps, 1, 10000000));
-  c.control_dt = trial.Number("control_dt", c.control_dt, 1e-3, 10);
+  ReadTrialLength(trial, &c.steps, &c.control_dt);
   ConfigNode combos = root.Child("combinations");
   const std::vector<int64_t> robots = combos.IntegerList("robots", {5, 10, 20}, 1, 10000);
   const std::vector<int64_t> preys = combos.IntegerList("preys", {2, 5, 10}, 1, 10000);

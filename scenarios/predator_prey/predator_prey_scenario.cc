@@ -354,6 +354,7 @@ void PredatorPreyScenario::View(const Episode& episode, SceneView* view) const {
                                config_.sensing == PreySensing::kIdeal ? config_.ideal_range : config_.eye_range,
                                config_.sensing == PreySensing::kIdeal ? config_.ideal_opening : config_.eye_opening, 0});
   }
+  for (const DiffDrive& prey : v.preys) AddThrusts(prey, ep.data, view);
   for (int r = 0; r < v.combination.robots && r < static_cast<int>(ep.estimates.size()); ++r) {
     for (const Received<PreySighting>& m : ep.channel.Inbox(r))
       view->links.push_back({ep.predator_positions.at(m.sender), ep.predator_positions.at(r)});
