@@ -112,6 +112,9 @@ DiffDrive::DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidel
 
 void DiffDrive::SetUpThrusters(const mjModel* m, const std::string& prefix, const Water& water,
                                const std::string& source) {
+  // the water is the scene's medium (WaterOptionAttributes)
+  if (m->opt.density <= 0)
+    throw InputError(source + ": the aquatic fidelity needs a scene with water (option density > 0)");
   // MuJoCo's equivalent inertia box of the base: s_x = sqrt(6 (I_y + I_z - I_x) / m), ...
   const mjtNum* inertia = m->body_inertia + 3 * base_body_;
   const double mass = m->body_mass[base_body_];
@@ -120,8 +123,8 @@ void DiffDrive::SetUpThrusters(const mjModel* m, const std::string& prefix, cons
     box[i] = std::sqrt(std::max(mjMINVAL, inertia[(i + 1) % 3] + inertia[(i + 2) % 3] - inertia[i]) /
                        mass * 6.0);
   // surge drag: rho s_y s_z / 2 v|v| + 3 pi mu d v, d the box's mean side
-  drag_quadratic_ = 0.5 * water.density * box[1] * box[2];
-  drag_linear_ = 3 * M_PI * water.viscosity * (box[0] + box[1] + box[2]) / 3;
+  drag_quadratic_ = 0.5 * m->opt.density * box[1] * box[2];
+  drag_linear_ = 3 * M_PI * m->opt.viscosity * (box[0] + box[1] + box[2]) / 3;
   if (!m->actuator_ctrllimited[left_motor_])
     throw InputError(source + ": the thruster actuators need a ctrlrange (the maximal thrust)");
   max_thrust_ = m->actuator_ctrlrange[2 * left_motor_ + 1];

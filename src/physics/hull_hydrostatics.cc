@@ -11,6 +11,7 @@ HullHydrostatics::HullHydrostatics(const mjModel* m, int base_body, const std::s
                                    const Water& water, const std::string& source,
                                    double damping_ratio)
     : water_(water), body_(base_body) {
+  water_.density = m->opt.density;  // the scene's medium is the one truth
   const int hull = mj_name2id(m, mjOBJ_GEOM, (prefix + "hull").c_str());
   if (hull < 0 || m->geom_bodyid[hull] != base_body || m->geom_type[hull] != mjGEOM_BOX)
     throw InputError(source + ": the aquatic robot needs a box geom 'hull' on its base body");

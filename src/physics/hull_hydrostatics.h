@@ -24,7 +24,8 @@ class HullHydrostatics {
  public:
   HullHydrostatics() = default;
   // The hull of `base_body` (its geom prefix + "hull"); throws InputError naming `source` if
-  // it is missing or not a box.
+  // it is missing or not a box. The water's density is the model's (option density); `water`
+  // gives its waves.
   HullHydrostatics(const mjModel* m, int base_body, const std::string& prefix, const Water& water,
                    const std::string& source, double damping_ratio = 0.3);
 

@@ -148,6 +148,18 @@ TEST(AquaticDrone, RidesTheWaves) {
   ExpectNoMujocoWarnings(pond.data.get());
 }
 
+TEST(AquaticDrone, NeedsASceneWithWater) {
+  // a drone model in a scene without the water's density is refused, naming its file
+  ModelPtr m = LoadMjcfFile(SourcePath("models/drone_aquatic.xml"));
+  m->opt.density = 0;
+  try {
+    DiffDrive(m.get(), "", Fidelity::kAquatic, "drone.xml");
+    FAIL() << "no InputError";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(std::string(e.what()), "drone.xml: the aquatic fidelity needs a scene with water (option density > 0)");
+  }
+}
+
 TEST(AquaticDrone, EveryAquaticModelFloatsAtItsDraft) {
   // the aquatic versions of the other tasks' robots: draft m / (rho L B) from their files
   const struct {
