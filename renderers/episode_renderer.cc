@@ -22,6 +22,60 @@ namespace {
 constexpr int kOverlayGeoms = 20000;                   // scene room beyond the model's own geoms
 constexpr float kCarrying[3] = {0.05f, 0.05f, 0.05f};  // robots carrying something: black
 constexpr float kBackground[4] = {1.0f, 1.0f, 1.0f, 1.0f};  // beyond the floor: white
+// Thrust arrows: length at full thrust and shaft half width per metre of hull length, at least
+// kThrustMinHalfWidthPx pixels wide, drawn kThrustClearance m above the hull's highest point.
+constexpr double kThrustArrowLength = 1.0;
+constexpr double kThrustHalfWidth = 0.05;
+constexpr double kThrustMinHalfWidthPx = 1.0;
+constexpr double kThrustClearance = 0.05;  // m
+
+// Half extent along body axis `axis` (0 x, 2 z) of geom `g` in its body's frame.
+double GeomHalfExtent(const mjModel* m, int g, int axis) {
+  mjtNum r[9];
+  mju_quat2Mat(r, m->geom_quat + 4 * g);  // columns: the geom's axes in the body frame
+  const mjtNum* size = m->geom_size + 3 * g;
+  const mjtNum* row = r + 3 * axis;
+  switch (m->geom_type[g]) {
+    case mjGEOM_BOX:
+      return std::abs(row[0]) * size[0] + std::abs(row[1]) * size[1] + std::abs(row[2]) * size[2];
+    case mjGEOM_SPHERE:
+      return size[0];
+    case mjGEOM_CAPSULE:
+      return std::abs(row[2]) * size[1] + size[0];
+    case mjGEOM_CYLINDER:
+      return std::abs(row[2]) * size[1] + size[0] * std::sqrt(std::max(0.0, 1 - row[2] * row[2]));
+    case mjGEOM_ELLIPSOID:
+      return std::sqrt(std::pow(row[0] * size[0], 2) + std::pow(row[1] * size[1], 2) +
+                       std::pow(row[2] * size[2], 2));
+    default:
+      return m->geom_rbound[g];
+  }
+}
+
+// A robot's own geoms (groups 0-4) in its body frame: what sizes its thrust arrows.
+struct RobotExtent {
+  int body = -1;
+  double length = 0.5;  // m, along the body's x axis
+  double top = 0;       // m above the body's origin
+};
+
+RobotExtent MeasureRobot(const mjModel* m, int body) {
+  RobotExtent hull;
+  hull.body = body;
+  double lo = INFINITY, hi = -INFINITY, top = -INFINITY;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != body || m->geom_group[g] < 0 || m->geom_group[g] >= 5) continue;
+    if (m->geom_type[g] == mjGEOM_PLANE || m->geom_type[g] == mjGEOM_HFIELD) continue;
+    if (m->geom_rgba[4 * g + 3] == 0) continue;  // invisible (e.g. a drone's bumper)
+    const mjtNum* pos = m->geom_pos + 3 * g;
+    const double x = GeomHalfExtent(m, g, 0), z = GeomHalfExtent(m, g, 2);
+    lo = std::min(lo, pos[0] - x);
+    hi = std::max(hi, pos[0] + x);
+    top = std::max(top, pos[2] + z);
+  }
+  if (hi > lo) hull.length = hi - lo, hull.top = top;
+  return hull;
+}
 
 // Font scale for an image `height` pixels tall (mjtFontScale).
 int FontScale(int height) {
@@ -57,6 +111,9 @@ struct EpisodeRenderer::Impl {
   SectorMeshes sectors;
   Trails trails;
   std::vector<int> mobile_roots;         // top-level bodies with joints: the robots
+  bool on_water = false;                 // the ground is a geom named "water"
+  std::vector<RobotExtent> hulls;        // per mobile root
+  std::vector<ThrustArrowSize> thrust_sizes;  // per view.thrusts entry, this frame
   std::vector<int> mocap_body;           // per mocap index: its body
   std::vector<char> hidden;              // per body: a hidden marker this frame
   std::vector<uint8_t> bottom_up;        // pixels as OpenGL reads them
@@ -67,6 +124,7 @@ struct EpisodeRenderer::Impl {
   void EditModelGeoms(const SceneView& view);
   void AddBackground(const SceneView& view);
   void AddOverlays(const SceneView& view);
+  void SizeThrustArrows(const SceneView& view);
   void Draw(const SceneView& view, int step, std::vector<uint8_t>* pixels, bool shadows = false);
   double HalfHeight(const SceneView& view) const;
   double CameraHeight(const SceneView& view) const;
@@ -92,6 +150,8 @@ EpisodeRenderer::EpisodeRenderer(const std::string& scene_xml, int width, int he
   r.sectors = SectorMeshes(m);
   for (int b = 1; b < m->nbody; ++b)
     if (m->body_parentid[b] == 0 && m->body_jntnum[b] > 0) r.mobile_roots.push_back(b);
+  for (int b : r.mobile_roots) r.hulls.push_back(MeasureRobot(m, b));
+  r.on_water = mj_name2id(m, mjOBJ_GEOM, "water") >= 0;
   r.hidden.assign(m->nbody, 0);
   r.mocap_body.assign(m->nmocap, 0);
   for (int b = 0; b < m->nbody; ++b)
@@ -238,10 +298,47 @@ void EpisodeRenderer::Impl::AddOverlays(const SceneView& view) {
   const double line_px = std::max(1.0, height / 360.0);
   const double marker_m = 0.012 * std::max(view.frame_half_extent.x(), view.frame_half_extent.y());
   const double camera_height = CameraHeight(view);
-  AddSectors(view, style, sectors, camera_height, &scene);
-  if (style.links) AddLinks(view, line_px, &scene);
-  if (style.estimates) AddEstimates(view, marker_m, &scene);
-  if (style.trails) AddTrails(trails, view, line_px, camera_height, &scene);
+  const OverlayPalette& palette = on_water ? WaterPalette() : FloorPalette();
+  AddSectors(view, style, sectors, camera_height, palette, &scene);
+  // on water, hulls stand ~0.2 m out of the plane: links and estimates go over the tallest
+  double link_z = kLinkHeight, estimate_z = kEstimateHeight;
+  if (on_water) {
+    double top = 0;
+    for (const RobotExtent& hull : hulls)
+      top = std::max(top, data->xpos[3 * hull.body + 2] + hull.top);
+    estimate_z = std::max(estimate_z, top + kThrustClearance + 0.01);
+    link_z = std::max(link_z, estimate_z + 0.01);
+  }
+  if (style.links) AddLinks(view, line_px, link_z, palette, &scene);
+  if (style.estimates) AddEstimates(view, marker_m, estimate_z, palette, &scene);
+  if (style.trails) AddTrails(trails, view, line_px, camera_height, palette, &scene);
+  if (style.thrusts && !view.thrusts.empty()) {
+    SizeThrustArrows(view);
+    AddThrusts(view, thrust_sizes, &scene);
+  }
+}
+
+void EpisodeRenderer::Impl::SizeThrustArrows(const SceneView& view) {
+  // each thruster belongs to the robot whose body origin is closest; its arrow scales with
+  // that robot's length and floats just above it
+  const mjData* d = data.get();
+  const double metres_per_px = HalfHeight(view) / (height / 2.0);
+  thrust_sizes.assign(view.thrusts.size(), ThrustArrowSize());
+  for (size_t i = 0; i < view.thrusts.size(); ++i) {
+    const SceneView::Thrust& thrust = view.thrusts[i];
+    const RobotExtent* best = nullptr;
+    double best_d2 = INFINITY;
+    for (const RobotExtent& hull : hulls) {
+      const double dx = d->xpos[3 * hull.body] - thrust.origin.x(),
+                   dy = d->xpos[3 * hull.body + 1] - thrust.origin.y();
+      if (dx * dx + dy * dy < best_d2) best_d2 = dx * dx + dy * dy, best = &hull;
+    }
+    const double length = best ? best->length : RobotExtent().length;
+    ThrustArrowSize& size = thrust_sizes[i];
+    size.full_length = kThrustArrowLength * length;
+    size.half_width = std::max(kThrustHalfWidth * length, kThrustMinHalfWidthPx * metres_per_px);
+    size.z = (best ? d->xpos[3 * best->body + 2] + best->top : thrust.z) + kThrustClearance;
+  }
 }
 
 double EpisodeRenderer::Impl::HalfHeight(const SceneView& view) const {

@@ -15,7 +15,9 @@
 // half_height / tan(fovy / 2). Pixel (u, v) counts from the top-left corner of the image.
 //
 // Colours are the display model's own (lighting is one straight-down light that reproduces
-// each upward face's rgba); robots listed in view.carrying are drawn black. The same state and
+// each upward face's rgba); robots listed in view.carrying are drawn black. A display model
+// with a geom named "water" (aquatic scenes) gets the water overlay palette of overlays.h and
+// its robots' view.thrusts as arrows sized by each robot's length (renderers/README.md). The same state and
 // view always give the same pixels.
 #pragma once
 

@@ -1,5 +1,8 @@
 #include "renderers/overlays.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace swarmsense {
 
 namespace {
@@ -11,6 +14,11 @@ constexpr float kRobotSector[4] = {0.60f, 0.25f, 0.80f, 0.25f};   // robot senso
 constexpr float kTrail[4] = {0.45f, 0.45f, 0.50f, 1.0f};
 constexpr float kLink[4] = {0.10f, 0.30f, 0.85f, 1.0f};
 constexpr float kEstimate[4] = {1.0f, 0.50f, 0.0f, 1.0f};
+// on water (0.16, 0.42, 0.62): white wakes for trails, green links
+constexpr float kWaterTrail[4] = {0.92f, 0.95f, 1.0f, 1.0f};
+constexpr float kWaterLink[4] = {0.30f, 0.95f, 0.40f, 1.0f};
+constexpr float kForwardThrust[4] = {1.0f, 0.90f, 0.0f, 1.0f};   // yellow
+constexpr float kReverseThrust[4] = {0.80f, 0.30f, 1.0f, 1.0f};  // purple
 
 // The next free decor geom of `scene`, or nullptr when the buffer is full.
 mjvGeom* NextGeom(mjvScene* scene) {
@@ -39,10 +47,23 @@ void AddBackground(const Vec2& center, double half_x, double half_y, const float
   MarkDecor(geom, rgba);
 }
 
-const float* SectorColour(int kind) {
-  if (kind == 1) return kWallSector;
-  if (kind == 2) return kRobotSector;
-  return kTargetSector;
+const OverlayPalette& FloorPalette() {
+  static const OverlayPalette palette = {kTargetSector, kWallSector, kRobotSector, kTrail,
+                                         kLink,         kEstimate,   kTrailLift};
+  return palette;
+}
+
+const OverlayPalette& WaterPalette() {
+  static const OverlayPalette palette = {kTargetSector, kWallSector, kRobotSector,
+                                         kWaterTrail,   kWaterLink,  kEstimate,
+                                         kTrailOverSectorsLift};
+  return palette;
+}
+
+const float* SectorColour(int kind, const OverlayPalette& palette) {
+  if (kind == 1) return palette.wall_sector;
+  if (kind == 2) return palette.robot_sector;
+  return palette.target_sector;
 }
 
 void AddLine(const Vec2& a, const Vec2& b, double z, double width_px, const float rgba[4],
@@ -56,44 +77,77 @@ void AddLine(const Vec2& a, const Vec2& b, double z, double width_px, const floa
 }
 
 void AddSectors(const SceneView& view, const RenderStyle& style, const SectorMeshes& meshes,
-                double camera_height, mjvScene* scene) {
+                double camera_height, const OverlayPalette& palette, mjvScene* scene) {
   if (!style.sectors) return;
   // wall sensors (kind 1) lowest, so that target sensors tint over them
   const double slab = kSectorSlab * camera_height;
   for (const SceneView::Sector& sector : view.sectors) {
     if (sector.kind == 1 && !style.wall_sectors) continue;
     const double z = (sector.kind == 1 ? kWallSectorLift : kSectorLift) * camera_height;
-    meshes.Add(sector, z, slab, SectorColour(sector.kind), scene);
+    meshes.Add(sector, z, slab, SectorColour(sector.kind, palette), scene);
   }
 }
 
 void AddTrails(const Trails& trails, const SceneView& view, double width_px, double camera_height,
-               mjvScene* scene) {
-  const double z = kTrailLift * camera_height;
+               const OverlayPalette& palette, mjvScene* scene) {
+  const double z = palette.trail_lift * camera_height;
   for (size_t i = 0; i < trails.paths().size(); ++i) {
     const auto& path = trails.paths()[i];
     // kept points, then the last one to where the robot is now
     for (size_t k = 1; k < path.size(); ++k)
-      AddLine(path[k - 1].position, path[k].position, z, width_px, kTrail, scene);
+      AddLine(path[k - 1].position, path[k].position, z, width_px, palette.trail, scene);
     if (!path.empty() && i < view.robots.size())
-      AddLine(path.back().position, view.robots[i], z, width_px, kTrail, scene);
+      AddLine(path.back().position, view.robots[i], z, width_px, palette.trail, scene);
   }
 }
 
-void AddLinks(const SceneView& view, double width_px, mjvScene* scene) {
+void AddLinks(const SceneView& view, double width_px, double z, const OverlayPalette& palette,
+              mjvScene* scene) {
   for (const SceneView::Link& link : view.links)
-    AddLine(link.from, link.to, kLinkHeight, width_px, kLink, scene);
+    AddLine(link.from, link.to, z, width_px, palette.link, scene);
 }
 
-void AddEstimates(const SceneView& view, double radius, mjvScene* scene) {
+void AddEstimates(const SceneView& view, double radius, double z, const OverlayPalette& palette,
+                  mjvScene* scene) {
   for (const Vec2& estimate : view.estimates) {
     mjvGeom* geom = NextGeom(scene);
     if (!geom) return;
     // a flat disc, seen from above
     const mjtNum size[3] = {radius, radius, 0.002};
-    const mjtNum pos[3] = {estimate.x(), estimate.y(), kEstimateHeight};
-    mjv_initGeom(geom, mjGEOM_CYLINDER, size, pos, nullptr, kEstimate);
-    MarkDecor(geom, kEstimate);
+    const mjtNum pos[3] = {estimate.x(), estimate.y(), z};
+    mjv_initGeom(geom, mjGEOM_CYLINDER, size, pos, nullptr, palette.estimate);
+    MarkDecor(geom, palette.estimate);
+  }
+}
+
+const float* ThrustColour(double fraction) {
+  return fraction < 0 ? kReverseThrust : kForwardThrust;
+}
+
+void AddThrusts(const SceneView& view, const std::vector<ThrustArrowSize>& sizes,
+                mjvScene* scene) {
+  for (size_t i = 0; i < view.thrusts.size() && i < sizes.size(); ++i) {
+    const SceneView::Thrust& thrust = view.thrusts[i];
+    const ThrustArrowSize& size = sizes[i];
+    const double length = std::min(std::abs(thrust.fraction), 1.0) * size.full_length;
+    if (!(length > 0)) continue;
+    mjvGeom* geom = NextGeom(scene);
+    if (!geom) return;
+    // the jet: opposite to the push, which is `fraction` x the unit vector along `direction`
+    const double sign = thrust.fraction > 0 ? -1 : 1;
+    const double c = sign * std::cos(thrust.direction), s = sign * std::sin(thrust.direction);
+    // the arrow's local z along the jet, local y straight up, local x = y cross z; the arrow
+    // is flattened (local y) so that its top reads as one flat colour from above
+    const mjtNum mat[9] = {-s, 0, c,  //
+                           c,  0, s,  //
+                           0,  1, 0};
+    // MuJoCo 2.2.2 draws an mjGEOM_ARROW size[2] / 2 long: a shaft of 2/3 of that, then a
+    // cone 1.75 x as wide
+    const mjtNum geom_size[3] = {size.half_width, 0.25 * size.half_width, 2 * length};
+    const mjtNum pos[3] = {thrust.origin.x(), thrust.origin.y(), size.z};
+    const float* rgba = ThrustColour(thrust.fraction);
+    mjv_initGeom(geom, mjGEOM_ARROW, geom_size, pos, mat, rgba);
+    MarkDecor(geom, rgba);
   }
 }
 

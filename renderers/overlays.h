@@ -1,9 +1,11 @@
 // Overlays the renderer appends to a MuJoCo scene after mjv_updateScene: sensor sectors, robot
-// trails, communication links and estimated target positions, all decor geoms. Positions
+// trails, communication links, estimated target positions and thrust arrows, all decor geoms. Positions
 // are world-frame metres; each function stops quietly when the scene's geom buffer is full.
 #pragma once
 
 #include <mujoco/mujoco.h>
+
+#include <vector>
 
 #include "renderers/render_style.h"
 #include "renderers/sector_meshes.h"
@@ -20,6 +22,7 @@ inline constexpr double kTrailLift = 0.1e-5;
 inline constexpr double kWallSectorLift = 0.2e-5;
 inline constexpr double kSectorLift = 0.3e-5;
 inline constexpr double kSectorSlab = 0.02e-5;
+inline constexpr double kTrailOverSectorsLift = 0.4e-5;  // on water: trails over the sectors
 inline constexpr double kEstimateHeight = 0.08;  // m
 inline constexpr double kLinkHeight = 0.09;      // m
 
@@ -28,8 +31,24 @@ inline constexpr double kLinkHeight = 0.09;      // m
 void AddBackground(const Vec2& center, double half_x, double half_y, const float rgba[4],
                    mjvScene* scene);
 
+// Overlay colours (rgba) for the scene's ground: the light floor's, or water's (a display model
+// with a geom named "water", models/arena.xml class "water"), over which the floor's grey
+// trails and blue links would not read. On water the trails (white) lie over the sectors: a
+// swarm's overlapping blue fields of view would bury them.
+struct OverlayPalette {
+  const float* target_sector;  // prey / resource / intruder sensors (kind 0)
+  const float* wall_sector;    // kind 1
+  const float* robot_sector;   // kind 2
+  const float* trail;
+  const float* link;
+  const float* estimate;
+  double trail_lift;  // kTrailLift or kTrailOverSectorsLift
+};
+const OverlayPalette& FloorPalette();
+const OverlayPalette& WaterPalette();
+
 // Colour (rgba) of the field of view of a sensor of `kind` (SceneView::Sector::kind).
-const float* SectorColour(int kind);
+const float* SectorColour(int kind, const OverlayPalette& palette = FloorPalette());
 
 // A line from `a` to `b` at height `z`, `width_px` pixels wide.
 void AddLine(const Vec2& a, const Vec2& b, double z, double width_px, const float rgba[4],
@@ -37,16 +56,40 @@ void AddLine(const Vec2& a, const Vec2& b, double z, double width_px, const floa
 
 // Every sector of `view` the style asks for, seen by a camera `camera_height` m up.
 void AddSectors(const SceneView& view, const RenderStyle& style, const SectorMeshes& meshes,
-                double camera_height, mjvScene* scene);
+                double camera_height, const OverlayPalette& palette, mjvScene* scene);
 
 // Each robot's path, from its oldest kept point to its position in `view`.
 void AddTrails(const Trails& trails, const SceneView& view, double width_px, double camera_height,
-               mjvScene* scene);
+               const OverlayPalette& palette, mjvScene* scene);
 
-// The view's communication links as lines.
-void AddLinks(const SceneView& view, double width_px, mjvScene* scene);
+// The view's communication links as lines at height `z` (kLinkHeight on a floor; on water
+// the renderer lifts links and estimates over the hulls).
+void AddLinks(const SceneView& view, double width_px, double z, const OverlayPalette& palette,
+              mjvScene* scene);
 
-// The view's estimated target positions as discs of `radius` m.
-void AddEstimates(const SceneView& view, double radius, mjvScene* scene);
+// The view's estimated target positions as discs of `radius` m at height `z`
+// (kEstimateHeight on a floor).
+void AddEstimates(const SceneView& view, double radius, double z, const OverlayPalette& palette,
+                  mjvScene* scene);
+
+// How one thruster's arrow is drawn (metres): its length at full thrust, the half width of its
+// shaft and the height it is drawn at. The arrow is MuJoCo's mjGEOM_ARROW, flattened: a shaft
+// over the first 2/3 of its length, then a head 1.75 x as wide.
+struct ThrustArrowSize {
+  double full_length = 0.5;
+  double half_width = 0.02;
+  double z = 0.3;
+};
+
+// Colour (rgba) of the arrow of a thrust of `fraction` (SceneView::Thrust::fraction): forward
+// thrust (> 0) yellow, reverse (< 0) purple.
+const float* ThrustColour(double fraction);
+
+// The view's thrusts as arrows along the jet, i.e. opposite to the push: from the thruster,
+// |fraction| x full_length long, in plan view at height z (sizes[i] for view.thrusts[i]). A
+// stern thruster's forward thrust trails behind the hull; reverse thrust points over it.
+// Thrusts of fraction 0 draw nothing.
+void AddThrusts(const SceneView& view, const std::vector<ThrustArrowSize>& sizes,
+                mjvScene* scene);
 
 }  // namespace swarmsense

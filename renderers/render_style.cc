@@ -16,6 +16,7 @@ RenderStyle ReadRenderStyle(const YAML::Node& root, const std::string& file) {
   style.trail_seconds = render.Number("trail_seconds", style.trail_seconds, 0, 1e9);
   style.links = render.Flag("links", style.links);
   style.estimates = render.Flag("estimates", style.estimates);
+  style.thrusts = render.Flag("thrusts", style.thrusts);
   style.text = render.Flag("text", style.text);
   // anything else in the file is a mistake
   top.Finish();

@@ -9,6 +9,7 @@
 //     trail_seconds: 30      # s of path behind each robot; 0 = since the start
 //     links: true            # communication links
 //     estimates: true        # estimated target positions
+//     thrusts: true          # thrust arrows of aquatic drones (SceneView::thrusts)
 //     text: true             # a line with step, time, fitness and the scenario's caption
 //
 // Run configs (config.yaml) never hold these keys: LoadExperiment rejects unknown keys.
@@ -28,6 +29,7 @@ struct RenderStyle {
   double trail_seconds = 30;  // s; 0 = whole trial
   bool links = true;
   bool estimates = true;
+  bool thrusts = true;
   bool text = true;
 };
 

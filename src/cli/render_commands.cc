@@ -42,7 +42,7 @@ namespace fs = std::filesystem;
 const std::vector<std::string> kTrialFlags = {"genome", "sample", "seed", "config", "fidelity"};
 const std::vector<std::string> kLookFlags = {"size",         "style",  "quality",       "sectors",
                                              "wall-sectors", "trails", "trail-seconds", "links",
-                                             "estimates",    "text"};
+                                             "estimates",    "thrusts",       "text"};
 
 // --- command-line values -------------------------------------------------------------------
 
@@ -102,7 +102,8 @@ RenderStyle Style(const CliArgs& args) {
   // on/off switches map to the style's true/false keys
   const std::vector<std::pair<std::string, std::string>> switches = {
       {"sectors", "sectors"}, {"wall-sectors", "wall_sectors"}, {"trails", "trails"},
-      {"links", "links"},     {"estimates", "estimates"},       {"text", "text"}};
+      {"links", "links"},     {"estimates", "estimates"},       {"thrusts", "thrusts"},
+      {"text", "text"}};
   for (const auto& [flag, key] : switches) {
     if (!args.Has(flag)) continue;
     const std::string value = args.Get(flag, "");

@@ -18,17 +18,18 @@ TEST(RenderStyle, DefaultsWhenAbsent) {
   const RenderStyle style = Read("{}");
   EXPECT_FALSE(style.nice);
   EXPECT_TRUE(style.sectors && style.wall_sectors && style.trails && style.links &&
-              style.estimates && style.text);
+              style.estimates && style.thrusts && style.text);
   EXPECT_EQ(style.trail_seconds, 30);
 }
 
 TEST(RenderStyle, ReadsEveryKey) {
   const RenderStyle style = Read(
       "render:\n  quality: nice\n  sectors: false\n  wall_sectors: false\n  trails: false\n"
-      "  trail_seconds: 0\n  links: false\n  estimates: false\n  text: false\n");
+      "  trail_seconds: 0\n  links: false\n  estimates: false\n  thrusts: false\n"
+      "  text: false\n");
   EXPECT_TRUE(style.nice);
   EXPECT_FALSE(style.sectors || style.wall_sectors || style.trails || style.links ||
-               style.estimates || style.text);
+               style.estimates || style.thrusts || style.text);
   EXPECT_EQ(style.trail_seconds, 0);
 }
 
