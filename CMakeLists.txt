@@ -4,6 +4,9 @@ project(swarmsense VERSION 0.1.0 LANGUAGES CXX)
 # Options carry the project prefix.
 option(SWARMSENSE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SWARMSENSE_WERROR "Treat warnings as errors" OFF)
+set(SWARMSENSE_MPI AUTO CACHE STRING
+    "MPI evaluation (evolve --mpi): AUTO = on when Open MPI is found, ON = required, OFF")
+set_property(CACHE SWARMSENSE_MPI PROPERTY STRINGS AUTO ON OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -51,11 +54,15 @@ add_library(swarmsense_core STATIC
   src/eval/thread_pool.cc
   src/eval/trial.cc
   src/eval/evaluator.cc
+  src/mpi/trial_chunks.cc
+  src/mpi/result_codec.cc
   src/run/experiment_config.cc
   src/run/run_dir.cc
   src/run/evolution_run.cc
   src/run/post_evaluation.cc
   src/run/transfer.cc
+  src/run/campaign_config.cc
+  src/run/campaign.cc
 )
 target_include_directories(swarmsense_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmsense_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp tinyxml2::tinyxml2
@@ -89,11 +96,39 @@ add_executable(swarmsense
   src/cli/main.cc
   src/cli/cli_args.cc
   src/cli/commands.cc
+  src/cli/evolve_target.cc
+  src/cli/evolve_mpi_command.cc
   src/cli/run_selection.cc
   src/cli/bench_command.cc
   src/cli/render_commands.cc
+  src/cli/campaign_commands.cc
 )
 target_link_libraries(swarmsense PRIVATE swarmsense_scenarios swarmsense_renderers)
+
+# MPI evaluation (src/mpi): rank 0 evolves, ranks >= 1 run its trials. Its wire format and work
+# queue (in swarmsense_core) are plain C++; what calls MPI is built only when MPI is found.
+if(NOT SWARMSENSE_MPI STREQUAL "OFF")
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, not the deprecated C++ bindings
+  if(SWARMSENSE_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS CXX)
+  else()
+    find_package(MPI COMPONENTS CXX)
+  endif()
+endif()
+if(MPI_CXX_FOUND)
+  add_library(swarmsense_mpi STATIC
+    src/mpi/mpi_session.cc
+    src/mpi/mpi_calls.cc
+    src/mpi/mpi_trial_runner.cc
+    src/mpi/mpi_trial_worker.cc
+  )
+  target_link_libraries(swarmsense_mpi PUBLIC swarmsense_core MPI::MPI_CXX)
+  target_compile_definitions(swarmsense_mpi PUBLIC SWARMSENSE_HAVE_MPI)
+  target_link_libraries(swarmsense PRIVATE swarmsense_mpi)
+  message(STATUS "swarmsense: MPI evaluation on (MPI ${MPI_CXX_VERSION})")
+else()
+  message(STATUS "swarmsense: MPI evaluation off (evolve --mpi reports it)")
+endif()
 
 if(SWARMSENSE_BUILD_TESTS)
   enable_testing()

@@ -8,6 +8,8 @@ packages=(
   libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libassimp-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
+  libopenmpi-dev openmpi-bin
+  python3 python3-matplotlib python3-scipy chromium
 )
 
 missing=()

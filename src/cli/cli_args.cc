@@ -17,6 +17,11 @@ CliArgs ParseCli(int argc, const char* const* argv) {
       args.positional.push_back(word);
       continue;
     }
+    // switches take no value
+    if (word == "--mpi") {
+      args.flags["mpi"] = "on";
+      continue;
+    }
     if (i + 1 >= argc) throw InputError("flag " + word + " needs a value");
     args.flags[word.substr(2)] = argv[++i];
   }

@@ -24,7 +24,8 @@ struct CliArgs {
   uint64_t Unsigned(const std::string& flag, uint64_t def) const;
 };
 
-// Splits argv; every flag takes one value. Throws InputError for a flag without a value.
+// Splits argv; every flag takes one value except the switch --mpi (stored as "on"). Throws
+// InputError for a flag without a value.
 CliArgs ParseCli(int argc, const char* const* argv);
 
 }  // namespace swarmsense

@@ -1,5 +1,7 @@
 #include "src/cli/commands.h"
 
+#include "src/cli/evolve_mpi_command.h"
+#include "src/cli/evolve_target.h"
 #include "src/cli/run_selection.h"
 
 #include <filesystem>
@@ -16,49 +18,13 @@
 
 namespace swarmsense {
 
-namespace {
-
-// Flags that override config keys, for evolve.
-const std::vector<std::pair<std::string, std::string>> kScaleFlags = {
-    {"generations", "evolution.generations"}, {"population", "evolution.population"},
-    {"samples", "evolution.samples"},         {"steps", "trial.steps"},
-    {"threads", "threads"},                   {"seed", "seed"},
-    {"hidden", "controller.hidden"},          {"fidelity", "fidelity"}};
-
-std::string DefaultOutDir(const std::string& config, const Experiment& e) {
-  return "runs/" + std::filesystem::path(config).stem().string() + "-seed" + std::to_string(e.seed);
-}
-
-}  // namespace
-
 int CommandEvolve(const CliArgs& args) {
+  // --mpi: every rank of the MPI job runs this (src/cli/evolve_mpi_command.h)
+  if (args.Has("mpi")) return CommandEvolveMpi(args);
+  RefuseMpiJobWithoutMpiFlag();
   EvolveOptions options;
   options.progress = &std::cout;
-  if (args.Has("resume")) {
-    // continue a run from its own config and checkpoint
-    args.Check({"resume", "threads"}, 0, 0);
-    const RunPaths paths(args.Get("resume", ""));
-    const Experiment e = LoadRun(args, paths);
-    const Checkpoint c = ResumeEvolution(e, paths, options);
-    std::cout << "run " << paths.dir << ": " << c.generations_done << " generations, best fitness "
-              << c.best_fitness << " (generation " << c.best_generation << ")\n";
-    return 0;
-  }
-  std::vector<std::string> allowed = {"out"};
-  for (const auto& [flag, key] : kScaleFlags) allowed.push_back(flag);
-  args.Check(allowed, 1, 1);
-  // the config with the scale flags on top; every error surfaces before any output exists
-  ConfigOverrides overrides;
-  for (const auto& [flag, key] : kScaleFlags)
-    if (args.Has(flag)) overrides.push_back({key, args.Get(flag, "")});
-  const Experiment e = LoadConfig(args.positional[0], overrides);
-  const RunPaths paths(args.Get("out", DefaultOutDir(args.positional[0], e)));
-  std::cout << "evolving " << e.scenario_name << "/" << e.scenario->Setup() << " ("
-            << e.scenario->GenomeLength() << " genes) into " << paths.dir << "\n";
-  const Checkpoint c = StartEvolution(e, paths, options);
-  std::cout << "run " << paths.dir << ": best fitness " << c.best_fitness << " (generation "
-            << c.best_generation << "), genome " << paths.best_genome() << "\n";
-  return 0;
+  return RunEvolveTarget(LoadEvolveTarget(args), options);
 }
 
 int CommandEvaluate(const CliArgs& args) {
@@ -172,6 +138,8 @@ int CommandHelp() {
       evolve controllers; writes DIR (default runs/<config>-seed<seed>)
   swarmsense evolve --resume RUN_DIR [--threads N]
       continue an interrupted run from its last complete generation
+  mpirun -np N swarmsense evolve CONFIG [flags] --mpi | evolve --resume RUN_DIR --mpi
+      the same run with its trials on MPI ranks 1..N-1 (identical results; rank 0 writes)
   swarmsense evaluate RUN_DIR [--samples 100] [--genome FILE] [--config FILE] [--threads N]
                               [--fidelity F] [--out FILE.csv]
       post-evaluate the run's best genome on fresh seeds, N per condition (e.g. per
@@ -201,6 +169,13 @@ int CommandHelp() {
   swarmsense bench-render [CONFIG] [--frames N] [--threads 1] [--png DIR]
       frames per second of simulate + render + encode at 640x480 and 1280x720 for experiment A
       and a 20-robot scene; --threads 1: one core; --png: each row's last frame
+  swarmsense campaign FILE.yaml [--threads N] [--out DIR]
+      every run of every setup of a campaign (configs/campaigns/), each post-evaluated, a
+      trace and a video of each setup's best run, DIR/runs.csv and DIR/setups.csv (default
+      DIR campaigns/<file>); re-running the same command resumes an interrupted campaign
+  swarmsense report CAMPAIGN_DIR [--out DIR]
+      tables, Mann-Whitney U tests, figures (PNG, SVG) and index.html of a finished campaign
+      (default DIR CAMPAIGN_DIR/report; runs report/swarmsense_report.py with /usr/bin/python3)
 )";
   return 0;
 }

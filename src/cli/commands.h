@@ -12,6 +12,8 @@ int CommandReplay(const CliArgs& args);    // replay RUN_DIR [--sample K] --trac
 int CommandBench(const CliArgs& args);     // bench [CONFIG] [--seconds S]
 int CommandTransfer(const CliArgs& args);  // transfer RUN_DIR --to F[,F...]
 int CommandScene(const CliArgs& args);  // scene CONFIG [--out FILE]
+int CommandCampaign(const CliArgs& args);  // campaign FILE.yaml [--threads N] [--out DIR]
+int CommandReport(const CliArgs& args);    // report CAMPAIGN_DIR [--out DIR]
 int CommandHelp();
 
 }  // namespace swarmsense

@@ -20,11 +20,13 @@ int main(int argc, char** argv) {
     if (args.command == "render") return CommandRender(args);
     if (args.command == "snapshot") return CommandSnapshot(args);
     if (args.command == "bench-render") return CommandBenchRender(args);
+    if (args.command == "campaign") return CommandCampaign(args);
+    if (args.command == "report") return CommandReport(args);
     if (args.command == "help" || args.command == "--help" || args.command.empty())
       return CommandHelp();
     throw InputError("unknown command '" + args.command +
                      "'; allowed: evolve, evaluate, replay, transfer, scene, render, snapshot, "
-                     "bench, bench-render, help");
+                     "bench, bench-render, campaign, report, help");
   } catch (const InputError& e) {
     std::cerr << "swarmsense: " << e.what() << "\n";
     return 2;

@@ -11,15 +11,24 @@ Evaluator::Evaluator(const Scenario& scenario, ThreadPool& pool)
 
 std::vector<TrialResult> Evaluator::Run(std::span<const Genome> genomes,
                                         std::span<const uint64_t> seeds) {
+  return RunSlice(genomes, seeds, 0, static_cast<int>(genomes.size() * seeds.size()));
+}
+
+std::vector<TrialResult> Evaluator::RunSlice(std::span<const Genome> genomes,
+                                             std::span<const uint64_t> seeds, int first,
+                                             int count) {
   const int samples = static_cast<int>(seeds.size());
-  std::vector<TrialResult> results(genomes.size() * seeds.size());
-  pool_.ParallelFor(static_cast<int>(results.size()), [&](int index, int worker) {
+  std::vector<TrialResult> results(count);
+  pool_.ParallelFor(count, [&](int slot, int worker) {
+    const int index = first + slot;
     const int sample = index % samples;
-    results[index] = RunTrial(scenario_, *episodes_[worker], genomes[index / samples],
-                              TrialId(seeds[sample], sample));
+    results[slot] = RunTrial(scenario_, *episodes_[worker], genomes[index / samples],
+                             TrialId(seeds[sample], sample));
   });
   return results;
 }
+
+std::string Evaluator::Describe() const { return "threads " + std::to_string(pool_.size()); }
 
 std::vector<double> MeanFitness(std::span<const TrialResult> results, int samples) {
   std::vector<double> mean(results.size() / samples, 0.0);

@@ -11,15 +11,22 @@
 
 #include "src/eval/scenario.h"
 #include "src/eval/thread_pool.h"
+#include "src/eval/trial_batch_runner.h"
 
 namespace swarmsense {
 
-class Evaluator {
+class Evaluator : public TrialBatchRunner {
  public:
   Evaluator(const Scenario& scenario, ThreadPool& pool);
 
   // Result of genome g with seed s (sample index s) at index g * seeds.size() + s.
-  std::vector<TrialResult> Run(std::span<const Genome> genomes, std::span<const uint64_t> seeds);
+  std::vector<TrialResult> Run(std::span<const Genome> genomes,
+                               std::span<const uint64_t> seeds) override;
+  // Trials [first, first + count) of that layout only (a distributed worker's chunk).
+  std::vector<TrialResult> RunSlice(std::span<const Genome> genomes,
+                                    std::span<const uint64_t> seeds, int first, int count);
+  // "threads N".
+  std::string Describe() const override;
 
  private:
   const Scenario& scenario_;

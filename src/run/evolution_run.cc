@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
@@ -57,9 +58,16 @@ static void WriteGenome(const Experiment& e, const std::string& path, const Geno
 static Checkpoint RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoint c,
                                  const EvolveOptions& options, RunLog& log) {
   const EvolutionConfig& evo = e.evolution;
-  ThreadPool pool(e.threads);
-  Evaluator evaluator(*e.scenario, pool);
-  log.Line("threads " + std::to_string(pool.size()));
+  // the trials run on the given runner, else on a local thread pool
+  std::unique_ptr<ThreadPool> pool;
+  std::unique_ptr<Evaluator> local;
+  TrialBatchRunner* runner = options.runner;
+  if (!runner) {
+    pool = std::make_unique<ThreadPool>(e.threads);
+    local = std::make_unique<Evaluator>(*e.scenario, *pool);
+    runner = local.get();
+  }
+  log.Line(runner->Describe());
   const auto session_start = std::chrono::steady_clock::now();
   int done_here = 0;
   while (c.generations_done < evo.generations && done_here != options.stop_after) {
@@ -68,7 +76,7 @@ static Checkpoint RunGenerations(const Experiment& e, const RunPaths& paths, Che
     // every genome sees the same samples
     std::vector<uint64_t> seeds(evo.samples);
     for (int s = 0; s < evo.samples; ++s) seeds[s] = EvolutionSampleSeed(e.seed, g, s);
-    const std::vector<TrialResult> results = evaluator.Run(c.population, seeds);
+    const std::vector<TrialResult> results = runner->Run(c.population, seeds);
     const std::vector<double> fitness = MeanFitness(results, evo.samples);
     // statistics, failures, ranking
     GenerationStats stats = Summarise(g, fitness);
@@ -111,6 +119,8 @@ static Checkpoint RunGenerations(const Experiment& e, const RunPaths& paths, Che
                   stats.failed ? ("  failed " + std::to_string(stats.failed)).c_str() : "");
     log.Line(line);
     if (options.progress) *options.progress << line << std::endl;
+    if (const std::string note = runner->LastRunNote(); !note.empty())
+      log.Line("generation " + std::to_string(g) + " " + note);
   }
   if (c.generations_done == evo.generations)
     log.Line("finished: best fitness " + ExactDouble(c.best_fitness) + " in generation " +

@@ -352,7 +352,7 @@ TEST_F(BadInput, ResumeTakesNoScaleFlags) {
       Swarmsense({"evolve", "--resume", Run(), "--population", "20"}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown flag --population for 'evolve'; allowed: --resume, "
-                   "--threads\n");
+                   "--threads, --mpi\n");
 }
 
 // best.txt of the shared run with line `line_start...` replaced by `replacement`.
@@ -476,7 +476,7 @@ TEST_F(BadInput, UnknownFlag) {
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown flag --popsize for 'evolve'; allowed: --out, "
                    "--generations, --population, --samples, --steps, --threads, --seed, "
-                   "--hidden, --fidelity\n");
+                   "--hidden, --fidelity, --mpi\n");
   EXPECT_FALSE(PathExists(out));
   const Outcome p = Swarmsense({"evaluate", Run(), "--sample", "3"}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
@@ -508,7 +508,8 @@ TEST_F(BadInput, UnknownCommand) {
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown command 'evolv'; allowed: evolve, evaluate, replay, "
-                   "transfer, scene, render, snapshot, bench, bench-render, help\n");
+                   "transfer, scene, render, snapshot, bench, bench-render, campaign, report, "
+                   "help\n");
   EXPECT_EQ(o.out, "");
   // help is no error
   const Outcome h = Swarmsense({"help"}, tmp_.path("cli"));

@@ -100,6 +100,8 @@ TEST(Models, EveryConfigLoadsWithTheSpecGenomeLength) {
   std::map<std::string, int> seen;
   for (const std::string& path : configs) {
     SCOPED_TRACE(path);
+    // campaign files are not experiments (tests/run/campaign_config_test.cc loads them)
+    if (path.find("/configs/campaigns/") != std::string::npos) continue;
     Experiment e = LoadExperiment(path, {}, ScenarioNames(), MakeScenario);
     ASSERT_NE(e.scenario, nullptr);
     EXPECT_GT(e.scenario->GenomeLength(), 0);

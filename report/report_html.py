@@ -1,0 +1,98 @@
+"""index.html: every table, figure and video of the report on one page (relative paths)."""
+
+import html
+import os
+
+from report_format import display_columns
+
+# Checks, once the page has loaded, that every image decoded and every video has its
+# metadata; writes the outcome into #load-status (data-status="ok" or "error: ...").
+LOAD_CHECK = """
+<script>
+function checkMedia() {
+  const problems = [];
+  for (const img of document.images)
+    if (!img.complete || img.naturalWidth === 0) problems.push('image ' + img.getAttribute('src'));
+  for (const video of document.querySelectorAll('video'))
+    if (video.readyState < 1) problems.push('video ' + video.getAttribute('src'));
+  const status = document.getElementById('load-status');
+  status.dataset.status = problems.length ? 'error: ' + problems.join(', ') : 'ok';
+  status.textContent = problems.length ? 'not loaded: ' + problems.join(', ')
+                                       : 'every figure and video loaded';
+}
+function whenVideosReady() {
+  const videos = [...document.querySelectorAll('video')];
+  const pending = videos.filter(v => v.readyState < 1);
+  if (!pending.length) return Promise.resolve();
+  return Promise.race([
+    Promise.all(pending.map(v => new Promise(done => {
+      v.addEventListener('loadedmetadata', done, {once: true});
+      v.addEventListener('error', done, {once: true});
+    }))),
+    new Promise(done => setTimeout(done, 5000))]);
+}
+window.addEventListener('load', () => whenVideosReady().then(checkMedia));
+</script>
+"""
+
+STYLE = """
+<style>
+body { font-family: sans-serif; margin: 2em; max-width: 1400px; }
+table { border-collapse: collapse; margin: 1em 0; font-size: 0.85em; }
+th, td { border: 1px solid #bbb; padding: 0.25em 0.5em; text-align: right; }
+th { background: #eee; }
+td:first-child, th:first-child { text-align: left; }
+figure { margin: 1.5em 0; }
+figure img { max-width: 100%; border: 1px solid #ddd; }
+.videos { display: flex; flex-wrap: wrap; gap: 1em; }
+.videos figure { margin: 0; }
+#load-status { color: #666; font-size: 0.8em; }
+</style>
+"""
+
+
+def _table(title, rows, columns):
+    shown = display_columns(columns)
+    head = "".join("<th>%s</th>" % html.escape(label) for label, _ in shown)
+    body = "".join("<tr>%s</tr>" % "".join("<td>%s</td>" % html.escape(cell(r)) for _, cell in shown)
+                   for r in rows)
+    return "<h3>%s</h3>\n<table><tr>%s</tr>%s</table>\n" % (html.escape(title), head, body)
+
+
+def _figure(name, caption):
+    return ('<figure><img src="figures/%s.png" alt="%s"><figcaption>%s '
+            '(<a href="figures/%s.svg">SVG</a>)</figcaption></figure>\n'
+            % (name, html.escape(caption), html.escape(caption), name))
+
+
+def _video(setup, out_dir):
+    src = os.path.relpath(setup.video, out_dir)
+    return ('<figure><video controls muted preload="auto" width="480" src="%s"></video>'
+            '<figcaption>%s: run %d, post-evaluation sample 0</figcaption></figure>\n'
+            % (html.escape(src), html.escape(setup.name), setup.best_run))
+
+
+def page(campaign_dir, out_dir, setups, tables, columns, titles, notes, figures):
+    """The whole page as text."""
+    parts = ["<!DOCTYPE html>\n<html><head><meta charset='utf-8'>",
+             "<title>swarmsense campaign report</title>", STYLE, "</head><body>",
+             "<h1>Campaign report: %s</h1>" % html.escape(os.path.basename(campaign_dir)),
+             "<p>%d setups, %d runs in all. Fitness of each run's best genome is its mean over "
+             "the run's post-evaluation samples; the thesis' values (Rodrigues 2015) stand "
+             "beside ours.</p>" % (len(setups), sum(len(s.runs) for s in setups)),
+             "<h2>Tables</h2>"]
+    for name, rows in tables.items():
+        parts.append(_table(titles[name], rows, columns[name]))
+        parts.append('<p>%s <a href="%s.csv">%s.csv</a> &middot; <a href="%s.md">%s.md</a></p>'
+                     % (html.escape(notes[name]), name, name, name, name))
+    parts.append("<h2>Figures</h2>")
+    parts.extend(_figure(name, caption) for name, caption in figures)
+    videos = [s for s in setups if s.video]
+    if videos:
+        parts.append("<h2>Best controller of each setup</h2><div class='videos'>")
+        parts.extend(_video(s, out_dir) for s in videos)
+        parts.append("</div>")
+    parts.append("<p id='load-status' data-status='pending'>checking figures and videos</p>")
+    parts.append(LOAD_CHECK)
+    parts.append("</body></html>\n")
+    return "\n".join(parts)

@@ -1,0 +1,190 @@
+#!/usr/bin/python3
+"""swarmsense report: the tables, statistics, figures and HTML page of a finished campaign.
+
+    /usr/bin/python3 report/swarmsense_report.py CAMPAIGN_DIR [--out DIR]
+
+Reads only the documented outputs (setups.csv, runs.csv, each run's evaluation.csv and
+generations.csv, each setup's best_trace.csv; see report/README.md) and writes DIR (default
+CAMPAIGN_DIR/report): performance, mann_whitney, sensor_range and conditions tables as .csv
+and .md, figures/*.png and *.svg, and index.html. Exit code 2 on bad input.
+"""
+
+import sys
+
+sys.dont_write_bytecode = True  # nothing written into the source folder
+
+import argparse  # noqa: E402
+import csv  # noqa: E402
+import io  # noqa: E402
+import os  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import report_figures  # noqa: E402
+import report_html  # noqa: E402
+import report_tables  # noqa: E402
+from campaign_data import load_campaign, read_numeric_csv  # noqa: E402
+from report_format import display_columns  # noqa: E402
+from report_stats import mean_sd  # noqa: E402
+
+
+def write_atomically(path, text):
+    """Writes text to path through a temporary file beside it."""
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def format_cell(value):
+    """A table cell for CSV: floats in their shortest exact form."""
+    return repr(value) if isinstance(value, float) else str(value)
+
+
+def table_csv(rows, columns):
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(columns)
+    for row in rows:
+        writer.writerow([format_cell(row[c]) for c in columns])
+    return out.getvalue()
+
+
+def table_markdown(title, rows, columns):
+    shown = display_columns(columns)
+    lines = ["## " + title, "", "| " + " | ".join(label for label, _ in shown) + " |",
+             "|" + "---|" * len(shown)]
+    for row in rows:
+        lines.append("| " + " | ".join(cell(row) for _, cell in shown) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def sensor_range_rows(setups):
+    """Figure 3.4's numbers: for each foraging setup, the range - distance gap of its best run's
+    trace over the figure's window and over the whole trial."""
+    rows = []
+    for s in setups:
+        if s.scenario != "foraging" or not s.trace or not os.path.exists(s.trace):
+            continue
+        trace = read_numeric_csv(s.trace)
+        window, gap = report_figures.sensor_window(trace)
+        whole = mean_sd(r["range"] - r["closest_prey"] for r in trace)[0]
+        rows.append({"setup": s.name, "variant": s.variant, "window_start_s": window[0]["time"],
+                     "window_end_s": window[-1]["time"], "gap_window_m": gap,
+                     "gap_trial_m": whole, "thesis_gap_m": report_figures.RANGE_GAP_M,
+                     "_trace": trace, "_setup": s})
+    return rows
+
+
+# columns of each table, in order
+TABLES = {
+    "performance": ["setup", "scenario", "variant", "hidden", "genes", "runs", "runs_mean",
+                    "runs_sd", "best_run", "best_samples", "best_mean", "best_sd", "task",
+                    "task_runs_mean", "task_runs_sd", "task_best_mean", "task_best_sd",
+                    "thesis_mean", "thesis_sd", "thesis_task_mean", "thesis_task_sd",
+                    "thesis_source"],
+    "mann_whitney": ["setup_a", "setup_b", "level", "n_a", "n_b", "mean_a", "mean_b", "u", "p",
+                     "a12", "r", "thesis"],
+    "sensor_range": ["setup", "variant", "window_start_s", "window_end_s", "gap_window_m",
+                     "gap_trial_m", "thesis_gap_m"],
+    "conditions": ["setup", "robots", "preys", "samples", "consumed_mean", "consumed_sd"],
+}
+
+TITLES = {
+    "performance": "Post-evaluated fitness of the best genomes per setup (thesis Tables 3.x, 4.1, 4.2)",
+    "mann_whitney": "Mann-Whitney U tests between setups (two-sided)",
+    "sensor_range": "Sensor range minus distance to the closest prey (thesis Figure 3.4: 0.112 m)",
+    "conditions": "Preys consumed per (robots, preys) combination (thesis Figure 4.5)",
+}
+
+
+NOTES = {
+    "performance": "runs: over the runs, of each run's best genome's mean over its post-evaluation "
+                   "samples; best: over the best run's post-evaluation samples; task: preys "
+                   "consumed (experiments A, B) or units foraged (C); thesis: the thesis' mean "
+                   "± sd (thesis_source).",
+    "mann_whitney": "level runs: the runs' post-evaluated means (n = runs per setup); "
+                    "best_samples: the two best runs' post-evaluation samples. u: U of setup_a "
+                    "(ties count 1/2); p: two-sided (scipy.stats.mannwhitneyu); a12: "
+                    "Vargha-Delaney A12 = u / (n_a n_b), the chance that setup_a beats setup_b; "
+                    "r: rank-biserial correlation 2 A12 - 1.",
+    "sensor_range": "gap: sensor range minus distance to the closest prey, mean over the best "
+                    "run's post-evaluation sample 0, over the figure's 30 s window (the 30 s "
+                    "with the most preys consumed) and over the whole trial.",
+    "conditions": "the best run of each setup, its post-evaluation samples per combination.",
+}
+
+def build_tables(setups):
+    """Every table that applies to the campaign: name -> rows."""
+    tables = {"performance": report_tables.performance_table(setups),
+              "mann_whitney": report_tables.mann_whitney_table(setups)}
+    ranges = sensor_range_rows(setups)
+    if ranges:
+        tables["sensor_range"] = ranges
+    conditions = report_tables.condition_table(setups)
+    if conditions:
+        tables["conditions"] = conditions
+    return tables
+
+
+def build_figures(setups, tables, figures_dir):
+    """Every figure that applies to the campaign: list of (name, caption)."""
+    figures = [(report_figures.boxplots(setups, figures_dir),
+                "Post-evaluated fitness per setup (thesis Figures 3.2, 4.3); boxes: quartiles, "
+                "median; whiskers: 1.5 IQR"),
+               (report_figures.trajectories(setups, figures_dir),
+                "Fitness per generation (thesis Figure 3.3)")]
+    if "sensor_range" in tables:
+        # the dynamic setup with the best run, else the first foraging setup
+        rows = tables["sensor_range"]
+        dynamic = [r for r in rows if r["variant"] == "dynamic"] or rows
+        chosen = max(dynamic, key=lambda r: r["_setup"].best().mean)
+        figures.append((report_figures.sensor_range(chosen["_setup"], chosen["_trace"],
+                                                    figures_dir),
+                        "Sensor range vs distance to the closest prey over 30 s (thesis Figure 3.4)"))
+    if "conditions" in tables:
+        figures.append((report_figures.conditions(setups, tables["conditions"], figures_dir),
+                        "Preys consumed per (robots, preys) combination (thesis Figure 4.5)"))
+    figures.append((report_figures.complexity(setups, figures_dir),
+                    "Genome complexity: fitness against genome length per setup (thesis ch. 3.3.3)"))
+    return figures
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(prog="swarmsense report")
+    parser.add_argument("campaign_dir")
+    parser.add_argument("--out", default=None)
+    args = parser.parse_args(argv)
+    campaign_dir = os.path.normpath(args.campaign_dir)
+    out_dir = os.path.normpath(args.out or os.path.join(campaign_dir, "report"))
+    try:
+        setups = load_campaign(campaign_dir)
+    except (OSError, KeyError, ValueError, StopIteration) as error:
+        print("swarmsense: %s: not a readable finished campaign (%s)" % (campaign_dir, error),
+              file=sys.stderr)
+        return 2
+    figures_dir = os.path.join(out_dir, "figures")
+    os.makedirs(figures_dir, exist_ok=True)
+    # tables as CSV and markdown
+    tables = build_tables(setups)
+    markdown = ["# Campaign report: " + campaign_dir, ""]
+    for name, rows in tables.items():
+        write_atomically(os.path.join(out_dir, name + ".csv"), table_csv(rows, TABLES[name]))
+        text = table_markdown(TITLES[name], rows, TABLES[name]) + "\n" + NOTES[name] + "\n"
+        write_atomically(os.path.join(out_dir, name + ".md"), text)
+        markdown.append(text)
+    write_atomically(os.path.join(out_dir, "tables.md"), "\n".join(markdown))
+    # figures, then the page that shows everything
+    figures = build_figures(setups, tables, figures_dir)
+    page = report_html.page(campaign_dir, out_dir, setups, tables, TABLES, TITLES, NOTES,
+                            figures)
+    write_atomically(os.path.join(out_dir, "index.html"), page)
+    print("wrote %s/index.html: %d tables, %d figures, %d videos" %
+          (out_dir, len(tables), len(figures), sum(1 for s in setups if s.video)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

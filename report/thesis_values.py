@@ -1,0 +1,48 @@
+"""The thesis' published results (Rodrigues 2015; /work/shared/SPEC.md, sections 3-5).
+
+Each entry: (scenario, variant, hidden neurons or None for any) -> fitness and task count as
+(mean, sd) of the best controllers in post-evaluation, and where the numbers come from.
+"""
+
+# the task count each scenario's table shows beside the fitness (a term of evaluation.csv)
+TASK_TERM = {"foraging": "preys", "predator_prey": "preys", "nest_foraging": "foraged"}
+
+RESULTS = {
+    ("foraging", "dynamic", "3"): {"fitness": (25.06, 2.27), "task": (25.00, 2.29), "source": "ch. 3.3.1"},
+    ("foraging", "fixed", "6"): {"fitness": (23.35, 1.07), "task": (23.27, 1.07), "source": "ch. 3.3.1"},
+    ("foraging", "genome", "6"): {"fitness": (23.40, 0.88), "task": (23.33, 0.897), "source": "ch. 3.3.1"},
+    ("predator_prey", "collective", None): {"fitness": (0.43, 0.24), "task": (5.36, 2.92), "source": "Table 4.1"},
+    ("predator_prey", "onboard", None): {"fitness": (0.12, 0.04), "task": (1.61, 0.51), "source": "Table 4.1"},
+    ("predator_prey", "ideal", None): {"fitness": (0.72, 0.07), "task": (8.81, 0.84), "source": "Table 4.1"},
+    ("nest_foraging", "collective", None): {"fitness": (9.65, 1.23), "task": None, "source": "Table 4.2"},
+    ("nest_foraging", "onboard", None): {"fitness": (6.47, 0.64), "task": None, "source": "Table 4.2"},
+    ("nest_foraging", "ideal", None): {"fitness": (37.84, 1.65), "task": None, "source": "Table 4.2"},
+}
+
+# the thesis' claims about pairs of variants: (scenario, better, worse) -> text
+CLAIMS = {
+    ("foraging", "dynamic", "fixed"): "dynamic > fixed, p < 0.05",
+    ("foraging", "dynamic", "genome"): "dynamic > genome-encoded, p < 0.05",
+    ("predator_prey", "collective", "onboard"): "collective > onboard",
+    ("predator_prey", "ideal", "collective"): "ideal > collective",
+    ("nest_foraging", "collective", "onboard"): "collective > onboard",
+    ("nest_foraging", "ideal", "collective"): "ideal > collective",
+}
+
+# the mean gap between sensor range and distance to the closest prey (Figure 3.4), m
+RANGE_GAP_M = 0.112
+
+
+def thesis_result(setup):
+    """The thesis' result for a setup (foraging: only at the thesis' hidden count), or None."""
+    return RESULTS.get((setup.scenario, setup.variant, setup.hidden)) or RESULTS.get(
+        (setup.scenario, setup.variant, None))
+
+
+def thesis_claim(setup_a, setup_b):
+    """The thesis' claim about two setups' variants, whichever order, or ''."""
+    if setup_a.scenario != setup_b.scenario:
+        return ""
+    key = (setup_a.scenario, setup_a.variant, setup_b.variant)
+    reverse = (setup_a.scenario, setup_b.variant, setup_a.variant)
+    return CLAIMS.get(key) or CLAIMS.get(reverse) or ""

@@ -1,0 +1,106 @@
+// `swarmsense campaign` and `swarmsense report`: the CLI side of src/run/campaign.h and of
+// report/swarmsense_report.py.
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "renderers/episode_renderer.h"
+#include "renderers/render_style.h"
+#include "renderers/trial_recorder.h"
+#include "renderers/video_writer.h"
+#include "src/cli/commands.h"
+#include "src/cli/run_selection.h"
+#include "src/core/files.h"
+#include "src/core/input_error.h"
+#include "src/run/campaign.h"
+
+namespace swarmsense {
+
+namespace {
+
+// Debian's interpreter, which has python3-matplotlib and python3-scipy (SWARMSENSE_PYTHON
+// overrides it).
+std::string PythonInterpreter() {
+  const char* given = std::getenv("SWARMSENSE_PYTHON");
+  return given && *given ? given : "/usr/bin/python3";
+}
+
+// A folder argument without trailing slashes ("runs/x/" -> "runs/x").
+std::string FolderArgument(std::string path) {
+  while (path.size() > 1 && path.back() == '/') path.pop_back();
+  return path;
+}
+
+// "campaigns/<file stem>" for configs/campaigns/<stem>.yaml.
+std::string DefaultCampaignDir(const std::string& file) {
+  std::string stem = file.substr(file.find_last_of('/') + 1);
+  if (const size_t dot = stem.rfind('.'); dot != std::string::npos) stem.resize(dot);
+  return "campaigns/" + stem;
+}
+
+// Renders one trial to an MP4 with the default look (top-down, sectors, trails).
+void RenderTrial(const Experiment& e, const Genome& genome, const TrialId& trial,
+                 const CampaignVideo& video, const std::string& path) {
+  VideoSettings settings;
+  settings.width = video.width;
+  settings.height = video.height;
+  settings.fps = video.fps;
+  VideoPlan plan;
+  plan.seconds = video.seconds;
+  plan.fps = video.fps;
+  plan.speed = video.speed;
+  VideoWriter writer(path, settings);
+  EpisodeRenderer renderer(e.scenario->SceneXml(trial.sample % e.scenario->Conditions()),
+                           video.width, video.height, RenderStyle{});
+  RecordVideo(*e.scenario, genome, trial, plan, renderer, writer);
+  writer.Finish();
+}
+
+}  // namespace
+
+int CommandCampaign(const CliArgs& args) {
+  args.Check({"threads", "out"}, 1, 1);
+  // every key of the campaign and of every setup's config, before any work
+  const Campaign campaign = LoadCampaign(args.positional[0]);
+  CampaignServices services;
+  services.load = LoadConfig;
+  services.render = RenderTrial;
+  services.threads = static_cast<int>(args.Integer("threads", 0, 0, 4096));
+  services.progress = &std::cout;
+  CheckCampaign(campaign, services);
+  const CampaignPaths paths(FolderArgument(args.Get("out", DefaultCampaignDir(campaign.source))));
+  std::cout << "campaign " << campaign.source << ": " << campaign.setups.size() << " setups x "
+            << campaign.runs << " runs into " << paths.dir << "\n";
+  RunCampaign(campaign, paths, services);
+  std::cout << "campaign " << paths.dir << " complete; `swarmsense report " << paths.dir
+            << "` writes its report\n";
+  return 0;
+}
+
+int CommandReport(const CliArgs& args) {
+  args.Check({"out"}, 1, 1);
+  const CampaignPaths paths(FolderArgument(args.positional[0]));
+  for (const std::string& file : {paths.runs_csv(), paths.setups_csv()})
+    if (!PathExists(file))
+      throw InputError(paths.dir + ": not a finished campaign folder (" + file +
+                       " is missing; run `swarmsense campaign` to the end first)");
+  // the report program and its interpreter
+  const std::string script = ResolveDataPath("report/swarmsense_report.py");
+  const std::string python = PythonInterpreter();
+  if (!PathExists(script)) throw InputError("the report program " + script + " is missing");
+  if (::access(python.c_str(), X_OK) != 0)
+    throw InputError(python + " is missing: `report` needs Debian's python3 with "
+                              "python3-matplotlib and python3-scipy (scripts/setup.sh)");
+  const std::string out = FolderArgument(args.Get("out", paths.dir + "/report"));
+  std::cout.flush();
+  const char* argv[] = {python.c_str(), script.c_str(), paths.dir.c_str(), "--out", out.c_str(),
+                        nullptr};
+  ::execv(python.c_str(), const_cast<char* const*>(argv));
+  throw InputError("cannot run " + python + ": " + std::string(std::strerror(errno)));
+}
+
+}  // namespace swarmsense

@@ -1,0 +1,66 @@
+#include "src/cli/evolve_target.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include "src/cli/run_selection.h"
+
+namespace swarmsense {
+
+namespace {
+
+// Flags that override config keys, for evolve.
+const std::vector<std::pair<std::string, std::string>> kScaleFlags = {
+    {"generations", "evolution.generations"},
+    {"population", "evolution.population"},
+    {"samples", "evolution.samples"},
+    {"steps", "trial.steps"},
+    {"threads", "threads"},
+    {"seed", "seed"},
+    {"hidden", "controller.hidden"},
+    {"fidelity", "fidelity"}};
+
+std::string DefaultOutDir(const std::string& config, const Experiment& e) {
+  return "runs/" + std::filesystem::path(config).stem().string() + "-seed" + std::to_string(e.seed);
+}
+
+}  // namespace
+
+EvolveTarget LoadEvolveTarget(const CliArgs& args) {
+  if (args.Has("resume")) {
+    // continue a run from its own config and checkpoint
+    args.Check({"resume", "threads", "mpi"}, 0, 0);
+    const RunPaths paths(args.Get("resume", ""));
+    return EvolveTarget{LoadRun(args, paths), paths, true};
+  }
+  std::vector<std::string> allowed = {"out"};
+  for (const auto& [flag, key] : kScaleFlags) allowed.push_back(flag);
+  allowed.push_back("mpi");
+  args.Check(allowed, 1, 1);
+  // the config with the scale flags on top; every error surfaces before any output exists
+  ConfigOverrides overrides;
+  for (const auto& [flag, key] : kScaleFlags)
+    if (args.Has(flag)) overrides.push_back({key, args.Get(flag, "")});
+  Experiment e = LoadConfig(args.positional[0], overrides);
+  const RunPaths paths(args.Get("out", DefaultOutDir(args.positional[0], e)));
+  return EvolveTarget{std::move(e), paths, false};
+}
+
+int RunEvolveTarget(const EvolveTarget& target, const EvolveOptions& options) {
+  const Experiment& e = target.experiment;
+  const RunPaths& paths = target.paths;
+  if (target.resume) {
+    const Checkpoint c = ResumeEvolution(e, paths, options);
+    std::cout << "run " << paths.dir << ": " << c.generations_done << " generations, best fitness "
+              << c.best_fitness << " (generation " << c.best_generation << ")\n";
+    return 0;
+  }
+  std::cout << "evolving " << e.scenario_name << "/" << e.scenario->Setup() << " ("
+            << e.scenario->GenomeLength() << " genes) into " << paths.dir << "\n";
+  const Checkpoint c = StartEvolution(e, paths, options);
+  std::cout << "run " << paths.dir << ": best fitness " << c.best_fitness << " (generation "
+            << c.best_generation << "), genome " << paths.best_genome() << "\n";
+  return 0;
+}
+
+}  // namespace swarmsense

@@ -1,0 +1,30 @@
+// Something that runs a generation's trials: every (genome x sample seed) pair, each result in
+// its own slot.
+//
+// A trial's result depends only on (genome, seed, sample), so any implementation (the local
+// thread pool, MPI ranks) gives bit-identical results as long as each lands in its slot.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "src/eval/scenario.h"
+
+namespace swarmsense {
+
+class TrialBatchRunner {
+ public:
+  virtual ~TrialBatchRunner() = default;
+
+  // Result of genome g with seed s (sample index s) at index g * seeds.size() + s.
+  virtual std::vector<TrialResult> Run(std::span<const Genome> genomes,
+                                       std::span<const uint64_t> seeds) = 0;
+  // Where the trials run, for the run's log ("threads 2", "mpi: 2 workers, 1+1 threads").
+  virtual std::string Describe() const = 0;
+  // What the last Run cost beyond the trials (e.g. bytes over the network); empty if nothing.
+  virtual std::string LastRunNote() const { return ""; }
+};
+
+}  // namespace swarmsense

@@ -1,0 +1,299 @@
+#include "src/run/campaign.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "src/config/config_node.h"
+#include "src/core/files.h"
+#include "src/core/input_error.h"
+#include "src/eval/trial.h"
+#include "src/run/evolution_run.h"
+#include "src/run/post_evaluation.h"
+#include "src/run/run_dir.h"
+
+namespace swarmsense {
+
+namespace fs = std::filesystem;
+
+std::string CampaignPaths::run_dir(const std::string& setup, int run) const {
+  return setup_dir(setup) + "/run_" + std::to_string(run);
+}
+
+namespace {
+
+// What the index files say about one finished, post-evaluated run.
+struct RunRecord {
+  int run = 0;
+  uint64_t seed = 0;
+  Checkpoint checkpoint;
+  std::vector<double> fitness;  // post-evaluation fitness per sample
+  int failed = 0;               // failed post-evaluation trials
+  Statistics stats;
+  double seconds = 0;           // evolution wall time
+};
+
+// What every run of a setup shares.
+struct SetupFacts {
+  std::string scenario, variant, hidden;
+  int genes = 0;
+};
+
+void Say(const CampaignServices& services, const std::string& line) {
+  if (services.progress) *services.progress << "campaign: " << line << std::endl;
+}
+
+// The setup's experiment for run `run`: its config, overrides, and the run's seed.
+Experiment SetupExperiment(const Campaign& campaign, const CampaignSetup& setup, int run,
+                           const CampaignServices& services) {
+  ConfigOverrides overrides = setup.overrides;
+  overrides.push_back({"seed", std::to_string(CampaignRunSeed(campaign, run))});
+  Experiment e = services.load(setup.config, overrides);
+  e.threads = services.threads;
+  return e;
+}
+
+// A run folder's own experiment (its config.yaml), with the campaign's threads.
+Experiment RunExperiment(const RunPaths& paths, const CampaignServices& services) {
+  Experiment e = services.load(paths.config(), {});
+  e.threads = services.threads;
+  return e;
+}
+
+Checkpoint ReadCheckpoint(const RunPaths& paths) {
+  return ParseCheckpoint(ReadFileOrThrow(paths.checkpoint(), "checkpoint"), paths.checkpoint());
+}
+
+// The folder is new or empty (it gets campaign.yaml), or holds this very campaign.
+void PrepareFolder(const Campaign& campaign, const CampaignPaths& paths) {
+  const std::string yaml = EmitYaml(campaign.effective);
+  if (PathExists(paths.config())) {
+    if (ReadFileOrThrow(paths.config(), "campaign record") != yaml)
+      throw InputError(paths.dir + ": holds another campaign (its campaign.yaml differs from " +
+                       campaign.source + "); choose another --out");
+    return;
+  }
+  if (fs::exists(paths.dir) && !(fs::is_directory(paths.dir) && fs::is_empty(paths.dir)))
+    throw InputError(paths.dir + ": output folder already exists and is not a campaign folder; "
+                                 "choose another --out");
+  MakeDirectories(paths.dir);
+  WriteFileAtomically(paths.config(), yaml);
+}
+
+// Evolves run `run` of `setup` to its last generation: resumes it from its checkpoint, or
+// starts it (again, when a killed start left no checkpoint). Returns the final checkpoint.
+Checkpoint EvolveRun(const Campaign& campaign, const CampaignSetup& setup, int run,
+                     const RunPaths& paths, const CampaignServices& services) {
+  EvolveOptions options;
+  options.progress = services.progress;
+  if (PathExists(paths.checkpoint())) {
+    const Experiment e = RunExperiment(paths, services);
+    Checkpoint c = ReadCheckpoint(paths);
+    if (c.generations_done >= e.evolution.generations) return c;
+    Say(services, setup.name + " run " + std::to_string(run) + ": resuming after generation " +
+                      std::to_string(c.generations_done));
+    return ResumeEvolution(e, paths, options);
+  }
+  // a start killed before its first checkpoint leaves a folder with nothing to resume
+  if (fs::exists(paths.dir)) fs::remove_all(paths.dir);
+  const Experiment e = SetupExperiment(campaign, setup, run, services);
+  Say(services, setup.name + " run " + std::to_string(run) + ": evolving, seed " +
+                    std::to_string(e.seed) + " into " + paths.dir);
+  MakeDirectories(fs::path(paths.dir).parent_path().string());
+  return StartEvolution(e, paths, options);
+}
+
+// Post-evaluates the run's best genome unless its summary (written last) exists.
+void PostEvaluateRun(const Campaign& campaign, const RunPaths& paths, const Checkpoint& c,
+                     const CampaignServices& services) {
+  if (PathExists(paths.evaluation_summary()) && PathExists(paths.evaluation_csv())) return;
+  const Experiment e = RunExperiment(paths, services);
+  const int samples = campaign.samples * e.scenario->Conditions();
+  Say(services, paths.dir + ": post-evaluating the best genome on " + std::to_string(samples) +
+                    " samples");
+  ThreadPool pool(e.threads);
+  const std::vector<TrialResult> trials = PostEvaluate(*e.scenario, c.best, samples, e.seed, pool);
+  WriteFileAtomically(paths.evaluation_csv(), EvaluationCsv(*e.scenario, trials));
+  // the genome named relative to the run folder, so that a campaign folder can move
+  WriteFileAtomically(paths.evaluation_summary(),
+                      EvaluationSummary(*e.scenario, trials, "best.txt"));
+}
+
+// The fitness column (3rd) and the failed column (last) of an evaluation.csv.
+void ReadEvaluation(const std::string& path, RunRecord* record) {
+  std::istringstream in(ReadFileOrThrow(path, "evaluation table"));
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
+    if (fields.size() < 4) throw InputError(path + ": malformed row '" + line + "'");
+    record->fitness.push_back(std::stod(fields[2]));
+    record->failed += fields.back() != "0";
+  }
+}
+
+// Everything the index files need about one finished run.
+RunRecord RecordRun(const Campaign& campaign, int run, const RunPaths& paths,
+                    const Checkpoint& c) {
+  RunRecord r;
+  r.run = run;
+  r.seed = CampaignRunSeed(campaign, run);
+  r.checkpoint = c;
+  ReadEvaluation(paths.evaluation_csv(), &r);
+  r.stats = Describe(r.fitness);
+  for (const GenerationStats& g : c.history) r.seconds += g.seconds;
+  return r;
+}
+
+// Index of the best run: highest post-evaluated mean, the lower run on ties.
+size_t BestRun(const std::vector<RunRecord>& runs) {
+  size_t best = 0;
+  for (size_t i = 1; i < runs.size(); ++i)
+    if (runs[i].stats.mean > runs[best].stats.mean) best = i;
+  return best;
+}
+
+// Post-evaluation sample 0 of the run's best genome, as `replay --sample 0` runs it.
+TrialId FirstSample(const Experiment& e) { return TrialId(PostEvaluationSeed(e.seed, 0), 0); }
+
+// Writes the per-step trace of the best run's sample 0 unless it exists.
+void TraceBestRun(const RunPaths& run, const Genome& genome, const std::string& path,
+                  const CampaignServices& services) {
+  if (PathExists(path)) return;
+  const Experiment e = RunExperiment(run, services);
+  std::ostringstream trace;
+  const std::vector<std::string> columns = e.scenario->TraceColumns();
+  for (size_t i = 0; i < columns.size(); ++i) trace << (i ? "," : "") << columns[i];
+  trace << "\n";
+  std::vector<double> row;
+  auto episode = e.scenario->NewEpisode();
+  RunTrial(*e.scenario, *episode, genome, FirstSample(e), [&](const Episode& ep) {
+    e.scenario->TraceRow(ep, &row);
+    for (size_t i = 0; i < row.size(); ++i) trace << (i ? "," : "") << ExactDouble(row[i]);
+    trace << "\n";
+  });
+  WriteFileAtomically(path, trace.str());
+  Say(services, "wrote " + path);
+}
+
+// Deletes what a render killed mid-way left: "<path>.part-<pid>" (renderers/video_writer.h).
+void RemoveStaleVideoParts(const std::string& path) {
+  const fs::path video(path);
+  const std::string prefix = video.filename().string() + ".part-";
+  for (const auto& entry : fs::directory_iterator(video.parent_path()))
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove(entry.path());
+}
+
+// Renders the best run's sample 0 unless the video exists (or there is no renderer).
+void RenderBestRun(const Campaign& campaign, const RunPaths& run, const Genome& genome,
+                   const std::string& path, const CampaignServices& services) {
+  if (!services.render || PathExists(path)) return;
+  RemoveStaleVideoParts(path);
+  const Experiment e = RunExperiment(run, services);
+  services.render(e, genome, FirstSample(e), campaign.video, path);
+  Say(services, "wrote " + path);
+}
+
+// A path below the campaign folder, relative to it.
+std::string Relative(const CampaignPaths& paths, const std::string& path) {
+  return fs::path(path).lexically_relative(paths.dir).generic_string();
+}
+
+std::string RunsCsvHeader() {
+  return "setup,run,seed,scenario,variant,hidden,genes,generations,best_generation,best_fitness,"
+         "samples,failed,mean,sd,median,min,max,run_dir,seconds\n";
+}
+
+// One runs.csv row.
+std::string RunsCsvRow(const CampaignPaths& paths, const CampaignSetup& setup,
+                       const SetupFacts& facts, const RunRecord& r) {
+  std::ostringstream row;
+  row << setup.name << "," << r.run << "," << r.seed << "," << facts.scenario << ","
+      << facts.variant << "," << facts.hidden << "," << facts.genes << ","
+      << r.checkpoint.generations_done << "," << r.checkpoint.best_generation << ","
+      << ExactDouble(r.checkpoint.best_fitness) << "," << r.fitness.size() << "," << r.failed
+      << "," << ExactDouble(r.stats.mean) << "," << ExactDouble(r.stats.sd) << ","
+      << ExactDouble(r.stats.median) << "," << ExactDouble(r.stats.min) << ","
+      << ExactDouble(r.stats.max) << "," << Relative(paths, paths.run_dir(setup.name, r.run))
+      << "," << ExactDouble(r.seconds) << "\n";
+  return row.str();
+}
+
+std::string SetupsCsvHeader() {
+  return "setup,config,scenario,variant,hidden,genes,runs,best_run,best_mean,trace,video\n";
+}
+
+// One setups.csv row; `rendered`: whether the setup has a video.
+std::string SetupsCsvRow(const CampaignPaths& paths, const CampaignSetup& setup,
+                         const SetupFacts& facts, int runs, const RunRecord& best,
+                         bool rendered) {
+  std::ostringstream row;
+  row << setup.name << "," << setup.config_given << "," << facts.scenario << ","
+      << facts.variant << "," << facts.hidden << "," << facts.genes << "," << runs << ","
+      << best.run << "," << ExactDouble(best.stats.mean) << ","
+      << Relative(paths, paths.trace(setup.name)) << ","
+      << (rendered ? Relative(paths, paths.video(setup.name)) : "") << "\n";
+  return row.str();
+}
+
+// The facts of a setup, from its first run's config.
+SetupFacts Facts(const RunPaths& first_run, const CampaignServices& services) {
+  const Experiment e = RunExperiment(first_run, services);
+  SetupFacts f;
+  f.scenario = e.scenario_name;
+  f.variant = e.scenario->Setup();
+  const YAML::Node hidden = e.effective["controller"]["hidden"];
+  f.hidden = hidden && hidden.IsScalar() ? hidden.Scalar() : "";
+  f.genes = e.scenario->GenomeLength();
+  return f;
+}
+
+}  // namespace
+
+void CheckCampaign(const Campaign& campaign, const CampaignServices& services) {
+  for (const CampaignSetup& setup : campaign.setups) {
+    try {
+      SetupExperiment(campaign, setup, 1, services);
+    } catch (const InputError& error) {
+      throw InputError(campaign.source + ": setups." + setup.name + ": " + error.what());
+    }
+  }
+}
+
+void RunCampaign(const Campaign& campaign, const CampaignPaths& paths,
+                 const CampaignServices& services) {
+  PrepareFolder(campaign, paths);
+  // every run: evolve, post-evaluate (run 1 of every setup first, then run 2, ...)
+  std::vector<std::vector<RunRecord>> records(campaign.setups.size());
+  for (int run = 1; run <= campaign.runs; ++run) {
+    for (size_t s = 0; s < campaign.setups.size(); ++s) {
+      const CampaignSetup& setup = campaign.setups[s];
+      const RunPaths run_paths(paths.run_dir(setup.name, run));
+      const Checkpoint c = EvolveRun(campaign, setup, run, run_paths, services);
+      PostEvaluateRun(campaign, run_paths, c, services);
+      records[s].push_back(RecordRun(campaign, run, run_paths, c));
+    }
+  }
+  // each setup's best run: trace and video; then the index files
+  std::string runs_csv = RunsCsvHeader();
+  std::string setups_csv = SetupsCsvHeader();
+  for (size_t s = 0; s < campaign.setups.size(); ++s) {
+    const CampaignSetup& setup = campaign.setups[s];
+    const RunRecord& best = records[s][BestRun(records[s])];
+    const RunPaths best_paths(paths.run_dir(setup.name, best.run));
+    TraceBestRun(best_paths, best.checkpoint.best, paths.trace(setup.name), services);
+    RenderBestRun(campaign, best_paths, best.checkpoint.best, paths.video(setup.name), services);
+    const SetupFacts facts = Facts(RunPaths(paths.run_dir(setup.name, 1)), services);
+    for (const RunRecord& r : records[s]) runs_csv += RunsCsvRow(paths, setup, facts, r);
+    setups_csv += SetupsCsvRow(paths, setup, facts, campaign.runs, best,
+                               services.render != nullptr);
+  }
+  WriteFileAtomically(paths.runs_csv(), runs_csv);
+  WriteFileAtomically(paths.setups_csv(), setups_csv);
+  Say(services, "wrote " + paths.runs_csv() + " and " + paths.setups_csv());
+}
+
+}  // namespace swarmsense

@@ -1,0 +1,65 @@
+// Running a campaign (campaign_config.h) into one folder, resumably.
+//
+//   DIR/campaign.yaml             the effective campaign (a re-run must match it)
+//   DIR/<setup>/run_<k>/          run k = 1..runs of the setup: a run folder (run_dir.h),
+//                                 post-evaluated (evaluation.csv, evaluation_summary.yaml)
+//   DIR/<setup>/best_trace.csv    per-step trace of the setup's best run, post-evaluation
+//                                 sample 0 (columns as `replay --trace`)
+//   DIR/<setup>/best.mp4          video of the same trial
+//   DIR/runs.csv                  setup,run,seed,scenario,variant,hidden,genes,generations,
+//                                 best_generation,best_fitness,samples,failed,mean,sd,median,
+//                                 min,max,run_dir,seconds
+//   DIR/setups.csv                setup,config,scenario,variant,hidden,genes,runs,best_run,
+//                                 best_mean,trace,video
+//
+// Order: run 1 of every setup, then run 2, ...; each run evolves (or resumes from its
+// checkpoint, or is skipped when finished), then is post-evaluated unless its summary exists;
+// then each setup's best run (highest post-evaluated mean fitness, the lower run on ties) is
+// traced and rendered unless those files exist; then the two index files. Every file is
+// written atomically, so a campaign killed at any point and re-run ends with the same files
+// (the `seconds` column and log.txt aside).
+#pragma once
+
+#include <functional>
+#include <ostream>
+#include <string>
+
+#include "src/evolution/genome.h"
+#include "src/run/campaign_config.h"
+
+namespace swarmsense {
+
+struct CampaignPaths {
+  explicit CampaignPaths(std::string campaign_dir) : dir(std::move(campaign_dir)) {}
+  std::string dir;
+  std::string config() const { return dir + "/campaign.yaml"; }
+  std::string setup_dir(const std::string& setup) const { return dir + "/" + setup; }
+  std::string run_dir(const std::string& setup, int run) const;
+  std::string trace(const std::string& setup) const { return setup_dir(setup) + "/best_trace.csv"; }
+  std::string video(const std::string& setup) const { return setup_dir(setup) + "/best.mp4"; }
+  std::string runs_csv() const { return dir + "/runs.csv"; }
+  std::string setups_csv() const { return dir + "/setups.csv"; }
+};
+
+// What the campaign needs from outside src/: the scenario registry and the renderer.
+struct CampaignServices {
+  // Loads an experiment config with overrides (scenarios/registry.h).
+  std::function<Experiment(const std::string& config, const ConfigOverrides& overrides)> load;
+  // Renders trial `trial` of `genome` to an MP4 at `path`; null: no videos.
+  std::function<void(const Experiment& e, const Genome& genome, const TrialId& trial,
+                     const CampaignVideo& video, const std::string& path)>
+      render;
+  int threads = 0;                   // worker threads (0 = all); results do not depend on it
+  std::ostream* progress = nullptr;  // a line per step of the campaign
+};
+
+// Loads every setup's config with its overrides; throws InputError naming the campaign file
+// and the setup for the first that fails. No file is written.
+void CheckCampaign(const Campaign& campaign, const CampaignServices& services);
+
+// Runs (or resumes) the campaign into `paths.dir`. Throws InputError if the folder holds
+// something other than this campaign.
+void RunCampaign(const Campaign& campaign, const CampaignPaths& paths,
+                 const CampaignServices& services);
+
+}  // namespace swarmsense

@@ -1,0 +1,105 @@
+#include "src/run/campaign_config.h"
+
+#include <cctype>
+#include <cstdio>
+
+#include "src/config/config_node.h"
+#include "src/core/files.h"
+#include "src/core/input_error.h"
+
+namespace swarmsense {
+
+namespace {
+
+// Keys the campaign itself sets on every run.
+bool CampaignOwnsKey(const std::string& key) { return key == "seed" || key == "threads"; }
+
+// True for a name that is safe as a folder name: [A-Za-z0-9_-]+.
+bool IsFolderName(const std::string& name) {
+  if (name.empty()) return false;
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+// Reads an `overrides:` map of "dotted.key: value" pairs (any key: the experiment config
+// checks them) and appends them to `out`.
+void ReadOverrides(ConfigNode& parent, const YAML::Node& raw_parent, ConfigOverrides* out) {
+  ConfigNode node = parent.Child("overrides");
+  const YAML::Node raw = raw_parent["overrides"];
+  if (!raw || raw.IsNull()) return;
+  for (const auto& entry : raw) {
+    const std::string key = entry.first.Scalar();
+    const std::string value = node.Text(key, "");
+    if (CampaignOwnsKey(key))
+      throw InputError(node.Where(key) + ": is set by the campaign (seed: and --threads), "
+                                         "not by overrides");
+    out->push_back({key, value});
+  }
+}
+
+// The `video:` map.
+CampaignVideo ReadVideo(ConfigNode video) {
+  CampaignVideo v;
+  v.seconds = video.Number("seconds", v.seconds, 0, 1e6);
+  v.speed = video.Number("speed", v.speed, 1e-3, 1e6);
+  v.fps = static_cast<int>(video.Integer("fps", v.fps, 1, 240));
+  const std::string size = video.Text("size", "640x360");
+  char tail = 0;
+  if (std::sscanf(size.c_str(), "%dx%d%c", &v.width, &v.height, &tail) != 2 || v.width < 16 ||
+      v.height < 16 || v.width > 4096 || v.height > 4096 || v.width % 2 || v.height % 2)
+    throw InputError(video.Where("size") +
+                     ": must be WIDTHxHEIGHT, both even and in 16..4096, got '" + size + "'");
+  return v;
+}
+
+// One entry of `setups:`.
+CampaignSetup ReadSetup(ConfigNode& setups, const YAML::Node& raw_setups,
+                        const std::string& name, const ConfigOverrides& shared) {
+  if (!IsFolderName(name))
+    throw InputError(setups.Where(name) + ": a setup name may hold only letters, digits, '_' "
+                                          "and '-' (it names a folder)");
+  ConfigNode node = setups.Child(name);
+  CampaignSetup setup;
+  setup.name = name;
+  const std::string config = node.Text("config", "");
+  if (config.empty()) throw InputError(node.Where("config") + ": is required (a config file)");
+  setup.config_given = config;
+  setup.config = ResolveDataPath(config);
+  setup.overrides = shared;
+  ReadOverrides(node, raw_setups[name], &setup.overrides);
+  return setup;
+}
+
+}  // namespace
+
+uint64_t CampaignRunSeed(const Campaign& campaign, int run) {
+  return campaign.seed + static_cast<uint64_t>(run - 1);
+}
+
+Campaign LoadCampaign(const std::string& path) {
+  const YAML::Node raw = ParseYaml(ReadFileOrThrow(path, "campaign file"), path);
+  ConfigNode root(raw, path);
+  Campaign c;
+  c.source = path;
+  // scale of the campaign
+  c.seed = static_cast<uint64_t>(root.Integer("seed", 1, 0, int64_t{1} << 62));
+  c.runs = static_cast<int>(root.Integer("runs", 1, 1, 100000));
+  c.samples = static_cast<int>(root.Integer("samples", 100, 1, 1000000));
+  ConfigOverrides shared;
+  ReadOverrides(root, raw, &shared);
+  // the setups, in file order
+  ConfigNode setups = root.Child("setups");
+  const YAML::Node raw_setups = raw["setups"];
+  if (!raw_setups || !raw_setups.IsMap() || raw_setups.size() == 0)
+    throw InputError(root.Where("setups") + ": is required: a map of setup name -> {config, "
+                                            "overrides}");
+  for (const auto& entry : raw_setups)
+    c.setups.push_back(ReadSetup(setups, raw_setups, entry.first.Scalar(), shared));
+  c.video = ReadVideo(root.Child("video"));
+  root.Finish();
+  c.effective = root.Effective();
+  return c;
+}
+
+}  // namespace swarmsense

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The report's Mann-Whitney U wrapper against values computed by hand (report_stats_test.py),
+# with Debian's python3 (which has scipy).
+#
+#   bash report_stats_test.sh SWARMSENSE_BINARY SOURCE_DIR
+set -u
+SRC=${2:?usage: report_stats_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+PYTHONPATH="$SRC/report" PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 -m unittest discover \
+  -s "$SRC/tests/report" -p '*_test.py' -v || { echo "FAIL (report_stats_test)" >&2; exit 1; }
+echo "PASS report_stats_test"
