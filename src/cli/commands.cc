@@ -62,18 +62,9 @@ int CommandReplay(const CliArgs& args) {
   // post-evaluation sample K (its seed and condition), unless a seed is given
   const TrialId trial = ChosenTrial(args, e);
   // one trial, a trace row per control step
-  std::ostringstream trace;
-  const std::vector<std::string> columns = e.scenario->TraceColumns();
-  for (size_t i = 0; i < columns.size(); ++i) trace << (i ? "," : "") << columns[i];
-  trace << "\n";
-  std::vector<double> row;
-  auto episode = e.scenario->NewEpisode();
-  const TrialResult result = RunTrial(*e.scenario, *episode, genome.genes, trial, [&](const Episode& ep) {
-    e.scenario->TraceRow(ep, &row);
-    for (size_t i = 0; i < row.size(); ++i) trace << (i ? "," : "") << ExactDouble(row[i]);
-    trace << "\n";
-  });
-  if (args.Has("trace")) WriteFileAtomically(args.Get("trace", ""), trace.str());
+  TrialResult result;
+  const std::string trace = TraceTrial(*e.scenario, genome.genes, trial, &result);
+  if (args.Has("trace")) WriteFileAtomically(args.Get("trace", ""), trace);
   // the result, as evaluate would report it
   PrintTrialResult(*e.scenario, result);
   if (args.Has("trace")) std::cout << "wrote " << args.Get("trace", "") << "\n";
@@ -135,7 +126,8 @@ int CommandHelp() {
 
   swarmsense evolve CONFIG [--generations N] [--population N] [--samples N] [--steps N]
                            [--threads N] [--seed N] [--hidden N] [--fidelity F] [--out DIR]
-      evolve controllers; writes DIR (default runs/<config>-seed<seed>)
+      evolve controllers; writes DIR (default runs/<config>-seed<seed>); fidelity F is
+      kinematic, wheeled or aquatic; scenarios: foraging, predator_prey, nest_foraging, intruder
   swarmsense evolve --resume RUN_DIR [--threads N]
       continue an interrupted run from its last complete generation
   mpirun -np N swarmsense evolve CONFIG [flags] --mpi | evolve --resume RUN_DIR --mpi
@@ -164,7 +156,8 @@ int CommandHelp() {
                               --at 40,55,85,100 [--size WxH] [LOOK FLAGS] -o DIR
       PNG stills of trial K at the given control steps (DIR/step_000040.png, ...)
       LOOK FLAGS: --quality fast|nice, --sectors on|off, --wall-sectors on|off, --trails on|off,
-      --trail-seconds S, --links on|off, --estimates on|off, --text on|off, --style FILE.yaml
+      --trail-seconds S, --links on|off, --estimates on|off, --thrusts on|off (aquatic),
+      --text on|off, --style FILE.yaml
       (a file with a render: section with the same keys, see renderers/render_style.h)
   swarmsense bench-render [CONFIG] [--frames N] [--threads 1] [--png DIR]
       frames per second of simulate + render + encode at 640x480 and 1280x720 for experiment A

@@ -1,5 +1,9 @@
 #include "src/eval/trial.h"
 
+#include <sstream>
+
+#include "src/core/files.h"
+
 namespace swarmsense {
 
 TrialResult RunTrial(const Scenario& scenario, Episode& episode, std::span<const double> genome,
@@ -22,6 +26,24 @@ TrialResult RunTrial(const Scenario& scenario, Episode& episode, std::span<const
     result.fitness = scenario.WorstFitness();
   }
   return result;
+}
+
+std::string TraceTrial(const Scenario& scenario, std::span<const double> genome,
+                       const TrialId& trial, TrialResult* result) {
+  std::ostringstream trace;
+  const std::vector<std::string> columns = scenario.TraceColumns();
+  for (size_t i = 0; i < columns.size(); ++i) trace << (i ? "," : "") << columns[i];
+  trace << "\n";
+  // a row after every control step
+  std::vector<double> row;
+  auto episode = scenario.NewEpisode();
+  const TrialResult outcome = RunTrial(scenario, *episode, genome, trial, [&](const Episode& ep) {
+    scenario.TraceRow(ep, &row);
+    for (size_t i = 0; i < row.size(); ++i) trace << (i ? "," : "") << ExactDouble(row[i]);
+    trace << "\n";
+  });
+  if (result) *result = outcome;
+  return trace.str();
 }
 
 }  // namespace swarmsense

@@ -15,4 +15,10 @@ using StepObserver = std::function<void(const Episode&)>;
 TrialResult RunTrial(const Scenario& scenario, Episode& episode, std::span<const double> genome,
                      const TrialId& trial, const StepObserver& observer = nullptr);
 
+// Runs a whole trial in a fresh episode and returns its per-step trace as CSV text: a header
+// of Scenario::TraceColumns(), then one row per control step (shortest exact doubles). The
+// trial's result goes to `result` when given.
+std::string TraceTrial(const Scenario& scenario, std::span<const double> genome,
+                       const TrialId& trial, TrialResult* result = nullptr);
+
 }  // namespace swarmsense

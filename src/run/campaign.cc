@@ -164,18 +164,7 @@ void TraceBestRun(const RunPaths& run, const Genome& genome, const std::string& 
                   const CampaignServices& services) {
   if (PathExists(path)) return;
   const Experiment e = RunExperiment(run, services);
-  std::ostringstream trace;
-  const std::vector<std::string> columns = e.scenario->TraceColumns();
-  for (size_t i = 0; i < columns.size(); ++i) trace << (i ? "," : "") << columns[i];
-  trace << "\n";
-  std::vector<double> row;
-  auto episode = e.scenario->NewEpisode();
-  RunTrial(*e.scenario, *episode, genome, FirstSample(e), [&](const Episode& ep) {
-    e.scenario->TraceRow(ep, &row);
-    for (size_t i = 0; i < row.size(); ++i) trace << (i ? "," : "") << ExactDouble(row[i]);
-    trace << "\n";
-  });
-  WriteFileAtomically(path, trace.str());
+  WriteFileAtomically(path, TraceTrial(*e.scenario, genome, FirstSample(e)));
   Say(services, "wrote " + path);
 }
 
