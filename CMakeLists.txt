@@ -100,6 +100,7 @@ add_executable(swarmsense
   src/cli/evolve_mpi_command.cc
   src/cli/run_selection.cc
   src/cli/bench_command.cc
+  src/cli/bench_measure.cc
   src/cli/render_commands.cc
   src/cli/campaign_commands.cc
 )

@@ -1,155 +1,181 @@
-// `swarmsense bench`: control steps per second of a scenario in each fidelity, single-threaded
-// and on every thread, beside raw mj_step on the same compiled model along the same trial.
-#include <algorithm>
-#include <chrono>
+// `swarmsense bench`: control steps per second of a scenario in each fidelity, one thread and
+// every thread, beside raw mj_step on the same compiled model along the same trial; peak
+// memory; optionally evolution-shaped figures and a sweep over the swarm's size.
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <thread>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <sstream>
 
 #include "scenarios/registry.h"
-#include "src/physics/diff_drive.h"
-#include "src/physics/mujoco_runtime.h"
+#include "src/cli/bench_measure.h"
 #include "src/cli/commands.h"
+#include "src/config/config_node.h"
+#include "src/core/files.h"
+#include "src/core/input_error.h"
 #include "src/eval/thread_pool.h"
 #include "src/evolution/ga.h"
-#include "src/core/files.h"
+#include "src/physics/diff_drive.h"
 #include "src/run/experiment_config.h"
 
 namespace swarmsense {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+constexpr int kRounds = 5;                // interleaved rounds; each figure is the best of them
+constexpr int kSweepReferenceRobots = 20;  // the sweep's density: 20 robots per 10 x 10 m
 
-double Seconds(Clock::time_point since) {
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-constexpr int kBenchTrialSteps = 1000;
-
-// What the scenario handed to MuJoCo before each mj_step of one trial: qvel (the kinematic
-// fidelity's commands), ctrl (the wheeled and aquatic fidelities') and xfrc_applied (the
-// aquatic hulls' buoyancy).
-struct Recording {
-  std::vector<std::vector<mjtNum>> qvel, ctrl, xfrc;
-  int control_steps = 0;
+struct BenchOptions {
+  double seconds = 3;
+  int threads = 1;
+  bool evolution = false;
+  int genomes = 4;
 };
-Recording* g_recording = nullptr;  // the bench's recorder, one recording pass at a time
 
-void RecordControls(const mjModel* m, mjData* d) {
-  g_recording->qvel.emplace_back(d->qvel, d->qvel + m->nv);
-  g_recording->ctrl.emplace_back(d->ctrl, d->ctrl + m->nu);
-  g_recording->xfrc.emplace_back(d->xfrc_applied, d->xfrc_applied + 6 * m->nbody);
+Experiment Load(const std::string& config, const std::string& fidelity) {
+  return LoadExperiment(config, {{"fidelity", fidelity}}, ScenarioNames(), MakeScenario);
 }
 
-// Control steps per second of the full scenario step, always the same trial, in an episode
-// allocated beforehand (as the evaluator's workers reuse theirs).
-double ScenarioSteps(const Scenario& scenario, Episode* episode, const Genome& genome,
-                     const TrialId& trial, double seconds) {
-  const int steps_per_trial = std::min(scenario.TrialSteps(), kBenchTrialSteps);
-  long steps = 0;
-  const Clock::time_point start = Clock::now();
-  while (Seconds(start) < seconds) {
-    scenario.Begin(*episode, genome, trial);
-    for (int s = 0; s < steps_per_trial; ++s) scenario.Step(*episode);
-    steps += steps_per_trial;
+// The experiment in `fidelity`; when every fidelity is benched, one the scenario has no model
+// for is skipped with a note instead of stopping the bench.
+std::optional<Experiment> LoadIfSupported(const std::string& config, const std::string& fidelity,
+                                          bool skip_unsupported) {
+  try {
+    return Load(config, fidelity);
+  } catch (const InputError& e) {
+    if (!skip_unsupported) throw;
+    std::printf("%-10s (skipped: %s)\n", fidelity.c_str(), e.what());
+    return std::nullopt;
   }
-  return steps / Seconds(start);
 }
 
-// Records one trial's MuJoCo inputs (mjcb_control sees them just before actuation).
-Recording Record(const Scenario& scenario, const Genome& genome, const TrialId& trial) {
-  Recording recording;
-  auto episode = scenario.NewEpisode();
-  g_recording = &recording;
-  mjcb_control = RecordControls;
-  scenario.Begin(*episode, genome, trial);
-  recording.qvel.clear();
-  recording.ctrl.clear();
-  recording.xfrc.clear();
-  recording.control_steps = std::min(scenario.TrialSteps(), kBenchTrialSteps);
-  for (int s = 0; s < recording.control_steps; ++s) scenario.Step(*episode);
-  mjcb_control = nullptr;
-  g_recording = nullptr;
-  return recording;
+// One genome of generation 0, the same for every measurement of a config.
+Genome BenchGenome(const Experiment& e) {
+  return InitialPopulation(e.evolution, e.scenario->GenomeLength(), e.seed)[0];
 }
 
-// Control steps per second of raw physics along the recorded trial: qvel, ctrl and applied
-// forces as the scenario set them, then mj_step, nothing else.
-double RawSteps(const Scenario& scenario, Episode* episode, const Genome& genome,
-                const TrialId& trial, const Recording& recording, double seconds) {
-  scenario.Begin(*episode, genome, trial);
-  const mjModel* m = scenario.PhysicsModel(*episode);
-  thread_local DataPtr start_state, d;
-  start_state.reset(mj_copyData(nullptr, m, scenario.PhysicsState(*episode)));
-  d = MakeData(m);
-  const size_t substeps = recording.qvel.size();
-  long steps = 0;
-  const Clock::time_point start = Clock::now();
-  while (Seconds(start) < seconds) {
-    mj_copyData(d.get(), m, start_state.get());
-    for (size_t i = 0; i < substeps; ++i) {
-      std::copy(recording.qvel[i].begin(), recording.qvel[i].end(), d->qvel);
-      std::copy(recording.ctrl[i].begin(), recording.ctrl[i].end(), d->ctrl);
-      std::copy(recording.xfrc[i].begin(), recording.xfrc[i].end(), d->xfrc_applied);
-      mj_step(m, d.get());
-    }
-    steps += recording.control_steps;
+// The one-genome table: a row per fidelity.
+void OneGenomeTable(const std::string& config, const std::vector<std::string>& fidelities,
+                    const CliArgs& args, const BenchOptions& o) {
+  std::printf("%-10s %-22s %13s %13s %9s %14s %8s %6s %8s\n", "fidelity", "condition",
+              "raw mj_step/s", "swarmsense/s", "overhead", "all threads/s", "speedup", "eff.",
+              "peak MB");
+  for (const std::string& fidelity : fidelities) {
+    std::optional<Experiment> e = LoadIfSupported(config, fidelity, fidelities.size() > 1);
+    if (!e) continue;
+    const int sample = static_cast<int>(args.Integer("sample", e->scenario->Conditions() - 1, 0, 1000000));
+    const BenchFigures f = MeasureOneGenome(*e->scenario, BenchGenome(*e), sample, o.seconds, o.threads, kRounds);
+    std::printf("%-10s %-22s %13.0f %13.0f %8.1f%% %14.0f %7.2fx %5.0f%% %8.1f\n", fidelity.c_str(),
+                e->scenario->ConditionName(sample % e->scenario->Conditions()).c_str(), f.raw, f.scenario,
+                f.overhead_percent(), f.parallel, f.speedup(), 100 * f.efficiency(), f.peak_mb);
   }
-  return steps / Seconds(start);
 }
 
-// Total control steps per second with one thread per core, each running the same trial.
-double ParallelSteps(const Scenario& scenario, const Genome& genome, const TrialId& trial,
-                     double seconds, int threads) {
-  std::vector<double> rates(threads);
-  std::vector<std::thread> workers;
-  for (int t = 0; t < threads; ++t)
-    workers.emplace_back([&, t] {
-      auto episode = scenario.NewEpisode();
-      rates[t] = ScenarioSteps(scenario, episode.get(), genome, trial, seconds);
-    });
-  for (std::thread& worker : workers) worker.join();
-  double total = 0;
-  for (double rate : rates) total += rate;
-  return total;
+// The evolution-shaped table: a row per fidelity.
+void EvolutionTable(const std::string& config, const std::vector<std::string>& fidelities,
+                    const BenchOptions& o) {
+  std::printf("\nevolution-shaped: %d fresh random genomes x every condition, full-length trials, "
+              "set-up included\n", o.genomes);
+  std::printf("%-10s %8s %16s %16s %8s %6s\n", "fidelity", "trials", "1 thread steps/s",
+              "all threads/s", "speedup", "eff.");
+  for (const std::string& fidelity : fidelities) {
+    std::optional<Experiment> e = LoadIfSupported(config, fidelity, fidelities.size() > 1);
+    if (!e) continue;
+    const EvolutionFigures f = MeasureEvolution(*e->scenario, e->evolution, e->seed, o.genomes, o.threads, 2);
+    std::printf("%-10s %8d %16.0f %16.0f %7.2fx %5.0f%%\n", fidelity.c_str(), f.trials, f.one_thread,
+                f.all_threads, f.all_threads / f.one_thread, 100 * f.all_threads / f.one_thread / o.threads);
+  }
+}
+
+// The robot counts of `--sweep robots=N1,N2,...`.
+std::vector<int> SweepCounts(const std::string& spec) {
+  const std::string prefix = "robots=";
+  if (spec.rfind(prefix, 0) != 0)
+    throw InputError("--sweep: expected robots=N1,N2,... (e.g. robots=10,20,50,100,200), got '" + spec + "'");
+  std::vector<int> counts;
+  std::stringstream list(spec.substr(prefix.size()));
+  for (std::string item; std::getline(list, item, ',');) {
+    char* end = nullptr;
+    const long n = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || n < 1 || n > 1000)
+      throw InputError("--sweep: robot counts must be integers in [1, 1000], got '" + item + "'");
+    counts.push_back(static_cast<int>(n));
+  }
+  if (counts.empty()) throw InputError("--sweep: no robot counts in '" + spec + "'");
+  return counts;
+}
+
+// A predator-prey config at `robots` robots and half as many preys, its arena grown to keep
+// the density of 20 robots in the config's arena; written to a temporary file.
+std::string SweepConfig(const std::string& config, int robots) {
+  YAML::Node root = ParseYaml(ReadFileOrThrow(config, "config file"), config);
+  if (!root.IsMap() || !root["scenario"] || root["scenario"].as<std::string>() != "predator_prey")
+    throw InputError(config + ": --sweep robots=... needs a predator_prey config (its robot and prey "
+                     "counts and arena size are what it scales)");
+  const double arena = root["arena"] && root["arena"]["size"] ? root["arena"]["size"].as<double>() : 10.0;
+  root["combinations"]["robots"] = std::vector<int>{robots};
+  root["combinations"]["preys"] = std::vector<int>{std::max(1, robots / 2)};
+  root["arena"]["size"] = arena * std::sqrt(static_cast<double>(robots) / kSweepReferenceRobots);
+  char path[] = "/tmp/swarmsense_sweep_XXXXXX.yaml";
+  const int fd = mkstemps(path, 5);
+  if (fd < 0) throw std::runtime_error("bench --sweep: cannot create a temporary config");
+  close(fd);
+  WriteFileAtomically(path, EmitYaml(root));
+  return path;
+}
+
+// The sweep table: one row per robot count, kinematic fidelity unless --fidelity says.
+void SweepTable(const std::string& config, const std::string& fidelity, const std::vector<int>& counts,
+                const BenchOptions& o) {
+  std::printf("sweep at constant density (%d robots and %d preys per 10 x 10 m), %s, one thread\n",
+              kSweepReferenceRobots, kSweepReferenceRobots / 2, fidelity.c_str());
+  std::printf("%7s %6s %8s %13s %13s %9s %15s %10s %8s\n", "robots", "preys", "arena m", "raw mj_step/s",
+              "swarmsense/s", "overhead", "us/robot-step", "vs first", "peak MB");
+  double first_cost = 0;
+  for (int robots : counts) {
+    const std::string path = SweepConfig(config, robots);
+    const Experiment e = Load(path, fidelity);
+    std::filesystem::remove(path);
+    const BenchFigures f = MeasureOneGenome(*e.scenario, BenchGenome(e), 0, o.seconds, 1, kRounds);
+    const double cost = 1e6 / (f.scenario * robots);  // microseconds per robot per control step
+    if (first_cost == 0) first_cost = cost;
+    const double arena = e.effective["arena"]["size"].as<double>();
+    std::printf("%7d %6d %8.1f %13.0f %13.0f %8.1f%% %15.2f %9.2fx %8.1f\n", robots, std::max(1, robots / 2),
+                arena, f.raw, f.scenario, f.overhead_percent(), cost, cost / first_cost, f.peak_mb);
+  }
 }
 
 }  // namespace
 
 int CommandBench(const CliArgs& args) {
-  args.Check({"seconds", "threads", "fidelity", "sample"}, 0, 1);
+  args.Check({"seconds", "threads", "fidelity", "sample", "sweep", "evolution", "genomes"}, 0, 1);
   const std::string config = args.positional.empty() ? ResolveDataPath("configs/foraging/dynamic.yaml")
                                                      : args.positional[0];
-  const double seconds = static_cast<double>(args.Integer("seconds", 3, 1, 3600));
-  const int threads = ResolveThreads(static_cast<int>(args.Integer("threads", 0, 0, 1024)));
+  BenchOptions o;
+  o.seconds = static_cast<double>(args.Integer("seconds", 3, 1, 3600));
+  o.threads = ResolveThreads(static_cast<int>(args.Integer("threads", 0, 0, 1024)));
+  o.genomes = static_cast<int>(args.Integer("genomes", 4, 1, 1000));
+  const std::string evolution = args.Get("evolution", "off");
+  if (evolution != "on" && evolution != "off")
+    throw InputError("--evolution must be on or off, got '" + evolution + "'");
+  o.evolution = evolution == "on";
   std::vector<std::string> fidelities = FidelityNames();
-  if (args.Has("fidelity")) fidelities = {args.Get("fidelity", "")};
-  std::printf("swarmsense bench: %s, %.0f s per measurement, %d threads\n", config.c_str(), seconds,
-              threads);
-  std::printf("%-10s %-22s %14s %14s %9s %16s %8s\n", "fidelity", "condition", "raw mj_step/s",
-              "swarmsense/s", "overhead", "all threads/s", "speedup");
-  for (const std::string& fidelity : fidelities) {
-    const Experiment e = LoadExperiment(config, {{"fidelity", fidelity}}, ScenarioNames(), MakeScenario);
-    // one genome of generation 0 and one trial, the same for every measurement
-    const Genome genome = InitialPopulation(e.evolution, e.scenario->GenomeLength(), e.seed)[0];
-    const int sample = static_cast<int>(args.Integer("sample", e.scenario->Conditions() - 1, 0, 1000000));
-    const TrialId trial(1, sample);
-    const Recording recording = Record(*e.scenario, genome, trial);
-    // interleaved rounds, best of each: these machines are noisy
-    auto episode = e.scenario->NewEpisode();
-    double raw = 0, ours = 0;
-    for (int round = 0; round < 5; ++round) {
-      raw = std::max(raw, RawSteps(*e.scenario, episode.get(), genome, trial, recording, seconds / 5));
-      ours = std::max(ours, ScenarioSteps(*e.scenario, episode.get(), genome, trial, seconds / 5));
-    }
-    const double all = ParallelSteps(*e.scenario, genome, trial, seconds, threads);
-    std::printf("%-10s %-22s %14.0f %14.0f %8.1f%% %16.0f %7.2fx\n", fidelity.c_str(),
-                e.scenario->ConditionName(sample % e.scenario->Conditions()).c_str(), raw, ours,
-                100.0 * (raw / ours - 1.0), all, all / ours);
+  if (args.Has("fidelity")) fidelities = {FidelityName(FidelityFromName(args.Get("fidelity", ""), "--fidelity"))};
+  std::printf("swarmsense bench: %s, %.0f s per measurement (best of %d interleaved rounds), %d threads\n",
+              config.c_str(), o.seconds, kRounds, o.threads);
+  if (args.Has("sweep")) {
+    const std::vector<int> counts = SweepCounts(args.Get("sweep", ""));
+    SweepTable(config, args.Get("fidelity", "kinematic"), counts, o);
+    return 0;
   }
+  OneGenomeTable(config, fidelities, args, o);
+  if (o.evolution) EvolutionTable(config, fidelities, o);
   std::printf("(control step = 0.1 s simulated; raw = mj_step alone along the same trial; overhead = "
-              "sensors + network + task)\n");
+              "sensors + network + task; eff. = speedup per thread; peak MB = the process's peak "
+              "resident memory while the scene ran)\n");
   return 0;
 }
 

@@ -1,0 +1,179 @@
+#include "src/cli/bench_measure.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "src/eval/evaluator.h"
+#include "src/eval/thread_pool.h"
+#include "src/evolution/ga.h"
+#include "src/core/rng.h"
+#include "src/physics/mujoco_runtime.h"
+
+namespace swarmsense {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+constexpr int kBenchTrialSteps = 1000;  // the one-genome figures loop over this many steps
+
+// What the scenario handed to MuJoCo before each mj_step of one trial: qvel (the kinematic
+// fidelity's commands), ctrl (the wheeled and aquatic fidelities') and xfrc_applied (the
+// aquatic hulls' buoyancy).
+struct Recording {
+  std::vector<std::vector<mjtNum>> qvel, ctrl, xfrc;
+  int control_steps = 0;
+};
+Recording* g_recording = nullptr;  // the bench's recorder, one recording pass at a time
+
+void RecordControls(const mjModel* m, mjData* d) {
+  g_recording->qvel.emplace_back(d->qvel, d->qvel + m->nv);
+  g_recording->ctrl.emplace_back(d->ctrl, d->ctrl + m->nu);
+  g_recording->xfrc.emplace_back(d->xfrc_applied, d->xfrc_applied + 6 * m->nbody);
+}
+
+// Control steps per second of the full scenario step, always the same trial, in an episode
+// allocated beforehand (as the evaluator's workers reuse theirs).
+double ScenarioSteps(const Scenario& scenario, Episode* episode, const Genome& genome,
+                     const TrialId& trial, double seconds) {
+  const int steps_per_trial = std::min(scenario.TrialSteps(), kBenchTrialSteps);
+  long steps = 0;
+  const Clock::time_point start = Clock::now();
+  while (Seconds(start) < seconds) {
+    scenario.Begin(*episode, genome, trial);
+    for (int s = 0; s < steps_per_trial; ++s) scenario.Step(*episode);
+    steps += steps_per_trial;
+  }
+  return steps / Seconds(start);
+}
+
+// Records one trial's MuJoCo inputs (mjcb_control sees them just before actuation).
+Recording Record(const Scenario& scenario, const Genome& genome, const TrialId& trial) {
+  Recording recording;
+  auto episode = scenario.NewEpisode();
+  g_recording = &recording;
+  mjcb_control = RecordControls;
+  scenario.Begin(*episode, genome, trial);
+  recording.qvel.clear();
+  recording.ctrl.clear();
+  recording.xfrc.clear();
+  recording.control_steps = std::min(scenario.TrialSteps(), kBenchTrialSteps);
+  for (int s = 0; s < recording.control_steps; ++s) scenario.Step(*episode);
+  mjcb_control = nullptr;
+  g_recording = nullptr;
+  return recording;
+}
+
+// Control steps per second of raw physics along the recorded trial: qvel, ctrl and applied
+// forces as the scenario set them, then mj_step, nothing else.
+double RawSteps(const Scenario& scenario, Episode* episode, const Genome& genome,
+                const TrialId& trial, const Recording& recording, double seconds) {
+  scenario.Begin(*episode, genome, trial);
+  const mjModel* m = scenario.PhysicsModel(*episode);
+  DataPtr start_state(mj_copyData(nullptr, m, scenario.PhysicsState(*episode)));
+  DataPtr d = MakeData(m);
+  const size_t substeps = recording.qvel.size();
+  long steps = 0;
+  const Clock::time_point start = Clock::now();
+  while (Seconds(start) < seconds) {
+    mj_copyData(d.get(), m, start_state.get());
+    for (size_t i = 0; i < substeps; ++i) {
+      std::copy(recording.qvel[i].begin(), recording.qvel[i].end(), d->qvel);
+      std::copy(recording.ctrl[i].begin(), recording.ctrl[i].end(), d->ctrl);
+      std::copy(recording.xfrc[i].begin(), recording.xfrc[i].end(), d->xfrc_applied);
+      mj_step(m, d.get());
+    }
+    steps += recording.control_steps;
+  }
+  return steps / Seconds(start);
+}
+
+// Total control steps per second with `threads` threads, each running the same trial in its
+// own episode, all started together.
+double ParallelSteps(const Scenario& scenario, const Genome& genome, const TrialId& trial,
+                     double seconds, int threads) {
+  std::vector<std::unique_ptr<Episode>> episodes;
+  for (int t = 0; t < threads; ++t) episodes.push_back(scenario.NewEpisode());
+  std::vector<double> rates(threads);
+  std::vector<std::thread> workers;
+  for (int t = 0; t < threads; ++t)
+    workers.emplace_back([&, t] { rates[t] = ScenarioSteps(scenario, episodes[t].get(), genome, trial, seconds); });
+  for (std::thread& worker : workers) worker.join();
+  double total = 0;
+  for (double rate : rates) total += rate;
+  return total;
+}
+
+// Control steps per second of one batch of full-length trials on `pool`.
+double EvolutionBatch(const Scenario& scenario, ThreadPool& pool, const std::vector<Genome>& genomes,
+                      const std::vector<uint64_t>& seeds) {
+  const Clock::time_point start = Clock::now();
+  Evaluator evaluator(scenario, pool);  // set-up included: episodes are made here
+  evaluator.Run(genomes, seeds);
+  const double trials = static_cast<double>(genomes.size() * seeds.size());
+  return trials * scenario.TrialSteps() / Seconds(start);
+}
+
+}  // namespace
+
+void ResetPeakMemory() {
+  std::ofstream clear("/proc/self/clear_refs");
+  clear << "5";
+}
+
+double PeakMemoryMb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // kB
+  return 0;
+}
+
+BenchFigures MeasureOneGenome(const Scenario& scenario, const Genome& genome, int sample,
+                              double seconds, int threads, int rounds) {
+  const TrialId trial(1, sample);
+  ResetPeakMemory();
+  const Recording recording = Record(scenario, genome, trial);
+  auto episode = scenario.NewEpisode();
+  BenchFigures f;
+  f.threads = threads;
+  // interleaved rounds, best of each kind
+  const double slice = seconds / rounds;
+  for (int round = 0; round < rounds; ++round) {
+    f.raw = std::max(f.raw, RawSteps(scenario, episode.get(), genome, trial, recording, slice));
+    f.scenario = std::max(f.scenario, ScenarioSteps(scenario, episode.get(), genome, trial, slice));
+    f.parallel = std::max(f.parallel, ParallelSteps(scenario, genome, trial, slice, threads));
+  }
+  f.peak_mb = PeakMemoryMb();
+  return f;
+}
+
+EvolutionFigures MeasureEvolution(const Scenario& scenario, const EvolutionConfig& evolution,
+                                  uint64_t seed, int genomes, int threads, int rounds) {
+  // one sample per condition, as a generation of experiment B draws them
+  std::vector<uint64_t> seeds;
+  for (int s = 0; s < scenario.Conditions(); ++s) seeds.push_back(DeriveSeed(seed, RngPurpose::kEvolutionSample, {0, static_cast<uint64_t>(s)}));
+  EvolutionFigures f;
+  f.threads = threads;
+  f.trials = genomes * static_cast<int>(seeds.size());
+  ThreadPool one(1), all(threads);
+  for (int round = 0; round < rounds; ++round) {
+    // a new batch of random genomes each round
+    std::vector<Genome> batch = InitialPopulation(evolution, scenario.GenomeLength(), seed + round);
+    batch.resize(std::min<size_t>(batch.size(), genomes));
+    f.one_thread = std::max(f.one_thread, EvolutionBatch(scenario, one, batch, seeds));
+    f.all_threads = std::max(f.all_threads, EvolutionBatch(scenario, all, batch, seeds));
+  }
+  return f;
+}
+
+}  // namespace swarmsense
