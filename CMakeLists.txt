@@ -33,6 +33,7 @@ find_package(Threads REQUIRED)
 add_library(swarmsense_core STATIC
   src/core/rng.cc
   src/core/files.cc
+  src/core/interrupt.cc
   src/config/config_node.cc
   src/control/ctrnn.cc
   src/evolution/genome.cc
@@ -58,6 +59,8 @@ add_library(swarmsense_core STATIC
   src/mpi/result_codec.cc
   src/run/experiment_config.cc
   src/run/run_dir.cc
+  src/run/run_lock.cc
+  src/run/interruptible_runner.cc
   src/run/evolution_run.cc
   src/run/post_evaluation.cc
   src/run/transfer.cc

@@ -1,7 +1,25 @@
-"""Reading a campaign folder: only the documented CSV outputs (README, "Campaigns")."""
+"""Reading a campaign folder: only the documented CSV outputs (README, "Campaigns").
+
+Every file is read strictly: a missing file or column, a row with too few or too many fields,
+a number that is no number, a run of an unknown setup raise DataError naming the file and line,
+so that the report stops (exit 2) before it writes anything.
+"""
 
 import csv
 import os
+
+
+class DataError(Exception):
+    """A missing or damaged campaign file; the message names the file (and line)."""
+
+
+# the columns a file's header starts with ("..." between: the scenario's terms) and ends with
+EVALUATION_HEADER = (["sample", "seed", "fitness"], ["failed"])
+GENERATIONS_HEADER = (["generation", "best", "mean", "worst", "sd", "evaluations", "failed",
+                       "seconds"], [])
+TRACE_HEADER = (["step", "time"], [])
+RUNS_HEADER = (["setup", "run", "seed"], [])
+SETUPS_HEADER = (["setup", "config"], [])
 
 
 class Setup:
@@ -13,10 +31,11 @@ class Setup:
         self.scenario = row["scenario"]
         self.variant = row["variant"]
         self.hidden = row["hidden"]
-        self.genes = int(row["genes"])
-        self.best_run = int(row["best_run"])
+        self.genes = _integer(row, "genes")
+        self.best_run = _integer(row, "best_run")
         self.trace = _path(campaign_dir, row["trace"])
         self.video = _path(campaign_dir, row["video"])
+        self.where = row.where
         self.runs = []
 
     def run_means(self):
@@ -32,43 +51,117 @@ class Run:
     """One row of runs.csv; evaluation.csv and generations.csv read on demand."""
 
     def __init__(self, row, campaign_dir):
-        self.run = int(row["run"])
-        self.seed = int(row["seed"])
-        self.mean = float(row["mean"])
-        self.sd = float(row["sd"])
-        self.samples = int(row["samples"])
-        self.failed = int(row["failed"])
-        self.best_fitness = float(row["best_fitness"])
+        self.run = _integer(row, "run")
+        self.seed = _integer(row, "seed")
+        self.mean = _number(row, "mean")
+        self.sd = _number(row, "sd")
+        self.samples = _integer(row, "samples")
+        self.failed = _integer(row, "failed")
+        self.best_fitness = _number(row, "best_fitness")
         self.dir = _path(campaign_dir, row["run_dir"])
 
     def evaluation(self):
         """Rows of the run's evaluation.csv, numbers as floats."""
-        return read_numeric_csv(os.path.join(self.dir, "evaluation.csv"))
+        return read_numeric_csv(os.path.join(self.dir, "evaluation.csv"), EVALUATION_HEADER)
 
     def generations(self):
         """Rows of the run's generations.csv, numbers as floats."""
-        return read_numeric_csv(os.path.join(self.dir, "generations.csv"))
+        return read_numeric_csv(os.path.join(self.dir, "generations.csv"), GENERATIONS_HEADER)
+
+
+class Row(dict):
+    """One CSV row (column -> text) that knows where it came from; a missing column is a
+    DataError naming the file and line."""
+
+    def __init__(self, values, where):
+        super().__init__(values)
+        self.where = where
+
+    def __missing__(self, column):
+        raise DataError("%s: no column '%s'" % (self.where, column))
 
 
 def _path(campaign_dir, relative):
     return os.path.join(campaign_dir, relative) if relative else ""
 
 
-def read_csv(path):
-    """Rows of a CSV file with a header, as dicts of text."""
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+def _number(row, column):
+    try:
+        return float(row[column])
+    except ValueError:
+        raise DataError("%s: %s '%s' is not a number" % (row.where, column, row[column][:40]))
 
 
-def read_numeric_csv(path):
-    """Rows of a CSV file of numbers, as dicts of floats."""
-    return [{k: float(v) for k, v in row.items()} for row in read_csv(path)]
+def _integer(row, column):
+    try:
+        return int(row[column])
+    except ValueError:
+        raise DataError("%s: %s '%s' is not an integer" % (row.where, column, row[column][:40]))
+
+
+def _check_header(path, header, expected):
+    first, last = expected
+    if header[:len(first)] != first or (last and header[-len(last):] != last):
+        raise DataError("%s:1: the header must be %s" %
+                        (path, ",".join(first + ["..."] + last)))
+
+
+def read_csv(path, expected_header=None):
+    """Rows of a CSV file with a header (checked against expected_header: the columns it starts
+    and ends with), as Rows of text; every row as wide as the header."""
+    try:
+        with open(path, newline="") as f:
+            reader = csv.reader(f)
+            header = next(reader, None)
+            if not header:
+                raise DataError("%s:1: empty (no header line)" % path)
+            if expected_header:
+                _check_header(path, header, expected_header)
+            rows = []
+            for fields in reader:
+                where = "%s:%d" % (path, reader.line_num)
+                if not fields:
+                    continue
+                if len(fields) != len(header):
+                    raise DataError("%s: %d fields, the header has %d" %
+                                    (where, len(fields), len(header)))
+                rows.append(Row(zip(header, fields), where))
+            return rows
+    except OSError as error:
+        raise DataError("%s: cannot read (%s)" % (path, error.strerror or error))
+    except (csv.Error, UnicodeDecodeError) as error:
+        raise DataError("%s: not a CSV file (%s)" % (path, error))
+
+
+def read_numeric_csv(path, expected_header=None):
+    """Rows of a CSV file of numbers, as Rows of floats."""
+    rows = []
+    for row in read_csv(path, expected_header):
+        rows.append(Row({column: _number(row, column) for column in row}, row.where))
+    return rows
 
 
 def load_campaign(campaign_dir):
-    """The setups of a finished campaign, in campaign order, each with its runs."""
-    setups = [Setup(row, campaign_dir) for row in read_csv(os.path.join(campaign_dir, "setups.csv"))]
+    """The setups of a finished campaign, in campaign order, each with its runs; every file
+    the report reads is read once here, so that damaged data stops it before any output."""
+    setups_csv = os.path.join(campaign_dir, "setups.csv")
+    runs_csv = os.path.join(campaign_dir, "runs.csv")
+    setups = [Setup(row, campaign_dir) for row in read_csv(setups_csv, SETUPS_HEADER)]
+    if not setups:
+        raise DataError("%s: holds no setups" % setups_csv)
     by_name = {s.name: s for s in setups}
-    for row in read_csv(os.path.join(campaign_dir, "runs.csv")):
+    for row in read_csv(runs_csv, RUNS_HEADER):
+        if row["setup"] not in by_name:
+            raise DataError("%s: setup '%s' is not in %s" % (row.where, row["setup"][:40],
+                                                             setups_csv))
         by_name[row["setup"]].runs.append(Run(row, campaign_dir))
+    for s in setups:
+        if not any(run.run == s.best_run for run in s.runs):
+            raise DataError("%s: best_run %d of setup '%s' is not in %s" %
+                            (s.where, s.best_run, s.name, runs_csv))
+        for run in s.runs:
+            run.evaluation()
+            run.generations()
+        if s.trace and os.path.exists(s.trace):
+            read_numeric_csv(s.trace, TRACE_HEADER)
     return setups

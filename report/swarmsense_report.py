@@ -6,7 +6,10 @@
 Reads only the documented outputs (setups.csv, runs.csv, each run's evaluation.csv and
 generations.csv, each setup's best_trace.csv; see report/README.md) and writes DIR (default
 CAMPAIGN_DIR/report): performance, mann_whitney, sensor_range and conditions tables as .csv
-and .md, figures/*.png and *.svg, and index.html. Exit code 2 on bad input.
+and .md, figures/*.png and *.svg, and index.html. Everything is written into a temporary
+folder beside DIR and renamed over it at the end, so DIR is never half-written. Exit code 2 on
+bad input (a missing or damaged file, named with its line), 1 on anything else (one line; the
+traceback goes to a log file it names).
 """
 
 import sys
@@ -17,15 +20,27 @@ import argparse  # noqa: E402
 import csv  # noqa: E402
 import io  # noqa: E402
 import os  # noqa: E402
+import shutil  # noqa: E402
+import signal  # noqa: E402
+import tempfile  # noqa: E402
+import traceback  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-import report_figures  # noqa: E402
-import report_html  # noqa: E402
-import report_tables  # noqa: E402
-from campaign_data import load_campaign, read_numeric_csv  # noqa: E402
+from campaign_data import TRACE_HEADER, DataError, load_campaign, read_numeric_csv  # noqa: E402
 from report_format import display_columns  # noqa: E402
-from report_stats import mean_sd  # noqa: E402
+
+# matplotlib and scipy take a second or two to import: not before the data has been read
+report_figures = report_html = report_tables = mean_sd = None
+
+
+def import_builders():
+    """The modules that build tables and figures (matplotlib, scipy)."""
+    global report_figures, report_html, report_tables, mean_sd
+    import report_figures
+    import report_html
+    import report_tables
+    from report_stats import mean_sd
 
 
 def write_atomically(path, text):
@@ -68,7 +83,7 @@ def sensor_range_rows(setups):
     for s in setups:
         if s.scenario != "foraging" or not s.trace or not os.path.exists(s.trace):
             continue
-        trace = read_numeric_csv(s.trace)
+        trace = read_numeric_csv(s.trace, TRACE_HEADER)
         window, gap = report_figures.sensor_window(trace)
         whole = mean_sd(r["range"] - r["closest_prey"] for r in trace)[0]
         rows.append({"setup": s.name, "variant": s.variant, "window_start_s": window[0]["time"],
@@ -152,21 +167,12 @@ def build_figures(setups, tables, figures_dir):
     return figures
 
 
-def main(argv):
-    parser = argparse.ArgumentParser(prog="swarmsense report")
-    parser.add_argument("campaign_dir")
-    parser.add_argument("--out", default=None)
-    args = parser.parse_args(argv)
-    campaign_dir = os.path.normpath(args.campaign_dir)
-    out_dir = os.path.normpath(args.out or os.path.join(campaign_dir, "report"))
-    try:
-        setups = load_campaign(campaign_dir)
-    except (OSError, KeyError, ValueError, StopIteration) as error:
-        print("swarmsense: %s: not a readable finished campaign (%s)" % (campaign_dir, error),
-              file=sys.stderr)
-        return 2
+def write_report(campaign_dir, out_dir, final_dir):
+    """Every table, figure and the page into out_dir (links as seen from final_dir)."""
+    setups = load_campaign(campaign_dir)
+    import_builders()
     figures_dir = os.path.join(out_dir, "figures")
-    os.makedirs(figures_dir, exist_ok=True)
+    os.makedirs(figures_dir)
     # tables as CSV and markdown
     tables = build_tables(setups)
     markdown = ["# Campaign report: " + campaign_dir, ""]
@@ -178,11 +184,82 @@ def main(argv):
     write_atomically(os.path.join(out_dir, "tables.md"), "\n".join(markdown))
     # figures, then the page that shows everything
     figures = build_figures(setups, tables, figures_dir)
-    page = report_html.page(campaign_dir, out_dir, setups, tables, TABLES, TITLES, NOTES,
+    page = report_html.page(campaign_dir, final_dir, setups, tables, TABLES, TITLES, NOTES,
                             figures)
     write_atomically(os.path.join(out_dir, "index.html"), page)
+    return tables, figures, sum(1 for s in setups if s.video)
+
+
+def check_out_dir(out_dir):
+    """DIR may be new, empty, or an earlier report (it is replaced); nothing else."""
+    if os.path.lexists(out_dir) and not os.path.isdir(out_dir):
+        raise DataError("%s: exists and is not a folder; choose another --out" % out_dir)
+    if os.path.isdir(out_dir) and os.listdir(out_dir) and not any(
+            os.path.exists(os.path.join(out_dir, f)) for f in ("index.html", "tables.md")):
+        raise DataError("%s: exists and is not a report folder (no index.html); choose another "
+                        "--out" % out_dir)
+
+
+def replace_folder(new_dir, out_dir):
+    """Renames new_dir over out_dir (the earlier report, if any, is removed after)."""
+    old_dir = None
+    if os.path.isdir(out_dir):
+        old_dir = "%s.old-%d" % (out_dir, os.getpid())
+        os.rename(out_dir, old_dir)
+    os.rename(new_dir, out_dir)
+    if old_dir:
+        shutil.rmtree(old_dir, ignore_errors=True)
+
+
+def write_error_log(text):
+    """The traceback of an unexpected failure, in a log file; its path."""
+    path = os.path.join(tempfile.gettempdir(), "swarmsense-report-error-%d.log" % os.getpid())
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def on_sigterm(signum, frame):
+    """SIGTERM as Ctrl-C (exit 143), so that the temporary folder is removed."""
+    raise KeyboardInterrupt(128 + signum)
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(prog="swarmsense report")
+    parser.add_argument("campaign_dir")
+    parser.add_argument("--out", default=None)
+    args = parser.parse_args(argv)
+    campaign_dir = os.path.normpath(args.campaign_dir)
+    out_dir = os.path.normpath(args.out or os.path.join(campaign_dir, "report"))
+    new_dir = "%s.tmp-%d" % (out_dir, os.getpid())
+    signal.signal(signal.SIGTERM, on_sigterm)
+    try:
+        # everything into a folder beside DIR, renamed over it once complete
+        check_out_dir(out_dir)
+        os.makedirs(os.path.dirname(os.path.abspath(out_dir)), exist_ok=True)
+        tables, figures, videos = write_report(campaign_dir, new_dir, out_dir)
+        replace_folder(new_dir, out_dir)
+    except DataError as error:
+        print("swarmsense: %s" % error, file=sys.stderr)
+        return 2
+    except KeyboardInterrupt as stop:
+        code = stop.args[0] if stop.args else 130
+        print("swarmsense: report interrupted by %s; %s is as it was: run `swarmsense report %s` "
+              "again" % ("SIGTERM" if code == 143 else "SIGINT", out_dir, campaign_dir),
+              file=sys.stderr)
+        return code
+    except Exception:  # noqa: BLE001 -- one line for the user, the traceback in a log
+        try:
+            where = " (details in %s)" % write_error_log(traceback.format_exc())
+        except OSError:
+            where = ""
+        print("swarmsense: error: the report failed with an internal error%s" % where,
+              file=sys.stderr)
+        return 1
+    finally:
+        shutil.rmtree(new_dir, ignore_errors=True)
     print("wrote %s/index.html: %d tables, %d figures, %d videos" %
-          (out_dir, len(tables), len(figures), sum(1 for s in setups if s.video)))
+          (out_dir, len(tables), len(figures), videos))
     return 0
 
 

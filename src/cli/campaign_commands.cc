@@ -16,6 +16,8 @@
 #include "src/cli/run_selection.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/core/interrupt.h"
+#include "src/core/shell_quote.h"
 #include "src/run/campaign.h"
 
 namespace swarmsense {
@@ -73,8 +75,14 @@ int CommandCampaign(const CliArgs& args) {
   services.progress = &std::cout;
   CheckCampaign(campaign, services);
   const CampaignPaths paths(FolderArgument(args.Get("out", DefaultCampaignDir(campaign.source))));
+  // the same command resumes it (--threads does not change results, but is kept)
+  services.resume_command = "swarmsense campaign " + ShellQuote(args.positional[0]) +
+                            (args.Has("threads") ? " --threads " + args.Get("threads", "") : "") +
+                            " --out " + ShellQuote(paths.dir);
   std::cout << "campaign " << campaign.source << ": " << campaign.setups.size() << " setups x "
             << campaign.runs << " runs into " << paths.dir << "\n";
+  // Ctrl-C / SIGTERM: stop between trials, keep what is finished, say how to resume
+  const InterruptHandlers handlers;
   RunCampaign(campaign, paths, services);
   std::cout << "campaign " << paths.dir << " complete; `swarmsense report " << paths.dir
             << "` writes its report\n";

@@ -6,14 +6,17 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "scenarios/registry.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/core/interrupt.h"
 #include "src/eval/trial.h"
 #include "src/run/evolution_run.h"
 #include "src/run/post_evaluation.h"
+#include "src/run/run_lock.h"
 #include "src/run/transfer.h"
 
 namespace swarmsense {
@@ -24,8 +27,23 @@ int CommandEvolve(const CliArgs& args) {
   RefuseMpiJobWithoutMpiFlag();
   EvolveOptions options;
   options.progress = &std::cout;
-  return RunEvolveTarget(LoadEvolveTarget(args), options);
+  const EvolveTarget target = LoadEvolveTarget(args);
+  // Ctrl-C / SIGTERM: stop between trials, keep the last generation, say how to resume
+  const InterruptHandlers handlers;
+  return RunEvolveTarget(target, options);
 }
+
+namespace {
+
+// True when `file` would be written into the run folder itself.
+bool InsideRunDir(const std::string& file, const RunPaths& paths) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path parent = fs::weakly_canonical(fs::absolute(file).parent_path(), ec);
+  return !ec && parent == fs::weakly_canonical(fs::absolute(paths.dir), ec);
+}
+
+}  // namespace
 
 int CommandEvaluate(const CliArgs& args) {
   args.Check({"samples", "genome", "config", "threads", "fidelity", "out"}, 1, 1);
@@ -35,9 +53,6 @@ int CommandEvaluate(const CliArgs& args) {
   const int samples = static_cast<int>(args.Integer("samples", 100, 1, 10000000)) *
                       e.scenario->Conditions();
   const GenomeFile genome = ChosenGenome(args, paths, e);
-  // every trial on fresh seeds, then the table and its summary
-  ThreadPool pool(e.threads);
-  const std::vector<TrialResult> trials = PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
   const std::string default_csv =
       args.Has("config") ? paths.dir + "/evaluation_" +
                                std::filesystem::path(args.Get("config", "")).stem().string() + ".csv"
@@ -46,6 +61,12 @@ int CommandEvaluate(const CliArgs& args) {
   const std::string summary_path = csv.size() > 4 && csv.substr(csv.size() - 4) == ".csv"
                                        ? csv.substr(0, csv.size() - 4) + "_summary.yaml"
                                        : csv + "_summary.yaml";
+  // writing into the run: nobody else may work in it meanwhile
+  std::optional<FolderLock> lock;
+  if (InsideRunDir(csv, paths)) lock.emplace(paths.dir);
+  // every trial on fresh seeds, then the table and its summary
+  ThreadPool pool(e.threads);
+  const std::vector<TrialResult> trials = PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
   const std::string summary =
       EvaluationSummary(*e.scenario, trials, args.Get("genome", paths.best_genome()));
   WriteFileAtomically(csv, EvaluationCsv(*e.scenario, trials));
@@ -91,6 +112,8 @@ int CommandTransfer(const CliArgs& args) {
   const GenomeFile genome = ChosenGenome(args, paths, evolved);
   const int samples = static_cast<int>(args.Integer("samples", 100, 1, 10000000)) *
                       evolved.scenario->Conditions();
+  // it writes into the run: nobody else may work in it meanwhile
+  const FolderLock lock(paths.dir);
   // post-evaluate in each fidelity, compare with the evolved one
   ThreadPool pool(evolved.threads);
   std::vector<TransferRow> rows;

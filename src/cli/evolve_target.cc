@@ -4,6 +4,8 @@
 #include <iostream>
 
 #include "src/cli/run_selection.h"
+#include "src/core/files.h"
+#include "src/core/input_error.h"
 
 namespace swarmsense {
 
@@ -24,6 +26,25 @@ std::string DefaultOutDir(const std::string& config, const Experiment& e) {
   return "runs/" + std::filesystem::path(config).stem().string() + "-seed" + std::to_string(e.seed);
 }
 
+// The run's own config.yaml with --threads on top. A run stopped before its first checkpoint
+// may be resumed from generation 0; if its config does not load either, nothing is lost by
+// starting again, and the message says so.
+Experiment LoadResumedRun(const CliArgs& args, const RunPaths& paths) {
+  RequireResumableRunDir(paths);
+  ConfigOverrides overrides;
+  if (args.Has("threads")) overrides.push_back({"threads", args.Get("threads", "")});
+  try {
+    return LoadConfig(paths.config(), overrides);
+  } catch (const InputError& error) {
+    if (PathExists(paths.checkpoint())) throw;
+    throw InputError(std::string(error.what()) +
+                     "; this run stopped before its first checkpoint, so nothing is lost: "
+                     "delete " +
+                     paths.dir + " and start it again with `swarmsense evolve CONFIG --out " +
+                     paths.dir + "`");
+  }
+}
+
 }  // namespace
 
 EvolveTarget LoadEvolveTarget(const CliArgs& args) {
@@ -31,7 +52,7 @@ EvolveTarget LoadEvolveTarget(const CliArgs& args) {
     // continue a run from its own config and checkpoint
     args.Check({"resume", "threads", "mpi"}, 0, 0);
     const RunPaths paths(args.Get("resume", ""));
-    return EvolveTarget{LoadRun(args, paths), paths, true};
+    return EvolveTarget{LoadResumedRun(args, paths), paths, true};
   }
   std::vector<std::string> allowed = {"out"};
   for (const auto& [flag, key] : kScaleFlags) allowed.push_back(flag);

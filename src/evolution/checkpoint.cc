@@ -1,8 +1,12 @@
 #include "src/evolution/checkpoint.h"
 
+#include <cctype>
+#include <charconv>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include "src/core/files.h"
@@ -10,21 +14,221 @@
 
 namespace swarmsense {
 
-static uint64_t Fnv1a(const std::string& text) {
+namespace {
+
+constexpr int kVersion = 2;  // written; versions 1 and 2 are read
+
+uint64_t Fnv1a(const std::string& text) {
   uint64_t h = 1469598103934665603ULL;
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
   return h;
 }
 
-static void WriteGenes(std::ostringstream& out, const Genome& genome) {
+void WriteGenes(std::ostringstream& out, const Genome& genome) {
   out << genome.size();
   for (double gene : genome) out << " " << ExactDouble(gene);
   out << "\n";
 }
 
+// Reads whitespace-separated fields, keeping the line of each; fails with path and line.
+class FieldReader {
+ public:
+  FieldReader(const std::string& text, const std::string& path) : text_(text), path_(path) {}
+
+  // The next field; fails at the end of the text.
+  std::string Next(const std::string& what) {
+    // skip blanks, counting lines
+    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_])))
+      line_ += text_[pos_++] == '\n';
+    if (pos_ == text_.size()) Fail("ends before " + what);
+    const size_t start = pos_;
+    while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
+    return text_.substr(start, pos_ - start);
+  }
+  bool AtEnd() {
+    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
+    return pos_ == text_.size();
+  }
+  void Expect(const std::string& word) {
+    if (Next("'" + word + "'") != word) Fail("expected '" + word + "'");
+  }
+  // An integer in [lo, hi].
+  int64_t Integer(const std::string& what, int64_t lo, int64_t hi) {
+    const std::string field = Next(what);
+    int64_t value = 0;
+    const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+    if (error != std::errc() || end != field.data() + field.size())
+      Fail(what + " '" + field + "' is not an integer");
+    if (value < lo || value > hi)
+      Fail(what + " " + field + " is outside [" + std::to_string(lo) + ", " +
+           std::to_string(hi) + "]");
+    return value;
+  }
+  uint64_t Unsigned(const std::string& what) {
+    const std::string field = Next(what);
+    uint64_t value = 0;
+    const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+    if (error != std::errc() || end != field.data() + field.size())
+      Fail(what + " '" + field + "' is not a non-negative integer");
+    return value;
+  }
+  double Double(const std::string& what) {
+    // strtod reads back what ExactDouble wrote, including inf and nan
+    const std::string field = Next(what);
+    char* end = nullptr;
+    const double value = std::strtod(field.c_str(), &end);
+    if (*end != '\0') Fail("bad number for " + what + ": '" + field + "'");
+    return value;
+  }
+  // A count of items that take at least `chars_each` characters of the rest of the text.
+  size_t Count(const std::string& what, size_t chars_each) {
+    const auto n = static_cast<size_t>(
+        Integer(what, 0, std::numeric_limits<int32_t>::max()));
+    if (n > (text_.size() - pos_) / chars_each)
+      Fail(what + " " + std::to_string(n) + " is more than the file holds");
+    return n;
+  }
+  int line() const { return line_; }
+  // The checkpoint is damaged.
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw InputError(path_ + ":" + std::to_string(line_) + ": corrupt checkpoint: " + what);
+  }
+  // The checkpoint is whole but does not fit the run's config.
+  [[noreturn]] void Misfit(const std::string& what, int line) const {
+    throw InputError(path_ + ":" + std::to_string(line) + ": " + what);
+  }
+
+ private:
+  const std::string& text_;
+  const std::string& path_;
+  size_t pos_ = 0;
+  int line_ = 1;
+};
+
+// A genome: its gene count (the config's length, any when 0; 0 too when `may_be_empty`), and
+// finite genes within the config's limit.
+Genome ReadGenome(FieldReader& r, const CheckpointExpected& expected, bool may_be_empty) {
+  const size_t n = r.Count("gene count", 2);
+  const int length = expected.genome_length;
+  if (length > 0 && static_cast<int>(n) != length && !(may_be_empty && n == 0))
+    r.Misfit("genome of " + std::to_string(n) + " genes, the config needs " +
+                 std::to_string(length),
+             r.line());
+  Genome genome(n);
+  for (double& gene : genome) {
+    gene = r.Double("gene");
+    if (!std::isfinite(gene)) r.Fail("gene " + ExactDouble(gene) + " is not a finite number");
+    if (expected.gene_limit > 0 && std::fabs(gene) > expected.gene_limit)
+      r.Misfit("gene " + ExactDouble(gene) + " is outside the config's gene_limit [-" +
+                   ExactDouble(expected.gene_limit) + ", " + ExactDouble(expected.gene_limit) +
+                   "]",
+               r.line());
+  }
+  return genome;
+}
+
+// The body's fields, in the order they were written.
+Checkpoint ParseBody(FieldReader& r, const CheckpointExpected& expected) {
+  Checkpoint c;
+  // header, and whose run it is (version 2)
+  r.Expect("swarmsense-checkpoint");
+  const int version = static_cast<int>(r.Integer("version", 1, kVersion));
+  int seed_line = 0, config_line = 0;
+  if (version >= 2) {
+    r.Expect("seed");
+    c.seed = r.Unsigned("seed");
+    seed_line = r.line();
+    r.Expect("config");
+    c.config_id = r.Next("config fingerprint");
+    if (c.config_id == "-") c.config_id.clear();
+    config_line = r.line();
+  }
+  // progress and the best genome
+  r.Expect("generations_done");
+  c.generations_done =
+      static_cast<int>(r.Integer("generations_done", 0, std::numeric_limits<int32_t>::max()));
+  if (expected.generations > 0 && c.generations_done > expected.generations)
+    r.Misfit(std::to_string(c.generations_done) + " generations done, but the config has only " +
+                 std::to_string(expected.generations),
+             r.line());
+  r.Expect("evaluations");
+  c.evaluations = r.Integer("evaluations", 0, std::numeric_limits<int64_t>::max());
+  r.Expect("best_fitness");
+  c.best_fitness = r.Double("best_fitness");
+  r.Expect("best_generation");
+  c.best_generation = static_cast<int>(r.Integer("best_generation", -1, c.generations_done - 1));
+  r.Expect("best");
+  c.best = ReadGenome(r, expected, c.best_generation < 0);
+  // one history row per generation done
+  r.Expect("history");
+  const size_t rows = r.Count("history size", 16);
+  if (rows != static_cast<size_t>(c.generations_done))
+    r.Fail("history does not match generations_done (" + std::to_string(rows) + " rows, " +
+           std::to_string(c.generations_done) + " generations)");
+  c.history.resize(rows);
+  for (size_t g = 0; g < rows; ++g) {
+    GenerationStats& s = c.history[g];
+    s.generation = static_cast<int>(r.Integer("generation", g, g));
+    s.best = r.Double("best");
+    s.mean = r.Double("mean");
+    s.worst = r.Double("worst");
+    s.sd = r.Double("sd");
+    s.evaluations = r.Integer("evaluations", 0, std::numeric_limits<int64_t>::max());
+    s.seconds = r.Double("seconds");
+    s.failed = static_cast<int>(r.Integer("failed", 0, std::numeric_limits<int32_t>::max()));
+  }
+  // the population still to be evaluated
+  r.Expect("population");
+  const size_t genomes = r.Count("population size", 2);
+  if (expected.population > 0 && static_cast<int>(genomes) != expected.population)
+    r.Misfit("holds " + std::to_string(genomes) + " genomes but the config's population is " +
+                 std::to_string(expected.population),
+             r.line());
+  c.population.resize(genomes);
+  for (Genome& genome : c.population) genome = ReadGenome(r, expected, false);
+  if (!r.AtEnd()) r.Fail("unexpected text after the population");
+  // whose run: the seed, then the config (version 1 does not say)
+  if (expected.config_id.empty() || version < 2) return c;
+  if (c.seed != expected.seed)
+    r.Misfit("checkpoint of a run with seed " + std::to_string(c.seed) + ", but " +
+                 expected.config + " has seed " + std::to_string(expected.seed) +
+                 ": it is not this run's checkpoint",
+             seed_line);
+  if (c.config_id != expected.config_id)
+    r.Misfit("checkpoint of a run with another config than " + expected.config +
+                 " (fingerprint " + (c.config_id.empty() ? "none" : c.config_id) +
+                 ", the config's " + expected.config_id + "): it is not this run's checkpoint",
+             config_line);
+  return c;
+}
+
+}  // namespace
+
+Checkpoint ParseCheckpoint(const std::string& text, const std::string& path,
+                           const CheckpointExpected& expected) {
+  // the checksum covers everything before its own line
+  const size_t at = text.rfind("checksum ");
+  if (at == std::string::npos) throw InputError(path + ": corrupt checkpoint: no checksum line");
+  const std::string body = text.substr(0, at);
+  std::string stored = text.substr(at + 9);
+  while (!stored.empty() && (stored.back() == '\n' || stored.back() == '\r')) stored.pop_back();
+  if (stored != TextFingerprint(body))
+    throw InputError(path + ": corrupt checkpoint: checksum mismatch (truncated or edited)");
+  FieldReader r(body, path);
+  return ParseBody(r, expected);
+}
+
+std::string TextFingerprint(const std::string& text) {
+  char hex[32];
+  std::snprintf(hex, sizeof(hex), "%016" PRIx64, Fnv1a(text));
+  return hex;
+}
+
 std::string SerializeCheckpoint(const Checkpoint& c) {
   std::ostringstream out;
-  out << "swarmsense-checkpoint 1\n";
+  out << "swarmsense-checkpoint " << kVersion << "\n";
+  out << "seed " << c.seed << "\n";
+  out << "config " << (c.config_id.empty() ? "-" : c.config_id) << "\n";
   out << "generations_done " << c.generations_done << "\n";
   out << "evaluations " << c.evaluations << "\n";
   out << "best_fitness " << ExactDouble(c.best_fitness) << "\n";
@@ -39,97 +243,7 @@ std::string SerializeCheckpoint(const Checkpoint& c) {
   out << "population " << c.population.size() << "\n";
   for (const Genome& genome : c.population) WriteGenes(out, genome);
   const std::string body = out.str();
-  char checksum[32];
-  std::snprintf(checksum, sizeof(checksum), "%016" PRIx64, Fnv1a(body));
-  return body + "checksum " + checksum + "\n";
-}
-
-namespace {
-
-// Reads whitespace-separated fields, failing with the checkpoint's path.
-class FieldReader {
- public:
-  FieldReader(const std::string& text, const std::string& path) : in_(text), path_(path) {}
-  void Expect(const std::string& word) {
-    std::string got;
-    if (!(in_ >> got) || got != word) Fail("expected '" + word + "'");
-  }
-  template <typename T>
-  T Read(const char* what) {
-    T value{};
-    if (!(in_ >> value)) Fail(std::string("cannot read ") + what);
-    return value;
-  }
-  double ReadDouble(const char* what) {
-    // strtod reads back what ExactDouble wrote, including inf and nan
-    const std::string text = Read<std::string>(what);
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (*end != '\0') Fail(std::string("bad number for ") + what);
-    return value;
-  }
-  Genome ReadGenome() {
-    const size_t n = Read<size_t>("gene count");
-    if (n > 1000000) Fail("implausible gene count");
-    Genome genome(n);
-    for (double& gene : genome) gene = ReadDouble("gene");
-    return genome;
-  }
-  [[noreturn]] void Fail(const std::string& what) {
-    throw InputError(path_ + ": corrupt checkpoint: " + what);
-  }
-
- private:
-  std::istringstream in_;
-  std::string path_;
-};
-
-}  // namespace
-
-Checkpoint ParseCheckpoint(const std::string& text, const std::string& path) {
-  // the checksum covers everything before its own line
-  const size_t at = text.rfind("checksum ");
-  if (at == std::string::npos) throw InputError(path + ": corrupt checkpoint: no checksum line");
-  const std::string body = text.substr(0, at);
-  char expected[32];
-  std::snprintf(expected, sizeof(expected), "%016" PRIx64, Fnv1a(body));
-  std::string stored = text.substr(at + 9);
-  while (!stored.empty() && (stored.back() == '\n' || stored.back() == '\r')) stored.pop_back();
-  if (stored != expected)
-    throw InputError(path + ": corrupt checkpoint: checksum mismatch (truncated or edited)");
-  // the fields, in the order they were written
-  FieldReader r(body, path);
-  Checkpoint c;
-  r.Expect("swarmsense-checkpoint");
-  if (r.Read<int>("version") != 1) r.Fail("unknown version");
-  r.Expect("generations_done");
-  c.generations_done = r.Read<int>("generations_done");
-  r.Expect("evaluations");
-  c.evaluations = r.Read<int64_t>("evaluations");
-  r.Expect("best_fitness");
-  c.best_fitness = r.ReadDouble("best_fitness");
-  r.Expect("best_generation");
-  c.best_generation = r.Read<int>("best_generation");
-  r.Expect("best");
-  c.best = r.ReadGenome();
-  r.Expect("history");
-  c.history.resize(r.Read<size_t>("history size"));
-  for (GenerationStats& s : c.history) {
-    s.generation = r.Read<int>("generation");
-    s.best = r.ReadDouble("best");
-    s.mean = r.ReadDouble("mean");
-    s.worst = r.ReadDouble("worst");
-    s.sd = r.ReadDouble("sd");
-    s.evaluations = r.Read<int64_t>("evaluations");
-    s.seconds = r.ReadDouble("seconds");
-    s.failed = r.Read<int>("failed");
-  }
-  r.Expect("population");
-  c.population.resize(r.Read<size_t>("population size"));
-  for (Genome& genome : c.population) genome = r.ReadGenome();
-  if (static_cast<int>(c.history.size()) != c.generations_done)
-    r.Fail("history does not match generations_done");
-  return c;
+  return body + "checksum " + TextFingerprint(body) + "\n";
 }
 
 std::string GenerationsCsv(const std::vector<GenerationStats>& history) {

@@ -1,16 +1,22 @@
 #include "src/run/campaign.h"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
 #include "src/config/config_node.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/core/interrupt.h"
+#include "src/core/logged_error.h"
+#include "src/core/shell_quote.h"
 #include "src/eval/trial.h"
 #include "src/run/evolution_run.h"
 #include "src/run/post_evaluation.h"
 #include "src/run/run_dir.h"
+#include "src/run/run_lock.h"
 
 namespace swarmsense {
 
@@ -60,12 +66,47 @@ Experiment RunExperiment(const RunPaths& paths, const CampaignServices& services
   return e;
 }
 
-Checkpoint ReadCheckpoint(const RunPaths& paths) {
-  return ParseCheckpoint(ReadFileOrThrow(paths.checkpoint(), "checkpoint"), paths.checkpoint());
+// What run `run`'s checkpoint must be: its seed, its config (when there is one), and, with
+// the run's experiment, its sizes.
+CheckpointExpected ExpectedCheckpoint(const Campaign& campaign, int run, const RunPaths& paths,
+                                      const Experiment* e) {
+  CheckpointExpected expected;
+  expected.seed = CampaignRunSeed(campaign, run);
+  expected.config = paths.config();
+  if (PathExists(paths.config()))
+    expected.config_id = RunConfigId(ReadFileOrThrow(paths.config(), "run config"));
+  if (e) {
+    expected.population = e->evolution.population;
+    expected.genome_length = e->scenario->GenomeLength();
+    expected.generations = e->evolution.generations;
+    expected.gene_limit = e->evolution.gene_limit;
+  }
+  return expected;
 }
 
-// The folder is new or empty (it gets campaign.yaml), or holds this very campaign.
-void PrepareFolder(const Campaign& campaign, const CampaignPaths& paths) {
+Checkpoint ReadCheckpoint(const RunPaths& paths, const CheckpointExpected& expected) {
+  return ParseCheckpoint(ReadFileOrThrow(paths.checkpoint(), "checkpoint"), paths.checkpoint(),
+                         expected);
+}
+
+std::string NotACampaignFolder(const CampaignPaths& paths) {
+  return paths.dir + ": output folder already exists and is not a campaign folder; choose "
+                     "another --out";
+}
+
+// Before the lock: the folder is made, or is empty, or was a campaign's (or is locked).
+void CreateCampaignDir(const CampaignPaths& paths) {
+  if (fs::exists(paths.dir) && !fs::is_directory(paths.dir))
+    throw InputError(paths.dir + ": exists and is not a folder; choose another --out");
+  if (fs::is_directory(paths.dir) && !fs::is_empty(paths.dir) &&
+      !PathExists(FolderLock::PathIn(paths.dir)) && !PathExists(paths.config()))
+    throw InputError(NotACampaignFolder(paths));
+  MakeDirectories(paths.dir);
+}
+
+// With the lock held: the folder holds this very campaign, or nothing yet (it gets
+// campaign.yaml).
+void RecordCampaign(const Campaign& campaign, const CampaignPaths& paths) {
   const std::string yaml = EmitYaml(campaign.effective);
   if (PathExists(paths.config())) {
     if (ReadFileOrThrow(paths.config(), "campaign record") != yaml)
@@ -73,28 +114,34 @@ void PrepareFolder(const Campaign& campaign, const CampaignPaths& paths) {
                        campaign.source + "); choose another --out");
     return;
   }
-  if (fs::exists(paths.dir) && !(fs::is_directory(paths.dir) && fs::is_empty(paths.dir)))
-    throw InputError(paths.dir + ": output folder already exists and is not a campaign folder; "
-                                 "choose another --out");
-  MakeDirectories(paths.dir);
+  for (const auto& entry : fs::directory_iterator(paths.dir))
+    if (entry.path() != fs::path(FolderLock::PathIn(paths.dir)) &&
+        entry.path() != fs::path(paths.config() + ".tmp"))
+      throw InputError(NotACampaignFolder(paths));
   WriteFileAtomically(paths.config(), yaml);
 }
 
-// Evolves run `run` of `setup` to its last generation: resumes it from its checkpoint, or
-// starts it (again, when a killed start left no checkpoint). Returns the final checkpoint.
+// Evolves run `run` of `setup` to its last generation: resumes it from its checkpoint (or
+// from generation 0 when a killed start left its config but no checkpoint), or starts it
+// (again, when a killed start left not even its config). Returns the final checkpoint.
 Checkpoint EvolveRun(const Campaign& campaign, const CampaignSetup& setup, int run,
                      const RunPaths& paths, const CampaignServices& services) {
   EvolveOptions options;
   options.progress = services.progress;
-  if (PathExists(paths.checkpoint())) {
+  if (PathExists(paths.config())) {
     const Experiment e = RunExperiment(paths, services);
-    Checkpoint c = ReadCheckpoint(paths);
-    if (c.generations_done >= e.evolution.generations) return c;
-    Say(services, setup.name + " run " + std::to_string(run) + ": resuming after generation " +
-                      std::to_string(c.generations_done));
+    if (PathExists(paths.checkpoint())) {
+      Checkpoint c = ReadCheckpoint(paths, ExpectedCheckpoint(campaign, run, paths, &e));
+      if (c.generations_done >= e.evolution.generations) return c;
+      Say(services, setup.name + " run " + std::to_string(run) +
+                        ": resuming after generation " + std::to_string(c.generations_done));
+    } else {
+      Say(services, setup.name + " run " + std::to_string(run) +
+                        ": resuming from generation 0 (stopped before its first checkpoint)");
+    }
     return ResumeEvolution(e, paths, options);
   }
-  // a start killed before its first checkpoint leaves a folder with nothing to resume
+  // a start killed before it recorded its config leaves a folder with nothing to resume
   if (fs::exists(paths.dir)) fs::remove_all(paths.dir);
   const Experiment e = SetupExperiment(campaign, setup, run, services);
   Say(services, setup.name + " run " + std::to_string(run) + ": evolving, seed " +
@@ -107,6 +154,7 @@ Checkpoint EvolveRun(const Campaign& campaign, const CampaignSetup& setup, int r
 void PostEvaluateRun(const Campaign& campaign, const RunPaths& paths, const Checkpoint& c,
                      const CampaignServices& services) {
   if (PathExists(paths.evaluation_summary()) && PathExists(paths.evaluation_csv())) return;
+  const FolderLock lock(paths.dir);
   const Experiment e = RunExperiment(paths, services);
   const int samples = campaign.samples * e.scenario->Conditions();
   Say(services, paths.dir + ": post-evaluating the best genome on " + std::to_string(samples) +
@@ -119,20 +167,51 @@ void PostEvaluateRun(const Campaign& campaign, const RunPaths& paths, const Chec
                       EvaluationSummary(*e.scenario, trials, "best.txt"));
 }
 
-// The fitness column (3rd) and the failed column (last) of an evaluation.csv.
+// The comma-separated fields of one line.
+std::vector<std::string> CsvFields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream row(line);
+  for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.push_back("");
+  return fields;
+}
+
+// A finite number, or InputError naming the file, line and column.
+double CsvNumber(const std::string& field, const std::string& column, const std::string& where) {
+  char* end = nullptr;
+  const double value = std::strtod(field.c_str(), &end);
+  if (field.empty() || *end != '\0' || !std::isfinite(value))
+    throw InputError(where + ": " + column + " '" + field.substr(0, 40) + "' is not a number");
+  return value;
+}
+
+// The fitness column (3rd) and the failed column (last) of an evaluation.csv, every row
+// checked (sample k on data line k, a number of fields as in the header, failed 0 or 1).
 void ReadEvaluation(const std::string& path, RunRecord* record) {
   std::istringstream in(ReadFileOrThrow(path, "evaluation table"));
   std::string line;
-  std::getline(in, line);  // header
+  if (!std::getline(in, line) || line.rfind("sample,seed,fitness,", 0) != 0)
+    throw InputError(path + ":1: not an evaluation table (its header must start with "
+                            "'sample,seed,fitness,')");
+  const size_t columns = CsvFields(line).size();
+  int number = 1;
   while (std::getline(in, line)) {
+    const std::string where = path + ":" + std::to_string(++number);
     if (line.empty()) continue;
-    std::vector<std::string> fields;
-    std::stringstream row(line);
-    for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
-    if (fields.size() < 4) throw InputError(path + ": malformed row '" + line + "'");
-    record->fitness.push_back(std::stod(fields[2]));
-    record->failed += fields.back() != "0";
+    const std::vector<std::string> fields = CsvFields(line);
+    if (fields.size() != columns)
+      throw InputError(where + ": " + std::to_string(fields.size()) + " fields, the header has " +
+                       std::to_string(columns));
+    if (fields[0] != std::to_string(record->fitness.size()))
+      throw InputError(where + ": sample '" + fields[0].substr(0, 40) + "', expected " +
+                       std::to_string(record->fitness.size()));
+    record->fitness.push_back(CsvNumber(fields[2], "fitness", where));
+    if (fields.back() != "0" && fields.back() != "1")
+      throw InputError(where + ": failed '" + fields.back().substr(0, 40) +
+                       "' is neither 0 nor 1");
+    record->failed += fields.back() == "1";
   }
+  if (record->fitness.empty()) throw InputError(path + ": holds no samples");
 }
 
 // Everything the index files need about one finished run.
@@ -240,21 +319,25 @@ SetupFacts Facts(const RunPaths& first_run, const CampaignServices& services) {
   return f;
 }
 
-}  // namespace
-
-void CheckCampaign(const Campaign& campaign, const CampaignServices& services) {
-  for (const CampaignSetup& setup : campaign.setups) {
-    try {
-      SetupExperiment(campaign, setup, 1, services);
-    } catch (const InputError& error) {
-      throw InputError(campaign.source + ": setups." + setup.name + ": " + error.what());
+// Every evaluation.csv and checkpoint already in the campaign folder, read before any work so
+// that damaged data stops the campaign before anything is written.
+void CheckExistingRuns(const Campaign& campaign, const CampaignPaths& paths) {
+  for (int run = 1; run <= campaign.runs; ++run) {
+    for (const CampaignSetup& setup : campaign.setups) {
+      const RunPaths run_paths(paths.run_dir(setup.name, run));
+      if (PathExists(run_paths.evaluation_csv()) && PathExists(run_paths.evaluation_summary())) {
+        RunRecord record;
+        ReadEvaluation(run_paths.evaluation_csv(), &record);
+      }
+      if (PathExists(run_paths.checkpoint()))
+        ReadCheckpoint(run_paths, ExpectedCheckpoint(campaign, run, run_paths, nullptr));
     }
   }
 }
 
-void RunCampaign(const Campaign& campaign, const CampaignPaths& paths,
-                 const CampaignServices& services) {
-  PrepareFolder(campaign, paths);
+// Every run, then each setup's best run's trace and video, then the two index files.
+void RunEverything(const Campaign& campaign, const CampaignPaths& paths,
+                   const CampaignServices& services) {
   // every run: evolve, post-evaluate (run 1 of every setup first, then run 2, ...)
   std::vector<std::vector<RunRecord>> records(campaign.setups.size());
   for (int run = 1; run <= campaign.runs; ++run) {
@@ -270,6 +353,7 @@ void RunCampaign(const Campaign& campaign, const CampaignPaths& paths,
   std::string runs_csv = RunsCsvHeader();
   std::string setups_csv = SetupsCsvHeader();
   for (size_t s = 0; s < campaign.setups.size(); ++s) {
+    ThrowIfInterrupted();
     const CampaignSetup& setup = campaign.setups[s];
     const RunRecord& best = records[s][BestRun(records[s])];
     const RunPaths best_paths(paths.run_dir(setup.name, best.run));
@@ -283,6 +367,56 @@ void RunCampaign(const Campaign& campaign, const CampaignPaths& paths,
   WriteFileAtomically(paths.runs_csv(), runs_csv);
   WriteFileAtomically(paths.setups_csv(), setups_csv);
   Say(services, "wrote " + paths.runs_csv() + " and " + paths.setups_csv());
+}
+
+}  // namespace
+
+void CheckCampaign(const Campaign& campaign, const CampaignServices& services) {
+  for (const CampaignSetup& setup : campaign.setups) {
+    try {
+      SetupExperiment(campaign, setup, 1, services);
+    } catch (const InputError& error) {
+      throw InputError(campaign.source + ": setups." + setup.name + ": " + error.what());
+    }
+  }
+}
+
+void RunCampaign(const Campaign& campaign, const CampaignPaths& paths,
+                 const CampaignServices& services) {
+  // the folder, its lock, then (with the lock held) this campaign's record and its data
+  CreateCampaignDir(paths);
+  const FolderLock lock(paths.dir);
+  RecordCampaign(campaign, paths);
+  CheckExistingRuns(campaign, paths);
+  const std::string resume =
+      !services.resume_command.empty()
+          ? services.resume_command
+          : "swarmsense campaign " + ShellQuote(campaign.source) + " --out " +
+                ShellQuote(paths.dir);
+  RunLog log(paths.log());
+  log.Line("campaign " + campaign.source + ": " + resume);
+  // a signal or a failure: logged here (and in the run's log), with how to resume
+  try {
+    RunEverything(campaign, paths, services);
+  } catch (Interrupted& interrupted) {
+    interrupted.set_message("interrupted by " + SignalName(interrupted.signal()) +
+                            "; the campaign keeps everything finished: resume it with `" +
+                            resume + "`");
+    log.Line(interrupted.what());
+    throw;
+  } catch (const InputError& error) {
+    log.Line(std::string("stopped: ") + error.what());
+    throw;
+  } catch (const LoggedError& error) {
+    log.Line(std::string("stopped: ") + error.what() + " (details in " + error.log_path() + ")");
+    throw LoggedError(error.what(), "resume the campaign with `" + resume + "`",
+                      error.log_path());
+  } catch (const std::exception& error) {
+    log.Line("stopped by an error: " + LogText(error));
+    throw LoggedError(UserFacingText(error), "resume the campaign with `" + resume + "`",
+                      paths.log());
+  }
+  log.Line("complete");
 }
 
 }  // namespace swarmsense

@@ -1,6 +1,8 @@
 // Running a campaign (campaign_config.h) into one folder, resumably.
 //
+//   DIR/.lock                     who runs the campaign now (src/run/run_lock.h)
 //   DIR/campaign.yaml             the effective campaign (a re-run must match it)
+//   DIR/log.txt                   start, resume, interruption, errors (appended)
 //   DIR/<setup>/run_<k>/          run k = 1..runs of the setup: a run folder (run_dir.h),
 //                                 post-evaluated (evaluation.csv, evaluation_summary.yaml)
 //   DIR/<setup>/best_trace.csv    per-step trace of the setup's best run, post-evaluation
@@ -17,7 +19,11 @@
 // then each setup's best run (highest post-evaluated mean fitness, the lower run on ties) is
 // traced and rendered unless those files exist; then the two index files. Every file is
 // written atomically, so a campaign killed at any point and re-run ends with the same files
-// (the `seconds` column and log.txt aside).
+// (the `seconds` column and log.txt aside). The campaign holds its folder's lock throughout;
+// before any work it reads every evaluation.csv and checkpoint already there, so damaged data
+// stops it (InputError naming file and line) before anything is written. SIGINT / SIGTERM
+// stop it between trials (Interrupted says how to resume); other failures are logged in
+// DIR/log.txt (or the run's) and rethrown as LoggedError.
 #pragma once
 
 #include <functional>
@@ -37,6 +43,7 @@ struct CampaignPaths {
   std::string run_dir(const std::string& setup, int run) const;
   std::string trace(const std::string& setup) const { return setup_dir(setup) + "/best_trace.csv"; }
   std::string video(const std::string& setup) const { return setup_dir(setup) + "/best.mp4"; }
+  std::string log() const { return dir + "/log.txt"; }
   std::string runs_csv() const { return dir + "/runs.csv"; }
   std::string setups_csv() const { return dir + "/setups.csv"; }
 };
@@ -51,6 +58,7 @@ struct CampaignServices {
       render;
   int threads = 0;                   // worker threads (0 = all); results do not depend on it
   std::ostream* progress = nullptr;  // a line per step of the campaign
+  std::string resume_command;        // the command that resumes it (default: campaign FILE --out DIR)
 };
 
 // Loads every setup's config with its overrides; throws InputError naming the campaign file
@@ -58,7 +66,7 @@ struct CampaignServices {
 void CheckCampaign(const Campaign& campaign, const CampaignServices& services);
 
 // Runs (or resumes) the campaign into `paths.dir`. Throws InputError if the folder holds
-// something other than this campaign.
+// something other than this campaign, is in use by another process, or holds damaged data.
 void RunCampaign(const Campaign& campaign, const CampaignPaths& paths,
                  const CampaignServices& services);
 

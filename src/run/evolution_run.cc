@@ -7,8 +7,13 @@
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/core/interrupt.h"
+#include "src/core/logged_error.h"
 #include "src/core/rng.h"
+#include "src/core/shell_quote.h"
 #include "src/eval/evaluator.h"
+#include "src/run/interruptible_runner.h"
+#include "src/run/run_lock.h"
 
 namespace swarmsense {
 
@@ -55,22 +60,23 @@ static void WriteGenome(const Experiment& e, const std::string& path, const Geno
 }
 
 // Runs generations checkpoint.generations_done .. end, updating `c` and the run folder.
-static Checkpoint RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoint c,
-                                 const EvolveOptions& options, RunLog& log) {
+static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoint& c,
+                           const EvolveOptions& options, RunLog& log) {
   const EvolutionConfig& evo = e.evolution;
-  // the trials run on the given runner, else on a local thread pool
+  // the trials run on the given runner, else on a local thread pool that stops on a signal
   std::unique_ptr<ThreadPool> pool;
-  std::unique_ptr<Evaluator> local;
+  std::unique_ptr<InterruptibleRunner> local;
   TrialBatchRunner* runner = options.runner;
   if (!runner) {
     pool = std::make_unique<ThreadPool>(e.threads);
-    local = std::make_unique<Evaluator>(*e.scenario, *pool);
+    local = std::make_unique<InterruptibleRunner>(*e.scenario, *pool);
     runner = local.get();
   }
   log.Line(runner->Describe());
   const auto session_start = std::chrono::steady_clock::now();
   int done_here = 0;
   while (c.generations_done < evo.generations && done_here != options.stop_after) {
+    ThrowIfInterrupted();
     const int g = c.generations_done;
     const auto start = std::chrono::steady_clock::now();
     // every genome sees the same samples
@@ -125,43 +131,110 @@ static Checkpoint RunGenerations(const Experiment& e, const RunPaths& paths, Che
   if (c.generations_done == evo.generations)
     log.Line("finished: best fitness " + ExactDouble(c.best_fitness) + " in generation " +
              std::to_string(c.best_generation));
+}
+
+// The generations, with a signal or an unexpected failure recorded in log.txt first, saying
+// how to resume (the checkpoint of the last complete generation is untouched).
+static Checkpoint RunLoggedGenerations(const Experiment& e, const RunPaths& paths, Checkpoint c,
+                                       const EvolveOptions& options, RunLog& log) {
+  const auto progress = [&] {
+    return std::to_string(c.generations_done) + " of " +
+           std::to_string(e.evolution.generations) + " generations done";
+  };
+  try {
+    RunGenerations(e, paths, c, options, log);
+  } catch (Interrupted& interrupted) {
+    interrupted.set_message("interrupted by " + SignalName(interrupted.signal()) + " with " +
+                            progress() + "; resume with `" + ResumeCommand(paths) + "`");
+    log.Line(interrupted.what());
+    throw;
+  } catch (const InputError& error) {
+    log.Line(std::string("stopped: ") + error.what());
+    throw;
+  } catch (const std::exception& error) {
+    log.Line("stopped by an error: " + LogText(error));
+    throw LoggedError(UserFacingText(error),
+                      progress() + "; resume with `" + ResumeCommand(paths) + "`", paths.log());
+  }
   return c;
+}
+
+// The first checkpoint of a run: generation 0's population, no history.
+static Checkpoint FirstCheckpoint(const Experiment& e, const std::string& config_yaml) {
+  Checkpoint c;
+  c.seed = e.seed;
+  c.config_id = RunConfigId(config_yaml);
+  c.population = InitialPopulation(e.evolution, e.scenario->GenomeLength(), e.seed);
+  return c;
+}
+
+std::string RunConfigId(const std::string& config_yaml) {
+  std::string kept;
+  size_t start = 0;
+  while (start < config_yaml.size()) {
+    size_t end = config_yaml.find('\n', start);
+    end = end == std::string::npos ? config_yaml.size() : end + 1;
+    if (config_yaml.compare(start, 8, "threads:") != 0)
+      kept.append(config_yaml, start, end - start);
+    start = end;
+  }
+  return TextFingerprint(kept);
+}
+
+std::string ResumeCommand(const RunPaths& paths) {
+  return "swarmsense evolve --resume " + ShellQuote(paths.dir);
 }
 
 Checkpoint StartEvolution(const Experiment& e, const RunPaths& paths,
                           const EvolveOptions& options) {
+  // the folder, then its lock, then (with the lock held) nobody else's files in it
   CreateRunDir(paths);
-  WriteFileAtomically(paths.config(), EmitYaml(e.effective));
+  const FolderLock lock(paths.dir);
+  RequireNewRunDir(paths);
+  // the config first: from here on the folder can be resumed
+  const std::string config_yaml = EmitYaml(e.effective);
+  WriteFileAtomically(paths.config(), config_yaml);
+  MakeDirectories(paths.genomes_dir());
   RunLog log(paths.log());
   log.Line("new run of " + e.source + " (" + e.scenario_name + ", " + e.scenario->Setup() +
            "), seed " + std::to_string(e.seed) + ", genome length " +
            std::to_string(e.scenario->GenomeLength()));
-  Checkpoint c;
-  c.population = InitialPopulation(e.evolution, e.scenario->GenomeLength(), e.seed);
+  Checkpoint c = FirstCheckpoint(e, config_yaml);
   WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
-  return RunGenerations(e, paths, std::move(c), options, log);
+  return RunLoggedGenerations(e, paths, std::move(c), options, log);
 }
 
 Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
                            const EvolveOptions& options) {
-  RequireRunDir(paths);
-  Checkpoint c = ParseCheckpoint(ReadFileOrThrow(paths.checkpoint(), "checkpoint"),
-                                 paths.checkpoint());
-  // the checkpoint must fit the run's config
-  const int length = e.scenario->GenomeLength();
-  if (static_cast<int>(c.population.size()) != e.evolution.population)
-    throw InputError(paths.checkpoint() + ": holds " + std::to_string(c.population.size()) +
-                     " genomes but the config's population is " +
-                     std::to_string(e.evolution.population));
-  for (const Genome& genome : c.population)
-    if (static_cast<int>(genome.size()) != length)
-      throw InputError(paths.checkpoint() + ": genome of " + std::to_string(genome.size()) +
-                       " genes, the config needs " + std::to_string(length));
+  RequireResumableRunDir(paths);
+  const FolderLock lock(paths.dir);
+  const std::string config_yaml = ReadFileOrThrow(paths.config(), "run config");
+  // no checkpoint: the run stopped before its first one, so it starts from generation 0
+  const bool fresh = !PathExists(paths.checkpoint());
+  Checkpoint c;
+  if (fresh) {
+    c = FirstCheckpoint(e, config_yaml);
+  } else {
+    // the checkpoint must fit the run's config, and be this run's
+    CheckpointExpected expected;
+    expected.population = e.evolution.population;
+    expected.genome_length = e.scenario->GenomeLength();
+    expected.generations = e.evolution.generations;
+    expected.gene_limit = e.evolution.gene_limit;
+    expected.seed = e.seed;
+    expected.config_id = RunConfigId(config_yaml);
+    expected.config = paths.config();
+    c = ParseCheckpoint(ReadFileOrThrow(paths.checkpoint(), "checkpoint"), paths.checkpoint(),
+                        expected);
+  }
+  MakeDirectories(paths.genomes_dir());
   RunLog log(paths.log());
-  log.Line("resumed after generation " + std::to_string(c.generations_done));
+  log.Line(fresh ? "resumed a run stopped before its first checkpoint: from generation 0"
+                 : "resumed after generation " + std::to_string(c.generations_done));
+  if (fresh) WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
   // generations.csv may lag the checkpoint if the process died in between
   WriteFileAtomically(paths.generations_csv(), GenerationsCsv(c.history));
-  return RunGenerations(e, paths, std::move(c), options, log);
+  return RunLoggedGenerations(e, paths, std::move(c), options, log);
 }
 
 }  // namespace swarmsense

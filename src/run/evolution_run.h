@@ -6,6 +6,12 @@
 // genome; ranking; the generation's best genome written; the next population bred; then the
 // checkpoint (atomically) and generations.csv. Killing the process at any point and resuming
 // ends with exactly the files an uninterrupted run writes (the `seconds` column aside).
+//
+// A run holds its folder's lock (src/run/run_lock.h) from before it writes anything to its
+// end: a second process on the same folder gets an InputError naming the holder. SIGINT and
+// SIGTERM (with src/core/interrupt.h's handlers installed) stop it between trials with the
+// last complete generation kept: Interrupted says, and log.txt records, how to resume. Any
+// other failure is written to log.txt and rethrown as a LoggedError (src/core/logged_error.h).
 #pragma once
 
 #include <ostream>
@@ -24,14 +30,24 @@ struct EvolveOptions {
                                        // pool of the experiment's threads
 };
 
-// Starts a new run in `paths.dir` (created; must not hold anything yet).
+// Starts a new run in `paths.dir` (created; must not hold anything yet). config.yaml is
+// written first, atomically; then genomes/, log.txt and the generation-0 checkpoint.
 Checkpoint StartEvolution(const Experiment& experiment, const RunPaths& paths,
                           const EvolveOptions& options);
 
-// Continues the run in `paths.dir` from its checkpoint. `experiment` must come from the run's
-// own config.yaml. Throws InputError if the checkpoint is corrupt or does not fit the config.
+// Continues the run in `paths.dir` from its checkpoint, or from generation 0 when the run
+// stopped before its first checkpoint. `experiment` must come from the run's own config.yaml.
+// Throws InputError if the checkpoint is corrupt, does not fit the config, or belongs to
+// another run (another seed or config).
 Checkpoint ResumeEvolution(const Experiment& experiment, const RunPaths& paths,
                            const EvolveOptions& options);
+
+// Fingerprint of a run's config.yaml text, its `threads:` line aside (threads do not change
+// results); stored in the checkpoint to tell its run.
+std::string RunConfigId(const std::string& config_yaml);
+
+// "swarmsense evolve --resume DIR", the folder quoted for a shell when it needs it.
+std::string ResumeCommand(const RunPaths& paths);
 
 // Seed of evolution sample `sample` in generation `generation`.
 uint64_t EvolutionSampleSeed(uint64_t master, int generation, int sample);

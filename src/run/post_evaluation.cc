@@ -6,7 +6,7 @@
 
 #include "src/core/files.h"
 #include "src/core/rng.h"
-#include "src/eval/evaluator.h"
+#include "src/run/interruptible_runner.h"
 
 namespace swarmsense {
 
@@ -36,8 +36,8 @@ std::vector<TrialResult> PostEvaluate(const Scenario& scenario, const Genome& ge
                                       uint64_t seed, ThreadPool& pool) {
   std::vector<uint64_t> seeds(samples);
   for (int k = 0; k < samples; ++k) seeds[k] = PostEvaluationSeed(seed, k);
-  Evaluator evaluator(scenario, pool);
-  return evaluator.Run(std::span<const Genome>(&genome, 1), seeds);
+  InterruptibleRunner runner(scenario, pool);
+  return runner.Run(std::span<const Genome>(&genome, 1), seeds);
 }
 
 std::string EvaluationCsv(const Scenario& scenario, const std::vector<TrialResult>& trials) {

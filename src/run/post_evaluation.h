@@ -27,7 +27,8 @@ struct Statistics {
 };
 Statistics Describe(std::vector<double> values);
 
-// Runs `samples` trials of `genome` on the pool (sample k with PostEvaluationSeed(seed, k)).
+// Runs `samples` trials of `genome` on the pool (sample k with PostEvaluationSeed(seed, k));
+// throws Interrupted between trials on SIGINT / SIGTERM (src/core/interrupt.h).
 std::vector<TrialResult> PostEvaluate(const Scenario& scenario, const Genome& genome, int samples,
                                       uint64_t seed, ThreadPool& pool);
 

@@ -6,8 +6,28 @@
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/run/run_lock.h"
 
 namespace swarmsense {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string NotEmpty(const RunPaths& paths) {
+  return paths.dir +
+         ": output folder already exists and is not empty; choose another --out, or continue "
+         "that run with `swarmsense evolve --resume " +
+         paths.dir + "`";
+}
+
+// What a start leaves before config.yaml is complete: the lock file, a partial config.
+bool IsStartLeftover(const fs::path& entry, const RunPaths& paths) {
+  return entry == fs::path(FolderLock::PathIn(paths.dir)) ||
+         entry == fs::path(paths.config() + ".tmp");
+}
+
+}  // namespace
 
 std::string RunPaths::generation_genome(int generation) const {
   char name[32];
@@ -16,12 +36,24 @@ std::string RunPaths::generation_genome(int generation) const {
 }
 
 void CreateRunDir(const RunPaths& paths) {
-  namespace fs = std::filesystem;
-  if (fs::exists(paths.dir) && !(fs::is_directory(paths.dir) && fs::is_empty(paths.dir)))
-    throw InputError(paths.dir + ": output folder already exists and is not empty; choose another "
-                     "--out, or continue that run with `swarmsense evolve --resume " +
-                     paths.dir + "`");
-  MakeDirectories(paths.genomes_dir());
+  // a file, a dangling link, or a folder of something else: refused before anything is made
+  if (fs::is_symlink(paths.dir) && !fs::exists(paths.dir))
+    throw InputError(paths.dir + ": is a symbolic link to something that does not exist; "
+                     "choose another --out");
+  if (fs::exists(paths.dir) && !fs::is_directory(paths.dir))
+    throw InputError(paths.dir + ": exists and is not a folder; choose another --out");
+  if (fs::is_directory(paths.dir) && !fs::is_empty(paths.dir) &&
+      !fs::exists(FolderLock::PathIn(paths.dir)))
+    throw InputError(NotEmpty(paths));
+  // mkdir is atomic: of two starts, both may pass here, and the lock then decides
+  MakeDirectories(paths.dir);
+}
+
+void RequireNewRunDir(const RunPaths& paths) {
+  // anything but the leftovers of a start that recorded nothing is another run's
+  for (const auto& entry : fs::directory_iterator(paths.dir))
+    if (!IsStartLeftover(entry.path(), paths)) throw InputError(NotEmpty(paths));
+  fs::remove(paths.config() + ".tmp");
 }
 
 void RequireRunDir(const RunPaths& paths) {
@@ -30,6 +62,23 @@ void RequireRunDir(const RunPaths& paths) {
   for (const std::string& file : {paths.config(), paths.checkpoint()})
     if (!PathExists(file))
       throw InputError(paths.dir + ": not a swarmsense run folder (" + file + " is missing)");
+}
+
+void RequireResumableRunDir(const RunPaths& paths) {
+  if (!fs::is_directory(paths.dir)) throw InputError(paths.dir + ": no such run folder");
+  if (PathExists(paths.config())) return;
+  // a start stopped before its config was recorded: nothing to resume, nothing lost
+  bool only_leftovers = true;
+  for (const auto& entry : fs::directory_iterator(paths.dir))
+    only_leftovers = only_leftovers && IsStartLeftover(entry.path(), paths);
+  if (only_leftovers && fs::exists(FolderLock::PathIn(paths.dir)))
+    throw InputError(paths.dir + ": this run stopped before it recorded its config (" +
+                     paths.config() +
+                     " is missing), so there is nothing to resume; start it again with "
+                     "`swarmsense evolve CONFIG --out " +
+                     paths.dir + "`");
+  throw InputError(paths.dir + ": not a swarmsense run folder (" + paths.config() +
+                   " is missing)");
 }
 
 RunLog::RunLog(const std::string& path) : out_(path, std::ios::app) {}

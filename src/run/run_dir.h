@@ -1,6 +1,8 @@
 // The folder of one evolutionary run, and its log.
 //
-//   RUN_DIR/config.yaml          effective config (every default filled in); --resume reads it
+//   RUN_DIR/.lock                who works in the folder now (src/run/run_lock.h)
+//   RUN_DIR/config.yaml          effective config (every default filled in), written first;
+//                                --resume reads it
 //   RUN_DIR/generations.csv      generation,best,mean,worst,sd,evaluations,failed,seconds
 //   RUN_DIR/genomes/gen_NNNNNN.txt  best genome of each generation (text, see genome.h)
 //   RUN_DIR/best.txt             best genome of the run (highest generation-best fitness)
@@ -28,12 +30,21 @@ struct RunPaths {
   std::string evaluation_summary() const { return dir + "/evaluation_summary.yaml"; }
 };
 
-// Makes a new run folder; throws InputError if `dir` exists and is not empty (nothing that
-// existed before is ever overwritten).
+// Makes the folder of a new run (and its parents), or accepts an existing empty one or one
+// with a lock file; throws InputError if `dir` is a file or holds something else. Nothing
+// that existed before is ever overwritten.
 void CreateRunDir(const RunPaths& paths);
+
+// With the folder's lock held (src/run/run_lock.h): throws InputError unless the folder holds
+// nothing but its lock file and what a start killed before writing config.yaml left (removed).
+void RequireNewRunDir(const RunPaths& paths);
 
 // Throws InputError unless `dir` is a run folder (config.yaml and checkpoint.txt present).
 void RequireRunDir(const RunPaths& paths);
+
+// Throws InputError unless `dir` is a run folder that --resume can continue: config.yaml
+// present (checkpoint.txt is missing when the run stopped before its first generation ended).
+void RequireResumableRunDir(const RunPaths& paths);
 
 // Appends timestamped lines to a run's log.txt.
 class RunLog {

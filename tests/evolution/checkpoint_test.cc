@@ -20,6 +20,8 @@ bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) =
 
 Checkpoint Sample() {
   Checkpoint c;
+  c.seed = 18446744073709551615ULL;  // the largest seed
+  c.config_id = "0123456789abcdef";
   c.generations_done = 2;
   c.evaluations = 12345678901LL;  // beyond 32 bits
   GenerationStats g0;
@@ -76,6 +78,8 @@ std::string WithChecksum(const std::string& body) {
 TEST(Checkpoint, RoundTripIsExact) {
   const Checkpoint original = Sample();
   const Checkpoint back = ParseCheckpoint(SerializeCheckpoint(original), "c.txt");
+  EXPECT_EQ(back.seed, 18446744073709551615ULL);
+  EXPECT_EQ(back.config_id, "0123456789abcdef");
   EXPECT_EQ(back.generations_done, 2);
   EXPECT_EQ(back.evaluations, 12345678901LL);
   EXPECT_TRUE(SameBits(back.best_fitness, 2.25));
@@ -114,7 +118,8 @@ TEST(Checkpoint, EmptyCheckpointRoundTrips) {
 
 TEST(Checkpoint, TextEndsWithChecksumLine) {
   const std::string text = SerializeCheckpoint(Sample());
-  EXPECT_THAT(text, StartsWith("swarmsense-checkpoint 1\n"));
+  EXPECT_THAT(text, StartsWith("swarmsense-checkpoint 2\nseed 18446744073709551615\n"
+                               "config 0123456789abcdef\n"));
   const size_t at = text.rfind("checksum ");
   ASSERT_NE(at, std::string::npos);
   // "checksum " + 16 hex digits + "\n" is the last line
@@ -174,8 +179,125 @@ TEST(Checkpoint, ValidChecksumButInconsistentBodyIsCorrupt) {
   EXPECT_THAT(ParseError(WithChecksum("swarmsense-checkpoint 1\nevaluations 5\n")),
               HasSubstr("corrupt checkpoint"));
   // an unknown version
-  EXPECT_THAT(ParseError(WithChecksum("swarmsense-checkpoint 2\n")),
-              HasSubstr("corrupt checkpoint"));
+  EXPECT_EQ(ParseError(WithChecksum("swarmsense-checkpoint 3\n")),
+            "run/checkpoint.txt:1: corrupt checkpoint: version 3 is outside [1, 2]");
+}
+
+// The body of Sample()'s checkpoint with `from` replaced by `to`, checksum made valid again:
+// what a forger (or a bit flip the checksum happens to miss) produces.
+std::string Forged(const std::string& from, const std::string& to) {
+  const std::string text = SerializeCheckpoint(Sample());
+  std::string body = text.substr(0, text.rfind("checksum "));
+  const size_t at = body.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) body.replace(at, from.size(), to);
+  return WithChecksum(body);
+}
+
+// Line of the first line of Sample()'s checkpoint that starts with `start`.
+int SampleLine(const std::string& start) {
+  const std::string text = SerializeCheckpoint(Sample());
+  int line = 1;
+  for (size_t at = 0; at < text.size(); at = text.find('\n', at) + 1, ++line)
+    if (text.compare(at, start.size(), start) == 0) return line;
+  ADD_FAILURE() << start;
+  return -1;
+}
+
+// Sample()'s sizes as a config would give them.
+CheckpointExpected SampleFits() {
+  CheckpointExpected e;
+  e.population = 3;
+  e.genome_length = 4;
+  e.generations = 5;
+  e.seed = Sample().seed;
+  e.config_id = Sample().config_id;
+  e.config = "run/config.yaml";
+  return e;
+}
+
+TEST(Checkpoint, ForgedHugeCountsAreRefusedBeforeAnythingIsAllocated) {
+  // a valid checksum over counts far beyond what the file holds: InputError, not bad_alloc
+  const int population = SampleLine("population ");
+  EXPECT_EQ(ParseError(Forged("population 3\n", "population 4000000000000\n")),
+            "run/checkpoint.txt:" + std::to_string(population) +
+                ": corrupt checkpoint: population size 4000000000000 is outside [0, 2147483647]");
+  EXPECT_EQ(ParseError(Forged("population 3\n", "population 2000000000\n")),
+            "run/checkpoint.txt:" + std::to_string(population) +
+                ": corrupt checkpoint: population size 2000000000 is more than the file holds");
+  EXPECT_EQ(ParseError(Forged("history 2\n", "history 2000000000\n")),
+            "run/checkpoint.txt:" + std::to_string(SampleLine("history ")) +
+                ": corrupt checkpoint: history size 2000000000 is more than the file holds");
+  EXPECT_EQ(ParseError(Forged("best 4 ", "best 1999999999 ")),
+            "run/checkpoint.txt:" + std::to_string(SampleLine("best ")) +
+                ": corrupt checkpoint: gene count 1999999999 is more than the file holds");
+  // a negative count no longer wraps to a huge unsigned one
+  EXPECT_EQ(ParseError(Forged("best 4 ", "best -1 ")),
+            "run/checkpoint.txt:" + std::to_string(SampleLine("best ")) +
+                ": corrupt checkpoint: gene count -1 is outside [0, 2147483647]");
+}
+
+TEST(Checkpoint, CountsMustFitTheConfig) {
+  const std::string text = SerializeCheckpoint(Sample());
+  EXPECT_EQ(ParseCheckpoint(text, "c.txt", SampleFits()).population.size(), 3u);
+  auto error = [&](CheckpointExpected e) {
+    try {
+      ParseCheckpoint(text, "run/checkpoint.txt", e);
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string("no InputError");
+  };
+  CheckpointExpected e = SampleFits();
+  e.population = 1000;
+  EXPECT_EQ(error(e), "run/checkpoint.txt:" + std::to_string(SampleLine("population ")) +
+                          ": holds 3 genomes but the config's population is 1000");
+  e = SampleFits();
+  e.genome_length = 7;
+  EXPECT_EQ(error(e), "run/checkpoint.txt:" + std::to_string(SampleLine("best ")) +
+                          ": genome of 4 genes, the config needs 7");
+  e = SampleFits();
+  e.generations = 1;
+  EXPECT_EQ(error(e), "run/checkpoint.txt:" + std::to_string(SampleLine("generations_done ")) +
+                          ": 2 generations done, but the config has only 1");
+}
+
+TEST(Checkpoint, AnotherRunsCheckpointIsRefused) {
+  const std::string text = SerializeCheckpoint(Sample());
+  CheckpointExpected e = SampleFits();
+  e.seed = 7;
+  try {
+    ParseCheckpoint(text, "run/checkpoint.txt", e);
+    ADD_FAILURE() << "another seed accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "run/checkpoint.txt:2: checkpoint of a run with seed 18446744073709551615, but "
+              "run/config.yaml has seed 7: it is not this run's checkpoint");
+  }
+  e = SampleFits();
+  e.config_id = "fedcba9876543210";
+  try {
+    ParseCheckpoint(text, "run/checkpoint.txt", e);
+    ADD_FAILURE() << "another config accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "run/checkpoint.txt:3: checkpoint of a run with another config than "
+              "run/config.yaml (fingerprint 0123456789abcdef, the config's fedcba9876543210): "
+              "it is not this run's checkpoint");
+  }
+}
+
+TEST(Checkpoint, VersionOneFilesStillLoad) {
+  // written before the seed and config lines existed: loaded, their run cannot be checked
+  const std::string v2 = SerializeCheckpoint(Sample());
+  std::string body = v2.substr(0, v2.rfind("checksum "));
+  body.replace(0, body.find("generations_done"), "swarmsense-checkpoint 1\n");
+  CheckpointExpected e = SampleFits();
+  e.seed = 7;
+  const Checkpoint c = ParseCheckpoint(WithChecksum(body), "c.txt", e);
+  EXPECT_EQ(c.generations_done, 2);
+  EXPECT_EQ(c.population.size(), 3u);
+  EXPECT_EQ(c.config_id, "");
 }
 
 TEST(GenerationsCsv, HeaderAndRows) {

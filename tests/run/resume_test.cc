@@ -1,6 +1,9 @@
 // Interrupting a run and resuming it ends with the files an uninterrupted run writes.
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <unistd.h>
+
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -14,9 +17,12 @@
 #include "src/config/config_node.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/core/interrupt.h"
+#include "src/core/logged_error.h"
 #include "src/run/evolution_run.h"
 #include "src/run/experiment_config.h"
 #include "src/run/run_dir.h"
+#include "src/run/run_lock.h"
 #include "tests/test_util.h"
 
 namespace swarmsense {
@@ -56,13 +62,14 @@ std::string WithoutSecondsColumn(const std::string& csv) {
   return out;
 }
 
-// Every file below `dir` (relative name -> bytes), log.txt left out (it has times).
+// Every file below `dir` (relative name -> bytes), log.txt left out (it has times) and the
+// lock file (it names the process that last held it).
 std::map<std::string, std::string> Files(const std::string& dir) {
   std::map<std::string, std::string> files;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
     const std::string name = fs::relative(entry.path(), dir).string();
-    if (name != "log.txt") files[name] = Read(entry.path().string());
+    if (name != "log.txt" && name != ".lock") files[name] = Read(entry.path().string());
   }
   return files;
 }
@@ -297,6 +304,192 @@ TEST_F(Resume, StartRefusesAFolderThatHoldsARun) {
   const std::map<std::string, std::string> before = Files(Reference().dir);
   EXPECT_THROW(StartEvolution(FiveGenerations(1), Reference(), {}), InputError);
   EXPECT_EQ(Files(Reference().dir), before);
+}
+
+// The message of the InputError that `run` throws ("" and a failure if none).
+template <typename F>
+std::string InputErrorOf(F run) {
+  try {
+    run();
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "no InputError";
+  return "";
+}
+
+TEST_F(Resume, KilledBeforeItsFirstCheckpointResumesFromGenerationZero) {
+  // a start killed after config.yaml but before checkpoint.txt (or out of disk there)
+  TempDir tmp;
+  const RunPaths paths(tmp.path("run"));
+  EvolveOptions none;
+  none.stop_after = 0;
+  StartEvolution(FiveGenerations(1), paths, none);
+  fs::remove(paths.checkpoint());
+  fs::remove(paths.log());
+  fs::remove_all(paths.genomes_dir());
+  // it can be neither started again (it holds a run) nor was it resumable before
+  EXPECT_NE(InputErrorOf([&] { StartEvolution(FiveGenerations(1), paths, {}); })
+                .find("output folder already exists and is not empty; choose another --out, or "
+                      "continue that run with `swarmsense evolve --resume " +
+                      paths.dir + "`"),
+            std::string::npos);
+  const Checkpoint c = ResumeEvolution(FromRunDir(paths), paths, {});
+  EXPECT_EQ(c.generations_done, kGenerations);
+  ExpectSameRun(paths, Reference());
+  EXPECT_NE(Read(paths.log()).find("resumed a run stopped before its first checkpoint: from "
+                                   "generation 0"),
+            std::string::npos);
+}
+
+TEST_F(Resume, KilledBeforeItsConfigCanBeStartedAgain) {
+  // a start killed while config.yaml was being written: the lock file and a partial config
+  TempDir tmp;
+  const RunPaths paths(tmp.path("run"));
+  fs::create_directories(paths.dir);
+  { const FolderLock lock(paths.dir); }
+  WriteFileAtomically(paths.config() + ".tmp", "scenario: forag");
+  EXPECT_EQ(InputErrorOf([&] { RequireResumableRunDir(paths); }),
+            paths.dir + ": this run stopped before it recorded its config (" + paths.config() +
+                " is missing), so there is nothing to resume; start it again with `swarmsense "
+                "evolve CONFIG --out " + paths.dir + "`");
+  EXPECT_EQ(StartEvolution(FiveGenerations(1), paths, {}).generations_done, kGenerations);
+  ExpectSameRun(paths, Reference());
+}
+
+TEST_F(Resume, CheckpointOfAnotherRunIsRejected) {
+  TempDir tmp;
+  EvolveOptions stop;
+  stop.stop_after = 1;
+  const RunPaths mine(tmp.path("mine")), other_seed(tmp.path("seed2")),
+      other_config(tmp.path("rate")), old_format(tmp.path("v1"));
+  StartEvolution(FiveGenerations(1), mine, stop);
+  const std::string checkpoint = Read(mine.checkpoint());
+  // the same config with seed 2, or another mutation rate
+  StartEvolution(LoadExperiment(SourcePath("configs/foraging/dynamic.yaml"),
+                                {{"evolution.population", "10"},
+                                 {"evolution.elites", "2"},
+                                 {"evolution.generations", std::to_string(kGenerations)},
+                                 {"evolution.samples", "2"},
+                                 {"trial.steps", "150"},
+                                 {"threads", "1"},
+                                 {"seed", "2"}},
+                                ScenarioNames(), MakeScenario),
+                 other_seed, stop);
+  StartEvolution(LoadExperiment(SourcePath("configs/foraging/dynamic.yaml"),
+                                {{"evolution.population", "10"},
+                                 {"evolution.elites", "2"},
+                                 {"evolution.generations", std::to_string(kGenerations)},
+                                 {"evolution.samples", "2"},
+                                 {"evolution.mutation_rate", "0.2"},
+                                 {"trial.steps", "150"},
+                                 {"threads", "1"}},
+                                ScenarioNames(), MakeScenario),
+                 other_config, stop);
+  WriteFileAtomically(mine.checkpoint(), Read(other_seed.checkpoint()));
+  EXPECT_EQ(InputErrorOf([&] { ResumeEvolution(FromRunDir(mine), mine, {}); }),
+            mine.checkpoint() + ":2: checkpoint of a run with seed 2, but " + mine.config() +
+                " has seed 1: it is not this run's checkpoint");
+  WriteFileAtomically(mine.checkpoint(), Read(other_config.checkpoint()));
+  const std::string error = InputErrorOf([&] { ResumeEvolution(FromRunDir(mine), mine, {}); });
+  EXPECT_EQ(error.rfind(mine.checkpoint() + ":3: checkpoint of a run with another config than " +
+                            mine.config() + " (fingerprint ",
+                        0),
+            0u)
+      << error;
+  EXPECT_FALSE(PathExists(mine.generation_genome(1))) << "a rejected resume ran a generation";
+  // --threads on resume changes the config's threads, not whose run it is
+  WriteFileAtomically(mine.checkpoint(), checkpoint);
+  stop.stop_after = 1;
+  EXPECT_EQ(ResumeEvolution(FromRunDir(mine, {{"threads", "2"}}), mine, stop).generations_done, 2);
+}
+
+TEST_F(Resume, ALockedFolderIsRefusedNamingItsHolder) {
+  TempDir tmp;
+  const RunPaths paths(tmp.path("run"));
+  EvolveOptions stop;
+  stop.stop_after = 1;
+  StartEvolution(FiveGenerations(1), paths, stop);
+  const std::map<std::string, std::string> before = Files(paths.dir);
+  {
+    const FolderLock holder(paths.dir);
+    const std::string lock_text = Read(FolderLock::PathIn(paths.dir));
+    EXPECT_EQ(lock_text.rfind("pid " + std::to_string(::getpid()) + "\nhost ", 0), 0u) << lock_text;
+    const std::string prefix = paths.dir + ": in use by another swarmsense process (pid " +
+                               std::to_string(::getpid()) + " on host ";
+    for (const std::string& error :
+         {InputErrorOf([&] { ResumeEvolution(FromRunDir(paths), paths, {}); }),
+          InputErrorOf([&] { StartEvolution(FiveGenerations(1), paths, {}); })}) {
+      EXPECT_EQ(error.rfind(prefix, 0), 0u) << error;
+      EXPECT_NE(error.find("); wait until it ends or stop it, then try again"), std::string::npos)
+          << error;
+    }
+  }
+  EXPECT_EQ(Files(paths.dir), before);
+  EXPECT_EQ(Read(FolderLock::PathIn(paths.dir)), "") << "a released lock still names a holder";
+  EXPECT_EQ(ResumeEvolution(FromRunDir(paths), paths, {}).generations_done, kGenerations);
+}
+
+TEST_F(Resume, SignalStopsTheRunWithItsLastGenerationKept) {
+  TempDir tmp;
+  const RunPaths paths(tmp.path("run"));
+  EvolveOptions stop;
+  stop.stop_after = 2;
+  StartEvolution(FiveGenerations(1), paths, stop);
+  const std::map<std::string, std::string> before = Files(paths.dir);
+  {
+    const InterruptHandlers handlers;
+    std::raise(SIGTERM);  // recorded, not acted on, until the run looks
+    try {
+      ResumeEvolution(FromRunDir(paths), paths, {});
+      ADD_FAILURE() << "no Interrupted";
+    } catch (const Interrupted& interrupted) {
+      EXPECT_EQ(interrupted.ExitCode(), 143);
+      EXPECT_EQ(std::string(interrupted.what()),
+                "interrupted by SIGTERM with 2 of 5 generations done; resume with `swarmsense "
+                "evolve --resume " + paths.dir + "`");
+      const std::string log = Read(paths.log());
+      EXPECT_NE(log.find(interrupted.what()), std::string::npos) << log;
+    }
+  }
+  EXPECT_EQ(Files(paths.dir), before) << "an interrupted resume changed the run";
+  ResumeEvolution(FromRunDir(paths), paths, {});
+  ExpectSameRun(paths, Reference());
+}
+
+// A runner that fails as a library does when something is wrong inside.
+class FailingRunner : public TrialBatchRunner {
+ public:
+  std::vector<TrialResult> Run(std::span<const Genome>, std::span<const uint64_t>) override {
+    std::vector<double> v;
+    v.resize(v.max_size() + 1);  // std::length_error: vector::_M_default_append
+    return {};
+  }
+  std::string Describe() const override { return "failing"; }
+};
+
+TEST_F(Resume, InternalErrorIsLoggedAndShownAsOneLine) {
+  TempDir tmp;
+  const RunPaths paths(tmp.path("run"));
+  EvolveOptions stop;
+  stop.stop_after = 1;
+  StartEvolution(FiveGenerations(1), paths, stop);
+  const std::map<std::string, std::string> before = Files(paths.dir);
+  FailingRunner failing;
+  EvolveOptions options;
+  options.runner = &failing;
+  try {
+    ResumeEvolution(FromRunDir(paths), paths, options);
+    ADD_FAILURE() << "no LoggedError";
+  } catch (const LoggedError& error) {
+    EXPECT_EQ(std::string(error.what()), "internal error");
+    EXPECT_EQ(error.advice(), "1 of 5 generations done; resume with `swarmsense evolve --resume " +
+                                  paths.dir + "`");
+    EXPECT_EQ(error.log_path(), paths.log());
+  }
+  const std::string log = Read(paths.log());
+  EXPECT_NE(log.find("stopped by an error: std::length_error: vector::"), std::string::npos) << log;
+  EXPECT_EQ(Files(paths.dir), before);
 }
 
 }  // namespace
