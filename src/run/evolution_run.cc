@@ -133,16 +133,17 @@ static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoin
              std::to_string(c.best_generation));
 }
 
-// The generations, with a signal or an unexpected failure recorded in log.txt first, saying
-// how to resume (the checkpoint of the last complete generation is untouched).
-static Checkpoint RunLoggedGenerations(const Experiment& e, const RunPaths& paths, Checkpoint c,
-                                       const EvolveOptions& options, RunLog& log) {
+// Runs `work` (which updates `c`) with a signal or an unexpected failure recorded in log.txt
+// first, saying how to resume (the checkpoint of the last complete generation is untouched).
+template <typename Work>
+static Checkpoint LogStop(const Experiment& e, const RunPaths& paths, RunLog& log, Checkpoint& c,
+                          Work work) {
   const auto progress = [&] {
     return std::to_string(c.generations_done) + " of " +
            std::to_string(e.evolution.generations) + " generations done";
   };
   try {
-    RunGenerations(e, paths, c, options, log);
+    work();
   } catch (Interrupted& interrupted) {
     interrupted.set_message("interrupted by " + SignalName(interrupted.signal()) + " with " +
                             progress() + "; resume with `" + ResumeCommand(paths) + "`");
@@ -156,7 +157,7 @@ static Checkpoint RunLoggedGenerations(const Experiment& e, const RunPaths& path
     throw LoggedError(UserFacingText(error),
                       progress() + "; resume with `" + ResumeCommand(paths) + "`", paths.log());
   }
-  return c;
+  return std::move(c);
 }
 
 // The first checkpoint of a run: generation 0's population, no history.
@@ -199,9 +200,12 @@ Checkpoint StartEvolution(const Experiment& e, const RunPaths& paths,
   log.Line("new run of " + e.source + " (" + e.scenario_name + ", " + e.scenario->Setup() +
            "), seed " + std::to_string(e.seed) + ", genome length " +
            std::to_string(e.scenario->GenomeLength()));
-  Checkpoint c = FirstCheckpoint(e, config_yaml);
-  WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
-  return RunLoggedGenerations(e, paths, std::move(c), options, log);
+  Checkpoint c;
+  return LogStop(e, paths, log, c, [&] {
+    c = FirstCheckpoint(e, config_yaml);
+    WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
+    RunGenerations(e, paths, c, options, log);
+  });
 }
 
 Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
@@ -212,9 +216,7 @@ Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
   // no checkpoint: the run stopped before its first one, so it starts from generation 0
   const bool fresh = !PathExists(paths.checkpoint());
   Checkpoint c;
-  if (fresh) {
-    c = FirstCheckpoint(e, config_yaml);
-  } else {
+  if (!fresh) {
     // the checkpoint must fit the run's config, and be this run's
     CheckpointExpected expected;
     expected.population = e.evolution.population;
@@ -231,10 +233,15 @@ Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
   RunLog log(paths.log());
   log.Line(fresh ? "resumed a run stopped before its first checkpoint: from generation 0"
                  : "resumed after generation " + std::to_string(c.generations_done));
-  if (fresh) WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
-  // generations.csv may lag the checkpoint if the process died in between
-  WriteFileAtomically(paths.generations_csv(), GenerationsCsv(c.history));
-  return RunLoggedGenerations(e, paths, std::move(c), options, log);
+  return LogStop(e, paths, log, c, [&] {
+    if (fresh) {
+      c = FirstCheckpoint(e, config_yaml);
+      WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
+    }
+    // generations.csv may lag the checkpoint if the process died in between
+    WriteFileAtomically(paths.generations_csv(), GenerationsCsv(c.history));
+    RunGenerations(e, paths, c, options, log);
+  });
 }
 
 }  // namespace swarmsense

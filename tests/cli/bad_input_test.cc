@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -353,6 +354,120 @@ TEST_F(BadInput, ResumeTakesNoScaleFlags) {
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown flag --population for 'evolve'; allowed: --resume, "
                    "--threads, --mpi\n");
+}
+
+// FNV-1a 64 of `body` as the checkpoint's checksum line writes it.
+std::string ChecksumLine(const std::string& body) {
+  uint64_t h = 1469598103934665603ULL;
+  for (unsigned char ch : body) h = (h ^ ch) * 1099511628211ULL;
+  char text[32];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(h));
+  return "checksum " + std::string(text) + "\n";
+}
+
+// The checkpoint `text` with `from` replaced by `to` and a valid checksum: a forgery.
+std::string Forge(const std::string& text, const std::string& from, const std::string& to) {
+  std::string body = text.substr(0, text.rfind("checksum "));
+  const size_t at = body.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) body.replace(at, from.size(), to);
+  return body + ChecksumLine(body);
+}
+
+TEST_F(BadInput, ForgedCheckpointWithAHugePopulation) {
+  // a valid checksum over a population count no file could hold: refused, not bad_alloc
+  const std::string dir = tmp_.path("run");
+  fs::copy(Run(), dir, fs::copy_options::recursive);
+  const std::string checkpoint = Read(dir + "/checkpoint.txt");
+  const int line = LineOf(checkpoint, "population ");
+  for (const std::string count : {"4000000000000", "2000000000", "11"}) {
+    SCOPED_TRACE(count);
+    Write(dir + "/checkpoint.txt", Forge(checkpoint, "population 10\n", "population " + count + "\n"));
+    const std::map<std::string, std::string> before = Snapshot(dir);
+    const Outcome o = Swarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
+    EXPECT_EQ(o.code, 2);
+    const std::string where = dir + "/checkpoint.txt:" + std::to_string(line) + ": ";
+    const std::string what =
+        count == "11" ? "holds 11 genomes but the config's population is 10"
+        : count == "2000000000"
+            ? "corrupt checkpoint: population size 2000000000 is more than the file holds"
+            : "corrupt checkpoint: population size 4000000000000 is outside [0, 2147483647]";
+    EXPECT_EQ(o.err, "swarmsense: " + where + what + "\n");
+    EXPECT_EQ(Snapshot(dir), before) << "a rejected resume changed the run folder";
+  }
+}
+
+TEST_F(BadInput, CheckpointOfAnotherRun) {
+  // a run of the same config with seed 2: its checkpoint copied into the shared run's copy
+  const std::string dir = tmp_.path("run"), other = tmp_.path("seed2");
+  fs::copy(Run(), dir, fs::copy_options::recursive);
+  const Outcome made = Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), other,
+                                         {"--seed", "2"}),
+                                  tmp_.path("cli"));
+  ASSERT_EQ(made.code, 0) << made.err;
+  fs::copy_file(other + "/checkpoint.txt", dir + "/checkpoint.txt",
+                fs::copy_options::overwrite_existing);
+  const std::map<std::string, std::string> before = Snapshot(dir);
+  const Outcome o = Swarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: " + dir + "/checkpoint.txt:2: checkpoint of a run with seed 2, "
+                   "but " + dir + "/config.yaml has seed 1: it is not this run's checkpoint\n");
+  EXPECT_EQ(Snapshot(dir), before);
+}
+
+TEST_F(BadInput, RunStoppedBeforeItsFirstCheckpointIsResumed) {
+  // what a kill (or a full disk) right after config.yaml leaves: config.yaml, the lock file
+  const std::string dir = tmp_.path("run");
+  fs::create_directories(dir);
+  fs::copy_file(Run() + "/config.yaml", dir + "/config.yaml");
+  fs::copy_file(Run() + "/.lock", dir + "/.lock");
+  // starting it again is refused (it holds a run) and says how to resume ...
+  const Outcome again = Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
+                                   tmp_.path("cli"));
+  EXPECT_EQ(again.code, 2);
+  EXPECT_EQ(again.err, "swarmsense: " + dir +
+                           ": output folder already exists and is not empty; choose another "
+                           "--out, or continue that run with `swarmsense evolve --resume " +
+                           dir + "`\n");
+  // ... which runs it from generation 0 to the end, as the uninterrupted run did
+  const Outcome o = Swarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_EQ(o.err, "");
+  for (const char* file : {"best.txt", "config.yaml", "genomes/gen_000000.txt"})
+    EXPECT_EQ(Read(dir + "/" + file), Read(Run() + "/" + file)) << file;
+}
+
+TEST_F(BadInput, RunStoppedBeforeItsConfig) {
+  // killed while config.yaml was written: the lock file and a partial config.yaml.tmp
+  const std::string dir = tmp_.path("run");
+  fs::create_directories(dir);
+  Write(dir + "/.lock", "");
+  Write(dir + "/config.yaml.tmp", "scenario: fora");
+  const std::map<std::string, std::string> before = Snapshot(dir);
+  const Outcome o = Swarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: " + dir + ": this run stopped before it recorded its config (" +
+                       dir + "/config.yaml is missing), so there is nothing to resume; start it "
+                       "again with `swarmsense evolve CONFIG --out " + dir + "`\n");
+  EXPECT_EQ(Snapshot(dir), before);
+  // which works
+  const Outcome p = Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
+                               tmp_.path("cli"));
+  EXPECT_EQ(p.code, 0) << p.err;
+  EXPECT_EQ(Read(dir + "/best.txt"), Read(Run() + "/best.txt"));
+  EXPECT_FALSE(PathExists(dir + "/config.yaml.tmp"));
+  // a partial config.yaml with no checkpoint: what to do is said
+  const std::string partial = tmp_.path("partial");
+  fs::create_directories(partial);
+  Write(partial + "/config.yaml", "scenario: [fora");
+  const Outcome q = Swarmsense({"evolve", "--resume", partial}, tmp_.path("cli"));
+  EXPECT_EQ(q.code, 2);
+  EXPECT_NE(q.err.find("; this run stopped before its first checkpoint, so nothing is lost: "
+                       "delete " + partial + " and start it again with `swarmsense evolve "
+                       "CONFIG --out " + partial + "`\n"),
+            std::string::npos)
+      << q.err;
+  EXPECT_EQ(q.err.rfind("swarmsense: " + partial + "/config.yaml:", 0), 0u) << q.err;
 }
 
 // best.txt of the shared run with line `line_start...` replaced by `replacement`.
