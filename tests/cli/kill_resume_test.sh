@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # kill -9 an evolution twice and resume it each time: the result must be the files of an
 # uninterrupted run of the same command (the `seconds` column of generations.csv aside).
-# Then: resuming a finished run is a no-op that exits 0 and keeps every file.
+# Then: resuming a finished run is a no-op that exits 0 and keeps every file; a run killed
+# before its first checkpoint (only config.yaml and the lock file left) resumes from
+# generation 0 to the same files.
 #
 #   bash kill_resume_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
@@ -109,5 +111,17 @@ diff "$TMP/before.md5" "$TMP/after.md5" >/dev/null || fail "resuming a finished 
 grep -q '^gen ' "$TMP/noop.log" && fail "resuming a finished run ran generations again"
 grep -q "^run $REFERENCE: $GENERATIONS generations" "$TMP/noop.log" ||
   fail "resuming a finished run did not report $GENERATIONS generations"
+
+# 7. killed before its first checkpoint: config.yaml (written first) and the lock file only
+EARLY=$TMP/early
+mkdir "$EARLY"
+cp "$REFERENCE/config.yaml" "$REFERENCE/.lock" "$EARLY/"
+"$BIN" evolve --resume "$EARLY" >"$TMP/early.log" 2>&1 || fail "resuming a run with no checkpoint exited with $?"
+grep -q 'resumed a run stopped before its first checkpoint: from generation 0' "$EARLY/log.txt" ||
+  fail "log.txt does not say the run started from generation 0"
+diff <(cut -d, -f1-7 "$EARLY/generations.csv") "$TMP/reference.csv" >/dev/null ||
+  fail "generations.csv of the early-killed run differs from the uninterrupted run"
+diff -r "$EARLY/genomes" "$REFERENCE/genomes" >/dev/null || fail "genomes/ of the early-killed run differs"
+cmp -s "$EARLY/best.txt" "$REFERENCE/best.txt" || fail "best.txt of the early-killed run differs"
 
 echo "PASS kill_resume_test"
