@@ -44,6 +44,7 @@ add_library(swarmsense_core STATIC
   src/physics/water.cc
   src/physics/hull_hydrostatics.cc
   src/physics/diff_drive.cc
+  src/physics/kinematic_speed_limit.cc
   src/physics/scene_xml.cc
   src/sensors/cone_sensor.cc
   src/sensors/wall_sensor.cc
@@ -79,6 +80,7 @@ add_library(swarmsense_scenarios STATIC
   scenarios/common/scenario_config.cc
   scenarios/common/robot_sites.cc
   scenarios/common/thrust_view.cc
+  scenarios/common/start_layout.cc
   scenarios/foraging/foraging_config.cc
   scenarios/foraging/foraging_world.cc
   scenarios/foraging/foraging_scenario.cc

@@ -43,4 +43,7 @@
     <motor name="right_thruster" site="right_thruster" gear="1 0 0 0 0 0" ctrllimited="true"
            ctrlrange="-25 25"/>
   </actuator>
+  <custom>
+    <numeric name="wheel_base" data="0.986"/>
+  </custom>
 </mujoco>

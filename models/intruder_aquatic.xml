@@ -43,4 +43,7 @@
     <motor name="right_thruster" site="right_thruster" gear="1 0 0 0 0 0" ctrllimited="true"
            ctrlrange="-18 18"/>
   </actuator>
+  <custom>
+    <numeric name="wheel_base" data="1.746"/>
+  </custom>
 </mujoco>

@@ -43,4 +43,7 @@
     <motor name="right_thruster" site="right_thruster" gear="1 0 0 0 0 0" ctrllimited="true"
            ctrlrange="-0.0224 0.0224"/>
   </actuator>
+  <custom>
+    <numeric name="wheel_base" data="0.1"/>
+  </custom>
 </mujoco>

@@ -163,6 +163,7 @@ void ForagingScenario::Step(Episode& episode) const {
   for (int i = 0; i < world_.substeps; ++i) {
     world_.robot.Drive(d, ep.wheel_left, ep.wheel_right);
     mj_step(m, d);
+    world_.speed_limit.Apply(m, d);
     touched_wall = touched_wall || TouchesGroup(m, d, world_.robot.base_body(), kWallGroup);
   }
   // score at the new position

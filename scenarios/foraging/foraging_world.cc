@@ -61,6 +61,7 @@ ForagingWorld BuildForagingWorld(const ForagingConfig& c) {
   w.model = CompileMjcf(w.xml, "foraging.xml", "foraging scene (" + c.model_path + ")");
   const mjModel* m = w.model.get();
   w.robot = DiffDrive(m, "r0_", c.fidelity, c.model_path, c.water);
+  w.speed_limit.Add(w.robot, c.max_speed);
   // ids looked up once
   for (int k = 0; k < c.prey_sensors; ++k)
     w.prey_mounts.push_back(MountFromSite(m, "r0_prey_sensor_" + std::to_string(k), "foraging scene"));

@@ -22,6 +22,7 @@ IntruderConfig ReadIntruderConfig(ConfigNode& root) {
   c.drone_speed = drones.Number("max_speed", c.drone_speed, 1e-4, 100);
   c.wheel_noise = drones.Number("wheel_noise", c.wheel_noise, 0, 1);
   c.start_radius = drones.Number("start_radius", c.start_radius, 0, 10000);
+  c.start_where = drones.Where("start_radius");
   c.start_spacing = drones.Number("start_spacing", c.start_spacing, 0, 100);
   ConfigNode intruder = root.Child("intruder");
   c.intruder_model = ReadModelPath(intruder, c.fidelity, "intruder");

@@ -19,6 +19,9 @@ enum class IntruderSensing {
   kOnboard,     // 4 onboard sensors only
 };
 
+// The intruder's fastest set-point over its cruise speed: it steers with cruise * (1 -+ turn / 2).
+inline constexpr double kIntruderTurnSpeedUp = 1.5;
+
 struct IntruderConfig {
   IntruderSensing sensing = IntruderSensing::kCollective;
   std::string setup_name = "collective";
@@ -37,7 +40,8 @@ struct IntruderConfig {
   double drone_speed = 1.5;    // m/s, set-points at most this
   double wheel_noise = 0.05;   // multiplicative noise on the set-points
   double start_radius = 5;     // m, drones start uniformly in this disc at the centre
-  double start_spacing = 1.5;  // m, at least this far apart
+  double start_spacing = 1.5;  // m, at least this far apart (centre to centre)
+  std::string start_where;     // "file:line: drones.start_radius", for messages
   // intruder
   std::string intruder_model;
   double intruder_speed = 0.9;        // m/s, cruising set-point

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/common/start_layout.h"
 #include "scenarios/common/thrust_view.h"
 #include "scenarios/intruder/intruder_episode.h"
 #include "src/sensors/cone_sensor.h"
@@ -28,6 +29,9 @@ IntruderScenario::IntruderScenario(const IntruderConfig& config)
   layout_.inputs = static_cast<int>(InputNames().size());
   layout_.hidden = config.hidden;
   layout_.outputs = 2;
+  // the drones fit in their start disc (InputError before any trial otherwise)
+  Rng probe(0);
+  SpreadStarts(world_.start, config.drones, config.start_spacing, probe, config.start_where);
 }
 
 std::vector<std::string> IntruderScenario::InputNames() const {
@@ -61,8 +65,8 @@ void IntruderScenario::SteerTowards(const Pose2& pose, const Vec2& waypoint, dou
   const Vec2 to = waypoint - pose.position();
   const double error = WrapAngle(std::atan2(to.y(), to.x()) - pose.heading);
   const double turn = std::clamp(error / (M_PI / 4), -1.0, 1.0);
-  *left = cruise * (1 - 0.5 * turn);
-  *right = cruise * (1 + 0.5 * turn);
+  *left = cruise * (1 - (kIntruderTurnSpeedUp - 1) * turn);
+  *right = cruise * (1 + (kIntruderTurnSpeedUp - 1) * turn);
 }
 
 void IntruderScenario::Begin(Episode& episode, std::span<const double> genome,
@@ -75,21 +79,10 @@ void IntruderScenario::Begin(Episode& episode, std::span<const double> genome,
   ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
   const int n = config_.drones;
   ep.networks.assign(n, Ctrnn(layout_, config_.ctrnn, genome));
-  // drones uniformly in the start disc, apart from each other, random headings
-  std::vector<Vec2> placed;
-  for (const DiffDrive& drone : world_.drones) {
-    Vec2 p;
-    for (int attempt = 0; attempt < 1000; ++attempt) {
-      const double r = config_.start_radius * std::sqrt(ep.world_rng.Uniform());
-      const double a = ep.world_rng.Uniform(-M_PI, M_PI);
-      p = Vec2(r * std::cos(a), r * std::sin(a));
-      bool apart = true;
-      for (const Vec2& q : placed) apart = apart && (p - q).norm() >= config_.start_spacing;
-      if (apart) break;
-    }
-    placed.push_back(p);
-    drone.SetPose(m, ep.data.get(), {p.x(), p.y(), ep.world_rng.Uniform(-M_PI, M_PI)});
-  }
+  // drones spread in the start disc (start_layout.h), random headings
+  const std::vector<Vec2> starts = SpreadStarts(world_.start, n, config_.start_spacing, ep.world_rng, config_.start_where);
+  for (int r = 0; r < n; ++r)
+    world_.drones[r].SetPose(m, ep.data.get(), {starts[r].x(), starts[r].y(), ep.world_rng.Uniform(-M_PI, M_PI)});
   // the intruder at a random bearing and distance, heading anywhere, and its first waypoint
   const double distance = ep.world_rng.Uniform(config_.start_distance_min, config_.start_distance_max);
   const double bearing = ep.world_rng.Uniform(-M_PI, M_PI);
@@ -205,6 +198,7 @@ void IntruderScenario::Step(Episode& episode) const {
     for (int r = 0; r < n; ++r) world_.drones[r].Drive(d, ep.wheels[2 * r], ep.wheels[2 * r + 1]);
     world_.intruder.Drive(d, ep.intruder_left, ep.intruder_right);
     mj_step(m, d);
+    world_.speed_limit.Apply(m, d);
   }
   ++ep.step;
   Score(config_, world_, ep);

@@ -5,6 +5,7 @@
 #include "scenarios/common/robot_sites.h"
 #include "scenarios/common/scenario_config.h"
 #include "src/core/files.h"
+#include "src/core/input_error.h"
 #include "src/physics/mjcf_composer.h"
 #include "src/physics/scene_xml.h"
 
@@ -44,6 +45,20 @@ IntruderWorld BuildIntruderWorld(const IntruderConfig& c) {
   const mjModel* m = w.model.get();
   for (int i = 0; i < c.drones; ++i) w.drones.emplace_back(m, RobotPrefix('r', i), c.fidelity, c.drone_model, c.water);
   w.intruder = DiffDrive(m, RobotPrefix('q', 0), c.fidelity, c.intruder_model, c.water);
+  // the drones' start disc, clear of each other and of the intruder's start ring
+  const double drone_radius = w.drones.front().body_radius();
+  if (c.start_spacing < 2 * drone_radius)
+    throw InputError(c.start_where + ": drones.start_spacing " + ExactDouble(c.start_spacing) +
+                     " m is less than a drone's diameter (" + ExactDouble(2 * drone_radius) + " m)");
+  w.start = FitStartArea({StartArea::kDisc, c.start_radius}, c.drones, c.start_spacing);
+  if (c.start_distance_min < w.start.size + drone_radius + w.intruder.body_radius())
+    throw InputError(c.start_where + ": the intruder may start touching a drone: "
+                     "intruder.start_distance_min " + ExactDouble(c.start_distance_min) +
+                     " m is less than the start disc's radius (" + ExactDouble(w.start.size) +
+                     " m) plus both body radii");
+  // contacts within the set-points' speed: the intruder's reach 1.5 x its cruise speed
+  for (const DiffDrive& drone : w.drones) w.speed_limit.Add(drone, c.drone_speed);
+  w.speed_limit.Add(w.intruder, kIntruderTurnSpeedUp * c.intruder_speed);
   // mounts, the same on every drone, and the cones' half-angles
   w.intruder_sensors = ReadMounts(m, "r0_", "intruder", 4, kSource);
   if (c.sensing == IntruderSensing::kCollective) w.collective = ReadMounts(m, "r0_", "collective", 4, kSource);

@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/common/start_layout.h"
 #include "scenarios/intruder/intruder_config.h"
 #include "src/physics/diff_drive.h"
+#include "src/physics/kinematic_speed_limit.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/sensors/sensor_mount.h"
 
@@ -20,12 +22,15 @@ struct IntruderWorld {
   ModelPtr model;
   std::vector<DiffDrive> drones;
   DiffDrive intruder;
+  StartArea start;  // the drones' start disc: drones.start_radius, grown where they do not fit
+  KinematicSpeedLimit speed_limit;  // drones and intruder, applied after every mj_step
   std::vector<SensorMount> intruder_sensors, collective, robot;
   double cos_half_intruder = 0, cos_half_collective = 0, cos_half_robot = 0;
   int substeps = 1;
 };
 
-// Assembles and compiles the scene; throws InputError on a bad model file.
+// Assembles and compiles the scene; throws InputError on a bad model file, drones spaced
+// closer than their bodies, or an intruder that could start touching them.
 IntruderWorld BuildIntruderWorld(const IntruderConfig& config);
 
 // The scene's MJCF.

@@ -19,6 +19,7 @@ NestForagingConfig ReadNestForagingConfig(ConfigNode& root) {
   ConfigNode trial = root.Child("trial");
   ReadTrialLength(trial, &c.steps, &c.control_dt);
   c.robots = static_cast<int>(trial.Integer("robots", c.robots, 1, 10000));
+  c.start_where = trial.Where("robots");
   // the world: nest, clusters and the square they appear in
   ConfigNode world = root.Child("world");
   c.area = world.Number("area", c.area, 1, 100000);
@@ -30,6 +31,7 @@ NestForagingConfig ReadNestForagingConfig(ConfigNode& root) {
   c.model = ReadModelPath(robot, c.fidelity, "forager");
   c.max_speed = robot.Number("max_speed", c.max_speed, 1e-4, 100);
   c.wheel_noise = robot.Number("wheel_noise", c.wheel_noise, 0, 1);
+  c.start_gap = robot.Number("start_gap", c.start_gap, 0, 100);
   // sensors
   ConfigNode sensors = root.Child("sensors");
   ConfigNode onboard = sensors.Child("onboard");
@@ -47,6 +49,7 @@ NestForagingConfig ReadNestForagingConfig(ConfigNode& root) {
   ConfigNode fitness = root.Child("fitness");
   c.cluster_weight = fitness.Number("cluster_weight", c.cluster_weight, 0, 1);
   c.nest_weight = fitness.Number("nest_weight", c.nest_weight, 0, 1);
+  c.literal_bootstrap = fitness.Flag("literal_bootstrap", c.literal_bootstrap);
   c.timestep = ReadTimestep(root, c.fidelity, c.control_dt, 0.1, 0.01);
   ConfigNode compat = root.Child("jbot_compat");
   c.ctrnn.output_accumulation = compat.Flag("output_accumulation", false);

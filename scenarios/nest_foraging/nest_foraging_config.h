@@ -39,6 +39,8 @@ struct NestForagingConfig {
   std::string model;
   double max_speed = 1.0;   // m/s
   double wheel_noise = 0.05;
+  double start_gap = 0.1;   // m, least gap between two robots at the start
+  std::string start_where;  // "file:line: trial.robots", for messages
   // sensors (angles in radians here, degrees in the file)
   double onboard_range = 5.0, onboard_opening = 90 * M_PI / 180, onboard_direction = 15 * M_PI / 180;
   double virtual_range = 120.0, virtual_opening = 90 * M_PI / 180;
@@ -51,6 +53,7 @@ struct NestForagingConfig {
   double comm_range = 20.0;
   // fitness (eq. 4.4-4.5)
   double cluster_weight = 1e-6, nest_weight = 1e-5;
+  bool literal_bootstrap = false;  // true: (S - D) / S as written, negative beyond S
   // physics
   double timestep = 0.1;
 };

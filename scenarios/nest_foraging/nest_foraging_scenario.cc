@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/common/start_layout.h"
 #include "scenarios/common/thrust_view.h"
+#include "scenarios/nest_foraging/nest_bootstrap.h"
 #include "scenarios/nest_foraging/nest_foraging_episode.h"
 #include "src/sensors/cone_sensor.h"
 
@@ -22,6 +24,9 @@ NestForagingScenario::NestForagingScenario(const NestForagingConfig& config)
   layout_.inputs = static_cast<int>(InputNames().size());
   layout_.hidden = config.hidden;
   layout_.outputs = 3;
+  // the robots fit in their start area (InputError before any trial otherwise)
+  Rng probe(0);
+  SpreadStarts(world_.start, config.robots, world_.start_spacing, probe, config.start_where);
 }
 
 std::vector<std::string> NestForagingScenario::InputNames() const {
@@ -53,8 +58,10 @@ std::vector<std::string> NestForagingScenario::TermNames() const {
 }
 
 double NestForagingScenario::WorstFitness() const {
-  // below any sound trial: B >= -D / S per robot and step, and no distance D to the nest or a
-  // cluster exceeds the square's half-diagonal plus the farthest a robot can drive
+  // below any sound trial: with the bootstrap clamped at 0 no trial scores below 0; as written,
+  // B >= -(D - S) / S per robot and step, and no distance D to the nest or a cluster exceeds
+  // the square's half-diagonal plus the farthest a robot can drive
+  if (!config_.literal_bootstrap) return -1.0;
   const double reach = config_.steps * config_.control_dt * config_.max_speed;
   const double far = (std::sqrt(0.5) * config_.area + config_.nest_radius + reach) / config_.area;
   return -config_.steps * config_.robots * std::max(config_.cluster_weight, config_.nest_weight) *
@@ -88,14 +95,10 @@ void NestForagingScenario::Begin(Episode& episode, std::span<const double> genom
   ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
   const int n = config_.robots;
   ep.networks.assign(n, Ctrnn(layout_, config_.ctrnn, genome));
-  // robots uniform in the nest (their centres within nest_radius - body radius), the cluster
-  const double r = std::max(0.0, config_.nest_radius - world_.robots[0].body_radius());
-  for (const DiffDrive& robot : world_.robots) {
-    const double radius = r * std::sqrt(ep.world_rng.Uniform());
-    const double angle = ep.world_rng.Uniform(-M_PI, M_PI);
-    robot.SetPose(m, ep.data.get(), {radius * std::cos(angle), radius * std::sin(angle),
-                                     ep.world_rng.Uniform(-M_PI, M_PI)});
-  }
+  // robots spread in the nest (start_layout.h), random headings; then the cluster
+  const std::vector<Vec2> starts = SpreadStarts(world_.start, n, world_.start_spacing, ep.world_rng, config_.start_where);
+  for (int r = 0; r < n; ++r)
+    world_.robots[r].SetPose(m, ep.data.get(), {starts[r].x(), starts[r].y(), ep.world_rng.Uniform(-M_PI, M_PI)});
   ep.cluster = NewCluster(config_, ep.world_rng, 0);
   // buffers and accumulators
   ep.robot_grid = NeighborGrid(config_.robot_range);
@@ -230,17 +233,18 @@ void NestForagingScenario::Step(Episode& episode) const {
   for (int i = 0; i < world_.substeps; ++i) {
     for (int r = 0; r < n; ++r) world_.robots[r].Drive(d, ep.wheels[2 * r], ep.wheels[2 * r + 1]);
     mj_step(m, d);
+    world_.speed_limit.Apply(m, d);
   }
   // the task at the new positions, then the bootstrap terms
   std::vector<Vec2> positions;
   for (const DiffDrive& robot : world_.robots) positions.push_back(robot.GetPose(d).position());
   DepositAndPick(config_, ep, positions);
-  const double s = config_.area;
   for (int r = 0; r < n; ++r) {
     if (ep.carrying[r])
-      ep.bootstrap_nest += (s - positions[r].norm()) / s * config_.nest_weight;
+      ep.bootstrap_nest += BootstrapTerm(positions[r].norm(), config_.area, config_.nest_weight, config_.literal_bootstrap);
     else
-      ep.bootstrap_cluster += (s - (positions[r] - ep.cluster.position).norm()) / s * config_.cluster_weight;
+      ep.bootstrap_cluster += BootstrapTerm((positions[r] - ep.cluster.position).norm(), config_.area,
+                                            config_.cluster_weight, config_.literal_bootstrap);
   }
   ++ep.step;
 }

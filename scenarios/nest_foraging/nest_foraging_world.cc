@@ -1,5 +1,6 @@
 #include "scenarios/nest_foraging/nest_foraging_world.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scenarios/common/robot_sites.h"
@@ -54,6 +55,11 @@ NestForagingWorld BuildNestForagingWorld(const NestForagingConfig& c) {
   w.model = CompileMjcf(w.xml, "nest_foraging.xml", "nest-foraging scene (" + c.model + ")");
   const mjModel* m = w.model.get();
   for (int i = 0; i < c.robots; ++i) w.robots.emplace_back(m, RobotPrefix('r', i), c.fidelity, c.model, c.water);
+  // robots start in the nest, apart; contacts within the wheels' speed
+  const double radius = w.robots.front().body_radius();
+  w.start_spacing = 2 * radius + c.start_gap;
+  w.start = FitStartArea({StartArea::kDisc, std::max(0.0, c.nest_radius - radius)}, c.robots, w.start_spacing);
+  for (const DiffDrive& robot : w.robots) w.speed_limit.Add(robot, c.max_speed);
   // mounts, the same on every robot, and the cones' half-angles
   if (c.sensing == ResourceSensing::kIdeal) {
     w.ideal = ReadMounts(m, "r0_", "ideal", 4, kSource);

@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/common/start_layout.h"
 #include "scenarios/nest_foraging/nest_foraging_config.h"
 #include "src/physics/diff_drive.h"
+#include "src/physics/kinematic_speed_limit.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/sensors/sensor_mount.h"
 
@@ -21,6 +23,10 @@ struct NestForagingWorld {
   std::string display_xml;  // with nest and cluster markers
   ModelPtr model;
   std::vector<DiffDrive> robots;
+  StartArea start;        // the robots' centres start in it: the nest (its radius less a body
+                          // radius), grown where the robots do not fit (start_layout.h)
+  double start_spacing = 0;  // m, least centre distance at the start
+  KinematicSpeedLimit speed_limit;  // every robot, applied after every mj_step
   // sensor mounts (robot frame), the same on every robot
   std::vector<SensorMount> onboard, virtual_sensors, robot, nest, ideal;
   // cosines of half the openings

@@ -53,6 +53,8 @@ PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
   c.wheel_noise = predator.Number("wheel_noise", c.wheel_noise, 0, 1);
   c.capture_radius = predator.Number("capture_radius", c.capture_radius, 0, 100);
   c.start_square = predator.Number("start_square", c.start_square, 0, 1000);
+  c.start_where = predator.Where("start_square");
+  c.start_gap = predator.Number("start_gap", c.start_gap, 0, 100);
   c.prey_clearance = predator.Number("prey_clearance", c.prey_clearance, 0, 1000);
   ConfigNode prey = root.Child("prey");
   c.prey_model = ReadModelPath(prey, c.fidelity, "prey_robot");

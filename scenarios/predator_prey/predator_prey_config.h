@@ -46,8 +46,12 @@ struct PredatorPreyConfig {
   double predator_speed = 0.1;    // m/s
   double wheel_noise = 0.05;
   double capture_radius = 0.15;   // m, centre to centre
-  double start_square = 0.5;      // m, side of the start square at the centre
-  double prey_clearance = 1.0;    // m, preys start and reappear this far from any predator
+  double start_square = 0.5;      // m, side of the start square at the centre (grows for
+                                  // swarms that do not fit: scenarios/common/start_layout.h)
+  double start_gap = 0.01;        // m, least gap between two bodies at the start
+  double prey_clearance = 1.0;    // m, preys start this far from the start square and reappear
+                                  // this far from any predator
+  std::string start_where;        // "file:line: predator.start_square", for messages
   // preys
   std::string prey_model;
   double prey_speed = 0.15;            // m/s

@@ -4,8 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/common/start_layout.h"
 #include "scenarios/common/thrust_view.h"
 #include "scenarios/predator_prey/predator_prey_episode.h"
+#include "src/core/files.h"
+#include "src/core/input_error.h"
 #include "src/sensors/cone_sensor.h"
 #include "src/sensors/triangulation.h"
 
@@ -16,12 +19,55 @@ namespace {
 PredatorPreyEpisode& Cast(Episode& e) { return static_cast<PredatorPreyEpisode&>(e); }
 const PredatorPreyEpisode& Cast(const Episode& e) { return static_cast<const PredatorPreyEpisode&>(e); }
 
-constexpr double kWallMargin = 0.1;  // m, closest a robot centre is placed to a wall's face
+constexpr int kPreyAttempts = 1000;  // uniform draws for a prey's free place
 
-// Distance from `p` to the axis-aligned square of side `side` centred at the origin.
-double DistanceToSquare(const Vec2& p, double side) {
-  const double h = 0.5 * side;
-  return (p - p.cwiseMax(Vec2(-h, -h)).cwiseMin(Vec2(h, h))).norm();
+// True if `p` is at least `spacing` from every one of `others`.
+bool Apart(const Vec2& p, std::span<const Vec2> others, double spacing) {
+  for (const Vec2& q : others)
+    if ((p - q).squaredNorm() < spacing * spacing) return false;
+  return true;
+}
+
+// A uniform position in the arena (kPreyWallMargin from the walls).
+Vec2 InArena(const PredatorPreyConfig& c, Rng& rng) {
+  const double half = 0.5 * c.arena_size - kPreyWallMargin;
+  const double x = rng.Uniform(-half, half);
+  return Vec2(x, rng.Uniform(-half, half));
+}
+
+// Where a captured prey reappears: uniform in the arena, at least prey_clearance from every
+// predator and clear of the other preys (the last draw if none of kPreyAttempts is).
+Vec2 FreePreyPosition(const PredatorPreyConfig& c, const PredatorPreyWorld& w, Rng& rng,
+                             std::span<const Vec2> predators, std::span<const Vec2> preys) {
+  Vec2 p;
+  for (int attempt = 0; attempt < kPreyAttempts; ++attempt) {
+    p = InArena(c, rng);
+    if (Apart(p, predators, c.prey_clearance) && Apart(p, preys, w.prey_spacing)) break;
+  }
+  return p;
+}
+
+// Start positions: predators spread over the variant's start square (start_layout.h), preys
+// uniform in the arena, prey_clearance from that square and clear of every other body.
+// InputError naming predator.start_square when they do not fit.
+void PlaceStarts(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
+                        const PredatorPreyVariant& v, Rng& rng, std::vector<Vec2>* predators,
+                        std::vector<Vec2>* preys) {
+  *predators = SpreadStarts(v.start, v.combination.robots, w.predator_spacing, rng, c.start_where);
+  const double predator_prey = 0.5 * (w.predator_spacing + w.prey_spacing);
+  preys->clear();
+  for (int j = 0; j < v.combination.preys; ++j) {
+    int attempt = 0;
+    Vec2 p;
+    do {
+      if (++attempt > kPreyAttempts)
+        throw InputError(c.start_where + ": no free place for prey " + std::to_string(j) + " " +
+                         ExactDouble(c.prey_clearance) + " m (predator.prey_clearance) from the start square");
+      p = InArena(c, rng);
+    } while (v.start.DistanceTo(p) < c.prey_clearance || !Apart(p, *predators, predator_prey) ||
+             !Apart(p, *preys, w.prey_spacing));
+    preys->push_back(p);
+  }
 }
 
 }  // namespace
@@ -31,6 +77,12 @@ PredatorPreyScenario::PredatorPreyScenario(const PredatorPreyConfig& config)
   layout_.inputs = static_cast<int>(InputNames().size());
   layout_.hidden = config.hidden;
   layout_.outputs = 2;
+  // every combination's start fits (InputError before any trial otherwise)
+  for (const PredatorPreyVariant& v : world_.variants) {
+    Rng probe(0);
+    std::vector<Vec2> predators, preys;
+    PlaceStarts(config_, world_, v, probe, &predators, &preys);
+  }
 }
 
 std::vector<std::string> PredatorPreyScenario::InputNames() const {
@@ -68,19 +120,6 @@ std::unique_ptr<Episode> PredatorPreyScenario::NewEpisode() const {
   return episode;
 }
 
-// A uniform position in the arena at least `clearance` from every predator.
-static Vec2 FreePreyPosition(const PredatorPreyConfig& c, Rng& rng, std::span<const Vec2> predators) {
-  const double half = 0.5 * c.arena_size - kWallMargin;
-  Vec2 p;
-  for (int attempt = 0; attempt < 1000; ++attempt) {
-    p = Vec2(rng.Uniform(-half, half), rng.Uniform(-half, half));
-    bool free = true;
-    for (const Vec2& q : predators) free = free && (p - q).norm() >= c.prey_clearance;
-    if (free) break;
-  }
-  return p;
-}
-
 void PredatorPreyScenario::Begin(Episode& episode, std::span<const double> genome,
                                  const TrialId& trial) const {
   PredatorPreyEpisode& ep = Cast(episode);
@@ -95,24 +134,14 @@ void PredatorPreyScenario::Begin(Episode& episode, std::span<const double> genom
   ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
   const int robots = v.combination.robots, preys = v.combination.preys;
   ep.networks.assign(robots, Ctrnn(layout_, config_.ctrnn, genome));
-  // predators in the start square, random headings; preys away from it
-  const double h = 0.5 * config_.start_square;
-  std::vector<Vec2> starts;
-  for (const DiffDrive& predator : v.predators) {
-    const Pose2 pose{ep.world_rng.Uniform(-h, h), ep.world_rng.Uniform(-h, h),
-                     ep.world_rng.Uniform(-M_PI, M_PI)};
-    predator.SetPose(m, ep.data, pose);
-    starts.push_back(pose.position());
-  }
+  // predators spread in the start square, preys away from it, random headings
+  std::vector<Vec2> predators, prey_starts;
+  PlaceStarts(config_, world_, v, ep.world_rng, &predators, &prey_starts);
+  for (int i = 0; i < robots; ++i)
+    v.predators[i].SetPose(m, ep.data, {predators[i].x(), predators[i].y(), ep.world_rng.Uniform(-M_PI, M_PI)});
   ep.prey_states.assign(preys, PreyState());
   for (int j = 0; j < preys; ++j) {
-    Vec2 p;
-    const double half = 0.5 * config_.arena_size - kWallMargin;
-    for (int attempt = 0; attempt < 1000; ++attempt) {
-      p = Vec2(ep.world_rng.Uniform(-half, half), ep.world_rng.Uniform(-half, half));
-      if (DistanceToSquare(p, config_.start_square) >= config_.prey_clearance) break;
-    }
-    v.preys[j].SetPose(m, ep.data, {p.x(), p.y(), ep.world_rng.Uniform(-M_PI, M_PI)});
+    v.preys[j].SetPose(m, ep.data, {prey_starts[j].x(), prey_starts[j].y(), ep.world_rng.Uniform(-M_PI, M_PI)});
     ep.prey_states[j].spin_direction = ep.world_rng.Uniform() < 0.5 ? -1 : 1;
   }
   // per-robot buffers and accumulators
@@ -293,17 +322,21 @@ void PredatorPreyScenario::Step(Episode& episode) const {
     for (int r = 0; r < robots; ++r) v.predators[r].Drive(ep.data, ep.wheels[2 * r], ep.wheels[2 * r + 1]);
     for (int j = 0; j < preys; ++j) v.preys[j].Drive(ep.data, ep.prey_wheels[2 * j], ep.prey_wheels[2 * j + 1]);
     mj_step(m, ep.data);
+    v.speed_limit.Apply(m, ep.data);
   }
   // captures at the new positions; a captured prey reappears away from every predator
-  std::vector<Vec2> predators_now;
+  std::vector<Vec2> predators_now, preys_now;
   for (const DiffDrive& robot : v.predators) predators_now.push_back(robot.GetPose(ep.data).position());
+  for (const DiffDrive& robot : v.preys) preys_now.push_back(robot.GetPose(ep.data).position());
   for (int j = 0; j < preys; ++j) {
-    const Vec2 prey = v.preys[j].GetPose(ep.data).position();
+    const Vec2 prey = preys_now[j];
     bool caught = false;
     for (const Vec2& p : predators_now) caught = caught || (p - prey).norm() <= config_.capture_radius;
     if (!caught) continue;
     ++ep.captured;
-    const Vec2 p = FreePreyPosition(config_, ep.world_rng, predators_now);
+    preys_now[j] = Vec2(INFINITY, INFINITY);  // its old place is free
+    const Vec2 p = FreePreyPosition(config_, world_, ep.world_rng, predators_now, preys_now);
+    preys_now[j] = p;
     v.preys[j].SetPose(m, ep.data, {p.x(), p.y(), ep.world_rng.Uniform(-M_PI, M_PI)});
     ep.prey_states[j].spin_left = 0;
   }

@@ -5,6 +5,7 @@
 #include "scenarios/common/robot_sites.h"
 #include "scenarios/common/scenario_config.h"
 #include "src/core/files.h"
+#include "src/core/input_error.h"
 #include "src/physics/mjcf_composer.h"
 #include "src/physics/scene_xml.h"
 #include "src/sensors/cone_sensor.h"
@@ -33,6 +34,21 @@ std::string PredatorSites(const PredatorPreyConfig& c, const std::string& prefix
 double BodyRadius(const std::string& model_path, Fidelity fidelity) {
   ModelPtr probe = LoadMjcfFile(model_path);
   return DiffDrive(probe.get(), "", fidelity, model_path).body_radius();
+}
+
+// The variant's start square, which must fit in the arena and leave room for the preys.
+StartArea FitPredatorStart(const PredatorPreyConfig& c, int robots, double spacing, double radius) {
+  const StartArea start = FitStartArea({StartArea::kSquare, c.start_square}, robots, spacing);
+  const double half_arena = 0.5 * c.arena_size;
+  const std::string what = "the start square (side " + ExactDouble(start.size) + " m for " +
+                           std::to_string(robots) + " robots)";
+  if (0.5 * start.size + radius > half_arena)
+    throw InputError(c.start_where + ": " + what + " does not fit in the arena (arena.size " +
+                     ExactDouble(c.arena_size) + " m)");
+  if (0.5 * start.size + c.prey_clearance >= half_arena - kPreyWallMargin)
+    throw InputError(c.start_where + ": " + what + " leaves no room for preys " +
+                     ExactDouble(c.prey_clearance) + " m from it (predator.prey_clearance) in the arena");
+  return start;
 }
 
 }  // namespace
@@ -73,6 +89,13 @@ PredatorPreyWorld BuildPredatorPreyWorld(const PredatorPreyConfig& c) {
     for (int j = 0; j < combination.preys; ++j)
       v.preys.emplace_back(v.model.get(), RobotPrefix('q', j), c.fidelity, c.prey_model, c.water);
     v.obstacles = RayObstacles(v.model.get(), w.wall_groups);
+    // where the predators start; every robot within its wheels' speed in contacts
+    const double radius = v.predators.front().body_radius();
+    w.predator_spacing = 2 * radius + c.start_gap;
+    w.prey_spacing = 2 * v.preys.front().body_radius() + c.start_gap;
+    v.start = FitPredatorStart(c, combination.robots, w.predator_spacing, radius);
+    for (const DiffDrive& predator : v.predators) v.speed_limit.Add(predator, c.predator_speed);
+    for (const DiffDrive& prey : v.preys) v.speed_limit.Add(prey, c.prey_speed);
     w.variants.push_back(std::move(v));
   }
   // sensor mounts, the same on every robot: read from the first predator and prey

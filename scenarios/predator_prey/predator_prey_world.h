@@ -12,13 +12,17 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/common/start_layout.h"
 #include "scenarios/predator_prey/predator_prey_config.h"
 #include "src/physics/diff_drive.h"
+#include "src/physics/kinematic_speed_limit.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/sensors/sensor_mount.h"
 #include "src/sensors/wall_sensor.h"
 
 namespace swarmsense {
+
+inline constexpr double kPreyWallMargin = 0.1;  // m, closest a prey centre is placed to a wall's face
 
 // One compiled scene.
 struct PredatorPreyVariant {
@@ -28,6 +32,9 @@ struct PredatorPreyVariant {
   std::vector<DiffDrive> predators;
   std::vector<DiffDrive> preys;
   RayObstacles obstacles;  // walls, for every ray sensor
+  StartArea start;         // the predators' start square: predator.start_square, or larger
+                           // where the robots do not fit in it (start_layout.h)
+  KinematicSpeedLimit speed_limit;  // predators and preys, applied after every mj_step
 };
 
 struct PredatorPreyWorld {
@@ -44,9 +51,11 @@ struct PredatorPreyWorld {
   mjtByte wall_groups[mjNGROUP] = {0, 1, 0, 0, 0, 0};
   double sensor_height = 0;  // m, z of every ray
   int substeps = 1;
+  double predator_spacing = 0, prey_spacing = 0;  // m, least centre distances at the start
 };
 
-// Assembles and compiles every variant; throws InputError on a bad model file.
+// Assembles and compiles every variant; throws InputError on a bad model file, or when a
+// variant's start square does not fit in the arena with room for the preys.
 PredatorPreyWorld BuildPredatorPreyWorld(const PredatorPreyConfig& config);
 
 // The MJCF of one combination.

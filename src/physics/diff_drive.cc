@@ -90,7 +90,8 @@ DiffDrive::DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidel
     right_motor_ = Require(m, mjOBJ_ACTUATOR, prefix + "right_" + motor, source, "actuator");
     base_z_ = m->qpos0[qpos_ + 2];
   }
-  // wheel base from the wheels, else from the thrusters (no mjData: large scenes have many robots)
+  // wheel base from the wheels, else the model's numeric, else the thrusters' spacing (no
+  // mjData: large scenes have many robots)
   const int left = mj_name2id(m, mjOBJ_GEOM, (prefix + "left_wheel").c_str());
   const int right = mj_name2id(m, mjOBJ_GEOM, (prefix + "right_wheel").c_str());
   if (fidelity != Fidelity::kAquatic && left >= 0 && right >= 0) {
@@ -102,6 +103,13 @@ DiffDrive::DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidel
     const int rs = Require(m, mjOBJ_SITE, prefix + "right_thruster", source, what);
     wheel_base_ = Spacing(m, mjOBJ_SITE, ls, rs, base_body_);
     if (fidelity == Fidelity::kAquatic) left_site_ = ls, right_site_ = rs;
+    const int numeric = mj_name2id(m, mjOBJ_NUMERIC, (prefix + "wheel_base").c_str());
+    if (numeric >= 0) {
+      const double declared = m->numeric_size[numeric] >= 1 ? m->numeric_data[m->numeric_adr[numeric]] : 0;
+      if (!(declared > 0))
+        throw InputError(source + ": the numeric 'wheel_base' must hold one positive number (m)");
+      wheel_base_ = declared;
+    }
   }
   // the body's radius: its first geom's
   const int body_geom = m->body_geomadr[base_body_];
@@ -122,9 +130,17 @@ void DiffDrive::SetUpThrusters(const mjModel* m, const std::string& prefix, cons
   for (int i = 0; i < 3; ++i)
     box[i] = std::sqrt(std::max(mjMINVAL, inertia[(i + 1) % 3] + inertia[(i + 2) % 3] - inertia[i]) /
                        mass * 6.0);
-  // surge drag: rho s_y s_z / 2 v|v| + 3 pi mu d v, d the box's mean side
+  // surge drag: rho s_y s_z / 2 v|v| + 3 pi mu s v; yaw drag: rho s_z (s_x^4 + s_y^4) / 64 w|w|
+  // + pi mu s^3 w; s the box's mean side
+  const double side = (box[0] + box[1] + box[2]) / 3;
   drag_quadratic_ = 0.5 * m->opt.density * box[1] * box[2];
-  drag_linear_ = 3 * M_PI * m->opt.viscosity * (box[0] + box[1] + box[2]) / 3;
+  drag_linear_ = 3 * M_PI * m->opt.viscosity * side;
+  yaw_drag_quadratic_ = m->opt.density * box[2] * (std::pow(box[0], 4) + std::pow(box[1], 4)) / 64;
+  yaw_drag_linear_ = M_PI * m->opt.viscosity * side * side * side;
+  // each thruster's lateral arm: the left one at +y, the right one at -y of the base
+  thruster_arm_ = 0.5 * (m->site_pos[3 * left_site_ + 1] - m->site_pos[3 * right_site_ + 1]);
+  if (!(thruster_arm_ > 0))
+    throw InputError(source + ": the left thruster must sit left of the right one (site y)");
   if (!m->actuator_ctrllimited[left_motor_])
     throw InputError(source + ": the thruster actuators need a ctrlrange (the maximal thrust)");
   max_thrust_ = m->actuator_ctrlrange[2 * left_motor_ + 1];
@@ -161,6 +177,14 @@ void DiffDrive::SetPose(const mjModel* m, mjData* d, const Pose2& pose) const {
       d->qvel[i] = 0;
 }
 
+void DiffDrive::Thrusts(double v_left, double v_right, double* left, double* right) const {
+  // the surge force shared, the yaw moment as a thrust difference over the arms
+  const double surge = SurgeDrag(0.5 * (v_left + v_right));
+  const double turn = YawDrag((v_right - v_left) / wheel_base_) / (2 * thruster_arm_);
+  *left = 0.5 * surge - turn;
+  *right = 0.5 * surge + turn;
+}
+
 void DiffDrive::Drive(mjData* d, double v_left, double v_right) const {
   if (fidelity_ == Fidelity::kKinematic) {
     // exact planar differential drive at the current heading
@@ -177,9 +201,11 @@ void DiffDrive::Drive(mjData* d, double v_left, double v_right) const {
     d->ctrl[right_motor_] = v_right / wheel_radius_;
     return;
   }
-  // aquatic: the thrust that holds each side's set-point, and the water's lift
-  d->ctrl[left_motor_] = std::clamp(ThrustFor(v_left), -max_thrust_, max_thrust_);
-  d->ctrl[right_motor_] = std::clamp(ThrustFor(v_right), -max_thrust_, max_thrust_);
+  // aquatic: the thrusts that hold the set-points' surge speed and yaw rate, and the water's lift
+  double left = 0, right = 0;
+  Thrusts(v_left, v_right, &left, &right);
+  d->ctrl[left_motor_] = std::clamp(left, -max_thrust_, max_thrust_);
+  d->ctrl[right_motor_] = std::clamp(right, -max_thrust_, max_thrust_);
   hydrostatics_.Apply(d, qpos_, dof_);
 }
 

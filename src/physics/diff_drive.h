@@ -14,15 +14,23 @@
 // The same two speed set-points (m/s; at the wheel rim, or of the thruster's side) drive every
 // fidelity:
 //   kinematic: the planar velocity of exact differential drive, v = (vl + vr) / 2,
-//              omega = (vr - vl) / wheel base;
+//              omega = (vr - vl) / wheel base; contacts may then change it, but never beyond
+//              the robot's wheel speed (kinematic_speed_limit.h, applied after every mj_step);
 //   wheeled:   wheel angular velocity set-points vl / r, vr / r for the velocity servos;
-//   aquatic:   each thruster pushes half the drag of the hull at its set-point,
-//              T(v) = (k2 v |v| + k1 v) / 2 with MuJoCo's inertia-box drag coefficients of the
-//              base body (k2 = rho s_y s_z / 2, k1 = 3 pi mu (s_x + s_y + s_z) / 3), clamped to
-//              the actuator's range; equal set-points v so settle at speed v, and a pure turn
-//              at a yaw rate proportional to v.
-// The wheel base is the distance between the wheel geoms, or between the thruster sites when
-// the model has no wheels.
+//   aquatic:   thrust allocation from the hull's own drag: the thrusters push the surge force
+//              that holds v = (vl + vr) / 2 and the yaw moment that holds omega = (vr - vl) / d,
+//              in steady state on calm water, as a boat's controller would:
+//                F(v) = k2 v|v| + k1 v,       k2 = rho s_y s_z / 2, k1 = 3 pi mu (s_x + s_y + s_z) / 3,
+//                M(w) = c2 w|w| + c1 w,       c2 = rho s_z (s_x^4 + s_y^4) / 64, c1 = pi mu s^3,
+//                T_left = F / 2 - M / (2 a),  T_right = F / 2 + M / (2 a),
+//              MuJoCo's inertia-box drag coefficients of the base body (box s_x, s_y, s_z, mean
+//              side s), a the thrusters' lateral arm (half their spacing), each thrust clamped
+//              to the actuator's range. Equal set-points v settle at speed v (T = F(v) / 2, as
+//              ThrustFor), a pure turn at omega = 2 v / d, a mixed command at both.
+// The wheel base d is the distance between the wheel geoms; for a model without wheels, the
+// model's numeric "wheel_base" (<custom><numeric name="wheel_base" data="..."/>: the aquatic
+// twins' is their kinematic twin's, so that a command turns both alike), else the distance
+// between its thruster sites.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -68,15 +76,24 @@ class DiffDrive {
   // turns them into joint velocities at the current heading, the aquatic one into thrusts and
   // the hull's buoyancy.
   void Drive(mjData* d, double v_left, double v_right) const;
-  // Thrust (N) of one thruster at speed set-point v (aquatic), before clamping.
-  double ThrustFor(double v) const { return 0.5 * (drag_quadratic_ * v * std::fabs(v) + drag_linear_ * v); }
+  // Thrust (N) of one thruster at equal set-points v (aquatic): half the surge drag F(v).
+  double ThrustFor(double v) const { return 0.5 * SurgeDrag(v); }
+  // Steady surge drag F(v) (N) at forward speed v, and yaw drag M(w) (N m) at yaw rate w
+  // (aquatic; MuJoCo's inertia-box coefficients, above).
+  double SurgeDrag(double v) const { return drag_quadratic_ * v * std::fabs(v) + drag_linear_ * v; }
+  double YawDrag(double w) const { return yaw_drag_quadratic_ * w * std::fabs(w) + yaw_drag_linear_ * w; }
+  // Thrusts (N, unclamped) that hold the set-points (vl, vr) in steady state (aquatic).
+  void Thrusts(double v_left, double v_right, double* left, double* right) const;
 
   int base_body() const { return base_body_; }
+  int qpos_address() const { return qpos_; }  // first qpos of the base's joints
+  int dof_address() const { return dof_; }    // first dof of the base's joints
   double wheel_base() const { return wheel_base_; }      // m, distance between the wheels
   double wheel_radius() const { return wheel_radius_; }  // m (0 for the aquatic drone)
   // m, radius of the base's first geom (a capsule's: its radius plus half its length)
   double body_radius() const { return body_radius_; }
   double max_thrust() const { return max_thrust_; }  // N per thruster (aquatic)
+  double thruster_arm() const { return thruster_arm_; }  // m, lateral arm of each thruster (aquatic)
   int left_actuator() const { return left_motor_; }  // motor or thruster actuator, or -1
   int right_actuator() const { return right_motor_; }
   int left_thruster_site() const { return left_site_; }  // aquatic, else -1
@@ -97,6 +114,7 @@ class DiffDrive {
   double base_z_ = 0;                  // initial height of the base (wheeled)
   double wheel_base_ = 0, wheel_radius_ = 0, body_radius_ = 0;
   double drag_quadratic_ = 0, drag_linear_ = 0, max_thrust_ = 0;  // aquatic
+  double yaw_drag_quadratic_ = 0, yaw_drag_linear_ = 0, thruster_arm_ = 0;
   HullHydrostatics hydrostatics_;                                 // aquatic
 };
 

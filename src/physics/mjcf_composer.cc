@@ -22,7 +22,7 @@ static const char* const kNameAttributes[] = {
 
 // Sections copied once per instance (they name the instance's elements).
 static const char* const kInstanceSections[] = {"actuator", "sensor", "contact", "tendon",
-                                                "equality"};
+                                                "equality", "custom"};
 // Sections copied once per model file (shared classes and assets).
 static const char* const kSharedSections[] = {"default", "asset"};
 

@@ -3,9 +3,10 @@
 // MuJoCo 2.2.2 has no scene-editing API (mjSpec) and no prefixing include, so a scene is built
 // as XML (tinyxml2) and compiled through the VFS. A model file is a complete MJCF document that
 // also loads on its own; AddInstance copies its <default> and <asset> children once per file
-// and its worldbody bodies and <actuator>/<sensor>/<contact>/<tendon>/<equality> sections once
-// per instance, with every element name and name reference prefixed (robot "base" of instance
-// "r0_" becomes "r0_base"). Class, material and mesh names are shared, not prefixed.
+// and its worldbody bodies and <actuator>/<sensor>/<contact>/<tendon>/<equality>/<custom>
+// sections once per instance, with every element name and name reference prefixed (robot
+// "base" of instance "r0_" becomes "r0_base", its numeric "wheel_base" "r0_wheel_base").
+// Class, material and mesh names are shared, not prefixed.
 #pragma once
 
 #include <memory>

@@ -8,9 +8,12 @@
 
 #include <cmath>
 
+#include "scenarios/common/start_layout.h"
+#include "scenarios/nest_foraging/nest_bootstrap.h"
 #include "scenarios/nest_foraging/nest_foraging_episode.h"
 #include "scenarios/registry.h"
 #include "src/eval/evaluator.h"
+#include "src/eval/trial.h"
 #include "src/run/experiment_config.h"
 #include "src/sensors/cone_sensor.h"
 #include "tests/test_util.h"
@@ -18,14 +21,19 @@
 namespace swarmsense {
 namespace {
 
-Experiment Load(const std::string& setup, int robots = 2) {
-  return LoadExperiment(testing::SourcePath("configs/nest_foraging/" + setup + ".yaml"),
-                        {{"trial.steps", "50"}, {"trial.robots", std::to_string(robots)}},
+Experiment Load(const std::string& setup, int robots = 2, ConfigOverrides extra = {}) {
+  // 50 steps unless `extra` says otherwise
+  bool steps_given = false;
+  for (const auto& [key, value] : extra) steps_given = steps_given || key == "trial.steps";
+  if (!steps_given) extra.push_back({"trial.steps", "50"});
+  extra.push_back({"trial.robots", std::to_string(robots)});
+  return LoadExperiment(testing::SourcePath("configs/nest_foraging/" + setup + ".yaml"), extra,
                         ScenarioNames(), MakeScenario);
 }
 
 struct Trial {
-  explicit Trial(const std::string& setup, bool gripper = false) : e(Load(setup)) {
+  explicit Trial(const std::string& setup, bool gripper = false, ConfigOverrides extra = {})
+      : e(Load(setup, 2, extra)) {
     episode = e.scenario->NewEpisode();
     Genome genome(e.scenario->GenomeLength(), 0.0);
     if (gripper) genome.back() = 10;  // the gripper's output bias
@@ -139,15 +147,88 @@ TEST(NestForaging, FitnessTermsOfAScriptedTwoRobotTrajectory) {
   EXPECT_NEAR(r.fitness, 5 * (110.0 / 120 * 1e-5 + 100.0 / 120 * 1e-6), 1e-18);
 }
 
-TEST(NestForaging, RobotsStartInTheNest) {
+TEST(NestForaging, RobotsStartInTheNestApart) {
+  // 10 robots of 1 m, centres within 3 - 0.5 = 2.5 m of the origin and 1 m + 0.1 m apart
+  // (density 10 * 1.1^2 / 4 / (2.5 + 0.55)^2 = 0.33: the nest is not grown)
   const Experiment e = Load("collective", 10);
-  auto episode = e.scenario->NewEpisode();
-  e.scenario->Begin(*episode, Genome(e.scenario->GenomeLength(), 0.0), TrialId(5));
-  auto& ep = static_cast<NestForagingEpisode&>(*episode);
   const auto& s = dynamic_cast<const NestForagingScenario&>(*e.scenario);
-  for (const DiffDrive& robot : s.world().robots)
-    EXPECT_LE(robot.GetPose(ep.data.get()).position().norm(), 3.0 - 0.5 + 1e-12);
-  EXPECT_GE(ep.cluster.position.norm(), 4.5);
+  EXPECT_EQ(s.world().start.shape, StartArea::kDisc);
+  EXPECT_DOUBLE_EQ(s.world().start.size, 2.5);
+  EXPECT_DOUBLE_EQ(s.world().start_spacing, 1.1);
+  auto episode = e.scenario->NewEpisode();
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    e.scenario->Begin(*episode, Genome(e.scenario->GenomeLength(), 0.0), TrialId(seed));
+    auto& ep = static_cast<NestForagingEpisode&>(*episode);
+    for (size_t i = 0; i < s.world().robots.size(); ++i) {
+      const Vec2 p = s.world().robots[i].GetPose(ep.data.get()).position();
+      EXPECT_LE(p.norm(), 3.0 - 0.5 + 1e-12);
+      for (size_t j = i + 1; j < s.world().robots.size(); ++j)
+        EXPECT_GE((p - s.world().robots[j].GetPose(ep.data.get()).position()).norm(), 1.1) << seed;
+    }
+    EXPECT_GE(ep.cluster.position.norm(), 4.5);
+  }
+}
+
+TEST(NestForaging, ASwarmTooLargeForTheNestStartsInAGrownDisc) {
+  // 40 robots need pi (r + 0.55)^2 >= 40 * pi * 1.1^2 / 4 / 0.55: r = 0.55 sqrt(40 / 0.55) - 0.55
+  const Experiment e = Load("collective", 40);
+  const auto& s = dynamic_cast<const NestForagingScenario&>(*e.scenario);
+  EXPECT_NEAR(s.world().start.size, 0.55 * std::sqrt(40 / 0.55) - 0.55, 1e-12);
+  EXPECT_NEAR(s.world().start.Density(40, 1.1), kMaxStartDensity, 1e-12);
+}
+
+TEST(NestForaging, BootstrapTermIsClampedAtZeroBeyondS) {
+  // (S - D) / S * w with S = 120 m: D = 60 m -> w / 2; D = 120 m -> 0; D = 150 m -> 0, or
+  // -w / 4 as written (fitness.literal_bootstrap)
+  EXPECT_DOUBLE_EQ(BootstrapTerm(60, 120, 1e-6, false), 0.5e-6);
+  EXPECT_DOUBLE_EQ(BootstrapTerm(0, 120, 1e-5, false), 1e-5);
+  EXPECT_DOUBLE_EQ(BootstrapTerm(120, 120, 1e-6, false), 0.0);
+  EXPECT_DOUBLE_EQ(BootstrapTerm(150, 120, 1e-6, false), 0.0);
+  EXPECT_DOUBLE_EQ(BootstrapTerm(150, 120, 1e-6, true), -0.25e-6);
+  EXPECT_DOUBLE_EQ(BootstrapTerm(60, 120, 1e-6, true), 0.5e-6);
+}
+
+TEST(NestForaging, ARobotFarFromTheClusterEarnsNothingAndLosesNothing) {
+  // robot 0 at 150 m from the cluster, robot 1 at 60 m, 4 steps, not carrying
+  for (const bool literal : {false, true}) {
+    SCOPED_TRACE(literal ? "literal" : "clamped");
+    Trial t("collective", false, {{"fitness.literal_bootstrap", literal ? "true" : "false"}});
+    t.ep().cluster = {2, Vec2(0, 50), 9};
+    t.Place(0, 0, -100, 0);
+    t.Place(1, 0, -10, M_PI);
+    for (int s = 0; s < 4; ++s) t.Step();
+    const TrialResult r = t.e.scenario->Result(*t.episode);
+    const double far = literal ? 4 * (120.0 - 150) / 120 * 1e-6 : 0.0;
+    EXPECT_NEAR(r.terms[kNfTermBootstrapCluster], far + 4 * (120.0 - 60) / 120 * 1e-6, 1e-18);
+  }
+}
+
+TEST(NestForaging, StraightDrivingSwarmScoresAtLeastZeroAndAboveTheWorstFitness) {
+  // both wheel biases at +10: the swarm drives straight out at 1 m/s for 500 s, far beyond
+  // S = 120 m from any cluster. Clamped: a fitness >= 0, worst fitness -1; as written: the
+  // trial goes negative, and stays above the worst fitness -5000 * 10 * 1e-5 *
+  // (120 / sqrt 2 + 3 + 500) / 120 - 1 = -3.449
+  for (const bool literal : {false, true}) {
+    SCOPED_TRACE(literal ? "literal" : "clamped");
+    ConfigOverrides extra = {{"trial.steps", "5000"}};
+    if (literal) extra.push_back({"fitness.literal_bootstrap", "true"});
+    const Experiment e = Load("onboard", 10, extra);
+    const std::vector<std::string> roles = e.scenario->GeneRoles();
+    Genome genome(roles.size(), 0.0);
+    for (size_t g = 0; g < roles.size(); ++g)
+      if (roles[g] == "bias out:left" || roles[g] == "bias out:right") genome[g] = 10;
+    auto episode = e.scenario->NewEpisode();
+    const TrialResult r = RunTrial(*e.scenario, *episode, genome, TrialId(3));
+    ASSERT_FALSE(r.failed) << r.failure;
+    EXPECT_GT(r.fitness, e.scenario->WorstFitness());
+    if (literal) {
+      EXPECT_LT(r.fitness, 0.0);
+      EXPECT_NEAR(e.scenario->WorstFitness(), -5000 * 10 * 1e-5 * (120 / std::sqrt(2.0) + 3 + 500) / 120 - 1, 1e-9);
+    } else {
+      EXPECT_GE(r.fitness, 0.0);
+      EXPECT_EQ(e.scenario->WorstFitness(), -1.0);
+    }
+  }
 }
 
 TEST(NestForaging, SameResultsWithOneAndTwoThreads) {

@@ -11,6 +11,7 @@
 #include "scenarios/predator_prey/predator_prey_episode.h"
 #include "scenarios/registry.h"
 #include "src/eval/evaluator.h"
+#include "src/core/input_error.h"
 #include "src/eval/trial.h"
 #include "src/run/experiment_config.h"
 #include "src/sensors/cone_sensor.h"
@@ -251,6 +252,56 @@ TEST(PredatorPrey, CaptureCountsAndTheCapturedPreyReappearsAwayFromPredators) {
   EXPECT_NEAR(r.fitness, (1 + r.terms[kPpTermBootstrap]) / 5, 1e-15);
   EXPECT_EQ(r.terms[kPpTermRobots], 5);
   EXPECT_EQ(r.terms[kPpTermPreys], 2);
+}
+
+TEST(PredatorPrey, EveryBodyStartsApartAndPreysClearOfTheStartSquare) {
+  // 20 predators in the 0.5 m square, 10 preys: centres at least 0.1 + 0.01 m apart
+  const Experiment e = Load("onboard");
+  auto episode = e.scenario->NewEpisode();
+  auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    e.scenario->Begin(ep, Genome(e.scenario->GenomeLength(), 0.0), TrialId(seed, 8));
+    const PredatorPreyVariant& v = Pp(e).world().variants[ep.variant];
+    ASSERT_EQ(v.combination.robots, 20);
+    EXPECT_EQ(v.start.size, 0.5);
+    std::vector<Vec2> all;
+    for (const DiffDrive& p : v.predators) all.push_back(p.GetPose(ep.data).position());
+    for (const DiffDrive& q : v.preys) all.push_back(q.GetPose(ep.data).position());
+    for (size_t i = 0; i < all.size(); ++i)
+      for (size_t j = i + 1; j < all.size(); ++j) EXPECT_GE((all[i] - all[j]).norm(), 0.11) << seed;
+  }
+}
+
+TEST(PredatorPrey, TheHundredRobotSceneStartsInA1point2MetreSquare) {
+  // 100 e-pucks at 0.11 m cover 0.55 of a square of side s + 0.11 when
+  // (s + 0.11)^2 = 100 pi 0.11^2 / 4 / 0.55: s = 1.2045 m (scenarios/predator_prey/README.md)
+  const Experiment e = Load("scaled");
+  const PredatorPreyVariant& v = Pp(e).world().variants.front();
+  EXPECT_NEAR(v.start.size, std::sqrt(100 * M_PI * 0.0121 / 4 / 0.55) - 0.11, 1e-12);
+  auto episode = e.scenario->NewEpisode();
+  auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+  e.scenario->Begin(ep, Genome(e.scenario->GenomeLength(), 0.0), TrialId(4));
+  const double half = 0.5 * v.start.size;
+  for (const DiffDrive& p : v.predators) {
+    EXPECT_LE(std::fabs(p.GetPose(ep.data).x), half);
+    EXPECT_LE(std::fabs(p.GetPose(ep.data).y), half);
+  }
+  for (const DiffDrive& q : v.preys) {
+    const Pose2 pose = q.GetPose(ep.data);
+    EXPECT_GE(std::max(std::fabs(pose.x), std::fabs(pose.y)), half + 1.0 - 1e-12);  // 1 m clear
+  }
+}
+
+TEST(PredatorPrey, AnArenaWithoutRoomForThePreysIsAnInputErrorNamingTheStartSquare) {
+  // a 2 m arena: the 0.5 m square plus 1 m clearance reaches 1.25 m, beyond its 0.9 m half
+  try {
+    Load("collective", {{"arena.size", "2"}});
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("collective.yaml:"), std::string::npos) << what;
+    EXPECT_NE(what.find(": predator.start_square: the start square (side 0.5 m for 5 robots) leaves no room for preys 1 m from it (predator.prey_clearance)"), std::string::npos) << what;
+  }
 }
 
 TEST(PredatorPrey, SameResultsWithOneAndTwoThreads) {
