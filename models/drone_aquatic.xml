@@ -10,6 +10,11 @@
        under the waterline; motor actuators with site transmission, ctrl = thrust (N) along the
        hull's x axis, at most 25 N each. Both at full thrust, the drone settles where
        2 T = drag: 1.581 m/s.
+     Turning: yaw drag rho s_z (s_x^4 + s_y^4) / 64 w|w| = 0.68 w|w| N m (MuJoCo's inertia box).
+       The numeric wheel_base d = 0.986 m is its kinematic twin's wheel base (drone_kinematic.xml's thruster sites at +-0.493 m, chosen so that a full-speed pure turn needs about the full thrust):
+       the thrusters hold yaw rate (vr - vl) / d by a thrust difference M(w) / arm over their
+       0.14 m arms (src/physics/diff_drive.h). A pure turn at +-1.5 m/s: w = 3.043 rad/s,
+       M = 6.30 N m, 22.5 N per thruster (within the range above).
      Bumper: the first geom (what touches walls and other robots, frictionlessly) is a capsule
        of bounding radius 0.4 m at the waterline.
      Buoyancy, restoring moments and heave/roll/pitch damping: src/physics/hull_hydrostatics.h

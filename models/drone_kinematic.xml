@@ -1,9 +1,10 @@
 <!-- The drone of the intruder task, kinematic fidelity: planar joints x, y (slide) and yaw
      (hinge), velocity-controlled by swarmsense (exact differential drive, for fast evolution).
      Same bumper and look as drone_aquatic.xml. The thruster sites stand at y +-0.493 m: their
-     spacing is the kinematic "wheel base" d, omega = (vr - vl) / d, chosen so that a pure turn
-     at set-points +-v matches the aquatic drone's steady yaw rate (thrust torque 2 T(v) y_t
-     against MuJoCo's inertia-box yaw drag rho s_z (s_x^4 + s_y^4) / 64 w|w|: w = 2 v / d). -->
+     spacing is the kinematic "wheel base" d, omega = (vr - vl) / d. drone_aquatic.xml declares the
+     same d (numeric wheel_base) and its thrusters hold that yaw rate; d was chosen as the
+     fastest turn the hull can hold: a full-speed pure turn (+-1.5 m/s, 3.04 rad/s) takes 22.5 of its 25 N per thruster
+     (thrust torque against MuJoCo's inertia-box yaw drag rho s_z (s_x^4 + s_y^4) / 64 w|w|). -->
 <mujoco model="drone_kinematic">
   <compiler angle="radian"/>
   <option timestep="0.02" integrator="Euler"/>

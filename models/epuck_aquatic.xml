@@ -10,6 +10,11 @@
        under the waterline; motor actuators with site transmission, ctrl = thrust (N) along the
        hull's x axis, at most 0.00996 N each. Both at full thrust, the drone settles where
        2 T = drag: 0.115 m/s.
+     Turning: yaw drag rho s_z (s_x^4 + s_y^4) / 64 w|w| = 9.375e-05 w|w| N m (MuJoCo's inertia box).
+       The numeric wheel_base d = 0.1 m is its kinematic twin's wheel base (epuck_kinematic.xml: 10 cm = the diameter):
+       the thrusters hold yaw rate (vr - vl) / d by a thrust difference M(w) / arm over their
+       0.035 m arms (src/physics/diff_drive.h). A pure turn at +-0.1 m/s: w = 2.0 rad/s,
+       M = 3.75e-04 N m, 0.00536 N per thruster (within the range above).
      Bumper: the first geom (what touches walls and other robots, frictionlessly) is a sphere
        of bounding radius 0.05 m at the waterline.
      Buoyancy, restoring moments and heave/roll/pitch damping: src/physics/hull_hydrostatics.h

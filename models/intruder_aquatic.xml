@@ -10,6 +10,11 @@
        under the waterline; motor actuators with site transmission, ctrl = thrust (N) along the
        hull's x axis, at most 18 N each. Both at full thrust, the drone settles where
        2 T = drag: 1.095 m/s.
+     Turning: yaw drag rho s_z (s_x^4 + s_y^4) / 64 w|w| = 4.005 w|w| N m (MuJoCo's inertia box).
+       The numeric wheel_base d = 1.746 m is its kinematic twin's wheel base (intruder_kinematic.xml's thruster sites at +-0.873 m):
+       the thrusters hold yaw rate (vr - vl) / d by a thrust difference M(w) / arm over their
+       0.175 m arms (src/physics/diff_drive.h). A pure turn at +-0.9 m/s: w = 1.031 rad/s,
+       M = 4.26 N m, 12.2 N per thruster (within the range above).
      Bumper: the first geom (what touches walls and other robots, frictionlessly) is a capsule
        of bounding radius 0.6 m at the waterline.
      Buoyancy, restoring moments and heave/roll/pitch damping: src/physics/hull_hydrostatics.h

@@ -27,8 +27,8 @@ drones:
   count: 8
   max_speed: 1.5           # m/s
   wheel_noise: 0.05
-  start_radius: 5          # m
-  start_spacing: 1.5       # m
+  start_radius: 5          # m, drones start spread in this disc at the centre
+  start_spacing: 1.5       # m, least centre distance at the start (at least a drone's 0.8 m)
 intruder:
   cruise_speed: 0.9        # m/s (its top speed: 1.1)
   start_distance_min: 10   # m from the centre: often beyond the 10 m sensors

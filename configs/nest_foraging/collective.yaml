@@ -30,6 +30,7 @@ world:
 robot:
   max_speed: 1.0           # m/s (1 m robots)
   wheel_noise: 0.05
+  start_gap: 0.1           # m, least gap between two robots as they start, spread in the nest
 sensors:
   onboard: {range: 5.0, opening_deg: 90, direction_deg: 15}
   virtual: {range: 120.0, opening_deg: 90}
@@ -43,5 +44,6 @@ communication:
 fitness:
   cluster_weight: 1.0e-6   # (S - DC) / S * 1e-6 per robot and step when not carrying
   nest_weight: 1.0e-5      # (S - DN) / S * 1e-5 when carrying
+  literal_bootstrap: false # true: eq. 4.5 as written, negative beyond S = 120 m (default: 0 there)
 jbot_compat:
   output_accumulation: false

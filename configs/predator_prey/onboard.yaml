@@ -29,8 +29,10 @@ predator:
   max_speed: 0.1           # m/s
   wheel_noise: 0.05
   capture_radius: 0.15     # m, centre to centre
-  start_square: 0.5        # m, predators start uniformly inside it, at the centre
-  prey_clearance: 1.0      # m, preys start this far from the square, reappear this far from predators
+  start_square: 0.5        # m, predators start spread in it, at the centre, no two overlapping
+                           # (it grows for swarms that do not fit: scaled.yaml)
+  start_gap: 0.01          # m, least gap between two bodies at the start
+  prey_clearance: 1.0      # m, preys start this far from the start square, reappear this far from predators
 prey:
   max_speed: 0.15          # m/s
   robot_sensor_range: 0.5  # m

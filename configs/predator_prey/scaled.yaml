@@ -2,6 +2,8 @@
 # (22.3 x 22.3 m), 100 robots, 50 preys, 500 s. Post-evaluate any collective run with it:
 #   swarmsense evaluate RUN_DIR --config configs/predator_prey/scaled.yaml --samples 10
 # The thesis: 44.6 preys consumed (vs 14.8 in the original setup with 20 robots and 10 preys).
+# The 100 robots start in a 1.20 x 1.20 m square at the centre, about as dense as 20 robots in the
+# 0.5 m square (their bodies alone would cover three times the 0.5 m square).
 scenario: predator_prey
 setup: collective          # collective | onboard | ideal
 fidelity: kinematic        # kinematic | wheeled
@@ -28,8 +30,10 @@ predator:
   max_speed: 0.1           # m/s
   wheel_noise: 0.05
   capture_radius: 0.15     # m, centre to centre
-  start_square: 0.5        # m, predators start uniformly inside it, at the centre
-  prey_clearance: 1.0      # m, preys start this far from the square, reappear this far from predators
+  start_square: 0.5        # m, predators start spread in it, at the centre; 100 robots do not
+                           # fit: they start in a 1.20 m square (scenarios/predator_prey/README.md)
+  start_gap: 0.01          # m, least gap between two bodies at the start
+  prey_clearance: 1.0      # m, preys start this far from the start square, reappear this far from predators
 prey:
   max_speed: 0.15          # m/s
   robot_sensor_range: 0.5  # m
