@@ -105,6 +105,56 @@ TEST_P(AquaticTurning, SteadyMotionMatchesTheKinematicTwin) {
   }
 }
 
+TEST_P(AquaticTurning, DeclaresItsKinematicTwinsWheelBase) {
+  const std::string path = SourcePath(std::string("models/") + GetParam().stem + "_aquatic.xml");
+  ModelPtr m = LoadMjcfFile(path);
+  EXPECT_DOUBLE_EQ(DiffDrive(m.get(), "", Fidelity::kAquatic, path).wheel_base(), TwinWheelBase(GetParam().stem));
+}
+
+TEST(AquaticThrusts, AllocationByHand) {
+  // the experiment-A robot: inertia box 0.075 x 0.075 x 0.024 m (mean side s = 0.058 m),
+  // thrusters at y +-0.02625 m, d = 0.075 m, water 1000 kg/m^3 and 0.0009 Pa s:
+  //   F(v) = 0.9 v|v| + 3 pi 0.0009 s v = 0.9 v|v| + 4.9197e-4 v           (N)
+  //   M(w) = 1000 * 0.024 * 2 * 0.075^4 / 64 w|w| + pi 0.0009 s^3 w
+  //        = 2.37305e-5 w|w| + 5.5166e-7 w                                 (N m)
+  // a pure turn at +-0.1 m/s: w = 2.6667 rad/s, M = 1.70221e-4 N m, thrusts -+M / 0.0525 =
+  // -+3.2423e-3 N; straight at 0.1 m/s: F / 2 = 4.5246e-3 N each
+  const double s3 = std::pow(0.058, 3), c2 = 1000 * 0.024 * 2 * std::pow(0.075, 4) / 64, c1 = M_PI * 0.0009 * s3;
+  const auto surge = [](double v) { return 0.9 * v * std::fabs(v) + 3 * M_PI * 0.0009 * 0.058 * v; };
+  const auto yaw = [&](double w) { return c2 * w * std::fabs(w) + c1 * w; };
+  const std::string path = SourcePath("models/foraging_robot_aquatic.xml");
+  ModelPtr m = LoadMjcfFile(path);
+  const DiffDrive robot(m.get(), "", Fidelity::kAquatic, path);
+  EXPECT_NEAR(robot.thruster_arm(), 0.02625, 1e-12);
+  EXPECT_NEAR(robot.YawDrag(1.0), 2.37305e-5 + 5.5166e-7, 1e-4 * 2.43e-5);
+  EXPECT_NEAR(robot.SurgeDrag(0.1), 0.009 + 4.9197e-5, 1e-4 * 9.05e-3);
+  double left = 0, right = 0;
+  robot.Thrusts(-0.1, 0.1, &left, &right);
+  EXPECT_NEAR(right, yaw(0.2 / 0.075) / (2 * 0.02625), 1e-4 * 3.24e-3);
+  EXPECT_NEAR(right, 3.2423e-3, 1e-4 * 3.24e-3);
+  EXPECT_DOUBLE_EQ(left, -right);
+  robot.Thrusts(0.1, 0.1, &left, &right);
+  EXPECT_NEAR(left, 4.5246e-3, 1e-4 * 4.52e-3);
+  EXPECT_EQ(left, right);
+  EXPECT_EQ(left, robot.ThrustFor(0.1));  // straight runs as before, bit for bit
+  // (0.05, 0.1): the surge force of 0.075 m/s shared, the moment of 0.6667 rad/s as a difference
+  robot.Thrusts(0.05, 0.1, &left, &right);
+  EXPECT_NEAR(left + right, surge(0.075), 1e-4 * surge(0.075));
+  EXPECT_NEAR((right - left) * 0.02625, yaw(0.05 / 0.075), 1e-4 * yaw(0.05 / 0.075));
+}
+
+TEST(AquaticThrusts, AWheelBaseThatIsNotAPositiveNumberIsAnInputError) {
+  const std::string path = SourcePath("models/foraging_robot_aquatic.xml");
+  ModelPtr m = LoadMjcfFile(path);
+  m->numeric_data[m->numeric_adr[mj_name2id(m.get(), mjOBJ_NUMERIC, "wheel_base")]] = 0;
+  try {
+    DiffDrive(m.get(), "", Fidelity::kAquatic, "boat.xml");
+    FAIL() << "no InputError";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(std::string(e.what()), "boat.xml: the numeric 'wheel_base' must hold one positive number (m)");
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryAquaticModel, AquaticTurning,
                          ::testing::Values(Robot{"foraging_robot", 0.1}, Robot{"epuck", 0.1},
                                            Robot{"prey_robot", 0.15}, Robot{"forager", 1.0},
