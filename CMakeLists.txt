@@ -35,6 +35,7 @@ add_library(swarmsense_core STATIC
   src/core/files.cc
   src/core/interrupt.cc
   src/config/config_node.cc
+  src/config/frame_size.cc
   src/control/ctrnn.cc
   src/evolution/genome.cc
   src/evolution/ga.cc

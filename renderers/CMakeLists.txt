@@ -14,6 +14,7 @@ add_library(swarmsense_renderers STATIC
   episode_renderer.cc
   frame_schedule.cc
   video_writer.cc
+  partial_files.cc
   png_writer.cc
   trial_recorder.cc
 )

@@ -24,7 +24,7 @@ RenderStyle ReadRenderStyle(const YAML::Node& root, const std::string& file) {
 }
 
 RenderStyle LoadRenderStyle(const std::string& path) {
-  return ReadRenderStyle(ParseYaml(ReadFileOrThrow(path, "style file"), path), path);
+  return ReadRenderStyle(ReadYamlFile(path, "style file"), path);
 }
 
 }  // namespace swarmsense

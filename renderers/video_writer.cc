@@ -9,14 +9,49 @@ extern "C" {
 
 #include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
 
 #include "renderers/ffmpeg_util.h"
+#include "renderers/partial_files.h"
+#include "src/config/frame_size.h"
 #include "src/core/input_error.h"
+#include "src/core/interrupt.h"
+#include "src/core/quoted_value.h"
 
 namespace swarmsense {
+
+const std::vector<std::pair<std::string, std::string>>& VideoCodecs() {
+  static const std::vector<std::pair<std::string, std::string>> codecs = {
+      {"libx264", "H.264, the default"}, {"mpeg4", "MPEG-4 Part 2"}};
+  return codecs;
+}
+
+void CheckVideoRequest(const std::string& path, const VideoSettings& settings) {
+  // an MP4 file: the only container the writer's settings (faststart, yuv420p) are made for
+  const std::string extension = std::filesystem::path(path).extension().string();
+  std::string lower = extension;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower != ".mp4")
+    throw InputError(CappedText(path) + ": videos are written as MP4 only; name the file " +
+                     "*.mp4 (got " + (extension.empty() ? "no extension" : QuotedValue(extension)) +
+                     ")");
+  // an encoder from the list
+  std::string allowed;
+  bool known = false;
+  for (const auto& [name, note] : VideoCodecs()) {
+    allowed += (allowed.empty() ? "" : ", ") + name + " (" + note + ")";
+    known = known || name == settings.codec;
+  }
+  if (!known)
+    throw InputError("unknown video codec " + QuotedValue(settings.codec) + "; allowed: " +
+                     allowed);
+  // a size yuv420p can hold
+  const std::string size = std::to_string(settings.width) + "x" + std::to_string(settings.height);
+  if (!ParseFrameSize(size)) throw InputError("video size " + size + ": must be " + FrameSizeRule());
+}
 
 struct VideoWriter::Impl {
   std::string path, temp;
@@ -29,6 +64,7 @@ struct VideoWriter::Impl {
   SwsContext* convert = nullptr;
   int64_t next_pts = 0;
   bool finished = false;
+  int partial_slot = -1;  // renderers/partial_files.h
 
   void OpenEncoder(const AVCodec* encoder);
   void Drain();
@@ -42,6 +78,7 @@ VideoWriter::Impl::~Impl() {
     std::error_code ignored;
     std::filesystem::remove(temp, ignored);
   }
+  UnregisterPartialFile(partial_slot);
   sws_freeContext(convert);
   av_frame_free(&frame);
   av_packet_free(&packet);
@@ -56,11 +93,11 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
   w.path = path;
   w.settings = settings;
   // the encoder, and a container that can hold it, named by the file's extension
+  CheckVideoRequest(path, settings);
   if (std::filesystem::is_directory(path)) throw InputError(path + " is a folder, not a file");
   const AVCodec* encoder = avcodec_find_encoder_by_name(settings.codec.c_str());
   if (!encoder || encoder->type != AVMEDIA_TYPE_VIDEO)
-    throw InputError("unknown video encoder '" + settings.codec +
-                     "'; use an FFmpeg video encoder such as libx264 (H.264) or mpeg4");
+    throw InputError("video encoder '" + settings.codec + "' is missing from this FFmpeg");
   if (avformat_alloc_output_context2(&w.format, nullptr, nullptr, path.c_str()) < 0 || !w.format)
     throw InputError(path + ": cannot tell the video container from the file name; use .mp4");
   if (avformat_query_codec(w.format->oformat, encoder->id, FF_COMPLIANCE_NORMAL) != 1)
@@ -68,7 +105,9 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
                      settings.codec + " video");
   w.OpenEncoder(encoder);
   // the temporary file beside `path`, then the container header
-  w.temp = path + ".part-" + std::to_string(::getpid());
+  RemoveStalePartialFiles(path);
+  w.temp = PartialFileName(path);
+  w.partial_slot = RegisterPartialFile(w.temp);
   const std::string url = "file:" + w.temp;  // the muxer re-opens its url for +faststart
   av_freep(&w.format->url);
   w.format->url = av_strdup(url.c_str());
@@ -159,6 +198,7 @@ VideoWriter::~VideoWriter() = default;
 
 void VideoWriter::Add(const Image& image) {
   Impl& w = *impl_;
+  ThrowIfInterrupted();  // Ctrl-C: stop here, the destructor removes the temporary
   if (image.width != w.settings.width || image.height != w.settings.height)
     throw std::logic_error("video frame of the wrong size");
   // RGB -> yuv420p into the reusable frame, then encode
@@ -175,6 +215,7 @@ void VideoWriter::Add(const Image& image) {
 
 void VideoWriter::Finish() {
   Impl& w = *impl_;
+  ThrowIfInterrupted();
   // flush the encoder, close the container, then move the file into place
   const int sent = avcodec_send_frame(w.codec, nullptr);
   if (sent < 0) throw std::runtime_error("video encoding failed: " + AvError(sent));
@@ -188,6 +229,8 @@ void VideoWriter::Finish() {
   if (error)
     throw std::runtime_error("cannot move " + w.temp + " to " + w.path + ": " + error.message());
   w.finished = true;
+  UnregisterPartialFile(w.partial_slot);
+  w.partial_slot = -1;
 }
 
 int VideoWriter::frames() const { return static_cast<int>(impl_->next_pts); }

@@ -3,12 +3,17 @@
 //
 // The file appears only when Finish() succeeds: frames go to a temporary file beside `path`
 // ("<path>.part-<pid>"), renamed over `path` at the end; a writer destroyed before Finish()
-// (an error, an exception) deletes its temporary and leaves `path` as it was. Frames are
-// RGB; they are converted to yuv420p (BT.709, limited range), so any browser plays the file.
+// (an error, an exception) deletes its temporary and leaves `path` as it was, and so do a
+// fatal signal and exit() (renderers/partial_files.h). After SIGINT / SIGTERM under
+// InterruptHandlers (src/core/interrupt.h) the next Add() or Finish() throws Interrupted. A
+// writer first removes the temporaries of `path` that a killed process (kill -9) left. Frames
+// are RGB; they are converted to yuv420p (BT.709, limited range), so any browser plays the file.
 #pragma once
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "renderers/image.h"
 
@@ -23,10 +28,18 @@ struct VideoSettings {
   int threads = 0;                  // encoder threads, 0 = automatic
 };
 
+// Encoders a video may use, each with a note for messages: libx264 (H.264, the default),
+// mpeg4 (MPEG-4 Part 2).
+const std::vector<std::pair<std::string, std::string>>& VideoCodecs();
+
+// Throws InputError unless `path` ends in .mp4, `settings.codec` is one of VideoCodecs() and
+// the size is even and within src/config/frame_size.h's limits; no file is touched.
+void CheckVideoRequest(const std::string& path, const VideoSettings& settings);
+
 class VideoWriter {
  public:
-  // Opens the temporary file and the encoder. Throws InputError for an unknown encoder, a
-  // container the file name does not name, or a path that cannot be written.
+  // Opens the temporary file and the encoder. Throws InputError for what CheckVideoRequest
+  // refuses, or a path that cannot be written.
   VideoWriter(const std::string& path, const VideoSettings& settings);
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;

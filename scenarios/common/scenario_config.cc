@@ -70,6 +70,12 @@ std::string ReadModelPath(ConfigNode& node, Fidelity fidelity, const std::string
   }
   const std::string path = ResolveDataPath(chosen);
   if (!PathExists(path)) throw InputError(node.Where(key) + ": MJCF model file not found: " + path);
+  // a regular file of bounded size (not a folder, FIFO or device)
+  try {
+    RequireRegularFile(path, "MJCF model", kMaxModelFileBytes);
+  } catch (const InputError& error) {
+    throw InputError(node.Where(key) + ": " + error.what());
+  }
   return path;
 }
 

@@ -1,30 +1,83 @@
 #include "src/cli/cli_args.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdlib>
+#include <charconv>
 
+#include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/core/quoted_value.h"
 
 namespace swarmsense {
+
+namespace {
+
+// What an output flag of a command names: a folder the command creates, or a file it writes.
+enum class OutputKind { kFolder, kFile };
+struct OutputFlag {
+  const char* command;
+  const char* flag;
+  OutputKind kind;
+};
+const OutputFlag kOutputFlags[] = {
+    {"evolve", "out", OutputKind::kFolder},    {"campaign", "out", OutputKind::kFolder},
+    {"report", "out", OutputKind::kFolder},    {"snapshot", "out", OutputKind::kFolder},
+    {"evaluate", "out", OutputKind::kFile},    {"replay", "trace", OutputKind::kFile},
+    {"scene", "out", OutputKind::kFile},       {"render", "out", OutputKind::kFile}};
+
+// "1st", "2nd", "3rd", "4th", ...
+std::string Ordinal(size_t n) {
+  const char* suffix = n % 100 / 10 == 1 ? "th" : n % 10 == 1 ? "st" : n % 10 == 2 ? "nd"
+                                                  : n % 10 == 3 ? "rd" : "th";
+  return std::to_string(n) + suffix;
+}
+
+// Throws InputError for an output flag whose path cannot be what the command makes of it.
+void CheckOutputPaths(const CliArgs& args) {
+  for (const OutputFlag& output : kOutputFlags) {
+    if (args.command != output.command || !args.Has(output.flag)) continue;
+    const std::string path = args.Get(output.flag, "");
+    if (output.kind == OutputKind::kFolder)
+      RequireFolderPath(path, std::string("--") + output.flag);
+    else
+      RequireOutputFilePath(path, std::string("--") + output.flag);
+  }
+}
+
+}  // namespace
 
 CliArgs ParseCli(int argc, const char* const* argv) {
   CliArgs args;
   if (argc > 1) args.command = argv[1];
   for (int i = 2; i < argc; ++i) {
     const std::string word = argv[i];
+    // positionals (single-dash words such as -o among them): never empty
     if (word.rfind("--", 0) != 0) {
+      if (word.empty() && !args.positional.empty() && args.positional.back() == "-o")
+        throw InputError("-o is empty (\"\"); give a path");
+      if (word.empty())
+        throw InputError("the " + Ordinal(args.positional.size() + 1) + " argument of '" +
+                         args.command + "' is empty (\"\"); give a path or value");
       args.positional.push_back(word);
       continue;
     }
-    // switches take no value
+    // each flag once; switches take no value
+    const std::string flag = word.substr(2);
+    if (args.Has(flag)) throw InputError(CappedText(word) + " is given twice; give it once");
     if (word == "--mpi") {
       args.flags["mpi"] = "on";
       continue;
     }
-    if (i + 1 >= argc) throw InputError("flag " + word + " needs a value");
-    args.flags[word.substr(2)] = argv[++i];
+    // the value: present, not empty, not the next flag
+    if (i + 1 >= argc) throw InputError("flag " + CappedText(word) + " needs a value");
+    const std::string value = argv[++i];
+    if (value.empty())
+      throw InputError(CappedText(word) + " is empty (\"\"); give a path or value");
+    if (value.rfind("--", 0) == 0)
+      throw InputError("flag " + CappedText(word) + " needs a value, got the flag " +
+                       CappedText(value));
+    args.flags[flag] = value;
   }
+  CheckOutputPaths(args);
   return args;
 }
 
@@ -34,7 +87,7 @@ void CliArgs::Check(const std::vector<std::string>& allowed, size_t min_position
     if (std::find(allowed.begin(), allowed.end(), flag) != allowed.end()) continue;
     std::string list;
     for (const std::string& a : allowed) list += (list.empty() ? "--" : ", --") + a;
-    throw InputError("unknown flag --" + flag + " for '" + command + "'; allowed: " +
+    throw InputError("unknown flag --" + CappedText(flag) + " for '" + command + "'; allowed: " +
                      (list.empty() ? "(none)" : list));
   }
   if (positional.size() < min_positional || positional.size() > max_positional)
@@ -51,33 +104,27 @@ std::string CliArgs::Get(const std::string& flag, const std::string& def) const 
 
 long CliArgs::Integer(const std::string& flag, long def, long lo, long hi) const {
   if (!Has(flag)) return def;
+  // the whole text, decimal, within long (from_chars reports overflow instead of wrapping)
   const std::string text = Get(flag, "");
-  size_t used = 0;
   long value = 0;
-  try {
-    value = std::stol(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || value < lo || value > hi)
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() || value < lo ||
+      value > hi)
     throw InputError("--" + flag + " must be an integer in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "], got '" + text + "'");
+                     std::to_string(hi) + "], got " + QuotedValue(text));
   return value;
 }
 
-}  // namespace swarmsense
-
-namespace swarmsense {
-
 uint64_t CliArgs::Unsigned(const std::string& flag, uint64_t def) const {
   if (!Has(flag)) return def;
+  // digits only: no sign (strtoull would wrap " -1" to 2^64 - 1), no space, no overflow
   const std::string text = Get(flag, "");
-  char* end = nullptr;
-  errno = 0;
-  const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE)
-    throw InputError("--" + flag + " must be an integer in [0, 18446744073709551615], got '" +
-                     text + "'");
+  uint64_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || text[0] == '-' || error != std::errc() ||
+      end != text.data() + text.size())
+    throw InputError("--" + flag + " must be an integer in [0, 18446744073709551615], got " +
+                     QuotedValue(text));
   return value;
 }
 

@@ -18,14 +18,19 @@ struct CliArgs {
              size_t max_positional) const;
   bool Has(const std::string& flag) const { return flags.count(flag) > 0; }
   std::string Get(const std::string& flag, const std::string& def) const;
-  // An integer flag in [lo, hi]; throws InputError naming the flag.
+  // An integer flag in [lo, hi], plain decimal digits (an optional '-'); throws InputError
+  // naming the flag, also for a value that does not fit 64 bits.
   long Integer(const std::string& flag, long def, long lo, long hi) const;
-  // A non-negative 64-bit integer flag (seeds); throws InputError naming the flag.
+  // A non-negative 64-bit integer flag (seeds), plain decimal digits; throws InputError
+  // naming the flag.
   uint64_t Unsigned(const std::string& flag, uint64_t def) const;
 };
 
 // Splits argv; every flag takes one value except the switch --mpi (stored as "on"). Throws
-// InputError for a flag without a value.
+// InputError, before any command runs, for: a flag without a value (or with another flag as
+// its value), a flag given twice, an empty argument or value (""), and an output path that
+// cannot be one (a file or a dangling symbolic link where a folder must be, a folder where a
+// file must be, a missing or read-only folder).
 CliArgs ParseCli(int argc, const char* const* argv);
 
 }  // namespace swarmsense

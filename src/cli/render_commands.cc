@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -23,7 +24,10 @@
 #include "scenarios/registry.h"
 #include "src/config/config_node.h"
 #include "src/core/files.h"
+#include "src/config/frame_size.h"
 #include "src/core/input_error.h"
+#include "src/core/interrupt.h"
+#include "src/core/quoted_value.h"
 #include "src/evolution/ga.h"
 #include "src/physics/diff_drive.h"
 #include "src/physics/mjcf_composer.h"
@@ -47,7 +51,7 @@ const std::vector<std::string> kLookFlags = {"size",         "style",  "quality"
 // --- command-line values -------------------------------------------------------------------
 
 // Takes `-o PATH` out of the positionals (the parser keeps single-dash words there), or
-// `--out PATH`; throws InputError when neither is given.
+// `--out PATH`; throws InputError when neither is given, or -o twice.
 std::string TakeOutput(CliArgs* args, const std::string& what) {
   auto& words = args->positional;
   const auto dash_o = std::find(words.begin(), words.end(), "-o");
@@ -56,6 +60,8 @@ std::string TakeOutput(CliArgs* args, const std::string& what) {
     const std::string path = *(dash_o + 1);
     words.erase(dash_o, dash_o + 2);
     if (args->Has("out")) throw InputError("give -o or --out, not both");
+    if (std::find(words.begin(), words.end(), "-o") != words.end())
+      throw InputError("-o is given twice; give it once");
     return path;
   }
   if (args->Has("out")) return args->Get("out", "");
@@ -75,30 +81,25 @@ double Number(const CliArgs& args, const std::string& flag, double def, double l
   }
   if (used != text.size() || text.empty() || !(value >= lo && value <= hi))
     throw InputError("--" + flag + " must be a number in [" + ExactDouble(lo) + ", " +
-                     ExactDouble(hi) + "], got '" + text + "'");
+                     ExactDouble(hi) + "], got " + QuotedValue(text));
   return value;
 }
 
-// --size WxH: even width and height in 16..4096.
-std::pair<int, int> FrameSize(const CliArgs& args, const std::string& def) {
+// --size WxH (src/config/frame_size.h).
+std::pair<int, int> SizeFlag(const CliArgs& args, const std::string& def) {
   const std::string text = args.Get("size", def);
-  int width = 0, height = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width < 16 ||
-      height < 16 || width > 4096 || height > 4096 || width % 2 || height % 2)
-    throw InputError(
-        "--size must be WIDTHxHEIGHT, both even and in 16..4096 (e.g. 1280x720), "
-        "got '" +
-        text + "'");
-  return {width, height};
+  const std::optional<FrameSize> size = ParseFrameSize(text);
+  if (!size) throw InputError("--size must be " + FrameSizeRule() + ", got " + QuotedValue(text));
+  return {size->width, size->height};
 }
 
 // The style: --style FILE (strict), then the flags on top of it.
 RenderStyle Style(const CliArgs& args) {
   const std::string file = args.Get("style", "");
   YAML::Node root = file.empty() ? YAML::Node(YAML::NodeType::Map)
-                                 : ParseYaml(ReadFileOrThrow(file, "style file"), file);
+                                 : ReadYamlFile(file, "style file");
   if (!root.IsMap()) throw InputError(file + ": the top level must be a map with a render: key");
+  const std::string where = file.empty() ? "command line" : file;
   // on/off switches map to the style's true/false keys
   const std::vector<std::pair<std::string, std::string>> switches = {
       {"sectors", "sectors"}, {"wall-sectors", "wall_sectors"}, {"trails", "trails"},
@@ -108,19 +109,19 @@ RenderStyle Style(const CliArgs& args) {
     if (!args.Has(flag)) continue;
     const std::string value = args.Get(flag, "");
     if (value != "on" && value != "off")
-      throw InputError("--" + flag + " must be on or off, got '" + value + "'");
-    SetYamlPath(root, "render." + key, value == "on" ? "true" : "false");
+      throw InputError("--" + flag + " must be on or off, got " + QuotedValue(value));
+    SetYamlPath(root, "render." + key, value == "on" ? "true" : "false", where);
   }
   if (args.Has("quality")) {
     const std::string value = args.Get("quality", "");
     if (value != "fast" && value != "nice")
-      throw InputError("--quality must be fast or nice, got '" + value + "'");
-    SetYamlPath(root, "render.quality", value);
+      throw InputError("--quality must be fast or nice, got " + QuotedValue(value));
+    SetYamlPath(root, "render.quality", value, where);
   }
   if (args.Has("trail-seconds"))
     SetYamlPath(root, "render.trail_seconds",
-                ExactDouble(Number(args, "trail-seconds", 30, 0, 1e9)));
-  return ReadRenderStyle(root, file.empty() ? "command line" : file);
+                ExactDouble(Number(args, "trail-seconds", 30, 0, 1e9)), where);
+  return ReadRenderStyle(root, where);
 }
 
 // --- the run and the trial (as `replay` picks them) -------------------------------------------
@@ -142,27 +143,37 @@ int CommandRender(const CliArgs& given) {
   const std::string out = TakeOutput(&args, "FILE.mp4");
   args.Check(Join(Join(kTrialFlags, kLookFlags), {"seconds", "fps", "speed", "codec", "out"}), 1,
              1);
-  // every flag before any work
-  const auto [width, height] = FrameSize(args, "1280x720");
+  // every flag and the output path before any work
+  const auto [width, height] = SizeFlag(args, "1280x720");
   VideoPlan plan;
   plan.seconds = Number(args, "seconds", 0, 0, 1e9);
   plan.fps = static_cast<int>(args.Integer("fps", 30, 1, 240));
   plan.speed = Number(args, "speed", 1, 1e-3, 1e6);
-  const RenderStyle style = Style(args);
-  const RunPaths paths(args.positional[0]);
-  const Experiment e = LoadRun(args, paths);
-  const Genome genome = ChosenGenome(args, paths, e).genes;
-  const TrialId trial = ChosenTrial(args, e);
-  // the writer checks the encoder and the path; the renderer needs OSMesa
   VideoSettings settings;
   settings.width = width;
   settings.height = height;
   settings.fps = plan.fps;
   settings.codec = args.Get("codec", settings.codec);
-  VideoWriter writer(out, settings);
-  EpisodeRenderer renderer(TrialScene(e, trial), width, height, style);
-  const VideoReport report = RecordVideo(*e.scenario, genome, trial, plan, renderer, writer);
-  writer.Finish();
+  CheckVideoRequest(out, settings);
+  RequireOutputFilePath(out, args.Has("out") ? "--out" : "-o");
+  const RenderStyle style = Style(args);
+  const RunPaths paths(args.positional[0]);
+  const Experiment e = LoadRun(args, paths);
+  const Genome genome = ChosenGenome(args, paths, e).genes;
+  const TrialId trial = ChosenTrial(args, e);
+  // Ctrl-C / SIGTERM: the writer stops at the next frame and removes its temporary file
+  const InterruptHandlers handlers;
+  VideoReport report;
+  try {
+    VideoWriter writer(out, settings);
+    EpisodeRenderer renderer(TrialScene(e, trial), width, height, style);
+    report = RecordVideo(*e.scenario, genome, trial, plan, renderer, writer);
+    writer.Finish();
+  } catch (Interrupted& interrupted) {
+    interrupted.set_message("interrupted by " + SignalName(interrupted.signal()) + "; " + out +
+                            " was not written");
+    throw;
+  }
   PrintTrialResult(*e.scenario, report.trial);
   std::printf(
       "wrote %s: %d frames of %dx%d at %d fps (%.2f s), %.1f s simulated at %gx, "
@@ -176,7 +187,8 @@ int CommandSnapshot(const CliArgs& given) {
   CliArgs args = given;
   const std::string out = TakeOutput(&args, "FOLDER");
   args.Check(Join(Join(kTrialFlags, kLookFlags), {"at", "out"}), 1, 1);
-  const auto [width, height] = FrameSize(args, "1280x720");
+  RequireFolderPath(out, args.Has("out") ? "--out" : "-o");
+  const auto [width, height] = SizeFlag(args, "1280x720");
   const RenderStyle style = Style(args);
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);

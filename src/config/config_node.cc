@@ -1,11 +1,17 @@
 #include "src/config/config_node.h"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <algorithm>
 #include <optional>
+#include <map>
+#include <set>
+#include <stdexcept>
 #include <sstream>
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/core/quoted_value.h"
 
 namespace swarmsense {
 
@@ -28,9 +34,14 @@ static std::optional<YAML::Node> Get(const YAML::Node& map, const std::string& k
   return value;
 }
 
+// ":7" for a node read from line 7 of its file; "" for a node made on the command line.
+static std::string LineSuffix(const YAML::Node& node) {
+  return node.Mark().line >= 0 ? ":" + std::to_string(node.Mark().line + 1) : "";
+}
+
 ConfigNode::ConfigNode(YAML::Node node, std::string file) : state_(std::make_shared<State>()) {
   if (node && !node.IsNull() && !node.IsMap())
-    throw InputError(file + ": the top level must be a map of keys");
+    throw InputError(file + LineSuffix(node) + ": the top level must be a map of keys");
   state_->node = node;
   state_->file = std::move(file);
 }
@@ -45,7 +56,7 @@ std::string ConfigNode::Where(const std::string& key) const {
     where += ":" + std::to_string(value->Mark().line + 1);
   else if (value)
     where += " (command line)";
-  return where + ": " + state_->path + key;
+  return where + ": " + state_->path + CappedText(key);
 }
 
 void ConfigNode::Fail(const std::string& key, const std::string& what) const {
@@ -75,8 +86,8 @@ double ConfigNode::Number(const std::string& key, double def, double lo, double 
       result = std::stod(text, &used);
       if (used != text.size()) throw std::invalid_argument(text);
     } catch (const std::exception&) {
-      Fail(key, "must be a number in [" + ExactDouble(lo) + ", " + ExactDouble(hi) + "], got '" +
-                    text + "'");
+      Fail(key, "must be a number in [" + ExactDouble(lo) + ", " + ExactDouble(hi) + "], got " +
+                    QuotedValue(text));
     }
   }
   if (!(result >= lo && result <= hi))
@@ -97,7 +108,7 @@ int64_t ConfigNode::Integer(const std::string& key, int64_t def, int64_t lo, int
       if (used != text.size()) throw std::invalid_argument(text);
     } catch (const std::exception&) {
       Fail(key, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                    "], got '" + text + "'");
+                    "], got " + QuotedValue(text));
     }
   }
   if (result < lo || result > hi)
@@ -116,7 +127,7 @@ bool ConfigNode::Flag(const std::string& key, bool def) {
     else if (text == "false")
       result = false;
     else
-      Fail(key, "must be true or false, got '" + text + "'");
+      Fail(key, "must be true or false, got " + QuotedValue(text));
   }
   state_->effective[key] = result ? "true" : "false";
   return result;
@@ -129,7 +140,7 @@ std::string ConfigNode::Choice(const std::string& key, const std::string& def,
   if (std::find(allowed.begin(), allowed.end(), result) == allowed.end()) {
     std::string list;
     for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    Fail(key, (result.empty() ? std::string("is required") : "unknown value '" + result + "'") +
+    Fail(key, (result.empty() ? std::string("is required") : "unknown value " + QuotedValue(result)) +
                   "; allowed: " + list);
   }
   state_->effective[key] = result;
@@ -157,7 +168,7 @@ std::vector<int64_t> ConfigNode::IntegerList(const std::string& key,
         used = 0;
       }
       if (text.empty() || used != text.size() || number < lo || number > hi)
-        Fail(key, "must be " + allowed + ", got '" + text + "'");
+        Fail(key, "must be " + allowed + ", got " + QuotedValue(text));
       result.push_back(number);
     }
   }
@@ -204,7 +215,7 @@ void ConfigNode::Finish() const {
       for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
       std::string where = state_->file;
       if (entry.first.Mark().line >= 0) where += ":" + std::to_string(entry.first.Mark().line + 1);
-      throw InputError(where + ": unknown key '" + state_->path + key + "'; allowed here: " +
+      throw InputError(where + ": unknown key " + QuotedValue(state_->path + key) + "; allowed here: " +
                        (list.empty() ? "(none)" : list));
     }
   }
@@ -213,27 +224,158 @@ void ConfigNode::Finish() const {
 
 YAML::Node ConfigNode::Effective() const { return state_->effective; }
 
-YAML::Node ParseYaml(const std::string& text, const std::string& file) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " +
-                     e.msg);
+namespace {
+
+// Deepest nesting of lists and maps a swarmsense file may have (configs need three or four).
+constexpr int kMaxYamlDepth = 64;
+const char* const kTooDeep = "lists and maps nested more than 64 levels deep (a swarmsense file "
+                             "needs a few)";
+
+// ":7" for a position on line 7; "" for none.
+std::string MarkSuffix(const YAML::Mark& mark) {
+  return mark.line >= 0 ? ":" + std::to_string(mark.line + 1) : "";
+}
+
+// "a list", "a map" or "a single value", for messages.
+std::string Shape(const YAML::Node& node) {
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "a single value";
+}
+
+// One walk over a parsed document: a key twice in one map, or nesting deeper than
+// kMaxYamlDepth, is an InputError naming the file and line(s).
+class StructureCheck {
+ public:
+  explicit StructureCheck(const std::string& file) : file_(file) {}
+  void Visit(const YAML::Node& node, const std::string& path, int depth);
+
+ private:
+  void VisitMap(const YAML::Node& map, const std::string& path, int depth);
+  const std::string& file_;
+  std::set<size_t> visited_;  // start of every list and map seen (an alias repeats one)
+};
+
+void StructureCheck::Visit(const YAML::Node& node, const std::string& path, int depth) {
+  if (!node.IsMap() && !node.IsSequence()) return;
+  // an alias names a list or map seen before (it may even hold itself): walk it once
+  if (!visited_.insert(node.Mark().pos).second) return;
+  if (depth > kMaxYamlDepth)
+    throw InputError(file_ + MarkSuffix(node.Mark()) + ": " + CappedText(path) + ": " + kTooDeep);
+  if (node.IsMap()) return VisitMap(node, path, depth);
+  size_t index = 0;
+  for (const YAML::Node& element : node)
+    Visit(element, path + "[" + std::to_string(index++) + "]", depth + 1);
+}
+
+void StructureCheck::VisitMap(const YAML::Node& map, const std::string& path, int depth) {
+  std::map<std::string, YAML::Mark> seen;  // key -> where it first appeared
+  for (const auto& entry : map) {
+    // each key once (yaml-cpp keeps both entries, and reads would take the first)
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
+    const std::string key_path = path.empty() ? key : path + "." + key;
+    if (entry.first.IsScalar()) {
+      const auto [first, inserted] = seen.emplace(key, entry.first.Mark());
+      if (!inserted)
+        throw InputError(file_ + MarkSuffix(entry.first.Mark()) + ": duplicate key " +
+                         QuotedValue(key_path) + " (first at " + file_ +
+                         MarkSuffix(first->second) + "); each key may appear once in a map");
+    }
+    Visit(entry.first, key_path, depth + 1);
+    Visit(entry.second, key_path, depth + 1);
   }
 }
 
-void SetYamlPath(YAML::Node root, const std::string& dotted_key, const std::string& value) {
-  // walk (and create) the maps of every prefix, then set the leaf
+// Throws InputError at the first '[' or '{' that opens a flow list or map more than
+// kMaxYamlDepth deep, before yaml-cpp's parser recurses into it. A light scan: quoted scalars
+// and comments are skipped; in block context a bracket opens a collection only where a node
+// starts (after ':', '-', '?', ',' or at the start of a line), as in `a: b[1]` it does not.
+void ScanFlowDepth(const std::string& text, const std::string& file) {
+  int depth = 0, line = 1;
+  char previous = '\n';  // last character that was not a space or tab
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool node_start = depth > 0 || previous == '\n' || previous == ':' || previous == '-' ||
+                            previous == '?' || previous == ',';
+    if (c == '\n') {
+      ++line;
+    } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' ||
+                            text[i - 1] == '\n')) {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;  // a comment
+      continue;
+    } else if ((c == '"' || c == '\'') && node_start) {
+      // a quoted scalar: to its closing quote ("\" escapes in double quotes, '' in single)
+      for (++i; i < text.size() && text[i] != c; ++i) {
+        if (text[i] == '\n') ++line;
+        if (c == '"' && text[i] == '\\') ++i;
+        if (c == '\'' && text[i] == '\'' && i + 1 < text.size() && text[i + 1] == '\'') ++i;
+      }
+    } else if ((c == '[' || c == '{') && node_start) {
+      if (++depth > kMaxYamlDepth) throw InputError(file + ":" + std::to_string(line) + ": " + kTooDeep);
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+    if (c != ' ' && c != '\t') previous = c;
+  }
+}
+
+}  // namespace
+
+YAML::Node ReadYamlFile(const std::string& path, const std::string& what) {
+  return ParseYaml(ReadFileOrThrow(path, what, kMaxYamlFileBytes), path);
+}
+
+YAML::Node ParseYaml(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxYamlFileBytes)
+    throw InputError(file + ": " + std::to_string(text.size()) + " bytes of YAML, over the size limit of " +
+                     std::to_string(kMaxYamlFileBytes >> 20) + " MiB");
+  ScanFlowDepth(text, file);
+  // every document of the text (only one is allowed)
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(file + MarkSuffix(e.mark) + ": " + kTooDeep);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + MarkSuffix(e.mark) + ": YAML syntax error: " + CappedText(e.msg));
+  }
+  if (documents.empty()) return YAML::Node();
+  if (documents.size() > 1)
+    throw InputError(file + MarkSuffix(documents[1].Mark()) + ": a second YAML document (after "
+                     "'---'); a swarmsense file holds one");
+  // no key twice, no nesting deeper than a config needs
+  StructureCheck(file).Visit(documents[0], "", 1);
+  return documents[0];
+}
+
+void SetYamlPath(YAML::Node root, const std::string& dotted_key, const std::string& value,
+                 const std::string& file) {
   std::vector<std::string> parts;
   std::stringstream stream(dotted_key);
   for (std::string part; std::getline(stream, part, '.');) parts.push_back(part);
-  std::vector<YAML::Node> chain{root};
+  if (parts.empty()) throw std::logic_error("SetYamlPath: empty key");
+  // a flag never hides a malformed file: the top level and each map on the way must be maps
+  const std::string because = " (the command line sets " + dotted_key + ")";
+  if (root.IsDefined() && !root.IsNull() && !root.IsMap())
+    throw InputError(file + LineSuffix(root) + ": the top level must be a map of keys, not " +
+                     Shape(root) + because);
+  std::vector<YAML::Node> chain{root};  // yaml-cpp: assigning a Node would rebind the root
+  std::string path;
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node next = chain.back()[parts[i]];
-    if (!next.IsMap()) next = YAML::Node(YAML::NodeType::Map);
-    chain.back()[parts[i]] = next;
+    path += (i ? "." : "") + parts[i];
+    const std::optional<YAML::Node> existing = Get(chain.back(), parts[i]);
+    if (existing && !existing->IsNull() && !existing->IsMap())
+      throw InputError(file + LineSuffix(*existing) + ": " + path + ": must be a map of keys, not " +
+                       Shape(*existing) + because);
+    // absent or empty: a new map
+    if (!existing || existing->IsNull()) chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
     chain.push_back(chain.back()[parts[i]]);
   }
+  // the leaf: a single value (a list or map there is the file's mistake, not replaced)
+  const std::optional<YAML::Node> leaf = Get(chain.back(), parts.back());
+  if (leaf && (leaf->IsMap() || leaf->IsSequence()))
+    throw InputError(file + LineSuffix(*leaf) + ": " + dotted_key + ": must be a single value, not " +
+                     Shape(*leaf) + because);
   chain.back()[parts.back()] = YAML::Node(value);  // a fresh node: no file position
 }
 

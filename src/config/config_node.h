@@ -58,11 +58,20 @@ class ConfigNode {
   std::shared_ptr<State> state_;
 };
 
-// Parses YAML text; syntax errors become InputError with file and line.
+// Parses YAML text of one document. InputError with file and line for a syntax error, a key
+// given twice in one map (both lines named), lists and maps nested more than 64 deep, a second
+// document, or text longer than kMaxYamlFileBytes (src/core/files.h).
 YAML::Node ParseYaml(const std::string& text, const std::string& file);
 
-// Sets "a.b.c" = value in `root`, creating maps on the way (command-line overrides).
-void SetYamlPath(YAML::Node root, const std::string& dotted_key, const std::string& value);
+// Reads and parses a YAML file of at most kMaxYamlFileBytes (a regular file: see
+// ReadFileOrThrow); `what` names it in messages ("config file").
+YAML::Node ReadYamlFile(const std::string& path, const std::string& what);
+
+// Sets "a.b.c" = value in `root` (a command-line override), creating maps on the way. Throws
+// InputError naming `file` and the line when the top level or a map on the way is a list or a
+// single value, or the leaf is a list or map: a flag never hides a malformed file.
+void SetYamlPath(YAML::Node root, const std::string& dotted_key, const std::string& value,
+                 const std::string& file);
 
 // Emits a YAML tree as text (block style).
 std::string EmitYaml(const YAML::Node& node);

@@ -1,26 +1,152 @@
 #include "src/core/files.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <charconv>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "src/core/input_error.h"
 
 namespace swarmsense {
 
-std::string ReadFileOrThrow(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read " + what + " (" + std::strerror(errno) + ")");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+namespace {
+
+namespace fs = std::filesystem;
+
+// What a file that is not a regular file is, for messages.
+std::string KindOf(mode_t mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISLNK(mode)) return "a symbolic link";
+  return "a regular file";
+}
+
+// "16 MiB (16777216 bytes)".
+std::string SizeLimitText(size_t bytes) {
+  return std::to_string(bytes >> 20) + " MiB (" + std::to_string(bytes) + " bytes)";
+}
+
+// Throws InputError unless `st` is a regular file of at most `max_bytes`.
+void CheckReadable(const struct stat& st, const std::string& path, const std::string& what,
+                   size_t max_bytes) {
+  const std::string prefix = path + ": cannot read " + what + ": ";
+  if (!S_ISREG(st.st_mode))
+    throw InputError(prefix + "it is " + KindOf(st.st_mode) + ", not a regular file");
+  if (static_cast<uint64_t>(st.st_size) > max_bytes)
+    throw InputError(prefix + "it holds " + std::to_string(st.st_size) + " bytes, over the size "
+                     "limit of " + SizeLimitText(max_bytes));
+}
+
+// The InputError for a failed stat() or open() of a file to read.
+InputError CannotRead(const std::string& path, const std::string& what, int err) {
+  return InputError(path + ": cannot read " + what + " (" + std::strerror(err) + ")");
+}
+
+// Closes a file descriptor at the end of a scope.
+struct FdCloser {
+  int fd;
+  ~FdCloser() { ::close(fd); }
+};
+
+// `path` shortened to what it names in a message: "it" for the whole argument.
+std::string Part(const fs::path& part, const std::string& whole) {
+  return part.string() == whole ? std::string("it") : part.string();
+}
+
+}  // namespace
+
+void RequireRegularFile(const std::string& path, const std::string& what, size_t max_bytes) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw CannotRead(path, what, errno);
+  CheckReadable(st, path, what, max_bytes);
+}
+
+std::string ReadFileOrThrow(const std::string& path, const std::string& what, size_t max_bytes) {
+  // a regular file of bounded size, checked before opening (a FIFO must not block)
+  RequireRegularFile(path, what, max_bytes);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) throw CannotRead(path, what, errno);
+  const FdCloser closer{fd};
+  // the file opened may not be the one checked: check it again
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw CannotRead(path, what, errno);
+  CheckReadable(st, path, what, max_bytes);
+  // read at most one byte more than allowed (a file may grow, /proc files claim size 0)
+  std::string content;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof(buffer));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw CannotRead(path, what, errno);
+    if (n == 0) return content;
+    content.append(buffer, static_cast<size_t>(n));
+    if (content.size() > max_bytes)
+      throw InputError(path + ": cannot read " + what + ": it holds more than the size limit "
+                       "of " + SizeLimitText(max_bytes));
+  }
+}
+
+void RequireFolderPath(const std::string& path, const std::string& flag) {
+  if (path.empty()) throw InputError(flag + ": the path is empty; give a folder");
+  const std::string where = flag + " " + path + ": ";
+  // every existing prefix must be a folder (or a link to one); the rest will be created
+  fs::path prefix, nearest = ".";
+  bool complete = true;
+  for (const fs::path& part : fs::path(path)) {
+    if (part.empty()) continue;
+    prefix /= part;
+    struct stat st {};
+    if (::lstat(prefix.c_str(), &st) != 0) {
+      if (errno != ENOENT) throw InputError(where + "cannot use " + prefix.string() + " (" +
+                                            std::strerror(errno) + ")");
+      complete = false;
+      break;
+    }
+    if (S_ISLNK(st.st_mode) && ::stat(prefix.c_str(), &st) != 0) {
+      std::error_code ignored;
+      throw InputError(where + Part(prefix, path) + " is a symbolic link to '" +
+                       fs::read_symlink(prefix, ignored).string() + "', which does not exist (" +
+                       std::strerror(errno) + ")");
+    }
+    if (!S_ISDIR(st.st_mode))
+      throw InputError(where + Part(prefix, path) + " is " + KindOf(st.st_mode) +
+                       ", not a folder");
+    nearest = prefix;
+  }
+  // folders will be created in the nearest existing one
+  if (!complete && ::access(nearest.c_str(), W_OK | X_OK) != 0)
+    throw InputError(where + "cannot create a folder in " + nearest.string() + " (" +
+                     std::strerror(errno) + ")");
+}
+
+void RequireOutputFilePath(const std::string& path, const std::string& flag) {
+  if (path.empty()) throw InputError(flag + ": the path is empty; give a file");
+  const std::string where = flag + " " + path + ": ";
+  // the file itself: absent, or a regular file that will be replaced
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw InputError(where + "it is " + KindOf(st.st_mode) + ", not a regular file");
+  // its folder: present and writable
+  fs::path folder = fs::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  if (::stat(folder.c_str(), &st) != 0)
+    throw InputError(where + "cannot write it: folder " + folder.string() + " does not exist (" +
+                     std::strerror(errno) + ")");
+  if (!S_ISDIR(st.st_mode))
+    throw InputError(where + "cannot write it: " + folder.string() + " is " +
+                     KindOf(st.st_mode) + ", not a folder");
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    throw InputError(where + "cannot write it: folder " + folder.string() + " is not writable (" +
+                     std::strerror(errno) + ")");
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& content) {
@@ -49,7 +175,10 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   }
 }
 
-bool PathExists(const std::string& path) { return std::filesystem::exists(path); }
+bool PathExists(const std::string& path) {
+  std::error_code ignored;  // a path too long or behind a closed folder does not exist for us
+  return std::filesystem::exists(path, ignored);
+}
 
 void MakeDirectories(const std::string& path) {
   std::error_code ec;

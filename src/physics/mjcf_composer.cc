@@ -3,10 +3,12 @@
 #include <tinyxml2.h>
 
 #include <cstring>
+#include <filesystem>
 #include <functional>
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/physics/mujoco_runtime.h"
 
 namespace swarmsense {
 
@@ -33,6 +35,33 @@ static void PrefixNames(XMLElement* element, const std::string& prefix) {
   for (XMLElement* child = element->FirstChildElement(); child;
        child = child->NextSiblingElement())
     PrefixNames(child, prefix);
+}
+
+// Throws InputError unless a model file is what AddInstance can copy faithfully: no <include>
+// (it would not be followed), every file it names (meshes, textures) a regular file of bounded
+// size, and the file compiles on its own without a MuJoCo warning (unknown elements, a NaN).
+static void CheckModelFile(const XMLDocument& model, const std::string& path) {
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  std::function<void(const XMLElement*)> visit = [&](const XMLElement* e) {
+    const std::string where = path + ":" + std::to_string(e->GetLineNum());
+    if (std::strcmp(e->Name(), "include") == 0)
+      throw InputError(where + ": <include> is not supported in a model file (only the file's "
+                               "own elements are copied into a scene); put them in the file");
+    if (const char* file = e->Attribute("file")) {
+      const std::filesystem::path named = file[0] == '/' ? std::filesystem::path(file) : folder / file;
+      if (PathExists(named.string())) {
+        try {
+          RequireRegularFile(named.string(), "file of <" + std::string(e->Name()) + ">",
+                             kMaxModelFileBytes);
+        } catch (const InputError& error) {
+          throw InputError(where + ": " + error.what());
+        }
+      }
+    }
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) visit(c);
+  };
+  visit(model.RootElement());
+  LoadMjcfFile(path);
 }
 
 MjcfComposer::MjcfComposer(const std::string& scene_xml, const std::string& source)
@@ -65,14 +94,15 @@ XMLElement* MjcfComposer::Section(const char* name) {
 void MjcfComposer::AddInstance(const std::string& model_path, const std::string& prefix) {
   // the model file must be an MJCF document of its own
   XMLDocument model;
-  const std::string text = ReadFileOrThrow(model_path, "MJCF model");
+  const std::string text = ReadFileOrThrow(model_path, "MJCF model", kMaxModelFileBytes);
   if (model.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
     throw InputError(model_path + ":" + std::to_string(model.ErrorLineNum()) +
                      ": not valid XML: " + model.ErrorStr());
   const XMLElement* root = model.FirstChildElement("mujoco");
   if (!root) throw InputError(model_path + ": not an MJCF model (no <mujoco> root element)");
-  // shared parts, once per file
+  // checked, and its shared parts copied, once per file
   if (files_with_shared_parts_.insert(model_path).second) {
+    CheckModelFile(model, model_path);
     for (const char* name : kSharedSections)
       for (const XMLElement* s = root->FirstChildElement(name); s; s = s->NextSiblingElement(name))
         for (const XMLElement* c = s->FirstChildElement(); c; c = c->NextSiblingElement())

@@ -5,11 +5,21 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <string>
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 
 namespace swarmsense {
+
+// MuJoCo's message on one line, at most a few hundred characters.
+static std::string CappedError(const std::string& message) {
+  std::string text = message;
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  for (char& c : text)
+    if (c == '\n') c = ' ';
+  return text.size() > 600 ? text.substr(0, 600) + "..." : text;
+}
 
 static void OnMujocoError(const char* message) {
   // MuJoCo cannot go on after an error: say so and stop, never wait for a key
@@ -18,8 +28,23 @@ static void OnMujocoError(const char* message) {
   std::exit(3);
 }
 
-static void OnMujocoWarning(const char*) {
-  // warnings are counted per mjData (d->warning) and handled by SimulationProblem
+// While this thread compiles a model, MuJoCo's warnings are about that model: they are kept
+// here for the compile to report (never thrown through MuJoCo's frames).
+thread_local std::string* g_compile_warnings = nullptr;
+
+// True for a warning of the simulation (mj_warning: contact buffer full, bad qpos, ...), which
+// MuJoCo words "<what>. Time = <t>." and counts in mjData; compiling steps the model once, so
+// these come during a compile too and are left to SimulationProblem like any other.
+static bool IsSimulationWarning(const char* message) {
+  return std::strstr(message, " Time = ") != nullptr;
+}
+
+static void OnMujocoWarning(const char* message) {
+  if (g_compile_warnings && !IsSimulationWarning(message)) {
+    *g_compile_warnings += (g_compile_warnings->empty() ? "" : "; ") + std::string(message);
+    return;
+  }
+  // simulation warnings are counted per mjData (d->warning) and handled by SimulationProblem
 }
 
 void InstallMujocoHandlers() {
@@ -32,8 +57,31 @@ static std::mutex& ParserMutex() {
   return mutex;
 }
 
-ModelPtr CompileMjcf(const std::string& xml, const std::string& name, const std::string& source) {
+// mj_loadXML(name, vfs) under the parser lock. A warning while parsing or compiling (a NaN in
+// the XML, a value MuJoCo replaced) is an InputError like a failure, naming `source`.
+static ModelPtr LoadXmlOrThrow(const char* name, const mjVFS* vfs, const std::string& source) {
   InstallMujocoHandlers();
+  char error[1024] = "";
+  std::string warnings;
+  mjModel* model = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(ParserMutex());
+    g_compile_warnings = &warnings;
+    model = mj_loadXML(name, vfs, error, sizeof(error));
+    g_compile_warnings = nullptr;
+  }
+  if (!model) throw InputError(source + ": MuJoCo cannot compile the model: " + CappedError(error));
+  // a model with a warning is refused too: MuJoCo went on with values of its own
+  ModelPtr owned(model);
+  // the compiler catches its own warnings and leaves the last one in the buffer
+  if (warnings.empty() && !IsSimulationWarning(error)) warnings = error;
+  if (!warnings.empty())
+    throw InputError(source + ": MuJoCo warning, model refused: " +
+                     CappedError(warnings));
+  return owned;
+}
+
+ModelPtr CompileMjcf(const std::string& xml, const std::string& name, const std::string& source) {
   // the VFS is about 2 MB: keep it on the heap
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -42,28 +90,18 @@ ModelPtr CompileMjcf(const std::string& xml, const std::string& name, const std:
   const int index = mj_findFileVFS(vfs.get(), name.c_str());
   std::memcpy(vfs->filedata[index], xml.data(), xml.size());
   // the parser keeps global state: one compile at a time
-  char error[1024] = "";
-  mjModel* model = nullptr;
-  {
-    std::lock_guard<std::mutex> lock(ParserMutex());
-    model = mj_loadXML(name.c_str(), vfs.get(), error, sizeof(error));
-  }
-  mj_deleteVFS(vfs.get());
-  if (!model) throw InputError(source + ": MuJoCo cannot compile the model: " + error);
-  return ModelPtr(model);
+  struct VfsDeleter {
+    mjVFS* vfs;
+    ~VfsDeleter() { mj_deleteVFS(vfs); }
+  } deleter{vfs.get()};
+  return LoadXmlOrThrow(name.c_str(), vfs.get(), source);
 }
 
 ModelPtr LoadMjcfFile(const std::string& path) {
-  InstallMujocoHandlers();
+  // a regular file of bounded size (MuJoCo would read /dev/zero forever, wait on a FIFO)
   if (!PathExists(path)) throw InputError(path + ": MJCF model file not found");
-  char error[1024] = "";
-  mjModel* model = nullptr;
-  {
-    std::lock_guard<std::mutex> lock(ParserMutex());
-    model = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
-  }
-  if (!model) throw InputError(path + ": MuJoCo cannot compile the model: " + error);
-  return ModelPtr(model);
+  RequireRegularFile(path, "MJCF model", kMaxModelFileBytes);
+  return LoadXmlOrThrow(path.c_str(), nullptr, path);
 }
 
 DataPtr MakeData(const mjModel* m) {

@@ -1,11 +1,13 @@
 #include "src/run/campaign_config.h"
 
 #include <cctype>
-#include <cstdio>
+#include <optional>
 
 #include "src/config/config_node.h"
+#include "src/config/frame_size.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/core/quoted_value.h"
 
 namespace swarmsense {
 
@@ -45,11 +47,12 @@ CampaignVideo ReadVideo(ConfigNode video) {
   v.speed = video.Number("speed", v.speed, 1e-3, 1e6);
   v.fps = static_cast<int>(video.Integer("fps", v.fps, 1, 240));
   const std::string size = video.Text("size", "640x360");
-  char tail = 0;
-  if (std::sscanf(size.c_str(), "%dx%d%c", &v.width, &v.height, &tail) != 2 || v.width < 16 ||
-      v.height < 16 || v.width > 4096 || v.height > 4096 || v.width % 2 || v.height % 2)
-    throw InputError(video.Where("size") +
-                     ": must be WIDTHxHEIGHT, both even and in 16..4096, got '" + size + "'");
+  const std::optional<FrameSize> frame = ParseFrameSize(size);
+  if (!frame)
+    throw InputError(video.Where("size") + ": must be " + FrameSizeRule() + ", got " +
+                     QuotedValue(size));
+  v.width = frame->width;
+  v.height = frame->height;
   return v;
 }
 
@@ -78,7 +81,7 @@ uint64_t CampaignRunSeed(const Campaign& campaign, int run) {
 }
 
 Campaign LoadCampaign(const std::string& path) {
-  const YAML::Node raw = ParseYaml(ReadFileOrThrow(path, "campaign file"), path);
+  const YAML::Node raw = ReadYamlFile(path, "campaign file");
   ConfigNode root(raw, path);
   Campaign c;
   c.source = path;

@@ -22,9 +22,9 @@ Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overri
                           const std::vector<std::string>& scenario_names,
                           const ScenarioFactory& factory) {
   // the file, then the command-line overrides on top
-  YAML::Node document = ParseYaml(ReadFileOrThrow(path, "config file"), path);
+  YAML::Node document = ReadYamlFile(path, "config file");
   if (!document || document.IsNull()) document = YAML::Node(YAML::NodeType::Map);
-  for (const auto& [key, value] : overrides) SetYamlPath(document, key, value);
+  for (const auto& [key, value] : overrides) SetYamlPath(document, key, value, path);
   ConfigNode root(document, path);
   // the shared keys
   Experiment e;

@@ -205,7 +205,7 @@ TEST(ConfigNode, MissingRequiredChoice) {
 
 TEST(ConfigNode, TopLevelMustBeAMap) {
   EXPECT_THAT(ErrorOf([] { Parse("- a\n- b\n"); }),
-              HasSubstr("exp.yaml: the top level must be a map"));
+              HasSubstr("exp.yaml:1: the top level must be a map"));
   // an empty document is an empty map
   ConfigNode empty = Parse("");
   EXPECT_EQ(empty.Integer("x", 3, 0, 5), 3);
@@ -261,9 +261,9 @@ TEST(ConfigNode, ReadingAMissingKeyDoesNotInsertIt) {
 
 TEST(ConfigNode, SetYamlPathCreatesNestedMaps) {
   YAML::Node document = ParseYaml("evolution:\n  population: 50\n", "exp.yaml");
-  SetYamlPath(document, "evolution.samples", "7");
-  SetYamlPath(document, "physics.engine.timestep", "0.01");
-  SetYamlPath(document, "seed", "3");
+  SetYamlPath(document, "evolution.samples", "7", "exp.yaml");
+  SetYamlPath(document, "physics.engine.timestep", "0.01", "exp.yaml");
+  SetYamlPath(document, "seed", "3", "exp.yaml");
   ConfigNode root(document, "exp.yaml");
   ConfigNode evolution = root.Child("evolution");
   EXPECT_EQ(evolution.Integer("population", 100, 1, 1000), 50);
@@ -275,7 +275,7 @@ TEST(ConfigNode, SetYamlPathCreatesNestedMaps) {
 
 TEST(ConfigNode, SetYamlPathOverridesAnExistingValue) {
   YAML::Node document = ParseYaml("evolution:\n  population: 50\n  samples: 4\n", "exp.yaml");
-  SetYamlPath(document, "evolution.population", "80");
+  SetYamlPath(document, "evolution.population", "80", "exp.yaml");
   ConfigNode root(document, "exp.yaml");
   ConfigNode evolution = root.Child("evolution");
   EXPECT_EQ(evolution.Integer("population", 100, 1, 1000), 80);
@@ -283,17 +283,42 @@ TEST(ConfigNode, SetYamlPathOverridesAnExistingValue) {
   EXPECT_NO_THROW(root.Finish());
 }
 
-TEST(ConfigNode, SetYamlPathReplacesAScalarOnTheWay) {
-  YAML::Node document = ParseYaml("physics: fast\n", "exp.yaml");
-  SetYamlPath(document, "physics.timestep", "0.5");
-  ConfigNode root(document, "exp.yaml");
-  EXPECT_EQ(root.Child("physics").Number("timestep", 0, 0, 1), 0.5);
+// A flag never hides a malformed file: what is not a map on the way is the file's error.
+TEST(ConfigNode, SetYamlPathRefusesAScalarOrListOnTheWay) {
+  YAML::Node scalar = ParseYaml("seed: 1\nphysics: fast\n", "exp.yaml");
+  EXPECT_EQ(ErrorOf([&] { SetYamlPath(scalar, "physics.timestep", "0.5", "exp.yaml"); }),
+            "exp.yaml:2: physics: must be a map of keys, not a single value (the command line "
+            "sets physics.timestep)");
+  YAML::Node list = ParseYaml("scenario: foraging\nevolution:\n  - 1\n", "exp.yaml");
+  EXPECT_EQ(ErrorOf([&] { SetYamlPath(list, "evolution.generations", "5", "exp.yaml"); }),
+            "exp.yaml:3: evolution: must be a map of keys, not a list (the command line sets "
+            "evolution.generations)");
+  YAML::Node leaf = ParseYaml("evolution:\n  generations: {a: 1}\n", "exp.yaml");
+  EXPECT_EQ(ErrorOf([&] { SetYamlPath(leaf, "evolution.generations", "5", "exp.yaml"); }),
+            "exp.yaml:2: evolution.generations: must be a single value, not a map (the command "
+            "line sets evolution.generations)");
+  // an empty section is no mistake: it becomes a map
+  YAML::Node empty = ParseYaml("evolution:\nseed: 2\n", "exp.yaml");
+  SetYamlPath(empty, "evolution.generations", "5", "exp.yaml");
+  EXPECT_EQ(ConfigNode(empty, "exp.yaml").Child("evolution").Integer("generations", 1, 1, 9), 5);
+}
+
+TEST(ConfigNode, SetYamlPathRefusesATopLevelThatIsNoMap) {
+  // was yaml-cpp's "operator[] call on a scalar"
+  YAML::Node scalar = ParseYaml("hello\n", "exp.yaml");
+  EXPECT_EQ(ErrorOf([&] { SetYamlPath(scalar, "evolution.generations", "5", "exp.yaml"); }),
+            "exp.yaml:1: the top level must be a map of keys, not a single value (the command "
+            "line sets evolution.generations)");
+  YAML::Node list = ParseYaml("- a\n- b\n", "exp.yaml");
+  EXPECT_EQ(ErrorOf([&] { SetYamlPath(list, "seed", "5", "exp.yaml"); }),
+            "exp.yaml:1: the top level must be a map of keys, not a list (the command line sets "
+            "seed)");
 }
 
 TEST(ConfigNode, OverriddenNewKeyReportsCommandLine) {
   YAML::Node document = ParseYaml("evolution:\n  population: 50\n", "exp.yaml");
-  SetYamlPath(document, "evolution.samples", "0");
-  SetYamlPath(document, "physics.timestep", "fast");
+  SetYamlPath(document, "evolution.samples", "0", "exp.yaml");
+  SetYamlPath(document, "physics.timestep", "fast", "exp.yaml");
   ConfigNode root(document, "exp.yaml");
   EXPECT_THAT(ErrorOf([&] { root.Child("evolution").Integer("samples", 10, 1, 100); }),
               HasSubstr("exp.yaml (command line): evolution.samples: must be an integer in "
@@ -305,7 +330,7 @@ TEST(ConfigNode, OverriddenNewKeyReportsCommandLine) {
 TEST(ConfigNode, OverriddenExistingValueReportsCommandLine) {
   // the bad value came from the command line, not from line 2 of the file
   YAML::Node document = ParseYaml("evolution:\n  population: 50\n", "exp.yaml");
-  SetYamlPath(document, "evolution.population", "many");
+  SetYamlPath(document, "evolution.population", "many", "exp.yaml");
   ConfigNode root(document, "exp.yaml");
   ConfigNode evolution = root.Child("evolution");
   const std::string message = ErrorOf([&] { evolution.Integer("population", 100, 6, 1000); });
@@ -319,6 +344,97 @@ TEST(ConfigNode, WhereNamesFileLineAndPath) {
   ConfigNode b = root.Child("a").Child("b");
   EXPECT_EQ(b.Where("c"), "exp.yaml:3: a.b.c");
   EXPECT_EQ(b.Where("d"), "exp.yaml: a.b.d");
+}
+
+// --- hostile YAML ------------------------------------------------------------------------------
+
+TEST(ConfigNode, DuplicateKeyNamesBothLines) {
+  // yaml-cpp keeps both; a read would take the first one silently
+  EXPECT_EQ(ErrorOf([] { ParseYaml("runs: 1\nseed: 2\nruns: 3\n", "c.yaml"); }),
+            "c.yaml:3: duplicate key 'runs' (first at c.yaml:1); each key may appear once in a "
+            "map");
+  EXPECT_EQ(ErrorOf([] {
+              ParseYaml("evolution:\n  population: 10\n  samples: 2\n  population: 20\n",
+                        "c.yaml");
+            }),
+            "c.yaml:4: duplicate key 'evolution.population' (first at c.yaml:2); each key may "
+            "appear once in a map");
+  EXPECT_EQ(ErrorOf([] { ParseYaml("sensors:\n  prey: {count: 4, count: 5}\n", "c.yaml"); }),
+            "c.yaml:2: duplicate key 'sensors.prey.count' (first at c.yaml:2); each key may "
+            "appear once in a map");
+  // the same key in two maps is fine
+  EXPECT_NO_THROW(ParseYaml("a: {x: 1}\nb: {x: 2}\n", "c.yaml"));
+}
+
+TEST(ConfigNode, DeepNestingIsRefusedWithFileAndLine) {
+  // flow lists past yaml-cpp's own guard (500 levels) and past ours (64)
+  const std::string message = ErrorOf([] {
+    ParseYaml("seed: 1\nscenario: " + std::string(100000, '['), "deep.yaml");
+  });
+  EXPECT_EQ(message, "deep.yaml:2: lists and maps nested more than 64 levels deep (a swarmsense "
+                     "file needs a few)");
+  // the line where the 65th level opens, over several lines
+  EXPECT_EQ(ErrorOf([] {
+              ParseYaml("a: [\n" + std::string(70, '[') + std::string(71, ']') + "\n", "d.yaml");
+            }),
+            "d.yaml:2: lists and maps nested more than 64 levels deep (a swarmsense file needs a "
+            "few)");
+  // brackets inside quotes, comments and plain scalars open nothing
+  EXPECT_NO_THROW(ParseYaml("a: \"" + std::string(100, '[') + "\"\nb: x" + std::string(100, '[') +
+                                "\n# " + std::string(100, '{') + "\nc: 'it''s [[['\n",
+                            "q.yaml"));
+  // block maps, one level a line
+  std::string block;
+  for (int i = 0; i < 80; ++i) block += std::string(2 * i, ' ') + "k" + std::to_string(i) + ":\n";
+  EXPECT_THAT(ErrorOf([&] { ParseYaml(block + std::string(160, ' ') + "x: 1\n", "b.yaml"); }),
+              HasSubstr("b.yaml:65: k0.k1."));
+  // 60 levels are fine
+  EXPECT_NO_THROW(ParseYaml("a: " + std::string(60, '[') + std::string(60, ']') + "\n", "ok.yaml"));
+}
+
+TEST(ConfigNode, AliasesAreWalkedOnce) {
+  // a list that holds itself, and a billion-laughs ladder, parse at once
+  EXPECT_NO_THROW(ParseYaml("a: &x [1, *x]\n", "alias.yaml"));
+  std::string ladder = "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 30; ++i) {
+    // built by appending: GCC 12 warns falsely on "l" + ...
+    const std::string name = std::to_string(i), previous = std::to_string(i - 1);
+    ladder.append("l").append(name).append(": &l").append(name).append(" [");
+    for (int k = 0; k < 10; ++k) ladder.append(k ? ", *l" : "*l").append(previous);
+    ladder += "]\n";
+  }
+  EXPECT_NO_THROW(ParseYaml(ladder, "laughs.yaml"));
+}
+
+TEST(ConfigNode, HugeValueIsCutInMessages) {
+  const std::string huge(1000000, '7');
+  const std::string message = ErrorOf([&] {
+    ConfigNode root(ParseYaml("seed: x" + huge + "\n", "big.yaml"), "big.yaml");
+    root.Integer("seed", 1, 0, 10);
+  });
+  EXPECT_EQ(message, "big.yaml:1: seed: must be an integer in [0, 10], got 'x" +
+                         std::string(79, '7') + "...'");
+  // an unknown key's name, and line breaks in a value
+  const std::string key = ErrorOf([&] {
+    ConfigNode root(ParseYaml("k" + huge + ": 1\n", "big.yaml"), "big.yaml");
+    root.Finish();
+  });
+  EXPECT_LT(key.size(), 300u) << key.substr(0, 300);
+  EXPECT_EQ(ErrorOf([] {
+              ConfigNode root(ParseYaml("mode: |\n  one\n  two\n", "m.yaml"), "m.yaml");
+              root.Choice("mode", "a", {"a", "b"});
+            }),
+            "m.yaml:1: mode: unknown value 'one?two?'; allowed: a, b");
+}
+
+TEST(ConfigNode, SecondDocumentIsRefused) {
+  EXPECT_EQ(ErrorOf([] { ParseYaml("seed: 1\n---\nseed: 2\n", "two.yaml"); }),
+            "two.yaml:3: a second YAML document (after '---'); a swarmsense file holds one");
+}
+
+TEST(ConfigNode, TopLevelScalarNamesItsLine) {
+  EXPECT_EQ(ErrorOf([] { Parse("\nhello\n", "s.yaml"); }),
+            "s.yaml:2: the top level must be a map of keys");
 }
 
 }  // namespace

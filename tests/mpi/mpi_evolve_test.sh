@@ -89,7 +89,8 @@ rc=$?
 
 # ranks that load different experiments, or fail to load it, stop the job with one message
 "${MPIRUN[@]}" -np 1 "$BIN" evolve "$CONFIG" "${SMALL[@]}" --out "$TMP/split" --mpi : \
-  -np 2 "$BIN" evolve "$CONFIG" "${SMALL[@]}" --population 12 --out "$TMP/split" --mpi \
+  -np 2 "$BIN" evolve "$CONFIG" --generations 3 --population 12 --samples 2 --steps 200 \
+  --out "$TMP/split" --mpi \
   >"$TMP/split.log" 2>&1 && fail "ranks with different populations were accepted"
 grep -q "the ranks loaded different experiments" "$TMP/split.log" ||
   fail "no message for ranks that loaded different experiments"

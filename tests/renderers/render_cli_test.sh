@@ -68,10 +68,14 @@ expect_2() {  # expect_2 NAME OUTPUT COMMAND...
   return 0
 }
 expect_2 codec "$TMP/codec.mp4" "$BIN" render "$RUN" --codec nope -o "$TMP/codec.mp4"
-grep -q "unknown video encoder 'nope'" "$TMP/codec.log" || fail "codec: $(cat "$TMP/codec.log")"
+grep -q "unknown video codec 'nope'" "$TMP/codec.log" || fail "codec: $(cat "$TMP/codec.log")"
 expect_2 path "$TMP/no/such/dir/a.mp4" "$BIN" render "$RUN" -o "$TMP/no/such/dir/a.mp4"
-grep -q "cannot write $TMP/no/such/dir/a.mp4" "$TMP/path.log" || fail "path: $(cat "$TMP/path.log")"
+grep -q -- "-o $TMP/no/such/dir/a.mp4: cannot write it: folder $TMP/no/such/dir does not exist" \
+  "$TMP/path.log" || fail "path: $(cat "$TMP/path.log")"
 expect_2 size "$TMP/size.mp4" "$BIN" render "$RUN" --size 161x120 -o "$TMP/size.mp4"
+expect_2 wrap "$TMP/wrap.mp4" "$BIN" render "$RUN" --size 4294967312x16 -o "$TMP/wrap.mp4"
+expect_2 avi "$TMP/x.avi" "$BIN" render "$RUN" -o "$TMP/x.avi"
+grep -q "videos are written as MP4 only" "$TMP/avi.log" || fail "avi: $(cat "$TMP/avi.log")"
 expect_2 flag "$TMP/flag.mp4" "$BIN" render "$RUN" --shadows on -o "$TMP/flag.mp4"
 expect_2 switch "$TMP/switch.mp4" "$BIN" render "$RUN" --trails maybe -o "$TMP/switch.mp4"
 expect_2 no_output "$TMP/none.mp4" "$BIN" render "$RUN"

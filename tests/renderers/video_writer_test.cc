@@ -9,12 +9,19 @@ extern "C" {
 }
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 
 #include "renderers/png_writer.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/core/interrupt.h"
 #include "tests/test_util.h"
 
 namespace swarmsense {
@@ -135,6 +142,149 @@ TEST(VideoWriter, BadCodecPathOrContainerAreInputErrors) {
   EXPECT_THROW(VideoWriter(dir.path("missing/folder/a.mp4"), settings), InputError);
   EXPECT_THROW(VideoWriter(dir.path("a.unknown-extension"), settings), InputError);
   EXPECT_EQ(FilesIn(dir.path()), 0);
+}
+
+// --- what a video may be, and what an interrupted one leaves -------------------------------------
+
+// The message of the InputError thrown by `f` (a failure if none is thrown).
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError thrown";
+  return "";
+}
+
+VideoSettings Small() {
+  VideoSettings settings;
+  settings.width = 32;
+  settings.height = 32;
+  settings.threads = 1;  // no encoder threads: the tests below fork
+  return settings;
+}
+
+TEST(VideoWriter, OnlyMp4AndTheListedEncoders) {
+  TempDir dir;
+  // -o x.avi silently wrote MP4; --codec mjpeg said "Invalid argument"
+  EXPECT_EQ(ErrorOf([&] { VideoWriter(dir.path("x.avi"), Small()); }),
+            dir.path("x.avi") + ": videos are written as MP4 only; name the file *.mp4 (got "
+                                "'.avi')");
+  EXPECT_EQ(ErrorOf([&] { CheckVideoRequest(dir.path("x"), Small()); }),
+            dir.path("x") + ": videos are written as MP4 only; name the file *.mp4 (got no "
+                            "extension)");
+  VideoSettings mjpeg = Small();
+  mjpeg.codec = "mjpeg";
+  EXPECT_EQ(ErrorOf([&] { VideoWriter(dir.path("x.mp4"), mjpeg); }),
+            "unknown video codec 'mjpeg'; allowed: libx264 (H.264, the default), mpeg4 "
+            "(MPEG-4 Part 2)");
+  VideoSettings odd = Small();
+  odd.width = 33;
+  EXPECT_EQ(ErrorOf([&] { CheckVideoRequest(dir.path("x.mp4"), odd); }),
+            "video size 33x32: must be WIDTHxHEIGHT, both even, width in 16..7680 and height in "
+            "16..4320 (e.g. 1280x720)");
+  EXPECT_EQ(FilesIn(dir.path()), 0);
+  // every listed encoder writes a file that decodes; upper-case .MP4 is an MP4 too
+  for (const auto& [codec, note] : VideoCodecs()) {
+    VideoSettings settings = Small();
+    settings.codec = codec;
+    const std::string path = dir.path(codec + ".MP4");
+    VideoWriter writer(path, settings);
+    for (int i = 0; i < 3; ++i) writer.Add(Grey(32, 32, 50));
+    writer.Finish();
+    EXPECT_EQ(Decode(path).frames, 3) << codec;
+  }
+  EXPECT_EQ(Decode(dir.path("mpeg4.MP4")).codec, "mpeg4");
+}
+
+// Runs `child` in a forked process; its wait status.
+int InChild(const std::function<void()>& child) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    child();
+    ::_exit(0);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return status;
+}
+
+TEST(VideoWriter, FatalSignalRemovesTheTemporary) {
+  // SIGTERM, SIGINT with the default action: the process dies of it, nothing is left
+  for (const int signal : {SIGTERM, SIGINT, SIGHUP}) {
+    TempDir dir;
+    const int status = InChild([&] {
+      VideoWriter writer(dir.path("v.mp4"), Small());
+      writer.Add(Grey(32, 32, 10));
+      ::raise(signal);
+    });
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal) << status;
+    EXPECT_EQ(FilesIn(dir.path()), 0) << "signal " << signal;
+  }
+}
+
+TEST(VideoWriter, ExitRemovesTheTemporary) {
+  // MuJoCo's error handler ends the process with exit(3), no destructor runs
+  TempDir dir;
+  const int status = InChild([&] {
+    auto* writer = new VideoWriter(dir.path("v.mp4"), Small());
+    writer->Add(Grey(32, 32, 10));
+    std::exit(3);
+  });
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 3) << status;
+  EXPECT_EQ(FilesIn(dir.path()), 0);
+}
+
+TEST(VideoWriter, InterruptStopsAtTheNextFrame) {
+  // under InterruptHandlers a first Ctrl-C throws Interrupted at the next frame; a second one
+  // ends the process at once (exit 130), and neither leaves a file
+  TempDir dir;
+  const int first = InChild([&] {
+    const InterruptHandlers handlers;
+    try {
+      VideoWriter writer(dir.path("v.mp4"), Small());
+      writer.Add(Grey(32, 32, 10));
+      ::raise(SIGINT);
+      writer.Add(Grey(32, 32, 10));
+    } catch (const Interrupted& interrupted) {
+      ::_exit(interrupted.ExitCode() == 130 ? 42 : 1);  // the writer is gone by now
+    }
+    ::_exit(1);
+  });
+  EXPECT_TRUE(WIFEXITED(first) && WEXITSTATUS(first) == 42) << first;
+  EXPECT_EQ(FilesIn(dir.path()), 0);
+  const int second = InChild([&] {
+    const InterruptHandlers handlers;
+    VideoWriter writer(dir.path("v.mp4"), Small());
+    writer.Add(Grey(32, 32, 10));
+    ::raise(SIGINT);
+    ::raise(SIGINT);
+    ::_exit(1);
+  });
+  EXPECT_TRUE(WIFEXITED(second) && WEXITSTATUS(second) == 130) << second;
+  EXPECT_EQ(FilesIn(dir.path()), 0);
+}
+
+TEST(VideoWriter, RemovesTemporariesOfKilledRenders) {
+  // a render killed with kill -9 left v.mp4.part-PID; the next writer of v.mp4 removes it
+  TempDir dir;
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0);
+  const std::string stale = dir.path("v.mp4.part-" + std::to_string(dead));
+  const std::string alive = dir.path("v.mp4.part-" + std::to_string(::getppid()));
+  const std::string other = dir.path("w.mp4.part-" + std::to_string(dead));
+  for (const std::string& path : {stale, alive, other}) std::ofstream(path) << "half a video";
+  {
+    VideoWriter writer(dir.path("v.mp4"), Small());
+    writer.Add(Grey(32, 32, 10));
+    writer.Finish();
+  }
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(alive)) << "a running render's temporary is not touched";
+  EXPECT_TRUE(fs::exists(other)) << "another video's temporary is not touched";
+  EXPECT_TRUE(fs::exists(dir.path("v.mp4")));
 }
 
 TEST(PngWriter, RoundTripsExactly) {
