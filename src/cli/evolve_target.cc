@@ -64,6 +64,8 @@ EvolveTarget LoadEvolveTarget(const CliArgs& args) {
     if (args.Has(flag)) overrides.push_back({key, args.Get(flag, "")});
   Experiment e = LoadConfig(args.positional[0], overrides);
   const RunPaths paths(args.Get("out", DefaultOutDir(args.positional[0], e)));
+  // the default folder too must be one that can be made (the parser checked a given --out)
+  if (!args.Has("out")) RequireFolderPath(paths.dir, "output folder");
   return EvolveTarget{std::move(e), paths, false};
 }
 

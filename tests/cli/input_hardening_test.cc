@@ -239,6 +239,13 @@ TEST_F(InputHardening, OutThroughAFileOrADanglingLink) {
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: --out dangling/run: dangling is a symbolic link to '" +
                        work_.path("gone") + "', which does not exist (No such file or directory)\n");
+  // the default folder runs/<config>-seed<seed> through a file named runs
+  Write(work_.path("runs"), "x");
+  o = Evolve(Config(), {});
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "swarmsense: output folder runs/dynamic-seed1: runs is a regular file, not a "
+                   "folder\n");
+  fs::remove(work_.path("runs"));
   o = Swarmsense({"replay", Run(), "--trace", "somefile/t.csv"}, scratch_.path("cli"),
                  work_.path());
   EXPECT_EQ(o.code, 2);
