@@ -5,6 +5,7 @@
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/core/quoted_value.h"
 
 namespace swarmsense {
 
@@ -43,7 +44,7 @@ GenomeFile ParseGenomeFile(const std::string& text, const std::string& path, dou
     if (expected < 0) {
       // header: "key: value" up to "genes: N"
       const size_t colon = line.find(':');
-      if (colon == std::string::npos) fail("expected 'key: value' or 'genes: N', got '" + line + "'");
+      if (colon == std::string::npos) fail("expected 'key: value' or 'genes: N', got " + QuotedValue(line));
       const std::string key = Trim(line.substr(0, colon)), value = Trim(line.substr(colon + 1));
       if (key != "genes") {
         file.header[key] = value;
@@ -51,7 +52,7 @@ GenomeFile ParseGenomeFile(const std::string& text, const std::string& path, dou
       }
       char* end = nullptr;
       expected = std::strtol(value.c_str(), &end, 10);
-      if (value.empty() || *end != '\0' || expected <= 0) fail("bad gene count '" + value + "'");
+      if (value.empty() || *end != '\0' || expected <= 0) fail("bad gene count " + QuotedValue(value));
       continue;
     }
     // gene lines: "index value"
@@ -59,13 +60,13 @@ GenomeFile ParseGenomeFile(const std::string& text, const std::string& path, dou
     long index;
     std::string value_text, rest;
     if (!(fields >> index >> value_text) || (fields >> rest))
-      fail("expected 'index value', got '" + line + "'");
+      fail("expected 'index value', got " + QuotedValue(line));
     if (index != static_cast<long>(file.genes.size()))
       fail("gene index " + std::to_string(index) + " where " + std::to_string(file.genes.size()) +
            " was expected");
     char* end = nullptr;
     const double value = std::strtod(value_text.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(value)) fail("gene value '" + value_text + "' is not a number");
+    if (*end != '\0' || !std::isfinite(value)) fail("gene value " + QuotedValue(value_text) + " is not a number");
     if (std::fabs(value) > limit)
       fail("gene " + std::to_string(index) + " = " + value_text + " is outside [-" +
            ExactDouble(limit) + ", " + ExactDouble(limit) + "]");

@@ -21,6 +21,7 @@
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/evolution/genome.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/run/campaign_config.h"
 #include "tests/test_util.h"
@@ -390,6 +391,16 @@ TEST_F(InputHardening, CampaignVideoSizeIsRangeChecked) {
                 campaign + ":4: video.size: must be WIDTHxHEIGHT, both even, width in 16..7680 "
                            "and height in 16..4320 (e.g. 1280x720), got '" + size + "'");
     }
+  }
+}
+
+TEST_F(InputHardening, HugeGenomeLineIsCutInTheMessage) {
+  try {
+    ParseGenomeFile("genes: 1\n0 " + std::string(1 << 20, '9') + "x\n", "g.txt", 10);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "g.txt:2: not a valid genome file: gene value '" +
+                                         std::string(80, '9') + "...' is not a number");
   }
 }
 
