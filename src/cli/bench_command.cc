@@ -108,13 +108,20 @@ std::vector<int> SweepCounts(const std::string& spec) {
   return counts;
 }
 
+// The config's YAML tree; InputError unless it is a predator-prey config.
+YAML::Node SweepableConfig(const std::string& config) {
+  YAML::Node root = ParseYaml(ReadFileOrThrow(config, "config file"), config);
+  const YAML::Node scenario = root.IsMap() ? root["scenario"] : YAML::Node();
+  if (!scenario.IsScalar() || scenario.Scalar() != "predator_prey")
+    throw InputError(config + ": --sweep robots=... needs a predator_prey config (its robot and prey "
+                     "counts and arena size are what it scales)");
+  return root;
+}
+
 // A predator-prey config at `robots` robots and half as many preys, its arena grown to keep
 // the density of 20 robots in the config's arena; written to a temporary file.
 std::string SweepConfig(const std::string& config, int robots) {
-  YAML::Node root = ParseYaml(ReadFileOrThrow(config, "config file"), config);
-  if (!root.IsMap() || !root["scenario"] || root["scenario"].as<std::string>() != "predator_prey")
-    throw InputError(config + ": --sweep robots=... needs a predator_prey config (its robot and prey "
-                     "counts and arena size are what it scales)");
+  YAML::Node root = SweepableConfig(config);
   const double arena = root["arena"] && root["arena"]["size"] ? root["arena"]["size"].as<double>() : 10.0;
   root["combinations"]["robots"] = std::vector<int>{robots};
   root["combinations"]["preys"] = std::vector<int>{std::max(1, robots / 2)};
@@ -130,15 +137,24 @@ std::string SweepConfig(const std::string& config, int robots) {
 // The sweep table: one row per robot count, kinematic fidelity unless --fidelity says.
 void SweepTable(const std::string& config, const std::string& fidelity, const std::vector<int>& counts,
                 const BenchOptions& o) {
+  SweepableConfig(config);  // refused before any figure is printed
   std::printf("sweep at constant density (%d robots and %d preys per 10 x 10 m), %s, one thread\n",
               kSweepReferenceRobots, kSweepReferenceRobots / 2, fidelity.c_str());
   std::printf("%7s %6s %8s %13s %13s %9s %15s %10s %8s\n", "robots", "preys", "arena m", "raw mj_step/s",
               "swarmsense/s", "overhead", "us/robot-step", "vs first", "peak MB");
   double first_cost = 0;
   for (int robots : counts) {
+    // the temporary config goes whether or not it loads
     const std::string path = SweepConfig(config, robots);
-    const Experiment e = Load(path, fidelity);
+    std::optional<Experiment> loaded;
+    try {
+      loaded = Load(path, fidelity);
+    } catch (...) {
+      std::filesystem::remove(path);
+      throw;
+    }
     std::filesystem::remove(path);
+    const Experiment& e = *loaded;
     const BenchFigures f = MeasureOneGenome(*e.scenario, BenchGenome(e), 0, o.seconds, 1, kRounds);
     const double cost = 1e6 / (f.scenario * robots);  // microseconds per robot per control step
     if (first_cost == 0) first_cost = cost;
