@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "src/core/files.h"
+#include "tests/cli/cli_runner.h"
 #include "tests/test_util.h"
 
 namespace swarmsense {
@@ -22,48 +23,19 @@ namespace {
 namespace fs = std::filesystem;
 using testing::SourcePath;
 using testing::TempDir;
+using testing::Outcome;
+using testing::ReadText;
+using testing::RunSwarmsense;
+using testing::ShellWord;
+using testing::WriteText;
 
-std::string Read(const std::string& path) { return ReadFileOrThrow(path, "test file"); }
-
-void Write(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << path;
-}
-
-std::string Quote(const std::string& word) {
-  std::string q = "'";
-  for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs `swarmsense ARGS...`, stdout and stderr captured in files beside `scratch`.
-Outcome Swarmsense(const std::vector<std::string>& args, const std::string& scratch) {
-  std::string command = Quote(SWARMSENSE_BINARY);
-  for (const std::string& a : args) command.append(" ").append(Quote(a));
-  const std::string out = scratch + ".stdout", err = scratch + ".stderr";
-  command.append(" >").append(Quote(out)).append(" 2>").append(Quote(err)).append(" </dev/null");
-  const int status = std::system(command.c_str());
-  Outcome o;
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  o.out = Read(out);
-  o.err = Read(err);
-  fs::remove(out);
-  fs::remove(err);
-  return o;
-}
 
 // Every file below `dir` with its bytes.
 std::map<std::string, std::string> Snapshot(const std::string& dir) {
   std::map<std::string, std::string> files;
   for (const auto& entry : fs::recursive_directory_iterator(dir))
     files[fs::relative(entry.path(), dir).string()] =
-        entry.is_regular_file() ? Read(entry.path().string()) : "<dir>";
+        entry.is_regular_file() ? ReadText(entry.path().string()) : "<dir>";
   return files;
 }
 
@@ -121,7 +93,7 @@ class BadInput : public ::testing::Test {
       fs::create_directories(*root_);
       const std::string run = *root_ + "/run";
       const Outcome o =
-          Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), run), *root_ + "/setup");
+          RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), run), *root_ + "/setup");
       EXPECT_EQ(o.code, 0) << o.err;
       EXPECT_TRUE(PathExists(run + "/best.txt"));
       run_files_ = new std::map<std::string, std::string>(Snapshot(run));
@@ -139,8 +111,8 @@ class BadInput : public ::testing::Test {
   // The dynamic config with `from` replaced by `to`, written to the test's folder.
   std::string BadConfig(const std::string& from, const std::string& to) {
     const std::string path = tmp_.path("bad.yaml");
-    config_text_ = Replace(Read(SourcePath("configs/foraging/dynamic.yaml")), from, to);
-    Write(path, config_text_);
+    config_text_ = Replace(ReadText(SourcePath("configs/foraging/dynamic.yaml")), from, to);
+    WriteText(path, config_text_);
     return path;
   }
 
@@ -149,7 +121,7 @@ class BadInput : public ::testing::Test {
   void ExpectEvolveFails(const std::string& config, const std::string& message,
                          std::vector<std::string> extra = {}) {
     const std::string out = tmp_.path("out");
-    const Outcome o = Swarmsense(Evolve(config, out, extra, false), tmp_.path("cli"));
+    const Outcome o = RunSwarmsense(Evolve(config, out, extra, false), tmp_.path("cli"));
     EXPECT_EQ(o.code, 2) << o.err;
     EXPECT_EQ(o.err, "swarmsense: " + message + "\n");
     EXPECT_FALSE(PathExists(out)) << "an output folder was created for a bad config";
@@ -165,7 +137,7 @@ std::map<std::string, std::string>* BadInput::run_files_ = nullptr;
 
 TEST_F(BadInput, SharedRunIsValid) {
   // the good case, so that the failures below are the bad input's doing
-  const Outcome o = Swarmsense({"evaluate", Run(), "--samples", "2", "--out",
+  const Outcome o = RunSwarmsense({"evaluate", Run(), "--samples", "2", "--out",
                                 tmp_.path("eval.csv")},
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 0) << o.err;
@@ -185,7 +157,7 @@ TEST_F(BadInput, UnknownYamlKey) {
 TEST_F(BadInput, UnknownTopLevelKey) {
   const std::string path = BadConfig("seed: 1\n", "seed: 1\nsede: 2\n");
   const int line = LineOf(config_text_, "sede:");
-  const Outcome o = Swarmsense(Evolve(path, tmp_.path("out")), tmp_.path("cli"));
+  const Outcome o = RunSwarmsense(Evolve(path, tmp_.path("out")), tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err.rfind("swarmsense: " + path + ":" + std::to_string(line) +
                             ": unknown key 'sede'; allowed here: ",
@@ -211,7 +183,7 @@ TEST_F(BadInput, WrongTypeOnTheCommandLine) {
   const std::string out = tmp_.path("out");
   // a key the file lacks
   const std::string lacking = BadConfig("  population: 100\n", "");
-  const Outcome n = Swarmsense({"evolve", lacking, "--population", "many", "--out", out},
+  const Outcome n = RunSwarmsense({"evolve", lacking, "--population", "many", "--out", out},
                                tmp_.path("cli"));
   EXPECT_EQ(n.code, 2);
   EXPECT_EQ(n.err, "swarmsense: " + lacking +
@@ -220,7 +192,7 @@ TEST_F(BadInput, WrongTypeOnTheCommandLine) {
   EXPECT_FALSE(PathExists(out));
   // a key the file has (population: 100 on line 11)
   const std::string config = SourcePath("configs/foraging/dynamic.yaml");
-  const Outcome o = Swarmsense({"evolve", config, "--population", "many", "--out", out},
+  const Outcome o = RunSwarmsense({"evolve", config, "--population", "many", "--out", out},
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + config +
@@ -284,7 +256,7 @@ TEST_F(BadInput, MissingConfigFile) {
 
 TEST_F(BadInput, YamlSyntaxError) {
   const std::string path = BadConfig("  population: 100", "  population: [100");
-  const Outcome o = Swarmsense(Evolve(path, tmp_.path("out")), tmp_.path("cli"));
+  const Outcome o = RunSwarmsense(Evolve(path, tmp_.path("out")), tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err.rfind("swarmsense: " + path + ":", 0), 0u) << o.err;
   EXPECT_NE(o.err.find(": YAML syntax error: "), std::string::npos) << o.err;
@@ -303,20 +275,20 @@ TEST_F(BadInput, MissingMjcfModel) {
 TEST_F(BadInput, EvaluateOnAFolderThatIsNotARun) {
   const std::string dir = tmp_.path("not_a_run");
   fs::create_directories(dir);
-  Write(dir + "/notes.txt", "hello\n");
-  const Outcome o = Swarmsense({"evaluate", dir, "--samples", "2"}, tmp_.path("cli"));
+  WriteText(dir + "/notes.txt", "hello\n");
+  const Outcome o = RunSwarmsense({"evaluate", dir, "--samples", "2"}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + dir + ": not a swarmsense run folder (" + dir +
                        "/config.yaml is missing)\n");
   EXPECT_EQ(Snapshot(dir), (std::map<std::string, std::string>{{"notes.txt", "hello\n"}}));
   // a folder with a config but no checkpoint is no run either
-  Write(dir + "/config.yaml", Read(Run() + "/config.yaml"));
-  const Outcome p = Swarmsense({"replay", dir, "--sample", "0"}, tmp_.path("cli"));
+  WriteText(dir + "/config.yaml", ReadText(Run() + "/config.yaml"));
+  const Outcome p = RunSwarmsense({"replay", dir, "--sample", "0"}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
   EXPECT_EQ(p.err, "swarmsense: " + dir + ": not a swarmsense run folder (" + dir +
                        "/checkpoint.txt is missing)\n");
   // no folder at all
-  const Outcome q = Swarmsense({"evaluate", tmp_.path("absent")}, tmp_.path("cli"));
+  const Outcome q = RunSwarmsense({"evaluate", tmp_.path("absent")}, tmp_.path("cli"));
   EXPECT_EQ(q.code, 2);
   EXPECT_EQ(q.err, "swarmsense: " + tmp_.path("absent") + ": no such run folder\n");
   EXPECT_FALSE(PathExists(tmp_.path("absent")));
@@ -325,14 +297,14 @@ TEST_F(BadInput, EvaluateOnAFolderThatIsNotARun) {
 TEST_F(BadInput, CorruptCheckpointOnResume) {
   const std::string dir = tmp_.path("run");
   fs::copy(Run(), dir, fs::copy_options::recursive);
-  std::string checkpoint = Read(dir + "/checkpoint.txt");
+  std::string checkpoint = ReadText(dir + "/checkpoint.txt");
   const size_t at = checkpoint.find("evaluations 10\n");
   ASSERT_NE(at, std::string::npos) << checkpoint.substr(0, 200);
   checkpoint.replace(at, 15, "evaluations 11\n");
-  Write(dir + "/checkpoint.txt", checkpoint);
+  WriteText(dir + "/checkpoint.txt", checkpoint);
   const std::map<std::string, std::string> before = Snapshot(dir);
 
-  const Outcome o = Swarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
+  const Outcome o = RunSwarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + dir +
                        "/checkpoint.txt: corrupt checkpoint: checksum mismatch (truncated or "
@@ -340,9 +312,9 @@ TEST_F(BadInput, CorruptCheckpointOnResume) {
   EXPECT_EQ(Snapshot(dir), before) << "a rejected resume changed the run folder";
 
   // truncated: no checksum line left
-  Write(dir + "/checkpoint.txt", checkpoint.substr(0, checkpoint.size() / 3));
+  WriteText(dir + "/checkpoint.txt", checkpoint.substr(0, checkpoint.size() / 3));
   const std::map<std::string, std::string> truncated = Snapshot(dir);
-  const Outcome p = Swarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
+  const Outcome p = RunSwarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
   EXPECT_EQ(p.err, "swarmsense: " + dir + "/checkpoint.txt: corrupt checkpoint: no checksum line\n");
   EXPECT_EQ(Snapshot(dir), truncated);
@@ -350,7 +322,7 @@ TEST_F(BadInput, CorruptCheckpointOnResume) {
 
 TEST_F(BadInput, ResumeTakesNoScaleFlags) {
   const Outcome o =
-      Swarmsense({"evolve", "--resume", Run(), "--population", "20"}, tmp_.path("cli"));
+      RunSwarmsense({"evolve", "--resume", Run(), "--population", "20"}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown flag --population for 'evolve'; allowed: --resume, "
                    "--threads, --mpi\n");
@@ -378,13 +350,13 @@ TEST_F(BadInput, ForgedCheckpointWithAHugePopulation) {
   // a valid checksum over a population count no file could hold: refused, not bad_alloc
   const std::string dir = tmp_.path("run");
   fs::copy(Run(), dir, fs::copy_options::recursive);
-  const std::string checkpoint = Read(dir + "/checkpoint.txt");
+  const std::string checkpoint = ReadText(dir + "/checkpoint.txt");
   const int line = LineOf(checkpoint, "population ");
   for (const std::string count : {"4000000000000", "2000000000", "11"}) {
     SCOPED_TRACE(count);
-    Write(dir + "/checkpoint.txt", Forge(checkpoint, "population 10\n", "population " + count + "\n"));
+    WriteText(dir + "/checkpoint.txt", Forge(checkpoint, "population 10\n", "population " + count + "\n"));
     const std::map<std::string, std::string> before = Snapshot(dir);
-    const Outcome o = Swarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
+    const Outcome o = RunSwarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
     EXPECT_EQ(o.code, 2);
     const std::string where = dir + "/checkpoint.txt:" + std::to_string(line) + ": ";
     const std::string what =
@@ -401,14 +373,14 @@ TEST_F(BadInput, CheckpointOfAnotherRun) {
   // a run of the same config with seed 2: its checkpoint copied into the shared run's copy
   const std::string dir = tmp_.path("run"), other = tmp_.path("seed2");
   fs::copy(Run(), dir, fs::copy_options::recursive);
-  const Outcome made = Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), other,
+  const Outcome made = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), other,
                                          {"--seed", "2"}),
                                   tmp_.path("cli"));
   ASSERT_EQ(made.code, 0) << made.err;
   fs::copy_file(other + "/checkpoint.txt", dir + "/checkpoint.txt",
                 fs::copy_options::overwrite_existing);
   const std::map<std::string, std::string> before = Snapshot(dir);
-  const Outcome o = Swarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
+  const Outcome o = RunSwarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + dir + "/checkpoint.txt:2: checkpoint of a run with seed 2, "
                    "but " + dir + "/config.yaml has seed 1: it is not this run's checkpoint\n");
@@ -422,7 +394,7 @@ TEST_F(BadInput, RunStoppedBeforeItsFirstCheckpointIsResumed) {
   fs::copy_file(Run() + "/config.yaml", dir + "/config.yaml");
   fs::copy_file(Run() + "/.lock", dir + "/.lock");
   // starting it again is refused (it holds a run) and says how to resume ...
-  const Outcome again = Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
+  const Outcome again = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
                                    tmp_.path("cli"));
   EXPECT_EQ(again.code, 2);
   EXPECT_EQ(again.err, "swarmsense: " + dir +
@@ -430,37 +402,37 @@ TEST_F(BadInput, RunStoppedBeforeItsFirstCheckpointIsResumed) {
                            "--out, or continue that run with `swarmsense evolve --resume " +
                            dir + "`\n");
   // ... which runs it from generation 0 to the end, as the uninterrupted run did
-  const Outcome o = Swarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
+  const Outcome o = RunSwarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_EQ(o.err, "");
   for (const char* file : {"best.txt", "config.yaml", "genomes/gen_000000.txt"})
-    EXPECT_EQ(Read(dir + "/" + file), Read(Run() + "/" + file)) << file;
+    EXPECT_EQ(ReadText(dir + "/" + file), ReadText(Run() + "/" + file)) << file;
 }
 
 TEST_F(BadInput, RunStoppedBeforeItsConfig) {
   // killed while config.yaml was written: the lock file and a partial config.yaml.tmp
   const std::string dir = tmp_.path("run");
   fs::create_directories(dir);
-  Write(dir + "/.lock", "");
-  Write(dir + "/config.yaml.tmp", "scenario: fora");
+  WriteText(dir + "/.lock", "");
+  WriteText(dir + "/config.yaml.tmp", "scenario: fora");
   const std::map<std::string, std::string> before = Snapshot(dir);
-  const Outcome o = Swarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
+  const Outcome o = RunSwarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + dir + ": this run stopped before it recorded its config (" +
                        dir + "/config.yaml is missing), so there is nothing to resume; start it "
                        "again with `swarmsense evolve CONFIG --out " + dir + "`\n");
   EXPECT_EQ(Snapshot(dir), before);
   // which works
-  const Outcome p = Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
+  const Outcome p = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
                                tmp_.path("cli"));
   EXPECT_EQ(p.code, 0) << p.err;
-  EXPECT_EQ(Read(dir + "/best.txt"), Read(Run() + "/best.txt"));
+  EXPECT_EQ(ReadText(dir + "/best.txt"), ReadText(Run() + "/best.txt"));
   EXPECT_FALSE(PathExists(dir + "/config.yaml.tmp"));
   // a partial config.yaml with no checkpoint: what to do is said
   const std::string partial = tmp_.path("partial");
   fs::create_directories(partial);
-  Write(partial + "/config.yaml", "scenario: [fora");
-  const Outcome q = Swarmsense({"evolve", "--resume", partial}, tmp_.path("cli"));
+  WriteText(partial + "/config.yaml", "scenario: [fora");
+  const Outcome q = RunSwarmsense({"evolve", "--resume", partial}, tmp_.path("cli"));
   EXPECT_EQ(q.code, 2);
   EXPECT_NE(q.err.find("; this run stopped before its first checkpoint, so nothing is lost: "
                        "delete " + partial + " and start it again with `swarmsense evolve "
@@ -473,7 +445,7 @@ TEST_F(BadInput, RunStoppedBeforeItsConfig) {
 // best.txt of the shared run with line `line_start...` replaced by `replacement`.
 std::string EditedGenome(const std::string& run, const std::string& line_start,
                          const std::string& replacement, int* line) {
-  std::istringstream in(Read(run + "/best.txt"));
+  std::istringstream in(ReadText(run + "/best.txt"));
   std::string text;
   int n = 0;
   *line = -1;
@@ -493,10 +465,10 @@ std::string EditedGenome(const std::string& run, const std::string& line_start,
 TEST_F(BadInput, CorruptGenomeFile) {
   int line = 0;
   const std::string genome = tmp_.path("bad_genome.txt");
-  Write(genome, EditedGenome(Run(), "5 ", "5 abc  # a gene that is no number", &line));
+  WriteText(genome, EditedGenome(Run(), "5 ", "5 abc  # a gene that is no number", &line));
   for (const std::string command : {"evaluate", "replay"}) {
     SCOPED_TRACE(command);
-    const Outcome o = Swarmsense({command, Run(), "--genome", genome}, tmp_.path("cli"));
+    const Outcome o = RunSwarmsense({command, Run(), "--genome", genome}, tmp_.path("cli"));
     EXPECT_EQ(o.code, 2);
     EXPECT_EQ(o.err, "swarmsense: " + genome + ":" + std::to_string(line) +
                          ": not a valid genome file: gene value 'abc' is not a number\n");
@@ -508,9 +480,9 @@ TEST_F(BadInput, GenomeThatAnnouncesMoreGenesThanItHolds) {
   int line = 0;
   const std::string genome = tmp_.path("short_genome.txt");
   const std::string text = EditedGenome(Run(), "58 ", "", &line);
-  Write(genome, text);
+  WriteText(genome, text);
   const int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-  const Outcome o = Swarmsense({"evaluate", Run(), "--genome", genome}, tmp_.path("cli"));
+  const Outcome o = RunSwarmsense({"evaluate", Run(), "--genome", genome}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + genome + ":" + std::to_string(lines + 1) +
                        ": not a valid genome file: it announces 59 genes but holds 58\n");
@@ -519,13 +491,13 @@ TEST_F(BadInput, GenomeThatAnnouncesMoreGenesThanItHolds) {
 
 TEST_F(BadInput, GenomeWithTheWrongNumberOfGenes) {
   const std::string genome = tmp_.path("three_genes.txt");
-  Write(genome, "# swarmsense genome\nscenario: foraging\nsetup: dynamic\ngenes: 3\n0 0.5\n1 -1\n2 2\n");
+  WriteText(genome, "# swarmsense genome\nscenario: foraging\nsetup: dynamic\ngenes: 3\n0 0.5\n1 -1\n2 2\n");
   const std::string trace = tmp_.path("trace.csv");
   for (const std::string command : {"evaluate", "replay"}) {
     SCOPED_TRACE(command);
     std::vector<std::string> args = {command, Run(), "--genome", genome};
     if (command == "replay") args.insert(args.end(), {"--trace", trace});
-    const Outcome o = Swarmsense(args, tmp_.path("cli"));
+    const Outcome o = RunSwarmsense(args, tmp_.path("cli"));
     EXPECT_EQ(o.code, 2);
     EXPECT_EQ(o.err, "swarmsense: " + genome +
                          ": genome has 3 genes, but foraging/dynamic needs 59\n");
@@ -537,8 +509,8 @@ TEST_F(BadInput, GenomeWithTheWrongNumberOfGenes) {
 TEST_F(BadInput, GeneOutsideTheLimit) {
   int line = 0;
   const std::string genome = tmp_.path("big_gene.txt");
-  Write(genome, EditedGenome(Run(), "0 ", "0 12.5", &line));
-  const Outcome o = Swarmsense({"evaluate", Run(), "--genome", genome}, tmp_.path("cli"));
+  WriteText(genome, EditedGenome(Run(), "0 ", "0 12.5", &line));
+  const Outcome o = RunSwarmsense({"evaluate", Run(), "--genome", genome}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + genome + ":" + std::to_string(line) +
                        ": not a valid genome file: gene 0 = 12.5 is outside [-10, 10]\n");
@@ -546,7 +518,7 @@ TEST_F(BadInput, GeneOutsideTheLimit) {
 
 TEST_F(BadInput, MissingGenomeFile) {
   const std::string genome = tmp_.path("absent.txt");
-  const Outcome o = Swarmsense({"evaluate", Run(), "--genome", genome}, tmp_.path("cli"));
+  const Outcome o = RunSwarmsense({"evaluate", Run(), "--genome", genome}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err,
             "swarmsense: " + genome + ": cannot read genome file (No such file or directory)\n");
@@ -555,10 +527,10 @@ TEST_F(BadInput, MissingGenomeFile) {
 TEST_F(BadInput, OutIntoANonEmptyFolder) {
   const std::string dir = tmp_.path("occupied");
   fs::create_directories(dir + "/sub");
-  Write(dir + "/keep.txt", "precious\n");
-  Write(dir + "/sub/also.txt", "also precious\n");
+  WriteText(dir + "/keep.txt", "precious\n");
+  WriteText(dir + "/sub/also.txt", "also precious\n");
   const std::map<std::string, std::string> before = Snapshot(dir);
-  const Outcome o = Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
+  const Outcome o = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + dir +
@@ -567,7 +539,7 @@ TEST_F(BadInput, OutIntoANonEmptyFolder) {
                        dir + "`\n");
   EXPECT_EQ(Snapshot(dir), before) << "files in the --out folder were touched";
   // an existing run is refused the same way (TearDown checks it is untouched)
-  const Outcome p = Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), Run()),
+  const Outcome p = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), Run()),
                                tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
   EXPECT_NE(p.err.find("output folder already exists and is not empty"), std::string::npos)
@@ -577,7 +549,7 @@ TEST_F(BadInput, OutIntoANonEmptyFolder) {
 TEST_F(BadInput, OutIntoAnEmptyFolderIsFine) {
   const std::string dir = tmp_.path("empty");
   fs::create_directories(dir);
-  const Outcome o = Swarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
+  const Outcome o = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_TRUE(PathExists(dir + "/checkpoint.txt"));
@@ -585,7 +557,7 @@ TEST_F(BadInput, OutIntoAnEmptyFolderIsFine) {
 
 TEST_F(BadInput, UnknownFlag) {
   const std::string out = tmp_.path("out");
-  const Outcome o = Swarmsense({"evolve", SourcePath("configs/foraging/dynamic.yaml"),
+  const Outcome o = RunSwarmsense({"evolve", SourcePath("configs/foraging/dynamic.yaml"),
                                 "--popsize", "10", "--out", out},
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
@@ -593,33 +565,33 @@ TEST_F(BadInput, UnknownFlag) {
                    "--generations, --population, --samples, --steps, --threads, --seed, "
                    "--hidden, --fidelity, --mpi\n");
   EXPECT_FALSE(PathExists(out));
-  const Outcome p = Swarmsense({"evaluate", Run(), "--sample", "3"}, tmp_.path("cli"));
+  const Outcome p = RunSwarmsense({"evaluate", Run(), "--sample", "3"}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
   EXPECT_EQ(p.err, "swarmsense: unknown flag --sample for 'evaluate'; allowed: --samples, "
                    "--genome, --config, --threads, --fidelity, --out\n");
 }
 
 TEST_F(BadInput, FlagWithoutValueAndBadInteger) {
-  const Outcome o = Swarmsense({"evolve", SourcePath("configs/foraging/dynamic.yaml"), "--out"},
+  const Outcome o = RunSwarmsense({"evolve", SourcePath("configs/foraging/dynamic.yaml"), "--out"},
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: flag --out needs a value\n");
-  const Outcome p = Swarmsense({"evaluate", Run(), "--samples", "0"}, tmp_.path("cli"));
+  const Outcome p = RunSwarmsense({"evaluate", Run(), "--samples", "0"}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
   EXPECT_EQ(p.err, "swarmsense: --samples must be an integer in [1, 10000000], got '0'\n");
-  const Outcome q = Swarmsense({"replay", Run(), "--sample", "x3"}, tmp_.path("cli"));
+  const Outcome q = RunSwarmsense({"replay", Run(), "--sample", "x3"}, tmp_.path("cli"));
   EXPECT_EQ(q.code, 2);
   EXPECT_EQ(q.err, "swarmsense: --sample must be an integer in [0, 100000000], got 'x3'\n");
 }
 
 TEST_F(BadInput, WrongNumberOfArguments) {
-  const Outcome o = Swarmsense({"evaluate"}, tmp_.path("cli"));
+  const Outcome o = RunSwarmsense({"evaluate"}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: 'evaluate' takes 1 argument(s), got 0 (see `swarmsense help`)\n");
 }
 
 TEST_F(BadInput, UnknownCommand) {
-  const Outcome o = Swarmsense({"evolv", SourcePath("configs/foraging/dynamic.yaml")},
+  const Outcome o = RunSwarmsense({"evolv", SourcePath("configs/foraging/dynamic.yaml")},
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown command 'evolv'; allowed: evolve, evaluate, replay, "
@@ -627,7 +599,7 @@ TEST_F(BadInput, UnknownCommand) {
                    "help\n");
   EXPECT_EQ(o.out, "");
   // help is no error
-  const Outcome h = Swarmsense({"help"}, tmp_.path("cli"));
+  const Outcome h = RunSwarmsense({"help"}, tmp_.path("cli"));
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.out.find("swarmsense evolve CONFIG"), std::string::npos);
   EXPECT_EQ(h.err, "");

@@ -24,6 +24,7 @@
 #include "src/evolution/genome.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/run/campaign_config.h"
+#include "tests/cli/cli_runner.h"
 #include "tests/test_util.h"
 
 namespace swarmsense {
@@ -32,45 +33,12 @@ namespace {
 namespace fs = std::filesystem;
 using testing::SourcePath;
 using testing::TempDir;
+using testing::Outcome;
+using testing::ReadText;
+using testing::RunSwarmsense;
+using testing::ShellWord;
+using testing::WriteText;
 
-std::string Read(const std::string& path) { return ReadFileOrThrow(path, "test file"); }
-
-void Write(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << path;
-}
-
-std::string ShellWord(const std::string& word) {
-  std::string q = "'";
-  for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs `swarmsense ARGS...` in folder `cwd` (at most 60 s: a hang fails the test), stdout and
-// stderr captured beside `scratch`.
-Outcome Swarmsense(const std::vector<std::string>& args, const std::string& scratch,
-                   const std::string& cwd = "") {
-  std::string command = (cwd.empty() ? "" : "cd " + ShellWord(cwd) + " && ") +
-                        "timeout -s KILL 60 " + ShellWord(SWARMSENSE_BINARY);
-  for (const std::string& a : args) command.append(" ").append(ShellWord(a));
-  const std::string out = scratch + ".stdout", err = scratch + ".stderr";
-  command.append(" >").append(ShellWord(out)).append(" 2>").append(ShellWord(err));
-  command.append(" </dev/null");
-  const int status = std::system(command.c_str());
-  Outcome o;
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  o.out = Read(out);
-  o.err = Read(err);
-  fs::remove(out);
-  fs::remove(err);
-  return o;
-}
 
 // Every entry below `dir` (names only).
 std::vector<std::string> Listing(const std::string& dir) {
@@ -114,7 +82,7 @@ class InputHardening : public ::testing::Test {
       std::vector<std::string> args = {"evolve", Config()};
       args.insert(args.end(), kTiny.begin(), kTiny.end());
       args.insert(args.end(), {"--out", *root_ + "/run"});
-      const Outcome o = Swarmsense(args, *root_ + "/setup");
+      const Outcome o = RunSwarmsense(args, *root_ + "/setup");
       EXPECT_EQ(o.code, 0) << o.err;
     }
     return *root_ + "/run";
@@ -126,7 +94,7 @@ class InputHardening : public ::testing::Test {
     std::vector<std::string> args = {"evolve", config};
     args.insert(args.end(), kTiny.begin(), kTiny.end());
     args.insert(args.end(), extra.begin(), extra.end());
-    return Swarmsense(args, scratch_.path("cli"), work_.path());
+    return RunSwarmsense(args, scratch_.path("cli"), work_.path());
   }
 
   // Expects exit 2, exactly `message` on stderr, nothing on stdout, and the work folder empty.
@@ -139,13 +107,13 @@ class InputHardening : public ::testing::Test {
 
   // The dynamic config with `from` replaced by `to`, in the scratch folder.
   std::string EditedConfig(const std::string& from, const std::string& to) {
-    std::string text = Read(Config());
+    std::string text = ReadText(Config());
     const size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) text.replace(at, from.size(), to);
     config_text_ = text;
     const std::string path = scratch_.path("edited.yaml");
-    Write(path, text);
+    WriteText(path, text);
     return path;
   }
 
@@ -168,21 +136,21 @@ std::string* InputHardening::root_ = nullptr;
 TEST_F(InputHardening, EmptyPathArgumentsAreRefused) {
   // `--out ""` used to write a whole run into the filesystem root
   ExpectRefused(Evolve(Config(), {"--out", ""}), "--out is empty (\"\"); give a path or value");
-  ExpectRefused(Swarmsense({"evolve", ""}, scratch_.path("cli"), work_.path()),
+  ExpectRefused(RunSwarmsense({"evolve", ""}, scratch_.path("cli"), work_.path()),
                 "the 1st argument of 'evolve' is empty (\"\"); give a path or value");
-  ExpectRefused(Swarmsense({"evolve", "--resume", ""}, scratch_.path("cli"), work_.path()),
+  ExpectRefused(RunSwarmsense({"evolve", "--resume", ""}, scratch_.path("cli"), work_.path()),
                 "--resume is empty (\"\"); give a path or value");
-  ExpectRefused(Swarmsense({"evaluate", ""}, scratch_.path("cli"), work_.path()),
+  ExpectRefused(RunSwarmsense({"evaluate", ""}, scratch_.path("cli"), work_.path()),
                 "the 1st argument of 'evaluate' is empty (\"\"); give a path or value");
   for (const char* flag : {"--config", "--genome", "--trace"})
-    ExpectRefused(Swarmsense({"replay", Run(), flag, ""}, scratch_.path("cli"), work_.path()),
+    ExpectRefused(RunSwarmsense({"replay", Run(), flag, ""}, scratch_.path("cli"), work_.path()),
                   std::string(flag) + " is empty (\"\"); give a path or value");
-  ExpectRefused(Swarmsense({"render", Run(), "-o", ""}, scratch_.path("cli"), work_.path()),
+  ExpectRefused(RunSwarmsense({"render", Run(), "-o", ""}, scratch_.path("cli"), work_.path()),
                 "-o is empty (\"\"); give a path");
-  ExpectRefused(Swarmsense({"render", Run(), "--style", "", "-o", "a.mp4"}, scratch_.path("cli"),
+  ExpectRefused(RunSwarmsense({"render", Run(), "--style", "", "-o", "a.mp4"}, scratch_.path("cli"),
                            work_.path()),
                 "--style is empty (\"\"); give a path or value");
-  ExpectRefused(Swarmsense({"campaign", SourcePath("configs/campaigns/ci_tiny.yaml"), "--out", ""},
+  ExpectRefused(RunSwarmsense({"campaign", SourcePath("configs/campaigns/ci_tiny.yaml"), "--out", ""},
                            scratch_.path("cli"), work_.path()),
                 "--out is empty (\"\"); give a path or value");
 }
@@ -190,13 +158,13 @@ TEST_F(InputHardening, EmptyPathArgumentsAreRefused) {
 TEST_F(InputHardening, FlagGivenTwiceIsRefused) {
   ExpectRefused(Evolve(Config(), {"--seed", "3", "--seed", "4", "--out", "a"}),
                 "--seed is given twice; give it once");
-  ExpectRefused(Swarmsense({"render", Run(), "--fps", "30", "--fps", "31", "-o", "a.mp4"},
+  ExpectRefused(RunSwarmsense({"render", Run(), "--fps", "30", "--fps", "31", "-o", "a.mp4"},
                            scratch_.path("cli"), work_.path()),
                 "--fps is given twice; give it once");
-  ExpectRefused(Swarmsense({"render", Run(), "-o", "a.mp4", "-o", "b.mp4"}, scratch_.path("cli"),
+  ExpectRefused(RunSwarmsense({"render", Run(), "-o", "a.mp4", "-o", "b.mp4"}, scratch_.path("cli"),
                            work_.path()),
                 "-o is given twice; give it once");
-  ExpectRefused(Swarmsense({"replay", Run(), "--trace", "--sample"}, scratch_.path("cli"),
+  ExpectRefused(RunSwarmsense({"replay", Run(), "--trace", "--sample"}, scratch_.path("cli"),
                            work_.path()),
                 "flag --trace needs a value, got the flag --sample");
 }
@@ -204,29 +172,29 @@ TEST_F(InputHardening, FlagGivenTwiceIsRefused) {
 TEST_F(InputHardening, NumbersThatWouldWrapAreRefused) {
   // strtoull read " -1" as 18446744073709551615
   for (const char* seed : {" -1", "-1", "+1", "18446744073709551616", "1e3", "0x10"})
-    ExpectRefused(Swarmsense({"replay", Run(), "--seed", seed}, scratch_.path("cli"),
+    ExpectRefused(RunSwarmsense({"replay", Run(), "--seed", seed}, scratch_.path("cli"),
                              work_.path()),
                   std::string("--seed must be an integer in [0, 18446744073709551615], got '") +
                       seed + "'");
-  ExpectRefused(Swarmsense({"replay", Run(), "--sample", "4294967296"}, scratch_.path("cli"),
+  ExpectRefused(RunSwarmsense({"replay", Run(), "--sample", "4294967296"}, scratch_.path("cli"),
                            work_.path()),
                 "--sample must be an integer in [0, 100000000], got '4294967296'");
-  ExpectRefused(Swarmsense({"render", Run(), "--fps", "4294967326", "-o", "a.mp4"},
+  ExpectRefused(RunSwarmsense({"render", Run(), "--fps", "4294967326", "-o", "a.mp4"},
                            scratch_.path("cli"), work_.path()),
                 "--fps must be an integer in [1, 240], got '4294967326'");
-  ExpectRefused(Swarmsense({"render", Run(), "--fps", " 30", "-o", "a.mp4"}, scratch_.path("cli"),
+  ExpectRefused(RunSwarmsense({"render", Run(), "--fps", " 30", "-o", "a.mp4"}, scratch_.path("cli"),
                            work_.path()),
                 "--fps must be an integer in [1, 240], got ' 30'");
   ExpectRefused(Evolve(Config(), {"--hidden", "99999999999999999999", "--out", "a"}),
                 Config() + " (command line): controller.hidden: must be an integer in [1, 100], "
                            "got '99999999999999999999'");
-  ExpectRefused(Swarmsense({"evaluate", Run(), "--samples", "-4294967295"}, scratch_.path("cli"),
+  ExpectRefused(RunSwarmsense({"evaluate", Run(), "--samples", "-4294967295"}, scratch_.path("cli"),
                            work_.path()),
                 "--samples must be an integer in [1, 10000000], got '-4294967295'");
 }
 
 TEST_F(InputHardening, OutThroughAFileOrADanglingLink) {
-  Write(work_.path("somefile"), "x");
+  WriteText(work_.path("somefile"), "x");
   fs::create_symlink(work_.path("gone"), work_.path("dangling"));
   const std::vector<std::string> before = Listing(work_.path());
   Outcome o = Evolve(Config(), {"--out", "somefile/run"});
@@ -241,13 +209,13 @@ TEST_F(InputHardening, OutThroughAFileOrADanglingLink) {
   EXPECT_EQ(o.err, "swarmsense: --out dangling/run: dangling is a symbolic link to '" +
                        work_.path("gone") + "', which does not exist (No such file or directory)\n");
   // the default folder runs/<config>-seed<seed> through a file named runs
-  Write(work_.path("runs"), "x");
+  WriteText(work_.path("runs"), "x");
   o = Evolve(Config(), {});
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: output folder runs/dynamic-seed1: runs is a regular file, not a "
                    "folder\n");
   fs::remove(work_.path("runs"));
-  o = Swarmsense({"replay", Run(), "--trace", "somefile/t.csv"}, scratch_.path("cli"),
+  o = RunSwarmsense({"replay", Run(), "--trace", "somefile/t.csv"}, scratch_.path("cli"),
                  work_.path());
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: --trace somefile/t.csv: cannot write it: somefile is a regular "
@@ -271,12 +239,12 @@ TEST_F(InputHardening, ConfigThatIsNoRegularFile) {
   ExpectRefused(Evolve("/dev/zero", {"--out", "a"}),
                 "/dev/zero: cannot read config file: it is a character device, not a regular "
                 "file");
-  ExpectRefused(Swarmsense({"evaluate", Run(), "--genome", "/dev/zero"}, scratch_.path("cli"),
+  ExpectRefused(RunSwarmsense({"evaluate", Run(), "--genome", "/dev/zero"}, scratch_.path("cli"),
                            work_.path()),
                 "/dev/zero: cannot read genome file: it is a character device, not a regular "
                 "file");
   // over 16 MiB of YAML
-  Write(scratch_.path("big.yaml"), "scenario: foraging\n# " + std::string(17 << 20, 'x') + "\n");
+  WriteText(scratch_.path("big.yaml"), "scenario: foraging\n# " + std::string(17 << 20, 'x') + "\n");
   ExpectRefused(Evolve(scratch_.path("big.yaml"), {"--out", "a"}),
                 scratch_.path("big.yaml") + ": cannot read config file: it holds 17825814 bytes, "
                                             "over the size limit of 16 MiB (16777216 bytes)");
@@ -296,14 +264,14 @@ TEST_F(InputHardening, ModelThatIsNoRegularFile) {
 
 TEST_F(InputHardening, ModelThatDoesNotLoadOnItsOwn) {
   // an unknown element and an <include> were dropped silently by the scene composer
-  const std::string robot = Read(SourcePath("models/foraging_robot_kinematic.xml"));
+  const std::string robot = ReadText(SourcePath("models/foraging_robot_kinematic.xml"));
   const std::string model = scratch_.path("in.xml");
   const std::string config = EditedConfig("robot:\n", "robot:\n  kinematic_model: " + model + "\n");
   const int line = LineOf(robot, "  <worldbody>");  // where each edit goes
   const auto with = [&](const std::string& from, const std::string& to) {
     std::string xml = robot;
     xml.replace(xml.find(from), from.size(), to);
-    Write(model, xml);
+    WriteText(model, xml);
     return line;
   };
   with("<worldbody>", "<worldbody><frobnicate/>");
@@ -339,8 +307,8 @@ TEST_F(InputHardening, DuplicateKeysInAConfigAndACampaign) {
                 "); each key may appear once in a map");
   // a duplicated runs: ran 2 runs instead of 1
   const std::string campaign = scratch_.path("campaign.yaml");
-  Write(campaign, "runs: 1\nsetups:\n  a:\n    config: configs/foraging/dynamic.yaml\nruns: 2\n");
-  ExpectRefused(Swarmsense({"campaign", campaign}, scratch_.path("cli"), work_.path()),
+  WriteText(campaign, "runs: 1\nsetups:\n  a:\n    config: configs/foraging/dynamic.yaml\nruns: 2\n");
+  ExpectRefused(RunSwarmsense({"campaign", campaign}, scratch_.path("cli"), work_.path()),
                 campaign + ":5: duplicate key 'runs' (first at " + campaign +
                     ":1); each key may appear once in a map");
 }
@@ -348,13 +316,13 @@ TEST_F(InputHardening, DuplicateKeysInAConfigAndACampaign) {
 TEST_F(InputHardening, DeepAndHugeYaml) {
   // deep nesting said "bad file"
   const std::string deep = scratch_.path("deep.yaml");
-  Write(deep, "scenario: foraging\nseed: " + std::string(10000, '[') + "\n");
+  WriteText(deep, "scenario: foraging\nseed: " + std::string(10000, '[') + "\n");
   ExpectRefused(Evolve(deep, {"--out", "a"}),
                 deep + ":2: lists and maps nested more than 64 levels deep (a swarmsense file "
                        "needs a few)");
   // a 10 MB scalar made a 10 MB message
   const std::string huge = scratch_.path("huge.yaml");
-  Write(huge, "scenario: " + std::string(10 << 20, 'f') + "\n");
+  WriteText(huge, "scenario: " + std::string(10 << 20, 'f') + "\n");
   const Outcome o = Evolve(huge, {"--out", "a"});
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + huge + ":1: scenario: unknown value '" +
@@ -365,13 +333,13 @@ TEST_F(InputHardening, DeepAndHugeYaml) {
 TEST_F(InputHardening, FlagOverAMalformedConfig) {
   // a top-level scalar gave yaml-cpp's "operator[] call on a scalar"
   const std::string scalar = scratch_.path("scalar.yaml");
-  Write(scalar, "# not a map\nhello\n");
+  WriteText(scalar, "# not a map\nhello\n");
   ExpectRefused(Evolve(scalar, {"--out", "a"}),
                 scalar + ":2: the top level must be a map of keys, not a single value (the "
                          "command line sets evolution.generations)");
   // a list-valued evolution: section was silently replaced by the flag's map
   const std::string list = scratch_.path("list.yaml");
-  Write(list, "scenario: foraging\nsetup: dynamic\nevolution:\n  - population: 100\n");
+  WriteText(list, "scenario: foraging\nsetup: dynamic\nevolution:\n  - population: 100\n");
   ExpectRefused(Evolve(list, {"--out", "a"}),
                 list + ":4: evolution: must be a map of keys, not a list (the command line sets "
                        "evolution.generations)");
@@ -381,7 +349,7 @@ TEST_F(InputHardening, CampaignVideoSizeIsRangeChecked) {
   // 4294967312x16 wrapped to 16x16
   for (const char* size : {"4294967312x16", "16x4294967312", "8000x720", "641x360", "-640x360"}) {
     const std::string campaign = scratch_.path("campaign.yaml");
-    Write(campaign, std::string("setups:\n  a:\n    config: configs/foraging/dynamic.yaml\n") +
+    WriteText(campaign, std::string("setups:\n  a:\n    config: configs/foraging/dynamic.yaml\n") +
                         "video: {size: " + size + "}\n");
     try {
       LoadCampaign(campaign);
@@ -409,11 +377,11 @@ TEST_F(InputHardening, HugeGenomeLineIsCutInTheMessage) {
 TEST_F(InputHardening, MujocoWarningsAboutAModelAreErrors) {
   // a NaN mass was replaced by a computed one, MuJoCo's warning swallowed
   const std::string model = scratch_.path("nan_robot.xml");
-  std::string xml = Read(SourcePath("models/foraging_robot_kinematic.xml"));
+  std::string xml = ReadText(SourcePath("models/foraging_robot_kinematic.xml"));
   const size_t at = xml.find("mass=\"0.2\"");
   ASSERT_NE(at, std::string::npos);
   xml.replace(at, 10, "mass=\"nan\"");
-  Write(model, xml);
+  WriteText(model, xml);
   const std::string config = EditedConfig("robot:\n", "robot:\n  kinematic_model: " + model + "\n");
   ExpectRefused(Evolve(config, {"--out", "a"}),
                 model + ": MuJoCo warning, model refused: XML contains a 'NaN'. Please check it "
@@ -437,7 +405,7 @@ TEST_F(InputHardening, RenderOutputChecksComeFirst) {
   const auto render = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = {"render", Run()};
     args.insert(args.end(), extra.begin(), extra.end());
-    return Swarmsense(args, scratch_.path("cli"), work_.path());
+    return RunSwarmsense(args, scratch_.path("cli"), work_.path());
   };
   ExpectRefused(render({"--size", "4294967312x16", "-o", "a.mp4"}),
                 "--size must be WIDTHxHEIGHT, both even, width in 16..7680 and height in "
@@ -489,7 +457,7 @@ TEST_F(InputHardening, InterruptedRenderLeavesNoPartialFile) {
     int status = 0;
     ::waitpid(pid, &status, 0);
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + signal) << status;
-    EXPECT_EQ(Read(scratch_.path("render.log")),
+    EXPECT_EQ(ReadText(scratch_.path("render.log")),
               std::string("swarmsense: interrupted by ") +
                   (signal == SIGINT ? "SIGINT" : "SIGTERM") + "; v.mp4 was not written\n");
     EXPECT_EQ(Listing(work_.path()), std::vector<std::string>{});
@@ -501,7 +469,7 @@ TEST_F(InputHardening, InterruptedRenderLeavesNoPartialFile) {
   ::waitpid(killed, nullptr, 0);
   EXPECT_EQ(Listing(work_.path()),
             std::vector<std::string>{"v.mp4.part-" + std::to_string(killed)});
-  const Outcome o = Swarmsense({"render", Run(), "--size", "64x64", "--fps", "5", "-o", "v.mp4"},
+  const Outcome o = RunSwarmsense({"render", Run(), "--size", "64x64", "--fps", "5", "-o", "v.mp4"},
                                scratch_.path("cli"), work_.path());
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_EQ(Listing(work_.path()), std::vector<std::string>{"v.mp4"});
