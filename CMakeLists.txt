@@ -47,6 +47,7 @@ add_library(swarmsense_core STATIC
   src/physics/diff_drive.cc
   src/physics/kinematic_speed_limit.cc
   src/physics/scene_xml.cc
+  src/physics/buffer_sizes.cc
   src/sensors/cone_sensor.cc
   src/sensors/wall_sensor.cc
   src/sensors/sensor_mount.cc

@@ -36,6 +36,7 @@ struct PredatorPreyEpisode : Episode {
   std::vector<Pose2> predators, preys;
   std::vector<Vec2> predator_positions, prey_positions;
   NeighborGrid robot_grid{3.0};       // predators, for robot sensors and the preys' sensing
+  NeighborGrid prey_grid{1.0};        // preys, for the predators' prey sensors
   SituatedChannel<PreySighting> channel;
   // per predator: network inputs (row-major), wheel speeds, what it saw and estimated
   std::vector<double> inputs;

@@ -147,6 +147,7 @@ void PredatorPreyScenario::Begin(Episode& episode, std::span<const double> genom
   // per-robot buffers and accumulators
   ep.channel.Reset(robots, config_.comm_range);
   ep.robot_grid = NeighborGrid(std::max(config_.robot_range, config_.prey_robot_range));
+  ep.prey_grid = NeighborGrid(std::max(world_.prey_reach, 1e-6));
   ep.inputs.assign(robots * layout_.inputs, 0.0);
   ep.wheels.assign(2 * robots, 0.0);
   ep.sightings.assign(robots, PreySighting());
@@ -173,22 +174,25 @@ static void ReadPoses(const PredatorPreyVariant& v, PredatorPreyEpisode& ep) {
     ep.prey_positions.push_back(ep.preys.back().position());
   }
   ep.robot_grid.Build(ep.predator_positions);
+  ep.prey_grid.Build(ep.prey_positions);
 }
 
-// The prey in either eye's view whose bearing is closest to the robot's heading.
+// The prey in either eye's view whose bearing is closest to the robot's heading, among the
+// preys `near` (indices in increasing order, every prey within the eyes' range among them).
 static PreySighting BestSighting(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
-                                 const PredatorPreyEpisode& ep, const Pose2& pose) {
+                                 const PredatorPreyEpisode& ep, const Pose2& pose,
+                                 std::span<const int> near) {
   PreySighting best;
   double best_off = INFINITY;
   const double half = 0.5 * c.eye_opening;
-  for (size_t j = 0; j < ep.prey_positions.size(); ++j) {
+  for (int j : near) {
     // in range, then inside one of the eyes' cones (eyes sit at the centre)
     const Vec2 offset = ep.prey_positions[j] - pose.position();
     if (offset.squaredNorm() >= c.eye_range * c.eye_range) continue;
     const double bearing = WrapAngle(std::atan2(offset.y(), offset.x()) - pose.heading);
     bool seen = false;
     for (const SensorMount& eye : w.eyes) seen = seen || std::fabs(WrapAngle(bearing - eye.direction)) < half;
-    if (seen && std::fabs(bearing) < best_off) best_off = std::fabs(bearing), best = {static_cast<int>(j), bearing};
+    if (seen && std::fabs(bearing) < best_off) best_off = std::fabs(bearing), best = {j, bearing};
   }
   return best;
 }
@@ -228,32 +232,43 @@ static void SensePredator(const PredatorPreyConfig& c, const PredatorPreyWorld& 
   const Rotation2 rotation(pose.heading);
   double* in = ep.inputs.data() + r * inputs;
   int k = 0;
+  // the preys within reach of its prey sensors (grid), in index order: the cones' readings
+  // depend only on distances and angles, so they equal those over every prey
+  thread_local std::vector<int> prey_near;
+  thread_local std::vector<Vec2> preys;
+  ep.prey_grid.Near(pose.position(), w.prey_reach, &prey_near);
+  preys.clear();
+  for (int j : prey_near) preys.push_back(ep.prey_positions[j]);
   // prey sensing of the setup
   if (c.sensing == PreySensing::kIdeal) {
     ep.eye_max[r] = 0;
     for (const SensorMount& mount : w.ideal) {
-      in[k] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.ideal_range, w.cos_half_ideal), ep.prey_positions), c.ideal_range);
+      in[k] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.ideal_range, w.cos_half_ideal), preys), c.ideal_range);
       ep.eye_max[r] = std::max(ep.eye_max[r], in[k++]);
     }
   } else {
     for (const SensorMount& eye : w.eyes)
-      in[k++] = BearingReading(BestAlignedInCone(MountedCone(pose, rotation, eye, c.eye_range, w.cos_half_eye), ep.prey_positions), c.eye_opening);
+      in[k++] = BearingReading(BestAlignedInCone(MountedCone(pose, rotation, eye, c.eye_range, w.cos_half_eye), preys), c.eye_opening);
     ep.eye_max[r] = std::max(in[0], in[1]);
-    ep.sightings[r] = BestSighting(c, w, ep, pose);
+    ep.sightings[r] = BestSighting(c, w, ep, pose, prey_near);
   }
   if (c.sensing == PreySensing::kCollective) {
     EstimatePreys(c, ep, r);
     for (const SensorMount& mount : w.collective)
       in[k++] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.collective_range, w.cos_half_collective), ep.estimates[r]), c.collective_range);
   }
-  // other predators nearby (neighbour grid, not all pairs), then walls
+  // other predators nearby (neighbour grid, not all pairs; closest distances do not depend on
+  // their order), all robot sensors in one pass, then walls
   thread_local std::vector<int> near;
   thread_local std::vector<Vec2> others;
-  ep.robot_grid.Neighbors(r, c.robot_range, &near);
+  ep.robot_grid.Neighbors(r, c.robot_range, &near, false);
   others.clear();
   for (int j : near) others.push_back(ep.predator_positions[j]);
-  for (const SensorMount& mount : w.robot)
-    in[k++] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.robot_range, w.cos_half_robot), others), c.robot_range);
+  ConeQuery cones[kRobotSensors];
+  ConeHit hits[kRobotSensors];
+  for (int s = 0; s < kRobotSensors; ++s) cones[s] = MountedCone(pose, rotation, w.robot[s], c.robot_range, w.cos_half_robot);
+  ClosestInCones(cones, others, hits);
+  for (int s = 0; s < kRobotSensors; ++s) in[k++] = ProximityReading(hits[s], c.robot_range);
   for (size_t s = 0; s < w.wall.size(); ++s)
     in[k++] = ReadRaySensor(v.model.get(), ep.data, MountOrigin(pose, rotation, w.wall[s]), rotation.c,
                             rotation.s, w.sensor_height, w.wall_rays[s], v.obstacles);
@@ -268,13 +283,16 @@ static void PreyDecides(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
   // predators within reach of its robot sensors (neighbour grid, not all robots)
   thread_local std::vector<int> near;
   thread_local std::vector<Vec2> predators;
-  ep.robot_grid.Near(pose.position(), c.prey_robot_range, &near);
+  ep.robot_grid.Near(pose.position(), c.prey_robot_range, &near, false);
   predators.clear();
   for (int i : near) predators.push_back(ep.predator_positions[i]);
+  ConeQuery cones[kRobotSensors];
+  ConeHit hits[kRobotSensors];
+  for (int s = 0; s < kRobotSensors; ++s) cones[s] = MountedCone(pose, rotation, w.prey_robot[s], c.prey_robot_range, w.cos_half_prey_robot);
+  ClosestInCones(cones, predators, hits);
   bool any = false, ahead = false;
-  for (size_t s = 0; s < w.prey_robot.size(); ++s) {
-    const bool seen = ClosestInCone(MountedCone(pose, rotation, w.prey_robot[s], c.prey_robot_range, w.cos_half_prey_robot),
-                                    predators).target >= 0;
+  for (int s = 0; s < kRobotSensors; ++s) {
+    const bool seen = hits[s].target >= 0;
     any = any || seen;
     ahead = ahead || (seen && s == 0);
   }

@@ -1,5 +1,6 @@
 #include "scenarios/predator_prey/predator_prey_world.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scenarios/common/robot_sites.h"
@@ -103,15 +104,18 @@ PredatorPreyWorld BuildPredatorPreyWorld(const PredatorPreyConfig& c) {
   if (c.sensing != PreySensing::kIdeal) w.eyes = ReadMounts(m, "r0_", "eye", 2, kSource);
   if (c.sensing == PreySensing::kCollective) w.collective = ReadMounts(m, "r0_", "collective", 4, kSource);
   if (c.sensing == PreySensing::kIdeal) w.ideal = ReadMounts(m, "r0_", "ideal", 4, kSource);
-  w.robot = ReadMounts(m, "r0_", "robot", 4, kSource);
+  w.robot = ReadMounts(m, "r0_", "robot", kRobotSensors, kSource);
   w.wall = ReadMounts(m, "r0_", "wall", 4, kSource);
   for (const SensorMount& mount : w.wall)
     w.wall_rays.emplace_back(mount.direction, c.wall_range, c.wall_opening, c.wall_rays);
   w.prey_wall = ReadMounts(m, "q0_", "wall", 2, kSource);
   for (const SensorMount& mount : w.prey_wall)
     w.prey_wall_rays.emplace_back(mount.direction, c.prey_wall_range, c.wall_opening, c.wall_rays);
-  for (double direction : EvenDirections(4))
+  for (double direction : EvenDirections(kRobotSensors))
     w.prey_robot.push_back({Vec2::Zero(), direction, Vec2(std::cos(direction), std::sin(direction))});
+  // how far from a predator's centre its prey sensors reach: the preys' grid cell
+  for (const SensorMount& mount : w.eyes) w.prey_reach = std::max(w.prey_reach, c.eye_range + mount.offset.norm());
+  for (const SensorMount& mount : w.ideal) w.prey_reach = std::max(w.prey_reach, c.ideal_range + mount.offset.norm());
   w.cos_half_eye = std::cos(0.5 * c.eye_opening);
   w.cos_half_collective = std::cos(0.5 * c.collective_opening);
   w.cos_half_robot = std::cos(0.5 * c.robot_opening);

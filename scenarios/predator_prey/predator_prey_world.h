@@ -37,6 +37,8 @@ struct PredatorPreyVariant {
   KinematicSpeedLimit speed_limit;  // predators and preys, applied after every mj_step
 };
 
+constexpr int kRobotSensors = 4;  // robot sensors of a predator, and of a prey (90 deg apart)
+
 struct PredatorPreyWorld {
   std::vector<PredatorPreyVariant> variants;  // one per configured combination, same order
   // predator sensor mounts (robot frame), the same on every predator
@@ -52,6 +54,7 @@ struct PredatorPreyWorld {
   double sensor_height = 0;  // m, z of every ray
   int substeps = 1;
   double predator_spacing = 0, prey_spacing = 0;  // m, least centre distances at the start
+  double prey_reach = 0;  // m, farthest a prey sensor (eye or ideal) sees from the robot's centre
 };
 
 // Assembles and compiles every variant; throws InputError on a bad model file, or when a

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -57,10 +58,10 @@ double ScenarioSteps(const Scenario& scenario, Episode* episode, const Genome& g
   return steps / Seconds(start);
 }
 
-// Records one trial's MuJoCo inputs (mjcb_control sees them just before actuation).
-Recording Record(const Scenario& scenario, const Genome& genome, const TrialId& trial) {
+// Records one trial's MuJoCo inputs (mjcb_control sees them just before actuation), in
+// `episode`.
+Recording Record(const Scenario& scenario, Episode* episode, const Genome& genome, const TrialId& trial) {
   Recording recording;
-  auto episode = scenario.NewEpisode();
   g_recording = &recording;
   mjcb_control = RecordControls;
   scenario.Begin(*episode, genome, trial);
@@ -74,36 +75,59 @@ Recording Record(const Scenario& scenario, const Genome& genome, const TrialId& 
   return recording;
 }
 
+// What mj_step reads of mjData besides the inputs the recording sets: the state, the
+// solver's warm start and the applied forces (a full mj_copyData would cost as much as a
+// pass in the largest scenes).
+struct StepState {
+  std::vector<mjtNum> qpos, qvel, act, warmstart, qfrc, mocap_pos, mocap_quat;
+  mjtNum time = 0;
+  StepState(const mjModel* m, const mjData* d)
+      : qpos(d->qpos, d->qpos + m->nq), qvel(d->qvel, d->qvel + m->nv), act(d->act, d->act + m->na),
+        warmstart(d->qacc_warmstart, d->qacc_warmstart + m->nv),
+        qfrc(d->qfrc_applied, d->qfrc_applied + m->nv),
+        mocap_pos(d->mocap_pos, d->mocap_pos + 3 * m->nmocap),
+        mocap_quat(d->mocap_quat, d->mocap_quat + 4 * m->nmocap), time(d->time) {}
+  void Restore(mjData* d) const {
+    std::copy(qpos.begin(), qpos.end(), d->qpos);
+    std::copy(qvel.begin(), qvel.end(), d->qvel);
+    std::copy(act.begin(), act.end(), d->act);
+    std::copy(warmstart.begin(), warmstart.end(), d->qacc_warmstart);
+    std::copy(qfrc.begin(), qfrc.end(), d->qfrc_applied);
+    std::copy(mocap_pos.begin(), mocap_pos.end(), d->mocap_pos);
+    std::copy(mocap_quat.begin(), mocap_quat.end(), d->mocap_quat);
+    d->time = time;
+  }
+};
+
 // Control steps per second of raw physics along the recorded trial: qvel, ctrl and applied
-// forces as the scenario set them, then mj_step, nothing else.
+// forces as the scenario set them, then mj_step, nothing else, in the episode's own mjData.
 double RawSteps(const Scenario& scenario, Episode* episode, const Genome& genome,
                 const TrialId& trial, const Recording& recording, double seconds) {
   scenario.Begin(*episode, genome, trial);
   const mjModel* m = scenario.PhysicsModel(*episode);
-  DataPtr start_state(mj_copyData(nullptr, m, scenario.PhysicsState(*episode)));
-  DataPtr d = MakeData(m);
+  mjData* d = const_cast<mjData*>(scenario.PhysicsState(*episode));  // the episode's own, not const
+  const StepState start_state(m, d);
   const size_t substeps = recording.qvel.size();
   long steps = 0;
   const Clock::time_point start = Clock::now();
   while (Seconds(start) < seconds) {
-    mj_copyData(d.get(), m, start_state.get());
+    start_state.Restore(d);
     for (size_t i = 0; i < substeps; ++i) {
       std::copy(recording.qvel[i].begin(), recording.qvel[i].end(), d->qvel);
       std::copy(recording.ctrl[i].begin(), recording.ctrl[i].end(), d->ctrl);
       std::copy(recording.xfrc[i].begin(), recording.xfrc[i].end(), d->xfrc_applied);
-      mj_step(m, d.get());
+      mj_step(m, d);
     }
     steps += recording.control_steps;
   }
   return steps / Seconds(start);
 }
 
-// Total control steps per second with `threads` threads, each running the same trial in its
-// own episode, all started together.
-double ParallelSteps(const Scenario& scenario, const Genome& genome, const TrialId& trial,
-                     double seconds, int threads) {
-  std::vector<std::unique_ptr<Episode>> episodes;
-  for (int t = 0; t < threads; ++t) episodes.push_back(scenario.NewEpisode());
+// Total control steps per second of one thread per episode, each running the same trial,
+// all started together.
+double ParallelSteps(const Scenario& scenario, const std::vector<std::unique_ptr<Episode>>& episodes,
+                     const Genome& genome, const TrialId& trial, double seconds) {
+  const int threads = static_cast<int>(episodes.size());
   std::vector<double> rates(threads);
   std::vector<std::thread> workers;
   for (int t = 0; t < threads; ++t)
@@ -142,16 +166,20 @@ BenchFigures MeasureOneGenome(const Scenario& scenario, const Genome& genome, in
                               double seconds, int threads, int rounds) {
   const TrialId trial(1, sample);
   ResetPeakMemory();
-  const Recording recording = Record(scenario, genome, trial);
-  auto episode = scenario.NewEpisode();
+  // one episode per thread, made once (the evaluator's workers keep theirs); the first also
+  // records the trial and runs the one-thread figures
+  std::vector<std::unique_ptr<Episode>> episodes;
+  for (int t = 0; t < std::max(threads, 1); ++t) episodes.push_back(scenario.NewEpisode());
+  Episode* episode = episodes.front().get();
+  const Recording recording = Record(scenario, episode, genome, trial);
   BenchFigures f;
   f.threads = threads;
   // interleaved rounds, best of each kind
   const double slice = seconds / rounds;
   for (int round = 0; round < rounds; ++round) {
-    f.raw = std::max(f.raw, RawSteps(scenario, episode.get(), genome, trial, recording, slice));
-    f.scenario = std::max(f.scenario, ScenarioSteps(scenario, episode.get(), genome, trial, slice));
-    f.parallel = std::max(f.parallel, ParallelSteps(scenario, genome, trial, slice, threads));
+    f.raw = std::max(f.raw, RawSteps(scenario, episode, genome, trial, recording, slice));
+    f.scenario = std::max(f.scenario, ScenarioSteps(scenario, episode, genome, trial, slice));
+    f.parallel = std::max(f.parallel, ParallelSteps(scenario, episodes, genome, trial, slice));
   }
   f.peak_mb = PeakMemoryMb();
   return f;

@@ -24,12 +24,12 @@ void NeighborGrid::Build(std::span<const Vec2> positions) {
   });
 }
 
-void NeighborGrid::Neighbors(int i, double radius, std::vector<int>* out) const {
-  Near(positions_[i], radius, out);
+void NeighborGrid::Neighbors(int i, double radius, std::vector<int>* out, bool sorted) const {
+  Near(positions_[i], radius, out, sorted);
   std::erase(*out, i);
 }
 
-void NeighborGrid::Near(const Vec2& p, double radius, std::vector<int>* out) const {
+void NeighborGrid::Near(const Vec2& p, double radius, std::vector<int>* out, bool sorted) const {
   out->clear();
   const int64_t cx = CellOf(p.x()), cy = CellOf(p.y());
   // the 3 x 3 block of cells around the robot's cell
@@ -42,7 +42,7 @@ void NeighborGrid::Near(const Vec2& p, double radius, std::vector<int>* out) con
         if ((positions_[it->index] - p).squaredNorm() <= radius * radius)
           out->push_back(it->index);
     }
-  std::sort(out->begin(), out->end());
+  if (sorted) std::sort(out->begin(), out->end());
 }
 
 }  // namespace swarmsense

@@ -20,10 +20,12 @@ class NeighborGrid {
 
   // Bins `positions` (m, world); keeps a copy.
   void Build(std::span<const Vec2> positions);
-  // Indices j != i with |p_j - p_i| <= radius, in increasing order; radius <= cell_size.
-  void Neighbors(int i, double radius, std::vector<int>* out) const;
-  // Indices j with |p_j - point| <= radius, in increasing order; radius <= cell_size.
-  void Near(const Vec2& point, double radius, std::vector<int>* out) const;
+  // Indices j != i with |p_j - p_i| <= radius, in increasing order (in cell order when not
+  // `sorted`: for a caller whose result does not depend on the order); radius <= cell_size.
+  void Neighbors(int i, double radius, std::vector<int>* out, bool sorted = true) const;
+  // Indices j with |p_j - point| <= radius, in increasing order (cell order when not
+  // `sorted`); radius <= cell_size.
+  void Near(const Vec2& point, double radius, std::vector<int>* out, bool sorted = true) const;
 
   double cell_size() const { return cell_size_; }
 

@@ -9,6 +9,7 @@
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/physics/buffer_sizes.h"
 
 namespace swarmsense {
 
@@ -94,7 +95,10 @@ ModelPtr CompileMjcf(const std::string& xml, const std::string& name, const std:
     mjVFS* vfs;
     ~VfsDeleter() { mj_deleteVFS(vfs); }
   } deleter{vfs.get()};
-  return LoadXmlOrThrow(name.c_str(), vfs.get(), source);
+  // contact, constraint and stack buffers as large as the scene needs, no larger
+  ModelPtr model = LoadXmlOrThrow(name.c_str(), vfs.get(), source);
+  FitBuffers(model.get());
+  return model;
 }
 
 ModelPtr LoadMjcfFile(const std::string& path) {

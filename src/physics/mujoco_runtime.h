@@ -23,7 +23,8 @@ using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 // Compiles MJCF text through MuJoCo's VFS (as file `name`); thread-safe (serialised).
-// Throws InputError "<source>: MuJoCo cannot compile the model: <message>" on failure.
+// Throws InputError "<source>: MuJoCo cannot compile the model: <message>" on failure. Its
+// contact, constraint and stack buffers are fitted to the scene (FitBuffers).
 ModelPtr CompileMjcf(const std::string& xml, const std::string& name, const std::string& source);
 
 // Loads an MJCF file from disk; throws InputError naming the path when missing or invalid.

@@ -7,11 +7,14 @@ namespace swarmsense {
 std::string SceneSkeletonXml(const std::string& model_name, double timestep, int robots,
                              const std::string& worldbody_xml,
                              const std::string& option_attributes) {
+  // MuJoCo's default stack grows with njmax squared: bound it by the solver's need instead
+  const long njmax = 100 + 24L * robots, nv = 8L * robots;
+  const long nstack = 6 * nv * nv + 200 * njmax + 100 * nv + 10000;
   return "<mujoco model=\"" + model_name + "\"><compiler angle=\"radian\"/>"
          "<option timestep=\"" + ExactDouble(timestep) + "\" integrator=\"Euler\" " +
          option_attributes + "/>"
          "<size nconmax=\"" + std::to_string(20 + 8 * robots) + "\" njmax=\"" +
-         std::to_string(100 + 24 * robots) + "\"/>"
+         std::to_string(njmax) + "\" nstack=\"" + std::to_string(nstack) + "\"/>"
          "<visual><global offwidth=\"1280\" offheight=\"720\"/></visual>"
          "<worldbody><light pos=\"0 0 6\" dir=\"0 0 -1\" directional=\"true\"/>" + worldbody_xml +
          "</worldbody></mujoco>";

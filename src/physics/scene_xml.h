@@ -9,8 +9,11 @@ namespace swarmsense {
 // robots, an off-screen buffer for renderers, a light, and `worldbody_xml` in the worldbody.
 // MuJoCo 2.2.2's buffers are fixed (they overflow, or cost memory quadratically in njmax): a
 // robot gets room for 8 contacts (4 with the ground, 4 with walls and neighbours) and 24
-// constraint rows (ground contacts with friction take 4 rows each). `option_attributes` go
-// into <option> (e.g. WaterOptionAttributes for the aquatic fidelity).
+// constraint rows (ground contacts with friction take 4 rows each), and a solver stack for up to
+// 8 degrees of freedom each (MuJoCo's default grows with njmax squared: 690 MB for 150 bodies).
+// These are the sizes of the written scene (`swarmsense scene`); swarmsense's own runs fit
+// them to the scene's geoms (FitBuffers). `option_attributes` go into <option> (e.g.
+// WaterOptionAttributes for the aquatic fidelity).
 std::string SceneSkeletonXml(const std::string& model_name, double timestep, int robots,
                              const std::string& worldbody_xml,
                              const std::string& option_attributes = "");

@@ -56,6 +56,11 @@ ConeQuery MountedCone(const Pose2& pose, const Rotation2& rotation, const Sensor
 // Closest target inside the cone.
 ConeHit ClosestInCone(const ConeQuery& cone, std::span<const Vec2> targets,
                       const Occlusion& occlusion = {});
+// The closest target inside each of `cones` (hits[k] for cones[k], as many), in one pass over
+// the targets, no occlusion. Each distance equals ClosestInCone's; between targets at exactly
+// the same distance the pick may depend on the targets' order.
+void ClosestInCones(std::span<const ConeQuery> cones, std::span<const Vec2> targets,
+                    std::span<ConeHit> hits);
 // Best-aligned target (smallest |off axis|, then closest) inside the cone.
 ConeHit BestAlignedInCone(const ConeQuery& cone, std::span<const Vec2> targets,
                           const Occlusion& occlusion = {});
