@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "src/core/rng.h"
 #include "src/physics/mujoco_runtime.h"
 
 namespace swarmsense {
@@ -187,6 +188,59 @@ TEST(ConeSensor, WallsOccludeOnlyWhenAsked) {
             -1);
   // sight lines above the wall's top (z 0.2) are not blocked
   EXPECT_EQ(ClosestInCone(AheadCone(), hidden, {m.get(), d.get(), walls, 0.3}).target, 0);
+}
+
+TEST(ConeSensor, ExactlyOnTheOpeningsEdgeDoesNotCount) {
+  // a 90 deg cone ahead: (1, 1) is exactly 45 deg off the axis (|bearing - direction| < 45 deg
+  // fails), (1, 0.999) is inside; the square-root-free test decides as the exact one
+  const ConeQuery ahead = ConeQuery::Of(Pose2{0, 0, 0}, ConeSensor{0, 10, 90 * kDeg});
+  EXPECT_EQ(ClosestInCone(ahead, std::vector<Vec2>{{1, 1}}).target, -1);
+  EXPECT_EQ(ClosestInCone(ahead, std::vector<Vec2>{{1, 0.999}}).target, 0);
+  EXPECT_EQ(ClosestInCone(ahead, std::vector<Vec2>{{1, -0.999}}).target, 0);
+}
+
+TEST(ConeSensor, FourConesInOnePassReadAsFourSearches) {
+  // four 90 deg cones 90 deg apart, range 3, on a robot at (1, 1) heading 90 deg: ahead is +y.
+  // Targets (world): (1, 2) 1 m ahead; (1, 1.5) 0.5 m ahead; (0, 1) 1 m left; (1, 0.2) 0.8 m
+  // behind; (3.5, 1) 2.5 m right; (1, 4.5) beyond the range.
+  const Pose2 pose{1, 1, M_PI / 2};
+  std::vector<ConeQuery> cones;
+  for (int k = 0; k < 4; ++k) cones.push_back(ConeQuery::Of(pose, ConeSensor{EvenDirection(k, 4), 3, 90 * kDeg}));
+  const std::vector<Vec2> targets = {{1, 2}, {1, 1.5}, {0, 1}, {1, 0.2}, {3.5, 1}, {1, 4.5}};
+  std::vector<ConeHit> hits(4);
+  ClosestInCones(cones, targets, hits);
+  // ahead 0.5 m -> (3 - 0.5) / 3; left 1 m; behind 0.8 m; right 2.5 m
+  const double expected[4] = {2.5 / 3, 2.0 / 3, 2.2 / 3, 0.5 / 3};
+  const int target[4] = {1, 2, 3, 4};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(ProximityReading(hits[k], 3), expected[k], 1e-12) << "cone " << k;
+    EXPECT_EQ(hits[k].target, target[k]) << "cone " << k;
+    const ConeHit alone = ClosestInCone(cones[k], targets);
+    EXPECT_EQ(hits[k].distance, alone.distance);
+    EXPECT_EQ(hits[k].off_axis, alone.off_axis);
+  }
+  // no targets: no hits
+  ClosestInCones(cones, std::vector<Vec2>{}, hits);
+  for (const ConeHit& hit : hits) EXPECT_EQ(hit.target, -1);
+}
+
+TEST(ConeSensor, ConesInOnePassMatchSearchesOnRandomSwarms) {
+  // 200 random scenes of 60 targets: every cone's distance equals its own search's
+  Rng rng(7);
+  for (int scene = 0; scene < 200; ++scene) {
+    const Pose2 pose{rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-M_PI, M_PI)};
+    std::vector<ConeQuery> cones;
+    for (int k = 0; k < 4; ++k) cones.push_back(ConeQuery::Of(pose, ConeSensor{EvenDirection(k, 4), 3, 90 * kDeg}));
+    std::vector<Vec2> targets;
+    for (int i = 0; i < 60; ++i) targets.push_back({rng.Uniform(-4, 4), rng.Uniform(-4, 4)});
+    std::vector<ConeHit> hits(4);
+    ClosestInCones(cones, targets, hits);
+    for (int k = 0; k < 4; ++k) {
+      const ConeHit alone = ClosestInCone(cones[k], targets);
+      ASSERT_EQ(hits[k].target, alone.target) << "scene " << scene << " cone " << k;
+      ASSERT_EQ(hits[k].distance, alone.distance);
+    }
+  }
 }
 
 }  // namespace
