@@ -46,6 +46,7 @@ add_library(swarmsense_core STATIC
   src/physics/hull_hydrostatics.cc
   src/physics/diff_drive.cc
   src/physics/kinematic_speed_limit.cc
+  src/physics/kinematic_walls.cc
   src/physics/scene_xml.cc
   src/physics/buffer_sizes.cc
   src/sensors/cone_sensor.cc

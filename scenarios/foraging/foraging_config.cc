@@ -53,7 +53,7 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   c.bootstrap_distance = fitness.Number("bootstrap_distance", c.bootstrap_distance, 1e-3, 1000);
   c.bootstrap_weight = fitness.Number("bootstrap_weight", c.bootstrap_weight, 0, 1);
   c.collision_penalty = fitness.Number("collision_penalty", c.collision_penalty, 0, 1);
-  c.timestep = ReadTimestep(root, c.fidelity, c.control_dt, 0.02, 0.01);
+  c.timestep = ReadTimestep(root, c.fidelity, c.control_dt, 0.1, 0.01);
   // options that reproduce quirks of the original code
   ConfigNode compat = root.Child("jbot_compat");
   c.ctrnn.output_accumulation = compat.Flag("output_accumulation", false);

@@ -54,7 +54,7 @@ struct ForagingConfig {
   double bootstrap_weight = 5e-6;
   double collision_penalty = 1e-6;
   // physics
-  double timestep = 0.02;  // s, MuJoCo step for the fidelity
+  double timestep = 0.1;  // s, MuJoCo step for the fidelity (the kinematic default: one per control step)
 };
 
 // Reads the scenario's keys from the config root (throws InputError on bad input).

@@ -162,9 +162,10 @@ void ForagingScenario::Step(Episode& episode) const {
   bool touched_wall = false;
   for (int i = 0; i < world_.substeps; ++i) {
     world_.robot.Drive(d, ep.wheel_left, ep.wheel_right);
+    const bool stopped = world_.walls.Clip(m, d);
     mj_step(m, d);
     world_.speed_limit.Apply(m, d);
-    touched_wall = touched_wall || TouchesGroup(m, d, world_.robot.base_body(), kWallGroup);
+    touched_wall = touched_wall || stopped || TouchesGroup(m, d, world_.robot.base_body(), kWallGroup);
   }
   // score at the new position
   const Vec2 robot = world_.robot.GetPose(d).position();

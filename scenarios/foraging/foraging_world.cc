@@ -61,6 +61,8 @@ ForagingWorld BuildForagingWorld(const ForagingConfig& c) {
   w.model = CompileMjcf(w.xml, "foraging.xml", "foraging scene (" + c.model_path + ")");
   const mjModel* m = w.model.get();
   w.robot = DiffDrive(m, "r0_", c.fidelity, c.model_path, c.water);
+  w.walls = KinematicWalls(m, w.wall_groups);
+  w.walls.Add(w.robot);
   w.speed_limit.Add(w.robot, c.max_speed);
   // ids looked up once
   for (int k = 0; k < c.prey_sensors; ++k)

@@ -17,6 +17,7 @@
 #include "scenarios/foraging/foraging_config.h"
 #include "src/physics/diff_drive.h"
 #include "src/physics/kinematic_speed_limit.h"
+#include "src/physics/kinematic_walls.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/sensors/sensor_mount.h"
 #include "src/sensors/wall_sensor.h"
@@ -30,6 +31,7 @@ struct ForagingWorld {
   std::string display_xml;  // the same scene with prey markers, for renderers and `scene`
   ModelPtr model;           // compiled from `xml`
   DiffDrive robot;
+  KinematicWalls walls;                          // the robot, clipped before every mj_step
   KinematicSpeedLimit speed_limit;               // the robot, applied after every mj_step
   std::vector<SensorMount> prey_mounts;          // one per prey sensor
   std::vector<SensorMount> wall_mounts;          // one per wall sensor

@@ -339,6 +339,7 @@ void PredatorPreyScenario::Step(Episode& episode) const {
   for (int i = 0; i < world_.substeps; ++i) {
     for (int r = 0; r < robots; ++r) v.predators[r].Drive(ep.data, ep.wheels[2 * r], ep.wheels[2 * r + 1]);
     for (int j = 0; j < preys; ++j) v.preys[j].Drive(ep.data, ep.prey_wheels[2 * j], ep.prey_wheels[2 * j + 1]);
+    v.walls.Clip(m, ep.data);
     mj_step(m, ep.data);
     v.speed_limit.Apply(m, ep.data);
   }

@@ -95,6 +95,9 @@ PredatorPreyWorld BuildPredatorPreyWorld(const PredatorPreyConfig& c) {
     w.predator_spacing = 2 * radius + c.start_gap;
     w.prey_spacing = 2 * v.preys.front().body_radius() + c.start_gap;
     v.start = FitPredatorStart(c, combination.robots, w.predator_spacing, radius);
+    v.walls = KinematicWalls(v.model.get(), w.wall_groups);
+    for (const DiffDrive& robot : v.predators) v.walls.Add(robot);
+    for (const DiffDrive& robot : v.preys) v.walls.Add(robot);
     for (const DiffDrive& predator : v.predators) v.speed_limit.Add(predator, c.predator_speed);
     for (const DiffDrive& prey : v.preys) v.speed_limit.Add(prey, c.prey_speed);
     w.variants.push_back(std::move(v));

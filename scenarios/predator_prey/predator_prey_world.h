@@ -16,6 +16,7 @@
 #include "scenarios/predator_prey/predator_prey_config.h"
 #include "src/physics/diff_drive.h"
 #include "src/physics/kinematic_speed_limit.h"
+#include "src/physics/kinematic_walls.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/sensors/sensor_mount.h"
 #include "src/sensors/wall_sensor.h"
@@ -34,6 +35,7 @@ struct PredatorPreyVariant {
   RayObstacles obstacles;  // walls, for every ray sensor
   StartArea start;         // the predators' start square: predator.start_square, or larger
                            // where the robots do not fit in it (start_layout.h)
+  KinematicWalls walls;             // predators and preys, clipped before every mj_step
   KinematicSpeedLimit speed_limit;  // predators and preys, applied after every mj_step
 };
 

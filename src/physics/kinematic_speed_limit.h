@@ -11,10 +11,9 @@
 // planar velocity of the step is scaled down, keeping its direction, to at most the robot's
 // maximal wheel speed, and its yaw rate to its wheels' fastest turn, 2 max_speed / wheel base;
 // the step's displacement (qpos += timestep * qvel) is taken back by the same amount, so qpos
-// and qvel stay consistent. A robot stopped by a wall keeps only the along-wall part of its
-// velocity, which is below its speed and left untouched: walls stop and slide robots exactly
-// as MuJoCo resolves them. Whatever penetration the cap leaves is resolved by the contacts of
-// the next steps, no faster than the wheels allow. Robots of the wheeled and aquatic
+// and qvel stay consistent. Walls stop and slide robots before the step (kinematic_walls.h), so
+// what is left here are robot-robot contacts; whatever penetration the cap leaves is resolved
+// by the contacts of the next steps, no faster than the wheels allow. Robots of the wheeled and aquatic
 // fidelities are real dynamics and are not limited.
 #pragma once
 

@@ -393,6 +393,7 @@ TEST_F(InputHardening, MujocoWarningsAboutAModelAreErrors) {
       "<body pos=\"0 0 0.05\"><freejoint/><geom type=\"box\" size=\"0.1 0.1 0.1\"/></body>"
       "</worldbody></mujoco>";
   ModelPtr m = CompileMjcf(kFalling, "falling.xml", "falling box");
+  m->nconmax = 1;  // the file's buffer (CompileMjcf fits buffers to the scene: 24 contacts here)
   DataPtr d = MakeData(m.get());
   for (int i = 0; i < 50; ++i) mj_step(m.get(), d.get());
   EXPECT_GT(d->warning[mjWARN_CONTACTFULL].number, 0);

@@ -22,7 +22,7 @@ constexpr double kControlDt = 0.1;  // s
 ForagingConfig ConfigFor(Fidelity fidelity) {
   ForagingConfig c;
   c.fidelity = fidelity;
-  c.timestep = fidelity == Fidelity::kKinematic ? 0.02 : 0.01;
+  c.timestep = fidelity == Fidelity::kKinematic ? 0.1 : 0.01;  // the scenario's defaults
   c.model_path = SourcePath(fidelity == Fidelity::kKinematic
                                 ? "models/foraging_robot_kinematic.xml"
                                 : "models/foraging_robot_wheeled.xml");
@@ -57,8 +57,8 @@ class DiffDriveFidelity : public ::testing::TestWithParam<Fidelity> {
 
 TEST_P(DiffDriveFidelity, WorldHasTheDocumentedStepsAndGeometry) {
   const bool kinematic = GetParam() == Fidelity::kKinematic;
-  EXPECT_DOUBLE_EQ(m_->opt.timestep, kinematic ? 0.02 : 0.01);
-  EXPECT_EQ(world_.substeps, kinematic ? 5 : 10);  // 0.1 s control step
+  EXPECT_DOUBLE_EQ(m_->opt.timestep, kinematic ? 0.1 : 0.01);
+  EXPECT_EQ(world_.substeps, kinematic ? 1 : 10);  // 0.1 s control step
   EXPECT_NEAR(world_.robot.wheel_base(), 0.075, 1e-12);
   EXPECT_NEAR(world_.robot.body_radius(), 0.0375, 1e-12);
   EXPECT_EQ(world_.robot.fidelity(), GetParam());
@@ -175,9 +175,12 @@ TEST(DiffDrive, KinematicRobotSlidesAlongAWallItDrivesInto) {
   for (int step = 0; step < 50; ++step) {  // 5 s
     bool touching_now = false;
     for (int i = 0; i < world.substeps; ++i) {
+      // the kinematic fidelity's step, as the scenario takes it
       world.robot.Drive(d, 0.1, 0.1);
+      const bool stopped = world.walls.Clip(m, d);
       mj_step(m, d);
-      touching_now = touching_now || TouchesGroup(m, d, world.robot.base_body(), 1);
+      world.speed_limit.Apply(m, d);
+      touching_now = touching_now || stopped || TouchesGroup(m, d, world.robot.base_body(), 1);
     }
     const Pose2 pose = world.robot.GetPose(d);
     EXPECT_LT(pose.x, at_wall + 0.005) << "through the wall at step " << step;  // stays out
@@ -193,7 +196,8 @@ TEST(DiffDrive, KinematicRobotSlidesAlongAWallItDrivesInto) {
   // it reached the wall after ~0.1 / 0.0707 = 1.4 s and stayed in contact afterwards
   EXPECT_TRUE(touched);
   EXPECT_GE(touching_steps, 30);
-  EXPECT_TRUE(TouchesGroup(m, d, world.robot.base_body(), 1));
+  // walls stop kinematic robots at their face (kinematic_walls.h): no soft penetration
+  EXPECT_NEAR(world.robot.GetPose(d).x, at_wall, 1e-9);
   // while in contact it slid north at about 0.0707 m/s (the along-wall component)
   const Pose2 end = world.robot.GetPose(d);
   EXPECT_NEAR(end.x, at_wall, 0.005);
