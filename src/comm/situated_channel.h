@@ -7,6 +7,7 @@
 // receiver computes from them does not depend on thread or insertion order.
 #pragma once
 
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -54,19 +55,21 @@ class SituatedChannel {
     const int n = static_cast<int>(poses.size());
     for (auto& inbox : inbox_) inbox.clear();
     // receivers near each sender: the grid holds senders' positions followed by receivers'
-    std::vector<Vec2> points;
-    points.reserve(2 * n);
-    for (int i = 0; i < n; ++i) points.push_back(sender_pose_[i].position());
-    for (int i = 0; i < n; ++i) points.push_back(poses[i].position());
-    grid_.Build(points);
-    std::vector<int> near;
+    points_.clear();
+    for (int i = 0; i < n; ++i) points_.push_back(sender_pose_[i].position());
+    for (int i = 0; i < n; ++i) points_.push_back(poses[i].position());
+    grid_.Build(points_);
+    // each receiver's rotation, once
+    receiver_cos_.resize(n);
+    receiver_sin_.resize(n);
+    for (int r = 0; r < n; ++r) receiver_cos_[r] = std::cos(poses[r].heading), receiver_sin_[r] = std::sin(poses[r].heading);
     for (int s = 0; s < n; ++s) {
       if (!has_message_[s]) continue;
-      grid_.Neighbors(s, range_, &near);
-      for (int j : near) {
+      grid_.Neighbors(s, range_, &near_);
+      for (int j : near_) {
         const int r = j - n;  // only receivers, never the sender itself
         if (r < 0 || r == s) continue;
-        inbox_[r].push_back(Perceive(s, poses[r]));
+        inbox_[r].push_back(Perceive(s, poses[r], receiver_cos_[r], receiver_sin_[r]));
       }
     }
     // senders were visited in increasing order: inboxes are already sorted by sender
@@ -78,10 +81,10 @@ class SituatedChannel {
   double range() const { return range_; }
 
  private:
-  Received<Payload> Perceive(int sender, const Pose2& receiver) const {
+  // The message of `sender` as `receiver` (cos and sin of its heading c, s) perceives it.
+  Received<Payload> Perceive(int sender, const Pose2& receiver, double c, double s) const {
     const Pose2& from = sender_pose_[sender];
     const Vec2 offset = from.position() - receiver.position();
-    const double c = std::cos(receiver.heading), s = std::sin(receiver.heading);
     Received<Payload> message;
     message.sender = sender;
     message.sender_position = Vec2(c * offset.x() + s * offset.y(), -s * offset.x() + c * offset.y());
@@ -97,6 +100,10 @@ class SituatedChannel {
   std::vector<bool> has_message_;
   std::vector<Pose2> sender_pose_;
   std::vector<std::vector<Received<Payload>>> inbox_;
+  // scratch of Deliver, kept between steps (no allocation per step)
+  std::vector<Vec2> points_;
+  std::vector<double> receiver_cos_, receiver_sin_;
+  std::vector<int> near_;
 };
 
 }  // namespace swarmsense
