@@ -10,11 +10,14 @@ set -u
 
 BIN=${1:?usage: campaign_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: campaign_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-CAMPAIGN=$SRC/configs/campaigns/ci_tiny.yaml
 SETUPS=(dynamic fixed)
 RUNS=2
 
 TMP=$(mktemp -d)
+# ci_tiny with 1,000-step trials: a generation takes long enough (about 60 ms) for the kills
+# below to land inside a run, however fast the kinematic fidelity gets
+CAMPAIGN=$TMP/ci_tiny_1000.yaml
+sed 's/trial.steps: 200$/trial.steps: 1000/' "$SRC/configs/campaigns/ci_tiny.yaml" >"$CAMPAIGN"
 PID=
 cleanup() {
   if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
@@ -77,8 +80,8 @@ kill_when() {
   while [ ! -e "$file" ]; do
     kill -0 "$PID" 2>/dev/null || fail "the campaign ended before $file appeared"
     waited=$((waited + 1))
-    [ "$waited" -lt 1200 ] || fail "no $file after 60 s"
-    sleep 0.05
+    [ "$waited" -lt 6000 ] || fail "no $file after 60 s"
+    sleep 0.01
   done
   kill -9 "$PID"
   wait "$PID" 2>/dev/null
