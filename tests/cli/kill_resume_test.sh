@@ -12,7 +12,8 @@ BIN=${1:?usage: kill_resume_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: kill_resume_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 CONFIG=$SRC/configs/foraging/dynamic.yaml
 GENERATIONS=6
-FLAGS=(--population 20 --generations "$GENERATIONS" --samples 2 --steps 300 --threads 2)
+# 1,500-step trials: a generation takes about 0.2 s, long enough for the kills to land in a run
+FLAGS=(--population 20 --generations "$GENERATIONS" --samples 2 --steps 1500 --threads 2)
 
 TMP=$(mktemp -d)
 PID=
@@ -42,8 +43,8 @@ kill_after() {
     if [ -n "$n" ] && [ "$n" -ge "$want" ]; then break; fi
     kill -0 "$PID" 2>/dev/null || fail "evolve ended before $want generations were done"
     waited=$((waited + 1))
-    [ "$waited" -lt 2400 ] || fail "no $want generations after 120 s"
-    sleep 0.05
+    [ "$waited" -lt 12000 ] || fail "no $want generations after 120 s"
+    sleep 0.01
   done
   kill -9 "$PID"
   wait "$PID" 2>/dev/null

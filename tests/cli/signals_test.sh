@@ -11,7 +11,8 @@ set -m  # background jobs of their own, which do not ignore SIGINT
 BIN=${1:?usage: signals_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: signals_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 CONFIG=$SRC/configs/foraging/dynamic.yaml
-FLAGS=(--population 10 --samples 2 --steps 300 --threads 2)
+# 1,500-step trials: each generation long enough for a signal to land inside the run
+FLAGS=(--population 10 --samples 2 --steps 1500 --threads 2)
 
 TMP=$(mktemp -d)
 PID=

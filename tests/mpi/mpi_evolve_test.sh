@@ -102,7 +102,7 @@ grep -q "rank(s) 2 could not load what rank 0 loaded" "$TMP/missing.log" ||
 [ ! -e "$TMP/split" ] || fail "a job stopped at loading wrote $TMP/split"
 
 # 3. kill -9 a worker mid-generation, then resume under MPI with another rank count
-GENERATIONS=6  # long enough that the kill lands before the end, even on a loaded machine
+GENERATIONS=20  # long enough that the kill lands before the end, even on a loaded machine
 BIG=(--generations "$GENERATIONS" --population 12 --samples 2 --steps 1500)
 "$BIN" evolve "$CONFIG" "${BIG[@]}" --threads 2 --out "$TMP/reference" >"$TMP/reference.log" 2>&1 ||
   fail "reference run exited with $?"
