@@ -3,7 +3,11 @@
      Velocity actuators (ctrl = wheel angular velocity, rad/s), kv 0.01 N m s/rad, torque limit
      0.015 N m per wheel (about what friction 1 transmits under 0.75 N per wheel), armature
      1e-4 kg m^2 (>= kv * dt at dt 0.01, MUJOCO-NOTES.md). Chassis 0.15 kg sphere of radius
-     5 cm (frictionless contacts with walls and robots), wheels 15 g, casters 2 g. -->
+     5 cm (frictionless contacts with walls and robots), wheels 15 g, casters 2 g.
+     Experiment B steps this robot at dt 0.05 (docs/wheeled-speed.md): the numeric
+     "implicit_servo" has DiffDrive integrate the servos' velocity feedback implicitly
+     (src/physics/diff_drive.h), which the explicit servo's armature >= kv * dt would otherwise
+     forbid. -->
 <mujoco model="prey_robot_wheeled">
   <compiler angle="radian"/>
   <option timestep="0.01" integrator="Euler"/>
@@ -30,6 +34,9 @@
       </body>
     </body>
   </worldbody>
+  <custom>
+    <numeric name="implicit_servo" data="1"/>
+  </custom>
   <actuator>
     <velocity name="left_motor" joint="left_hinge" kv="0.01" forcelimited="true"
               forcerange="-0.015 0.015"/>

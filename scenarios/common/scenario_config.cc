@@ -43,15 +43,17 @@ Water ReadWater(ConfigNode& root) {
 }
 
 std::string FidelityOptionAttributes(Fidelity fidelity, const Water& water) {
+  if (fidelity == Fidelity::kWheeled) return kWheeledOptionAttributes;
   return fidelity == Fidelity::kAquatic ? WaterOptionAttributes(water) : "";
 }
 
 double ReadTimestep(ConfigNode& root, Fidelity fidelity, double control_dt,
-                    double kinematic_default, double wheeled_default) {
+                    double kinematic_default, double wheeled_default, double aquatic_default) {
   ConfigNode physics = root.Child("physics");
+  if (aquatic_default == 0) aquatic_default = wheeled_default;
   const double steps[] = {physics.Number("kinematic_timestep", kinematic_default, 1e-4, 1),
                           physics.Number("wheeled_timestep", wheeled_default, 1e-4, 1),
-                          physics.Number("aquatic_timestep", wheeled_default, 1e-4, 1)};
+                          physics.Number("aquatic_timestep", aquatic_default, 1e-4, 1)};
   const double timestep = steps[static_cast<int>(fidelity)];
   // the physics steps must fill a control step exactly
   const double ratio = control_dt / timestep;

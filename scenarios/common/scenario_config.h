@@ -29,14 +29,20 @@ Fidelity ReadFidelity(ConfigNode& root);
 // wave_direction_deg}` at the config's root (used by the aquatic fidelity; src/physics/water.h).
 Water ReadWater(ConfigNode& root);
 
-// The scene's <option> attributes for `fidelity`: the water's for the aquatic one, else none.
+// The scene's <option> attributes for `fidelity`: the water's for the aquatic one,
+// kWheeledOptionAttributes for the wheeled one, none for the kinematic one.
 std::string FidelityOptionAttributes(Fidelity fidelity, const Water& water);
 
+// The wheeled fidelity's <option> attributes (docs/wheeled-speed.md): a friction-to-normal
+// impedance ratio of 30, which keeps the wheels' soft contacts from creeping at the large time
+// step the implicit wheel servos allow (src/physics/diff_drive.h).
+inline constexpr const char* kWheeledOptionAttributes = "impratio=\"30\"";
+
 // `physics: {kinematic_timestep, wheeled_timestep, aquatic_timestep}`: the MuJoCo step of
-// `fidelity` (aquatic defaults to the wheeled default), which must divide `control_dt` a whole
-// number of times (InputError otherwise).
+// `fidelity` (aquatic defaults to `aquatic_default`, or to the wheeled default when that is 0),
+// which must divide `control_dt` a whole number of times (InputError otherwise).
 double ReadTimestep(ConfigNode& root, Fidelity fidelity, double control_dt,
-                    double kinematic_default, double wheeled_default);
+                    double kinematic_default, double wheeled_default, double aquatic_default = 0);
 
 // `<node>.<fidelity>_model` (default models/<stem>_<fidelity>.xml):
 // the resolved path of `fidelity`'s model, which must exist (InputError otherwise).

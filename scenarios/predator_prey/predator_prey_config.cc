@@ -68,7 +68,8 @@ PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
   c.assumed_distance = comm.Number("assumed_distance", c.assumed_distance, 0, 100);
   ConfigNode fitness = root.Child("fitness");
   c.bootstrap_weight = fitness.Number("bootstrap_weight", c.bootstrap_weight, 0, 1);
-  c.timestep = ReadTimestep(root, c.fidelity, c.control_dt, 0.1, 0.01);
+  // wheeled: 2 steps per control step with implicit wheel servos (docs/wheeled-speed.md)
+  c.timestep = ReadTimestep(root, c.fidelity, c.control_dt, 0.1, 0.05, 0.01);
   ConfigNode compat = root.Child("jbot_compat");
   c.ctrnn.output_accumulation = compat.Flag("output_accumulation", false);
   c.exact_triangulation = compat.Flag("exact_triangulation", false);

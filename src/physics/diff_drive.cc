@@ -116,6 +116,52 @@ DiffDrive::DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidel
   body_radius_ = m->geom_size[3 * body_geom];
   if (m->geom_type[body_geom] == mjGEOM_CAPSULE) body_radius_ += m->geom_size[3 * body_geom + 1];
   if (fidelity == Fidelity::kAquatic) SetUpThrusters(m, prefix, water, source);
+  if (fidelity == Fidelity::kWheeled) SetUpImplicitServos(m, prefix, source);
+}
+
+// Rotational inertia of hinge `joint`'s body about the hinge axis, plus the dof's armature.
+static double HingeInertia(const mjModel* m, int joint) {
+  const int body = m->jnt_bodyid[joint];
+  // the axis in the body's inertial frame
+  mjtNum axis[3], iquat_inv[4];
+  mju_negQuat(iquat_inv, m->body_iquat + 4 * body);
+  mju_rotVecQuat(axis, m->jnt_axis + 3 * joint, iquat_inv);
+  const mjtNum* inertia = m->body_inertia + 3 * body;
+  double about_axis = inertia[0] * axis[0] * axis[0] + inertia[1] * axis[1] * axis[1] +
+                      inertia[2] * axis[2] * axis[2];
+  // parallel axes: the centre of mass off the hinge line
+  mjtNum offset[3], along;
+  mju_sub3(offset, m->body_ipos + 3 * body, m->jnt_pos + 3 * joint);
+  along = mju_dot3(offset, m->jnt_axis + 3 * joint);
+  about_axis += m->body_mass[body] * (mju_dot3(offset, offset) - along * along);
+  return about_axis + m->dof_armature[m->jnt_dofadr[joint]];
+}
+
+void DiffDrive::SetUpImplicitServos(const mjModel* m, const std::string& prefix, const std::string& source) {
+  const int numeric = mj_name2id(m, mjOBJ_NUMERIC, (prefix + "implicit_servo").c_str());
+  if (numeric < 0 || m->numeric_size[numeric] < 1 || m->numeric_data[m->numeric_adr[numeric]] != 1) return;
+  int* dofs[2] = {&left_wheel_dof_, &right_wheel_dof_};
+  const int motors[2] = {left_motor_, right_motor_};
+  for (int side = 0; side < 2; ++side) {
+    const int a = motors[side];
+    // a velocity servo (gain kv, bias -kv) on a hinge
+    const int joint = m->actuator_trnid[2 * a];
+    const double kv = m->actuator_gainprm[a * mjNGAIN], gear = m->actuator_gear[6 * a];
+    if (m->actuator_trntype[a] != mjTRN_JOINT || m->jnt_type[joint] != mjJNT_HINGE || !(kv > 0) ||
+        m->actuator_biasprm[a * mjNBIAS + 2] != -kv)
+      throw InputError(source + ": implicit_servo needs velocity actuators on the wheel hinges");
+    *dofs[side] = m->jnt_dofadr[joint];
+    servo_gear_[side] = gear;
+    servo_scale_[side] = 1 / (1 + kv * gear * gear * m->opt.timestep / HingeInertia(m, joint));
+  }
+}
+
+double DiffDrive::ServoControl(const mjData* d, int side, double w_cmd) const {
+  const int dof = side == 0 ? left_wheel_dof_ : right_wheel_dof_;
+  if (dof < 0) return w_cmd;
+  // the explicit servo at this ctrl gives the torque the implicit one would
+  const double w = d->qvel[dof] * servo_gear_[side];
+  return w + servo_scale_[side] * (w_cmd - w);
 }
 
 void DiffDrive::SetUpThrusters(const mjModel* m, const std::string& prefix, const Water& water,
@@ -197,8 +243,8 @@ void DiffDrive::Drive(mjData* d, double v_left, double v_right) const {
   }
   if (fidelity_ == Fidelity::kWheeled) {
     // wheel rim speed to wheel angular velocity
-    d->ctrl[left_motor_] = v_left / wheel_radius_;
-    d->ctrl[right_motor_] = v_right / wheel_radius_;
+    d->ctrl[left_motor_] = ServoControl(d, 0, v_left / wheel_radius_);
+    d->ctrl[right_motor_] = ServoControl(d, 1, v_right / wheel_radius_);
     return;
   }
   // aquatic: the thrusts that hold the set-points' surge speed and yaw rate, and the water's lift

@@ -16,7 +16,12 @@
 //   kinematic: the planar velocity of exact differential drive, v = (vl + vr) / 2,
 //              omega = (vr - vl) / wheel base; contacts may then change it, but never beyond
 //              the robot's wheel speed (kinematic_speed_limit.h, applied after every mj_step);
-//   wheeled:   wheel angular velocity set-points vl / r, vr / r for the velocity servos;
+//   wheeled:   wheel angular velocity set-points vl / r, vr / r for the velocity servos; a
+//              model with the numeric "implicit_servo" (data 1) has the servos' velocity
+//              feedback integrated implicitly (backward Euler on the wheel's own inertia I:
+//              ctrl = w + (w_cmd - w) / (1 + kv dt / I), w the wheel's angular velocity before
+//              the step), stable at any time step, where MuJoCo's explicit Euler needs
+//              I >= kv dt / 2 (MUJOCO-NOTES.md); the actuator's torque limit is unchanged;
 //   aquatic:   thrust allocation from the hull's own drag: the thrusters push the surge force
 //              that holds v = (vl + vr) / 2 and the yaw moment that holds omega = (vr - vl) / d,
 //              in steady state on calm water, as a boat's controller would:
@@ -100,16 +105,24 @@ class DiffDrive {
   int right_thruster_site() const { return right_site_; }
   const HullHydrostatics& hydrostatics() const { return hydrostatics_; }
   Fidelity fidelity() const { return fidelity_; }
+  bool implicit_servos() const { return left_wheel_dof_ >= 0; }  // wheeled, "implicit_servo"
 
  private:
   // Drag coefficients, thrust limit and hydrostatics of the aquatic drone.
   void SetUpThrusters(const mjModel* m, const std::string& prefix, const Water& water,
                       const std::string& source);
+  // The implicit servos' wheel dofs and scales, when the model asks for them (wheeled).
+  void SetUpImplicitServos(const mjModel* m, const std::string& prefix, const std::string& source);
+  // The set-point `w_cmd` (rad/s) of motor `side` (0 left, 1 right) as ctrl, implicit when the model asks for it.
+  double ServoControl(const mjData* d, int side, double w_cmd) const;
 
   Fidelity fidelity_ = Fidelity::kKinematic;
   int base_body_ = -1;
   int qpos_ = -1, dof_ = -1;           // first qpos / dof address of the base's joints
   int left_motor_ = -1, right_motor_ = -1;
+  int left_wheel_dof_ = -1, right_wheel_dof_ = -1;  // wheeled, with an implicit servo, else -1
+  double servo_scale_[2] = {1, 1};                    // 1 / (1 + kv dt / I) per motor (wheeled)
+  double servo_gear_[2] = {1, 1};                     // the motors' gears
   int left_site_ = -1, right_site_ = -1;
   double base_z_ = 0;                  // initial height of the base (wheeled)
   double wheel_base_ = 0, wheel_radius_ = 0, body_radius_ = 0;
