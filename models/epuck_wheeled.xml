@@ -7,7 +7,8 @@
      Experiment B steps this robot at dt 0.05 (docs/wheeled-speed.md): the numeric
      "implicit_servo" has DiffDrive integrate the servos' velocity feedback implicitly
      (src/physics/diff_drive.h), which the explicit servo's armature >= kv * dt would otherwise
-     forbid. -->
+     forbid. Wheels and casters touch the ground only (conaffinity 0): robots touch each other
+     and walls through their chassis, as in the kinematic fidelity (and 15-25 % faster). -->
 <mujoco model="epuck_wheeled">
   <compiler angle="radian"/>
   <option timestep="0.01" integrator="Euler"/>
@@ -19,18 +20,18 @@
       <geom name="nose" type="box" size="0.015 0.008 0.002" pos="0.03 0 0.045" group="2"
             contype="0" conaffinity="0" mass="0" rgba="1 1 1 1"/>
       <geom name="front_caster" type="sphere" size="0.01" pos="0.035 0 -0.04" mass="0.002"
-            group="4" contype="1" conaffinity="1" condim="1" priority="1"/>
+            group="4" contype="1" conaffinity="0" condim="1" priority="1"/>
       <geom name="rear_caster" type="sphere" size="0.01" pos="-0.035 0 -0.04" mass="0.002"
-            group="4" contype="1" conaffinity="1" condim="1" priority="1"/>
+            group="4" contype="1" conaffinity="0" condim="1" priority="1"/>
       <body name="left_wheel_body" pos="0 0.05 -0.03">
         <joint name="left_hinge" type="hinge" axis="0 1 0" armature="0.0001"/>
         <geom name="left_wheel" type="sphere" size="0.02" mass="0.015" group="4" contype="1"
-              conaffinity="1" condim="3" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+              conaffinity="0" condim="3" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
       </body>
       <body name="right_wheel_body" pos="0 -0.05 -0.03">
         <joint name="right_hinge" type="hinge" axis="0 1 0" armature="0.0001"/>
         <geom name="right_wheel" type="sphere" size="0.02" mass="0.015" group="4" contype="1"
-              conaffinity="1" condim="3" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
+              conaffinity="0" condim="3" friction="1 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
       </body>
     </body>
   </worldbody>

@@ -125,7 +125,7 @@ BufferSizes NeededBuffers(const mjModel* m) {
   sizes.contacts = total.contacts + 20;
   sizes.rows = total.rows + other_rows + 20;
   const long nv = m->nv, rows = sizes.rows;
-  long stack = 6 * nv * nv + 200 * rows + 100 * nv + 10000;
+  long stack = 10 * nv * nv + 200 * rows + 100 * nv + 10000;
   if (m->opt.solver == mjSOL_PGS) stack += 5 * nv * rows;
   sizes.stack = static_cast<int>(std::min<long>(stack, 1L << 30));
   return sizes;

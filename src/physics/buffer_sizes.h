@@ -20,9 +20,10 @@ struct BufferSizes {
 //  - at most 2 static non-plane geoms at once (walls meeting at a corner);
 //  - at most 8 other bodies (4 pairs of its own), one contact point each per geom pair.
 // Rows per contact: 1 for condim 1, else 2 (condim - 1) (pyramidal friction). The stack holds
-// the solver's scratch: Newton about 3 nv^2 + 70 per row, PGS also about 4 nv per row (measured
-// in jammed scenes, tests/physics/buffer_sizes_test.cc); the bound takes about twice that:
-// 6 nv^2 + 200 per row + 100 per dof, and 5 nv per row more for PGS. Too small a stack is a MuJoCo error (exit 3), too
+// the solver's scratch: Newton about 3 nv^2 (kinematic robots) to 5.1 nv^2 (wheeled ones), PGS
+// also about 4 nv per row (measured in jammed scenes, tests/physics/buffer_sizes_test.cc); the
+// bound takes about twice that: 10 nv^2 + 200 per row + 100 per dof, and 5 nv per row more for
+// PGS. Too small a stack is a MuJoCo error (exit 3), too
 // few contacts a "contact buffer full" warning that fails the trial.
 BufferSizes NeededBuffers(const mjModel* m);
 

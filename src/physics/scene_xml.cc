@@ -9,7 +9,7 @@ std::string SceneSkeletonXml(const std::string& model_name, double timestep, int
                              const std::string& option_attributes) {
   // MuJoCo's default stack grows with njmax squared: bound it by the solver's need instead
   const long njmax = 100 + 24L * robots, nv = 8L * robots;
-  const long nstack = 6 * nv * nv + 200 * njmax + 100 * nv + 10000;
+  const long nstack = 10 * nv * nv + 200 * njmax + 100 * nv + 10000;
   return "<mujoco model=\"" + model_name + "\"><compiler angle=\"radian\"/>"
          "<option timestep=\"" + ExactDouble(timestep) + "\" integrator=\"Euler\" " +
          option_attributes + "/>"

@@ -47,8 +47,8 @@ TEST(BufferSizes, KinematicSpheresNeedOneRowPerContactWithTwoWallsAndEightNeighb
   const BufferSizes sizes = NeededBuffers(m.get());
   EXPECT_EQ(sizes.contacts, 38);
   EXPECT_EQ(sizes.rows, 38);
-  // stack: 6 nv^2 + 200 rows + 100 nv + 10000 with nv = 18: 1944 + 7600 + 1800 + 10000
-  EXPECT_EQ(sizes.stack, 21344);
+  // stack: 10 nv^2 + 200 rows + 100 nv + 10000 with nv = 18: 3240 + 7600 + 1800 + 10000
+  EXPECT_EQ(sizes.stack, 22640);
 }
 
 TEST(BufferSizes, WheeledRobotsCountFrictionRowsOfWheelsAndCastersOnTheFloor) {
@@ -65,7 +65,7 @@ TEST(BufferSizes, CompiledScenesCarryTheFittedSizes) {
   ModelPtr m = CompileMjcf(RowScene(3, kChassis), "row.xml", "test");
   EXPECT_EQ(m->nconmax, 38);
   EXPECT_EQ(m->njmax, 38);
-  EXPECT_EQ(m->nstack, 21344);
+  EXPECT_EQ(m->nstack, 22640);
 }
 
 // A scene of a config's condition, jammed: every free body's centre on a hexagonal lattice at
