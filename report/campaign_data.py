@@ -7,6 +7,7 @@ so that the report stops (exit 2) before it writes anything.
 
 import csv
 import os
+import re
 
 
 class DataError(Exception):
@@ -59,6 +60,29 @@ class Run:
         self.failed = _integer(row, "failed")
         self.best_fitness = _number(row, "best_fitness")
         self.dir = _path(campaign_dir, row["run_dir"])
+        self.seconds = _number(row, "seconds")
+        self.evolved = _integer(row, "generations")
+        # the run's effective config (flattened keys: "trial.steps"); without a config.yaml in
+        # the run folder, the campaign.yaml's overrides (load_campaign fills them in)
+        config = os.path.join(self.dir, "config.yaml")
+        self.settings_path = config
+        self.settings = read_yaml(config) if os.path.exists(config) else None
+
+    def setting(self, key):
+        """A number of the run's config ("evolution.population"), None when neither the run's
+        config.yaml nor the campaign.yaml says it."""
+        if self.settings is None or key not in self.settings:
+            return None
+        text = self.settings[key]
+        try:
+            return float(text)
+        except ValueError:
+            raise DataError("%s: %s '%s' is not a number" % (self.settings_path, key, text[:40]))
+
+    def trial_seconds(self):
+        """Trial length in seconds (trial.steps x trial.control_dt), None when unknown."""
+        steps, dt = self.setting("trial.steps"), self.setting("trial.control_dt")
+        return steps * dt if steps is not None and dt is not None else None
 
     def evaluation(self):
         """Rows of the run's evaluation.csv, numbers as floats."""
@@ -79,6 +103,52 @@ class Row(dict):
 
     def __missing__(self, column):
         raise DataError("%s: no column '%s'" % (self.where, column))
+
+
+def read_yaml(path):
+    """The block-style YAML that swarmsense writes (config.yaml, campaign.yaml) as a flat dict
+    of text: nested keys joined by dots ("evolution.population" -> "40"); flow values
+    ("[5, 10, 20]") stay text, "{}" is an empty mapping. Anything else is a DataError."""
+    values = {}
+    stack = []  # (indent, key) of the mappings the current line is inside
+    try:
+        with open(path) as f:
+            lines = f.read().splitlines()
+    except OSError as error:
+        raise DataError("%s: cannot read (%s)" % (path, error.strerror or error))
+    except UnicodeDecodeError as error:
+        raise DataError("%s: not a text file (%s)" % (path, error))
+    for number, line in enumerate(lines, 1):
+        text = re.sub(r"(^|\s)#.*$", "", line).rstrip()
+        if not text.strip() or text.strip() == "{}":
+            continue
+        indent = len(text) - len(text.lstrip(" "))
+        match = re.match(r"^([^:\s][^:]*):(?:\s+(.*))?$", text.strip())
+        if not match:
+            raise DataError("%s:%d: not a 'key: value' line" % (path, number))
+        while stack and stack[-1][0] >= indent:
+            stack.pop()
+        key = ".".join([k for _, k in stack] + [match.group(1).strip()])
+        value = (match.group(2) or "").strip()
+        if not value:
+            stack.append((indent, match.group(1).strip()))
+        elif value.startswith("{") and value.endswith("}"):
+            for item in filter(None, (i.strip() for i in value[1:-1].split(","))):
+                inner, _, inner_value = item.partition(":")
+                values[key + "." + inner.strip()] = inner_value.strip()
+        else:
+            values[key] = value
+    return values
+
+
+def read_threads(campaign_dir):
+    """The --threads values of the campaign's commands as log.txt records them (sorted), or []
+    when the log is gone or names none."""
+    try:
+        with open(os.path.join(campaign_dir, "log.txt"), errors="replace") as f:
+            return sorted({int(t) for t in re.findall(r"--threads[ =](\d+)", f.read())})
+    except OSError:
+        return []
 
 
 def _path(campaign_dir, relative):
@@ -141,11 +211,18 @@ def read_numeric_csv(path, expected_header=None):
     return rows
 
 
+def load_campaign_file(campaign_dir):
+    """CAMPAIGN_DIR/campaign.yaml (the effective campaign) as a flat dict, {} without one."""
+    path = os.path.join(campaign_dir, "campaign.yaml")
+    return read_yaml(path) if os.path.exists(path) else {}
+
+
 def load_campaign(campaign_dir):
     """The setups of a finished campaign, in campaign order, each with its runs; every file
     the report reads is read once here, so that damaged data stops it before any output."""
     setups_csv = os.path.join(campaign_dir, "setups.csv")
     runs_csv = os.path.join(campaign_dir, "runs.csv")
+    campaign = load_campaign_file(campaign_dir)
     setups = [Setup(row, campaign_dir) for row in read_csv(setups_csv, SETUPS_HEADER)]
     if not setups:
         raise DataError("%s: holds no setups" % setups_csv)
@@ -162,6 +239,14 @@ def load_campaign(campaign_dir):
         for run in s.runs:
             run.evaluation()
             run.generations()
+            if run.settings is None and campaign:
+                # the scale the campaign set on this setup (its config's own values are in the
+                # source folder, not here)
+                run.settings_path = os.path.join(campaign_dir, "campaign.yaml")
+                run.settings = {}
+                for prefix in ("overrides.", "setups.%s.overrides." % s.name):
+                    run.settings.update({k[len(prefix):]: v for k, v in campaign.items()
+                                         if k.startswith(prefix)})
         if s.trace and os.path.exists(s.trace):
             read_numeric_csv(s.trace, TRACE_HEADER)
     return setups

@@ -40,6 +40,9 @@ STYLE = """
 body { font-family: sans-serif; margin: 2em; max-width: 1400px; }
 table { border-collapse: collapse; margin: 1em 0; font-size: 0.85em; }
 th, td { border: 1px solid #bbb; padding: 0.25em 0.5em; text-align: right; }
+td { white-space: nowrap; }
+.table-scroll { overflow-x: auto; }
+.scale { background: #f6f6ee; border: 1px solid #ccb; padding: 0.5em 1em; }
 th { background: #eee; }
 td:first-child, th:first-child { text-align: left; }
 figure { margin: 1.5em 0; }
@@ -51,12 +54,13 @@ figure img { max-width: 100%; border: 1px solid #ddd; }
 """
 
 
-def _table(title, rows, columns):
-    shown = display_columns(columns)
+def _table(title, rows, columns, labels=None, level="h3"):
+    shown = display_columns(columns, labels)
     head = "".join("<th>%s</th>" % html.escape(label) for label, _ in shown)
     body = "".join("<tr>%s</tr>" % "".join("<td>%s</td>" % html.escape(cell(r)) for _, cell in shown)
                    for r in rows)
-    return "<h3>%s</h3>\n<table><tr>%s</tr>%s</table>\n" % (html.escape(title), head, body)
+    return ("<%s>%s</%s>\n<div class='table-scroll'><table><tr>%s</tr>%s</table></div>\n"
+            % (level, html.escape(title), level, head, body))
 
 
 def _figure(name, caption):
@@ -72,17 +76,31 @@ def _video(setup, out_dir):
             % (html.escape(src), html.escape(setup.name), setup.best_run))
 
 
-def page(campaign_dir, out_dir, setups, tables, columns, titles, notes, figures):
-    """The whole page as text."""
+def page(campaign_dir, out_dir, setups, tables, columns, titles, notes, figures, labels=None,
+         summary=(), compute=""):
+    """The whole page as text: a header with the campaign's scale beside the thesis' and its
+    compute time, then every table, figure and video."""
+    labels = labels or {}
     parts = ["<!DOCTYPE html>\n<html><head><meta charset='utf-8'>",
              "<title>swarmsense campaign report</title>", STYLE, "</head><body>",
              "<h1>Campaign report: %s</h1>" % html.escape(os.path.basename(campaign_dir)),
              "<p>%d setups, %d runs in all. Fitness of each run's best genome is its mean over "
              "the run's post-evaluation samples; the thesis' values (Rodrigues 2015) stand "
-             "beside ours.</p>" % (len(setups), sum(len(s.runs) for s in setups)),
-             "<h2>Tables</h2>"]
+             "beside ours.</p>" % (len(setups), sum(len(s.runs) for s in setups))]
+    if "scale" in tables:
+        parts.append("<div class='scale' id='scale'>")
+        parts.append(_table(titles["scale"], tables["scale"], columns["scale"],
+                            labels.get("scale"), level="h2"))
+        parts.extend("<p>%s</p>" % html.escape(line) for line in summary)
+        parts.append("<p id='compute'>%s</p>" % html.escape(compute))
+        parts.append('<p>%s <a href="scale.csv">scale.csv</a> &middot; '
+                     '<a href="scale.md">scale.md</a></p></div>'
+                     % html.escape(notes["scale"].replace(" " + compute, "")))
+    parts.append("<h2>Tables</h2>")
     for name, rows in tables.items():
-        parts.append(_table(titles[name], rows, columns[name]))
+        if name == "scale":
+            continue
+        parts.append(_table(titles[name], rows, columns[name], labels.get(name)))
         parts.append('<p>%s <a href="%s.csv">%s.csv</a> &middot; <a href="%s.md">%s.md</a></p>'
                      % (html.escape(notes[name]), name, name, name, name))
     parts.append("<h2>Figures</h2>")

@@ -1,9 +1,10 @@
 """The report's tables, as lists of dicts (one per row); written as CSV, markdown and HTML."""
 
 import itertools
+import os
 
 from report_stats import mann_whitney, mean_sd
-from thesis_values import TASK_TERM, thesis_claim, thesis_result
+from thesis_values import TASK_TERM, thesis_claim, thesis_result, thesis_scale, thesis_trial_seconds
 
 # at most this many setups are compared pairwise; beyond it, only the thesis' setups and the
 # best setup of each variant
@@ -16,6 +17,82 @@ def _task_means(setup):
     if not term:
         return []
     return [mean_sd(row[term] for row in run.evaluation())[0] for run in setup.runs]
+
+
+def task_factor(setup, run):
+    """The plain factor that rescales a run's task counts to the thesis' trial length: thesis
+    trial seconds / ours (= thesis steps / our steps at the same 0.1 s control step); None when
+    the thesis has no such scenario or the run's trial length is not recorded."""
+    thesis_s, ours_s = thesis_trial_seconds(setup.scenario), run.trial_seconds()
+    if thesis_s is None or not ours_s:
+        return None
+    return thesis_s / ours_s
+
+
+def common(values):
+    """The one value all runs share, or "a/b" (text) when they differ, "" when none is known."""
+    known = sorted({v for v in values if v is not None})
+    if not known:
+        return ""
+    if len(known) == 1:
+        return known[0]
+    return "/".join("%g" % v for v in known)
+
+
+def _whole(value):
+    """A count read as float (40.0) as an int (40); anything else as it is."""
+    return int(value) if isinstance(value, float) and value.is_integer() else value
+
+
+def _rescaled_task(setup, term):
+    """(runs mean, runs sd, best mean, best sd, factor) of the task counts rescaled to the
+    thesis' trial length, each run by its own factor; "" where a factor is unknown."""
+    factors = [task_factor(setup, run) for run in setup.runs]
+    if not term or any(f is None for f in factors):
+        return "", "", "", "", ""
+    per_run = [f * mean_sd(r[term] for r in run.evaluation())[0]
+               for run, f in zip(setup.runs, factors)]
+    best = setup.best()
+    best_factor = task_factor(setup, best)
+    best_values = [best_factor * r[term] for r in best.evaluation()]
+    return mean_sd(per_run) + mean_sd(best_values) + (common(factors),)
+
+
+def scale_table(setups):
+    """The campaign's scale beside the thesis' for each setup's experiment, and the compute
+    time: evolution wall seconds summed over the runs (runs.csv `seconds`) and the sum of each
+    run's generations.csv `seconds` column."""
+    rows = []
+    for s in setups:
+        thesis = thesis_scale(s.scenario) or {}
+
+        def ours(key):
+            return _whole(common(run.setting(key) for run in s.runs))
+
+        steps = ours("trial.steps")
+        trial = common(run.trial_seconds() for run in s.runs)
+        sources = sorted({os.path.basename(run.settings_path) for run in s.runs
+                          if run.settings is not None})
+        rows.append({
+            "setup": s.name, "scenario": s.scenario, "experiment": thesis.get("experiment", ""),
+            "population": ours("evolution.population"),
+            "thesis_population": thesis.get("population", ""),
+            "generations": _whole(common(float(run.evolved) for run in s.runs)),
+            "thesis_generations": thesis.get("generations", ""),
+            "samples": ours("evolution.samples"), "thesis_samples": thesis.get("samples", ""),
+            "steps": steps, "thesis_steps": thesis.get("steps", ""),
+            "trial_s": _whole(round(trial, 9)) if isinstance(trial, float) else trial,
+            "thesis_trial_s": _whole(thesis_trial_seconds(s.scenario) or ""),
+            "runs": len(s.runs), "thesis_runs": thesis.get("runs", ""),
+            "post_samples": _whole(common(float(run.samples) for run in s.runs)),
+            "thesis_post_samples": thesis.get("post_samples", ""),
+            "task_factor": common(task_factor(s, run) for run in s.runs),
+            "evolution_seconds": sum(run.seconds for run in s.runs),
+            "generations_seconds": sum(sum(g["seconds"] for g in run.generations())
+                                       for run in s.runs),
+            "settings_from": "/".join(sources) or "not recorded",
+        })
+    return rows
 
 
 def _pm(pair):
@@ -36,6 +113,7 @@ def performance_table(setups):
         best_rows = best.evaluation()
         task_mean, task_sd = mean_sd(_task_means(s)) if task_term else ("", "")
         best_task = mean_sd(r[task_term] for r in best_rows) if task_term else ("", "")
+        rescaled = _rescaled_task(s, task_term)
         thesis = thesis_result(s) or {}
         thesis_fitness, thesis_task = _pm(thesis.get("fitness")), _pm(thesis.get("task"))
         rows.append({
@@ -46,6 +124,9 @@ def performance_table(setups):
             "best_mean": best.mean, "best_sd": best.sd,
             "task": task_term, "task_runs_mean": task_mean, "task_runs_sd": task_sd,
             "task_best_mean": best_task[0], "task_best_sd": best_task[1],
+            "task_factor": rescaled[4],
+            "task_runs_rescaled_mean": rescaled[0], "task_runs_rescaled_sd": rescaled[1],
+            "task_best_rescaled_mean": rescaled[2], "task_best_rescaled_sd": rescaled[3],
             "thesis_mean": thesis_fitness[0], "thesis_sd": thesis_fitness[1],
             "thesis_task_mean": thesis_task[0], "thesis_task_sd": thesis_task[1],
             "thesis_source": thesis.get("source", ""),
@@ -99,8 +180,13 @@ def condition_table(setups):
         groups = {}
         for r in s.best().evaluation():
             groups.setdefault((int(r["robots"]), int(r["preys_present"])), []).append(r["preys"])
+        factor = task_factor(s, s.best())
         for (robots, preys), consumed in sorted(groups.items()):
             mean, sd = mean_sd(consumed)
+            rescaled = mean_sd(factor * c for c in consumed) if factor is not None else ("", "")
             rows.append({"setup": s.name, "robots": robots, "preys": preys,
-                         "samples": len(consumed), "consumed_mean": mean, "consumed_sd": sd})
+                         "samples": len(consumed), "consumed_mean": mean, "consumed_sd": sd,
+                         "task_factor": factor if factor is not None else "",
+                         "consumed_rescaled_mean": rescaled[0],
+                         "consumed_rescaled_sd": rescaled[1]})
     return rows

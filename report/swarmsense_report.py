@@ -27,7 +27,8 @@ import traceback  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from campaign_data import TRACE_HEADER, DataError, load_campaign, read_numeric_csv  # noqa: E402
+from campaign_data import (TRACE_HEADER, DataError, load_campaign, read_numeric_csv,  # noqa: E402
+                           read_threads)
 from report_format import display_columns  # noqa: E402
 
 # matplotlib and scipy take a second or two to import: not before the data has been read
@@ -67,8 +68,8 @@ def table_csv(rows, columns):
     return out.getvalue()
 
 
-def table_markdown(title, rows, columns):
-    shown = display_columns(columns)
+def table_markdown(title, rows, columns, labels=None):
+    shown = display_columns(columns, labels)
     lines = ["## " + title, "", "| " + " | ".join(label for label, _ in shown) + " |",
              "|" + "---|" * len(shown)]
     for row in rows:
@@ -88,52 +89,147 @@ def sensor_range_rows(setups):
         whole = mean_sd(r["range"] - r["closest_prey"] for r in trace)[0]
         rows.append({"setup": s.name, "variant": s.variant, "window_start_s": window[0]["time"],
                      "window_end_s": window[-1]["time"], "gap_window_m": gap,
-                     "gap_trial_m": whole, "thesis_gap_m": report_figures.RANGE_GAP_M,
+                     "gap_trial_m": whole,
+                     # the thesis reports the gap of its dynamic sensors only
+                     "thesis_gap_m": report_figures.RANGE_GAP_M if s.variant == "dynamic" else "",
                      "_trace": trace, "_setup": s})
     return rows
 
 
 # columns of each table, in order
 TABLES = {
+    "scale": ["setup", "scenario", "experiment", "population", "thesis_population", "generations",
+              "thesis_generations", "samples", "thesis_samples", "steps", "thesis_steps",
+              "trial_s", "thesis_trial_s", "runs", "thesis_runs", "post_samples",
+              "thesis_post_samples", "task_factor", "evolution_seconds", "generations_seconds",
+              "settings_from"],
     "performance": ["setup", "scenario", "variant", "hidden", "genes", "runs", "runs_mean",
                     "runs_sd", "best_run", "best_samples", "best_mean", "best_sd", "task",
                     "task_runs_mean", "task_runs_sd", "task_best_mean", "task_best_sd",
+                    "task_factor", "task_runs_rescaled_mean", "task_runs_rescaled_sd",
+                    "task_best_rescaled_mean", "task_best_rescaled_sd",
                     "thesis_mean", "thesis_sd", "thesis_task_mean", "thesis_task_sd",
                     "thesis_source"],
     "mann_whitney": ["setup_a", "setup_b", "level", "n_a", "n_b", "mean_a", "mean_b", "u", "p",
                      "a12", "r", "thesis"],
     "sensor_range": ["setup", "variant", "window_start_s", "window_end_s", "gap_window_m",
                      "gap_trial_m", "thesis_gap_m"],
-    "conditions": ["setup", "robots", "preys", "samples", "consumed_mean", "consumed_sd"],
+    "conditions": ["setup", "robots", "preys", "samples", "consumed_mean", "consumed_sd",
+                   "task_factor", "consumed_rescaled_mean", "consumed_rescaled_sd"],
 }
 
 TITLES = {
+    "scale": "Scale of this campaign beside the thesis' (ours / thesis)",
     "performance": "Post-evaluated fitness of the best genomes per setup (thesis Tables 3.x, 4.1, 4.2)",
     "mann_whitney": "Mann-Whitney U tests between setups (two-sided)",
-    "sensor_range": "Sensor range minus distance to the closest prey (thesis Figure 3.4: 0.112 m)",
+    "sensor_range": "Sensor range minus distance to the closest prey (thesis Figure 3.4: 0.112 m, dynamic sensors)",
     "conditions": "Preys consumed per (robots, preys) combination (thesis Figure 4.5)",
 }
 
+RESCALE_NOTE = ("our counts x task_factor = the thesis' trial length / ours "
+                "(thesis steps / our steps at 0.1 s per step), a plain factor that assumes "
+                "counts grow in proportion to the trial's length; fitness is never rescaled.")
 
 NOTES = {
+    "scale": "population: genomes per generation; generations: evolved (runs.csv); samples: "
+             "trials per genome per generation; steps and trial_s: trial length (0.1 s control "
+             "steps); runs: evolutionary runs per setup; post_samples: post-evaluation samples "
+             "of each run's best genome; task_factor: thesis trial length / ours, the factor "
+             "of the rescaled task counts; evolution_seconds: sum over the setup's runs of "
+             "runs.csv seconds (evolution wall time); generations_seconds: sum of every "
+             "generations.csv seconds; settings_from: the file the scale was read from (each "
+             "run's config.yaml, else the campaign.yaml's overrides).",
     "performance": "runs: over the runs, of each run's best genome's mean over its post-evaluation "
                    "samples; best: over the best run's post-evaluation samples; task: preys "
-                   "consumed (experiments A, B) or units foraged (C); thesis: the thesis' mean "
-                   "± sd (thesis_source).",
+                   "consumed (experiments A, B) or units foraged (C), as counted in our trials; "
+                   "task_*_rescaled: " + RESCALE_NOTE + " thesis: the "
+                   "thesis' mean ± sd (thesis_source).",
     "mann_whitney": "level runs: the runs' post-evaluated means (n = runs per setup); "
                     "best_samples: the two best runs' post-evaluation samples. u: U of setup_a "
                     "(ties count 1/2); p: two-sided (scipy.stats.mannwhitneyu); a12: "
                     "Vargha-Delaney A12 = u / (n_a n_b), the chance that setup_a beats setup_b; "
                     "r: rank-biserial correlation 2 A12 - 1.",
     "sensor_range": "gap: sensor range minus distance to the closest prey, mean over the best "
-                    "run's post-evaluation sample 0, over the figure's 30 s window (the 30 s "
-                    "with the most preys consumed) and over the whole trial.",
-    "conditions": "the best run of each setup, its post-evaluation samples per combination.",
+                    "run's post-evaluation sample 0, over the figure's window (window_start_s to "
+                    "window_end_s: the 30 s with the most preys consumed, or the whole trial "
+                    "when it is shorter) and over the whole trial; thesis_gap_m: the thesis' "
+                    "value, reported for its dynamic sensors only.",
+    "conditions": "the best run of each setup, its post-evaluation samples per combination; "
+                  "consumed_rescaled: " + RESCALE_NOTE,
 }
+
+
+def _uniform(rows, column):
+    """The one value of a column over the rows, or None."""
+    values = {row[column] for row in rows}
+    return values.pop() if len(values) == 1 else None
+
+
+def header_labels(name, rows):
+    """Column labels of a table for people: the rescaled columns name their factor."""
+    factor = _uniform(rows, "task_factor") if rows and "task_factor" in rows[0] else None
+    times = ("x %.4g" % factor) if isinstance(factor, float) else "x task_factor"
+    labels = {"task_factor": "task_factor (thesis trial / ours)"}
+    if name == "performance":
+        labels.update({
+            "task_runs_rescaled_mean": "task_runs RESCALED %s mean ± sd" % times,
+            "task_best_rescaled_mean": "task_best RESCALED %s mean ± sd" % times})
+    if name == "conditions":
+        labels["consumed_rescaled_mean"] = "consumed RESCALED %s mean ± sd" % times
+    if name == "scale":
+        labels.update({"samples": "samples per genome (ours / thesis)",
+                       "steps": "trial steps (ours / thesis)",
+                       "trial_s": "trial s (ours / thesis)",
+                       "runs": "runs per setup (ours / thesis)",
+                       "post_samples": "post-evaluation samples (ours / thesis)"})
+    return labels
+
+
+def compute_text(setups, threads):
+    """The compute time of the campaign in words: what was summed, and from where."""
+    runs = sum(len(s.runs) for s in setups)
+    wall = sum(run.seconds for s in setups for run in s.runs)
+    per_generation = sum(g["seconds"] for s in setups for run in s.runs
+                         for g in run.generations())
+    text = ("Compute: evolution took %.4g s (%.3g h) of wall time summed over the %d runs "
+            "(the runs.csv seconds column); the runs' generations.csv seconds columns sum to "
+            "%.4g s. " % (wall, wall / 3600, runs, per_generation))
+    if threads:
+        most = max(threads)
+        text += ("The campaign ran with --threads %s (log.txt), so its CPU time is at most "
+                 "about %d x %.4g s = %.3g CPU-hours. " %
+                 (" and ".join(str(t) for t in threads), most, wall, most * wall / 3600))
+    else:
+        text += "Its thread count is not recorded (no --threads in log.txt). "
+    return text + "Post-evaluation, traces and videos are not included (no time is recorded)."
+
+
+def scale_summary(rows):
+    """One sentence per experiment: our scale beside the thesis'."""
+    lines = []
+    for row in rows:
+        if not row["experiment"]:
+            lines.append("%s: %s, not an experiment of the thesis." % (row["setup"], row["scenario"]))
+            continue
+        lines.append(
+            "%s, experiment %s: %s runs of %s genomes x %s samples x %s s trials x %s "
+            "generations, post-evaluated on %s samples; the thesis: %s runs of %s x %s x %s s x "
+            "%s, on %s." % (row["setup"], row["experiment"], row["runs"], row["population"] or "?",
+                            row["samples"] or "?", row["trial_s"] or "?", row["generations"],
+                            row["post_samples"], row["thesis_runs"], row["thesis_population"],
+                            row["thesis_samples"], row["thesis_trial_s"],
+                            row["thesis_generations"], row["thesis_post_samples"]))
+        factor = row["task_factor"]
+        if isinstance(factor, float) and abs(factor - 1) > 1e-9:
+            lines[-1] += (" Task counts are shown as counted and RESCALED x %.4g to the thesis' "
+                          "trial length." % factor)
+    return lines
+
 
 def build_tables(setups):
     """Every table that applies to the campaign: name -> rows."""
-    tables = {"performance": report_tables.performance_table(setups),
+    tables = {"scale": report_tables.scale_table(setups),
+              "performance": report_tables.performance_table(setups),
               "mann_whitney": report_tables.mann_whitney_table(setups)}
     ranges = sensor_range_rows(setups)
     if ranges:
@@ -146,24 +242,39 @@ def build_tables(setups):
 
 def build_figures(setups, tables, figures_dir):
     """Every figure that applies to the campaign: list of (name, caption)."""
+    note = report_figures.trial_note(setups)
     figures = [(report_figures.boxplots(setups, figures_dir),
                 "Post-evaluated fitness per setup (thesis Figures 3.2, 4.3); boxes: quartiles, "
-                "median; whiskers: 1.5 IQR"),
+                "median; whiskers: 1.5 IQR; red diamonds: the thesis' mean ± sd where it "
+                "reports the setup%s" % ("; " + note if note else "")),
                (report_figures.trajectories(setups, figures_dir),
-                "Fitness per generation (thesis Figure 3.3)")]
+                "Fitness per generation (thesis Figure 3.3); the band's mean - sd is clipped at "
+                "0 (or at the lowest value observed, if below 0)")]
     if "sensor_range" in tables:
         # the dynamic setup with the best run, else the first foraging setup
         rows = tables["sensor_range"]
         dynamic = [r for r in rows if r["variant"] == "dynamic"] or rows
         chosen = max(dynamic, key=lambda r: r["_setup"].best().mean)
+        rows, _ = report_figures.sensor_window(chosen["_trace"])
+        window = report_figures.window_text(rows, chosen["_trace"])
+        reference = (" and, dotted, the distance + the thesis' 0.112 m" if
+                     chosen["variant"] == "dynamic" else "")
         figures.append((report_figures.sensor_range(chosen["_setup"], chosen["_trace"],
                                                     figures_dir),
-                        "Sensor range vs distance to the closest prey over 30 s (thesis Figure 3.4)"))
+                        "Sensor range vs distance to the closest prey%s over %s (thesis Figure "
+                        "3.4: a 30 s window)" % (reference, window)))
     if "conditions" in tables:
+        factors = {r["task_factor"] for r in tables["conditions"]}
+        rescaled = any(isinstance(f, float) and abs(f - 1) > 1e-9 for f in factors)
         figures.append((report_figures.conditions(setups, tables["conditions"], figures_dir),
-                        "Preys consumed per (robots, preys) combination (thesis Figure 4.5)"))
+                        "Preys consumed per (robots, preys) combination (thesis Figure 4.5)%s" %
+                        ("; counts RESCALED to the thesis' trial length (x %s, thesis trial / "
+                         "ours)" % "/".join("%.4g" % f for f in sorted(f for f in factors if f != ""))
+                         if rescaled else "")))
     figures.append((report_figures.complexity(setups, figures_dir),
-                    "Genome complexity: fitness against genome length per setup (thesis ch. 3.3.3)"))
+                    "Genome complexity: fitness against genome length per setup (thesis ch. "
+                    "3.3.3); error bars mean ± sd over the runs, mean - sd clipped at 0 (or at "
+                    "the lowest value observed, if below 0)"))
     return figures
 
 
@@ -173,19 +284,25 @@ def write_report(campaign_dir, out_dir, final_dir):
     import_builders()
     figures_dir = os.path.join(out_dir, "figures")
     os.makedirs(figures_dir)
-    # tables as CSV and markdown
+    # tables as CSV and markdown; the scale first, with the compute time
     tables = build_tables(setups)
-    markdown = ["# Campaign report: " + campaign_dir, ""]
+    notes = dict(NOTES)
+    compute = compute_text(setups, read_threads(campaign_dir))
+    notes["scale"] = NOTES["scale"] + " " + compute
+    labels = {name: header_labels(name, rows) for name, rows in tables.items()}
+    summary = scale_summary(tables["scale"])
+    markdown = ["# Campaign report: " + campaign_dir, ""] + summary + [""]
     for name, rows in tables.items():
         write_atomically(os.path.join(out_dir, name + ".csv"), table_csv(rows, TABLES[name]))
-        text = table_markdown(TITLES[name], rows, TABLES[name]) + "\n" + NOTES[name] + "\n"
+        text = (table_markdown(TITLES[name], rows, TABLES[name], labels[name]) + "\n" +
+                notes[name] + "\n")
         write_atomically(os.path.join(out_dir, name + ".md"), text)
         markdown.append(text)
     write_atomically(os.path.join(out_dir, "tables.md"), "\n".join(markdown))
     # figures, then the page that shows everything
     figures = build_figures(setups, tables, figures_dir)
-    page = report_html.page(campaign_dir, final_dir, setups, tables, TABLES, TITLES, NOTES,
-                            figures)
+    page = report_html.page(campaign_dir, final_dir, setups, tables, TABLES, TITLES, notes,
+                            figures, labels, summary, compute)
     write_atomically(os.path.join(out_dir, "index.html"), page)
     return tables, figures, sum(1 for s in setups if s.video)
 

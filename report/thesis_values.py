@@ -46,3 +46,31 @@ def thesis_claim(setup_a, setup_b):
     key = (setup_a.scenario, setup_a.variant, setup_b.variant)
     reverse = (setup_a.scenario, setup_b.variant, setup_a.variant)
     return CLAIMS.get(key) or CLAIMS.get(reverse) or ""
+
+
+# The thesis' protocol per scenario (SPEC.md sections 2-5): genomes per generation,
+# generations, samples per genome, trial length in control steps of 0.1 s, evolutionary runs
+# per setup, post-evaluation samples of each best genome (experiment B: 100 per combination
+# of robots x preys, 9 combinations)
+SCALE = {
+    "foraging": {"experiment": "A (ch. 3)", "population": 100, "generations": 1000,
+                 "samples": 10, "steps": 3000, "control_dt": 0.1, "runs": 30,
+                 "post_samples": 100},
+    "predator_prey": {"experiment": "B (ch. 4.2)", "population": 100, "generations": 500,
+                      "samples": 9, "steps": 5000, "control_dt": 0.1, "runs": 20,
+                      "post_samples": 900},
+    "nest_foraging": {"experiment": "C (ch. 4.3)", "population": 100, "generations": 500,
+                      "samples": 30, "steps": 5000, "control_dt": 0.1, "runs": 30,
+                      "post_samples": 100},
+}
+
+
+def thesis_scale(scenario):
+    """The thesis' protocol for a scenario (SCALE), or None."""
+    return SCALE.get(scenario)
+
+
+def thesis_trial_seconds(scenario):
+    """The thesis' trial length in seconds for a scenario, or None."""
+    scale = SCALE.get(scenario)
+    return scale["steps"] * scale["control_dt"] if scale else None

@@ -47,6 +47,38 @@ grep -q 'Uncaught' "$TMP/chromium.err" && fail "script error: $(grep Uncaught "$
 [ "$(grep -c '<img ' "$PAGE")" -ge 4 ] || fail "the page shows fewer than 4 figures"
 [ "$(grep -c '<video ' "$PAGE")" -eq 2 ] || fail "the page does not show 2 videos"
 
+# 1b. the header states the scale beside the thesis' (ci_tiny: 10 genomes x 3 generations x 2
+# samples x 200 steps = 20 s, 2 runs, 5 post-evaluation samples; experiment A: 100 x 1000 x 10
+# x 3000 steps = 300 s, 30 runs, 100 samples) and the compute time; task counts are rescaled
+# x 3000 / 200 = 15 and say so
+REPORT=$CAMPAIGN/report
+grep -q "id='scale'" "$PAGE" || fail "the page has no scale header"
+SCALE_ROW=$(grep '^dynamic,' "$REPORT/scale.csv") || fail "scale.csv has no row for dynamic"
+case "$SCALE_ROW" in
+  "dynamic,foraging,A (ch. 3),10,100,3,1000,2,10,200,3000,20,300,2,30,5,100,15.0,"*",config.yaml") ;;
+  *) fail "scale.csv says: $SCALE_ROW" ;;
+esac
+grep -q '| dynamic | foraging | A (ch. 3) | 10 / 100 | 3 / 1000 | 2 / 10 | 200 / 3000 | 20 / 300 | 2 / 30 | 5 / 100 | 15 |' \
+  "$REPORT/scale.md" || fail "scale.md lacks the dynamic row: $(cat "$REPORT/scale.md")"
+grep -q 'Compute: evolution took .* (the runs.csv seconds column); the runs.* generations.csv seconds columns sum to' \
+  "$PAGE" || fail "the page does not state the compute time"
+grep -q 'task_runs RESCALED x 15 mean ± sd' "$PAGE" || fail "the page's rescaled column does not say so"
+# each rescaled count is the count x 15 (performance.csv, exact numbers)
+/usr/bin/python3 - "$REPORT/performance.csv" <<'PY' || fail "performance.csv: rescaled counts are not 15 x the counts"
+import csv, sys
+for row in csv.DictReader(open(sys.argv[1])):
+    assert float(row["task_factor"]) == 15.0, row
+    for level in ("runs", "best"):
+        for stat in ("mean", "sd"):
+            counted = float(row["task_%s_%s" % (level, stat)])
+            rescaled = float(row["task_%s_rescaled_%s" % (level, stat)])
+            assert abs(rescaled - 15 * counted) <= 1e-12 * max(1, rescaled), (level, stat, row)
+PY
+# only the dynamic setup has a thesis gap; the Figure 3.4 caption states the 20 s it plots
+grep -q '^fixed,fixed,.*,$' "$REPORT/sensor_range.csv" || fail "sensor_range.csv gives the fixed setup a thesis gap"
+grep -q 'over t = 0-20 s (20 s: the whole trial' "$PAGE" || fail "the Figure 3.4 caption does not state its 20 s window"
+grep -q 'white-space: nowrap' "$PAGE" || fail "table cells may wrap"
+
 # 2. the check catches a missing figure
 mv "$CAMPAIGN/report/figures/sensor_range.png" "$TMP/sensor_range.png"
 STATUS=$(page_status "$PAGE")

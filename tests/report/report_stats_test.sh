@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The report's Mann-Whitney U wrapper against values computed by hand (report_stats_test.py),
-# with Debian's python3 (which has scipy).
+# and its scale table and rescaled task counts on a hand-made campaign (report_scale_test.py),
+# with Debian's python3 (which has scipy and matplotlib).
 #
 #   bash report_stats_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
