@@ -18,9 +18,12 @@ add_library(swarmsense_renderers STATIC
   png_writer.cc
   trial_recorder.cc
 )
+# OSMesa is loaded with dlopen when a renderer first needs it (offscreen_context.cc), so that
+# commands that never render do not carry Mesa and LLVM: only its headers are used here.
+target_include_directories(swarmsense_renderers PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(swarmsense_renderers
   PUBLIC swarmsense_core
-  PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG)
+  PRIVATE PkgConfig::FFMPEG ${CMAKE_DL_LIBS})
 
 # The test binary (tests/CMakeLists.txt globs tests/renderers/*_test.cc into it) needs this
 # library and, for decoding the videos it checks, FFmpeg's headers.

@@ -1,12 +1,52 @@
 #include "renderers/offscreen_context.h"
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace swarmsense {
+
+namespace {
+
+constexpr const char* kOsMesaLibrary = "libOSMesa.so.8";
+
+// OSMesa's entry points, loaded the first time a renderer needs them: OSMesa brings Mesa's
+// llvmpipe and LLVM (about 45 MB resident), which commands that never render should not carry.
+// RTLD_GLOBAL lets MuJoCo's own GL loader find the GL functions, as if linked.
+struct OsMesaApi {
+  decltype(&OSMesaCreateContextExt) create = nullptr;
+  decltype(&OSMesaDestroyContext) destroy = nullptr;
+  decltype(&OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&glGetString) get_string = nullptr;
+};
+
+const OsMesaApi& OsMesa() {
+  static OsMesaApi api;
+  static std::once_flag once;
+  static std::string error;
+  std::call_once(once, [] {
+    void* library = dlopen(kOsMesaLibrary, RTLD_NOW | RTLD_GLOBAL);
+    if (!library) {
+      error = std::string("cannot load ") + kOsMesaLibrary + " (is libosmesa6 installed?): " + dlerror();
+      return;
+    }
+    // the four functions the context uses
+    api.create = reinterpret_cast<decltype(api.create)>(dlsym(library, "OSMesaCreateContextExt"));
+    api.destroy = reinterpret_cast<decltype(api.destroy)>(dlsym(library, "OSMesaDestroyContext"));
+    api.make_current = reinterpret_cast<decltype(api.make_current)>(dlsym(library, "OSMesaMakeCurrent"));
+    api.get_string = reinterpret_cast<decltype(api.get_string)>(dlsym(library, "glGetString"));
+    if (!api.create || !api.destroy || !api.make_current || !api.get_string)
+      error = std::string(kOsMesaLibrary) + " lacks an OSMesa or GL entry point";
+  });
+  if (!error.empty()) throw std::runtime_error(error);
+  return api;
+}
+
+}  // namespace
 
 struct OffscreenContext::Impl {
   OSMesaContext context = nullptr;
@@ -16,7 +56,7 @@ struct OffscreenContext::Impl {
 
 OffscreenContext::OffscreenContext(int width, int height) : impl_(std::make_unique<Impl>()) {
   // RGBA colour, 24-bit depth, 8-bit stencil, no accumulation buffer, no sharing
-  impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  impl_->context = OsMesa().create(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!impl_->context)
     throw std::runtime_error(
         "cannot create an OSMesa off-screen OpenGL context (is libosmesa6 installed?)");
@@ -27,19 +67,19 @@ OffscreenContext::OffscreenContext(int width, int height) : impl_(std::make_uniq
 }
 
 OffscreenContext::~OffscreenContext() {
-  if (impl_->context) OSMesaDestroyContext(impl_->context);
+  if (impl_->context) OsMesa().destroy(impl_->context);
 }
 
 void OffscreenContext::MakeCurrent() {
-  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, impl_->width,
-                         impl_->height))
+  if (!OsMesa().make_current(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, impl_->width,
+                             impl_->height))
     throw std::runtime_error("cannot make the OSMesa context current (" +
                              std::to_string(impl_->width) + "x" + std::to_string(impl_->height) +
                              ")");
 }
 
 const char* OffscreenContext::RendererName() const {
-  const GLubyte* name = glGetString(GL_RENDERER);
+  const GLubyte* name = OsMesa().get_string(GL_RENDERER);
   return name ? reinterpret_cast<const char*>(name) : "unknown";
 }
 
