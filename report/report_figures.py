@@ -212,7 +212,7 @@ def window_text(rows, trace):
                                        what)
 
 
-def sensor_range(setup, trace, out_dir):
+def sensor_range(setup, trace, out_dir, which="best run"):
     """Figure 3.4: sensor range and distance to the closest prey over a 30 s window (the whole
     trial when shorter); for the dynamic setup, the thesis' 0.112 m above the distance."""
     rows, gap = sensor_window(trace)
@@ -232,8 +232,8 @@ def sensor_range(setup, trace, out_dir):
         versus = ""
     ax.set_xlabel("time in the trial (s)")
     ax.set_ylabel("distance (m)")
-    ax.set_title("%s, best run, post-evaluation sample 0, %s\nmean range - distance %.3f m%s"
-                 % (setup.name, window_text(rows, trace), gap, versus), fontsize=9)
+    ax.set_title("%s, %s, post-evaluation sample 0, %s\nmean range - distance %.3f m%s"
+                 % (setup.name, which, window_text(rows, trace), gap, versus), fontsize=9)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
@@ -311,3 +311,84 @@ def complexity(setups, out_dir):
     ax.legend(loc="best", fontsize=8)
     fig.tight_layout()
     return _save(fig, out_dir, "genome_complexity")
+
+
+def gap_per_generation(series, out_dir):
+    """The dynamic sensor over evolution (issue 14, req. 4): per setup, the mean range - distance
+    to the closest prey of each generation's best genome on a fixed post-evaluation trial; the
+    best run with markers, other runs computed (cached) thin in the same colour; the thesis'
+    0.112 m dashed. series: [(setup name, [(run label, is best, rows)])]."""
+    fig, ax = plt.subplots(figsize=(9, 4.6))
+    for k, (name, runs) in enumerate(series):
+        colour = "C%d" % k
+        for label, best, rows in sorted(runs, key=lambda r: r[1]):
+            generations = [r["generation"] for r in rows]
+            gaps = [r["gap_mean"] for r in rows]
+            if best:
+                ax.plot(generations, gaps, color=colour, label="%s, %s" % (name, label),
+                        markevery=max(1, len(rows) // 15), **_style(k))
+            else:
+                ax.plot(generations, gaps, color=colour, linewidth=0.7, alpha=0.35)
+        if any(not best for _, best, _ in runs):
+            ax.plot([], [], color=colour, linewidth=0.7, alpha=0.35,
+                    label="%s, other runs (%d)" % (name, sum(1 for _, b, _ in runs if not b)))
+    ax.axhline(RANGE_GAP_M, color="tab:red", linestyle="--", linewidth=1.2,
+               label="thesis: %.3f m (Figure 3.4, evolved controller)" % RANGE_GAP_M)
+    ax.axhline(0.0, color="0.4", linestyle=":", linewidth=0.8,
+               label="0: range = distance (below, the closest prey is out of range)")
+    ax.set_xlabel("generation")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set_ylabel("sensor range - distance to the closest prey (m)\nmean over the trial")
+    ax.set_title("each generation's best genome, replayed on post-evaluation sample 0",
+                 fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    return _save(fig, out_dir, "gap_per_generation")
+
+
+def fitness_curves(name, generations, unit, out_dir):
+    """A single run's fitness in evolution: best, mean (+- sd band, clipped as the other
+    figures) and worst genome of each generation."""
+    fig, ax = plt.subplots(figsize=(8.5, 4.4))
+    x = [int(g["generation"]) for g in generations]
+    every = max(1, len(x) // 15)
+    ax.plot(x, [g["best"] for g in generations], label="best genome", markevery=every,
+            **_style(0))
+    means = [g["mean"] for g in generations]
+    stats = [(g["mean"], g["sd"]) for g in generations]
+    below, above, clipped, floor = clipped_errors(stats, [g["worst"] for g in generations])
+    line, = ax.plot(x, means, label="mean over the population (band: ± sd)", markevery=every,
+                    **_style(1))
+    ax.fill_between(x, [m - b for m, b in zip(means, below)],
+                    [m + a for m, a in zip(means, above)], color=line.get_color(), alpha=0.2)
+    ax.plot(x, [g["worst"] for g in generations], label="worst genome", markevery=every,
+            **_style(2))
+    ax.set_xlabel("generation")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set_ylabel("fitness in evolution\n(%s)" % unit)
+    ax.set_title("%s: fitness per generation (generations.csv)%s" %
+                 (name, "\n(%s)" % clip_text([floor]) if clipped else ""), fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return _save(fig, out_dir, "fitness_curves")
+
+
+def evaluation_histogram(name, fitness, unit, out_dir):
+    """A single run's post-evaluation: histogram of the best genome's fitness per sample, its
+    mean dashed."""
+    fig, ax = plt.subplots(figsize=(8, 4.2))
+    ax.hist(fitness, bins=min(30, max(5, len(fitness) // 4)), color="tab:blue", alpha=0.7,
+            edgecolor="white")
+    mean, sd = mean_sd(fitness)
+    ax.axvline(mean, color="black", linestyle="--", label="mean %.4g ± %.3g (sd)" % (mean, sd))
+    ax.set_xlabel("post-evaluated fitness (%s)" % unit)
+    ax.set_ylabel("samples")
+    ax.yaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set_title("%s: best genome on %d post-evaluation samples (evaluation.csv)" %
+                 (name, len(fitness)), fontsize=9)
+    ax.grid(axis="y", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return _save(fig, out_dir, "evaluation_histogram")

@@ -6,7 +6,9 @@
 Reads only the documented outputs (setups.csv, runs.csv, each run's evaluation.csv and
 generations.csv, each setup's best_trace.csv; see report/README.md) and writes DIR (default
 CAMPAIGN_DIR/report): performance, mann_whitney, sensor_range and conditions tables as .csv
-and .md, figures/*.png and *.svg, and index.html. Everything is written into a temporary
+and .md, figures/*.png and *.svg (with the gap per generation of dynamic setups, replayed and
+cached by gap_per_generation.py), and index.html. A single run's folder (generations.csv, no
+setups.csv) gets run_report.py's report instead. Everything is written into a temporary
 folder beside DIR and renamed over it at the end, so DIR is never half-written. Exit code 2 on
 bad input (a missing or damaged file, named with its line), 1 on anything else (one line; the
 traceback goes to a log file it names).
@@ -30,6 +32,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from campaign_data import (TRACE_HEADER, DataError, load_campaign, read_numeric_csv,  # noqa: E402
                            read_threads)
 from report_format import display_columns  # noqa: E402
+import gap_per_generation  # noqa: E402
 
 # matplotlib and scipy take a second or two to import: not before the data has been read
 report_figures = report_html = report_tables = mean_sd = None
@@ -240,7 +243,50 @@ def build_tables(setups):
     return tables
 
 
-def build_figures(setups, tables, figures_dir):
+GAP_COLUMNS = ["setup", "run", "best_run", "generation", "genome", "fitness", "samples", "steps",
+               "gap_mean", "gap_sd"]
+
+
+def campaign_gaps(setups):
+    """The gap per generation (gap_per_generation.py) of every dynamic foraging setup: its best
+    run always (replayed where not cached), its other runs where their cache is complete (or
+    replayed too when SWARMSENSE_GAP_RUNS=all). [(setup name, [(run label, is best, rows)])]."""
+    every = os.environ.get("SWARMSENSE_GAP_RUNS", "best") == "all"
+    series = []
+    for s in setups:
+        if not gap_per_generation.is_dynamic(s.scenario, s.variant):
+            continue
+        runs = []
+        for run in s.runs:
+            best = run.run == s.best_run
+            rows = gap_per_generation.run_gaps(run.dir, progress=print, replay=best or every)
+            if rows:
+                runs.append(("run %d" % run.run + (" (best)" if best else ""), best, rows))
+        if runs:
+            series.append((s.name, runs))
+    return series
+
+
+def gap_csv(series):
+    """gap_per_generation.csv of the report: every computed run's rows, by setup and run."""
+    rows = []
+    for name, runs in series:
+        for label, best, gaps in runs:
+            number = int(label.split()[1])
+            rows += [dict(r, setup=name, run=number, best_run=int(best)) for r in gaps]
+    rows.sort(key=lambda r: (r["setup"], r["run"], r["generation"]))
+    return table_csv(rows, GAP_COLUMNS)
+
+
+GAP_CAPTION = ("The dynamic sensor over evolution: sensor range - distance to the closest prey, "
+               "mean over post-evaluation sample 0 replayed with each generation's best genome "
+               "(genomes/gen_NNNNNN.txt), per dynamic setup; the best run with markers, the "
+               "setup's other runs thin where computed (`report/gap_per_generation.py RUN_DIR...` "
+               "computes them, or SWARMSENSE_GAP_RUNS=all); dashed: the thesis' 0.112 m "
+               "(Figure 3.4); numbers in gap_per_generation.csv")
+
+
+def build_figures(setups, tables, figures_dir, gaps=None):
     """Every figure that applies to the campaign: list of (name, caption)."""
     note = report_figures.trial_note(setups)
     figures = [(report_figures.boxplots(setups, figures_dir),
@@ -263,6 +309,8 @@ def build_figures(setups, tables, figures_dir):
                                                     figures_dir),
                         "Sensor range vs distance to the closest prey%s over %s (thesis Figure "
                         "3.4: a 30 s window)" % (reference, window)))
+    if gaps:
+        figures.append((report_figures.gap_per_generation(gaps, figures_dir), GAP_CAPTION))
     if "conditions" in tables:
         factors = {r["task_factor"] for r in tables["conditions"]}
         rescaled = any(isinstance(f, float) and abs(f - 1) > 1e-9 for f in factors)
@@ -299,12 +347,22 @@ def write_report(campaign_dir, out_dir, final_dir):
         write_atomically(os.path.join(out_dir, name + ".md"), text)
         markdown.append(text)
     write_atomically(os.path.join(out_dir, "tables.md"), "\n".join(markdown))
+    # the dynamic sensor per generation (replays, cached in the run folders)
+    gaps = campaign_gaps(setups)
+    if gaps:
+        write_atomically(os.path.join(out_dir, "gap_per_generation.csv"), gap_csv(gaps))
     # figures, then the page that shows everything
-    figures = build_figures(setups, tables, figures_dir)
+    figures = build_figures(setups, tables, figures_dir, gaps)
     page = report_html.page(campaign_dir, final_dir, setups, tables, TABLES, TITLES, notes,
                             figures, labels, summary, compute)
     write_atomically(os.path.join(out_dir, "index.html"), page)
     return tables, figures, sum(1 for s in setups if s.video)
+
+
+def is_run_dir(folder):
+    """A single run's folder (`swarmsense evolve`): generations.csv and no setups.csv."""
+    return (not os.path.exists(os.path.join(folder, "setups.csv")) and
+            os.path.exists(os.path.join(folder, "generations.csv")))
 
 
 def check_out_dir(out_dir):
@@ -354,7 +412,11 @@ def main(argv):
         # everything into a folder beside DIR, renamed over it once complete
         check_out_dir(out_dir)
         os.makedirs(os.path.dirname(os.path.abspath(out_dir)), exist_ok=True)
-        tables, figures, videos = write_report(campaign_dir, new_dir, out_dir)
+        if is_run_dir(campaign_dir):
+            import run_report
+            tables, figures, videos = run_report.write_run_report(campaign_dir, new_dir, out_dir)
+        else:
+            tables, figures, videos = write_report(campaign_dir, new_dir, out_dir)
         replace_folder(new_dir, out_dir)
     except DataError as error:
         print("swarmsense: %s" % error, file=sys.stderr)

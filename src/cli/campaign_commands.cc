@@ -92,10 +92,13 @@ int CommandCampaign(const CliArgs& args) {
 int CommandReport(const CliArgs& args) {
   args.Check({"out"}, 1, 1);
   const CampaignPaths paths(FolderArgument(args.positional[0]));
+  // a single run folder (generations.csv, no setups.csv) gets the run report
+  const bool run = !PathExists(paths.setups_csv()) && PathExists(paths.dir + "/generations.csv");
   for (const std::string& file : {paths.runs_csv(), paths.setups_csv()})
-    if (!PathExists(file))
+    if (!run && !PathExists(file))
       throw InputError(paths.dir + ": not a finished campaign folder (" + file +
-                       " is missing; run `swarmsense campaign` to the end first)");
+                       " is missing; run `swarmsense campaign` to the end first) nor a run "
+                       "folder (no generations.csv)");
   // the report program and its interpreter
   const std::string script = ResolveDataPath("report/swarmsense_report.py");
   const std::string python = PythonInterpreter();
@@ -105,6 +108,10 @@ int CommandReport(const CliArgs& args) {
                               "python3-matplotlib and python3-scipy (scripts/setup.sh)");
   const std::string out = FolderArgument(args.Get("out", paths.dir + "/report"));
   std::cout.flush();
+  // the report replays genomes (the gap per generation) with this very binary
+  char self[4096];
+  const ssize_t length = ::readlink("/proc/self/exe", self, sizeof(self) - 1);
+  if (length > 0) ::setenv("SWARMSENSE_EXE", std::string(self, length).c_str(), 1);
   const char* argv[] = {python.c_str(), script.c_str(), paths.dir.c_str(), "--out", out.c_str(),
                         nullptr};
   ::execv(python.c_str(), const_cast<char* const*>(argv));
