@@ -189,9 +189,10 @@ int CommandHelp() {
       every run of every setup of a campaign (configs/campaigns/), each post-evaluated, a
       trace and a video of each setup's best run, DIR/runs.csv and DIR/setups.csv (default
       DIR campaigns/<file>); re-running the same command resumes an interrupted campaign
-  swarmsense report CAMPAIGN_DIR [--out DIR]
-      tables, Mann-Whitney U tests, figures (PNG, SVG) and index.html of a finished campaign
-      (default DIR CAMPAIGN_DIR/report; runs report/swarmsense_report.py with /usr/bin/python3)
+  swarmsense report CAMPAIGN_DIR|RUN_DIR [--out DIR]
+      tables, Mann-Whitney U tests, figures (PNG, SVG) and index.html of a finished campaign,
+      or of one run folder (default DIR <folder>/report; runs report/swarmsense_report.py with
+      /usr/bin/python3)
 )";
   return 0;
 }
