@@ -34,6 +34,7 @@ add_library(swarmsense_core STATIC
   src/core/rng.cc
   src/core/files.cc
   src/core/interrupt.cc
+  src/core/did_you_mean.cc
   src/config/config_node.cc
   src/config/frame_size.cc
   src/control/ctrnn.cc
@@ -65,6 +66,7 @@ add_library(swarmsense_core STATIC
   src/run/run_dir.cc
   src/run/run_lock.cc
   src/run/interruptible_runner.cc
+  src/run/run_progress.cc
   src/run/evolution_run.cc
   src/run/post_evaluation.cc
   src/run/transfer.cc
@@ -99,9 +101,21 @@ add_library(swarmsense_scenarios STATIC
 )
 target_link_libraries(swarmsense_scenarios PUBLIC swarmsense_core)
 
-# The command-line tool wires core and scenarios together.
+# The command-line tool wires core and scenarios together. Its version text names the git
+# revision, regenerated at every build (cmake/git_revision.cmake).
+set(SWARMSENSE_REVISION_CC ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.cc)
+set(SWARMSENSE_REVISION_ARGS -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${SWARMSENSE_REVISION_CC}
+    -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_revision.cmake)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/generated)
+execute_process(COMMAND ${CMAKE_COMMAND} ${SWARMSENSE_REVISION_ARGS})
+add_custom_target(swarmsense_git_revision
+  COMMAND ${CMAKE_COMMAND} ${SWARMSENSE_REVISION_ARGS}
+  BYPRODUCTS ${SWARMSENSE_REVISION_CC}
+  COMMENT "git revision for --version")
 add_executable(swarmsense
   src/cli/main.cc
+  src/cli/verbs.cc
+  ${SWARMSENSE_REVISION_CC}
   src/cli/cli_args.cc
   src/cli/commands.cc
   src/cli/evolve_target.cc
@@ -113,6 +127,7 @@ add_executable(swarmsense
   src/cli/campaign_commands.cc
 )
 target_link_libraries(swarmsense PRIVATE swarmsense_scenarios swarmsense_renderers)
+add_dependencies(swarmsense swarmsense_git_revision)
 
 # MPI evaluation (src/mpi): rank 0 evolves, ranks >= 1 run its trials. Its wire format and work
 # queue (in swarmsense_core) are plain C++; what calls MPI is built only when MPI is found.

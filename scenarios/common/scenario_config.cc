@@ -1,5 +1,6 @@
 #include "scenarios/common/scenario_config.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "src/core/files.h"
@@ -24,8 +25,16 @@ void ReadCone(ConfigNode node, double* range, double* opening) {
   *opening = node.Number("opening_deg", *opening / kDeg, 1e-3, 360) * kDeg;
 }
 
-Fidelity ReadFidelity(ConfigNode& root) {
+Fidelity ReadFidelity(ConfigNode& root, const std::string& scenario,
+                      const std::vector<std::string>& supported) {
   const std::string name = root.Choice("fidelity", "kinematic", FidelityNames());
+  // a fidelity the scenario has no models for
+  if (!supported.empty() && std::find(supported.begin(), supported.end(), name) == supported.end()) {
+    std::string list;
+    for (const std::string& s : supported) list += (list.empty() ? "" : ", ") + s;
+    root.Fail("fidelity", "the " + scenario + " scenario has no " + name +
+                              " fidelity; it has: " + list);
+  }
   return FidelityFromName(name, root.Where("fidelity"));
 }
 

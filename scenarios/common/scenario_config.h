@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "src/config/config_node.h"
 #include "src/control/ctrnn.h"
@@ -22,8 +23,11 @@ void ReadTrialLength(ConfigNode& trial, int* steps, double* control_dt);
 // values already there are the defaults.
 void ReadCone(ConfigNode node, double* range, double* opening);
 
-// `fidelity: kinematic | wheeled | aquatic` at the config's root.
-Fidelity ReadFidelity(ConfigNode& root);
+// `fidelity: kinematic | wheeled | aquatic` at the config's root. A scenario that lacks a
+// fidelity gives the ones it has in `supported`; the others are refused as "the SCENARIO
+// scenario has no F fidelity".
+Fidelity ReadFidelity(ConfigNode& root, const std::string& scenario = "",
+                      const std::vector<std::string>& supported = {});
 
 // `water: {density, viscosity, current_x, current_y, wave_amplitude, wave_period,
 // wave_direction_deg}` at the config's root (used by the aquatic fidelity; src/physics/water.h).

@@ -8,7 +8,8 @@ IntruderConfig ReadIntruderConfig(ConfigNode& root) {
   IntruderConfig c;
   c.setup_name = root.Choice("setup", "collective", {"collective", "onboard"});
   c.sensing = c.setup_name == "collective" ? IntruderSensing::kCollective : IntruderSensing::kOnboard;
-  c.fidelity = ReadFidelity(root);
+  // boats: a kinematic twin and the hull on water, no wheels
+  c.fidelity = ReadFidelity(root, "intruder", {"kinematic", "aquatic"});
   c.water = ReadWater(root);
   ReadController(root, c.hidden, &c.hidden, &c.ctrnn);
   // trial and area

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 
+#include "src/core/did_you_mean.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/core/quoted_value.h"
@@ -34,7 +35,9 @@ std::string Ordinal(size_t n) {
 // Throws InputError for an output flag whose path cannot be what the command makes of it.
 void CheckOutputPaths(const CliArgs& args) {
   for (const OutputFlag& output : kOutputFlags) {
-    if (args.command != output.command || !args.Has(output.flag)) continue;
+    if (args.command != output.command || !args.Has(output.flag) ||
+        args.LacksValue(output.flag))
+      continue;
     const std::string path = args.Get(output.flag, "");
     if (output.kind == OutputKind::kFolder)
       RequireFolderPath(path, std::string("--") + output.flag);
@@ -63,19 +66,27 @@ CliArgs ParseCli(int argc, const char* const* argv) {
     // each flag once; switches take no value
     const std::string flag = word.substr(2);
     if (args.Has(flag)) throw InputError(CappedText(word) + " is given twice; give it once");
-    if (word == "--mpi") {
-      args.flags["mpi"] = "on";
+    if (word == "--mpi" || word == "--help") {
+      args.flags[flag] = "on";
       continue;
     }
-    // the value: present, not empty, not the next flag
-    if (i + 1 >= argc) throw InputError("flag " + CappedText(word) + " needs a value");
+    // the value: present and not the next flag (else Check reports it, once the flag is known)
+    if (i + 1 >= argc || std::string(argv[i + 1]).rfind("--", 0) == 0) {
+      args.flags[flag] = "";
+      args.missing_values.push_back(
+          {flag, i + 1 >= argc ? "" : ", got the flag " + CappedText(argv[i + 1])});
+      continue;
+    }
     const std::string value = argv[++i];
     if (value.empty())
       throw InputError(CappedText(word) + " is empty (\"\"); give a path or value");
-    if (value.rfind("--", 0) == 0)
-      throw InputError("flag " + CappedText(word) + " needs a value, got the flag " +
-                       CappedText(value));
     args.flags[flag] = value;
+  }
+  // -h anywhere asks for the verb's help
+  const auto h = std::find(args.positional.begin(), args.positional.end(), "-h");
+  if (h != args.positional.end()) {
+    args.positional.erase(h);
+    args.flags["help"] = "on";
   }
   CheckOutputPaths(args);
   return args;
@@ -83,18 +94,32 @@ CliArgs ParseCli(int argc, const char* const* argv) {
 
 void CliArgs::Check(const std::vector<std::string>& allowed, size_t min_positional,
                     size_t max_positional) const {
+  // unknown flags first (a typo is the likelier mistake), then flags without a value
   for (const auto& [flag, value] : flags) {
     if (std::find(allowed.begin(), allowed.end(), flag) != allowed.end()) continue;
     std::string list;
     for (const std::string& a : allowed) list += (list.empty() ? "--" : ", --") + a;
-    throw InputError("unknown flag --" + CappedText(flag) + " for '" + command + "'; allowed: " +
+    throw InputError("unknown flag --" + CappedText(flag) + " for '" + command + "'" +
+                     DidYouMean(flag, allowed, "--") + "; allowed: " +
                      (list.empty() ? "(none)" : list));
   }
+  for (const auto& [flag, got] : missing_values)
+    throw InputError("flag --" + CappedText(flag) + " needs a value" + got);
   if (positional.size() < min_positional || positional.size() > max_positional)
     throw InputError("'" + command + "' takes " + std::to_string(min_positional) +
                      (max_positional == min_positional ? "" : " to " + std::to_string(max_positional)) +
                      " argument(s), got " + std::to_string(positional.size()) +
                      " (see `swarmsense help`)");
+}
+
+bool CliArgs::LacksValue(const std::string& flag) const {
+  for (const auto& [name, got] : missing_values)
+    if (name == flag) return true;
+  return false;
+}
+
+std::string FlagOrigin(const CliArgs& args, const std::string& flag) {
+  return "--" + flag + " " + CappedText(args.Get(flag, ""));
 }
 
 std::string CliArgs::Get(const std::string& flag, const std::string& def) const {

@@ -12,11 +12,16 @@ struct CliArgs {
   std::string command;
   std::vector<std::string> positional;
   std::map<std::string, std::string> flags;  // "--samples 100" -> {"samples", "100"}
+  // flags given without a value, in command-line order, with what stood in its place
+  // (", got the flag --x" or ""); reported by Check after unknown flags
+  std::vector<std::pair<std::string, std::string>> missing_values;
 
-  // Throws InputError for a flag not in `allowed`, or a wrong number of positionals.
+  // Throws InputError for a flag not in `allowed` (with the closest allowed one), a flag
+  // without a value, or a wrong number of positionals.
   void Check(const std::vector<std::string>& allowed, size_t min_positional,
              size_t max_positional) const;
   bool Has(const std::string& flag) const { return flags.count(flag) > 0; }
+  bool LacksValue(const std::string& flag) const;
   std::string Get(const std::string& flag, const std::string& def) const;
   // An integer flag in [lo, hi], plain decimal digits (an optional '-'); throws InputError
   // naming the flag, also for a value that does not fit 64 bits.
@@ -26,11 +31,15 @@ struct CliArgs {
   uint64_t Unsigned(const std::string& flag, uint64_t def) const;
 };
 
-// Splits argv; every flag takes one value except the switch --mpi (stored as "on"). Throws
-// InputError, before any command runs, for: a flag without a value (or with another flag as
-// its value), a flag given twice, an empty argument or value (""), and an output path that
-// cannot be one (a file or a dangling symbolic link where a folder must be, a folder where a
-// file must be, a missing or read-only folder).
+// "--population 4": how a flag that sets a config key is named in messages.
+std::string FlagOrigin(const CliArgs& args, const std::string& flag);
+
+// Splits argv; every flag takes one value except the switches --mpi and --help (stored as
+// "on"; -h anywhere is --help). Throws InputError, before any command runs, for: a flag
+// given twice, an empty argument or value (""), and an output path that cannot be one (a file
+// or a dangling symbolic link where a folder must be, a folder where a file must be, a missing
+// or read-only folder). A flag without a value (or with another flag as its value) is kept in
+// missing_values for Check, so that an unknown flag is named as unknown.
 CliArgs ParseCli(int argc, const char* const* argv);
 
 }  // namespace swarmsense

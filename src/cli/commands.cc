@@ -105,8 +105,9 @@ int CommandTransfer(const CliArgs& args) {
   if (fidelities.size() == 1) throw InputError("transfer needs --to F[,F...], e.g. --to wheeled");
   std::vector<Experiment> experiments;
   for (const std::string& f : fidelities) {
-    ConfigOverrides overrides = {{"fidelity", f}};
-    if (args.Has("threads")) overrides.push_back({"threads", args.Get("threads", "")});
+    ConfigOverrides overrides = {{"fidelity", f, "--to " + args.Get("to", "")}};
+    if (args.Has("threads"))
+    overrides.push_back({"threads", args.Get("threads", ""), FlagOrigin(args, "threads")});
     experiments.push_back(LoadConfig(paths.config(), overrides));
   }
   const GenomeFile genome = ChosenGenome(args, paths, evolved);
@@ -131,7 +132,8 @@ int CommandTransfer(const CliArgs& args) {
 int CommandScene(const CliArgs& args) {
   args.Check({"fidelity", "out"}, 1, 1);
   ConfigOverrides overrides;
-  if (args.Has("fidelity")) overrides.push_back({"fidelity", args.Get("fidelity", "")});
+  if (args.Has("fidelity"))
+    overrides.push_back({"fidelity", args.Get("fidelity", ""), FlagOrigin(args, "fidelity")});
   const Experiment e = LoadConfig(args.positional[0], overrides);
   const std::string xml = e.scenario->SceneXml();
   if (args.Has("out")) {
@@ -140,60 +142,6 @@ int CommandScene(const CliArgs& args) {
   } else {
     std::cout << xml;
   }
-  return 0;
-}
-
-int CommandHelp() {
-  std::cout <<
-      R"(swarmsense: evolutionary swarm robotics on MuJoCo
-
-  swarmsense evolve CONFIG [--generations N] [--population N] [--samples N] [--steps N]
-                           [--threads N] [--seed N] [--hidden N] [--fidelity F] [--out DIR]
-      evolve controllers; writes DIR (default runs/<config>-seed<seed>); fidelity F is
-      kinematic, wheeled or aquatic; scenarios: foraging, predator_prey, nest_foraging, intruder
-  swarmsense evolve --resume RUN_DIR [--threads N]
-      continue an interrupted run from its last complete generation
-  mpirun -np N swarmsense evolve CONFIG [flags] --mpi | evolve --resume RUN_DIR --mpi
-      the same run with its trials on MPI ranks 1..N-1 (identical results; rank 0 writes)
-  swarmsense evaluate RUN_DIR [--samples 100] [--genome FILE] [--config FILE] [--threads N]
-                              [--fidelity F] [--out FILE.csv]
-      post-evaluate the run's best genome on fresh seeds, N per condition (e.g. per
-      (robots, preys) combination); writes RUN_DIR/evaluation.csv and a summary
-  swarmsense replay RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]
-                            [--trace FILE.csv]
-      re-run post-evaluation sample K exactly (its seed and condition); per-step trace
-  swarmsense transfer RUN_DIR --to F[,F...] [--samples 100] [--genome FILE] [--threads N]
-      post-evaluate the best genome in other fidelities on the same seeds; drop and
-      Mann-Whitney U against the fidelity it evolved in (RUN_DIR/transfer.csv)
-  swarmsense scene CONFIG [--fidelity F] [--out FILE.xml]
-      print the MJCF scene the config assembles (it loads in MuJoCo's simulate)
-  swarmsense bench [CONFIG] [--seconds S] [--threads N] [--fidelity F] [--sample K]
-      control steps per second in each fidelity, beside raw mj_step (sample K's condition;
-      default the last, e.g. 20 robots, 10 preys)
-  swarmsense render RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]
-                            [--seconds T] [--fidelity F] [--size 1280x720] [--fps 30]
-                            [--speed X] [--codec libx264] [LOOK FLAGS] -o FILE.mp4
-      replay trial K exactly (as replay does) into an H.264 MP4 (off-screen, no display);
-      --speed X = simulated seconds per video second, --seconds T = only the first T s
-  swarmsense snapshot RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]
-                              --at 40,55,85,100 [--size WxH] [LOOK FLAGS] -o DIR
-      PNG stills of trial K at the given control steps (DIR/step_000040.png, ...)
-      LOOK FLAGS: --quality fast|nice, --sectors on|off, --wall-sectors on|off, --trails on|off,
-      --trail-seconds S, --links on|off, --estimates on|off, --thrusts on|off (aquatic),
-      --text on|off, --style FILE.yaml
-      (a file with a render: section with the same keys, see renderers/render_style.h)
-  swarmsense bench-render [CONFIG] [--frames N] [--threads 1] [--png DIR]
-      frames per second of simulate + render + encode at 640x480 and 1280x720 for experiment A
-      and a 20-robot scene; --threads 1: one core; --png: each row's last frame
-  swarmsense campaign FILE.yaml [--threads N] [--out DIR]
-      every run of every setup of a campaign (configs/campaigns/), each post-evaluated, a
-      trace and a video of each setup's best run, DIR/runs.csv and DIR/setups.csv (default
-      DIR campaigns/<file>); re-running the same command resumes an interrupted campaign
-  swarmsense report CAMPAIGN_DIR|RUN_DIR [--out DIR]
-      tables, Mann-Whitney U tests, figures (PNG, SVG) and index.html of a finished campaign,
-      or of one run folder (default DIR <folder>/report; runs report/swarmsense_report.py with
-      /usr/bin/python3)
-)";
   return 0;
 }
 

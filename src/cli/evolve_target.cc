@@ -32,7 +32,8 @@ std::string DefaultOutDir(const std::string& config, const Experiment& e) {
 Experiment LoadResumedRun(const CliArgs& args, const RunPaths& paths) {
   RequireResumableRunDir(paths);
   ConfigOverrides overrides;
-  if (args.Has("threads")) overrides.push_back({"threads", args.Get("threads", "")});
+  if (args.Has("threads"))
+    overrides.push_back({"threads", args.Get("threads", ""), FlagOrigin(args, "threads")});
   try {
     return LoadConfig(paths.config(), overrides);
   } catch (const InputError& error) {
@@ -61,7 +62,7 @@ EvolveTarget LoadEvolveTarget(const CliArgs& args) {
   // the config with the scale flags on top; every error surfaces before any output exists
   ConfigOverrides overrides;
   for (const auto& [flag, key] : kScaleFlags)
-    if (args.Has(flag)) overrides.push_back({key, args.Get(flag, "")});
+    if (args.Has(flag)) overrides.push_back({key, args.Get(flag, ""), FlagOrigin(args, flag)});
   Experiment e = LoadConfig(args.positional[0], overrides);
   const RunPaths paths(args.Get("out", DefaultOutDir(args.positional[0], e)));
   // the default folder too must be one that can be made (the parser checked a given --out)

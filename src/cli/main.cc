@@ -13,34 +13,55 @@
 #include <iostream>
 #include <string>
 
-#include "src/cli/commands.h"
-#include "src/cli/render_commands.h"
+#include "src/cli/verbs.h"
+#include "src/core/did_you_mean.h"
 #include "src/core/input_error.h"
 #include "src/core/interrupt.h"
 #include "src/core/logged_error.h"
+#include "src/core/quoted_value.h"
 #include "src/physics/mujoco_runtime.h"
 
 namespace swarmsense {
 namespace {
 
+// `help [VERB]`: every verb's usage, or one verb's.
+int PrintHelp(const CliArgs& args) {
+  if (args.positional.empty()) {
+    std::cout << HelpText();
+    return 0;
+  }
+  const Verb* verb = FindVerb(args.positional[0]);
+  if (!verb)
+    throw InputError("help: unknown command '" + args.positional[0] + "'" +
+                     DidYouMean(args.positional[0], VerbNames()));
+  std::cout << VerbHelpText(*verb);
+  return 0;
+}
+
 int RunCommand(int argc, char** argv) {
   const CliArgs args = ParseCli(argc, argv);
-  if (args.command == "evolve") return CommandEvolve(args);
-  if (args.command == "evaluate") return CommandEvaluate(args);
-  if (args.command == "replay") return CommandReplay(args);
-  if (args.command == "bench") return CommandBench(args);
-  if (args.command == "scene") return CommandScene(args);
-  if (args.command == "transfer") return CommandTransfer(args);
-  if (args.command == "render") return CommandRender(args);
-  if (args.command == "snapshot") return CommandSnapshot(args);
-  if (args.command == "bench-render") return CommandBenchRender(args);
-  if (args.command == "campaign") return CommandCampaign(args);
-  if (args.command == "report") return CommandReport(args);
-  if (args.command == "help" || args.command == "--help" || args.command.empty())
-    return CommandHelp();
-  throw InputError("unknown command '" + args.command +
-                   "'; allowed: evolve, evaluate, replay, transfer, scene, render, snapshot, "
-                   "bench, bench-render, campaign, report, help");
+  // help and version need no verb
+  if (args.command.empty() || args.command == "help" || args.command == "--help" ||
+      args.command == "-h")
+    return PrintHelp(args);
+  if (args.command == "--version") {
+    std::cout << VersionText() << "\n";
+    return 0;
+  }
+  // the verb, its help, or what the user probably meant
+  const Verb* verb = FindVerb(args.command);
+  if (!verb) {
+    std::string list;
+    for (const std::string& name : VerbNames()) list += name + ", ";
+    throw InputError("unknown command '" + CappedText(args.command) + "'" +
+                     DidYouMean(args.command, VerbNames()) + "; allowed: " + list +
+                     "help (`swarmsense help` lists what each does)");
+  }
+  if (args.Has("help")) {
+    std::cout << VerbHelpText(*verb);
+    return 0;
+  }
+  return verb->run(args);
 }
 
 // Writes an unexpected failure's details to $TMPDIR/swarmsense-error-PID.log; its path, or ""

@@ -17,7 +17,7 @@ Experiment LoadRun(const CliArgs& args, const RunPaths& paths) {
   RequireRunDir(paths);
   ConfigOverrides overrides;
   for (const char* flag : {"threads", "fidelity"})
-    if (args.Has(flag)) overrides.push_back({flag, args.Get(flag, "")});
+    if (args.Has(flag)) overrides.push_back({flag, args.Get(flag, ""), FlagOrigin(args, flag)});
   return LoadConfig(args.Get("config", paths.config()), overrides);
 }
 

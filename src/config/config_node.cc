@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <sstream>
 
+#include "src/core/did_you_mean.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/core/quoted_value.h"
@@ -22,6 +23,8 @@ struct ConfigNode::State {
   std::vector<std::string> known;
   YAML::Node effective{YAML::NodeType::Map};
   std::vector<std::shared_ptr<State>> children;
+  // what set a key that is not in the file ("--population 4"), by full dotted path
+  std::shared_ptr<const std::map<std::string, std::string>> origins;
 };
 
 // Looks a key up without inserting it (non-const operator[] would add a null entry);
@@ -55,8 +58,28 @@ std::string ConfigNode::Where(const std::string& key) const {
   if (value && value->Mark().line >= 0)
     where += ":" + std::to_string(value->Mark().line + 1);
   else if (value)
-    where += " (command line)";
+    where += " (" + SetBy(key) + ")";
   return where + ": " + state_->path + CappedText(key);
+}
+
+// What set a key made outside the file: "--population 4", else "command line".
+std::string ConfigNode::SetBy(const std::string& key) const {
+  if (state_->origins) {
+    const auto it = state_->origins->find(state_->path + key);
+    if (it != state_->origins->end() && !it->second.empty()) return it->second;
+  }
+  return "command line";
+}
+
+void ConfigNode::SetOrigins(std::map<std::string, std::string> origins) {
+  state_->origins = std::make_shared<const std::map<std::string, std::string>>(std::move(origins));
+}
+
+std::string ConfigNode::Origin(const std::string& key) const {
+  const std::optional<YAML::Node> value = Get(state_->node, key);
+  if (!value) return "the default";
+  if (value->Mark().line >= 0) return "line " + std::to_string(value->Mark().line + 1);
+  return "set by " + SetBy(key);
 }
 
 void ConfigNode::Fail(const std::string& key, const std::string& what) const {
@@ -140,7 +163,8 @@ std::string ConfigNode::Choice(const std::string& key, const std::string& def,
   if (std::find(allowed.begin(), allowed.end(), result) == allowed.end()) {
     std::string list;
     for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    Fail(key, (result.empty() ? std::string("is required") : "unknown value " + QuotedValue(result)) +
+    Fail(key, (result.empty() ? std::string("is required")
+                              : "unknown value " + QuotedValue(result) + DidYouMean(result, allowed)) +
                   "; allowed: " + list);
   }
   state_->effective[key] = result;
@@ -192,6 +216,7 @@ ConfigNode ConfigNode::Child(const std::string& key) {
   auto child = std::make_shared<State>();
   child->file = state_->file;
   child->path = state_->path + key + ".";
+  child->origins = state_->origins;
   if (Has(key)) {
     child->node = *Get(state_->node, key);
     if (!child->node.IsMap() && !child->node.IsNull()) Fail(key, "must be a map of keys");
@@ -215,7 +240,8 @@ void ConfigNode::Finish() const {
       for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
       std::string where = state_->file;
       if (entry.first.Mark().line >= 0) where += ":" + std::to_string(entry.first.Mark().line + 1);
-      throw InputError(where + ": unknown key " + QuotedValue(state_->path + key) + "; allowed here: " +
+      throw InputError(where + ": unknown key " + QuotedValue(state_->path + key) +
+                       DidYouMean(key, allowed) + "; allowed here: " +
                        (list.empty() ? "(none)" : list));
     }
   }

@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -47,14 +48,23 @@ class ConfigNode {
   void Finish() const;
   // The effective tree: every key read, with defaults filled in.
   YAML::Node Effective() const;
-  // Where this map is, for messages: "file:line: path".
+  // Throws InputError "Where(key): what" (for checks across keys).
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const;
+  // Where this map is, for messages: "file:line: path", or for a key set outside the file
+  // "file (--population 4): path".
   std::string Where(const std::string& key) const;
+  // Where a key's value came from, for messages about other keys: "line 7", "set by
+  // --population 4", or "the default".
+  std::string Origin(const std::string& key) const;
+  // On the root: what set each key that is not in the file (full dotted path -> "--flag
+  // value"), shared with every child map.
+  void SetOrigins(std::map<std::string, std::string> origins);
 
  private:
   struct State;
   explicit ConfigNode(std::shared_ptr<State> state);
   std::optional<std::string> Lookup(const std::string& key);  // marks key as known
-  [[noreturn]] void Fail(const std::string& key, const std::string& what) const;
+  std::string SetBy(const std::string& key) const;
   std::shared_ptr<State> state_;
 };
 

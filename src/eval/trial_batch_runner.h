@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -25,6 +26,20 @@ class TrialBatchRunner {
   virtual std::string Describe() const = 0;
   // What the last Run cost beyond the trials (e.g. bytes over the network); empty if nothing.
   virtual std::string LastRunNote() const { return ""; }
+
+  // Called during a Run, on the calling thread, with the trials done so far and the total
+  // (progress lines); a runner that cannot tell never calls it.
+  void OnProgress(std::function<void(int done, int total)> progress) {
+    progress_ = std::move(progress);
+  }
+
+ protected:
+  void ReportProgress(int done, int total) const {
+    if (progress_) progress_(done, total);
+  }
+
+ private:
+  std::function<void(int, int)> progress_;
 };
 
 }  // namespace swarmsense

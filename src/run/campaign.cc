@@ -1,5 +1,6 @@
 #include "src/run/campaign.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include "src/run/post_evaluation.h"
 #include "src/run/run_dir.h"
 #include "src/run/run_lock.h"
+#include "src/run/run_progress.h"
 
 namespace swarmsense {
 
@@ -53,7 +55,8 @@ void Say(const CampaignServices& services, const std::string& line) {
 Experiment SetupExperiment(const Campaign& campaign, const CampaignSetup& setup, int run,
                            const CampaignServices& services) {
   ConfigOverrides overrides = setup.overrides;
-  overrides.push_back({"seed", std::to_string(CampaignRunSeed(campaign, run))});
+  overrides.push_back({"seed", std::to_string(CampaignRunSeed(campaign, run)),
+                       "the campaign's seed of run " + std::to_string(run)});
   Experiment e = services.load(setup.config, overrides);
   e.threads = services.threads;
   return e;
@@ -133,8 +136,9 @@ Checkpoint EvolveRun(const Campaign& campaign, const CampaignSetup& setup, int r
     if (PathExists(paths.checkpoint())) {
       Checkpoint c = ReadCheckpoint(paths, ExpectedCheckpoint(campaign, run, paths, &e));
       if (c.generations_done >= e.evolution.generations) return c;
-      Say(services, setup.name + " run " + std::to_string(run) +
-                        ": resuming after generation " + std::to_string(c.generations_done));
+      Say(services, setup.name + " run " + std::to_string(run) + ": resuming at generation " +
+                        std::to_string(c.generations_done) + " (0-" +
+                        std::to_string(c.generations_done - 1) + " done)");
     } else {
       Say(services, setup.name + " run " + std::to_string(run) +
                         ": resuming from generation 0 (stopped before its first checkpoint)");
@@ -340,13 +344,28 @@ void RunEverything(const Campaign& campaign, const CampaignPaths& paths,
                    const CampaignServices& services) {
   // every run: evolve, post-evaluate (run 1 of every setup first, then run 2, ...)
   std::vector<std::vector<RunRecord>> records(campaign.setups.size());
+  const int total = campaign.runs * static_cast<int>(campaign.setups.size());
+  double worked_seconds = 0;  // on runs that had work left, this session
+  int worked_runs = 0, index = 0;
   for (int run = 1; run <= campaign.runs; ++run) {
     for (size_t s = 0; s < campaign.setups.size(); ++s) {
       const CampaignSetup& setup = campaign.setups[s];
       const RunPaths run_paths(paths.run_dir(setup.name, run));
+      const auto start = std::chrono::steady_clock::now();
       const Checkpoint c = EvolveRun(campaign, setup, run, run_paths, services);
       PostEvaluateRun(campaign, run_paths, c, services);
       records[s].push_back(RecordRun(campaign, run, run_paths, c));
+      // where the campaign is, and when it will be done at this session's pace
+      ++index;
+      const double took =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (took < 1) continue;  // finished in an earlier session
+      worked_seconds += took;
+      ++worked_runs;
+      Say(services, "run " + std::to_string(index) + "/" + std::to_string(total) + " done (" +
+                        setup.name + " run " + std::to_string(run) + ", " +
+                        FormatDuration(took) + "); ETA " +
+                        FormatDuration(worked_seconds / worked_runs * (total - index)));
     }
   }
   // each setup's best run: trace and video; then the index files

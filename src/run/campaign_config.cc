@@ -36,7 +36,8 @@ void ReadOverrides(ConfigNode& parent, const YAML::Node& raw_parent, ConfigOverr
     if (CampaignOwnsKey(key))
       throw InputError(node.Where(key) + ": is set by the campaign (seed: and --threads), "
                                          "not by overrides");
-    out->push_back({key, value});
+    const std::string where = node.Where(key);
+    out->push_back({key, value, where.substr(0, where.find(": "))});
   }
 }
 

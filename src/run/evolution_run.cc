@@ -14,6 +14,7 @@
 #include "src/eval/evaluator.h"
 #include "src/run/interruptible_runner.h"
 #include "src/run/run_lock.h"
+#include "src/run/run_progress.h"
 
 namespace swarmsense {
 
@@ -38,13 +39,6 @@ static GenerationStats Summarise(int generation, const std::vector<double>& fitn
   for (double f : fitness) squares += (f - s.mean) * (f - s.mean);
   s.sd = fitness.size() > 1 ? std::sqrt(squares / (fitness.size() - 1)) : 0.0;
   return s;
-}
-
-static std::string FormatDuration(double seconds) {
-  char text[32];
-  const long s = std::lround(seconds);
-  std::snprintf(text, sizeof(text), "%ldh%02ldm%02lds", s / 3600, (s / 60) % 60, s % 60);
-  return text;
 }
 
 static void WriteGenome(const Experiment& e, const std::string& path, const Genome& genome,
@@ -73,7 +67,16 @@ static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoin
     runner = local.get();
   }
   log.Line(runner->Describe());
-  const auto session_start = std::chrono::steady_clock::now();
+  // the run's size now, its estimated length after a few seconds of trials
+  RunProgress progress(evo, e.scenario->TrialSteps(), options.progress, log,
+                       ResumeCommand(paths));
+  progress.Start(c.generations_done);
+  runner->OnProgress(
+      [&](int done, int total) { progress.Trials(c.generations_done, done, total); });
+  struct Unhook {  // a given runner outlives `progress`
+    TrialBatchRunner* runner;
+    ~Unhook() { runner->OnProgress(nullptr); }
+  } unhook{runner};
   int done_here = 0;
   while (c.generations_done < evo.generations && done_here != options.stop_after) {
     ThrowIfInterrupted();
@@ -113,18 +116,7 @@ static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoin
     WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
     WriteFileAtomically(paths.generations_csv(), GenerationsCsv(c.history));
     ++done_here;
-    // progress: generation, fitness, speed, time left
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count();
-    const double eta = elapsed / done_here * (evo.generations - c.generations_done);
-    char line[256];
-    std::snprintf(line, sizeof(line),
-                  "gen %d/%d  best %.4f  mean %.4f  %.0f trials/s  ETA %s%s", g + 1,
-                  evo.generations, stats.best, stats.mean, results.size() / stats.seconds,
-                  FormatDuration(eta).c_str(),
-                  stats.failed ? ("  failed " + std::to_string(stats.failed)).c_str() : "");
-    log.Line(line);
-    if (options.progress) *options.progress << line << std::endl;
+    progress.Generation(stats, static_cast<int>(results.size()), c.generations_done);
     if (const std::string note = runner->LastRunNote(); !note.empty())
       log.Line("generation " + std::to_string(g) + " " + note);
   }

@@ -8,7 +8,12 @@ namespace swarmsense {
 static EvolutionConfig ReadEvolution(ConfigNode node) {
   EvolutionConfig c;
   c.population = static_cast<int>(node.Integer("population", c.population, 2, 100000));
-  c.elites = static_cast<int>(node.Integer("elites", c.elites, 1, c.population - 1));
+  // elites < population: the message says where the population came from (a flag, a line)
+  c.elites = static_cast<int>(node.Integer("elites", c.elites, 1, 100000));
+  if (c.elites >= c.population)
+    node.Fail("elites", "must be less than evolution.population (" +
+                            std::to_string(c.population) + ", " + node.Origin("population") +
+                            "), got " + std::to_string(c.elites));
   c.generations = static_cast<int>(node.Integer("generations", c.generations, 1, 10000000));
   c.samples = static_cast<int>(node.Integer("samples", c.samples, 1, 100000));
   c.mutation_rate = node.Number("mutation_rate", c.mutation_rate, 0, 1);
@@ -24,8 +29,13 @@ Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overri
   // the file, then the command-line overrides on top
   YAML::Node document = ReadYamlFile(path, "config file");
   if (!document || document.IsNull()) document = YAML::Node(YAML::NodeType::Map);
-  for (const auto& [key, value] : overrides) SetYamlPath(document, key, value, path);
+  std::map<std::string, std::string> origins;
+  for (const ConfigOverride& o : overrides) {
+    SetYamlPath(document, o.key, o.value, path);
+    origins[o.key] = o.origin;
+  }
   ConfigNode root(document, path);
+  root.SetOrigins(std::move(origins));
   // the shared keys
   Experiment e;
   e.source = path;

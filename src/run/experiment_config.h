@@ -28,8 +28,15 @@ namespace swarmsense {
 using ScenarioFactory =
     std::function<std::unique_ptr<Scenario>(const std::string& name, ConfigNode& root)>;
 
-// "key.path" = value pairs applied on top of the file (command-line flags).
-using ConfigOverrides = std::vector<std::pair<std::string, std::string>>;
+// A "key.path" = value applied on top of the file (a command-line flag, a campaign setup).
+struct ConfigOverride {
+  std::string key;     // "evolution.population"
+  std::string value;   // "4"
+  std::string origin;  // what set it, for messages ("--population 4"); "" = the command line
+  // the same key set to the same value, whatever set it
+  bool operator==(const ConfigOverride& o) const { return key == o.key && value == o.value; }
+};
+using ConfigOverrides = std::vector<ConfigOverride>;
 
 struct Experiment {
   std::string source;  // the config file it came from

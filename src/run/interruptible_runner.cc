@@ -21,6 +21,7 @@ std::vector<TrialResult> InterruptibleRunner::Run(std::span<const Genome> genome
     std::vector<TrialResult> slice =
         evaluator_.RunSlice(genomes, seeds, first, std::min(slice_, total - first));
     std::move(slice.begin(), slice.end(), std::back_inserter(results));
+    ReportProgress(static_cast<int>(results.size()), total);
   }
   ThrowIfInterrupted();
   return results;

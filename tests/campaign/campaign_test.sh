@@ -98,7 +98,7 @@ kill_when "$KILLED/dynamic/best_trace.csv"
 [ -e "$KILLED/runs.csv" ] && fail "the second kill came too late (runs.csv exists)"
 "$BIN" campaign "$CAMPAIGN" --threads 2 --out "$KILLED" >"$TMP/killed3.log" 2>&1 ||
   fail "the final re-run exited with $?"
-grep -q 'resuming after generation' "$TMP/killed2.log" "$TMP/killed3.log" ||
+grep -q 'resuming at generation' "$TMP/killed2.log" "$TMP/killed3.log" ||
   fail "no run was resumed from its checkpoint"
 
 # same files as the uninterrupted campaign (the seconds column and log.txt aside)
@@ -145,7 +145,7 @@ grep -q 'holds another campaign' "$TMP/other.log" || fail "no 'holds another cam
 sed 's/^samples: 5$/sampels: 5/' "$CAMPAIGN" >"$TMP/typo.yaml"
 "$BIN" campaign "$TMP/typo.yaml" --out "$TMP/typo" >"$TMP/typo.log" 2>&1
 [ $? -eq 2 ] || fail "a mistyped campaign key did not exit with 2"
-grep -qF "swarmsense: $TMP/typo.yaml:6: unknown key 'sampels'; allowed here: overrides, runs, samples, seed, setups, video" "$TMP/typo.log" ||
+grep -qF "swarmsense: $TMP/typo.yaml:6: unknown key 'sampels' (did you mean 'samples'?); allowed here: overrides, runs, samples, seed, setups, video" "$TMP/typo.log" ||
   fail "unexpected message for a mistyped key: $(cat "$TMP/typo.log")"
 [ -e "$TMP/typo" ] && fail "a campaign with a mistyped key wrote $TMP/typo"
 

@@ -187,7 +187,7 @@ TEST_F(BadInput, WrongTypeOnTheCommandLine) {
                                tmp_.path("cli"));
   EXPECT_EQ(n.code, 2);
   EXPECT_EQ(n.err, "swarmsense: " + lacking +
-                       " (command line): evolution.population: must be an integer in [2, "
+                       " (--population many): evolution.population: must be an integer in [2, "
                        "100000], got 'many'\n");
   EXPECT_FALSE(PathExists(out));
   // a key the file has (population: 100 on line 11)
@@ -196,7 +196,7 @@ TEST_F(BadInput, WrongTypeOnTheCommandLine) {
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + config +
-                       " (command line): evolution.population: must be an integer in [2, "
+                       " (--population many): evolution.population: must be an integer in [2, "
                        "100000], got 'many'\n");
   EXPECT_FALSE(PathExists(out));
 }
@@ -212,28 +212,32 @@ TEST_F(BadInput, ElitesNotBelowPopulation) {
   const std::string path = BadConfig("  elites: 5", "  elites: 100");
   const int line = LineOf(config_text_, "  elites:");
   ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": evolution.elites: must be an integer in [1, 99], got 100");
+                              ": evolution.elites: must be less than evolution.population "
+                              "(100, line " + std::to_string(LineOf(config_text_, "  population:")) +
+                              "), got 100");
 }
 
 TEST_F(BadInput, UnknownSetup) {
   const std::string path = BadConfig("setup: dynamic", "setup: dynamc");
   const int line = LineOf(config_text_, "setup:");
   ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": setup: unknown value 'dynamc'; allowed: fixed, genome, dynamic");
+                              ": setup: unknown value 'dynamc' (did you mean 'dynamic'?); allowed: fixed, "
+                              "genome, dynamic");
 }
 
 TEST_F(BadInput, UnknownFidelity) {
   const std::string path = BadConfig("fidelity: kinematic ", "fidelity: wheely ");
   const int line = LineOf(config_text_, "fidelity:");
   ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": fidelity: unknown value 'wheely'; allowed: kinematic, wheeled, aquatic");
+                              ": fidelity: unknown value 'wheely' (did you mean 'wheeled'?); allowed: "
+                              "kinematic, wheeled, aquatic");
 }
 
 TEST_F(BadInput, UnknownFidelityFlag) {
   const std::string config = SourcePath("configs/foraging/dynamic.yaml");
   ExpectEvolveFails(config, config +
-                                " (command line): fidelity: unknown value 'wheely'; allowed: "
-                                "kinematic, wheeled, aquatic",
+                                " (--fidelity wheely): fidelity: unknown value 'wheely' (did "
+                                "you mean 'wheeled'?); allowed: kinematic, wheeled, aquatic",
                     {"--fidelity", "wheely"});
 }
 
@@ -567,8 +571,8 @@ TEST_F(BadInput, UnknownFlag) {
   EXPECT_FALSE(PathExists(out));
   const Outcome p = RunSwarmsense({"evaluate", Run(), "--sample", "3"}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
-  EXPECT_EQ(p.err, "swarmsense: unknown flag --sample for 'evaluate'; allowed: --samples, "
-                   "--genome, --config, --threads, --fidelity, --out\n");
+  EXPECT_EQ(p.err, "swarmsense: unknown flag --sample for 'evaluate' (did you mean '--samples'?); "
+                   "allowed: --samples, --genome, --config, --threads, --fidelity, --out\n");
 }
 
 TEST_F(BadInput, FlagWithoutValueAndBadInteger) {
@@ -594,9 +598,10 @@ TEST_F(BadInput, UnknownCommand) {
   const Outcome o = RunSwarmsense({"evolv", SourcePath("configs/foraging/dynamic.yaml")},
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
-  EXPECT_EQ(o.err, "swarmsense: unknown command 'evolv'; allowed: evolve, evaluate, replay, "
-                   "transfer, scene, render, snapshot, bench, bench-render, campaign, report, "
-                   "help\n");
+  EXPECT_EQ(o.err, "swarmsense: unknown command 'evolv' (did you mean 'evolve'?); allowed: "
+                   "evolve, evaluate, replay, transfer, scene, bench, render, snapshot, "
+                   "bench-render, campaign, report, help (`swarmsense help` lists what each "
+                   "does)\n");
   EXPECT_EQ(o.out, "");
   // help is no error
   const Outcome h = RunSwarmsense({"help"}, tmp_.path("cli"));

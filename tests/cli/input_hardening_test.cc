@@ -186,8 +186,8 @@ TEST_F(InputHardening, NumbersThatWouldWrapAreRefused) {
                            work_.path()),
                 "--fps must be an integer in [1, 240], got ' 30'");
   ExpectRefused(Evolve(Config(), {"--hidden", "99999999999999999999", "--out", "a"}),
-                Config() + " (command line): controller.hidden: must be an integer in [1, 100], "
-                           "got '99999999999999999999'");
+                Config() + " (--hidden 99999999999999999999): controller.hidden: must be an "
+                           "integer in [1, 100], got '99999999999999999999'");
   ExpectRefused(RunSwarmsense({"evaluate", Run(), "--samples", "-4294967295"}, scratch_.path("cli"),
                            work_.path()),
                 "--samples must be an integer in [1, 10000000], got '-4294967295'");

@@ -24,7 +24,7 @@ namespace {
 Experiment Load(const std::string& setup, int robots = 2, ConfigOverrides extra = {}) {
   // 50 steps unless `extra` says otherwise
   bool steps_given = false;
-  for (const auto& [key, value] : extra) steps_given = steps_given || key == "trial.steps";
+  for (const ConfigOverride& o : extra) steps_given = steps_given || o.key == "trial.steps";
   if (!steps_given) extra.push_back({"trial.steps", "50"});
   extra.push_back({"trial.robots", std::to_string(robots)});
   return LoadExperiment(testing::SourcePath("configs/nest_foraging/" + setup + ".yaml"), extra,

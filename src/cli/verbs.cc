@@ -1,0 +1,130 @@
+#include "src/cli/verbs.h"
+
+#include <mujoco/mujoco.h>
+
+#include "src/cli/commands.h"
+#include "src/cli/git_revision.h"
+#include "src/cli/render_commands.h"
+
+namespace swarmsense {
+
+namespace {
+
+const char kLookFlags[] =
+    "      LOOK FLAGS: --quality fast|nice, --sectors on|off, --wall-sectors on|off, --trails on|off,\n"
+    "      --trail-seconds S, --links on|off, --estimates on|off, --thrusts on|off (aquatic),\n"
+    "      --text on|off, --style FILE.yaml\n"
+    "      (a file with a render: section with the same keys, see renderers/render_style.h)\n";
+
+}  // namespace
+
+const std::vector<Verb>& Verbs() {
+  static const std::vector<Verb> verbs = {
+      {"evolve",
+       "  swarmsense evolve CONFIG [--generations N] [--population N] [--samples N] [--steps N]\n"
+       "                           [--threads N] [--seed N] [--hidden N] [--fidelity F] [--out DIR]\n"
+       "      evolve controllers; writes DIR (default runs/<config>-seed<seed>); fidelity F is\n"
+       "      kinematic, wheeled or aquatic; scenarios: foraging, predator_prey, nest_foraging, intruder\n"
+       "  swarmsense evolve --resume RUN_DIR [--threads N]\n"
+       "      continue an interrupted run from its last complete generation\n"
+       "  mpirun -np N swarmsense evolve CONFIG [flags] --mpi | evolve --resume RUN_DIR --mpi\n"
+       "      the same run with its trials on MPI ranks 1..N-1 (identical results; rank 0 writes)\n",
+       CommandEvolve},
+      {"evaluate",
+       "  swarmsense evaluate RUN_DIR [--samples 100] [--genome FILE] [--config FILE] [--threads N]\n"
+       "                              [--fidelity F] [--out FILE.csv]\n"
+       "      post-evaluate the run's best genome on fresh seeds, N per condition (e.g. per\n"
+       "      (robots, preys) combination); writes RUN_DIR/evaluation.csv and a summary\n",
+       CommandEvaluate},
+      {"replay",
+       "  swarmsense replay RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]\n"
+       "                            [--trace FILE.csv]\n"
+       "      re-run post-evaluation sample K exactly (its seed and condition); per-step trace\n",
+       CommandReplay},
+      {"transfer",
+       "  swarmsense transfer RUN_DIR --to F[,F...] [--samples 100] [--genome FILE] [--threads N]\n"
+       "      post-evaluate the best genome in other fidelities on the same seeds; drop and\n"
+       "      Mann-Whitney U against the fidelity it evolved in (RUN_DIR/transfer.csv)\n",
+       CommandTransfer},
+      {"scene",
+       "  swarmsense scene CONFIG [--fidelity F] [--out FILE.xml]\n"
+       "      print the MJCF scene the config assembles (it loads in MuJoCo's simulate)\n",
+       CommandScene},
+      {"bench",
+       "  swarmsense bench [CONFIG] [--seconds S] [--threads N] [--fidelity F] [--sample K]\n"
+       "                   [--sweep robots=10,20,50] [--evolution on] [--genomes N]\n"
+       "      control steps per second in each fidelity, beside raw mj_step (sample K's condition;\n"
+       "      default the last, e.g. 20 robots, 10 preys)\n",
+       CommandBench},
+      {"render",
+       "  swarmsense render RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]\n"
+       "                            [--seconds T] [--fidelity F] [--size 1280x720] [--fps 30]\n"
+       "                            [--speed X] [--codec libx264] [LOOK FLAGS] -o FILE.mp4\n"
+       "      replay trial K exactly (as replay does) into an H.264 MP4 (off-screen, no display);\n"
+       "      --speed X = simulated seconds per video second, --seconds T = only the first T s\n",
+       CommandRender},
+      {"snapshot",
+       "  swarmsense snapshot RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]\n"
+       "                              --at 40,55,85,100 [--size WxH] [LOOK FLAGS] -o DIR\n"
+       "      PNG stills of trial K at the given control steps (DIR/step_000040.png, ...)\n",
+       CommandSnapshot},
+      {"bench-render",
+       "  swarmsense bench-render [CONFIG] [--frames N] [--threads 1] [--png DIR]\n"
+       "      frames per second of simulate + render + encode at 640x480 and 1280x720 for experiment A\n"
+       "      and a 20-robot scene; --threads 1: one core; --png: each row's last frame\n",
+       CommandBenchRender},
+      {"campaign",
+       "  swarmsense campaign FILE.yaml [--threads N] [--out DIR]\n"
+       "      every run of every setup of a campaign (configs/campaigns/), each post-evaluated, a\n"
+       "      trace and a video of each setup's best run, DIR/runs.csv and DIR/setups.csv (default\n"
+       "      DIR campaigns/<file>); re-running the same command resumes an interrupted campaign\n",
+       CommandCampaign},
+      {"report",
+       "  swarmsense report CAMPAIGN_DIR|RUN_DIR [--out DIR]\n"
+       "      tables, Mann-Whitney U tests, figures (PNG, SVG) and index.html of a finished campaign,\n"
+       "      or of one run folder (default DIR <folder>/report; runs report/swarmsense_report.py with\n"
+       "      /usr/bin/python3)\n",
+       CommandReport},
+  };
+  return verbs;
+}
+
+const Verb* FindVerb(const std::string& name) {
+  for (const Verb& verb : Verbs())
+    if (name == verb.name) return &verb;
+  return nullptr;
+}
+
+std::vector<std::string> VerbNames() {
+  std::vector<std::string> names;
+  for (const Verb& verb : Verbs()) names.push_back(verb.name);
+  return names;
+}
+
+// The look flags' paragraph belongs to the verbs that draw.
+static bool TakesLookFlags(const Verb& verb) {
+  return std::string(verb.name) == "render" || std::string(verb.name) == "snapshot";
+}
+
+std::string HelpText() {
+  std::string text = "swarmsense: evolutionary swarm robotics on MuJoCo\n\n";
+  for (const Verb& verb : Verbs()) {
+    text += verb.usage;
+    if (std::string(verb.name) == "snapshot") text += kLookFlags;
+  }
+  text +=
+      "  swarmsense help [VERB] | VERB --help | VERB -h | --version\n"
+      "      this text, one verb's, or the version and git revision\n";
+  return text;
+}
+
+std::string VerbHelpText(const Verb& verb) {
+  return std::string(verb.usage) + (TakesLookFlags(verb) ? kLookFlags : "");
+}
+
+std::string VersionText() {
+  return std::string("swarmsense ") + kSwarmsenseVersion + " (git " + kGitRevision + ", MuJoCo " +
+         mj_versionString() + ")";
+}
+
+}  // namespace swarmsense
