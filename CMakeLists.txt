@@ -40,6 +40,10 @@ add_library(swarmsense_core STATIC
   src/evolution/genome.cc
   src/evolution/ga.cc
   src/evolution/checkpoint.cc
+  src/evolution/state_text.cc
+  src/evolution/optimizer.cc
+  src/evolution/cmaes.cc
+  src/evolution/openai_es.cc
   src/physics/mujoco_runtime.cc
   src/physics/mjcf_composer.cc
   src/physics/water.cc

@@ -9,13 +9,13 @@ fidelity: kinematic        # kinematic | wheeled
 seed: 1
 threads: 0                 # 0 = every hardware thread; results do not depend on it
 evolution:
+  algorithm: ga            # ga | cmaes | sep_cmaes | openai_es (README: Optimizers)
   population: 100
-  elites: 5                # each parents 19 children: 5 + 95 = 100
   generations: 1000
   samples: 10
-  mutation_rate: 0.1
-  mutation_sd: 1.0
   initial_sd: 2.0
+  # the GA's own keys are at their defaults, the thesis' values: elites 5,
+  # mutation_rate 0.1, mutation_sd 1.0 (any other algorithm refuses them)
 controller:
   hidden: 6
 trial:

@@ -20,7 +20,8 @@ const std::vector<std::pair<std::string, std::string>> kScaleFlags = {
     {"threads", "threads"},
     {"seed", "seed"},
     {"hidden", "controller.hidden"},
-    {"fidelity", "fidelity"}};
+    {"fidelity", "fidelity"},
+    {"algorithm", "evolution.algorithm"}};
 
 std::string DefaultOutDir(const std::string& config, const Experiment& e) {
   return "runs/" + std::filesystem::path(config).stem().string() + "-seed" + std::to_string(e.seed);

@@ -19,6 +19,8 @@ enum class RngPurpose : uint64_t {
   kPostEvaluation = 4,   // trial seeds of post-evaluation (never seen by evolution)
   kTrialWorld = 5,       // inside a trial: placement of objects
   kTrialNoise = 6,       // inside a trial: actuator and sensor noise
+  kOptimizerSample = 7,  // search distributions (CMA-ES, OpenAI-ES): sample k of a generation
+  kArchive = 8,          // archive choices (MAP-Elites parents, novelty archive additions)
 };
 
 // SplitMix64 finaliser: a bijective 64-bit mix.

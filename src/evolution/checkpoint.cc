@@ -1,5 +1,6 @@
 #include "src/evolution/checkpoint.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cinttypes>
@@ -87,6 +88,26 @@ class FieldReader {
     if (n > (text_.size() - pos_) / chars_each)
       Fail(what + " " + std::to_string(n) + " is more than the file holds");
     return n;
+  }
+  // The `n` (> 0) whole lines after the current one, whose rest must be blank.
+  std::string Lines(size_t n, const std::string& what) {
+    if (n == 0) Fail("an empty " + what);
+    while (pos_ < text_.size() && text_[pos_] != '\n') {
+      if (!std::isspace(static_cast<unsigned char>(text_[pos_]))) Fail("text after the " + what + " count");
+      ++pos_;
+    }
+    if (pos_ == text_.size()) Fail("ends before the " + what);
+    ++pos_;
+    ++line_;
+    // each line up to and with its newline
+    const size_t start = pos_;
+    for (size_t i = 0; i < n; ++i) {
+      const size_t end = text_.find('\n', pos_);
+      if (end == std::string::npos) Fail("ends before the " + what);
+      pos_ = end + 1;
+      ++line_;
+    }
+    return text_.substr(start, pos_ - start);
   }
   int line() const { return line_; }
   // The checkpoint is damaged.
@@ -186,7 +207,12 @@ Checkpoint ParseBody(FieldReader& r, const CheckpointExpected& expected) {
              r.line());
   c.population.resize(genomes);
   for (Genome& genome : c.population) genome = ReadGenome(r, expected, false);
-  if (!r.AtEnd()) r.Fail("unexpected text after the population");
+  // the optimizer's state, if it keeps one beyond the population
+  if (!r.AtEnd()) {
+    r.Expect("optimizer_state");
+    c.optimizer_state = r.Lines(r.Count("optimizer state lines", 2), "optimizer state");
+    if (!r.AtEnd()) r.Fail("unexpected text after the optimizer state");
+  }
   // whose run: the seed, then the config (version 1 does not say)
   if (expected.config_id.empty() || version < 2) return c;
   if (c.seed != expected.seed)
@@ -242,6 +268,12 @@ std::string SerializeCheckpoint(const Checkpoint& c) {
         << ExactDouble(s.seconds) << " " << s.failed << "\n";
   out << "population " << c.population.size() << "\n";
   for (const Genome& genome : c.population) WriteGenes(out, genome);
+  if (!c.optimizer_state.empty()) {
+    // its lines verbatim, the last one ended
+    std::string state = c.optimizer_state;
+    if (state.back() != '\n') state += '\n';
+    out << "optimizer_state " << std::count(state.begin(), state.end(), '\n') << "\n" << state;
+  }
   const std::string body = out.str();
   return body + "checksum " + TextFingerprint(body) + "\n";
 }

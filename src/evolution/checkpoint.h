@@ -35,6 +35,8 @@ struct Checkpoint {
   double best_fitness = 0;
   int best_generation = -1;
   std::vector<Genome> population;  // the genomes of generation `generations_done`
+  std::string optimizer_state;     // the optimizer's state beyond the population
+                                   // (src/evolution/optimizer.h); "" for the GA: not written
 };
 
 // What the run's config allows a checkpoint to hold; 0 or "" leaves a field unchecked. Every
@@ -50,7 +52,8 @@ struct CheckpointExpected {
   std::string config;     // the config's path, for messages
 };
 
-// Text form, checksum line included (version 2).
+// Text form, checksum line included (version 2). A non-empty optimizer state follows the
+// population as "optimizer_state LINES" and its lines.
 std::string SerializeCheckpoint(const Checkpoint& checkpoint);
 
 // Parses the text form; throws InputError naming `path` (and the line) if it is truncated,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "src/core/input_error.h"
 #include "src/core/rng.h"
 
 namespace swarmsense {
@@ -57,6 +58,21 @@ std::vector<Genome> NextGeneration(const std::vector<Genome>& population,
     next.push_back(std::move(child));
   }
   return next;
+}
+
+GeneticAlgorithm::GeneticAlgorithm(const EvolutionConfig& config, int length, uint64_t seed)
+    : config_(config), seed_(seed), population_(InitialPopulation(config, length, seed)) {}
+
+void GeneticAlgorithm::Tell(int generation, std::span<const double> fitness,
+                            std::span<const Descriptor> /*descriptors*/) {
+  population_ = NextGeneration(population_, RankByFitness(fitness), config_, seed_, generation);
+}
+
+void GeneticAlgorithm::Restore(int /*generation*/, std::vector<Genome> population,
+                               const std::string& state, const std::string& where) {
+  if (!state.empty())
+    throw InputError(where + ": corrupt checkpoint: the GA keeps no optimizer state");
+  population_ = std::move(population);
 }
 
 }  // namespace swarmsense

@@ -11,20 +11,11 @@
 #include <span>
 #include <vector>
 
+#include "src/evolution/evolution_config.h"
 #include "src/evolution/genome.h"
+#include "src/evolution/optimizer.h"
 
 namespace swarmsense {
-
-struct EvolutionConfig {
-  int population = 100;         // genomes per generation
-  int elites = 5;               // survivors that parent the next generation
-  int generations = 1000;       // generations of a run
-  int samples = 10;             // trials per genome per generation
-  double mutation_rate = 0.1;   // probability that a gene is mutated
-  double mutation_sd = 1.0;     // sd of the Gaussian added to a mutated gene
-  double initial_sd = 2.0;      // generation 0: genes ~ N(0, 1) * initial_sd
-  double gene_limit = 10.0;     // every gene lives in [-gene_limit, gene_limit]
-};
 
 // Generation 0: `population` genomes of `length` genes, from the run's master seed.
 std::vector<Genome> InitialPopulation(const EvolutionConfig& config, int length, uint64_t seed);
@@ -39,5 +30,22 @@ std::vector<Genome> NextGeneration(const std::vector<Genome>& population,
 
 // Mutates one genome in place with `rng_seed`, as described above; returns genes changed.
 int Mutate(Genome& genome, const EvolutionConfig& config, uint64_t rng_seed);
+
+// The GA as an Optimizer (`evolution.algorithm: ga`): its population is its whole state.
+class GeneticAlgorithm : public Optimizer {
+ public:
+  GeneticAlgorithm(const EvolutionConfig& config, int length, uint64_t seed);
+  const std::vector<Genome>& Population() const override { return population_; }
+  void Tell(int generation, std::span<const double> fitness,
+            std::span<const Descriptor> descriptors) override;
+  std::string State() const override { return ""; }
+  void Restore(int generation, std::vector<Genome> population, const std::string& state,
+               const std::string& where) override;
+
+ private:
+  EvolutionConfig config_;
+  uint64_t seed_;
+  std::vector<Genome> population_;
+};
 
 }  // namespace swarmsense

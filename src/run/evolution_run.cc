@@ -12,6 +12,8 @@
 #include "src/core/rng.h"
 #include "src/core/shell_quote.h"
 #include "src/eval/evaluator.h"
+#include "src/evolution/ga.h"
+#include "src/evolution/optimizer.h"
 #include "src/run/interruptible_runner.h"
 #include "src/run/run_lock.h"
 
@@ -61,7 +63,7 @@ static void WriteGenome(const Experiment& e, const std::string& path, const Geno
 
 // Runs generations checkpoint.generations_done .. end, updating `c` and the run folder.
 static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoint& c,
-                           const EvolveOptions& options, RunLog& log) {
+                           Optimizer& optimizer, const EvolveOptions& options, RunLog& log) {
   const EvolutionConfig& evo = e.evolution;
   // the trials run on the given runner, else on a local thread pool that stops on a signal
   std::unique_ptr<ThreadPool> pool;
@@ -104,7 +106,9 @@ static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoin
       WriteGenome(e, paths.best_genome(), best, c.best_fitness, g);
     }
     // breed, then record the generation atomically
-    c.population = NextGeneration(c.population, ranking, evo, e.seed, g);
+    optimizer.Tell(g, fitness, {});
+    c.population = optimizer.Population();
+    c.optimizer_state = optimizer.State();
     c.evaluations += static_cast<int64_t>(results.size());
     stats.evaluations = c.evaluations;
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -160,12 +164,19 @@ static Checkpoint LogStop(const Experiment& e, const RunPaths& paths, RunLog& lo
   return std::move(c);
 }
 
-// The first checkpoint of a run: generation 0's population, no history.
-static Checkpoint FirstCheckpoint(const Experiment& e, const std::string& config_yaml) {
+// The run's optimizer at generation 0.
+static std::unique_ptr<Optimizer> FirstOptimizer(const Experiment& e) {
+  return MakeOptimizer(e.evolution, e.scenario->GenomeLength(), e.seed);
+}
+
+// The first checkpoint of a run: generation 0's population (and optimizer state), no history.
+static Checkpoint FirstCheckpoint(const Experiment& e, const std::string& config_yaml,
+                                  const Optimizer& optimizer) {
   Checkpoint c;
   c.seed = e.seed;
   c.config_id = RunConfigId(config_yaml);
-  c.population = InitialPopulation(e.evolution, e.scenario->GenomeLength(), e.seed);
+  c.population = optimizer.Population();
+  c.optimizer_state = optimizer.State();
   return c;
 }
 
@@ -202,9 +213,10 @@ Checkpoint StartEvolution(const Experiment& e, const RunPaths& paths,
            std::to_string(e.scenario->GenomeLength()));
   Checkpoint c;
   return LogStop(e, paths, log, c, [&] {
-    c = FirstCheckpoint(e, config_yaml);
+    const std::unique_ptr<Optimizer> optimizer = FirstOptimizer(e);
+    c = FirstCheckpoint(e, config_yaml, *optimizer);
     WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
-    RunGenerations(e, paths, c, options, log);
+    RunGenerations(e, paths, c, *optimizer, options, log);
   });
 }
 
@@ -216,6 +228,7 @@ Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
   // no checkpoint: the run stopped before its first one, so it starts from generation 0
   const bool fresh = !PathExists(paths.checkpoint());
   Checkpoint c;
+  std::unique_ptr<Optimizer> optimizer = FirstOptimizer(e);
   if (!fresh) {
     // the checkpoint must fit the run's config, and be this run's
     CheckpointExpected expected;
@@ -228,6 +241,8 @@ Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
     expected.config = paths.config();
     c = ParseCheckpoint(ReadFileOrThrow(paths.checkpoint(), "checkpoint"), paths.checkpoint(),
                         expected);
+    // the optimizer where the checkpoint left it (its state must fit its population)
+    optimizer->Restore(c.generations_done, c.population, c.optimizer_state, paths.checkpoint());
   }
   MakeDirectories(paths.genomes_dir());
   RunLog log(paths.log());
@@ -235,12 +250,12 @@ Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
                  : "resumed after generation " + std::to_string(c.generations_done));
   return LogStop(e, paths, log, c, [&] {
     if (fresh) {
-      c = FirstCheckpoint(e, config_yaml);
+      c = FirstCheckpoint(e, config_yaml, *optimizer);
       WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
     }
     // generations.csv may lag the checkpoint if the process died in between
     WriteFileAtomically(paths.generations_csv(), GenerationsCsv(c.history));
-    RunGenerations(e, paths, c, options, log);
+    RunGenerations(e, paths, c, *optimizer, options, log);
   });
 }
 

@@ -3,7 +3,8 @@
 // Per generation g: sample seeds DeriveSeed(seed, kEvolutionSample, {g, s}) for s < samples,
 // shared by every genome; all (genome x sample) trials on the runner (a local thread pool
 // unless EvolveOptions::runner is set, e.g. to MPI ranks); mean fitness per
-// genome; ranking; the generation's best genome written; the next population bred; then the
+// genome; ranking; the generation's best genome written; the next population bred by the
+// optimizer `evolution.algorithm` names (src/evolution/optimizer.h); then the
 // checkpoint (atomically) and generations.csv. Killing the process at any point and resuming
 // ends with exactly the files an uninterrupted run writes (the `seconds` column aside).
 //

@@ -2,11 +2,12 @@
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/evolution/cmaes.h"
 
 namespace swarmsense {
 
-static EvolutionConfig ReadEvolution(ConfigNode node) {
-  EvolutionConfig c;
+// The GA's own keys, in the order they were read before there were other algorithms.
+static void ReadGa(ConfigNode& node, EvolutionConfig& c) {
   c.population = static_cast<int>(node.Integer("population", c.population, 2, 100000));
   c.elites = static_cast<int>(node.Integer("elites", c.elites, 1, c.population - 1));
   c.generations = static_cast<int>(node.Integer("generations", c.generations, 1, 10000000));
@@ -15,6 +16,41 @@ static EvolutionConfig ReadEvolution(ConfigNode node) {
   c.mutation_sd = node.Number("mutation_sd", c.mutation_sd, 0, 100);
   c.initial_sd = node.Number("initial_sd", c.initial_sd, 0, 100);
   c.gene_limit = node.Number("gene_limit", c.gene_limit, 0.001, 1000);
+}
+
+// The keys every other algorithm shares; `population` absent stays 0 for CMA-ES (its default
+// depends on the genome length, see LoadExperiment).
+static void ReadShared(ConfigNode& node, EvolutionConfig& c, int default_population) {
+  const int64_t lowest = node.Has("population") || default_population > 0 ? 2 : 0;
+  c.population = static_cast<int>(node.Integer("population", default_population, lowest, 100000));
+  c.generations = static_cast<int>(node.Integer("generations", c.generations, 1, 10000000));
+  c.samples = static_cast<int>(node.Integer("samples", c.samples, 1, 100000));
+  c.initial_sd = node.Number("initial_sd", c.initial_sd, 1e-6, 100);
+  c.gene_limit = node.Number("gene_limit", c.gene_limit, 0.001, 1000);
+}
+
+// OpenAI-ES: an even population (mirrored pairs) and its step rule.
+static void ReadOpenAiEs(ConfigNode& node, EvolutionConfig& c) {
+  ReadShared(node, c, 100);
+  if (c.population % 2 != 0)
+    throw InputError(node.Where("population") + ": must be even for openai_es (mirrored pairs), got " +
+                     std::to_string(c.population));
+  OpenAiEsConfig& o = c.openai_es;
+  o.noise_sd = node.Number("noise_sd", o.noise_sd, 1e-9, 100);
+  o.learning_rate = node.Number("learning_rate", o.learning_rate, 1e-9, 100);
+  o.adam = node.Choice("optimizer", "adam", {"adam", "sgd"}) == "adam";
+  o.momentum = node.Number("momentum", o.momentum, 0, 0.999);
+  o.weight_decay = node.Number("weight_decay", o.weight_decay, 0, 1);
+}
+
+// The `evolution:` section: the algorithm, then the keys that belong to it (any other key is
+// refused by Finish, which lists the ones allowed).
+static EvolutionConfig ReadEvolution(ConfigNode node) {
+  EvolutionConfig c;
+  c.algorithm = node.Choice("algorithm", c.algorithm, EvolutionAlgorithms());
+  if (c.algorithm == "ga") ReadGa(node, c);
+  if (c.algorithm == "cmaes" || c.algorithm == "sep_cmaes") ReadShared(node, c, 0);
+  if (c.algorithm == "openai_es") ReadOpenAiEs(node, c);
   return c;
 }
 
@@ -37,6 +73,11 @@ Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overri
   e.scenario = factory(e.scenario_name, root);
   root.Finish();
   e.effective = root.Effective();
+  // CMA-ES without a population: Hansen's default for the genome length, recorded
+  if (e.evolution.population == 0) {
+    e.evolution.population = CmaesDefaultPopulation(e.scenario->GenomeLength());
+    e.effective["evolution"]["population"] = std::to_string(e.evolution.population);
+  }
   return e;
 }
 

@@ -4,8 +4,9 @@
 //   scenario: foraging        # which task (scenarios/<task>/)
 //   seed: 1                   # master seed of every random stream
 //   threads: 0                # worker threads, 0 = all (results do not depend on it)
-//   evolution: {population: 100, elites: 5, generations: 1000, samples: 10,
+//   evolution: {algorithm: ga, population: 100, elites: 5, generations: 1000, samples: 10,
 //               mutation_rate: 0.1, mutation_sd: 1, initial_sd: 2, gene_limit: 10}
+//                             # keys per algorithm: src/evolution/evolution_config.h
 //   ...                       # the scenario's own keys (see its README)
 #pragma once
 

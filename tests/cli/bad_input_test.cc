@@ -149,8 +149,9 @@ TEST_F(BadInput, UnknownYamlKey) {
   const std::string path = BadConfig("  population: 100\n", "  population: 100\n  popsize: 50\n");
   const int line = LineOf(config_text_, "  popsize:");
   ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": unknown key 'evolution.popsize'; allowed here: elites, "
-                              "gene_limit, generations, initial_sd, mutation_rate, mutation_sd, "
+                              ": unknown key 'evolution.popsize'; allowed here: algorithm, "
+                              "elites, gene_limit, generations, initial_sd, mutation_rate, "
+                              "mutation_sd, "
                               "population, samples");
 }
 
@@ -202,14 +203,14 @@ TEST_F(BadInput, WrongTypeOnTheCommandLine) {
 }
 
 TEST_F(BadInput, OutOfRangeValue) {
-  const std::string path = BadConfig("  mutation_rate: 0.1", "  mutation_rate: 2");
+  const std::string path = BadConfig("  samples: 10\n", "  samples: 10\n  mutation_rate: 2\n");
   const int line = LineOf(config_text_, "  mutation_rate:");
   ExpectEvolveFails(path, path + ":" + std::to_string(line) +
                               ": evolution.mutation_rate: must be in [0, 1], got 2");
 }
 
 TEST_F(BadInput, ElitesNotBelowPopulation) {
-  const std::string path = BadConfig("  elites: 5", "  elites: 100");
+  const std::string path = BadConfig("  samples: 10\n", "  samples: 10\n  elites: 100\n");
   const int line = LineOf(config_text_, "  elites:");
   ExpectEvolveFails(path, path + ":" + std::to_string(line) +
                               ": evolution.elites: must be an integer in [1, 99], got 100");
@@ -563,7 +564,7 @@ TEST_F(BadInput, UnknownFlag) {
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown flag --popsize for 'evolve'; allowed: --out, "
                    "--generations, --population, --samples, --steps, --threads, --seed, "
-                   "--hidden, --fidelity, --mpi\n");
+                   "--hidden, --fidelity, --algorithm, --mpi\n");
   EXPECT_FALSE(PathExists(out));
   const Outcome p = RunSwarmsense({"evaluate", Run(), "--sample", "3"}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);

@@ -32,8 +32,7 @@ SENTINEL = "HOSTILE-SENTINEL"
 
 TINY_OVERRIDES = {  # a valid config that evolves in well under a second
     "threads: 0": "threads: 1",
-    "population: 100": "population: 6",
-    "elites: 5 ": "elites: 1 ",
+    "population: 100": "population: 6\n  elites: 1  # the GA's\n  mutation_rate: 0.1\n  mutation_sd: 1.0",
     "generations: 1000": "generations: 2",
     "samples: 10": "samples: 1",
     "steps: 3000": "steps: 20",

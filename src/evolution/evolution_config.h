@@ -1,0 +1,42 @@
+// The `evolution:` section of a config: the shared keys and each algorithm's own.
+//
+//   evolution: {algorithm: ga, population: 100, generations: 1000, samples: 10,
+//               initial_sd: 2, gene_limit: 10,             # every algorithm
+//               elites: 5, mutation_rate: 0.1, mutation_sd: 1}   # ga only
+//
+// A key that does not belong to the chosen algorithm is refused (src/run/experiment_config.cc).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace swarmsense {
+
+// OpenAI-ES (Salimans et al. 2017) hyper-parameters; defaults from their paper and code.
+struct OpenAiEsConfig {
+  double noise_sd = 0.02;        // sigma of the perturbations
+  double learning_rate = 0.01;   // Adam's (or SGD's) step size
+  bool adam = true;              // Adam (beta 0.9, 0.999) or SGD with momentum
+  double momentum = 0.9;         // SGD only
+  double weight_decay = 0.005;   // L2 coefficient added to the gradient
+};
+
+struct EvolutionConfig {
+  std::string algorithm = "ga";  // one of EvolutionAlgorithms()
+  int population = 100;          // genomes per generation
+  int elites = 5;                // ga: survivors that parent the next generation
+  int generations = 1000;        // generations of a run
+  int samples = 10;              // trials per genome per generation
+  double mutation_rate = 0.1;    // ga: probability that a gene is mutated
+  double mutation_sd = 1.0;      // ga: sd of the Gaussian added to a mutated gene
+  double initial_sd = 2.0;       // generation 0: genes ~ N(0, 1) * initial_sd (CMA-ES: sigma_0)
+  double gene_limit = 10.0;      // every evaluated gene lives in [-gene_limit, gene_limit]
+  OpenAiEsConfig openai_es;
+};
+
+// The names `evolution.algorithm` accepts.
+inline std::vector<std::string> EvolutionAlgorithms() {
+  return {"ga", "cmaes", "sep_cmaes", "openai_es"};
+}
+
+}  // namespace swarmsense
