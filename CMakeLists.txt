@@ -44,6 +44,8 @@ add_library(swarmsense_core STATIC
   src/evolution/optimizer.cc
   src/evolution/cmaes.cc
   src/evolution/openai_es.cc
+  src/evolution/map_elites.cc
+  src/evolution/novelty_search.cc
   src/physics/mujoco_runtime.cc
   src/physics/mjcf_composer.cc
   src/physics/water.cc

@@ -375,6 +375,26 @@ def fitness_curves(name, generations, unit, out_dir):
     return _save(fig, out_dir, "fitness_curves")
 
 
+def archive_heatmap(name, rows, grid, ranges, unit, out_dir):
+    """MAP-Elites' archive (archive.csv): the elite's fitness in each cell of the 2-D grid over
+    the first two descriptor axes; empty cells blank. `ranges`: each axis' (lo, hi)."""
+    import numpy as np
+    cells = np.full((grid[1], grid[0]), np.nan)
+    for r in rows:
+        cells[int(r["y_bin"]), int(r["x_bin"])] = r["fitness"]
+    fig, ax = plt.subplots(figsize=(6.4, 5.2))
+    (x0, x1), (y0, y1) = ranges
+    image = ax.imshow(cells, origin="lower", aspect="auto", extent=(x0, x1, y0, y1),
+                      cmap="viridis", interpolation="nearest")
+    fig.colorbar(image, ax=ax, label="elite's fitness in evolution\n(%s)" % unit)
+    ax.set_xlabel(rows[0]["x_name"] if rows else "descriptor 1")
+    ax.set_ylabel(rows[0]["y_name"] if rows else "descriptor 2")
+    ax.set_title("%s: MAP-Elites archive, %d of %d cells filled (archive.csv)" %
+                 (name, len(rows), grid[0] * grid[1]), fontsize=9)
+    fig.tight_layout()
+    return _save(fig, out_dir, "archive_heatmap")
+
+
 def evaluation_histogram(name, fitness, unit, out_dir):
     """A single run's post-evaluation: histogram of the best genome's fitness per sample, its
     mean dashed."""

@@ -56,6 +56,40 @@ def _number(config, key):
         raise DataError("config.yaml: %s '%s' is not a number" % (key, config[key][:40]))
 
 
+def _archive(run_dir, config):
+    """MAP-Elites' archive.csv as (rows, grid, axis ranges), or None without one. Rows carry
+    x_bin, y_bin, fitness and the axes' names; the grid comes from config.yaml's evolution.grid,
+    the axis ranges from the scenario (foraging: range 0..sensors.prey.range m, opening
+    0..sensors.prey.opening_deg)."""
+    path = os.path.join(run_dir, "archive.csv")
+    if not os.path.exists(path):
+        return None
+    with open(path, newline="") as f:
+        table = list(csv.reader(f))
+    if not table or len(table[0]) < 6 or table[0][0] != "cell":
+        raise DataError("%s: not a MAP-Elites archive (header %s)" % (path, table[:1]))
+    header = table[0]
+    rows = []
+    for line, cells in enumerate(table[1:], 2):
+        if len(cells) != len(header):
+            raise DataError("%s:%d: %d fields, the header has %d" %
+                            (path, line, len(cells), len(header)))
+        try:
+            rows.append({"x_bin": int(cells[1]), "y_bin": int(cells[2]),
+                         "fitness": float(cells[3]), "x_name": header[4], "y_name": header[5]})
+        except ValueError:
+            raise DataError("%s:%d: a bin or fitness that is no number" % (path, line))
+    try:
+        grid = [int(v) for v in config.get("evolution.grid", "[10, 10]").strip("[]").split(",")]
+        ranges = [(0.0, float(config.get("sensors.prey.range", "3"))),
+                  (0.0, float(config.get("sensors.prey.opening_deg", "90")))]
+    except ValueError:
+        raise DataError("config.yaml: evolution.grid or sensors.prey is not numbers")
+    if len(grid) != 2:
+        raise DataError("config.yaml: evolution.grid must have 2 cell counts for the heatmap")
+    return rows, grid, ranges
+
+
 def _trace(run_dir, scenario, out_dir):
     """The run's trace of post-evaluation sample 0: (rows, where it came from), or (None, why
     not)."""
@@ -157,6 +191,11 @@ def write_run_report(run_dir, out_dir, final_dir):
                          window, trace_from)))
     else:
         notes.append("No Figure 3.4 trace: %s." % trace_from)
+    archive = _archive(run_dir, config)
+    if archive:
+        figures.append((report_figures.archive_heatmap(name, *archive, unit, figures_dir),
+                        "MAP-Elites' archive at the end of evolution (archive.csv): each cell of "
+                        "the descriptor grid coloured by its elite's fitness in evolution"))
     if gaps:
         series = [(name, [("each generation's best genome", True, gaps)])]
         figures.append((report_figures.gap_per_generation(series, figures_dir),

@@ -8,7 +8,7 @@ fidelity: kinematic        # kinematic | wheeled
 seed: 1
 threads: 0                 # 0 = every hardware thread; results do not depend on it
 evolution:
-  algorithm: ga            # ga | cmaes | sep_cmaes | openai_es (README: Optimizers)
+  algorithm: ga            # or cmaes, sep_cmaes, openai_es, map_elites, novelty (README)
   population: 100
   generations: 1000
   samples: 10

@@ -9,7 +9,7 @@ fidelity: kinematic        # kinematic | wheeled | aquatic (wheeled has no drone
 seed: 1
 threads: 0
 evolution:
-  algorithm: ga            # ga | cmaes | sep_cmaes | openai_es (README: Optimizers)
+  algorithm: ga            # or cmaes, sep_cmaes, openai_es, map_elites, novelty (README)
   population: 60
   generations: 100
   samples: 5

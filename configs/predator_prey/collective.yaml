@@ -9,7 +9,7 @@ fidelity: kinematic        # kinematic | wheeled
 seed: 1
 threads: 0
 evolution:
-  algorithm: ga            # ga | cmaes | sep_cmaes | openai_es (README: Optimizers)
+  algorithm: ga            # or cmaes, sep_cmaes, openai_es, map_elites, novelty (README)
   population: 100
   generations: 500
   samples: 9               # sample k runs combination k % 9 (robots-major order)

@@ -41,6 +41,17 @@ std::vector<std::string> ForagingScenario::TermNames() const {
           "mean_opening_deg"};
 }
 
+std::vector<DescriptorAxis> ForagingScenario::DescriptorAxes() const {
+  return {{"mean_range", 0, config_.prey_range},
+          {"mean_opening_deg", 0, config_.prey_opening * 180 / M_PI}};
+}
+
+Descriptor ForagingScenario::TrialDescriptor(const TrialResult& result) const {
+  // a trial that failed before its result may lack its terms: the axes' low ends
+  if (result.terms.size() < 6) return {0, 0};
+  return {result.terms[4], result.terms[5]};
+}
+
 double ForagingScenario::WorstFitness() const {
   // below the lowest fitness a sound trial can reach: no prey, always far, always colliding
   const double diagonal = config_.arena_size * std::sqrt(2.0);

@@ -47,6 +47,9 @@ class ForagingScenario : public Scenario {
   int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;
   double WorstFitness() const override;
+  // (mean prey-sensor range in m, mean opening in degrees) over the trial: terms 4 and 5
+  std::vector<DescriptorAxis> DescriptorAxes() const override;
+  Descriptor TrialDescriptor(const TrialResult& result) const override;
 
   std::unique_ptr<Episode> NewEpisode() const override;
   void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;

@@ -149,7 +149,7 @@ int CommandHelp() {
 
   swarmsense evolve CONFIG [--generations N] [--population N] [--samples N] [--steps N]
                            [--threads N] [--seed N] [--hidden N] [--fidelity F] [--out DIR]
-                           [--algorithm ga|cmaes|sep_cmaes|openai_es]
+                           [--algorithm ga|cmaes|sep_cmaes|openai_es|map_elites|novelty]
       evolve controllers; writes DIR (default runs/<config>-seed<seed>); fidelity F is
       kinematic, wheeled or aquatic; scenarios: foraging, predator_prey, nest_foraging, intruder
   swarmsense evolve --resume RUN_DIR [--threads N]

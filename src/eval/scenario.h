@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "src/eval/scene_view.h"
+#include "src/evolution/descriptor.h"
 #include "src/evolution/genome.h"
 
 struct mjModel_;
@@ -65,6 +66,10 @@ class Scenario {
   virtual std::vector<std::string> TermNames() const = 0;
   // Fitness given to a failed trial: below anything a sound trial can reach.
   virtual double WorstFitness() const = 0;
+  // The behaviour descriptor of a trial for MAP-Elites and novelty search (its axes, and its
+  // values from the trial's result); none by default.
+  virtual std::vector<DescriptorAxis> DescriptorAxes() const { return {}; }
+  virtual Descriptor TrialDescriptor(const TrialResult& /*result*/) const { return {}; }
   // Conditions a sample can be run under (sample k runs condition k % Conditions()), and a
   // name for each, e.g. "5 robots, 2 preys".
   virtual int Conditions() const { return 1; }

@@ -21,22 +21,37 @@ struct OpenAiEsConfig {
   double weight_decay = 0.005;   // L2 coefficient added to the gradient
 };
 
+// MAP-Elites (Mouret & Clune 2015): cells per descriptor axis.
+struct MapElitesConfig {
+  std::vector<int> grid = {10, 10};
+};
+
+// Novelty search (Lehman & Stanley 2011) on the GA's breeding.
+struct NoveltyConfig {
+  int k = 15;                     // nearest neighbours of the novelty score
+  int archive_per_generation = 6; // genomes added to the archive at random each generation
+  double fitness_weight = 0;      // score = (1 - w) novelty + w fitness, both min-max scaled
+};
+
 struct EvolutionConfig {
   std::string algorithm = "ga";  // one of EvolutionAlgorithms()
   int population = 100;          // genomes per generation
-  int elites = 5;                // ga: survivors that parent the next generation
+  int elites = 5;                // ga, novelty: survivors that parent the next generation
   int generations = 1000;        // generations of a run
   int samples = 10;              // trials per genome per generation
-  double mutation_rate = 0.1;    // ga: probability that a gene is mutated
-  double mutation_sd = 1.0;      // ga: sd of the Gaussian added to a mutated gene
+  double mutation_rate = 0.1;    // ga, map_elites, novelty: probability a gene is mutated
+  double mutation_sd = 1.0;      // ga, map_elites, novelty: sd of the Gaussian added to it
   double initial_sd = 2.0;       // generation 0: genes ~ N(0, 1) * initial_sd (CMA-ES: sigma_0)
   double gene_limit = 10.0;      // every evaluated gene lives in [-gene_limit, gene_limit]
   OpenAiEsConfig openai_es;
+  MapElitesConfig map_elites;
+  NoveltyConfig novelty;
+  std::string where_algorithm, where_grid;  // "file:line: key" of those keys, for messages
 };
 
 // The names `evolution.algorithm` accepts.
 inline std::vector<std::string> EvolutionAlgorithms() {
-  return {"ga", "cmaes", "sep_cmaes", "openai_es"};
+  return {"ga", "cmaes", "sep_cmaes", "openai_es", "map_elites", "novelty"};
 }
 
 }  // namespace swarmsense

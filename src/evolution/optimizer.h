@@ -17,13 +17,11 @@
 #include <string>
 #include <vector>
 
+#include "src/evolution/descriptor.h"
 #include "src/evolution/evolution_config.h"
 #include "src/evolution/genome.h"
 
 namespace swarmsense {
-
-// One genome's behaviour descriptor (e.g. mean sensor range, mean opening), from its trials.
-using Descriptor = std::vector<double>;
 
 class Optimizer {
  public:
@@ -37,6 +35,8 @@ class Optimizer {
                     std::span<const Descriptor> descriptors) = 0;
   // Whether Tell needs behaviour descriptors.
   virtual bool WantsDescriptors() const { return false; }
+  // The archive as CSV for the run folder (archive.csv), "" when it keeps none.
+  virtual std::string ArchiveCsv() const { return ""; }
   // The state beyond the population as text lines ("" when the population is all).
   virtual std::string State() const = 0;
   // Continues from generation `generation` with `population` and `state` as written by
@@ -45,7 +45,12 @@ class Optimizer {
                        const std::string& where) = 0;
 };
 
-// The optimizer `config.algorithm` names, at generation 0, for genomes of `length` genes.
-std::unique_ptr<Optimizer> MakeOptimizer(const EvolutionConfig& config, int length, uint64_t seed);
+// The optimizer `config.algorithm` names, at generation 0, for genomes of `length` genes;
+// `axes` are the scenario's descriptor axes (needed by map_elites and novelty).
+std::unique_ptr<Optimizer> MakeOptimizer(const EvolutionConfig& config, int length, uint64_t seed,
+                                         const std::vector<DescriptorAxis>& axes = {});
+
+// Whether `algorithm` needs the scenario's behaviour descriptor.
+bool NeedsDescriptor(const std::string& algorithm);
 
 }  // namespace swarmsense

@@ -42,6 +42,19 @@ static GenerationStats Summarise(int generation, const std::vector<double>& fitn
   return s;
 }
 
+// Each genome's behaviour descriptor: the mean of its trials' (genome-major results).
+static std::vector<Descriptor> MeanDescriptors(const Scenario& scenario,
+                                               const std::vector<TrialResult>& results,
+                                               int samples) {
+  const size_t dims = scenario.DescriptorAxes().size();
+  std::vector<Descriptor> mean(results.size() / samples, Descriptor(dims, 0.0));
+  for (size_t i = 0; i < results.size(); ++i) {
+    const Descriptor d = scenario.TrialDescriptor(results[i]);
+    for (size_t a = 0; a < dims; ++a) mean[i / samples][a] += d[a] / samples;
+  }
+  return mean;
+}
+
 static std::string FormatDuration(double seconds) {
   char text[32];
   const long s = std::lround(seconds);
@@ -106,7 +119,9 @@ static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoin
       WriteGenome(e, paths.best_genome(), best, c.best_fitness, g);
     }
     // breed, then record the generation atomically
-    optimizer.Tell(g, fitness, {});
+    optimizer.Tell(g, fitness, optimizer.WantsDescriptors()
+                                   ? MeanDescriptors(*e.scenario, results, evo.samples)
+                                   : std::vector<Descriptor>{});
     c.population = optimizer.Population();
     c.optimizer_state = optimizer.State();
     c.evaluations += static_cast<int64_t>(results.size());
@@ -116,6 +131,8 @@ static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoin
     c.generations_done = g + 1;
     WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
     WriteFileAtomically(paths.generations_csv(), GenerationsCsv(c.history));
+    if (const std::string archive = optimizer.ArchiveCsv(); !archive.empty())
+      WriteFileAtomically(paths.archive_csv(), archive);
     ++done_here;
     // progress: generation, fitness, speed, time left
     const double elapsed =
@@ -166,7 +183,8 @@ static Checkpoint LogStop(const Experiment& e, const RunPaths& paths, RunLog& lo
 
 // The run's optimizer at generation 0.
 static std::unique_ptr<Optimizer> FirstOptimizer(const Experiment& e) {
-  return MakeOptimizer(e.evolution, e.scenario->GenomeLength(), e.seed);
+  return MakeOptimizer(e.evolution, e.scenario->GenomeLength(), e.seed,
+                       e.scenario->DescriptorAxes());
 }
 
 // The first checkpoint of a run: generation 0's population (and optimizer state), no history.

@@ -3,6 +3,7 @@
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/evolution/cmaes.h"
+#include "src/evolution/optimizer.h"
 
 namespace swarmsense {
 
@@ -43,15 +44,55 @@ static void ReadOpenAiEs(ConfigNode& node, EvolutionConfig& c) {
   o.weight_decay = node.Number("weight_decay", o.weight_decay, 0, 1);
 }
 
+// MAP-Elites: the GA's mutation, and the grid's cells per descriptor axis.
+static void ReadMapElites(ConfigNode& node, EvolutionConfig& c) {
+  ReadShared(node, c, 100);
+  c.mutation_rate = node.Number("mutation_rate", c.mutation_rate, 0, 1);
+  c.mutation_sd = node.Number("mutation_sd", c.mutation_sd, 0, 100);
+  c.where_grid = node.Where("grid");
+  c.map_elites.grid.clear();
+  for (int64_t cells : node.IntegerList("grid", {10, 10}, 1, 1000))
+    c.map_elites.grid.push_back(static_cast<int>(cells));
+}
+
+// Novelty search: the GA's breeding keys and the novelty score's.
+static void ReadNovelty(ConfigNode& node, EvolutionConfig& c) {
+  ReadShared(node, c, 100);
+  c.elites = static_cast<int>(node.Integer("elites", c.elites, 1, c.population - 1));
+  c.mutation_rate = node.Number("mutation_rate", c.mutation_rate, 0, 1);
+  c.mutation_sd = node.Number("mutation_sd", c.mutation_sd, 0, 100);
+  NoveltyConfig& n = c.novelty;
+  n.k = static_cast<int>(node.Integer("k", n.k, 1, 100000));
+  n.archive_per_generation = static_cast<int>(
+      node.Integer("archive_per_generation", n.archive_per_generation, 0, c.population));
+  n.fitness_weight = node.Number("fitness_weight", n.fitness_weight, 0, 1);
+}
+
 // The `evolution:` section: the algorithm, then the keys that belong to it (any other key is
 // refused by Finish, which lists the ones allowed).
 static EvolutionConfig ReadEvolution(ConfigNode node) {
   EvolutionConfig c;
   c.algorithm = node.Choice("algorithm", c.algorithm, EvolutionAlgorithms());
+  c.where_algorithm = node.Where("algorithm");
   if (c.algorithm == "ga") ReadGa(node, c);
   if (c.algorithm == "cmaes" || c.algorithm == "sep_cmaes") ReadShared(node, c, 0);
   if (c.algorithm == "openai_es") ReadOpenAiEs(node, c);
+  if (c.algorithm == "map_elites") ReadMapElites(node, c);
+  if (c.algorithm == "novelty") ReadNovelty(node, c);
   return c;
+}
+
+// The scenario has a descriptor, and MAP-Elites' grid one size per axis.
+static void RequireDescriptor(const Experiment& e) {
+  const std::vector<DescriptorAxis> axes = e.scenario->DescriptorAxes();
+  if (axes.empty())
+    throw InputError(e.evolution.where_algorithm + ": " + e.evolution.algorithm +
+                     " needs a behaviour descriptor, which scenario '" + e.scenario_name +
+                     "' does not define (foraging does: mean_range, mean_opening_deg)");
+  if (e.evolution.algorithm == "map_elites" && e.evolution.map_elites.grid.size() != axes.size())
+    throw InputError(e.evolution.where_grid + ": must list " + std::to_string(axes.size()) +
+                     " cell counts, one per descriptor axis of " + e.scenario_name + ", got " +
+                     std::to_string(e.evolution.map_elites.grid.size()));
 }
 
 Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overrides,
@@ -73,6 +114,8 @@ Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overri
   e.scenario = factory(e.scenario_name, root);
   root.Finish();
   e.effective = root.Effective();
+  // MAP-Elites and novelty search need the scenario's behaviour descriptor
+  if (NeedsDescriptor(e.evolution.algorithm)) RequireDescriptor(e);
   // CMA-ES without a population: Hansen's default for the genome length, recorded
   if (e.evolution.population == 0) {
     e.evolution.population = CmaesDefaultPopulation(e.scenario->GenomeLength());

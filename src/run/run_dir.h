@@ -25,6 +25,7 @@ struct RunPaths {
   std::string generation_genome(int generation) const;
   std::string best_genome() const { return dir + "/best.txt"; }
   std::string checkpoint() const { return dir + "/checkpoint.txt"; }
+  std::string archive_csv() const { return dir + "/archive.csv"; }  // MAP-Elites' archive
   std::string log() const { return dir + "/log.txt"; }
   std::string evaluation_csv() const { return dir + "/evaluation.csv"; }
   std::string evaluation_summary() const { return dir + "/evaluation_summary.yaml"; }

@@ -12,6 +12,8 @@
 #include "src/evolution/checkpoint.h"
 #include "src/evolution/cmaes.h"
 #include "src/evolution/ga.h"
+#include "src/evolution/map_elites.h"
+#include "src/evolution/novelty_search.h"
 #include "src/evolution/openai_es.h"
 #include "src/evolution/optimizer.h"
 
@@ -248,6 +250,77 @@ TEST(CheckpointOptimizerState, WrittenAfterThePopulationAndReadBack) {
   const std::string text = SerializeCheckpoint(c);
   EXPECT_THAT(text, HasSubstr("population 2\n2 0.5 -1\n2 2 3\noptimizer_state 2\nsigma 1 0.5\n"));
   EXPECT_EQ(ParseCheckpoint(text, "c.txt").optimizer_state, c.optimizer_state);
+}
+
+// Experiment A's descriptor axes: mean range in [0, 3] m, mean opening in [0, 90] degrees.
+const std::vector<DescriptorAxis> kRangeOpening = {{"mean_range", 0, 3},
+                                                   {"mean_opening_deg", 0, 90}};
+
+TEST(MapElites, CellOfAHandDescriptor) {
+  const std::vector<int> grid = {10, 10};
+  // 1.5 m is bin floor(1.5 / 3 * 10) = 5, 45 deg bin floor(45 / 90 * 10) = 5: 5 * 10 + 5
+  EXPECT_EQ(GridCell({1.5, 45}, kRangeOpening, grid), 55);
+  // 0.29 m: bin 0; 89.9 deg: bin 9 -> 9
+  EXPECT_EQ(GridCell({0.29, 89.9}, kRangeOpening, grid), 9);
+  // the interval's top end (3 m, 90 deg) and beyond fall in the last bins: 99
+  EXPECT_EQ(GridCell({3.0, 90.0}, kRangeOpening, grid), 99);
+  EXPECT_EQ(GridCell({7.0, -5.0}, kRangeOpening, grid), 90);
+  // another grid: 4 x 3 cells, 2.2 m -> bin floor(2.93) = 2, 31 deg -> floor(1.03) = 1: 2 * 3 + 1
+  EXPECT_EQ(GridCell({2.2, 31}, kRangeOpening, {4, 3}), 7);
+}
+
+TEST(MapElites, KeepsTheFittestPerCellAndBreedsFromTheArchive) {
+  EvolutionConfig c = SphereConfig("map_elites", 4);
+  MapElites me(c, 3, 1, kRangeOpening);
+  // genomes 0 and 1 share cell 55 (1 is fitter), 2 is in cell 0, 3 ties 1 in cell 55
+  me.Tell(0, std::vector<double>{1, 2, 0.5, 2},
+          std::vector<Descriptor>{{1.5, 45}, {1.6, 46}, {0.1, 1}, {1.7, 47}});
+  ASSERT_EQ(me.archive().size(), 2u);
+  EXPECT_EQ(me.archive().at(55).fitness, 2);
+  EXPECT_EQ(me.archive().at(55).descriptor, (Descriptor{1.6, 46}));  // a tie keeps the first
+  EXPECT_EQ(me.archive().at(0).fitness, 0.5);
+  EXPECT_EQ(me.ArchiveCsv(),
+            "cell,mean_range_bin,mean_opening_deg_bin,fitness,mean_range,mean_opening_deg\n"
+            "0,0,0,0.5,0.1,1\n"
+            "55,5,5,2,1.6,46\n");
+  // every child of generation 1 is a (mutated) copy of one of the two elites
+  ASSERT_EQ(me.Population().size(), 4u);
+  for (const Genome& child : me.Population()) EXPECT_EQ(child.size(), 3u);
+  // the state restores the archive and with it the population
+  MapElites again(c, 3, 1, kRangeOpening);
+  again.Restore(1, me.Population(), me.State(), "x");
+  EXPECT_EQ(again.ArchiveCsv(), me.ArchiveCsv());
+  EXPECT_THROW(again.Restore(1, {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, me.State(), "x"),
+               InputError);
+}
+
+TEST(Novelty, MeanDistanceToTheKNearest) {
+  // points 0, 1, 3 on a line and an archive point at 10; from 0: distances 1, 3, 10
+  const std::vector<Descriptor> points = {{0}, {1}, {3}};
+  const std::vector<Descriptor> archive = {{10}};
+  EXPECT_DOUBLE_EQ(NoveltyScore(0, points, archive, 1), 1.0);
+  EXPECT_DOUBLE_EQ(NoveltyScore(0, points, archive, 2), 2.0);          // (1 + 3) / 2
+  EXPECT_DOUBLE_EQ(NoveltyScore(0, points, archive, 15), 14.0 / 3);   // all three
+  // from 3: distances 3, 2, 7 -> k = 2: 2.5; 2-D: (0,0) to (3,4) is 5
+  EXPECT_DOUBLE_EQ(NoveltyScore(2, points, archive, 2), 2.5);
+  EXPECT_DOUBLE_EQ(NoveltyScore(0, {{0, 0}, {3, 4}}, {}, 15), 5.0);
+}
+
+TEST(Novelty, ArchiveGrowsBySixAndTheStateRestoresIt) {
+  EvolutionConfig c = SphereConfig("novelty", 10);
+  c.elites = 2;
+  NoveltySearch ns(c, 4, 3, kRangeOpening);
+  std::vector<Descriptor> d;
+  for (int i = 0; i < 10; ++i) d.push_back({0.3 * i, 9.0 * i});
+  ns.Tell(0, std::vector<double>(10, 1.0), d);
+  ns.Tell(1, std::vector<double>(10, 1.0), d);
+  // archive_per_generation 6, stored scaled to [0, 1]: (0.3 i / 3, 9 i / 90) = (i / 10, i / 10)
+  ASSERT_EQ(ns.archive().size(), 12u);
+  for (const Descriptor& p : ns.archive()) EXPECT_NEAR(p[0], p[1], 1e-15);
+  NoveltySearch again(c, 4, 3, kRangeOpening);
+  again.Restore(2, ns.Population(), ns.State(), "x");
+  EXPECT_EQ(again.archive(), ns.archive());
+  EXPECT_THROW(again.Restore(3, ns.Population(), ns.State(), "x"), InputError);
 }
 
 }  // namespace

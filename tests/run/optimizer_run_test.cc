@@ -66,6 +66,7 @@ std::map<std::string, std::string> RunFiles(const RunPaths& paths) {
     for (double v : g) population << ExactDouble(v) << " ";
   files["checkpoint population"] = population.str();
   files["checkpoint optimizer_state"] = c.optimizer_state;
+  if (PathExists(paths.archive_csv())) files["archive.csv"] = Read(paths.archive_csv());
   files["checkpoint best"] = ExactDouble(c.best_fitness) + " " + std::to_string(c.best_generation);
   return files;
 }
@@ -120,7 +121,11 @@ TEST_P(EveryAlgorithm, SameFilesWithOneAndTwoThreads) {
   StartEvolution(Tiny(GetParam(), 2), two, EvolveOptions{});
   const auto a = RunFiles(one), b = RunFiles(two);
   ExpectSameFiles(a, b);
-  EXPECT_EQ(a.size(), 3u + 6u);  // 3 generation genomes + 6 other entries
+  // 3 generation genomes + 6 other entries (+ MAP-Elites' archive.csv)
+  EXPECT_EQ(a.size(), 3u + 6u + (GetParam() == "map_elites"));
+  if (GetParam() == "map_elites")
+    EXPECT_THAT(a.at("archive.csv"),
+                HasSubstr("cell,mean_range_bin,mean_opening_deg_bin,fitness,mean_range,"));
   EXPECT_THAT(a.at("config.yaml"), HasSubstr("algorithm: " + GetParam()));
   // not a degenerate run: the genomes of generation 0 differ in fitness
   const Checkpoint c = ParseCheckpoint(Read(one.checkpoint()), one.checkpoint());
@@ -146,7 +151,8 @@ TEST_P(EveryAlgorithm, StopAndResumeGivesTheUninterruptedRun) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Optimizers, EveryAlgorithm,
-                         ::testing::Values("ga", "cmaes", "sep_cmaes", "openai_es"));
+                         ::testing::Values("ga", "cmaes", "sep_cmaes", "openai_es",
+                                           "map_elites", "novelty"));
 
 // The InputError LoadExperiment throws for `overrides` on the tiny config.
 std::string LoadError(const ConfigOverrides& overrides) {
@@ -176,6 +182,32 @@ TEST(AlgorithmConfig, UnknownNamesAndForeignKeysAreRefused) {
               HasSubstr("allowed: adam, sgd"));
   EXPECT_THAT(LoadError({{"evolution.algorithm", "cmaes"}, {"evolution.population", "0"}}),
               HasSubstr("evolution.population: must be an integer in [2, 100000]"));
+}
+
+TEST(AlgorithmConfig, DescriptorAlgorithmsNeedAScenarioWithOne) {
+  // experiment B (predator_prey) has no behaviour descriptor yet
+  try {
+    Load({{"evolution.algorithm", "map_elites"}}, "configs/predator_prey/collective.yaml");
+    FAIL() << "map_elites accepted without a descriptor";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("collective.yaml (command line): evolution.algorithm: "));
+    EXPECT_THAT(error.what(), HasSubstr("map_elites needs a behaviour descriptor, which "
+                                        "scenario 'predator_prey' does not define"));
+  }
+  // a grid of the wrong dimension, on line 12 of this file
+  TempDir tmp;
+  std::string text = Read(SourcePath("configs/foraging/dynamic.yaml"));
+  const std::string ga = "  algorithm: ga ";
+  ASSERT_NE(text.find(ga), std::string::npos);
+  text.replace(text.find(ga), ga.size(), "  grid: [10]\n  algorithm: map_elites ");
+  WriteFileAtomically(tmp.path("grid.yaml"), text);
+  try {
+    LoadExperiment(tmp.path("grid.yaml"), {}, ScenarioNames(), MakeScenario);
+    FAIL() << "a 1-D grid accepted for a 2-D descriptor";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("grid.yaml:11: evolution.grid: must list 2 cell counts, "
+                                        "one per descriptor axis of foraging, got 1"));
+  }
 }
 
 TEST(AlgorithmConfig, CmaesDefaultPopulationIsRecorded) {
