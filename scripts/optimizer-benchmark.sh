@@ -8,8 +8,10 @@
 # (band: quartiles) of that post-evaluated fitness against the evaluations (trials) used.
 #
 #   scripts/optimizer-benchmark.sh [OUT_DIR]        (default runs/optimizer-benchmark)
-# Scale (environment): SEEDS=10 POPULATION=30 GENERATIONS=30 SAMPLES_A=3 STEPS_A=1000
-#   SAMPLES_B=9 STEPS_B=1000 POPULATION_B=20 GENERATIONS_B=10 POST=20 EVERY=5 THREADS=0
+# Scale (environment): SEEDS=10 POPULATION=20 GENERATIONS=20 SAMPLES_A=3 STEPS_A=1000
+#   POPULATION_B=10 GENERATIONS_B=5 SAMPLES_B=9 STEPS_B=500 POST=10 EVERY=5 THREADS=0
+# (1,200 trials per run of A, 450 per run of B; measured on the shared 2-core machine: A
+# ~35 trials/s, B ~16 trials/s at 500 steps, so about an hour in all)
 #   A_ALGORITHMS="ga cmaes sep_cmaes openai_es map_elites novelty"
 #   B_ALGORITHMS="ga cmaes sep_cmaes openai_es"  BIN=build/release/swarmsense
 # Every algorithm gets the same population, so the same evaluations per generation. A killed
@@ -21,7 +23,7 @@ set -euo pipefail
 OUT=${1:-runs/optimizer-benchmark}
 BIN=${BIN:-build/release/swarmsense}
 SEEDS=${SEEDS:-10}
-POST=${POST:-20}
+POST=${POST:-10}
 EVERY=${EVERY:-5}
 THREADS=${THREADS:-0}
 A_ALGORITHMS=${A_ALGORITHMS:-"ga cmaes sep_cmaes openai_es map_elites novelty"}
@@ -65,9 +67,9 @@ experiment() {
 }
 
 start=$(date +%s)
-experiment a configs/foraging/dynamic.yaml "$A_ALGORITHMS" "${POPULATION:-30}" \
-  "${GENERATIONS:-30}" "${SAMPLES_A:-3}" "${STEPS_A:-1000}"
+experiment a configs/foraging/dynamic.yaml "$A_ALGORITHMS" "${POPULATION:-20}" \
+  "${GENERATIONS:-20}" "${SAMPLES_A:-3}" "${STEPS_A:-1000}"
 [[ -z "$B_ALGORITHMS" ]] || experiment b configs/predator_prey/collective.yaml "$B_ALGORITHMS" \
-  "${POPULATION_B:-20}" "${GENERATIONS_B:-10}" "${SAMPLES_B:-9}" "${STEPS_B:-1000}"
+  "${POPULATION_B:-10}" "${GENERATIONS_B:-5}" "${SAMPLES_B:-9}" "${STEPS_B:-500}"
 "${SWARMSENSE_PYTHON:-/usr/bin/python3}" "$(dirname "$0")/optimizer_benchmark_plot.py" "$OUT" "$EVERY"
 echo "optimizer-benchmark: $(( $(date +%s) - start )) s; $OUT/benchmark.csv, $OUT/benchmark.png"

@@ -14,6 +14,7 @@
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/evolution/checkpoint.h"
+#include "src/run/campaign_config.h"
 #include "src/run/evolution_run.h"
 #include "src/run/experiment_config.h"
 #include "src/run/run_dir.h"
@@ -207,6 +208,19 @@ TEST(AlgorithmConfig, DescriptorAlgorithmsNeedAScenarioWithOne) {
   } catch (const InputError& error) {
     EXPECT_THAT(error.what(), HasSubstr("grid.yaml:11: evolution.grid: must list 2 cell counts, "
                                         "one per descriptor axis of foraging, got 1"));
+  }
+}
+
+TEST(AlgorithmConfig, CampaignSetupsChooseTheirAlgorithm) {
+  // configs/campaigns/optimizer_comparison.yaml: one setup per algorithm, named after it,
+  // each at the campaign's population 20
+  const Campaign c = LoadCampaign(SourcePath("configs/campaigns/optimizer_comparison.yaml"));
+  ASSERT_EQ(c.setups.size(), 6u);
+  for (const CampaignSetup& setup : c.setups) {
+    SCOPED_TRACE(setup.name);
+    const Experiment e = LoadExperiment(setup.config, setup.overrides, ScenarioNames(), MakeScenario);
+    EXPECT_EQ(e.evolution.algorithm, setup.name);
+    EXPECT_EQ(e.evolution.population, 20);
   }
 }
 
