@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <sstream>
 
 #include "src/core/files.h"
@@ -47,6 +48,8 @@ void MapElites::Breed(int generation) {
 
 void MapElites::Tell(int generation, std::span<const double> fitness,
                      std::span<const Descriptor> descriptors) {
+  if (descriptors.size() != population_.size() || fitness.size() != population_.size())
+    throw std::logic_error("MAP-Elites: a fitness and a descriptor per genome are needed");
   // each genome in order takes its cell if empty or if strictly fitter than its elite
   for (size_t k = 0; k < population_.size(); ++k) {
     const int cell = GridCell(descriptors[k], axes_, config_.map_elites.grid);

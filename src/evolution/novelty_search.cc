@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "src/core/input_error.h"
 #include "src/core/rng.h"
@@ -55,6 +56,8 @@ Descriptor NoveltySearch::Scaled(const Descriptor& d) const {
 
 void NoveltySearch::Tell(int generation, std::span<const double> fitness,
                          std::span<const Descriptor> descriptors) {
+  if (descriptors.size() != population_.size() || fitness.size() != population_.size())
+    throw std::logic_error("novelty search: a fitness and a descriptor per genome are needed");
   const NoveltyConfig& nc = config_.novelty;
   // novelty against the generation and the archive (before this generation's additions)
   std::vector<Descriptor> points;
