@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# kill -9 a CMA-ES and a MAP-Elites evolution (optimizers with a state beyond the population,
+# issue 16) after >= 2 generations and resume it: the result must be the files of an
+# uninterrupted run (generations.csv without `seconds`, genomes/, best.txt, archive.csv, and
+# the checkpoint from its population on: the optimizer's state included).
+#
+#   bash kill_resume_optimizers_test.sh SWARMSENSE_BINARY SOURCE_DIR
+set -u
+
+BIN=${1:?usage: kill_resume_optimizers_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+SRC=${2:?usage: kill_resume_optimizers_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+CONFIG=$SRC/configs/foraging/dynamic.yaml
+GENERATIONS=6
+
+TMP=$(mktemp -d)
+PID=
+cleanup() {
+  if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
+  rm -rf "$TMP"
+}
+trap cleanup EXIT
+fail() {
+  echo "FAIL (kill_resume_optimizers_test): $*" >&2
+  exit 1
+}
+generations_done() {
+  sed -n 's/^generations_done \([0-9][0-9]*\)$/\1/p' "$1/checkpoint.txt" 2>/dev/null
+}
+# the checkpoint from "population " to its checksum line (the history has wall-clock seconds)
+state_of() { sed -n '/^population /,/^checksum /p' "$1/checkpoint.txt" | grep -v '^checksum '; }
+
+for algorithm in cmaes map_elites; do
+  flags=(--algorithm "$algorithm" --population 20 --generations "$GENERATIONS" --samples 2
+         --steps 1500 --threads 2)
+  killed=$TMP/killed_$algorithm reference=$TMP/reference_$algorithm
+  "$BIN" evolve "$CONFIG" "${flags[@]}" --out "$killed" >"$TMP/start.log" 2>&1 &
+  PID=$!
+  waited=0
+  while n=$(generations_done "$killed"); [ -z "$n" ] || [ "$n" -lt 2 ]; do
+    kill -0 "$PID" 2>/dev/null || fail "$algorithm: evolve ended before 2 generations"
+    waited=$((waited + 1))
+    [ "$waited" -lt 12000 ] || fail "$algorithm: no 2 generations after 120 s"
+    sleep 0.01
+  done
+  kill -9 "$PID"
+  wait "$PID" 2>/dev/null
+  [ $? -eq 137 ] || fail "$algorithm: evolve was not killed by SIGKILL"
+  PID=
+  n=$(generations_done "$killed")
+  [ "$n" -lt "$GENERATIONS" ] || fail "$algorithm: finished before kill -9 (make it bigger)"
+  echo "$algorithm: killed with $n of $GENERATIONS generations done"
+  "$BIN" evolve --resume "$killed" >"$TMP/resume.log" 2>&1 || fail "$algorithm: resume: $(tail -3 "$TMP/resume.log")"
+  "$BIN" evolve "$CONFIG" "${flags[@]}" --out "$reference" >/dev/null 2>&1 || fail "$algorithm: reference run"
+  cmp -s <(cut -d, -f1-7 "$killed/generations.csv") <(cut -d, -f1-7 "$reference/generations.csv") ||
+    fail "$algorithm: generations.csv differs"
+  diff -r "$killed/genomes" "$reference/genomes" >/dev/null || fail "$algorithm: genomes/ differ"
+  cmp -s "$killed/best.txt" "$reference/best.txt" || fail "$algorithm: best.txt differs"
+  cmp -s <(state_of "$killed") <(state_of "$reference") || fail "$algorithm: checkpoint state differs"
+  grep -q '^optimizer_state ' "$killed/checkpoint.txt" || fail "$algorithm: no optimizer state"
+  if [ "$algorithm" = map_elites ]; then
+    cmp -s "$killed/archive.csv" "$reference/archive.csv" || fail "map_elites: archive.csv differs"
+  fi
+done
+echo "kill_resume_optimizers_test: ok"
