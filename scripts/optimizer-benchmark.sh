@@ -10,8 +10,8 @@
 #   scripts/optimizer-benchmark.sh [OUT_DIR]        (default runs/optimizer-benchmark)
 # Scale (environment): SEEDS=10 POPULATION=20 GENERATIONS=20 SAMPLES_A=3 STEPS_A=1000
 #   POPULATION_B=10 GENERATIONS_B=5 SAMPLES_B=9 STEPS_B=500 POST=10 EVERY=5 THREADS=0
-# (1,200 trials per run of A, 450 per run of B; measured on the shared 2-core machine: A
-# ~35 trials/s, B ~16 trials/s at 500 steps, so about an hour in all)
+# (1,200 trials per run of A, 450 per run of B; on the shared 2-core machine a run of A took
+# ~18 s and one of B ~22 s with its post-evaluations, so about 35 minutes in all)
 #   A_ALGORITHMS="ga cmaes sep_cmaes openai_es map_elites novelty"
 #   B_ALGORITHMS="ga cmaes sep_cmaes openai_es"  BIN=build/release/swarmsense
 # Every algorithm gets the same population, so the same evaluations per generation. A killed
@@ -26,8 +26,8 @@ SEEDS=${SEEDS:-10}
 POST=${POST:-10}
 EVERY=${EVERY:-5}
 THREADS=${THREADS:-0}
-A_ALGORITHMS=${A_ALGORITHMS:-"ga cmaes sep_cmaes openai_es map_elites novelty"}
-B_ALGORITHMS=${B_ALGORITHMS:-"ga cmaes sep_cmaes openai_es"}
+A_ALGORITHMS=${A_ALGORITHMS-"ga cmaes sep_cmaes openai_es map_elites novelty"}
+B_ALGORITHMS=${B_ALGORITHMS-"ga cmaes sep_cmaes openai_es"}  # empty: A only
 trap 'echo "optimizer-benchmark: a command failed (line $LINENO)" >&2' ERR
 
 # evolve (or resume) one run, then post-evaluate its best-so-far genomes
