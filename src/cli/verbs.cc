@@ -23,6 +23,7 @@ const std::vector<Verb>& Verbs() {
       {"evolve",
        "  swarmsense evolve CONFIG [--generations N] [--population N] [--samples N] [--steps N]\n"
        "                           [--threads N] [--seed N] [--hidden N] [--fidelity F] [--out DIR]\n"
+       "                           [--algorithm ga|cmaes|sep_cmaes|openai_es|map_elites|novelty]\n"
        "      evolve controllers; writes DIR (default runs/<config>-seed<seed>); fidelity F is\n"
        "      kinematic, wheeled or aquatic; scenarios: foraging, predator_prey, nest_foraging, intruder\n"
        "  swarmsense evolve --resume RUN_DIR [--threads N]\n"

@@ -12,6 +12,8 @@
 #include "src/core/rng.h"
 #include "src/core/shell_quote.h"
 #include "src/eval/evaluator.h"
+#include "src/evolution/ga.h"
+#include "src/evolution/optimizer.h"
 #include "src/run/interruptible_runner.h"
 #include "src/run/run_lock.h"
 #include "src/run/run_progress.h"
@@ -41,6 +43,19 @@ static GenerationStats Summarise(int generation, const std::vector<double>& fitn
   return s;
 }
 
+// Each genome's behaviour descriptor: the mean of its trials' (genome-major results).
+static std::vector<Descriptor> MeanDescriptors(const Scenario& scenario,
+                                               const std::vector<TrialResult>& results,
+                                               int samples) {
+  const size_t dims = scenario.DescriptorAxes().size();
+  std::vector<Descriptor> mean(results.size() / samples, Descriptor(dims, 0.0));
+  for (size_t i = 0; i < results.size(); ++i) {
+    const Descriptor d = scenario.TrialDescriptor(results[i]);
+    for (size_t a = 0; a < dims; ++a) mean[i / samples][a] += d[a] / samples;
+  }
+  return mean;
+}
+
 static void WriteGenome(const Experiment& e, const std::string& path, const Genome& genome,
                         double fitness, int generation) {
   GenomeFile file;
@@ -55,7 +70,7 @@ static void WriteGenome(const Experiment& e, const std::string& path, const Geno
 
 // Runs generations checkpoint.generations_done .. end, updating `c` and the run folder.
 static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoint& c,
-                           const EvolveOptions& options, RunLog& log) {
+                           Optimizer& optimizer, const EvolveOptions& options, RunLog& log) {
   const EvolutionConfig& evo = e.evolution;
   // the trials run on the given runner, else on a local thread pool that stops on a signal
   std::unique_ptr<ThreadPool> pool;
@@ -107,7 +122,11 @@ static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoin
       WriteGenome(e, paths.best_genome(), best, c.best_fitness, g);
     }
     // breed, then record the generation atomically
-    c.population = NextGeneration(c.population, ranking, evo, e.seed, g);
+    optimizer.Tell(g, fitness, optimizer.WantsDescriptors()
+                                   ? MeanDescriptors(*e.scenario, results, evo.samples)
+                                   : std::vector<Descriptor>{});
+    c.population = optimizer.Population();
+    c.optimizer_state = optimizer.State();
     c.evaluations += static_cast<int64_t>(results.size());
     stats.evaluations = c.evaluations;
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -115,6 +134,8 @@ static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoin
     c.generations_done = g + 1;
     WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
     WriteFileAtomically(paths.generations_csv(), GenerationsCsv(c.history));
+    if (const std::string archive = optimizer.ArchiveCsv(); !archive.empty())
+      WriteFileAtomically(paths.archive_csv(), archive);
     ++done_here;
     progress.Generation(stats, static_cast<int>(results.size()), c.generations_done);
     if (const std::string note = runner->LastRunNote(); !note.empty())
@@ -152,12 +173,20 @@ static Checkpoint LogStop(const Experiment& e, const RunPaths& paths, RunLog& lo
   return std::move(c);
 }
 
-// The first checkpoint of a run: generation 0's population, no history.
-static Checkpoint FirstCheckpoint(const Experiment& e, const std::string& config_yaml) {
+// The run's optimizer at generation 0.
+static std::unique_ptr<Optimizer> FirstOptimizer(const Experiment& e) {
+  return MakeOptimizer(e.evolution, e.scenario->GenomeLength(), e.seed,
+                       e.scenario->DescriptorAxes());
+}
+
+// The first checkpoint of a run: generation 0's population (and optimizer state), no history.
+static Checkpoint FirstCheckpoint(const Experiment& e, const std::string& config_yaml,
+                                  const Optimizer& optimizer) {
   Checkpoint c;
   c.seed = e.seed;
   c.config_id = RunConfigId(config_yaml);
-  c.population = InitialPopulation(e.evolution, e.scenario->GenomeLength(), e.seed);
+  c.population = optimizer.Population();
+  c.optimizer_state = optimizer.State();
   return c;
 }
 
@@ -194,9 +223,10 @@ Checkpoint StartEvolution(const Experiment& e, const RunPaths& paths,
            std::to_string(e.scenario->GenomeLength()));
   Checkpoint c;
   return LogStop(e, paths, log, c, [&] {
-    c = FirstCheckpoint(e, config_yaml);
+    const std::unique_ptr<Optimizer> optimizer = FirstOptimizer(e);
+    c = FirstCheckpoint(e, config_yaml, *optimizer);
     WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
-    RunGenerations(e, paths, c, options, log);
+    RunGenerations(e, paths, c, *optimizer, options, log);
   });
 }
 
@@ -208,6 +238,7 @@ Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
   // no checkpoint: the run stopped before its first one, so it starts from generation 0
   const bool fresh = !PathExists(paths.checkpoint());
   Checkpoint c;
+  std::unique_ptr<Optimizer> optimizer = FirstOptimizer(e);
   if (!fresh) {
     // the checkpoint must fit the run's config, and be this run's
     CheckpointExpected expected;
@@ -220,6 +251,8 @@ Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
     expected.config = paths.config();
     c = ParseCheckpoint(ReadFileOrThrow(paths.checkpoint(), "checkpoint"), paths.checkpoint(),
                         expected);
+    // the optimizer where the checkpoint left it (its state must fit its population)
+    optimizer->Restore(c.generations_done, c.population, c.optimizer_state, paths.checkpoint());
   }
   MakeDirectories(paths.genomes_dir());
   RunLog log(paths.log());
@@ -227,12 +260,12 @@ Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
                  : "resumed after generation " + std::to_string(c.generations_done));
   return LogStop(e, paths, log, c, [&] {
     if (fresh) {
-      c = FirstCheckpoint(e, config_yaml);
+      c = FirstCheckpoint(e, config_yaml, *optimizer);
       WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
     }
     // generations.csv may lag the checkpoint if the process died in between
     WriteFileAtomically(paths.generations_csv(), GenerationsCsv(c.history));
-    RunGenerations(e, paths, c, options, log);
+    RunGenerations(e, paths, c, *optimizer, options, log);
   });
 }
 

@@ -2,11 +2,13 @@
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/evolution/cmaes.h"
+#include "src/evolution/optimizer.h"
 
 namespace swarmsense {
 
-static EvolutionConfig ReadEvolution(ConfigNode node) {
-  EvolutionConfig c;
+// The GA's own keys, in the order they were read before there were other algorithms.
+static void ReadGa(ConfigNode& node, EvolutionConfig& c) {
   c.population = static_cast<int>(node.Integer("population", c.population, 2, 100000));
   // elites < population: the message says where the population came from (a flag, a line)
   c.elites = static_cast<int>(node.Integer("elites", c.elites, 1, 100000));
@@ -20,7 +22,82 @@ static EvolutionConfig ReadEvolution(ConfigNode node) {
   c.mutation_sd = node.Number("mutation_sd", c.mutation_sd, 0, 100);
   c.initial_sd = node.Number("initial_sd", c.initial_sd, 0, 100);
   c.gene_limit = node.Number("gene_limit", c.gene_limit, 0.001, 1000);
+}
+
+// The keys every other algorithm shares; `population` absent stays 0 for CMA-ES (its default
+// depends on the genome length, see LoadExperiment).
+static void ReadShared(ConfigNode& node, EvolutionConfig& c, int default_population) {
+  const int64_t lowest = node.Has("population") || default_population > 0 ? 2 : 0;
+  c.population = static_cast<int>(node.Integer("population", default_population, lowest, 100000));
+  c.generations = static_cast<int>(node.Integer("generations", c.generations, 1, 10000000));
+  c.samples = static_cast<int>(node.Integer("samples", c.samples, 1, 100000));
+  c.initial_sd = node.Number("initial_sd", c.initial_sd, 1e-6, 100);
+  c.gene_limit = node.Number("gene_limit", c.gene_limit, 0.001, 1000);
+}
+
+// OpenAI-ES: an even population (mirrored pairs) and its step rule.
+static void ReadOpenAiEs(ConfigNode& node, EvolutionConfig& c) {
+  ReadShared(node, c, 100);
+  if (c.population % 2 != 0)
+    throw InputError(node.Where("population") + ": must be even for openai_es (mirrored pairs), got " +
+                     std::to_string(c.population));
+  OpenAiEsConfig& o = c.openai_es;
+  o.noise_sd = node.Number("noise_sd", o.noise_sd, 1e-9, 100);
+  o.learning_rate = node.Number("learning_rate", o.learning_rate, 1e-9, 100);
+  o.adam = node.Choice("optimizer", "adam", {"adam", "sgd"}) == "adam";
+  o.momentum = node.Number("momentum", o.momentum, 0, 0.999);
+  o.weight_decay = node.Number("weight_decay", o.weight_decay, 0, 1);
+}
+
+// MAP-Elites: the GA's mutation, and the grid's cells per descriptor axis.
+static void ReadMapElites(ConfigNode& node, EvolutionConfig& c) {
+  ReadShared(node, c, 100);
+  c.mutation_rate = node.Number("mutation_rate", c.mutation_rate, 0, 1);
+  c.mutation_sd = node.Number("mutation_sd", c.mutation_sd, 0, 100);
+  c.where_grid = node.Where("grid");
+  c.map_elites.grid.clear();
+  for (int64_t cells : node.IntegerList("grid", {10, 10}, 1, 1000))
+    c.map_elites.grid.push_back(static_cast<int>(cells));
+}
+
+// Novelty search: the GA's breeding keys and the novelty score's.
+static void ReadNovelty(ConfigNode& node, EvolutionConfig& c) {
+  ReadShared(node, c, 100);
+  c.elites = static_cast<int>(node.Integer("elites", c.elites, 1, c.population - 1));
+  c.mutation_rate = node.Number("mutation_rate", c.mutation_rate, 0, 1);
+  c.mutation_sd = node.Number("mutation_sd", c.mutation_sd, 0, 100);
+  NoveltyConfig& n = c.novelty;
+  n.k = static_cast<int>(node.Integer("k", n.k, 1, 100000));
+  n.archive_per_generation = static_cast<int>(
+      node.Integer("archive_per_generation", n.archive_per_generation, 0, c.population));
+  n.fitness_weight = node.Number("fitness_weight", n.fitness_weight, 0, 1);
+}
+
+// The `evolution:` section: the algorithm, then the keys that belong to it (any other key is
+// refused by Finish, which lists the ones allowed).
+static EvolutionConfig ReadEvolution(ConfigNode node) {
+  EvolutionConfig c;
+  c.algorithm = node.Choice("algorithm", c.algorithm, EvolutionAlgorithms());
+  c.where_algorithm = node.Where("algorithm");
+  if (c.algorithm == "ga") ReadGa(node, c);
+  if (c.algorithm == "cmaes" || c.algorithm == "sep_cmaes") ReadShared(node, c, 0);
+  if (c.algorithm == "openai_es") ReadOpenAiEs(node, c);
+  if (c.algorithm == "map_elites") ReadMapElites(node, c);
+  if (c.algorithm == "novelty") ReadNovelty(node, c);
   return c;
+}
+
+// The scenario has a descriptor, and MAP-Elites' grid one size per axis.
+static void RequireDescriptor(const Experiment& e) {
+  const std::vector<DescriptorAxis> axes = e.scenario->DescriptorAxes();
+  if (axes.empty())
+    throw InputError(e.evolution.where_algorithm + ": " + e.evolution.algorithm +
+                     " needs a behaviour descriptor, which scenario '" + e.scenario_name +
+                     "' does not define (foraging does: mean_range, mean_opening_deg)");
+  if (e.evolution.algorithm == "map_elites" && e.evolution.map_elites.grid.size() != axes.size())
+    throw InputError(e.evolution.where_grid + ": must list " + std::to_string(axes.size()) +
+                     " cell counts, one per descriptor axis of " + e.scenario_name + ", got " +
+                     std::to_string(e.evolution.map_elites.grid.size()));
 }
 
 Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overrides,
@@ -47,6 +124,13 @@ Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overri
   e.scenario = factory(e.scenario_name, root);
   root.Finish();
   e.effective = root.Effective();
+  // MAP-Elites and novelty search need the scenario's behaviour descriptor
+  if (NeedsDescriptor(e.evolution.algorithm)) RequireDescriptor(e);
+  // CMA-ES without a population: Hansen's default for the genome length, recorded
+  if (e.evolution.population == 0) {
+    e.evolution.population = CmaesDefaultPopulation(e.scenario->GenomeLength());
+    e.effective["evolution"]["population"] = std::to_string(e.evolution.population);
+  }
   return e;
 }
 
