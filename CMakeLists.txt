@@ -54,6 +54,8 @@ add_library(swarmsense_core STATIC
   src/sensors/sensor_mount.cc
   src/sensors/triangulation.cc
   src/comm/neighbor_grid.cc
+  src/faults/fault_config.cc
+  src/faults/trial_faults.cc
   src/memory/observation_memory.cc
   src/stats/mann_whitney.cc
   src/eval/thread_pool.cc
@@ -68,6 +70,8 @@ add_library(swarmsense_core STATIC
   src/run/evolution_run.cc
   src/run/post_evaluation.cc
   src/run/transfer.cc
+  src/run/robustness.cc
+  src/run/faults_file.cc
   src/run/campaign_config.cc
   src/run/campaign.cc
 )
@@ -84,6 +88,7 @@ add_library(swarmsense_scenarios STATIC
   scenarios/common/robot_sites.cc
   scenarios/common/thrust_view.cc
   scenarios/common/start_layout.cc
+  scenarios/common/fault_inputs.cc
   scenarios/foraging/foraging_config.cc
   scenarios/foraging/foraging_world.cc
   scenarios/foraging/foraging_scenario.cc
@@ -111,6 +116,7 @@ add_executable(swarmsense
   src/cli/bench_measure.cc
   src/cli/render_commands.cc
   src/cli/campaign_commands.cc
+  src/cli/robustness_command.cc
 )
 target_link_libraries(swarmsense PRIVATE swarmsense_scenarios swarmsense_renderers)
 

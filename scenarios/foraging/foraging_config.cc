@@ -35,6 +35,8 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   c.model_path = ReadModelPath(robot, c.fidelity, "foraging_robot");
   c.max_speed = robot.Number("max_speed", c.max_speed, 1e-4, 100);
   c.wheel_noise = robot.Number("wheel_noise", c.wheel_noise, 0, 1);
+  c.faults = ReadFaults(root, c.wheel_noise);  // faults.actuators.wheel_noise wins
+  c.wheel_noise = c.faults.actuators.wheel_noise;
   c.consume_radius = robot.Number("consume_radius", c.consume_radius, 0, 100);
   // sensors
   ConfigNode sensors = root.Child("sensors");

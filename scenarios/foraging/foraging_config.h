@@ -7,6 +7,7 @@
 
 #include "src/config/config_node.h"
 #include "src/control/ctrnn.h"
+#include "src/faults/fault_config.h"
 #include "src/physics/diff_drive.h"
 
 namespace swarmsense {
@@ -38,6 +39,7 @@ struct ForagingConfig {
   std::string model_path;  // MJCF of the robot for the fidelity
   double max_speed = 0.1;       // m/s per wheel
   double wheel_noise = 0.05;    // sd of the multiplicative wheel-speed noise
+  FaultConfig faults;           // the faults: section (src/faults/fault_config.h)
   double consume_radius = 0.15;  // m, centre to centre
   bool stop_while_picking = false;  // jbot_compat.stop_while_picking
   // sensors (angles in radians here, degrees in the file)

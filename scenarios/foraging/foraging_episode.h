@@ -6,6 +6,7 @@
 #include "src/control/ctrnn.h"
 #include "src/core/rng.h"
 #include "src/eval/scenario.h"
+#include "src/faults/trial_faults.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/physics/pose2.h"
 
@@ -16,6 +17,7 @@ struct ForagingEpisode : Episode {
   Ctrnn network;            // controller and its state
   Rng world_rng{0};         // prey placement
   Rng noise_rng{0};         // wheel noise
+  TrialFaults faults;           // this trial's faults (none without a faults: section)
   std::vector<Vec2> preys;  // m, world positions of the preys
   // prey-sensor limits: in effect for the next sensing, and those used in the last one
   double range = 0, opening = 0;

@@ -25,6 +25,7 @@ ForagingScenario::ForagingScenario(const ForagingConfig& config)
   layout_.hidden = config.hidden;
   layout_.outputs = config.setup == SensorSetup::kDynamic ? 5 : 3;
   layout_.extra_genes = config.setup == SensorSetup::kGenome ? 2 : 0;
+  input_kinds_.assign(layout_.inputs, InputKind::kProximity);  // prey and wall sensors
 }
 
 std::vector<std::string> ForagingScenario::GeneRoles() const {
@@ -78,6 +79,7 @@ void ForagingScenario::Begin(Episode& episode, std::span<const double> genome,
   ep.step = 0;
   ep.world_rng = Rng(DeriveSeed(seed, RngPurpose::kTrialWorld, {}));
   ep.noise_rng = Rng(DeriveSeed(seed, RngPurpose::kTrialNoise, {}));
+  ep.faults.Draw(config_.faults, seed, 1, input_kinds_, config_.steps, config_.control_dt);
   ep.network = Ctrnn(layout_, config_.ctrnn, genome);
   // robot at the centre with a random heading, preys uniform
   world_.robot.SetPose(m, d, {0, 0, ep.world_rng.Uniform(-M_PI, M_PI)});
@@ -147,6 +149,7 @@ void ForagingScenario::Step(Episode& episode) const {
   const Pose2 pose = world_.robot.GetPose(d);
   // sense and think
   Sense(config_, world_, ep, pose);
+  ep.faults.ApplySensors(0, ep.step, ep.inputs);
   const std::span<const double> out = ep.network.Step(ep.inputs);
   // act: wheels, prey actuator, sensor limits for the next step
   ep.wheel_left = WheelCommand(out[0], config_.max_speed, config_.wheel_noise, ep.noise_rng);
@@ -154,6 +157,7 @@ void ForagingScenario::Step(Episode& episode) const {
   ep.actuator_active = out[2] > 0.5;
   const bool consumed = ep.actuator_active && Consume(config_, ep, pose.position());
   if (config_.stop_while_picking && ep.actuator_active && !consumed) ep.wheel_left = ep.wheel_right = 0;
+  ep.faults.ApplyWheels(0, ep.step, &ep.wheel_left, &ep.wheel_right);
   if (config_.setup == SensorSetup::kDynamic) {
     ep.range = out[3] * config_.prey_range;
     ep.opening = out[4] * config_.prey_opening;

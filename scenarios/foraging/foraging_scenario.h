@@ -22,6 +22,7 @@
 #include "scenarios/foraging/foraging_config.h"
 #include "scenarios/foraging/foraging_world.h"
 #include "src/eval/scenario.h"
+#include "src/faults/trial_faults.h"
 
 namespace swarmsense {
 
@@ -69,6 +70,7 @@ class ForagingScenario : public Scenario {
   ForagingConfig config_;
   ForagingWorld world_;
   CtrnnLayout layout_;
+  std::vector<InputKind> input_kinds_;  // of every input, for the sensor faults
 };
 
 }  // namespace swarmsense

@@ -21,6 +21,8 @@ IntruderConfig ReadIntruderConfig(ConfigNode& root) {
   c.drone_model = ReadModelPath(drones, c.fidelity, "drone");
   c.drone_speed = drones.Number("max_speed", c.drone_speed, 1e-4, 100);
   c.wheel_noise = drones.Number("wheel_noise", c.wheel_noise, 0, 1);
+  c.faults = ReadFaults(root, c.wheel_noise);  // faults.actuators.wheel_noise wins
+  c.wheel_noise = c.faults.actuators.wheel_noise;
   c.start_radius = drones.Number("start_radius", c.start_radius, 0, 10000);
   c.start_where = drones.Where("start_radius");
   c.start_spacing = drones.Number("start_spacing", c.start_spacing, 0, 100);

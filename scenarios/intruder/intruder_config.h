@@ -9,6 +9,7 @@
 
 #include "src/config/config_node.h"
 #include "src/control/ctrnn.h"
+#include "src/faults/fault_config.h"
 #include "src/physics/diff_drive.h"
 
 namespace swarmsense {
@@ -39,6 +40,7 @@ struct IntruderConfig {
   std::string drone_model;
   double drone_speed = 1.5;    // m/s, set-points at most this
   double wheel_noise = 0.05;   // multiplicative noise on the set-points
+  FaultConfig faults;           // the faults: section (src/faults/fault_config.h)
   double start_radius = 5;     // m, drones start uniformly in this disc at the centre
   double start_spacing = 1.5;  // m, at least this far apart (centre to centre)
   std::string start_where;     // "file:line: drones.start_radius", for messages

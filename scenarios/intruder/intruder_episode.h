@@ -8,6 +8,7 @@
 #include "src/control/ctrnn.h"
 #include "src/core/rng.h"
 #include "src/eval/scenario.h"
+#include "src/faults/trial_faults.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/physics/pose2.h"
 
@@ -23,6 +24,7 @@ struct IntruderEpisode : Episode {
   std::vector<Ctrnn> networks;  // one per drone: same genome, own state
   Rng world_rng{0};             // placement, waypoints
   Rng noise_rng{0};             // set-point noise
+  TrialFaults faults;           // this trial's faults (none without a faults: section)
   // poses at the start of this step's sensing
   std::vector<Pose2> drones;
   std::vector<Vec2> drone_positions;

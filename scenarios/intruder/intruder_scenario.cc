@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/common/fault_inputs.h"
 #include "scenarios/common/start_layout.h"
 #include "scenarios/common/thrust_view.h"
 #include "scenarios/intruder/intruder_episode.h"
@@ -29,6 +30,7 @@ IntruderScenario::IntruderScenario(const IntruderConfig& config)
   layout_.inputs = static_cast<int>(InputNames().size());
   layout_.hidden = config.hidden;
   layout_.outputs = 2;
+  input_kinds_ = InputKindsFromNames(InputNames());
   // the drones fit in their start disc (InputError before any trial otherwise)
   Rng probe(0);
   SpreadStarts(world_.start, config.drones, config.start_spacing, probe, config.start_where);
@@ -77,6 +79,7 @@ void IntruderScenario::Begin(Episode& episode, std::span<const double> genome,
   ep.step = 0;
   ep.world_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialWorld, {}));
   ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
+  ep.faults.Draw(config_.faults, trial.seed, config_.drones, input_kinds_, config_.steps, config_.control_dt);
   const int n = config_.drones;
   ep.networks.assign(n, Ctrnn(layout_, config_.ctrnn, genome));
   // drones spread in the start disc (start_layout.h), random headings
@@ -91,6 +94,7 @@ void IntruderScenario::Begin(Episode& episode, std::span<const double> genome,
   ep.waypoint = RandomWaypoint(config_, ep.world_rng);
   // per-drone buffers and accumulators
   ep.channel.Reset(n, config_.comm_range);
+  if (config_.faults.communication.Any()) ep.channel.SetFaults(config_.faults.communication, ep.faults.ChannelSeed());
   ep.drone_grid = NeighborGrid(config_.robot_range);
   ep.inputs.assign(n * layout_.inputs, 0.0);
   ep.wheels.assign(2 * n, 0.0);
@@ -139,7 +143,13 @@ static void SenseDrone(const IntruderConfig& c, const IntruderWorld& w, Intruder
   ep.senses[r] = 0;
   for (const SensorMount& mount : w.intruder_sensors) {
     in[k] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.intruder_range, w.cos_half_intruder), intruder), c.intruder_range);
-    ep.senses[r] = ep.senses[r] || in[k++] > 0;
+    // as before faults (bit-identical): once a sensor has seen the intruder, k no longer
+    // advances, so the next sensors overwrite this input (a quirk, reported in issue 17); a
+    // failed sensor tells nothing
+    if (!ep.senses[r]) {
+      ep.senses[r] = in[k] > 0 && ep.faults.SensorWorking(r, ep.step, k);
+      ++k;
+    }
   }
   // the intruder as the neighbours saw it
   if (c.sensing == IntruderSensing::kCollective) {
@@ -177,10 +187,12 @@ void IntruderScenario::Step(Episode& episode) const {
   const int n = config_.drones;
   // poses, then last step's messages arrive
   ReadPoses(world_, ep);
+  for (int r = 0; r < n; ++r) ep.channel.SetMuted(r, ep.faults.Muted(r, ep.step));
   if (config_.sensing == IntruderSensing::kCollective) ep.channel.Deliver(ep.drones);
   // every drone senses (and broadcasts what it sensed), then thinks
   for (int r = 0; r < n; ++r) {
     SenseDrone(config_, world_, ep, r, layout_.inputs);
+    ep.faults.ApplySensors(r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
     if (config_.sensing == IntruderSensing::kCollective && ep.senses[r])
       ep.channel.Post(r, ep.drones[r], {Rotation2(-ep.drones[r].heading) * (ep.intruder.position() - ep.drone_positions[r])});
   }
@@ -188,6 +200,7 @@ void IntruderScenario::Step(Episode& episode) const {
     const auto out = ep.networks[r].Step(std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
     ep.wheels[2 * r] = WheelCommand(out[0], config_.drone_speed, config_.wheel_noise, ep.noise_rng);
     ep.wheels[2 * r + 1] = WheelCommand(out[1], config_.drone_speed, config_.wheel_noise, ep.noise_rng);
+    ep.faults.ApplyWheels(r, ep.step, &ep.wheels[2 * r], &ep.wheels[2 * r + 1]);
   }
   // the intruder heads for its waypoint, the next one once there
   if ((ep.waypoint - ep.intruder.position()).norm() <= config_.waypoint_radius)

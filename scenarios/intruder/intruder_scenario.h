@@ -27,6 +27,7 @@
 #include "scenarios/intruder/intruder_config.h"
 #include "scenarios/intruder/intruder_world.h"
 #include "src/eval/scenario.h"
+#include "src/faults/trial_faults.h"
 
 namespace swarmsense {
 
@@ -76,6 +77,7 @@ class IntruderScenario : public Scenario {
   IntruderConfig config_;
   IntruderWorld world_;
   CtrnnLayout layout_;
+  std::vector<InputKind> input_kinds_;  // of every input, for the sensor faults
 };
 
 }  // namespace swarmsense

@@ -31,6 +31,8 @@ NestForagingConfig ReadNestForagingConfig(ConfigNode& root) {
   c.model = ReadModelPath(robot, c.fidelity, "forager");
   c.max_speed = robot.Number("max_speed", c.max_speed, 1e-4, 100);
   c.wheel_noise = robot.Number("wheel_noise", c.wheel_noise, 0, 1);
+  c.faults = ReadFaults(root, c.wheel_noise);  // faults.actuators.wheel_noise wins
+  c.wheel_noise = c.faults.actuators.wheel_noise;
   c.start_gap = robot.Number("start_gap", c.start_gap, 0, 100);
   // sensors
   ConfigNode sensors = root.Child("sensors");

@@ -8,6 +8,7 @@
 
 #include "src/config/config_node.h"
 #include "src/control/ctrnn.h"
+#include "src/faults/fault_config.h"
 #include "src/physics/diff_drive.h"
 
 namespace swarmsense {
@@ -39,6 +40,7 @@ struct NestForagingConfig {
   std::string model;
   double max_speed = 1.0;   // m/s
   double wheel_noise = 0.05;
+  FaultConfig faults;           // the faults: section (src/faults/fault_config.h)
   double start_gap = 0.1;   // m, least gap between two robots at the start
   std::string start_where;  // "file:line: trial.robots", for messages
   // sensors (angles in radians here, degrees in the file)

@@ -8,6 +8,7 @@
 #include "src/control/ctrnn.h"
 #include "src/core/rng.h"
 #include "src/eval/scenario.h"
+#include "src/faults/trial_faults.h"
 #include "src/memory/observation_memory.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/physics/pose2.h"
@@ -26,6 +27,7 @@ struct NestForagingEpisode : Episode {
   std::vector<Ctrnn> networks;  // one per robot: same genome, own state
   Rng world_rng{0};             // start poses, clusters
   Rng noise_rng{0};             // wheel noise
+  TrialFaults faults;           // this trial's faults (none without a faults: section)
   // poses at the start of this step's sensing
   std::vector<Pose2> poses;
   std::vector<Vec2> positions;

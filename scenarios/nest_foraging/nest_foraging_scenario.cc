@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/common/fault_inputs.h"
 #include "scenarios/common/start_layout.h"
 #include "scenarios/common/thrust_view.h"
 #include "scenarios/nest_foraging/nest_bootstrap.h"
@@ -24,6 +25,7 @@ NestForagingScenario::NestForagingScenario(const NestForagingConfig& config)
   layout_.inputs = static_cast<int>(InputNames().size());
   layout_.hidden = config.hidden;
   layout_.outputs = 3;
+  input_kinds_ = InputKindsFromNames(InputNames());
   // the robots fit in their start area (InputError before any trial otherwise)
   Rng probe(0);
   SpreadStarts(world_.start, config.robots, world_.start_spacing, probe, config.start_where);
@@ -93,6 +95,7 @@ void NestForagingScenario::Begin(Episode& episode, std::span<const double> genom
   ep.step = 0;
   ep.world_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialWorld, {}));
   ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
+  ep.faults.Draw(config_.faults, trial.seed, config_.robots, input_kinds_, config_.steps, config_.control_dt);
   const int n = config_.robots;
   ep.networks.assign(n, Ctrnn(layout_, config_.ctrnn, genome));
   // robots spread in the nest (start_layout.h), random headings; then the cluster
@@ -103,6 +106,7 @@ void NestForagingScenario::Begin(Episode& episode, std::span<const double> genom
   // buffers and accumulators
   ep.robot_grid = NeighborGrid(config_.robot_range);
   ep.channel.Reset(n, config_.comm_range);
+  if (config_.faults.communication.Any()) ep.channel.SetFaults(config_.faults.communication, ep.faults.ChannelSeed());
   ep.memories.assign(n, ObservationMemory());
   ep.carrying.assign(n, 0);
   ep.inputs.assign(n * layout_.inputs, 0.0);
@@ -144,7 +148,7 @@ static void SenseRobot(const NestForagingConfig& c, const NestForagingWorld& w,
     for (const SensorMount& mount : w.onboard) {
       ReadResourceCone(MountedCone(pose, rotation, mount, c.onboard_range, w.cos_half_onboard), cluster,
                        c.units_scale, cluster_units, in + k);
-      seen = seen || in[k] > 0;
+      seen = seen || (in[k] > 0 && ep.faults.SensorWorking(r, ep.step, k));  // a failed sensor remembers nothing
       k += 2;
     }
     const double now = ep.step * c.control_dt;
@@ -209,6 +213,7 @@ void NestForagingScenario::Step(Episode& episode) const {
   }
   ep.robot_grid.Build(ep.positions);
   const bool sharing = config_.sensing == ResourceSensing::kCollective;
+  for (int r = 0; r < n; ++r) ep.channel.SetMuted(r, ep.faults.Muted(r, ep.step));
   if (sharing) ep.channel.Deliver(ep.poses);
   for (int r = 0; r < n; ++r) {
     if (sharing)
@@ -219,6 +224,7 @@ void NestForagingScenario::Step(Episode& episode) const {
   // sense, broadcast, think
   for (int r = 0; r < n; ++r) {
     SenseRobot(config_, world_, ep, r, layout_.inputs);
+    ep.faults.ApplySensors(r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
     if (sharing && !ep.memories[r].entries().empty())
       ep.channel.Post(r, ep.poses[r], std::vector<Observation>(ep.memories[r].entries().begin(),
                                                                  ep.memories[r].entries().end()));
@@ -227,6 +233,7 @@ void NestForagingScenario::Step(Episode& episode) const {
     const auto out = ep.networks[r].Step(std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
     ep.wheels[2 * r] = WheelCommand(out[0], config_.max_speed, config_.wheel_noise, ep.noise_rng);
     ep.wheels[2 * r + 1] = WheelCommand(out[1], config_.max_speed, config_.wheel_noise, ep.noise_rng);
+    ep.faults.ApplyWheels(r, ep.step, &ep.wheels[2 * r], &ep.wheels[2 * r + 1]);
     ep.gripper[r] = out[2] > 0.5;
   }
   // physics

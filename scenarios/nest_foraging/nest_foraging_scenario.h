@@ -29,6 +29,7 @@
 #include "scenarios/nest_foraging/nest_foraging_config.h"
 #include "scenarios/nest_foraging/nest_foraging_world.h"
 #include "src/eval/scenario.h"
+#include "src/faults/trial_faults.h"
 
 namespace swarmsense {
 
@@ -74,6 +75,7 @@ class NestForagingScenario : public Scenario {
   NestForagingConfig config_;
   NestForagingWorld world_;
   CtrnnLayout layout_;
+  std::vector<InputKind> input_kinds_;  // of every input, for the sensor faults
 };
 
 }  // namespace swarmsense

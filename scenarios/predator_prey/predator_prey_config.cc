@@ -51,6 +51,8 @@ PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
   c.predator_model = ReadModelPath(predator, c.fidelity, "epuck");
   c.predator_speed = predator.Number("max_speed", c.predator_speed, 1e-4, 100);
   c.wheel_noise = predator.Number("wheel_noise", c.wheel_noise, 0, 1);
+  c.faults = ReadFaults(root, c.wheel_noise);  // faults.actuators.wheel_noise wins
+  c.wheel_noise = c.faults.actuators.wheel_noise;
   c.capture_radius = predator.Number("capture_radius", c.capture_radius, 0, 100);
   c.start_square = predator.Number("start_square", c.start_square, 0, 1000);
   c.start_where = predator.Where("start_square");

@@ -8,6 +8,7 @@
 
 #include "src/config/config_node.h"
 #include "src/control/ctrnn.h"
+#include "src/faults/fault_config.h"
 #include "src/physics/diff_drive.h"
 
 namespace swarmsense {
@@ -45,6 +46,7 @@ struct PredatorPreyConfig {
   std::string predator_model;
   double predator_speed = 0.1;    // m/s
   double wheel_noise = 0.05;
+  FaultConfig faults;           // the faults: section (src/faults/fault_config.h)
   double capture_radius = 0.15;   // m, centre to centre
   double start_square = 0.5;      // m, side of the start square at the centre (grows for
                                   // swarms that do not fit: scenarios/common/start_layout.h)

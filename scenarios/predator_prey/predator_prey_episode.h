@@ -8,6 +8,7 @@
 #include "src/control/ctrnn.h"
 #include "src/core/rng.h"
 #include "src/eval/scenario.h"
+#include "src/faults/trial_faults.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/physics/pose2.h"
 
@@ -32,6 +33,7 @@ struct PredatorPreyEpisode : Episode {
   std::vector<Ctrnn> networks;        // one per predator: same genome, own state
   Rng world_rng{0};                   // placement of robots and preys, spin directions
   Rng noise_rng{0};                   // wheel noise
+  TrialFaults faults;           // this trial's faults (none without a faults: section)
   // poses at the start of this step's sensing
   std::vector<Pose2> predators, preys;
   std::vector<Vec2> predator_positions, prey_positions;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/common/fault_inputs.h"
 #include "scenarios/common/start_layout.h"
 #include "scenarios/common/thrust_view.h"
 #include "scenarios/predator_prey/predator_prey_episode.h"
@@ -77,6 +78,7 @@ PredatorPreyScenario::PredatorPreyScenario(const PredatorPreyConfig& config)
   layout_.inputs = static_cast<int>(InputNames().size());
   layout_.hidden = config.hidden;
   layout_.outputs = 2;
+  input_kinds_ = InputKindsFromNames(InputNames());
   // every combination's start fits (InputError before any trial otherwise)
   for (const PredatorPreyVariant& v : world_.variants) {
     Rng probe(0);
@@ -133,6 +135,7 @@ void PredatorPreyScenario::Begin(Episode& episode, std::span<const double> genom
   ep.world_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialWorld, {}));
   ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
   const int robots = v.combination.robots, preys = v.combination.preys;
+  ep.faults.Draw(config_.faults, trial.seed, robots, input_kinds_, config_.steps, config_.control_dt);
   ep.networks.assign(robots, Ctrnn(layout_, config_.ctrnn, genome));
   // predators spread in the start square, preys away from it, random headings
   std::vector<Vec2> predators, prey_starts;
@@ -146,6 +149,7 @@ void PredatorPreyScenario::Begin(Episode& episode, std::span<const double> genom
   }
   // per-robot buffers and accumulators
   ep.channel.Reset(robots, config_.comm_range);
+  if (config_.faults.communication.Any()) ep.channel.SetFaults(config_.faults.communication, ep.faults.ChannelSeed());
   ep.robot_grid = NeighborGrid(std::max(config_.robot_range, config_.prey_robot_range));
   ep.prey_grid = NeighborGrid(std::max(world_.prey_reach, 1e-6));
   ep.inputs.assign(robots * layout_.inputs, 0.0);
@@ -251,6 +255,10 @@ static void SensePredator(const PredatorPreyConfig& c, const PredatorPreyWorld& 
       in[k++] = BearingReading(BestAlignedInCone(MountedCone(pose, rotation, eye, c.eye_range, w.cos_half_eye), preys), c.eye_opening);
     ep.eye_max[r] = std::max(in[0], in[1]);
     ep.sightings[r] = BestSighting(c, w, ep, pose, prey_near);
+    // only a working eye that sees a prey makes a sighting (src/faults/trial_faults.h)
+    if (ep.faults.SensorsFaulty() && !((in[0] > 0 && ep.faults.SensorWorking(r, ep.step, 0)) ||
+                                       (in[1] > 0 && ep.faults.SensorWorking(r, ep.step, 1))))
+      ep.sightings[r] = PreySighting();
   }
   if (c.sensing == PreySensing::kCollective) {
     EstimatePreys(c, ep, r);
@@ -322,10 +330,12 @@ void PredatorPreyScenario::Step(Episode& episode) const {
   const int robots = v.combination.robots, preys = v.combination.preys;
   // poses, then last step's messages arrive
   ReadPoses(v, ep);
+  for (int r = 0; r < robots; ++r) ep.channel.SetMuted(r, ep.faults.Muted(r, ep.step));
   if (config_.sensing == PreySensing::kCollective) ep.channel.Deliver(ep.predators);
   // every predator senses (and broadcasts what it saw), then thinks
   for (int r = 0; r < robots; ++r) {
     SensePredator(config_, world_, v, ep, r, layout_.inputs);
+    ep.faults.ApplySensors(r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
     if (config_.sensing == PreySensing::kCollective && ep.sightings[r].prey >= 0)
       ep.channel.Post(r, ep.predators[r], ep.sightings[r]);
   }
@@ -333,6 +343,7 @@ void PredatorPreyScenario::Step(Episode& episode) const {
     const auto out = ep.networks[r].Step(std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
     ep.wheels[2 * r] = WheelCommand(out[0], config_.predator_speed, config_.wheel_noise, ep.noise_rng);
     ep.wheels[2 * r + 1] = WheelCommand(out[1], config_.predator_speed, config_.wheel_noise, ep.noise_rng);
+    ep.faults.ApplyWheels(r, ep.step, &ep.wheels[2 * r], &ep.wheels[2 * r + 1]);
   }
   for (int j = 0; j < preys; ++j) PreyDecides(config_, world_, v, ep, j);
   // physics

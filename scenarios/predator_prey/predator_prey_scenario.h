@@ -28,6 +28,7 @@
 #include "scenarios/predator_prey/predator_prey_config.h"
 #include "scenarios/predator_prey/predator_prey_world.h"
 #include "src/eval/scenario.h"
+#include "src/faults/trial_faults.h"
 
 namespace swarmsense {
 
@@ -76,6 +77,7 @@ class PredatorPreyScenario : public Scenario {
   PredatorPreyConfig config_;
   PredatorPreyWorld world_;
   CtrnnLayout layout_;
+  std::vector<InputKind> input_kinds_;  // of every input, for the sensor faults
 };
 
 }  // namespace swarmsense

@@ -19,6 +19,7 @@ enum class RngPurpose : uint64_t {
   kPostEvaluation = 4,   // trial seeds of post-evaluation (never seen by evolution)
   kTrialWorld = 5,       // inside a trial: placement of objects
   kTrialNoise = 6,       // inside a trial: actuator and sensor noise
+  kTrialFaults = 7,      // inside a trial: faults (src/faults/trial_faults.h), one id per kind
 };
 
 // SplitMix64 finaliser: a bijective 64-bit mix.

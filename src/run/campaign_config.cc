@@ -8,6 +8,7 @@
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/core/quoted_value.h"
+#include "src/run/faults_file.h"
 
 namespace swarmsense {
 
@@ -70,6 +71,12 @@ CampaignSetup ReadSetup(ConfigNode& setups, const YAML::Node& raw_setups,
   setup.config_given = config;
   setup.config = ResolveDataPath(config);
   setup.overrides = shared;
+  // a faults file (src/run/faults_file.h), then the setup's own overrides on top
+  const std::string faults = node.Text("faults", "");
+  if (!faults.empty()) {
+    const ConfigOverrides merged = ReadFaultsFile(ResolveDataPath(faults));
+    setup.overrides.insert(setup.overrides.end(), merged.begin(), merged.end());
+  }
   ReadOverrides(node, raw_setups[name], &setup.overrides);
   return setup;
 }

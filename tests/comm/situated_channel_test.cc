@@ -77,5 +77,120 @@ TEST(SituatedChannel, DeliversOnceInSenderOrder) {
   EXPECT_TRUE(channel.Inbox(3).empty());
 }
 
+// Faults (src/comm/channel_faults.h): three robots in a row, 1 m apart, range 3 m.
+std::vector<Pose2> Row() { return {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}; }
+
+TEST(SituatedChannelFaults, LossOneDeliversNothingLossZeroEverything) {
+  for (double loss : {0.0, 1.0}) {
+    SituatedChannel<int> channel(3, 3.0);
+    ChannelFaults faults;
+    faults.loss = loss;
+    channel.SetFaults(faults, 5);
+    for (int s = 0; s < 3; ++s) channel.Post(s, Row()[s], s);
+    channel.Deliver(Row());
+    for (int r = 0; r < 3; ++r) EXPECT_EQ(channel.Inbox(r).size(), loss == 0 ? 2u : 0u) << loss;
+  }
+}
+
+TEST(SituatedChannelFaults, HalfLossLosesAboutHalf) {
+  // 2000 steps x 6 sender-receiver pairs = 12000 messages, half lost: 6000 +- 3 sd (165)
+  SituatedChannel<int> channel(3, 3.0);
+  ChannelFaults faults;
+  faults.loss = 0.5;
+  channel.SetFaults(faults, 5);
+  int received = 0;
+  for (int t = 0; t < 2000; ++t) {
+    for (int s = 0; s < 3; ++s) channel.Post(s, Row()[s], s);
+    channel.Deliver(Row());
+    for (int r = 0; r < 3; ++r) received += static_cast<int>(channel.Inbox(r).size());
+  }
+  EXPECT_NEAR(received, 6000, 165);
+}
+
+TEST(SituatedChannelFaults, DelayOneDeliversStepTsMessageOneStepLater) {
+  // each step: Deliver (start of step t), then robot 0 posts t. Without delay robot 1 reads
+  // t - 1 at step t; with delay 1 it reads t - 2
+  for (int delay : {0, 1}) {
+    SituatedChannel<int> channel(2, 3.0);
+    ChannelFaults faults;
+    faults.delay = delay;
+    channel.SetFaults(faults, 1);
+    const std::vector<Pose2> poses = {{0, 0, 0}, {1, 0, 0}};
+    for (int t = 0; t < 6; ++t) {
+      channel.Deliver(poses);
+      const int sent = t - 1 - delay;  // the step whose message arrives now
+      if (sent < 0) {
+        EXPECT_TRUE(channel.Inbox(1).empty()) << "delay " << delay << " step " << t;
+      } else {
+        ASSERT_EQ(channel.Inbox(1).size(), 1u) << "delay " << delay << " step " << t;
+        EXPECT_EQ(channel.Inbox(1)[0].payload, sent);
+      }
+      channel.Post(0, poses[0], t);
+    }
+  }
+}
+
+TEST(SituatedChannelFaults, DelayedMessageCarriesThePoseItWasSentFrom) {
+  // posted at x = 0, delivered two steps later when the sender is at x = 5: the receiver at
+  // x = 1 sees it 1 m behind (-1, 0), where it was sent from
+  SituatedChannel<int> channel(2, 3.0);
+  ChannelFaults faults;
+  faults.delay = 1;
+  channel.SetFaults(faults, 1);
+  channel.Deliver(std::vector<Pose2>{{0, 0, 0}, {1, 0, 0}});
+  channel.Post(0, {0, 0, 0}, 9);
+  channel.Deliver(std::vector<Pose2>{{3, 0, 0}, {1, 0, 0}});
+  EXPECT_TRUE(channel.Inbox(1).empty());
+  channel.Deliver(std::vector<Pose2>{{5, 0, 0}, {1, 0, 0}});
+  ASSERT_EQ(channel.Inbox(1).size(), 1u);
+  EXPECT_NEAR(channel.Inbox(1)[0].sender_position.x(), -1, 1e-12);
+  EXPECT_NEAR(channel.Inbox(1)[0].distance, 1, 1e-12);
+}
+
+TEST(SituatedChannelFaults, MutedRobotNeitherSendsNorReceives) {
+  SituatedChannel<int> channel(3, 3.0);
+  channel.SetMuted(1, true);
+  for (int s = 0; s < 3; ++s) channel.Post(s, Row()[s], s);
+  channel.Deliver(Row());
+  EXPECT_TRUE(channel.Inbox(1).empty());
+  ASSERT_EQ(channel.Inbox(0).size(), 1u);  // only robot 2's
+  EXPECT_EQ(channel.Inbox(0)[0].sender, 2);
+  ASSERT_EQ(channel.Inbox(2).size(), 1u);
+  EXPECT_EQ(channel.Inbox(2)[0].sender, 0);
+}
+
+TEST(SituatedChannelFaults, RangeJitterReachesSometimesFurtherSometimesLess) {
+  // receiver at 3.2 m, range 3 m, sd 0.5 m: P(range + N(0, 0.5) >= 3.2) = P(Z >= 0.4) = 0.345;
+  // over 4000 messages 1379 +- 3 sd (90); without jitter never
+  SituatedChannel<int> channel(2, 3.0);
+  ChannelFaults faults;
+  faults.range_sd = 0.5;
+  channel.SetFaults(faults, 3);
+  const std::vector<Pose2> poses = {{0, 0, 0}, {3.2, 0, 0}};
+  int received = 0;
+  for (int t = 0; t < 4000; ++t) {
+    channel.Post(0, poses[0], t);
+    channel.Deliver(poses);
+    received += static_cast<int>(channel.Inbox(1).size());
+  }
+  EXPECT_NEAR(received, 1379, 90);
+}
+
+TEST(SituatedChannelFaults, SameSeedSameLosses) {
+  std::vector<int> first, second;
+  for (std::vector<int>* out : {&first, &second}) {
+    SituatedChannel<int> channel(3, 3.0);
+    ChannelFaults faults;
+    faults.loss = 0.3;
+    channel.SetFaults(faults, 77);
+    for (int t = 0; t < 50; ++t) {
+      for (int s = 0; s < 3; ++s) channel.Post(s, Row()[s], t);
+      channel.Deliver(Row());
+      for (int r = 0; r < 3; ++r) out->push_back(static_cast<int>(channel.Inbox(r).size()));
+    }
+  }
+  EXPECT_EQ(first, second);
+}
+
 }  // namespace
 }  // namespace swarmsense
