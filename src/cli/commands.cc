@@ -46,17 +46,20 @@ bool InsideRunDir(const std::string& file, const RunPaths& paths) {
 }  // namespace
 
 int CommandEvaluate(const CliArgs& args) {
-  args.Check({"samples", "genome", "config", "threads", "fidelity", "out"}, 1, 1);
+  args.Check({"samples", "genome", "config", "threads", "fidelity", "faults", "out"}, 1, 1);
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);
   // --samples per condition (one condition for most scenarios)
   const int samples = static_cast<int>(args.Integer("samples", 100, 1, 10000000)) *
                       e.scenario->Conditions();
   const GenomeFile genome = ChosenGenome(args, paths, e);
+  // --config / --faults FILE: evaluation_<stem>.csv / evaluation_faults_<stem>.csv
+  const auto stem = [&args](const char* flag) { return std::filesystem::path(args.Get(flag, "")).stem().string(); };
   const std::string default_csv =
-      args.Has("config") ? paths.dir + "/evaluation_" +
-                               std::filesystem::path(args.Get("config", "")).stem().string() + ".csv"
-                         : paths.evaluation_csv();
+      args.Has("config")   ? paths.dir + "/evaluation_" + stem("config") +
+                                 (args.Has("faults") ? "_faults_" + stem("faults") : "") + ".csv"
+      : args.Has("faults") ? paths.dir + "/evaluation_faults_" + stem("faults") + ".csv"
+                           : paths.evaluation_csv();
   const std::string csv = args.Get("out", default_csv);
   const std::string summary_path = csv.size() > 4 && csv.substr(csv.size() - 4) == ".csv"
                                        ? csv.substr(0, csv.size() - 4) + "_summary.yaml"
@@ -76,7 +79,7 @@ int CommandEvaluate(const CliArgs& args) {
 }
 
 int CommandReplay(const CliArgs& args) {
-  args.Check({"sample", "seed", "genome", "config", "trace", "fidelity"}, 1, 1);
+  args.Check({"sample", "seed", "genome", "config", "trace", "fidelity", "faults"}, 1, 1);
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);
   const GenomeFile genome = ChosenGenome(args, paths, e);
@@ -156,15 +159,22 @@ int CommandHelp() {
   mpirun -np N swarmsense evolve CONFIG [flags] --mpi | evolve --resume RUN_DIR --mpi
       the same run with its trials on MPI ranks 1..N-1 (identical results; rank 0 writes)
   swarmsense evaluate RUN_DIR [--samples 100] [--genome FILE] [--config FILE] [--threads N]
-                              [--fidelity F] [--out FILE.csv]
+                              [--fidelity F] [--faults FILE.yaml] [--out FILE.csv]
       post-evaluate the run's best genome on fresh seeds, N per condition (e.g. per
-      (robots, preys) combination); writes RUN_DIR/evaluation.csv and a summary
+      (robots, preys) combination); writes RUN_DIR/evaluation.csv and a summary; --faults:
+      a file with a faults: section merged over the run's config (configs/faults/example.yaml)
   swarmsense replay RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]
-                            [--trace FILE.csv]
+                            [--faults FILE.yaml] [--trace FILE.csv]
       re-run post-evaluation sample K exactly (its seed and condition); per-step trace
   swarmsense transfer RUN_DIR --to F[,F...] [--samples 100] [--genome FILE] [--threads N]
       post-evaluate the best genome in other fidelities on the same seeds; drop and
       Mann-Whitney U against the fidelity it evolved in (RUN_DIR/transfer.csv)
+  swarmsense robustness RUN_DIR --sweep KEY=v1,v2,... [--samples 100] [--threads N]
+                              [--faults FILE.yaml] [--genome FILE] [--config FILE] [-o DIR]
+      post-evaluate the best genome at every level of one faults key on the same seeds, e.g.
+      --sweep communication.loss=0,0.1,0.25,0.5; mean, sd and Mann-Whitney U against the first
+      level: DIR/robustness_<key>.csv, .png, .svg (default DIR: RUN_DIR); curves of several
+      runs on one figure: report/robustness_figure.py CSV CSV... --out PREFIX
   swarmsense scene CONFIG [--fidelity F] [--out FILE.xml]
       print the MJCF scene the config assembles (it loads in MuJoCo's simulate)
   swarmsense bench [CONFIG] [--seconds S] [--threads N] [--fidelity F] [--sample K]

@@ -31,6 +31,7 @@ int RunCommand(int argc, char** argv) {
   if (args.command == "bench") return CommandBench(args);
   if (args.command == "scene") return CommandScene(args);
   if (args.command == "transfer") return CommandTransfer(args);
+  if (args.command == "robustness") return CommandRobustness(args);
   if (args.command == "render") return CommandRender(args);
   if (args.command == "snapshot") return CommandSnapshot(args);
   if (args.command == "bench-render") return CommandBenchRender(args);
@@ -39,7 +40,7 @@ int RunCommand(int argc, char** argv) {
   if (args.command == "help" || args.command == "--help" || args.command.empty())
     return CommandHelp();
   throw InputError("unknown command '" + args.command +
-                   "'; allowed: evolve, evaluate, replay, transfer, scene, render, snapshot, "
+                   "'; allowed: evolve, evaluate, replay, transfer, robustness, scene, render, snapshot, "
                    "bench, bench-render, campaign, report, help");
 }
 

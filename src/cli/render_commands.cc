@@ -50,8 +50,8 @@ const std::vector<std::string> kLookFlags = {"size",         "style",  "quality"
 
 // --- command-line values -------------------------------------------------------------------
 
-// Takes `-o PATH` out of the positionals (the parser keeps single-dash words there), or
-// `--out PATH`; throws InputError when neither is given, or -o twice.
+}  // namespace
+
 std::string TakeOutput(CliArgs* args, const std::string& what) {
   auto& words = args->positional;
   const auto dash_o = std::find(words.begin(), words.end(), "-o");
@@ -67,6 +67,8 @@ std::string TakeOutput(CliArgs* args, const std::string& what) {
   if (args->Has("out")) return args->Get("out", "");
   throw InputError("'" + args->command + "' needs -o " + what);
 }
+
+namespace {
 
 // A number flag in [lo, hi].
 double Number(const CliArgs& args, const std::string& flag, double def, double lo, double hi) {

@@ -8,6 +8,10 @@
 namespace swarmsense {
 
 // render RUN_DIR [--sample K | --seed S] [--seconds T] [--size WxH] [--fps N] [--speed X] -o FILE
+// Takes `-o PATH` out of the positionals (the parser keeps single-dash words there), or
+// `--out PATH`; throws InputError when neither is given, or -o twice.
+std::string TakeOutput(CliArgs* args, const std::string& what);
+
 int CommandRender(const CliArgs& args);
 // snapshot RUN_DIR [--sample K | --seed S] --at 40,55,85,100 -o DIR
 int CommandSnapshot(const CliArgs& args);

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "scenarios/registry.h"
+#include "src/run/faults_file.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/run/post_evaluation.h"
@@ -13,12 +14,18 @@ Experiment LoadConfig(const std::string& path, const ConfigOverrides& overrides)
   return LoadExperiment(path, overrides, ScenarioNames(), MakeScenario);
 }
 
-Experiment LoadRun(const CliArgs& args, const RunPaths& paths) {
-  RequireRunDir(paths);
+ConfigOverrides RunOverrides(const CliArgs& args) {
   ConfigOverrides overrides;
+  // a faults file first: a flag given beside it wins
+  if (args.Has("faults")) overrides = ReadFaultsFile(args.Get("faults", ""));
   for (const char* flag : {"threads", "fidelity"})
     if (args.Has(flag)) overrides.push_back({flag, args.Get(flag, "")});
-  return LoadConfig(args.Get("config", paths.config()), overrides);
+  return overrides;
+}
+
+Experiment LoadRun(const CliArgs& args, const RunPaths& paths) {
+  RequireRunDir(paths);
+  return LoadConfig(args.Get("config", paths.config()), RunOverrides(args));
 }
 
 GenomeFile ChosenGenome(const CliArgs& args, const RunPaths& paths, const Experiment& e) {

@@ -13,8 +13,11 @@ namespace swarmsense {
 // Loads a config through the scenario registry.
 Experiment LoadConfig(const std::string& path, const ConfigOverrides& overrides);
 
+// --threads, --fidelity and --faults FILE (src/run/faults_file.h) as config overrides.
+ConfigOverrides RunOverrides(const CliArgs& args);
+
 // The run folder's own config (or --config FILE, e.g. the scaled scene for the run's genome),
-// with --threads / --fidelity on top when given.
+// with --threads / --fidelity / --faults FILE on top when given.
 Experiment LoadRun(const CliArgs& args, const RunPaths& paths);
 
 // --genome FILE, else the run's best.txt; throws InputError if it does not fit the scenario.
