@@ -568,7 +568,7 @@ TEST_F(BadInput, UnknownFlag) {
   const Outcome p = RunSwarmsense({"evaluate", Run(), "--sample", "3"}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
   EXPECT_EQ(p.err, "swarmsense: unknown flag --sample for 'evaluate'; allowed: --samples, "
-                   "--genome, --config, --threads, --fidelity, --out\n");
+                   "--genome, --config, --threads, --fidelity, --faults, --out\n");
 }
 
 TEST_F(BadInput, FlagWithoutValueAndBadInteger) {
@@ -595,8 +595,8 @@ TEST_F(BadInput, UnknownCommand) {
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown command 'evolv'; allowed: evolve, evaluate, replay, "
-                   "transfer, scene, render, snapshot, bench, bench-render, campaign, report, "
-                   "help\n");
+                   "transfer, robustness, scene, render, snapshot, bench, bench-render, "
+                   "campaign, report, help\n");
   EXPECT_EQ(o.out, "");
   // help is no error
   const Outcome h = RunSwarmsense({"help"}, tmp_.path("cli"));

@@ -234,6 +234,16 @@ TEST(FaultsFile, MergesAsOverridesAndEveryKeyIsChecked) {
   EXPECT_NE(message("faults:\n  robots: {}\nseed: 3\n").find("seed"), std::string::npos);
 }
 
+TEST(FaultsFile, TheExampleFileFitsEveryScenario) {
+  const ConfigOverrides example = ReadFaultsFile(SourcePath("configs/faults/example.yaml"));
+  EXPECT_EQ(example.size(), 13u);  // every key: sensors 6, robots 2, communication 3, actuators 2
+  for (const char* config : kConfigs) {
+    const Experiment e = Load(config, example);
+    EXPECT_EQ(e.effective["faults"]["communication"]["delay"].as<int>(), 1) << config;
+    EXPECT_EQ(e.effective["faults"]["sensors"]["failure_mode"].as<std::string>(), "dead") << config;
+  }
+}
+
 TEST(FaultsFile, CampaignSetupCarriesFaultsFileAndOverrides) {
   TempDir tmp;
   WriteFileAtomically(tmp.path("loss.yaml"), "faults:\n  communication:\n    loss: 0.5\n");

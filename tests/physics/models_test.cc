@@ -102,6 +102,8 @@ TEST(Models, EveryConfigLoadsWithTheSpecGenomeLength) {
     SCOPED_TRACE(path);
     // campaign files are not experiments (tests/run/campaign_config_test.cc loads them)
     if (path.find("/configs/campaigns/") != std::string::npos) continue;
+    // nor are faults files (tests/faults/scenario_faults_test.cc merges them into experiments)
+    if (path.find("/configs/faults/") != std::string::npos) continue;
     Experiment e = LoadExperiment(path, {}, ScenarioNames(), MakeScenario);
     ASSERT_NE(e.scenario, nullptr);
     EXPECT_GT(e.scenario->GenomeLength(), 0);

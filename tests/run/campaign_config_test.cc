@@ -70,7 +70,7 @@ TEST(CampaignConfig, UnknownKeyNamesFileLineKeyAndAllowedKeys) {
   TempDir tmp;
   const std::string file = tmp.path("campaign.yaml");
   EXPECT_EQ(LoadError(tmp, "runs: 2\nsetups:\n  a:\n    config: x.yaml\n    overides: {}\n"),
-            file + ":5: unknown key 'setups.a.overides'; allowed here: config, overrides");
+            file + ":5: unknown key 'setups.a.overides'; allowed here: config, faults, overrides");
   EXPECT_EQ(LoadError(tmp, "run: 2\nsetups:\n  a: {config: x.yaml}\n"),
             file + ":1: unknown key 'run'; allowed here: overrides, runs, samples, seed, setups, "
                    "video");
