@@ -7,7 +7,8 @@ static bool StartsWith(const std::string& text, const std::string& prefix) {
 }
 
 static bool EndsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::vector<InputKind> InputKindsFromNames(const std::vector<std::string>& names) {

@@ -45,12 +45,14 @@ bool DrawFigure(const std::string& python, const std::string& script, const std:
   std::cout.flush();
   const pid_t child = ::fork();
   if (child == 0) {
-    const char* argv[] = {python.c_str(), script.c_str(), csv.c_str(), "--out", prefix.c_str(), nullptr};
+    const char* argv[] = {python.c_str(), script.c_str(), csv.c_str(),
+                          "--out",        prefix.c_str(), nullptr};
     ::execv(python.c_str(), const_cast<char* const*>(argv));
     std::_Exit(127);
   }
   int status = 0;
-  if (child < 0 || ::waitpid(child, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (child < 0 || ::waitpid(child, &status, 0) < 0 || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0) {
     std::cout << "the figure was not drawn (" << python << " " << script << " failed); the CSV is "
               << csv << "\n";
     return false;
@@ -62,11 +64,14 @@ bool DrawFigure(const std::string& python, const std::string& script, const std:
 
 int CommandRobustness(const CliArgs& given) {
   CliArgs args = given;
-  const bool has_out = args.Has("out") || std::find(args.positional.begin(), args.positional.end(), "-o") != args.positional.end();
+  const bool has_out = args.Has("out") || std::find(args.positional.begin(), args.positional.end(),
+                                                    "-o") != args.positional.end();
   const std::string out_flag = has_out ? TakeOutput(&args, "DIR") : "";
-  args.Check({"sweep", "samples", "genome", "config", "threads", "fidelity", "faults", "out"}, 1, 1);
+  args.Check({"sweep", "samples", "genome", "config", "threads", "fidelity", "faults", "out"}, 1,
+             1);
   if (!args.Has("sweep"))
-    throw InputError("robustness needs --sweep KEY=v1,v2,..., e.g. --sweep communication.loss=0,0.1,0.25,0.5");
+    throw InputError(
+        "robustness needs --sweep KEY=v1,v2,..., e.g. --sweep communication.loss=0,0.1,0.25,0.5");
   const RunPaths paths(args.positional[0]);
   const FaultSweep sweep = ParseFaultSweep(args.Get("sweep", ""));
   // every level's experiment, before any trial: a bad level is refused now
@@ -101,8 +106,10 @@ int CommandRobustness(const CliArgs& given) {
   std::vector<TransferRow> rows;
   for (size_t i = 0; i < levels.size(); ++i) {
     const Experiment& e = levels[i];
-    std::vector<TrialResult> trials = PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
-    rows.push_back(CompareTransfer(sweep.levels[i], std::move(trials), rows.empty() ? nullptr : &rows[0]));
+    std::vector<TrialResult> trials =
+        PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
+    rows.push_back(
+        CompareTransfer(sweep.levels[i], std::move(trials), rows.empty() ? nullptr : &rows[0]));
   }
   const std::string stem = out_dir + "/robustness_" + sweep.key;
   WriteFileAtomically(stem + ".csv", RobustnessCsv(sweep, rows));
@@ -110,7 +117,8 @@ int CommandRobustness(const CliArgs& given) {
   lock.reset();
   // the figure (PNG and SVG) beside it
   if (!can_draw) {
-    std::cout << "no figure: " << python << " or " << script << " is missing (python3-matplotlib, scripts/setup.sh)\n";
+    std::cout << "no figure: " << python << " or " << script
+              << " is missing (python3-matplotlib, scripts/setup.sh)\n";
     return 0;
   }
   DrawFigure(python, script, stem + ".csv", stem);

@@ -42,7 +42,9 @@ struct SensorFaults {
   SensorFailure failure_mode = SensorFailure::kDead;
   double failure_time = 0;  // s
 
-  bool Any() const { return noise_sd > 0 || bias_sd > 0 || range_sd > 0 || failure_probability > 0; }
+  bool Any() const {
+    return noise_sd > 0 || bias_sd > 0 || range_sd > 0 || failure_probability > 0;
+  }
 };
 
 struct RobotFaults {
@@ -65,7 +67,8 @@ struct FaultConfig {
 
   // True when any fault beyond the wheel noise is on.
   bool Any() const {
-    return sensors.Any() || robots.Any() || communication.Any() || actuators.dead_wheel_probability > 0;
+    return sensors.Any() || robots.Any() || communication.Any() ||
+           actuators.dead_wheel_probability > 0;
   }
 };
 

@@ -29,11 +29,11 @@ namespace swarmsense {
 
 // Sub-streams of RngPurpose::kTrialFaults.
 enum class FaultStream : uint64_t {
-  kSensorDraws = 1,   // biases, range scales, failures
-  kSensorNoise = 2,   // per-step reading noise
-  kRobots = 3,        // who stops and goes mute, and when
-  kCommunication = 4, // message losses and ranges (src/comm/situated_channel.h)
-  kActuators = 5,     // dead wheels
+  kSensorDraws = 1,    // biases, range scales, failures
+  kSensorNoise = 2,    // per-step reading noise
+  kRobots = 3,         // who stops and goes mute, and when
+  kCommunication = 4,  // message losses and ranges (src/comm/situated_channel.h)
+  kActuators = 5,      // dead wheels
 };
 
 // What a network input is, for the sensor faults.
@@ -51,8 +51,8 @@ class TrialFaults {
  public:
   // Draws the faults of a trial of `steps` control steps of `control_dt` s, for `robots`
   // robots whose inputs are `inputs` (one kind per input; the same for every robot).
-  void Draw(const FaultConfig& config, uint64_t trial_seed, int robots, std::span<const InputKind> inputs,
-            int steps, double control_dt);
+  void Draw(const FaultConfig& config, uint64_t trial_seed, int robots,
+            std::span<const InputKind> inputs, int steps, double control_dt);
 
   // Robot r's readings at control step `step`, changed in place by its sensor faults;
   // readings[0] is input `first` (a part of the inputs may be done before the rest).

@@ -21,7 +21,8 @@ static void Flatten(const YAML::Node& node, const std::string& prefix, ConfigOve
 ConfigOverrides ReadFaultsFile(const std::string& path) {
   YAML::Node document = ReadYamlFile(path, "faults file");
   if (!document || document.IsNull() || !document.IsMap() || !document["faults"])
-    throw InputError(path + ": a faults file holds a `faults:` section (configs/faults/example.yaml)");
+    throw InputError(path +
+                     ": a faults file holds a `faults:` section (configs/faults/example.yaml)");
   // every key checked here, against this file's lines
   ConfigNode root(document, path);
   ReadFaults(root, 0.05);

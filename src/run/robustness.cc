@@ -20,7 +20,8 @@ bool IsDottedKey(const std::string& key) {
   if (key.empty() || key.front() == '.' || key.back() == '.') return false;
   for (size_t i = 0; i < key.size(); ++i) {
     const char c = key[i];
-    const bool word = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+    const bool word =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
     if (!word && !(c == '.' && key[i - 1] != '.')) return false;
   }
   return true;
@@ -36,17 +37,21 @@ FaultSweep ParseFaultSweep(const std::string& text) {
   sweep.key = text.substr(0, equals);
   if (sweep.key.rfind("faults.", 0) == 0) sweep.key = sweep.key.substr(7);
   if (!IsDottedKey(sweep.key))
-    throw InputError("--sweep: bad key " + QuotedValue(text.substr(0, equals)) + ": must be " + kSweepRule);
+    throw InputError("--sweep: bad key " + QuotedValue(text.substr(0, equals)) + ": must be " +
+                     kSweepRule);
   // the levels, none empty
   std::stringstream list(text.substr(equals + 1));
   for (std::string level; std::getline(list, level, ',');) {
-    if (level.empty()) throw InputError("--sweep: an empty value in " + QuotedValue(text) + ": must be " + kSweepRule);
+    if (level.empty())
+      throw InputError("--sweep: an empty value in " + QuotedValue(text) + ": must be " +
+                       kSweepRule);
     sweep.levels.push_back(level);
   }
   if (!text.empty() && text.back() == ',')
     throw InputError("--sweep: an empty value in " + QuotedValue(text) + ": must be " + kSweepRule);
   if (sweep.levels.size() < 2)
-    throw InputError("--sweep: needs at least two values, got " + QuotedValue(text) + ": must be " + kSweepRule);
+    throw InputError("--sweep: needs at least two values, got " + QuotedValue(text) + ": must be " +
+                     kSweepRule);
   return sweep;
 }
 
@@ -57,19 +62,21 @@ std::string RobustnessCsv(const FaultSweep& sweep, const std::vector<TransferRow
     out << sweep.key << "," << r.fidelity << "," << r.trials.size() << "," << r.failed << ","
         << ExactDouble(r.fitness.mean) << "," << ExactDouble(r.fitness.sd) << ","
         << ExactDouble(r.fitness.median) << "," << ExactDouble(r.drop_percent) << ","
-        << ExactDouble(r.test.u) << "," << ExactDouble(r.test.p) << "," << ExactDouble(r.test.effect) << "\n";
+        << ExactDouble(r.test.u) << "," << ExactDouble(r.test.p) << ","
+        << ExactDouble(r.test.effect) << "\n";
   return out.str();
 }
 
 std::string RobustnessTable(const FaultSweep& sweep, const std::vector<TransferRow>& rows) {
   std::ostringstream out;
   char line[256];
-  std::snprintf(line, sizeof(line), "%-24s %8s %12s %12s %9s %10s %10s\n", sweep.key.c_str(), "samples",
-                "mean", "sd", "drop", "U", "p");
+  std::snprintf(line, sizeof(line), "%-24s %8s %12s %12s %9s %10s %10s\n", sweep.key.c_str(),
+                "samples", "mean", "sd", "drop", "U", "p");
   out << line;
   for (const TransferRow& r : rows) {
-    std::snprintf(line, sizeof(line), "%-24s %8zu %12.5g %12.5g %8.1f%% %10.1f %10.3g\n", r.fidelity.c_str(),
-                  r.trials.size(), r.fitness.mean, r.fitness.sd, r.drop_percent, r.test.u, r.test.p);
+    std::snprintf(line, sizeof(line), "%-24s %8zu %12.5g %12.5g %8.1f%% %10.1f %10.3g\n",
+                  r.fidelity.c_str(), r.trials.size(), r.fitness.mean, r.fitness.sd, r.drop_percent,
+                  r.test.u, r.test.p);
     out << line;
   }
   return out.str();

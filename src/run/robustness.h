@@ -20,7 +20,9 @@ struct FaultSweep {
   std::string key;  // e.g. "communication.loss" (no "faults." prefix)
   std::vector<std::string> levels;
   // The override of level i: {"faults.<key>", levels[i]}.
-  std::pair<std::string, std::string> Override(size_t i) const { return {"faults." + key, levels[i]}; }
+  std::pair<std::string, std::string> Override(size_t i) const {
+    return {"faults." + key, levels[i]};
+  }
 };
 
 // Parses a --sweep value; InputError naming --sweep and what is allowed.

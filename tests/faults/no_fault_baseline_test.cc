@@ -33,7 +33,8 @@ Genome FixedGenome(int length) {
 }
 
 // Fitness then terms of each trial, as exact doubles, one trial per line.
-std::string Numbers(const std::string& config, const ConfigOverrides& extra, int samples, int threads = 1) {
+std::string Numbers(const std::string& config, const ConfigOverrides& extra, int samples,
+                    int threads = 1) {
   ConfigOverrides overrides = {{"threads", std::to_string(threads)}};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   const Experiment e = LoadExperiment(SourcePath(config), overrides, ScenarioNames(), MakeScenario);
@@ -58,11 +59,15 @@ struct Case {
 
 std::vector<Case> Cases() {
   return {
-      {"configs/foraging/dynamic.yaml", {{"trial.steps", "400"}}, 3,
+      {"configs/foraging/dynamic.yaml",
+       {{"trial.steps", "400"}},
+       3,
        "0.0008857351289666343 0 0.0008857351289666343 0 0 1.3857003566100092 89.78391988043778\n"
        "0.0009561060213402282 0 0.0009561060213402282 0 0 1.3966496240477082 89.76594802494955\n"
        "0.0006890254606233179 0 0.0006890254606233179 0 0 1.3605294396811232 89.83745533894293\n"},
-      {"configs/predator_prey/collective.yaml", {{"trial.steps", "1500"}, {"sensors.eyes.range", "4"}}, 9,
+      {"configs/predator_prey/collective.yaml",
+       {{"trial.steps", "1500"}, {"sensors.eyes.range", "4"}},
+       9,
        "5.078309708941495e-06 0 2.5391548544707475e-05 5 2\n"
        "0 0 0 5 5\n"
        "0.008585961119975144 0 0.04292980559987572 5 10\n"
@@ -72,7 +77,9 @@ std::vector<Case> Cases() {
        "0.003907092896859402 0 0.07814185793718804 20 2\n"
        "0.005825814105075035 0 0.1165162821015007 20 5\n"
        "0.009886311415713197 0 0.19772622831426392 20 10\n"},
-      {"configs/predator_prey/onboard.yaml", {{"trial.steps", "1500"}, {"sensors.eyes.range", "4"}}, 9,
+      {"configs/predator_prey/onboard.yaml",
+       {{"trial.steps", "1500"}, {"sensors.eyes.range", "4"}},
+       9,
        "0 0 0 5 2\n"
        "0 0 0 5 5\n"
        "0.010711072346224414 0 0.05355536173112207 5 10\n"
@@ -82,15 +89,21 @@ std::vector<Case> Cases() {
        "0.0057666764878202504 0 0.11533352975640501 20 2\n"
        "0.005845448321745112 0 0.11690896643490224 20 5\n"
        "0.008261509864813632 0 0.16523019729627264 20 10\n"},
-      {"configs/nest_foraging/collective.yaml", {{"trial.steps", "3000"}, {"world.area", "20"}, {"sensors.onboard.range", "10"}}, 3,
+      {"configs/nest_foraging/collective.yaml",
+       {{"trial.steps", "3000"}, {"world.area", "20"}, {"sensors.onboard.range", "10"}},
+       3,
        "0.017879627667588157 0 0.017879627667588157 0 0\n"
        "0.017921295877574583 0 0.017921295877574583 0 0\n"
        "0.021680123792409318 0 0.021680123792409318 0 0\n"},
-      {"configs/nest_foraging/onboard.yaml", {{"trial.steps", "3000"}, {"world.area", "20"}, {"sensors.onboard.range", "10"}}, 3,
+      {"configs/nest_foraging/onboard.yaml",
+       {{"trial.steps", "3000"}, {"world.area", "20"}, {"sensors.onboard.range", "10"}},
+       3,
        "0.017399732955248895 0 0.017399732955248895 0 0\n"
        "0.018194257380800084 0 0.018194257380800084 0 0\n"
        "0.02194474364875132 0 0.02194474364875132 0 0\n"},
-      {"configs/intruder/collective.yaml", {{"trial.steps", "400"}}, 3,
+      {"configs/intruder/collective.yaml",
+       {{"trial.steps", "400"}},
+       3,
        "0.10672878062107446 0.1 0.6728780621074465 16.7\n"
        "0.005013677487520025 0 0.5013677487520024 40\n"
        "0.6221368068292602 0.615 0.7136806829260206 15.4\n"},

@@ -40,7 +40,8 @@ Genome FixedGenome(int length) {
 // Short trials; B's eyes and C's world as in no_fault_baseline_test.cc, so that predators see
 // preys and robots see clusters, and share them, within them.
 ConfigOverrides ShortTrials(const std::string& config) {
-  if (config.find("predator_prey") != std::string::npos) return {{"trial.steps", "1500"}, {"sensors.eyes.range", "4"}};
+  if (config.find("predator_prey") != std::string::npos)
+    return {{"trial.steps", "1500"}, {"sensors.eyes.range", "4"}};
   if (config.find("nest_foraging") != std::string::npos)
     return {{"trial.steps", "3000"}, {"world.area", "20"}, {"sensors.onboard.range", "10"}};
   return {{"trial.steps", "400"}};
@@ -60,7 +61,8 @@ std::string Numbers(const std::string& config, const ConfigOverrides& overrides,
   std::string out;
   // B: samples 2 and 8 of 9 run (5 robots, 10 preys) and (20, 10)
   const int samples = e.scenario->Conditions() > 1 ? 9 : 2;
-  for (const TrialResult& t : PostEvaluate(*e.scenario, FixedGenome(e.scenario->GenomeLength()), samples, e.seed, pool)) {
+  for (const TrialResult& t :
+       PostEvaluate(*e.scenario, FixedGenome(e.scenario->GenomeLength()), samples, e.seed, pool)) {
     out += ExactDouble(t.fitness);
     for (double term : t.terms) out += " " + ExactDouble(term);
     out += "\n";
@@ -70,16 +72,17 @@ std::string Numbers(const std::string& config, const ConfigOverrides& overrides,
 
 // Every fault at once.
 const ConfigOverrides kEveryFault = {
-    {"faults.sensors.noise_sd", "0.05"},           {"faults.sensors.bias_sd", "0.05"},
-    {"faults.sensors.range_sd", "0.2"},            {"faults.sensors.failure_probability", "0.3"},
-    {"faults.sensors.failure_mode", "stuck"},      {"faults.sensors.failure_time", "5"},
-    {"faults.robots.stop_fraction", "0.3"},        {"faults.robots.mute_fraction", "0.3"},
-    {"faults.communication.loss", "0.3"},          {"faults.communication.range_sd", "0.5"},
-    {"faults.communication.delay", "1"},           {"faults.actuators.dead_wheel_probability", "0.3"},
+    {"faults.sensors.noise_sd", "0.05"},      {"faults.sensors.bias_sd", "0.05"},
+    {"faults.sensors.range_sd", "0.2"},       {"faults.sensors.failure_probability", "0.3"},
+    {"faults.sensors.failure_mode", "stuck"}, {"faults.sensors.failure_time", "5"},
+    {"faults.robots.stop_fraction", "0.3"},   {"faults.robots.mute_fraction", "0.3"},
+    {"faults.communication.loss", "0.3"},     {"faults.communication.range_sd", "0.5"},
+    {"faults.communication.delay", "1"},      {"faults.actuators.dead_wheel_probability", "0.3"},
     {"faults.actuators.wheel_noise", "0.1"}};
 
-const char* const kConfigs[] = {"configs/foraging/dynamic.yaml", "configs/predator_prey/collective.yaml",
-                                "configs/nest_foraging/collective.yaml", "configs/intruder/collective.yaml"};
+const char* const kConfigs[] = {
+    "configs/foraging/dynamic.yaml", "configs/predator_prey/collective.yaml",
+    "configs/nest_foraging/collective.yaml", "configs/intruder/collective.yaml"};
 
 TEST(ScenarioFaults, FaultyTrialsDoNotDependOnThreadsAndChangeResults) {
   for (const char* config : kConfigs) {
@@ -91,11 +94,15 @@ TEST(ScenarioFaults, FaultyTrialsDoNotDependOnThreadsAndChangeResults) {
 
 TEST(ScenarioFaults, FaultsSectionWithNoFaultChangesNothing) {
   // every key at its no-fault value, wheel noise at the scenario's 0.05
-  const ConfigOverrides zero = {{"faults.sensors.noise_sd", "0"},          {"faults.sensors.failure_probability", "0"},
-                                {"faults.robots.stop_fraction", "0"},      {"faults.communication.loss", "0"},
-                                {"faults.communication.delay", "0"},       {"faults.actuators.wheel_noise", "0.05"},
+  const ConfigOverrides zero = {{"faults.sensors.noise_sd", "0"},
+                                {"faults.sensors.failure_probability", "0"},
+                                {"faults.robots.stop_fraction", "0"},
+                                {"faults.communication.loss", "0"},
+                                {"faults.communication.delay", "0"},
+                                {"faults.actuators.wheel_noise", "0.05"},
                                 {"faults.actuators.dead_wheel_probability", "0"}};
-  for (const char* config : kConfigs) EXPECT_EQ(Numbers(config, zero), Numbers(config, {})) << config;
+  for (const char* config : kConfigs)
+    EXPECT_EQ(Numbers(config, zero), Numbers(config, {})) << config;
 }
 
 TEST(ScenarioFaults, ActuatorWheelNoiseIsTheScenariosWheelNoise) {
@@ -132,7 +139,8 @@ std::vector<std::vector<double>> Rows(const std::string& csv) {
 TEST(ScenarioFaults, StoppedRobotsPoseDoesNotChangeFromItsStopStep) {
   // experiment A's one robot stops (stop_fraction 1) at step S drawn from the trial's seed:
   // the poses after steps S, S+1, ... (trace rows S..) are all the pose after step S - 1
-  const Experiment e = Load("configs/foraging/dynamic.yaml", {{"faults.robots.stop_fraction", "1"}});
+  const Experiment e =
+      Load("configs/foraging/dynamic.yaml", {{"faults.robots.stop_fraction", "1"}});
   const TrialId trial(PostEvaluationSeed(e.seed, 0), 0);
   FaultConfig c;
   c.robots.stop_fraction = 1;
@@ -204,7 +212,9 @@ TEST(ScenarioFaults, DeadLeftWheelTurnsAboutTheLeftWheel) {
 TEST(FaultsFile, MergesAsOverridesAndEveryKeyIsChecked) {
   TempDir tmp;
   const std::string good = tmp.path("good.yaml");
-  WriteFileAtomically(good, "faults:\n  communication:\n    loss: 0.25\n    delay: 1\n  robots: {stop_fraction: 0.5}\n");
+  WriteFileAtomically(
+      good,
+      "faults:\n  communication:\n    loss: 0.25\n    delay: 1\n  robots: {stop_fraction: 0.5}\n");
   const ConfigOverrides o = ReadFaultsFile(good);
   ASSERT_EQ(o.size(), 3u);
   EXPECT_EQ(o[0], (std::pair<std::string, std::string>{"faults.communication.loss", "0.25"}));
@@ -225,11 +235,18 @@ TEST(FaultsFile, MergesAsOverridesAndEveryKeyIsChecked) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message("faults:\n  sensors:\n    nosie_sd: 0.1\n").find("bad.yaml:3: unknown key 'faults.sensors.nosie_sd'; allowed here: bias_sd, failure_mode"), std::string::npos)
+  EXPECT_NE(message("faults:\n  sensors:\n    nosie_sd: 0.1\n")
+                .find("bad.yaml:3: unknown key 'faults.sensors.nosie_sd'; allowed here: bias_sd, "
+                      "failure_mode"),
+            std::string::npos)
       << message("faults:\n  sensors:\n    nosie_sd: 0.1\n");
-  EXPECT_NE(message("faults:\n  communication:\n    loss: 1.5\n").find("bad.yaml:3: faults.communication.loss: must be in [0, 1], got 1.5"), std::string::npos)
+  EXPECT_NE(message("faults:\n  communication:\n    loss: 1.5\n")
+                .find("bad.yaml:3: faults.communication.loss: must be in [0, 1], got 1.5"),
+            std::string::npos)
       << message("faults:\n  communication:\n    loss: 1.5\n");
-  EXPECT_NE(message("faults:\n  sensors:\n    noise_sd: -0.1\n").find("bad.yaml:3: faults.sensors.noise_sd: must be in [0, 10], got -0.1"), std::string::npos);
+  EXPECT_NE(message("faults:\n  sensors:\n    noise_sd: -0.1\n")
+                .find("bad.yaml:3: faults.sensors.noise_sd: must be in [0, 10], got -0.1"),
+            std::string::npos);
   EXPECT_NE(message("seed: 3\n").find("faults file holds"), std::string::npos);
   EXPECT_NE(message("faults:\n  robots: {}\nseed: 3\n").find("seed"), std::string::npos);
 }
@@ -248,12 +265,14 @@ TEST(FaultsFile, CampaignSetupCarriesFaultsFileAndOverrides) {
   TempDir tmp;
   WriteFileAtomically(tmp.path("loss.yaml"), "faults:\n  communication:\n    loss: 0.5\n");
   WriteFileAtomically(tmp.path("campaign.yaml"),
-                      "runs: 1\nsamples: 2\nsetups:\n  lossy:\n    config: " + SourcePath("configs/predator_prey/collective.yaml") +
+                      "runs: 1\nsamples: 2\nsetups:\n  lossy:\n    config: " +
+                          SourcePath("configs/predator_prey/collective.yaml") +
                           "\n    faults: " + tmp.path("loss.yaml") +
                           "\n    overrides:\n      faults.robots.stop_fraction: 0.25\n");
   const Campaign campaign = LoadCampaign(tmp.path("campaign.yaml"));
   ASSERT_EQ(campaign.setups.size(), 1u);
-  const Experiment e = LoadExperiment(campaign.setups[0].config, campaign.setups[0].overrides, ScenarioNames(), MakeScenario);
+  const Experiment e = LoadExperiment(campaign.setups[0].config, campaign.setups[0].overrides,
+                                      ScenarioNames(), MakeScenario);
   EXPECT_EQ(e.effective["faults"]["communication"]["loss"].as<double>(), 0.5);
   EXPECT_EQ(e.effective["faults"]["robots"]["stop_fraction"].as<double>(), 0.25);
 }

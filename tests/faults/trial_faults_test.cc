@@ -14,7 +14,8 @@ namespace {
 constexpr double kDt = 0.1;  // s per control step
 
 // Two proximity sensors and one bearing reading per robot.
-const std::vector<InputKind> kKinds = {InputKind::kProximity, InputKind::kProximity, InputKind::kReading};
+const std::vector<InputKind> kKinds = {InputKind::kProximity, InputKind::kProximity,
+                                       InputKind::kReading};
 
 TEST(TrialFaults, NoSensorFaultLeavesEveryReadingAlone) {
   TrialFaults faults;

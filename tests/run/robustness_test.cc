@@ -15,7 +15,8 @@ TEST(FaultSweep, ParsesKeyAndLevelsWithOrWithoutThePrefix) {
   const FaultSweep a = ParseFaultSweep("communication.loss=0,0.1,0.25,0.5");
   EXPECT_EQ(a.key, "communication.loss");
   EXPECT_EQ(a.levels, (std::vector<std::string>{"0", "0.1", "0.25", "0.5"}));
-  EXPECT_EQ(a.Override(2), (std::pair<std::string, std::string>{"faults.communication.loss", "0.25"}));
+  EXPECT_EQ(a.Override(2),
+            (std::pair<std::string, std::string>{"faults.communication.loss", "0.25"}));
   const FaultSweep b = ParseFaultSweep("faults.robots.stop_fraction=0,0.5");
   EXPECT_EQ(b.key, "robots.stop_fraction");
   EXPECT_EQ(b.levels.size(), 2u);
@@ -45,7 +46,8 @@ TEST(FaultSweep, CsvRowsAgainstTheFirstLevel) {
   rows.push_back(CompareTransfer("0", trials({1, 2, 3}), nullptr));
   rows.push_back(CompareTransfer("0.5", trials({0, 1, 2}), &rows[0]));
   const std::string csv = RobustnessCsv(sweep, rows);
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "key,level,samples,failed,mean,sd,median,drop_percent,u,p,effect");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "key,level,samples,failed,mean,sd,median,drop_percent,u,p,effect");
   EXPECT_NE(csv.find("\ncommunication.loss,0,3,0,2,1,2,0,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\ncommunication.loss,0.5,3,0,1,1,1,50,"), std::string::npos) << csv;
   // U of {0,1,2} vs {1,2,3}: 0 beats none (0), 1 ties 1 (0.5), 2 beats 1 and ties 2 (1.5): 2
