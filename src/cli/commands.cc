@@ -46,17 +46,20 @@ bool InsideRunDir(const std::string& file, const RunPaths& paths) {
 }  // namespace
 
 int CommandEvaluate(const CliArgs& args) {
-  args.Check({"samples", "genome", "config", "threads", "fidelity", "out"}, 1, 1);
+  args.Check({"samples", "genome", "config", "threads", "fidelity", "faults", "out"}, 1, 1);
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);
   // --samples per condition (one condition for most scenarios)
   const int samples = static_cast<int>(args.Integer("samples", 100, 1, 10000000)) *
                       e.scenario->Conditions();
   const GenomeFile genome = ChosenGenome(args, paths, e);
+  // --config / --faults FILE: evaluation_<stem>.csv / evaluation_faults_<stem>.csv
+  const auto stem = [&args](const char* flag) { return std::filesystem::path(args.Get(flag, "")).stem().string(); };
   const std::string default_csv =
-      args.Has("config") ? paths.dir + "/evaluation_" +
-                               std::filesystem::path(args.Get("config", "")).stem().string() + ".csv"
-                         : paths.evaluation_csv();
+      args.Has("config")   ? paths.dir + "/evaluation_" + stem("config") +
+                                 (args.Has("faults") ? "_faults_" + stem("faults") : "") + ".csv"
+      : args.Has("faults") ? paths.dir + "/evaluation_faults_" + stem("faults") + ".csv"
+                           : paths.evaluation_csv();
   const std::string csv = args.Get("out", default_csv);
   const std::string summary_path = csv.size() > 4 && csv.substr(csv.size() - 4) == ".csv"
                                        ? csv.substr(0, csv.size() - 4) + "_summary.yaml"
@@ -76,7 +79,7 @@ int CommandEvaluate(const CliArgs& args) {
 }
 
 int CommandReplay(const CliArgs& args) {
-  args.Check({"sample", "seed", "genome", "config", "trace", "fidelity"}, 1, 1);
+  args.Check({"sample", "seed", "genome", "config", "trace", "fidelity", "faults"}, 1, 1);
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);
   const GenomeFile genome = ChosenGenome(args, paths, e);

@@ -33,13 +33,14 @@ const std::vector<Verb>& Verbs() {
        CommandEvolve},
       {"evaluate",
        "  swarmsense evaluate RUN_DIR [--samples 100] [--genome FILE] [--config FILE] [--threads N]\n"
-       "                              [--fidelity F] [--out FILE.csv]\n"
+       "                              [--fidelity F] [--faults FILE.yaml] [--out FILE.csv]\n"
        "      post-evaluate the run's best genome on fresh seeds, N per condition (e.g. per\n"
-       "      (robots, preys) combination); writes RUN_DIR/evaluation.csv and a summary\n",
+       "      (robots, preys) combination); writes RUN_DIR/evaluation.csv and a summary; --faults:\n"
+       "      a file with a faults: section merged over the run's config (configs/faults/example.yaml)\n",
        CommandEvaluate},
       {"replay",
        "  swarmsense replay RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]\n"
-       "                            [--trace FILE.csv]\n"
+       "                            [--faults FILE.yaml] [--trace FILE.csv]\n"
        "      re-run post-evaluation sample K exactly (its seed and condition); per-step trace\n",
        CommandReplay},
       {"transfer",
@@ -47,6 +48,14 @@ const std::vector<Verb>& Verbs() {
        "      post-evaluate the best genome in other fidelities on the same seeds; drop and\n"
        "      Mann-Whitney U against the fidelity it evolved in (RUN_DIR/transfer.csv)\n",
        CommandTransfer},
+      {"robustness",
+       "  swarmsense robustness RUN_DIR --sweep KEY=v1,v2,... [--samples 100] [--threads N]\n"
+       "                              [--faults FILE.yaml] [--genome FILE] [--config FILE] [-o DIR]\n"
+       "      post-evaluate the best genome at every level of one faults key on the same seeds, e.g.\n"
+       "      --sweep communication.loss=0,0.1,0.25,0.5; mean, sd and Mann-Whitney U against the first\n"
+       "      level: DIR/robustness_<key>.csv, .png, .svg (default DIR: RUN_DIR); curves of several\n"
+       "      runs on one figure: report/robustness_figure.py CSV CSV... --out PREFIX\n",
+       CommandRobustness},
       {"scene",
        "  swarmsense scene CONFIG [--fidelity F] [--out FILE.xml]\n"
        "      print the MJCF scene the config assembles (it loads in MuJoCo's simulate)\n",

@@ -21,6 +21,7 @@ enum class RngPurpose : uint64_t {
   kTrialNoise = 6,       // inside a trial: actuator and sensor noise
   kOptimizerSample = 7,  // search distributions (CMA-ES, OpenAI-ES): sample k of a generation
   kArchive = 8,          // archive choices (MAP-Elites parents, novelty archive additions)
+  kTrialFaults = 9,      // inside a trial: faults (src/faults/trial_faults.h), one id per kind
 };
 
 // SplitMix64 finaliser: a bijective 64-bit mix.

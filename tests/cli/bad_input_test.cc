@@ -573,7 +573,7 @@ TEST_F(BadInput, UnknownFlag) {
   const Outcome p = RunSwarmsense({"evaluate", Run(), "--sample", "3"}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
   EXPECT_EQ(p.err, "swarmsense: unknown flag --sample for 'evaluate' (did you mean '--samples'?); "
-                   "allowed: --samples, --genome, --config, --threads, --fidelity, --out\n");
+                   "allowed: --samples, --genome, --config, --threads, --fidelity, --faults, --out\n");
 }
 
 TEST_F(BadInput, FlagWithoutValueAndBadInteger) {
@@ -600,7 +600,7 @@ TEST_F(BadInput, UnknownCommand) {
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown command 'evolv' (did you mean 'evolve'?); allowed: "
-                   "evolve, evaluate, replay, transfer, scene, bench, render, snapshot, "
+                   "evolve, evaluate, replay, transfer, robustness, scene, bench, render, snapshot, "
                    "bench-render, campaign, report, help (`swarmsense help` lists what each "
                    "does)\n");
   EXPECT_EQ(o.out, "");
