@@ -28,6 +28,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # replay --record (libhdf5-dev)
+find_package(ZLIB REQUIRED)                           # view: the page's data, deflated (zlib1g-dev)
 
 # Core: world, sensors, controller, evolution, evaluator (no GL, no FFmpeg).
 add_library(swarmsense_core STATIC
@@ -99,6 +102,14 @@ add_library(swarmsense_scenarios STATIC
 )
 target_link_libraries(swarmsense_scenarios PUBLIC swarmsense_core)
 
+# Full-state recordings of a trial (replay --record as HDF5, view as one HTML page).
+add_library(swarmsense_record STATIC
+  src/record/trial_recording.cc
+  src/record/hdf5_record.cc
+  src/record/viewer_page.cc
+)
+target_link_libraries(swarmsense_record PUBLIC swarmsense_core PRIVATE PkgConfig::HDF5 ZLIB::ZLIB)
+
 # The command-line tool wires core and scenarios together.
 add_executable(swarmsense
   src/cli/main.cc
@@ -111,8 +122,9 @@ add_executable(swarmsense
   src/cli/bench_measure.cc
   src/cli/render_commands.cc
   src/cli/campaign_commands.cc
+  src/cli/view_command.cc
 )
-target_link_libraries(swarmsense PRIVATE swarmsense_scenarios swarmsense_renderers)
+target_link_libraries(swarmsense PRIVATE swarmsense_scenarios swarmsense_renderers swarmsense_record)
 
 # MPI evaluation (src/mpi): rank 0 evolves, ranks >= 1 run its trials. Its wire format and work
 # queue (in swarmsense_core) are plain C++; what calls MPI is built only when MPI is found.

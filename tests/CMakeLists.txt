@@ -5,7 +5,7 @@ include(GoogleTest)
 
 file(GLOB_RECURSE SWARMSENSE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 add_executable(swarmsense_tests ${SWARMSENSE_TEST_SOURCES})
-target_link_libraries(swarmsense_tests PRIVATE swarmsense_scenarios GTest::gtest_main GTest::gmock)
+target_link_libraries(swarmsense_tests PRIVATE swarmsense_scenarios swarmsense_record GTest::gtest_main GTest::gmock)
 target_compile_definitions(swarmsense_tests PRIVATE
   SWARMSENSE_BINARY="$<TARGET_FILE:swarmsense>")
 add_dependencies(swarmsense_tests swarmsense)

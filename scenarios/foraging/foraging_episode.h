@@ -25,6 +25,7 @@ struct ForagingEpisode : Episode {
   double wheel_left = 0, wheel_right = 0;  // m/s, after noise
   bool actuator_active = false;
   double closest_prey = 0;  // m, after the step's motion
+  int consumed = -1;        // the prey consumed (and replaced) this step, -1 if none
   // fitness accumulators
   int preys_consumed = 0;
   double bootstrap = 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/common/network_state.h"
 #include "scenarios/common/thrust_view.h"
 #include "scenarios/foraging/foraging_episode.h"
 #include "src/sensors/cone_sensor.h"
@@ -100,6 +101,7 @@ void ForagingScenario::Begin(Episode& episode, std::span<const double> genome,
   ep.bootstrap = ep.range_sum = ep.opening_sum = 0;
   mj_forward(m, d);
   ep.closest_prey = 0;
+  ep.consumed = -1;
 }
 
 // Readings of every sensor at the robot's current pose (the input layout in the header).
@@ -136,6 +138,7 @@ static bool Consume(const ForagingConfig& c, ForagingEpisode& ep, const Vec2& ro
   }
   if (closest < 0) return false;
   ep.preys[closest] = FreePosition(c, ep.world_rng, robot);
+  ep.consumed = closest;
   ++ep.preys_consumed;
   return true;
 }
@@ -146,6 +149,7 @@ void ForagingScenario::Step(Episode& episode) const {
   mjData* d = ep.data.get();
   const Pose2 pose = world_.robot.GetPose(d);
   // sense and think
+  ep.consumed = -1;
   Sense(config_, world_, ep, pose);
   const std::span<const double> out = ep.network.Step(ep.inputs);
   // act: wheels, prey actuator, sensor limits for the next step
@@ -244,6 +248,48 @@ void ForagingScenario::TraceRow(const Episode& episode, std::vector<double>* row
   row->insert(row->end(), ep.inputs.begin(), ep.inputs.end());
   row->push_back(ep.preys_consumed);
   row->push_back(Result(episode).fitness);
+}
+
+TrialStateLayout ForagingScenario::StateLayout(const Episode&) const {
+  TrialStateLayout layout;
+  const std::vector<std::string> columns = TraceColumns();
+  // inputs as in the trace (prey_k, wall_k), outputs as in the header
+  for (int k = 0; k < layout_.inputs; ++k) layout.input_names.push_back(columns[11 + k]);
+  layout.output_names = {"left", "right", "actuator"};
+  if (config_.setup == SensorSetup::kDynamic) layout.output_names.insert(layout.output_names.end(), {"range", "opening"});
+  layout.hidden = layout_.hidden;
+  layout.control_dt = config_.control_dt;
+  layout.counter_names = TermNames();
+  layout.counter_names.push_back("fitness");
+  layout.constants = {{"arena_size", config_.arena_size},
+                      {"consume_radius", config_.consume_radius},
+                      {"max_prey_range", config_.prey_range},
+                      {"max_prey_opening", config_.prey_opening},
+                      {"wall_range", config_.wall_range}};
+  for (const SensorMount& mount : world_.prey_mounts) layout.sector_directions.push_back(mount.direction);
+  layout.sector_range = config_.prey_range;
+  layout.sector_opening = config_.prey_opening;
+  return layout;
+}
+
+void ForagingScenario::State(const Episode& episode, TrialState* state) const {
+  const ForagingEpisode& ep = Cast(episode);
+  *state = TrialState();
+  state->step = ep.step;
+  // the robot: pose, wheels, network, the limits its prey sensors sensed with
+  state->robots.push_back(world_.robot.GetPose(ep.data.get()));
+  state->wheels = {ep.wheel_left, ep.wheel_right};
+  AddNetworkState(ep.inputs, ep.network, state);
+  state->sensor_range = {ep.range_used};
+  state->sensor_opening = {ep.opening_used};
+  // preys, the one consumed this step marked
+  for (int i = 0; i < config_.preys; ++i) {
+    state->preys.push_back({ep.preys[i].x(), ep.preys[i].y(), 0});
+    state->prey_state.push_back(i == ep.consumed ? 1 : 0);
+  }
+  const TrialResult result = Result(episode);
+  state->counters = result.terms;
+  state->counters.push_back(result.fitness);
 }
 
 }  // namespace swarmsense

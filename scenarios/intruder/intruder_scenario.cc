@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/common/network_state.h"
 #include "scenarios/common/start_layout.h"
 #include "scenarios/common/thrust_view.h"
 #include "scenarios/intruder/intruder_episode.h"
@@ -276,6 +277,50 @@ void IntruderScenario::TraceRow(const Episode& episode, std::vector<double>* row
   *row = {static_cast<double>(ep.step), ep.step * config_.control_dt, result.terms[kIntruderTermCovered],
           result.fitness, intruder.x, intruder.y, pose.x, pose.y, pose.heading, ep.wheels[0], ep.wheels[1]};
   row->insert(row->end(), ep.inputs.begin(), ep.inputs.begin() + layout_.inputs);
+}
+
+TrialStateLayout IntruderScenario::StateLayout(const Episode&) const {
+  TrialStateLayout layout;
+  layout.input_names = InputNames();
+  layout.output_names = {"left", "right"};
+  layout.hidden = layout_.hidden;
+  layout.control_dt = config_.control_dt;
+  layout.estimates = true;
+  layout.counter_names = TermNames();
+  layout.counter_names.push_back("fitness");
+  layout.robot_kind = "drone";
+  layout.constants = {{"area_size", config_.area_size},
+                      {"intruder_range", config_.intruder_range},
+                      {"comm_range", config_.sensing == IntruderSensing::kCollective ? config_.comm_range : 0.0},
+                      {"waypoint_radius", config_.waypoint_radius}};
+  for (const SensorMount& mount : world_.intruder_sensors) layout.sector_directions.push_back(mount.direction);
+  layout.sector_range = config_.intruder_range;
+  layout.sector_opening = config_.intruder_opening;
+  return layout;
+}
+
+void IntruderScenario::State(const Episode& episode, TrialState* state) const {
+  const IntruderEpisode& ep = Cast(episode);
+  const int inputs = layout_.inputs;
+  const bool collective = config_.sensing == IntruderSensing::kCollective;
+  *state = TrialState();
+  state->step = ep.step;
+  // drones: pose, set-points, network, broadcast, received, estimated
+  state->wheels = ep.wheels;
+  for (int r = 0; r < config_.drones; ++r) {
+    state->robots.push_back(world_.drones[r].GetPose(ep.data.get()));
+    AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r], state);
+    state->posted.push_back(collective && ep.step > 0 && ep.senses[r] ? 1 : 0);
+    for (const Received<IntruderSighting>& m : ep.channel.Inbox(r)) state->messages.push_back({m.sender, r, m.distance});
+    for (const Vec2& estimate : ep.estimates[r]) state->estimates.push_back({r, estimate});
+  }
+  // the intruder and where it heads
+  state->has_intruder = true;
+  state->intruder = world_.intruder.GetPose(ep.data.get());
+  state->waypoint = ep.waypoint;
+  const TrialResult result = Result(episode);
+  state->counters = result.terms;
+  state->counters.push_back(result.fitness);
 }
 
 }  // namespace swarmsense

@@ -63,6 +63,8 @@ class IntruderScenario : public Scenario {
 
   std::vector<std::string> TraceColumns() const override;
   void TraceRow(const Episode& episode, std::vector<double>* row) const override;
+  TrialStateLayout StateLayout(const Episode& episode) const override;
+  void State(const Episode& episode, TrialState* state) const override;
 
   const IntruderConfig& config() const { return config_; }
   const IntruderWorld& world() const { return world_; }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/common/network_state.h"
 #include "scenarios/common/start_layout.h"
 #include "scenarios/common/thrust_view.h"
 #include "scenarios/nest_foraging/nest_bootstrap.h"
@@ -315,6 +316,53 @@ void NestForagingScenario::TraceRow(const Episode& episode, std::vector<double>*
           static_cast<double>(ep.cluster.units), pose.x, pose.y, pose.heading,
           static_cast<double>(ep.carrying[0]), static_cast<double>(ep.memories[0].entries().size())};
   row->insert(row->end(), ep.inputs.begin(), ep.inputs.begin() + layout_.inputs);
+}
+
+TrialStateLayout NestForagingScenario::StateLayout(const Episode&) const {
+  TrialStateLayout layout;
+  layout.input_names = InputNames();
+  layout.output_names = {"left", "right", "gripper"};
+  layout.hidden = layout_.hidden;
+  layout.control_dt = config_.control_dt;
+  layout.memories = true;
+  layout.counter_names = TermNames();
+  layout.counter_names.push_back("fitness");
+  layout.constants = {{"nest_x", 0.0},
+                      {"nest_y", 0.0},
+                      {"nest_radius", config_.nest_radius},
+                      {"cluster_radius", config_.cluster_radius},
+                      {"area", config_.area},
+                      {"comm_range", config_.sensing == ResourceSensing::kCollective ? config_.comm_range : 0.0},
+                      {"seconds_per_unit", config_.seconds_per_unit}};
+  for (const SensorMount& mount : world_.onboard) layout.sector_directions.push_back(mount.direction);
+  layout.sector_range = config_.onboard_range;
+  layout.sector_opening = config_.onboard_opening;
+  return layout;
+}
+
+void NestForagingScenario::State(const Episode& episode, TrialState* state) const {
+  const NestForagingEpisode& ep = Cast(episode);
+  const int inputs = layout_.inputs;
+  const bool sharing = config_.sensing == ResourceSensing::kCollective;
+  *state = TrialState();
+  state->step = ep.step;
+  // robots: pose, wheels, network, load, memory, what they broadcast and received
+  state->wheels = ep.wheels;
+  for (int r = 0; r < config_.robots; ++r) {
+    state->robots.push_back(world_.robots[r].GetPose(ep.data.get()));
+    AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r], state);
+    state->carrying.push_back(ep.carrying[r]);
+    const std::span<const Observation> entries = ep.memories[r].entries();
+    state->posted.push_back(sharing && ep.step > 0 && !entries.empty() ? 1 : 0);
+    for (const Observation& e : entries) state->memories.push_back({r, e.object, e.units, e.position, e.time});
+    for (const Received<std::vector<Observation>>& m : ep.channel.Inbox(r))
+      state->messages.push_back({m.sender, r, m.distance});
+  }
+  // the cluster of the moment
+  state->clusters.push_back({ep.cluster.id, ep.cluster.units, ep.cluster.position});
+  const TrialResult result = Result(episode);
+  state->counters = result.terms;
+  state->counters.push_back(result.fitness);
 }
 
 }  // namespace swarmsense

@@ -47,6 +47,7 @@ struct PredatorPreyEpisode : Episode {
   // per prey
   std::vector<PreyState> prey_states;
   std::vector<double> prey_wheels;            // left, right per prey, m/s
+  std::vector<char> captured_now;             // 1 if captured (and replaced) this step
   // fitness accumulators
   int captured = 0;
   double bootstrap_sum = 0;  // sum over steps and robots of eye_max

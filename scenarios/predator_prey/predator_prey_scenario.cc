@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/common/network_state.h"
 #include "scenarios/common/start_layout.h"
 #include "scenarios/common/thrust_view.h"
 #include "scenarios/predator_prey/predator_prey_episode.h"
@@ -154,6 +155,7 @@ void PredatorPreyScenario::Begin(Episode& episode, std::span<const double> genom
   ep.estimates.assign(robots, {});
   ep.eye_max.assign(robots, 0.0);
   ep.prey_wheels.assign(2 * preys, 0.0);
+  ep.captured_now.assign(preys, 0);
   ep.captured = 0;
   ep.bootstrap_sum = 0;
   mj_forward(m, ep.data);
@@ -351,6 +353,7 @@ void PredatorPreyScenario::Step(Episode& episode) const {
     const Vec2 prey = preys_now[j];
     bool caught = false;
     for (const Vec2& p : predators_now) caught = caught || (p - prey).norm() <= config_.capture_radius;
+    ep.captured_now[j] = caught;
     if (!caught) continue;
     ++ep.captured;
     preys_now[j] = Vec2(INFINITY, INFINITY);  // its old place is free
@@ -436,6 +439,57 @@ void PredatorPreyScenario::TraceRow(const Episode& episode, std::vector<double>*
   *row = {static_cast<double>(ep.step), ep.step * config_.control_dt, static_cast<double>(ep.captured),
           Result(episode).fitness, pose.x, pose.y, pose.heading, ep.wheels[0], ep.wheels[1]};
   row->insert(row->end(), ep.inputs.begin(), ep.inputs.begin() + layout_.inputs);
+}
+
+TrialStateLayout PredatorPreyScenario::StateLayout(const Episode&) const {
+  TrialStateLayout layout;
+  layout.input_names = InputNames();
+  layout.output_names = {"left", "right"};
+  layout.hidden = layout_.hidden;
+  layout.control_dt = config_.control_dt;
+  layout.estimates = true;
+  layout.counter_names = TermNames();
+  layout.counter_names.push_back("fitness");
+  layout.robot_kind = "predator";
+  layout.prey_kind = "prey robot";
+  const bool ideal = config_.sensing == PreySensing::kIdeal;
+  layout.constants = {{"arena_size", config_.arena_size},
+                      {"capture_radius", config_.capture_radius},
+                      {"comm_range", config_.sensing == PreySensing::kCollective ? config_.comm_range : 0.0},
+                      {"eye_range", config_.eye_range},
+                      {"eye_opening", config_.eye_opening},
+                      {"collective_range", config_.collective_range},
+                      {"robot_range", config_.robot_range}};
+  for (const SensorMount& mount : ideal ? world_.ideal : world_.eyes) layout.sector_directions.push_back(mount.direction);
+  layout.sector_range = ideal ? config_.ideal_range : config_.eye_range;
+  layout.sector_opening = ideal ? config_.ideal_opening : config_.eye_opening;
+  return layout;
+}
+
+void PredatorPreyScenario::State(const Episode& episode, TrialState* state) const {
+  const PredatorPreyEpisode& ep = Cast(episode);
+  const PredatorPreyVariant& v = world_.variants[ep.variant];
+  const int robots = v.combination.robots, inputs = layout_.inputs;
+  const bool collective = config_.sensing == PreySensing::kCollective;
+  *state = TrialState();
+  state->step = ep.step;
+  // predators: pose, wheels, network, broadcast, what they received and estimated
+  state->wheels = ep.wheels;
+  for (int r = 0; r < robots; ++r) {
+    state->robots.push_back(v.predators[r].GetPose(ep.data));
+    AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r], state);
+    state->posted.push_back(collective && ep.step > 0 && ep.sightings[r].prey >= 0 ? 1 : 0);
+    for (const Received<PreySighting>& m : ep.channel.Inbox(r)) state->messages.push_back({m.sender, r, m.distance});
+    for (const Vec2& estimate : ep.estimates[r]) state->estimates.push_back({r, estimate});
+  }
+  // prey robots, those captured this step marked
+  for (int j = 0; j < v.combination.preys; ++j) {
+    state->preys.push_back(v.preys[j].GetPose(ep.data));
+    state->prey_state.push_back(ep.captured_now[j]);
+  }
+  const TrialResult result = Result(episode);
+  state->counters = result.terms;
+  state->counters.push_back(result.fitness);
 }
 
 }  // namespace swarmsense

@@ -66,6 +66,8 @@ class PredatorPreyScenario : public Scenario {
   void View(const Episode& episode, SceneView* view) const override;
   std::vector<std::string> TraceColumns() const override;
   void TraceRow(const Episode& episode, std::vector<double>* row) const override;
+  TrialStateLayout StateLayout(const Episode& episode) const override;
+  void State(const Episode& episode, TrialState* state) const override;
 
   const PredatorPreyConfig& config() const { return config_; }
   const PredatorPreyWorld& world() const { return world_; }

@@ -14,6 +14,8 @@
 #include "src/core/input_error.h"
 #include "src/core/interrupt.h"
 #include "src/eval/trial.h"
+#include "src/record/hdf5_record.h"
+#include "src/record/trial_recording.h"
 #include "src/run/evolution_run.h"
 #include "src/run/post_evaluation.h"
 #include "src/run/run_lock.h"
@@ -76,7 +78,8 @@ int CommandEvaluate(const CliArgs& args) {
 }
 
 int CommandReplay(const CliArgs& args) {
-  args.Check({"sample", "seed", "genome", "config", "trace", "fidelity"}, 1, 1);
+  args.Check({"sample", "seed", "genome", "config", "trace", "record", "fidelity"}, 1, 1);
+  if (args.Has("record")) RequireOutputFilePath(args.Get("record", ""), "--record");
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);
   const GenomeFile genome = ChosenGenome(args, paths, e);
@@ -86,9 +89,15 @@ int CommandReplay(const CliArgs& args) {
   TrialResult result;
   const std::string trace = TraceTrial(*e.scenario, genome.genes, trial, &result);
   if (args.Has("trace")) WriteFileAtomically(args.Get("trace", ""), trace);
+  // --record: the same trial again, every entity at every step (docs/recording.md)
+  if (args.Has("record")) {
+    const TrialRecording recording = RecordTrial(*e.scenario, genome.genes, trial, &result);
+    WriteHdf5Record(recording, args.Get("record", ""));
+  }
   // the result, as evaluate would report it
   PrintTrialResult(*e.scenario, result);
   if (args.Has("trace")) std::cout << "wrote " << args.Get("trace", "") << "\n";
+  if (args.Has("record")) std::cout << "wrote " << args.Get("record", "") << "\n";
   return 0;
 }
 
@@ -160,8 +169,12 @@ int CommandHelp() {
       post-evaluate the run's best genome on fresh seeds, N per condition (e.g. per
       (robots, preys) combination); writes RUN_DIR/evaluation.csv and a summary
   swarmsense replay RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]
-                            [--trace FILE.csv]
-      re-run post-evaluation sample K exactly (its seed and condition); per-step trace
+                            [--trace FILE.csv] [--record FILE.h5]
+      re-run post-evaluation sample K exactly (its seed and condition); per-step trace;
+      --record: every entity at every step as HDF5 (docs/recording.md)
+  swarmsense view RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE] -o FILE.html
+      the same trial as one self-contained interactive page (play, scrub, follow, toggles,
+      a clicked robot's inputs, outputs and neurons over time); opens from file://
   swarmsense transfer RUN_DIR --to F[,F...] [--samples 100] [--genome FILE] [--threads N]
       post-evaluate the best genome in other fidelities on the same seeds; drop and
       Mann-Whitney U against the fidelity it evolved in (RUN_DIR/transfer.csv)

@@ -14,6 +14,7 @@ int CommandTransfer(const CliArgs& args);  // transfer RUN_DIR --to F[,F...]
 int CommandScene(const CliArgs& args);  // scene CONFIG [--out FILE]
 int CommandCampaign(const CliArgs& args);  // campaign FILE.yaml [--threads N] [--out DIR]
 int CommandReport(const CliArgs& args);    // report CAMPAIGN_DIR [--out DIR]
+int CommandView(const CliArgs& args);      // view RUN_DIR [--sample K] -o FILE.html
 int CommandHelp();
 
 }  // namespace swarmsense

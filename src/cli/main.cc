@@ -36,11 +36,12 @@ int RunCommand(int argc, char** argv) {
   if (args.command == "bench-render") return CommandBenchRender(args);
   if (args.command == "campaign") return CommandCampaign(args);
   if (args.command == "report") return CommandReport(args);
+  if (args.command == "view") return CommandView(args);
   if (args.command == "help" || args.command == "--help" || args.command.empty())
     return CommandHelp();
   throw InputError("unknown command '" + args.command +
                    "'; allowed: evolve, evaluate, replay, transfer, scene, render, snapshot, "
-                   "bench, bench-render, campaign, report, help");
+                   "bench, bench-render, campaign, report, view, help");
 }
 
 // Writes an unexpected failure's details to $TMPDIR/swarmsense-error-PID.log; its path, or ""

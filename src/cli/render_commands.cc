@@ -138,6 +138,8 @@ std::vector<std::string> Join(std::vector<std::string> a, const std::vector<std:
 
 }  // namespace
 
+std::string TakeOutputPath(CliArgs* args, const std::string& what) { return TakeOutput(args, what); }
+
 int CommandRender(const CliArgs& given) {
   CliArgs args = given;
   const std::string out = TakeOutput(&args, "FILE.mp4");

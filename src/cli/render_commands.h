@@ -15,4 +15,7 @@ int CommandSnapshot(const CliArgs& args);
 // frames per second
 int CommandBenchRender(const CliArgs& args);
 
+// Takes `-o PATH` (or `--out PATH`) out of `args`, as render does; InputError when missing.
+std::string TakeOutputPath(CliArgs* args, const std::string& what);
+
 }  // namespace swarmsense

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "src/eval/scene_view.h"
+#include "src/eval/trial_state.h"
 #include "src/evolution/genome.h"
 
 struct mjModel_;
@@ -94,6 +95,11 @@ class Scenario {
   // Columns and one row of a per-step trace (replay --trace).
   virtual std::vector<std::string> TraceColumns() const = 0;
   virtual void TraceRow(const Episode& episode, std::vector<double>* row) const = 0;
+
+  // Names, sizes and constants of the episode's full state (replay --record, view).
+  virtual TrialStateLayout StateLayout(const Episode& episode) const = 0;
+  // Every entity of the episode at its current step (trial_state.h); reads, never changes it.
+  virtual void State(const Episode& episode, TrialState* state) const = 0;
 };
 
 }  // namespace swarmsense

@@ -1,0 +1,19 @@
+// Writing a TrialRecording as one HDF5 file (docs/recording.md: layout, units, timing).
+//
+// Why HDF5: one file holds arrays of different shapes (steps x robots, steps x robots x
+// inputs, tables of messages), with units and names as attributes, compressed, and numpy reads
+// any of them in one line (`h5py.File(f)["robots/x"][:]`); Debian packages the C library
+// (libhdf5-dev) and the Python reader (python3-h5py).
+#pragma once
+
+#include <string>
+
+#include "src/record/trial_recording.h"
+
+namespace swarmsense {
+
+// Writes `recording` to `path` (through a temporary, renamed); throws std::runtime_error
+// naming the path when HDF5 cannot write it.
+void WriteHdf5Record(const TrialRecording& recording, const std::string& path);
+
+}  // namespace swarmsense

@@ -1,0 +1,177 @@
+#include "src/record/viewer_page.h"
+
+#include <zlib.h>
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+#include "src/core/files.h"
+
+namespace swarmsense {
+
+namespace {
+
+const char kTemplate[] = "src/record/viewer_template.html";
+const char kDataMarker[] = "<!--SWARMSENSE-DATA-->";
+
+// Standard base64 (RFC 4648) of `bytes`.
+std::string Base64(const std::string& bytes) {
+  static const char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const uint32_t a = static_cast<unsigned char>(bytes[i]);
+    const uint32_t b = i + 1 < bytes.size() ? static_cast<unsigned char>(bytes[i + 1]) : 0;
+    const uint32_t c = i + 2 < bytes.size() ? static_cast<unsigned char>(bytes[i + 2]) : 0;
+    const uint32_t triple = (a << 16) | (b << 8) | c;
+    out += kAlphabet[(triple >> 18) & 63];
+    out += kAlphabet[(triple >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(triple >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kAlphabet[triple & 63] : '=';
+  }
+  return out;
+}
+
+// zlib's deflate of `bytes` (what the browser's DecompressionStream("deflate") reads).
+std::string Deflate(const std::string& bytes) {
+  uLongf size = compressBound(bytes.size());
+  std::string out(size, '\0');
+  if (compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(bytes.data()),
+                bytes.size(), 6) != Z_OK)
+    throw std::runtime_error("view: zlib could not compress the page's data");
+  out.resize(size);
+  return out;
+}
+
+// The little-endian bytes of `values` as float32, int32 or float64 (x86-64 is little-endian).
+template <typename T>
+std::string Bytes(const std::vector<double>& values) {
+  std::string out(values.size() * sizeof(T), '\0');
+  for (size_t i = 0; i < values.size(); ++i) {
+    const T v = static_cast<T>(values[i]);
+    std::memcpy(out.data() + i * sizeof(T), &v, sizeof(T));
+  }
+  return out;
+}
+
+// JSON text of a string (quotes, backslashes, control characters and "</" escaped).
+std::string Json(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\', out += c;
+    else if (c == '/') out += "\\/";
+    else if (static_cast<unsigned char>(c) < 0x20) out += ' ';
+    else out += c;
+  }
+  return out + "\"";
+}
+std::string Json(double value) { return std::isfinite(value) ? ExactDouble(value) : "null"; }
+template <typename T>
+std::string Json(const std::vector<T>& values) {
+  std::string out = "[";
+  for (size_t i = 0; i < values.size(); ++i) out += (i ? "," : "") + Json(values[i]);
+  return out + "]";
+}
+
+// The page's data elements: one <script type="application/octet-stream"> per array.
+class DataBlocks {
+ public:
+  // Adds `values` as `id` (element id "d-<id>"), stored as T.
+  template <typename T>
+  void Add(const std::string& id, const std::vector<double>& values, const char* type) {
+    html_ << "<script type=\"application/octet-stream\" id=\"d-" << id << "\" data-type=\"" << type << "\">"
+          << Base64(Deflate(Bytes<T>(values))) << "</script>\n";
+  }
+  // Adds the array at `path` of `recording` when it exists, as float32 (or int32 if integer).
+  void Add(const TrialRecording& recording, const std::string& path, const std::string& id) {
+    const RecordedArray* a = recording.Find(path);
+    if (!a) return;
+    if (a->integer) Add<int32_t>(id, a->values, "i32");
+    else Add<float>(id, a->values, "f32");
+    ids_.push_back(id);
+  }
+  std::string html() const { return html_.str(); }
+  const std::vector<std::string>& ids() const { return ids_; }
+
+ private:
+  std::ostringstream html_;
+  std::vector<std::string> ids_;
+};
+
+// Per-step offsets of a table: entry rows of step s are [offsets[s], offsets[s + 1]).
+std::vector<double> Offsets(const RecordedArray& step, int steps) {
+  std::vector<double> offsets(steps + 1, 0);
+  size_t row = 0;
+  for (int s = 0; s < steps; ++s) {
+    offsets[s] = static_cast<double>(row);
+    while (row < step.values.size() && step.values[row] <= s) ++row;
+  }
+  offsets[steps] = static_cast<double>(row);
+  return offsets;
+}
+
+// Each robot's (steps, inputs + outputs + hidden) block.
+std::vector<double> NetworkBlock(const TrialRecording& recording, int robot) {
+  const RecordedArray* parts[] = {recording.Find("robots/inputs"), recording.Find("robots/outputs"),
+                                  recording.Find("robots/hidden")};
+  std::vector<double> block;
+  for (int s = 0; s < recording.steps(); ++s)
+    for (const RecordedArray* a : parts) {
+      const int width = a->shape[1];
+      const size_t first = (static_cast<size_t>(s) * a->shape[0] + robot) * width;
+      block.insert(block.end(), a->values.begin() + first, a->values.begin() + first + width);
+    }
+  return block;
+}
+
+}  // namespace
+
+std::string ViewerPage(const TrialRecording& recording, const std::string& title) {
+  const std::string page = ReadFileOrThrow(ResolveDataPath(kTemplate), "the viewer's page template", 1 << 20);
+  const size_t marker = page.find(kDataMarker);
+  if (marker == std::string::npos) throw std::runtime_error(std::string(kTemplate) + " lacks " + kDataMarker);
+  const TrialStateLayout& layout = recording.layout();
+  const int steps = recording.steps();
+  // binary arrays: per-step entities, then the tables with their per-step offsets
+  DataBlocks data;
+  for (const char* name : {"x", "y", "heading", "sensor_range", "sensor_opening", "carrying", "posted"})
+    data.Add(recording, std::string("robots/") + name, std::string("robots-") + name);
+  for (const char* name : {"x", "y", "state"}) data.Add(recording, std::string("preys/") + name, std::string("preys-") + name);
+  for (const char* name : {"x", "y", "heading", "waypoint_x", "waypoint_y"})
+    data.Add(recording, std::string("intruder/") + name, std::string("intruder-") + name);
+  const std::vector<std::pair<std::string, std::vector<std::string>>> tables = {
+      {"messages", {"sender", "receiver"}},
+      {"estimates", {"robot", "x", "y"}},
+      {"memories", {"robot", "cluster", "units", "x", "y", "time"}},
+      {"clusters", {"id", "units", "x", "y"}}};
+  for (const auto& [table, columns] : tables) {
+    const RecordedArray* step = recording.Find(table + "/step");
+    if (!step) continue;
+    data.Add<int32_t>(table + "-offsets", Offsets(*step, steps), "i32");
+    for (const std::string& c : columns) data.Add(recording, table + "/" + c, table + "-" + c);
+  }
+  // counters as float64, (steps, counters)
+  std::vector<double> counters;
+  for (int s = 0; s < steps; ++s)
+    for (const std::string& name : layout.counter_names) counters.push_back(recording.Find("counters/" + name)->values[s]);
+  data.Add<double>("counters", counters, "f64");
+  for (int r = 0; r < recording.robots(); ++r) data.Add<float>("net-" + std::to_string(r), NetworkBlock(recording, r), "f32");
+  // names, sizes and constants as JSON
+  std::ostringstream meta;
+  meta << "{\"title\":" << Json(title) << ",\"steps\":" << steps << ",\"robots\":" << recording.robots()
+       << ",\"preys\":" << recording.preys() << ",\"inputNames\":" << Json(layout.input_names)
+       << ",\"outputNames\":" << Json(layout.output_names) << ",\"hidden\":" << layout.hidden
+       << ",\"counterNames\":" << Json(layout.counter_names) << ",\"sectorDirections\":" << Json(layout.sector_directions)
+       << ",\"sectorRange\":" << Json(layout.sector_range) << ",\"sectorOpening\":" << Json(layout.sector_opening)
+       << ",\"attributes\":{\"seed\":" << Json(std::to_string(recording.seed()));
+  for (const auto& [name, value] : recording.text_attributes()) meta << "," << Json(name) << ":" << Json(value);
+  for (const auto& [name, value] : recording.number_attributes()) meta << "," << Json(name) << ":" << Json(value);
+  for (const auto& [name, value] : recording.integer_attributes()) meta << "," << Json(name) << ":" << value;
+  meta << "}}";
+  return page.substr(0, marker) + "<script type=\"application/json\" id=\"meta\">" + meta.str() + "</script>\n" +
+         data.html() + page.substr(marker + std::strlen(kDataMarker));
+}
+
+}  // namespace swarmsense
