@@ -45,14 +45,28 @@ std::string Deflate(const std::string& bytes) {
   return out;
 }
 
-// The little-endian bytes of `values` as float32, int32 or float64 (x86-64 is little-endian).
+// The little-endian bytes of `values` as float32, int32 or float64 (x86-64 is little-endian),
+// byte-shuffled (all first bytes, then all second bytes, ...: as HDF5's shuffle filter does), so
+// that deflate finds the slowly changing high bytes together.
 template <typename T>
-std::string Bytes(const std::vector<double>& values) {
-  std::string out(values.size() * sizeof(T), '\0');
-  for (size_t i = 0; i < values.size(); ++i) {
+std::string ShuffledBytes(const std::vector<double>& values) {
+  const size_t n = values.size();
+  std::string out(n * sizeof(T), '\0');
+  for (size_t i = 0; i < n; ++i) {
     const T v = static_cast<T>(values[i]);
-    std::memcpy(out.data() + i * sizeof(T), &v, sizeof(T));
+    unsigned char bytes[sizeof(T)];
+    std::memcpy(bytes, &v, sizeof(T));
+    for (size_t b = 0; b < sizeof(T); ++b) out[b * n + i] = static_cast<char>(bytes[b]);
   }
+  return out;
+}
+
+// `values` of shape (rows, columns) transposed to (columns, rows): one entity's whole trial
+// together, which deflates better than one step's entities.
+std::vector<double> Transposed(const std::vector<double>& values, size_t rows, size_t columns) {
+  std::vector<double> out(values.size());
+  for (size_t r = 0; r < rows; ++r)
+    for (size_t c = 0; c < columns; ++c) out[c * rows + r] = values[r * columns + c];
   return out;
 }
 
@@ -75,29 +89,33 @@ std::string Json(const std::vector<T>& values) {
   return out + "]";
 }
 
-// The page's data elements: one <script type="application/octet-stream"> per array.
+// The page's data elements: one <script type="application/octet-stream"> per array, its
+// bytes shuffled, deflated and base64-encoded; a (rows, columns) array with columns > 1 is
+// stored transposed (data-rows, data-columns), and the page transposes it back.
 class DataBlocks {
  public:
-  // Adds `values` as `id` (element id "d-<id>"), stored as T.
+  // Adds `values` as `id` (element id "d-<id>"), stored as T, of shape (rows, columns) when given.
   template <typename T>
-  void Add(const std::string& id, const std::vector<double>& values, const char* type) {
-    html_ << "<script type=\"application/octet-stream\" id=\"d-" << id << "\" data-type=\"" << type << "\">"
-          << Base64(Deflate(Bytes<T>(values))) << "</script>\n";
+  void Add(const std::string& id, const std::vector<double>& values, const char* type, size_t columns = 1) {
+    const bool transpose = columns > 1 && values.size() % columns == 0;
+    const size_t rows = transpose ? values.size() / columns : values.size();
+    html_ << "<script type=\"application/octet-stream\" id=\"d-" << id << "\" data-type=\"" << type << "\"";
+    if (transpose) html_ << " data-rows=\"" << rows << "\" data-columns=\"" << columns << "\"";
+    html_ << ">" << Base64(Deflate(ShuffledBytes<T>(transpose ? Transposed(values, rows, columns) : values)))
+          << "</script>\n";
   }
   // Adds the array at `path` of `recording` when it exists, as float32 (or int32 if integer).
   void Add(const TrialRecording& recording, const std::string& path, const std::string& id) {
     const RecordedArray* a = recording.Find(path);
     if (!a) return;
-    if (a->integer) Add<int32_t>(id, a->values, "i32");
-    else Add<float>(id, a->values, "f32");
-    ids_.push_back(id);
+    const size_t columns = a->shape.empty() ? 1 : static_cast<size_t>(a->shape[0]);
+    if (a->integer) Add<int32_t>(id, a->values, "i32", columns);
+    else Add<float>(id, a->values, "f32", columns);
   }
   std::string html() const { return html_.str(); }
-  const std::vector<std::string>& ids() const { return ids_; }
 
  private:
   std::ostringstream html_;
-  std::vector<std::string> ids_;
 };
 
 // Per-step offsets of a table: entry rows of step s are [offsets[s], offsets[s + 1]).
@@ -156,8 +174,10 @@ std::string ViewerPage(const TrialRecording& recording, const std::string& title
   std::vector<double> counters;
   for (int s = 0; s < steps; ++s)
     for (const std::string& name : layout.counter_names) counters.push_back(recording.Find("counters/" + name)->values[s]);
-  data.Add<double>("counters", counters, "f64");
-  for (int r = 0; r < recording.robots(); ++r) data.Add<float>("net-" + std::to_string(r), NetworkBlock(recording, r), "f32");
+  data.Add<double>("counters", counters, "f64", layout.counter_names.size());
+  const size_t width = layout.input_names.size() + layout.output_names.size() + layout.hidden;
+  for (int r = 0; r < recording.robots(); ++r)
+    data.Add<float>("net-" + std::to_string(r), NetworkBlock(recording, r), "f32", width);
   // names, sizes and constants as JSON
   std::ostringstream meta;
   meta << "{\"title\":" << Json(title) << ",\"steps\":" << steps << ",\"robots\":" << recording.robots()
