@@ -14,7 +14,8 @@ namespace swarmsense {
 namespace {
 
 const char kTemplate[] = "src/record/viewer_template.html";
-const char kDataMarker[] = "<!--SWARMSENSE-DATA-->";
+const char kDataMarker[] = "<!--SWARMSENSE-DATA-->";          // before the page's script
+const char kNetworksMarker[] = "<!--SWARMSENSE-NETWORKS-->";  // after it
 
 // Standard base64 (RFC 4648) of `bytes`.
 std::string Base64(const std::string& bytes) {
@@ -148,8 +149,9 @@ std::vector<double> NetworkBlock(const TrialRecording& recording, int robot) {
 
 std::string ViewerPage(const TrialRecording& recording, const std::string& title) {
   const std::string page = ReadFileOrThrow(ResolveDataPath(kTemplate), "the viewer's page template", 1 << 20);
-  const size_t marker = page.find(kDataMarker);
-  if (marker == std::string::npos) throw std::runtime_error(std::string(kTemplate) + " lacks " + kDataMarker);
+  const size_t marker = page.find(kDataMarker), networks_marker = page.find(kNetworksMarker);
+  if (marker == std::string::npos || networks_marker == std::string::npos || networks_marker < marker)
+    throw std::runtime_error(std::string(kTemplate) + " lacks " + kDataMarker + " or " + kNetworksMarker + " after it");
   const TrialStateLayout& layout = recording.layout();
   const int steps = recording.steps();
   // binary arrays: per-step entities, then the tables with their per-step offsets
@@ -176,8 +178,9 @@ std::string ViewerPage(const TrialRecording& recording, const std::string& title
     for (const std::string& name : layout.counter_names) counters.push_back(recording.Find("counters/" + name)->values[s]);
   data.Add<double>("counters", counters, "f64", layout.counter_names.size());
   const size_t width = layout.input_names.size() + layout.output_names.size() + layout.hidden;
+  DataBlocks networks;
   for (int r = 0; r < recording.robots(); ++r)
-    data.Add<float>("net-" + std::to_string(r), NetworkBlock(recording, r), "f32", width);
+    networks.Add<float>("net-" + std::to_string(r), NetworkBlock(recording, r), "f32", width);
   // names, sizes and constants as JSON
   std::ostringstream meta;
   meta << "{\"title\":" << Json(title) << ",\"steps\":" << steps << ",\"robots\":" << recording.robots()
@@ -190,8 +193,10 @@ std::string ViewerPage(const TrialRecording& recording, const std::string& title
   for (const auto& [name, value] : recording.number_attributes()) meta << "," << Json(name) << ":" << Json(value);
   for (const auto& [name, value] : recording.integer_attributes()) meta << "," << Json(name) << ":" << value;
   meta << "}}";
+  const size_t after = marker + std::strlen(kDataMarker);
   return page.substr(0, marker) + "<script type=\"application/json\" id=\"meta\">" + meta.str() + "</script>\n" +
-         data.html() + page.substr(marker + std::strlen(kDataMarker));
+         data.html() + page.substr(after, networks_marker - after) + networks.html() +
+         page.substr(networks_marker + std::strlen(kNetworksMarker));
 }
 
 }  // namespace swarmsense

@@ -3,10 +3,12 @@
 // from file://).
 //
 // The page embeds the recording's data as JSON (names, sizes, constants) and as binary arrays
-// in <script type="application/octet-stream"> elements, each little-endian, deflated (zlib)
-// and base64-encoded: positions and task objects as float32, indices as int32, counters as
-// float64, and each robot's inputs, outputs and hidden states as one float32 block of
-// (steps, inputs + outputs + hidden) that the page inflates only when that robot is clicked.
+// in <script type="application/octet-stream"> elements, each little-endian, byte-shuffled,
+// deflated (zlib) and base64-encoded, (steps, entities) arrays transposed: positions and task
+// objects as float32, indices as int32, counters as float64. Each robot's inputs, outputs and
+// hidden states are one float32 block of (steps, inputs + outputs + hidden), placed after the
+// page's script (the page plays while the browser still parses them) and inflated only when
+// that robot is clicked.
 #pragma once
 
 #include <string>
