@@ -18,6 +18,9 @@
 #include "src/core/input_error.h"
 #include "src/core/interrupt.h"
 #include "src/core/shell_quote.h"
+#include "src/record/hdf5_record.h"
+#include "src/record/trial_recording.h"
+#include "src/record/viewer_page.h"
 #include "src/run/campaign.h"
 
 namespace swarmsense {
@@ -62,6 +65,15 @@ void RenderTrial(const Experiment& e, const Genome& genome, const TrialId& trial
   writer.Finish();
 }
 
+// Records one trial in full (HDF5) and as a viewer page.
+void RecordTrialFiles(const Experiment& e, const Genome& genome, const TrialId& trial,
+                      const std::string& record, const std::string& page) {
+  const TrialRecording recording = RecordTrial(*e.scenario, genome, trial);
+  WriteHdf5Record(recording, record);
+  WriteFileAtomically(page, ViewerPage(recording, e.scenario->Name() + "/" + e.scenario->Setup() +
+                                                      " - best run, sample " + std::to_string(trial.sample)));
+}
+
 }  // namespace
 
 int CommandCampaign(const CliArgs& args) {
@@ -71,6 +83,7 @@ int CommandCampaign(const CliArgs& args) {
   CampaignServices services;
   services.load = LoadConfig;
   services.render = RenderTrial;
+  services.record = RecordTrialFiles;
   services.threads = static_cast<int>(args.Integer("threads", 0, 0, 4096));
   services.progress = &std::cout;
   CheckCampaign(campaign, services);

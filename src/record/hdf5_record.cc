@@ -36,12 +36,14 @@ class Handle {
   herr_t (*close_)(hid_t);
 };
 
-// Makes every group along `path` ("a/b/c": a and a/b) in `file`.
+// Makes every group along `path` ("a/b/c": a and a/b) in `file`, without timestamps.
 void MakeGroups(hid_t file, const std::string& path, const std::string& where) {
   for (size_t slash = path.find('/'); slash != std::string::npos; slash = path.find('/', slash + 1)) {
     const std::string group = path.substr(0, slash);
     if (H5Lexists(file, group.c_str(), H5P_DEFAULT) > 0) continue;
-    Handle g(Check(H5Gcreate2(file, group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create " + group, where),
+    Handle plist(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+    H5Pset_obj_track_times(plist.get(), false);
+    Handle g(Check(H5Gcreate2(file, group.c_str(), H5P_DEFAULT, plist.get(), H5P_DEFAULT), "create " + group, where),
              H5Gclose);
   }
 }
@@ -97,6 +99,7 @@ void WriteArray(hid_t file, const std::string& path, const RecordedArray& array,
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
   // chunks of whole rows, about kChunkBytes each; no chunking for an empty array
   Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_obj_track_times(plist.get(), false);  // no timestamps: the same trial, the same bytes
   hsize_t row = 1;
   for (size_t i = 1; i < dims.size(); ++i) row *= dims[i];
   if (dims[0] > 0 && row > 0) {

@@ -265,6 +265,16 @@ void RenderBestRun(const Campaign& campaign, const RunPaths& run, const Genome& 
   Say(services, "wrote " + path);
 }
 
+// Records the best run's sample 0 in full and as a viewer page unless the page exists (or
+// there is no recorder); the page is written last, so its presence means both are complete.
+void RecordBestRun(const RunPaths& run, const Genome& genome, const std::string& record,
+                   const std::string& page, const CampaignServices& services) {
+  if (!services.record || PathExists(page)) return;
+  const Experiment e = RunExperiment(run, services);
+  services.record(e, genome, FirstSample(e), record, page);
+  Say(services, "wrote " + record + " and " + page);
+}
+
 // A path below the campaign folder, relative to it.
 std::string Relative(const CampaignPaths& paths, const std::string& path) {
   return fs::path(path).lexically_relative(paths.dir).generic_string();
@@ -359,6 +369,7 @@ void RunEverything(const Campaign& campaign, const CampaignPaths& paths,
     const RunPaths best_paths(paths.run_dir(setup.name, best.run));
     TraceBestRun(best_paths, best.checkpoint.best, paths.trace(setup.name), services);
     RenderBestRun(campaign, best_paths, best.checkpoint.best, paths.video(setup.name), services);
+    RecordBestRun(best_paths, best.checkpoint.best, paths.record(setup.name), paths.page(setup.name), services);
     const SetupFacts facts = Facts(RunPaths(paths.run_dir(setup.name, 1)), services);
     for (const RunRecord& r : records[s]) runs_csv += RunsCsvRow(paths, setup, facts, r);
     setups_csv += SetupsCsvRow(paths, setup, facts, campaign.runs, best,

@@ -8,6 +8,8 @@
 //   DIR/<setup>/best_trace.csv    per-step trace of the setup's best run, post-evaluation
 //                                 sample 0 (columns as `replay --trace`)
 //   DIR/<setup>/best.mp4          video of the same trial
+//   DIR/<setup>/best.h5, best.html  the same trial recorded in full (`replay --record`) and
+//                                 as the interactive page of `view` (docs/recording.md)
 //   DIR/runs.csv                  setup,run,seed,scenario,variant,hidden,genes,generations,
 //                                 best_generation,best_fitness,samples,failed,mean,sd,median,
 //                                 min,max,run_dir,seconds
@@ -43,6 +45,8 @@ struct CampaignPaths {
   std::string run_dir(const std::string& setup, int run) const;
   std::string trace(const std::string& setup) const { return setup_dir(setup) + "/best_trace.csv"; }
   std::string video(const std::string& setup) const { return setup_dir(setup) + "/best.mp4"; }
+  std::string record(const std::string& setup) const { return setup_dir(setup) + "/best.h5"; }
+  std::string page(const std::string& setup) const { return setup_dir(setup) + "/best.html"; }
   std::string log() const { return dir + "/log.txt"; }
   std::string runs_csv() const { return dir + "/runs.csv"; }
   std::string setups_csv() const { return dir + "/setups.csv"; }
@@ -56,6 +60,11 @@ struct CampaignServices {
   std::function<void(const Experiment& e, const Genome& genome, const TrialId& trial,
                      const CampaignVideo& video, const std::string& path)>
       render;
+  // Records trial `trial` of `genome` as HDF5 at `record` and as a viewer page at `page`;
+  // null: neither.
+  std::function<void(const Experiment& e, const Genome& genome, const TrialId& trial,
+                     const std::string& record, const std::string& page)>
+      record;
   int threads = 0;                   // worker threads (0 = all); results do not depend on it
   std::ostream* progress = nullptr;  // a line per step of the campaign
   std::string resume_command;        // the command that resumes it (default: campaign FILE --out DIR)

@@ -46,6 +46,8 @@ for s in "${SETUPS[@]}"; do
   head -n 1 "$REF/$s/best_trace.csv" | grep -q ',range,opening_deg,closest_prey,' ||
     fail "$s/best_trace.csv lacks range and closest_prey"
   [ -s "$REF/$s/best.mp4" ] || fail "no $s/best.mp4"
+  [ -s "$REF/$s/best.h5" ] || fail "no $s/best.h5 (the best run recorded in full)"
+  grep -q 'id="d-robots-x"' "$REF/$s/best.html" || fail "no $s/best.html with the trial's data"
 done
 [ "$(head -n 1 "$REF/runs.csv")" = "setup,run,seed,scenario,variant,hidden,genes,generations,best_generation,best_fitness,samples,failed,mean,sd,median,min,max,run_dir,seconds" ] ||
   fail "runs.csv header is $(head -n 1 "$REF/runs.csv")"
@@ -117,6 +119,8 @@ for s in "${SETUPS[@]}"; do
   done
   cmp -s "$REF/$s/best_trace.csv" "$KILLED/$s/best_trace.csv" || fail "$s/best_trace.csv differs"
   cmp -s "$REF/$s/best.mp4" "$KILLED/$s/best.mp4" || fail "$s/best.mp4 differs"
+  cmp -s "$REF/$s/best.h5" "$KILLED/$s/best.h5" || fail "$s/best.h5 differs"
+  cmp -s "$REF/$s/best.html" "$KILLED/$s/best.html" || fail "$s/best.html differs"
 done
 LEFT=$(find "$KILLED" -name '*.tmp*' -o -name '*.part-*')
 [ -z "$LEFT" ] || fail "temporary files left behind: $LEFT"

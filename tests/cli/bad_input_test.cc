@@ -596,7 +596,7 @@ TEST_F(BadInput, UnknownCommand) {
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown command 'evolv'; allowed: evolve, evaluate, replay, "
                    "transfer, scene, render, snapshot, bench, bench-render, campaign, report, "
-                   "help\n");
+                   "view, help\n");
   EXPECT_EQ(o.out, "");
   // help is no error
   const Outcome h = RunSwarmsense({"help"}, tmp_.path("cli"));

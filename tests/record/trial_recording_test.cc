@@ -1,0 +1,105 @@
+// RecordTrial (src/record/trial_recording.h): recording leaves trials bit-identical to the
+// numbers the code gave before recording existed, and the recording holds what happened.
+#include "src/record/trial_recording.h"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <string>
+
+#include "scenarios/registry.h"
+#include "src/core/rng.h"
+#include "src/eval/trial.h"
+#include "src/run/experiment_config.h"
+#include "tests/test_util.h"
+
+namespace swarmsense {
+namespace {
+
+Experiment Load(const std::string& config, int steps) {
+  return LoadExperiment(testing::SourcePath("configs/" + config), {{"trial.steps", std::to_string(steps)}},
+                        ScenarioNames(), MakeScenario);
+}
+
+// Every gene 0 but the output biases named in `biases` ("bias out:left" -> 2.7, ...).
+Genome BiasGenome(const Scenario& s, const std::vector<std::pair<std::string, double>>& biases) {
+  const std::vector<std::string> roles = s.GeneRoles();
+  Genome genome(roles.size(), 0.0);
+  for (size_t i = 0; i < roles.size(); ++i)
+    for (const auto& [role, value] : biases)
+      if (roles[i] == role) genome[i] = value;
+  return genome;
+}
+
+// The last row of a per-step array of one column.
+double Last(const TrialRecording& r, const std::string& path) { return r.Find(path)->values.back(); }
+
+// Experiment A, a robot curving with its actuator always on (output biases: left 2.7, right 3,
+// actuator, range, opening 10): 8 preys in 3,000 steps. The numbers are those printed by
+// `swarmsense replay` built from main before recording existed (commit b0dc4a3).
+TEST(TrialRecording, ForagingTrialIsUnchangedAndItsConsumptionsAreRecorded) {
+  const Experiment e = Load("foraging/dynamic.yaml", 3000);
+  const Genome genome = BiasGenome(*e.scenario, {{"bias out:left", 2.7}, {"bias out:right", 3}, {"bias out:actuator", 10},
+                                                 {"bias out:range", 10}, {"bias out:opening", 10}});
+  const TrialId trial(7133073982253611287ull, 0);
+  TrialResult result;
+  const TrialRecording r = RecordTrial(*e.scenario, genome, trial, &result);
+  EXPECT_EQ(result.fitness, 8.005936240056537);
+  EXPECT_EQ(result.terms[0], 8);
+  auto episode = e.scenario->NewEpisode();
+  EXPECT_EQ(RunTrial(*e.scenario, *episode, genome, trial).fitness, result.fitness);
+  // 3,001 rows; each consumption marks one prey in one row: 8 marks in all
+  EXPECT_EQ(r.steps(), 3001);
+  ASSERT_NE(r.Find("preys/state"), nullptr);
+  const std::vector<double>& state = r.Find("preys/state")->values;
+  EXPECT_EQ(state.size(), 3001u * 35);
+  EXPECT_EQ(std::accumulate(state.begin(), state.end(), 0.0), 8);
+  EXPECT_EQ(Last(r, "counters/preys"), 8);
+  EXPECT_EQ(Last(r, "counters/fitness"), result.fitness);
+  // range output sigmoid(10) = 0.9999546 of 3 m from step 2 on (step 1 senses with the start's 3 m)
+  EXPECT_NEAR(r.Find("robots/sensor_range")->values[2], 3 * 0.9999546021312976, 1e-12);
+  // step 0: before any step, inputs and outputs 0; time = step * 0.1 s
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(r.Find("robots/inputs")->values[k], 0);
+  EXPECT_EQ(r.Find("time")->values[3000], 300.0);
+}
+
+// Experiment B, 20 predators driving straight (output biases 3), 10 preys, 600 steps: as
+// printed by `swarmsense replay` built from main before recording existed.
+TEST(TrialRecording, PredatorPreyTrialIsUnchangedAndMessagesAreRecorded) {
+  const Experiment e = Load("predator_prey/collective.yaml", 600);
+  const Genome genome = BiasGenome(*e.scenario, {{"bias out:left", 3}, {"bias out:right", 3}});
+  const TrialId trial(13261119993643328201ull, 8);  // condition 8: 20 robots, 10 preys
+  TrialResult result;
+  const TrialRecording r = RecordTrial(*e.scenario, genome, trial, &result);
+  EXPECT_EQ(result.fitness, 0.0003369413416903902);
+  EXPECT_EQ(r.robots(), 20);
+  EXPECT_EQ(r.preys(), 10);
+  // messages arrive from step 2 on (posted at step 1); every one within the 3 m range
+  const RecordedArray& steps = *r.Find("messages/step");
+  ASSERT_GT(steps.Rows(), 0);
+  EXPECT_GE(steps.values.front(), 2);
+  for (double d : r.Find("messages/distance")->values) EXPECT_LT(d, 3.0);
+  EXPECT_EQ(r.Find("robots/hidden")->shape, (std::vector<int>{20, 10}));
+}
+
+// Experiment C and the intruder: a recorded trial gives the same result as an unrecorded one.
+TEST(TrialRecording, NestForagingAndIntruderTrialsAreUnchanged) {
+  for (const char* config : {"nest_foraging/collective.yaml", "intruder/collective.yaml"}) {
+    const Experiment e = Load(config, 200);
+    Rng rng(5);
+    Genome genome(e.scenario->GenomeLength());
+    for (double& g : genome) g = rng.Uniform(-10, 10);
+    const TrialId trial(12345, 0);
+    TrialResult recorded;
+    const TrialRecording r = RecordTrial(*e.scenario, genome, trial, &recorded);
+    auto episode = e.scenario->NewEpisode();
+    const TrialResult plain = RunTrial(*e.scenario, *episode, genome, trial);
+    EXPECT_EQ(recorded.fitness, plain.fitness) << config;
+    EXPECT_EQ(recorded.terms, plain.terms) << config;
+    EXPECT_EQ(r.steps(), 201) << config;
+    EXPECT_EQ(Last(r, "counters/fitness"), plain.fitness) << config;
+  }
+}
+
+}  // namespace
+}  // namespace swarmsense
