@@ -71,9 +71,13 @@ def _figure(name, caption):
 
 def _video(setup, out_dir):
     src = os.path.relpath(setup.video, out_dir)
+    # the same trial in the interactive viewer (`swarmsense view`), when the campaign wrote it
+    viewer = os.path.join(os.path.dirname(setup.video), "best.html")
+    link = (' &middot; <a class="viewer" href="%s">interactive viewer</a>'
+            % html.escape(os.path.relpath(viewer, out_dir)) if os.path.isfile(viewer) else "")
     return ('<figure><video controls muted preload="auto" width="480" src="%s"></video>'
-            '<figcaption>%s: run %d, post-evaluation sample 0</figcaption></figure>\n'
-            % (html.escape(src), html.escape(setup.name), setup.best_run))
+            '<figcaption>%s: run %d, post-evaluation sample 0%s</figcaption></figure>\n'
+            % (html.escape(src), html.escape(setup.name), setup.best_run, link))
 
 
 def page(campaign_dir, out_dir, setups, tables, columns, titles, notes, figures, labels=None,

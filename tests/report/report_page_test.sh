@@ -46,6 +46,11 @@ STATUS=$(page_status "$PAGE")
 grep -q 'Uncaught' "$TMP/chromium.err" && fail "script error: $(grep Uncaught "$TMP/chromium.err")"
 [ "$(grep -c '<img ' "$PAGE")" -ge 4 ] || fail "the page shows fewer than 4 figures"
 [ "$(grep -c '<video ' "$PAGE")" -eq 2 ] || fail "the page does not show 2 videos"
+# each video links its trial in the viewer, and the linked pages exist
+[ "$(grep -o 'class="viewer" href="[^"]*"' "$PAGE" | wc -l)" -eq 2 ] || fail "the page does not link 2 viewer pages"
+for link in $(grep -o 'class="viewer" href="[^"]*"' "$PAGE" | sed 's/.*href="\([^"]*\)"/\1/'); do
+  [ -s "$(dirname "$PAGE")/$link" ] || fail "the viewer link $link leads nowhere"
+done
 
 # 1b. the header states the scale beside the thesis' (ci_tiny: 10 genomes x 3 generations x 2
 # samples x 200 steps = 20 s, 2 runs, 5 post-evaluation samples; experiment A: 100 x 1000 x 10
