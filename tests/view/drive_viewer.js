@@ -86,6 +86,11 @@ async function main() {
   out.selected = await evaluate("viewer.stats().selected");
   out.panelTitle = await evaluate(`document.getElementById("robot-title").textContent`);
   out.panel = await evaluate(`Array.from(document.querySelectorAll("#robot-values td.v")).map((td) => +td.dataset.value)`);
+  // follow the clicked robot: the view centres on it and zooms in
+  out.hashBeforeFollow = await evaluate(canvasHash);
+  await evaluate(`viewer.setFollow(${robot})`);
+  out.hashFollow = await evaluate(canvasHash);
+  await evaluate("viewer.setFollow(-1)");
   // play 2 s at 50x (500 steps/s: a new step at every display frame): frames drawn, animation
   // frames and the mean time to draw one
   await evaluate(`(() => { const s = document.getElementById("speed"); s.value = "50"; s.dispatchEvent(new Event("change")); })()`);

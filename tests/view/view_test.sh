@@ -3,7 +3,8 @@
 # straight ahead so that messages and estimates happen), driven in headless Chromium by
 # drive_viewer.js over the DevTools protocol: the page loads from file:// with nothing fetched
 # from outside, scrubbing with the slider changes the canvas, clicking the "trails" checkbox
-# changes it and clicking it again restores it, and a clicked predator's panel shows the values
+# changes it and clicking it again restores it, following a predator changes it, playing at 50x
+# reaches the end, and a clicked predator's panel shows the values
 # `replay --record` wrote for that predator at that step (inputs, outputs, hidden states, to
 # float32 precision). A screenshot is kept in the test folder: view_page_screenshot.png.
 #
@@ -70,8 +71,10 @@ assert (want != 0).sum() >= 3, "too few non-zero values to tell robots apart"
 # another predator's values differ (the panel is not showing the wrong robot)
 other = np.concatenate([f["robots/inputs"][step, robot + 1], f["robots/outputs"][step, robot + 1], f["robots/hidden"][step, robot + 1]])
 assert not np.allclose(got, other, rtol=1e-6, atol=1e-7) or np.allclose(want, other)
-# playing advances
-assert out["stepAfterPlay"] > 0 and out["playFrames"] > 0, (out["stepAfterPlay"], out["playFrames"])
+# following the predator changes the view
+assert out["hashFollow"] != out["hashBeforeFollow"], "following a robot did not change the canvas"
+# playing 2 s at 50x (500 steps/s of wall time) reaches the end of the 600 steps
+assert out["stepAfterPlay"] == 600 and out["playFrames"] > 0, (out["stepAfterPlay"], out["playFrames"])
 print("view: loaded in %.0f ms; %d values of predator %d at step %d as recorded; %d frames in 2 s of play, %.1f ms to draw one"
       % (out["loadMs"], len(got), robot, step, out["playFrames"], out["playDrawMsMean"]))
 PYEOF
