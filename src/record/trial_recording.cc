@@ -52,17 +52,14 @@ void TrialRecording::Row(const std::string& path, std::vector<int> shape, const 
 
 namespace {
 
-// The member `get` of every element of `items`, as doubles.
+// `get` of every element of `items`: ints stay ints (stored as int32), the rest doubles.
 template <typename Item, typename Get>
-std::vector<double> Column(const std::vector<Item>& items, Get get) {
-  std::vector<double> out;
+auto Column(const std::vector<Item>& items, Get get) {
+  std::vector<std::decay_t<std::invoke_result_t<Get, const Item&>>> out;
   out.reserve(items.size());
-  for (const Item& item : items) out.push_back(static_cast<double>(get(item)));
+  for (const Item& item : items) out.push_back(get(item));
   return out;
 }
-
-// The same value `n` times.
-std::vector<int> Repeat(int value, size_t n) { return std::vector<int>(n, value); }
 
 }  // namespace
 
@@ -76,12 +73,20 @@ void TrialRecording::Add(const TrialState& given) {
   if (s.step == 0) {
     for (auto* v : {&s.wheels, &s.inputs, &s.outputs}) v->assign(v->size(), 0.0);
     s.messages.clear();
+    robots_ = static_cast<int>(s.robots.size());
+    preys_ = static_cast<int>(s.preys.size());
   }
-  const int n = static_cast<int>(s.robots.size()), p = static_cast<int>(s.preys.size());
-  if (s.step == 0) robots_ = n, preys_ = p;
-  const int in = static_cast<int>(layout_.input_names.size()), out = static_cast<int>(layout_.output_names.size());
   Row("time", {}, std::vector<double>{s.step * layout_.control_dt}, "s, time at the end of the step");
-  // the evolved robots, (steps, robots[, width])
+  AddRobots(s);
+  AddTaskObjects(s);
+  AddTables(s);
+  ++steps_;
+}
+
+void TrialRecording::AddRobots(const TrialState& s) {
+  // (steps, robots[, width]) arrays of the evolved robots
+  const int n = static_cast<int>(s.robots.size());
+  const int in = static_cast<int>(layout_.input_names.size()), out = static_cast<int>(layout_.output_names.size());
   Row("robots/x", {n}, Column(s.robots, [](const Pose2& q) { return q.x; }), "m, world frame, end of the step");
   Row("robots/y", {n}, Column(s.robots, [](const Pose2& q) { return q.y; }), "m, world frame, end of the step");
   Row("robots/heading", {n}, Column(s.robots, [](const Pose2& q) { return q.heading; }),
@@ -93,57 +98,28 @@ void TrialRecording::Add(const TrialState& given) {
   Row("robots/inputs", {n, in}, s.inputs, "network inputs in [0, 1], sensed from the previous step's poses");
   Row("robots/outputs", {n, out}, s.outputs, "network outputs in [0, 1] of the step");
   Row("robots/hidden", {n, layout_.hidden}, s.hidden, "CTRNN hidden states H_i after the step");
-  arrays_["robots/inputs"].columns = layout_.input_names;
-  arrays_["robots/outputs"].columns = layout_.output_names;
+  if (s.step == 0) {
+    arrays_["robots/inputs"].columns = layout_.input_names;
+    arrays_["robots/outputs"].columns = layout_.output_names;
+  }
   if (!s.sensor_range.empty()) {
     Row("robots/sensor_range", {n}, s.sensor_range, "m, prey-sensor range the step sensed with");
     Row("robots/sensor_opening", {n}, s.sensor_opening, "rad, prey-sensor full opening the step sensed with");
   }
   if (!s.carrying.empty()) Row("robots/carrying", {n}, s.carrying, "1 if carrying a resource unit");
   if (!s.posted.empty()) Row("robots/posted", {n}, s.posted, "1 if it broadcast a message during the step");
-  // preys
-  if (p > 0 || preys_ > 0) {
+}
+
+void TrialRecording::AddTaskObjects(const TrialState& s) {
+  // preys, (steps, preys)
+  const int p = static_cast<int>(s.preys.size());
+  if (preys_ > 0) {
     Row("preys/x", {p}, Column(s.preys, [](const Pose2& q) { return q.x; }), "m, end of the step");
     Row("preys/y", {p}, Column(s.preys, [](const Pose2& q) { return q.y; }), "m, end of the step");
     Row("preys/heading", {p}, Column(s.preys, [](const Pose2& q) { return q.heading; }), "rad (0 for point preys)");
     Row("preys/state", {p}, s.prey_state, "0 free, 1 eaten or captured during the step (x, y: where it reappeared)");
   }
-  // the task's counters, one 1-D array each
-  for (size_t i = 0; i < layout_.counter_names.size() && i < s.counters.size(); ++i)
-    Row("counters/" + layout_.counter_names[i], {}, std::vector<double>{s.counters[i]}, "so far, end of the step");
-  // variable-length tables, one row per entry
-  const auto step_column = [&s](size_t rows) { return Repeat(s.step, rows); };
-  if (!s.posted.empty()) {
-    Row("messages/step", {}, step_column(s.messages.size()), "step it was delivered at (posted the step before)");
-    Row("messages/sender", {}, Column(s.messages, [](const auto& m) { return m.sender; }), "robot index");
-    Row("messages/receiver", {}, Column(s.messages, [](const auto& m) { return m.receiver; }), "robot index");
-    Row("messages/distance", {}, Column(s.messages, [](const auto& m) { return m.distance; }),
-        "m, sender when it posted to receiver now");
-    arrays_["messages/sender"].integer = arrays_["messages/receiver"].integer = true;
-  }
-  if (layout_.estimates) {
-    Row("estimates/step", {}, step_column(s.estimates.size()), "step");
-    Row("estimates/robot", {}, Column(s.estimates, [](const auto& e) { return e.robot; }), "robot index");
-    Row("estimates/x", {}, Column(s.estimates, [](const auto& e) { return e.position.x(); }), "m");
-    Row("estimates/y", {}, Column(s.estimates, [](const auto& e) { return e.position.y(); }), "m");
-    arrays_["estimates/robot"].integer = true;
-  }
-  if (layout_.memories) {
-    Row("memories/step", {}, step_column(s.memories.size()), "step");
-    Row("memories/robot", {}, Column(s.memories, [](const auto& e) { return e.robot; }), "robot index");
-    Row("memories/cluster", {}, Column(s.memories, [](const auto& e) { return e.cluster; }), "cluster id");
-    Row("memories/units", {}, Column(s.memories, [](const auto& e) { return e.units; }), "units seen");
-    Row("memories/x", {}, Column(s.memories, [](const auto& e) { return e.position.x(); }), "m");
-    Row("memories/y", {}, Column(s.memories, [](const auto& e) { return e.position.y(); }), "m");
-    Row("memories/time", {}, Column(s.memories, [](const auto& e) { return e.time; }), "s, when observed");
-    Row("clusters/step", {}, step_column(s.clusters.size()), "step");
-    Row("clusters/id", {}, Column(s.clusters, [](const auto& c) { return c.id; }), "cluster id");
-    Row("clusters/units", {}, Column(s.clusters, [](const auto& c) { return c.units; }), "units left");
-    Row("clusters/x", {}, Column(s.clusters, [](const auto& c) { return c.position.x(); }), "m");
-    Row("clusters/y", {}, Column(s.clusters, [](const auto& c) { return c.position.y(); }), "m");
-    for (const char* column : {"memories/robot", "memories/cluster", "memories/units", "clusters/id", "clusters/units"})
-      arrays_[column].integer = true;
-  }
+  // the intruder, (steps,)
   if (s.has_intruder) {
     Row("intruder/x", {}, std::vector<double>{s.intruder.x}, "m, end of the step");
     Row("intruder/y", {}, std::vector<double>{s.intruder.y}, "m, end of the step");
@@ -151,7 +127,41 @@ void TrialRecording::Add(const TrialState& given) {
     Row("intruder/waypoint_x", {}, std::vector<double>{s.waypoint.x()}, "m, where it heads");
     Row("intruder/waypoint_y", {}, std::vector<double>{s.waypoint.y()}, "m, where it heads");
   }
-  ++steps_;
+  // the task's counters, one (steps,) array each
+  for (size_t i = 0; i < layout_.counter_names.size() && i < s.counters.size(); ++i)
+    Row("counters/" + layout_.counter_names[i], {}, std::vector<double>{s.counters[i]}, "so far, end of the step");
+}
+
+void TrialRecording::AddTables(const TrialState& s) {
+  // variable-length tables, one row per entry, its step in "<table>/step"
+  const auto steps = [&s](size_t rows) { return std::vector<int>(rows, s.step); };
+  if (!s.posted.empty()) {
+    Row("messages/step", {}, steps(s.messages.size()), "step it was delivered at (posted the step before)");
+    Row("messages/sender", {}, Column(s.messages, [](const auto& m) { return m.sender; }), "robot index");
+    Row("messages/receiver", {}, Column(s.messages, [](const auto& m) { return m.receiver; }), "robot index");
+    Row("messages/distance", {}, Column(s.messages, [](const auto& m) { return m.distance; }),
+        "m, sender when it posted to receiver now");
+  }
+  if (layout_.estimates) {
+    Row("estimates/step", {}, steps(s.estimates.size()), "step");
+    Row("estimates/robot", {}, Column(s.estimates, [](const auto& e) { return e.robot; }), "robot index");
+    Row("estimates/x", {}, Column(s.estimates, [](const auto& e) { return e.position.x(); }), "m");
+    Row("estimates/y", {}, Column(s.estimates, [](const auto& e) { return e.position.y(); }), "m");
+  }
+  if (layout_.memories) {
+    Row("memories/step", {}, steps(s.memories.size()), "step");
+    Row("memories/robot", {}, Column(s.memories, [](const auto& e) { return e.robot; }), "robot index");
+    Row("memories/cluster", {}, Column(s.memories, [](const auto& e) { return e.cluster; }), "cluster id");
+    Row("memories/units", {}, Column(s.memories, [](const auto& e) { return e.units; }), "units seen");
+    Row("memories/x", {}, Column(s.memories, [](const auto& e) { return e.position.x(); }), "m");
+    Row("memories/y", {}, Column(s.memories, [](const auto& e) { return e.position.y(); }), "m");
+    Row("memories/time", {}, Column(s.memories, [](const auto& e) { return e.time; }), "s, when observed");
+    Row("clusters/step", {}, steps(s.clusters.size()), "step");
+    Row("clusters/id", {}, Column(s.clusters, [](const auto& c) { return c.id; }), "cluster id");
+    Row("clusters/units", {}, Column(s.clusters, [](const auto& c) { return c.units; }), "units left");
+    Row("clusters/x", {}, Column(s.clusters, [](const auto& c) { return c.position.x(); }), "m");
+    Row("clusters/y", {}, Column(s.clusters, [](const auto& c) { return c.position.y(); }), "m");
+  }
 }
 
 void TrialRecording::Finish(const TrialResult& result) {

@@ -53,7 +53,11 @@ class TrialRecording {
   // The array at `path`, created with `shape` and `description` on first use.
   RecordedArray& Array(const std::string& path, std::vector<int> shape, bool integer,
                        const std::string& description);
-  // Appends one step's row: `values` must hold prod(shape) numbers.
+  // Step rows of the robots, the task objects and counters, and the variable-length tables.
+  void AddRobots(const TrialState& state);
+  void AddTaskObjects(const TrialState& state);
+  void AddTables(const TrialState& state);
+  // Appends one step's row: `values` must hold prod(shape) numbers (ints stored as int32).
   template <typename T>
   void Row(const std::string& path, std::vector<int> shape, const std::vector<T>& values,
            const std::string& description);
