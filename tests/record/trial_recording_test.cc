@@ -7,6 +7,7 @@
 #include <numeric>
 #include <string>
 
+#include "scenarios/nest_foraging/nest_foraging_episode.h"
 #include "scenarios/registry.h"
 #include "src/core/rng.h"
 #include "src/eval/trial.h"
@@ -99,6 +100,40 @@ TEST(TrialRecording, NestForagingAndIntruderTrialsAreUnchanged) {
     EXPECT_EQ(r.steps(), 201) << config;
     EXPECT_EQ(Last(r, "counters/fitness"), plain.fitness) << config;
   }
+}
+
+// Experiment C's State: a robot's memory entries, its load, the cluster and the nest, as the
+// episode holds them (an entry put in robot 2's memory by hand).
+TEST(TrialRecording, NestForagingStateHoldsMemoriesCarryingAndTheCluster) {
+  const Experiment e = Load("nest_foraging/collective.yaml", 10);
+  const Genome genome(e.scenario->GenomeLength(), 0.0);
+  auto episode = e.scenario->NewEpisode();
+  e.scenario->Begin(*episode, genome, TrialId(1, 0));
+  auto& ep = static_cast<NestForagingEpisode&>(*episode);
+  ep.memories[2].Remember({ep.cluster.id, 0.5, 7, Vec2(12.5, -3.25)});
+  ep.carrying[4] = 1;
+  TrialState state;
+  e.scenario->State(*episode, &state);
+  ASSERT_EQ(state.memories.size(), 1u);
+  EXPECT_EQ(state.memories[0].robot, 2);
+  EXPECT_EQ(state.memories[0].cluster, ep.cluster.id);
+  EXPECT_EQ(state.memories[0].units, 7);
+  EXPECT_EQ(state.memories[0].position, Vec2(12.5, -3.25));
+  EXPECT_EQ(state.memories[0].time, 0.5);
+  EXPECT_EQ(state.carrying, (std::vector<int>{0, 0, 0, 0, 1, 0, 0, 0, 0, 0}));
+  ASSERT_EQ(state.clusters.size(), 1u);
+  EXPECT_EQ(state.clusters[0].units, ep.cluster.units);
+  EXPECT_EQ(state.clusters[0].position, ep.cluster.position);
+  // the nest: at the origin, nest.radius of the config (3 m)
+  const TrialStateLayout layout = e.scenario->StateLayout(*episode);
+  const auto constant = [&layout](const std::string& name) {
+    for (const auto& [key, value] : layout.constants)
+      if (key == name) return value;
+    return -1.0;
+  };
+  EXPECT_EQ(constant("nest_x"), 0);
+  EXPECT_EQ(constant("nest_radius"), 3);
+  EXPECT_TRUE(layout.memories);
 }
 
 }  // namespace
