@@ -12,8 +12,8 @@
 
 namespace swarmsense {
 
-// Writes `recording` to `path` (through a temporary, renamed); throws std::runtime_error
-// naming the path when HDF5 cannot write it.
+// Writes `recording` to `path` through "<path>.part-<pid>", renamed when complete; throws
+// std::runtime_error naming the path when HDF5 cannot write it.
 void WriteHdf5Record(const TrialRecording& recording, const std::string& path);
 
 }  // namespace swarmsense

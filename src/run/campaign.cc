@@ -270,6 +270,7 @@ void RenderBestRun(const Campaign& campaign, const RunPaths& run, const Genome& 
 void RecordBestRun(const RunPaths& run, const Genome& genome, const std::string& record,
                    const std::string& page, const CampaignServices& services) {
   if (!services.record || PathExists(page)) return;
+  RemoveStaleVideoParts(record);  // "<record>.part-<pid>" a kill -9 left (hdf5_record.h)
   const Experiment e = RunExperiment(run, services);
   services.record(e, genome, FirstSample(e), record, page);
   Say(services, "wrote " + record + " and " + page);
