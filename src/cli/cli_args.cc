@@ -23,6 +23,7 @@ const OutputFlag kOutputFlags[] = {
     {"evolve", "out", OutputKind::kFolder},    {"campaign", "out", OutputKind::kFolder},
     {"report", "out", OutputKind::kFolder},    {"snapshot", "out", OutputKind::kFolder},
     {"evaluate", "out", OutputKind::kFile},    {"replay", "trace", OutputKind::kFile},
+    {"replay", "record", OutputKind::kFile},
     {"scene", "out", OutputKind::kFile},       {"render", "out", OutputKind::kFile}};
 
 // "1st", "2nd", "3rd", "4th", ...

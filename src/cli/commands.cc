@@ -14,6 +14,8 @@
 #include "src/core/input_error.h"
 #include "src/core/interrupt.h"
 #include "src/eval/trial.h"
+#include "src/record/hdf5_record.h"
+#include "src/record/trial_recording.h"
 #include "src/run/evolution_run.h"
 #include "src/run/post_evaluation.h"
 #include "src/run/run_lock.h"
@@ -79,7 +81,8 @@ int CommandEvaluate(const CliArgs& args) {
 }
 
 int CommandReplay(const CliArgs& args) {
-  args.Check({"sample", "seed", "genome", "config", "trace", "fidelity", "faults"}, 1, 1);
+  args.Check({"sample", "seed", "genome", "config", "trace", "record", "fidelity", "faults"}, 1,
+             1);
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);
   const GenomeFile genome = ChosenGenome(args, paths, e);
@@ -89,9 +92,15 @@ int CommandReplay(const CliArgs& args) {
   TrialResult result;
   const std::string trace = TraceTrial(*e.scenario, genome.genes, trial, &result);
   if (args.Has("trace")) WriteFileAtomically(args.Get("trace", ""), trace);
+  // --record: the same trial again, every entity at every step (docs/recording.md)
+  if (args.Has("record")) {
+    const TrialRecording recording = RecordTrial(*e.scenario, genome.genes, trial, &result);
+    WriteHdf5Record(recording, args.Get("record", ""));
+  }
   // the result, as evaluate would report it
   PrintTrialResult(*e.scenario, result);
   if (args.Has("trace")) std::cout << "wrote " << args.Get("trace", "") << "\n";
+  if (args.Has("record")) std::cout << "wrote " << args.Get("record", "") << "\n";
   return 0;
 }
 

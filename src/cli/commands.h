@@ -15,5 +15,6 @@ int CommandRobustness(const CliArgs& args);  // robustness RUN_DIR --sweep KEY=v
 int CommandScene(const CliArgs& args);  // scene CONFIG [--out FILE]
 int CommandCampaign(const CliArgs& args);  // campaign FILE.yaml [--threads N] [--out DIR]
 int CommandReport(const CliArgs& args);    // report CAMPAIGN_DIR [--out DIR]
+int CommandView(const CliArgs& args);      // view RUN_DIR [--sample K] -o FILE.html
 
 }  // namespace swarmsense

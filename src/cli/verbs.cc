@@ -40,9 +40,15 @@ const std::vector<Verb>& Verbs() {
        CommandEvaluate},
       {"replay",
        "  swarmsense replay RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]\n"
-       "                            [--faults FILE.yaml] [--trace FILE.csv]\n"
-       "      re-run post-evaluation sample K exactly (its seed and condition); per-step trace\n",
+       "                            [--faults FILE.yaml] [--trace FILE.csv] [--record FILE.h5]\n"
+       "      re-run post-evaluation sample K exactly (its seed and condition); per-step trace;\n"
+       "      --record: every entity at every step as HDF5 (docs/recording.md)\n",
        CommandReplay},
+      {"view",
+       "  swarmsense view RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE] -o FILE.html\n"
+       "      the same trial as one self-contained interactive page (play, scrub, follow, toggles,\n"
+       "      a clicked robot's inputs, outputs and neurons over time); opens from file://\n",
+       CommandView},
       {"transfer",
        "  swarmsense transfer RUN_DIR --to F[,F...] [--samples 100] [--genome FILE] [--threads N]\n"
        "      post-evaluate the best genome in other fidelities on the same seeds; drop and\n"

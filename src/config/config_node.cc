@@ -211,6 +211,12 @@ std::string ConfigNode::Text(const std::string& key, const std::string& def) {
   return result;
 }
 
+std::optional<std::string> ConfigNode::OptionalText(const std::string& key) {
+  const std::optional<std::string> value = Lookup(key);
+  if (value) state_->effective[key] = *value;
+  return value;
+}
+
 ConfigNode ConfigNode::Child(const std::string& key) {
   state_->known.push_back(key);
   auto child = std::make_shared<State>();

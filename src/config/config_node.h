@@ -39,6 +39,9 @@ class ConfigNode {
                                    int64_t lo, int64_t hi);
   // Any text (file paths, names).
   std::string Text(const std::string& key, const std::string& def);
+  // Any text, in the effective tree only when given: a key added later leaves the records of
+  // files without it unchanged.
+  std::optional<std::string> OptionalText(const std::string& key);
   // The nested map under `key` (an empty map when absent).
   ConfigNode Child(const std::string& key);
   // True when `key` is present in the file.

@@ -73,7 +73,7 @@ CampaignSetup ReadSetup(ConfigNode& setups, const YAML::Node& raw_setups,
   setup.config = ResolveDataPath(config);
   setup.overrides = shared;
   // a faults file (src/run/faults_file.h), then the setup's own overrides on top
-  const std::string faults = node.Text("faults", "");
+  const std::string faults = node.OptionalText("faults").value_or("");
   if (!faults.empty()) {
     const ConfigOverrides merged = ReadFaultsFile(ResolveDataPath(faults));
     setup.overrides.insert(setup.overrides.end(), merged.begin(), merged.end());

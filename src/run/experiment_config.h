@@ -33,7 +33,7 @@ using ScenarioFactory =
 struct ConfigOverride {
   std::string key;     // "evolution.population"
   std::string value;   // "4"
-  std::string origin;  // what set it, for messages ("--population 4"); "" = the command line
+  std::string origin = "";  // what set it, for messages ("--population 4"); "": the command line
   // the same key set to the same value, whatever set it
   bool operator==(const ConfigOverride& o) const { return key == o.key && value == o.value; }
 };

@@ -19,9 +19,9 @@ namespace swarmsense {
 struct FaultSweep {
   std::string key;  // e.g. "communication.loss" (no "faults." prefix)
   std::vector<std::string> levels;
-  // The override of level i: {"faults.<key>", levels[i]}.
-  std::pair<std::string, std::string> Override(size_t i) const {
-    return {"faults." + key, levels[i]};
+  // The override of level i: "faults.<key>" = levels[i], named "--sweep KEY=LEVEL".
+  ConfigOverride Override(size_t i) const {
+    return {"faults." + key, levels[i], "--sweep " + key + "=" + levels[i]};
   }
 };
 

@@ -600,9 +600,9 @@ TEST_F(BadInput, UnknownCommand) {
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown command 'evolv' (did you mean 'evolve'?); allowed: "
-                   "evolve, evaluate, replay, transfer, robustness, scene, bench, render, snapshot, "
-                   "bench-render, campaign, report, help (`swarmsense help` lists what each "
-                   "does)\n");
+                   "evolve, evaluate, replay, view, transfer, robustness, scene, bench, render, "
+                   "snapshot, bench-render, campaign, report, help (`swarmsense help` lists what "
+                   "each does)\n");
   EXPECT_EQ(o.out, "");
   // help is no error
   const Outcome h = RunSwarmsense({"help"}, tmp_.path("cli"));

@@ -27,7 +27,7 @@ done
 "$BIN" evaluate RUN_DIR_THAT_DOES_NOT_EXIST --help >/dev/null ||
   fail "--help must win over a missing run folder"
 # every verb in `help` has its own help
-for verb in evolve evaluate replay transfer robustness scene bench render snapshot bench-render campaign report; do
+for verb in evolve evaluate replay view transfer robustness scene bench render snapshot bench-render campaign report; do
   "$BIN" help "$verb" | grep -q "swarmsense $verb" || fail "help $verb"
   "$BIN" help | grep -q "swarmsense $verb" || fail "help lists no $verb"
 done

@@ -217,9 +217,9 @@ TEST(FaultsFile, MergesAsOverridesAndEveryKeyIsChecked) {
       "faults:\n  communication:\n    loss: 0.25\n    delay: 1\n  robots: {stop_fraction: 0.5}\n");
   const ConfigOverrides o = ReadFaultsFile(good);
   ASSERT_EQ(o.size(), 3u);
-  EXPECT_EQ(o[0], (std::pair<std::string, std::string>{"faults.communication.loss", "0.25"}));
-  EXPECT_EQ(o[1], (std::pair<std::string, std::string>{"faults.communication.delay", "1"}));
-  EXPECT_EQ(o[2], (std::pair<std::string, std::string>{"faults.robots.stop_fraction", "0.5"}));
+  EXPECT_EQ(o[0], (ConfigOverride{"faults.communication.loss", "0.25"}));
+  EXPECT_EQ(o[1], (ConfigOverride{"faults.communication.delay", "1"}));
+  EXPECT_EQ(o[2], (ConfigOverride{"faults.robots.stop_fraction", "0.5"}));
   // merged over a config, the faults are the file's
   const Experiment e = Load("configs/predator_prey/collective.yaml", o);
   EXPECT_EQ(e.effective["faults"]["communication"]["loss"].as<double>(), 0.25);
@@ -236,8 +236,8 @@ TEST(FaultsFile, MergesAsOverridesAndEveryKeyIsChecked) {
     return std::string("no error");
   };
   EXPECT_NE(message("faults:\n  sensors:\n    nosie_sd: 0.1\n")
-                .find("bad.yaml:3: unknown key 'faults.sensors.nosie_sd'; allowed here: bias_sd, "
-                      "failure_mode"),
+                .find("bad.yaml:3: unknown key 'faults.sensors.nosie_sd' (did you mean "
+                      "'noise_sd'?); allowed here: bias_sd, failure_mode"),
             std::string::npos)
       << message("faults:\n  sensors:\n    nosie_sd: 0.1\n");
   EXPECT_NE(message("faults:\n  communication:\n    loss: 1.5\n")
