@@ -144,13 +144,10 @@ static void SenseDrone(const IntruderConfig& c, const IntruderWorld& w, Intruder
   ep.senses[r] = 0;
   for (const SensorMount& mount : w.intruder_sensors) {
     in[k] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.intruder_range, w.cos_half_intruder), intruder), c.intruder_range);
-    // as before faults (bit-identical): once a sensor has seen the intruder, k no longer
-    // advances, so the next sensors overwrite this input (a quirk, reported in issue 17); a
-    // failed sensor tells nothing
-    if (!ep.senses[r]) {
-      ep.senses[r] = in[k] > 0 && ep.faults.SensorWorking(r, ep.step, k);
-      ++k;
-    }
+    // a sensor that reads something and works is a sighting (a failed one tells nothing);
+    // every sensor has its own input
+    if (in[k] > 0 && ep.faults.SensorWorking(r, ep.step, k)) ep.senses[r] = 1;
+    ++k;
   }
   // the intruder as the neighbours saw it
   if (c.sensing == IntruderSensing::kCollective) {

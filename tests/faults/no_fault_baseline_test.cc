@@ -101,12 +101,16 @@ std::vector<Case> Cases() {
        "0.017399732955248895 0 0.017399732955248895 0 0\n"
        "0.018194257380800084 0 0.018194257380800084 0 0\n"
        "0.02194474364875132 0 0.02194474364875132 0 0\n"},
+      // the intruder's numbers are those after the fix of its sensor inputs (each of the
+      // intruder sensors has its own input; before, a sensor that saw the intruder stopped the
+      // index, so later sensors overwrote its input and the collective inputs shifted): before
+      // the fix this test gave 0.10672878062107446, 0.005013677487520025, 0.6221368068292602
       {"configs/intruder/collective.yaml",
        {{"trial.steps", "400"}},
        3,
-       "0.10672878062107446 0.1 0.6728780621074465 16.7\n"
+       "0.16927082771382648 0.1625 0.6770827713826472 16.7\n"
        "0.005013677487520025 0 0.5013677487520024 40\n"
-       "0.6221368068292602 0.615 0.7136806829260206 15.4\n"},
+       "0.597455331053756 0.59 0.7455331053756075 15.4\n"},
   };
 }
 
