@@ -92,6 +92,36 @@ class Run:
         """Rows of the run's generations.csv, numbers as floats."""
         return read_numeric_csv(os.path.join(self.dir, "generations.csv"), GENERATIONS_HEADER)
 
+    def other_evaluations(self):
+        """The run's post-evaluations in other configs or under faults (`swarmsense evaluate
+        RUN --config FILE` / `--faults FILE`): [OtherEvaluation], by file name."""
+        try:
+            names = sorted(os.listdir(self.dir))
+        except OSError:
+            return []
+        return [OtherEvaluation(self.dir, name) for name in names
+                if re.fullmatch(r"evaluation_.+\.csv", name)]
+
+
+class OtherEvaluation:
+    """RUN_DIR/evaluation_<stem>.csv and its _summary.yaml: `stem` names the config (and the
+    faults) it ran in; `config` and `trial_steps` come from the summary ("" and None when
+    the summary does not record them, as before they were written)."""
+
+    def __init__(self, run_dir, name):
+        self.name = name
+        self.stem = name[len("evaluation_"):-len(".csv")]
+        self.path = os.path.join(run_dir, name)
+        summary = os.path.join(run_dir, name[:-len(".csv")] + "_summary.yaml")
+        values = read_yaml(summary) if os.path.exists(summary) else {}
+        self.config = values.get("config", "").strip('"')
+        steps = values.get("trial_steps")
+        try:
+            self.trial_steps = float(steps) if steps is not None else None
+        except ValueError:
+            raise DataError("%s: trial_steps '%s' is not a number" % (summary, steps[:40]))
+        self.rows = read_numeric_csv(self.path, EVALUATION_HEADER)
+
 
 class Row(dict):
     """One CSV row (column -> text) that knows where it came from; a missing column is a
@@ -239,6 +269,7 @@ def load_campaign(campaign_dir):
         for run in s.runs:
             run.evaluation()
             run.generations()
+            run.other_evaluations()
             if run.settings is None and campaign:
                 # the scale the campaign set on this setup (its config's own values are in the
                 # source folder, not here)

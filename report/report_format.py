@@ -38,6 +38,8 @@ def _pair(mean_key, sd_key):
     def cell(row):
         if row[mean_key] == "":
             return ""
+        if row[sd_key] == "":  # a value reported without its sd
+            return short(row[mean_key])
         return "%s ± %s" % (short(row[mean_key]), short(row[sd_key]))
     return cell
 

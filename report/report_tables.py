@@ -4,7 +4,8 @@ import itertools
 import os
 
 from report_stats import mann_whitney, mean_sd
-from thesis_values import TASK_TERM, thesis_claim, thesis_result, thesis_scale, thesis_trial_seconds
+from thesis_values import (TASK_TERM, thesis_claim, thesis_other_config_result, thesis_result,
+                           thesis_scale, thesis_trial_seconds)
 
 # at most this many setups are compared pairwise; beyond it, only the thesis' setups and the
 # best setup of each variant
@@ -189,4 +190,46 @@ def condition_table(setups):
                          "task_factor": factor if factor is not None else "",
                          "consumed_rescaled_mean": rescaled[0],
                          "consumed_rescaled_sd": rescaled[1]})
+    return rows
+
+
+def _largest_combination(rows):
+    """Predator-prey: ("RxP", rows) of the combination with the most robots, then preys."""
+    if not rows or "robots" not in rows[0] or "preys_present" not in rows[0]:
+        return "", []
+    key = max((r["robots"], r["preys_present"]) for r in rows)
+    return "%dx%d" % (int(key[0]), int(key[1])), [
+        r for r in rows if (r["robots"], r["preys_present"]) == key]
+
+
+def other_evaluation_table(setups):
+    """Best genomes post-evaluated in other configs (evaluation_<stem>.csv: the thesis' trial
+    length, the scaled arena, faults), beside the thesis' value where it reports one: task
+    counts rescaled to the thesis' trial length by the evaluation's own trial_steps."""
+    rows = []
+    for s in setups:
+        term = TASK_TERM.get(s.scenario, "")
+        thesis_steps = (thesis_scale(s.scenario) or {}).get("steps")
+        for run in s.runs:
+            for e in run.other_evaluations():
+                fitness = mean_sd(r["fitness"] for r in e.rows)
+                task = mean_sd(r[term] for r in e.rows) if term else ("", "")
+                factor = thesis_steps / e.trial_steps if thesis_steps and e.trial_steps else ""
+                combination, largest = _largest_combination(e.rows)
+                thesis = thesis_other_config_result(s, e.stem) or {}
+                thesis_task = _pm(thesis.get("task"))
+                rows.append({
+                    "setup": s.name, "run": run.run, "best_run": int(run.run == s.best_run),
+                    "file": e.name, "config": e.config,
+                    "trial_steps": _whole(e.trial_steps) if e.trial_steps else "",
+                    "samples": len(e.rows), "mean": fitness[0], "sd": fitness[1],
+                    "task": term, "task_mean": task[0], "task_sd": task[1],
+                    "task_factor": factor,
+                    "task_rescaled_mean": factor * task[0] if factor != "" and term else "",
+                    "largest_combination": combination,
+                    "largest_task_mean": mean_sd(r[term] for r in largest)[0] if largest else "",
+                    "thesis_mean": _pm(thesis.get("fitness"))[0],
+                    "thesis_task_mean": thesis_task[0],
+                    "thesis_task_sd": "" if thesis_task[1] is None else thesis_task[1],
+                    "thesis_source": thesis.get("source", "")})
     return rows

@@ -119,6 +119,10 @@ TABLES = {
                      "gap_trial_m", "thesis_gap_m"],
     "conditions": ["setup", "robots", "preys", "samples", "consumed_mean", "consumed_sd",
                    "task_factor", "consumed_rescaled_mean", "consumed_rescaled_sd"],
+    "other_evaluations": ["setup", "run", "best_run", "file", "config", "trial_steps", "samples",
+                          "mean", "sd", "task", "task_mean", "task_sd", "task_factor",
+                          "task_rescaled_mean", "largest_combination", "largest_task_mean",
+                          "thesis_mean", "thesis_task_mean", "thesis_task_sd", "thesis_source"],
 }
 
 TITLES = {
@@ -127,6 +131,8 @@ TITLES = {
     "mann_whitney": "Mann-Whitney U tests between setups (two-sided)",
     "sensor_range": "Sensor range minus distance to the closest prey (thesis Figure 3.4: 0.112 m, dynamic sensors)",
     "conditions": "Preys consumed per (robots, preys) combination (thesis Figure 4.5)",
+    "other_evaluations": "Best genomes post-evaluated in other configs (`evaluate --config`, "
+                         "`--faults`): the thesis' trial length, the scalability test",
 }
 
 RESCALE_NOTE = ("our counts x task_factor = the thesis' trial length / ours "
@@ -159,6 +165,16 @@ NOTES = {
                     "value, reported for its dynamic sensors only.",
     "conditions": "the best run of each setup, its post-evaluation samples per combination; "
                   "consumed_rescaled: " + RESCALE_NOTE,
+    "other_evaluations": "file: RUN_DIR/evaluation_<config stem>.csv (`swarmsense evaluate "
+                         "RUN_DIR --config FILE`); config and trial_steps: from its "
+                         "_summary.yaml (empty when it does not record them); mean, sd: "
+                         "fitness over its samples; task_*: the task count; task_factor: the "
+                         "thesis' trial steps / this evaluation's, task_rescaled_mean: task_mean "
+                         "x task_factor (1 at the thesis' length: no rescaling); "
+                         "largest_combination, largest_task_mean: predator-prey, the task count "
+                         "of the combination with the most robots and preys; thesis_*: the "
+                         "thesis' value for this config (the scaled arena: ch. 4.2.2) or, for "
+                         "the setup's own config, its Table 4.1 / 4.2 value.",
 }
 
 
@@ -240,6 +256,9 @@ def build_tables(setups):
     conditions = report_tables.condition_table(setups)
     if conditions:
         tables["conditions"] = conditions
+    others = report_tables.other_evaluation_table(setups)
+    if others:
+        tables["other_evaluations"] = others
     return tables
 
 

@@ -4,6 +4,8 @@ Each entry: (scenario, variant, hidden neurons or None for any) -> fitness and t
 (mean, sd) of the best controllers in post-evaluation, and where the numbers come from.
 """
 
+import os
+
 # the task count each scenario's table shows beside the fitness (a term of evaluation.csv)
 TASK_TERM = {"foraging": "preys", "predator_prey": "preys", "nest_foraging": "foraged"}
 
@@ -17,6 +19,15 @@ RESULTS = {
     ("nest_foraging", "collective", None): {"fitness": (9.65, 1.23), "task": None, "source": "Table 4.2"},
     ("nest_foraging", "onboard", None): {"fitness": (6.47, 0.64), "task": None, "source": "Table 4.2"},
     ("nest_foraging", "ideal", None): {"fitness": (37.84, 1.65), "task": None, "source": "Table 4.2"},
+}
+
+# Results of a best controller post-evaluated in another config (`swarmsense evaluate RUN
+# --config FILE`, evaluation_<stem>.csv): (scenario, variant, config stem) -> task count
+# (mean, sd or None) and where it comes from
+OTHER_CONFIG_RESULTS = {
+    ("predator_prey", "collective", "scaled"): {
+        "task": (44.6, None),
+        "source": "ch. 4.2.2: 100 robots, 50 preys, 22.3 m arena, 500 s (14.8 in 20 x 10)"},
 }
 
 # the thesis' claims about pairs of variants: (scenario, better, worse) -> text
@@ -37,6 +48,15 @@ def thesis_result(setup):
     """The thesis' result for a setup (foraging: only at the thesis' hidden count), or None."""
     return RESULTS.get((setup.scenario, setup.variant, setup.hidden)) or RESULTS.get(
         (setup.scenario, setup.variant, None))
+
+
+def thesis_other_config_result(setup, stem):
+    """The thesis' result for a setup post-evaluated in config `stem`: OTHER_CONFIG_RESULTS,
+    else the setup's own result when the config is the setup's own (e.g. at the thesis' trial
+    length), else None."""
+    own = os.path.splitext(os.path.basename(setup.config))[0]
+    return OTHER_CONFIG_RESULTS.get((setup.scenario, setup.variant, stem)) or (
+        thesis_result(setup) if stem == own else None)
 
 
 def thesis_claim(setup_a, setup_b):

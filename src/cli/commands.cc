@@ -9,6 +9,8 @@
 #include <optional>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "scenarios/registry.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
@@ -45,6 +47,16 @@ bool InsideRunDir(const std::string& file, const RunPaths& paths) {
   return !ec && parent == fs::weakly_canonical(fs::absolute(paths.dir), ec);
 }
 
+// With --config: the config the trials ran in and their length, as summary lines (the report
+// reads them: a post-evaluation in another config, e.g. 500 s trials or the scaled arena).
+std::string ConfigLines(const CliArgs& args, const Experiment& e) {
+  if (!args.Has("config")) return "";
+  YAML::Emitter path;
+  path << YAML::DoubleQuoted << args.Get("config", "");
+  return std::string("config: ") + path.c_str() +
+         "\ntrial_steps: " + e.effective["trial"]["steps"].as<std::string>() + "\n";
+}
+
 }  // namespace
 
 int CommandEvaluate(const CliArgs& args) {
@@ -72,8 +84,9 @@ int CommandEvaluate(const CliArgs& args) {
   // every trial on fresh seeds, then the table and its summary
   ThreadPool pool(e.threads);
   const std::vector<TrialResult> trials = PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
-  const std::string summary =
+  std::string summary =
       EvaluationSummary(*e.scenario, trials, args.Get("genome", paths.best_genome()));
+  summary.insert(summary.find('\n') + 1, ConfigLines(args, e));
   WriteFileAtomically(csv, EvaluationCsv(*e.scenario, trials));
   WriteFileAtomically(summary_path, summary);
   std::cout << summary << "wrote " << csv << " and " << summary_path << "\n";

@@ -126,4 +126,14 @@ cmp -s "$TRACE" "$TMP/T2.csv" || fail "a second replay wrote another trace"
 [ "$(sed -n 's/.*  fitness \([^ ]*\).*/\1/p' "$TMP/replay0.log")" = "$(awk -F, '$1 == "0" { print $3 }' "$CSV")" ] ||
   fail "replay --sample 0 is not row 0"
 
+# --- evaluate --config: the other config's trials (dynamic.yaml: 3,000 steps, not the run's
+# 200), recorded in evaluation_<stem>_summary.yaml for the report --------------------------------
+"$BIN" evaluate "$RUN" --config "$CONFIG" --samples 2 >"$TMP/other.log" 2>&1 ||
+  fail "evaluate --config exited with $?: $(cat "$TMP/other.log")"
+OTHER=$RUN/evaluation_dynamic_summary.yaml
+[ "$(wc -l <"$RUN/evaluation_dynamic.csv")" -eq 3 ] || fail "evaluation_dynamic.csv is not 1 + 2 lines"
+grep -qx "config: \"$CONFIG\"" "$OTHER" || fail "$OTHER does not name the config: $(head -3 "$OTHER")"
+grep -qx "trial_steps: 3000" "$OTHER" || fail "$OTHER does not record 3000 trial steps: $(head -3 "$OTHER")"
+grep -q "^trial_steps" "$SUMMARY" && fail "evaluation_summary.yaml (no --config) records trial_steps"
+
 echo "PASS evaluate_replay_test"

@@ -170,6 +170,41 @@ class ScaleAndRescaling(unittest.TestCase):
         perf = read_rows(os.path.join(out, "performance.csv"))[0]
         self.assertEqual((perf["task_factor"], perf["task_runs_rescaled_mean"]), ("", ""))
 
+    def test_other_evaluations_beside_the_thesis(self):
+        # the best run (2) post-evaluated in its own config at the thesis' 3,000 steps (preys
+        # 20 and 26: mean 23, factor 1, beside the thesis' 25.00), and in a config of 1,000
+        # steps the thesis has no value for (preys 5, 6 and 10: mean 7, factor 3, rescaled 21)
+        campaign = os.path.join(self.tmp, "campaign")
+        make_campaign(campaign)
+        run = os.path.join(campaign, "dyn", "run_2")
+        header = "sample,seed,fitness,preys,bootstrap,failed\n"
+        write(os.path.join(run, "evaluation_dynamic.csv"),
+              header + "0,1,20.5,20,0.5,0\n1,2,26.5,26,0.5,0\n")
+        write(os.path.join(run, "evaluation_dynamic_summary.yaml"),
+              '# post-evaluation of best.txt\nconfig: "configs/foraging/dynamic.yaml"\n'
+              "trial_steps: 3000\nsamples: 2\n")
+        write(os.path.join(run, "evaluation_short.csv"),
+              header + "0,1,5,5,0,0\n1,2,6,6,0,0\n2,3,10,10,0,0\n")
+        write(os.path.join(run, "evaluation_short_summary.yaml"),
+              'config: "short.yaml"\ntrial_steps: 1000\n')
+        out = self.report(campaign)
+        rows = read_rows(os.path.join(out, "other_evaluations.csv"))
+        self.assertEqual([(r["run"], r["file"], r["config"], r["trial_steps"]) for r in rows],
+                         [("2", "evaluation_dynamic.csv", "configs/foraging/dynamic.yaml", "3000"),
+                          ("2", "evaluation_short.csv", "short.yaml", "1000")])
+        own, short = rows
+        self.assertEqual((own["best_run"], own["samples"], own["task"]), ("1", "2", "preys"))
+        self.assertAlmostEqual(float(own["mean"]), 23.5, places=12)
+        self.assertAlmostEqual(float(own["task_mean"]), 23.0, places=12)
+        self.assertAlmostEqual(float(own["task_sd"]), math.sqrt(18), places=12)
+        self.assertEqual((float(own["task_factor"]), float(own["task_rescaled_mean"])), (1.0, 23.0))
+        self.assertEqual((own["thesis_task_mean"], own["thesis_task_sd"]), ("25.0", "2.29"))
+        self.assertEqual((float(short["task_factor"]), float(short["task_rescaled_mean"])),
+                         (3.0, 21.0))
+        self.assertEqual((short["thesis_task_mean"], short["thesis_source"]), ("", ""))
+        with open(os.path.join(out, "other_evaluations.md")) as f:
+            self.assertIn("| 23 ± 4.243 |", f.read())
+
 
 if __name__ == "__main__":
     unittest.main()
