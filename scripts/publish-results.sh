@@ -16,6 +16,11 @@ for f in "$campaign_file" "$src/runs.csv" "$src/setups.csv" "$src/report/index.h
   [ -f "$f" ] || { echo "publish-results: $f: missing (is the campaign finished and reported?)" >&2; exit 2; }
 done
 
+# copies file $1 into folder $2 when it exists
+copy_if_there() {
+  if [ -f "$1" ]; then cp "$1" "$2"; fi
+}
+
 # built beside the destination and renamed over it only when complete
 tmp="$dest.tmp-$$"
 rm -rf "$tmp"
@@ -25,7 +30,7 @@ mkdir -p "$tmp"
 # campaign-wide files
 cp "$campaign_file" "$tmp/campaign_file.yaml"
 for f in campaign.yaml log.txt runs.csv setups.csv; do
-  [ -f "$src/$f" ] && cp "$src/$f" "$tmp/"
+  copy_if_there "$src/$f" "$tmp/"
 done
 cp -r "$src/report" "$tmp/report"
 
@@ -35,10 +40,10 @@ tail -n +2 "$src/runs.csv" | cut -d, -f"$run_dir_column" | while read -r run; do
   mkdir -p "$tmp/$run"
   for f in config.yaml generations.csv best.txt evaluation.csv evaluation_summary.yaml \
            gap_per_generation.csv; do
-    [ -f "$src/$run/$f" ] && cp "$src/$run/$f" "$tmp/$run/"
+    copy_if_there "$src/$run/$f" "$tmp/$run/"
   done
   for f in "$src/$run"/evaluation_*.csv "$src/$run"/evaluation_*_summary.yaml; do
-    [ -f "$f" ] && cp "$f" "$tmp/$run/"
+    copy_if_there "$f" "$tmp/$run/"
   done
 done
 
@@ -48,7 +53,7 @@ for setup_dir in "$src"/*/; do
   [ "$setup" = report ] && continue
   mkdir -p "$tmp/$setup"
   for f in best_trace.csv best.mp4 best.html; do
-    [ -f "$src/$setup/$f" ] && cp "$src/$setup/$f" "$tmp/$setup/"
+    copy_if_there "$src/$setup/$f" "$tmp/$setup/"
   done
 done
 

@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 20.438092398912143, sd: 3.2338915422294123, median: 21.008091397456397, min: 8.997123632746272, max: 30.01006514555192}
+preys: {mean: 20.43, sd: 3.2325834806847547, median: 21, min: 9, max: 30}
+bootstrap: {mean: 0.008109648912145486, sd: 0.002071815247639609, median: 0.00854045420129975, min: -0.006234673303964166, max: 0.010065145551919206}
+collision_penalty: {mean: 1.725e-05, sd: 4.6121353979792175e-05, median: 0, min: 0, max: 0.00032399999999999996}
+collision_steps: {mean: 17.25, sd: 46.12135397979219, median: 0, min: 0, max: 324}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

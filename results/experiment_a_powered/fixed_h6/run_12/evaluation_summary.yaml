@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 24.298006413975454, sd: 3.5357476927255282, median: 24.008963715393044, min: 12.994345487204505, max: 33.00921757656431}
+preys: {mean: 24.29, sd: 3.534233733188579, median: 24, min: 13, max: 33}
+bootstrap: {mean: 0.008020903975451533, sd: 0.0021570599499462976, median: 0.008655621267320054, min: -0.005547512795494516, max: 0.0097847895124135}
+collision_penalty: {mean: 1.4490000000000002e-05, sd: 4.723346164521399e-05, median: 0, min: 0, max: 0.000248}
+collision_steps: {mean: 14.49, sd: 47.23346164521394, median: 0, min: 0, max: 248}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

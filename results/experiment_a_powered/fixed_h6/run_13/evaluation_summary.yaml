@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 19.09676167265316, sd: 4.486720704231855, median: 20.007471879477592, min: 4.9877184904492555, max: 28.00975419212555}
+preys: {mean: 19.09, sd: 4.4836290315914065, median: 20, min: 5, max: 28}
+bootstrap: {mean: 0.006900062653165538, sd: 0.003922234585630974, median: 0.008348741845573961, min: -0.012281509550744035, max: 0.010062050047968724}
+collision_penalty: {mean: 0.00013839000000000004, sd: 0.0003326942022672205, median: 0, min: 0, max: 0.00217}
+collision_steps: {mean: 138.39, sd: 332.6942022672202, median: 0, min: 0, max: 2170}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

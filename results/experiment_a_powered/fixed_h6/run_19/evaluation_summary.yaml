@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 22.4480287962116, sd: 3.4776310988514796, median: 23.008854317995585, min: 13.0057553762617, max: 30.0094962140079}
+preys: {mean: 22.44, sd: 3.4766755280400736, median: 23, min: 13, max: 30}
+bootstrap: {mean: 0.008030356211594758, sd: 0.001566321272757526, median: 0.00847813855462708, min: 0.0015190201514160698, max: 0.010221868354260491}
+collision_penalty: {mean: 1.5599999999999999e-06, sd: 1.2204751517173938e-05, median: 0, min: 0, max: 0.000117}
+collision_steps: {mean: 1.56, sd: 12.204751517173946, median: 0, min: 0, max: 117}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 20.627051700672073, sd: 4.53030081751702, median: 21.008280351149942, min: 8.002287570658927, max: 29.00927834965654}
+preys: {mean: 20.62, sd: 4.527759496771672, median: 21, min: 8, max: 29}
+bootstrap: {mean: 0.007081210672072097, sd: 0.003227539653219862, median: 0.00820899335017395, min: -0.008888312587452893, max: 0.009914140056696944}
+collision_penalty: {mean: 2.9509999999999997e-05, sd: 7.640911879051764e-05, median: 0, min: 0, max: 0.00039099999999999996}
+collision_steps: {mean: 29.51, sd: 76.40911879051765, median: 0, min: 0, max: 391}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 22.50785559936783, sd: 3.4136430428184377, median: 23.0076411304069, min: 11.997815743094487, max: 33.009412403047264}
+preys: {mean: 22.5, sd: 3.412691701057194, median: 23, min: 12, max: 33}
+bootstrap: {mean: 0.007866179367834234, sd: 0.001601937751249679, median: 0.008242840798388601, min: -0.002184256905513391, max: 0.009663100751270646}
+collision_penalty: {mean: 1.0579999999999999e-05, sd: 3.394653550404328e-05, median: 0, min: 0, max: 0.000186}
+collision_steps: {mean: 10.58, sd: 33.946535504043325, median: 0, min: 0, max: 186}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

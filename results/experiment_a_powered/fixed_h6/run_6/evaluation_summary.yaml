@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 21.78742443680776, sd: 4.357182683513927, median: 22.008656432834414, min: 6.991252279140676, max: 30.00938548111113}
+preys: {mean: 21.78, sd: 4.354447395618888, median: 22, min: 7, max: 30}
+bootstrap: {mean: 0.0074282068077633975, sd: 0.0034742981818332015, median: 0.008437748379038233, min: -0.011138571443208524, max: 0.009545178346716674}
+collision_penalty: {mean: 3.7699999999999995e-06, sd: 1.7653142336236735e-05, median: 0, min: 0, max: 0.000138}
+collision_steps: {mean: 3.77, sd: 17.653142336236716, median: 0, min: 0, max: 138}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

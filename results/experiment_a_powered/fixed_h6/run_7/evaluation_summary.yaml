@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 21.577673512407873, sd: 3.3478394343576965, median: 22.007935633282518, min: 9.994850197689688, max: 29.008637178914313}
+preys: {mean: 21.57, sd: 3.346202430677306, median: 22, min: 10, max: 29}
+bootstrap: {mean: 0.007730952407875249, sd: 0.002320872060899458, median: 0.008272980942118834, min: -0.004743802310311306, max: 0.009896758870043083}
+collision_penalty: {mean: 5.7440000000000006e-05, sd: 0.0001262372561824949, median: 0, min: 0, max: 0.000661}
+collision_steps: {mean: 57.44, sd: 126.23725618249496, median: 0, min: 0, max: 661}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

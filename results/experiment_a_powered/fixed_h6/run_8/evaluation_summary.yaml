@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 21.686293805995106, sd: 5.175482789633413, median: 23.00849142028143, min: 5.985006760527712, max: 30.007909750751768}
+preys: {mean: 21.68, sd: 5.171561708521954, median: 23, min: 6, max: 30}
+bootstrap: {mean: 0.0062988459951159904, sd: 0.0051128826127394755, median: 0.008264455850079526, min: -0.014993239472287702, max: 0.010852288502276975}
+collision_penalty: {mean: 5.04e-06, sd: 2.0317142088056143e-05, median: 0, min: 0, max: 0.00011399999999999999}
+collision_steps: {mean: 5.04, sd: 20.317142088056144, median: 0, min: 0, max: 114}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

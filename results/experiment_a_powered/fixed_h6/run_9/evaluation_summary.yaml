@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 21.876296049053455, sd: 5.540874623545678, median: 23.00839515724352, min: 3.9935142659250555, max: 30.008634406509014}
+preys: {mean: 21.87, sd: 5.5371199164996385, median: 23, min: 4, max: 30}
+bootstrap: {mean: 0.0063161390534479545, sd: 0.004337324973720298, median: 0.008042747274960287, min: -0.012809711272930223, max: 0.009270125927920604}
+collision_penalty: {mean: 2.009e-05, sd: 6.310262524753881e-05, median: 0, min: 0, max: 0.00041099999999999996}
+collision_steps: {mean: 20.09, sd: 63.102625247538825, median: 0, min: 0, max: 411}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

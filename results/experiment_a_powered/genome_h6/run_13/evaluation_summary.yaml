@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 21.02605677035558, sd: 5.268227798020492, median: 22.007919705663806, min: 4.993762584098181, max: 29.008868720631874}
+preys: {mean: 21.02, sd: 5.264671658970546, median: 22, min: 5, max: 29}
+bootstrap: {mean: 0.0060567703555722855, sd: 0.00420659939674495, median: 0.007866685541567473, min: -0.008354695188407417, max: 0.009943902856731593}
+collision_penalty: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+collision_steps: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+mean_range: {mean: 2.5687233768132454, sd: 4.909590941726864e-15, median: 2.5687233768132502, min: 2.5687233768132502, max: 2.5687233768132502}
+mean_opening_deg: {mean: 38.43023966165674, sd: 0, median: 38.43023966165674, min: 38.43023966165674, max: 38.43023966165674}
