@@ -117,6 +117,14 @@ std::string PredatorPreyScenario::ConditionName(int condition) const {
   return std::to_string(c.robots) + " robots, " + std::to_string(c.preys) + " preys";
 }
 
+int PredatorPreyScenario::ShowcaseCondition() const {
+  const std::vector<Combination>& all = config_.combinations;
+  const auto largest = std::max_element(all.begin(), all.end(), [](const Combination& a, const Combination& b) {
+    return std::make_pair(a.robots, a.preys) < std::make_pair(b.robots, b.preys);
+  });
+  return static_cast<int>(largest - all.begin());
+}
+
 std::unique_ptr<Episode> PredatorPreyScenario::NewEpisode() const {
   auto episode = std::make_unique<PredatorPreyEpisode>();
   for (const PredatorPreyVariant& v : world_.variants) episode->variant_data.push_back(MakeData(v.model.get()));

@@ -54,6 +54,8 @@ class PredatorPreyScenario : public Scenario {
   double WorstFitness() const override { return -1.0; }
   int Conditions() const override { return static_cast<int>(config_.combinations.size()); }
   std::string ConditionName(int condition) const override;
+  // The combination with the most robots, then the most preys (the thesis' 20 x 10).
+  int ShowcaseCondition() const override;
 
   std::unique_ptr<Episode> NewEpisode() const override;
   void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;

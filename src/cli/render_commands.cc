@@ -42,6 +42,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr double kMaxDefaultVideoSeconds = 60;  // a video without --speed lasts at most this
+
 // Flags every rendering command takes: which trial, and how it looks.
 const std::vector<std::string> kTrialFlags = {"genome", "sample", "seed", "config", "fidelity"};
 const std::vector<std::string> kLookFlags = {"size",         "style",  "quality",       "sectors",
@@ -138,6 +140,17 @@ std::vector<std::string> Join(std::vector<std::string> a, const std::vector<std:
   return a;
 }
 
+// Without --speed: the smallest of 1, 2, 5, 10, 20, 50, ... x that shows the trial (or its
+// first `seconds`) in at most kMaxDefaultVideoSeconds, e.g. 300 s at 5x, 500 s at 10x.
+double DefaultSpeed(const Experiment& e, double seconds) {
+  const double trial = e.scenario->TrialSteps() * e.effective["trial"]["control_dt"].as<double>();
+  const double shown = seconds > 0 ? std::min(seconds, trial) : trial;
+  double speed = 1;
+  for (int k = 0; shown / speed > kMaxDefaultVideoSeconds; ++k)
+    speed = std::pow(10.0, k / 3) * (k % 3 == 0 ? 2 : k % 3 == 1 ? 5 : 10);
+  return speed;
+}
+
 }  // namespace
 
 std::string TakeOutputPath(CliArgs* args, const std::string& what) { return TakeOutput(args, what); }
@@ -152,7 +165,7 @@ int CommandRender(const CliArgs& given) {
   VideoPlan plan;
   plan.seconds = Number(args, "seconds", 0, 0, 1e9);
   plan.fps = static_cast<int>(args.Integer("fps", 30, 1, 240));
-  plan.speed = Number(args, "speed", 1, 1e-3, 1e6);
+  const double speed = Number(args, "speed", 1, 1e-3, 1e6);
   VideoSettings settings;
   settings.width = width;
   settings.height = height;
@@ -165,6 +178,7 @@ int CommandRender(const CliArgs& given) {
   const Experiment e = LoadRun(args, paths);
   const Genome genome = ChosenGenome(args, paths, e).genes;
   const TrialId trial = ChosenTrial(args, e);
+  plan.speed = args.Has("speed") ? speed : DefaultSpeed(e, plan.seconds);
   // Ctrl-C / SIGTERM: the writer stops at the next frame and removes its temporary file
   const InterruptHandlers handlers;
   VideoReport report;

@@ -77,7 +77,8 @@ const std::vector<Verb>& Verbs() {
        "                            [--seconds T] [--fidelity F] [--size 1280x720] [--fps 30]\n"
        "                            [--speed X] [--codec libx264] [LOOK FLAGS] -o FILE.mp4\n"
        "      replay trial K exactly (as replay does) into an H.264 MP4 (off-screen, no display);\n"
-       "      --speed X = simulated seconds per video second, --seconds T = only the first T s\n",
+       "      --speed X = simulated seconds per video second (default: the smallest of 1, 2, 5,\n"
+       "      10, 20, ... that keeps the video within 60 s), --seconds T = only the first T s\n",
        CommandRender},
       {"snapshot",
        "  swarmsense snapshot RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]\n"

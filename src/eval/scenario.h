@@ -75,6 +75,9 @@ class Scenario {
   // name for each, e.g. "5 robots, 2 preys".
   virtual int Conditions() const { return 1; }
   virtual std::string ConditionName(int condition) const { return condition == 0 ? "all" : "?"; }
+  // The condition a campaign's video, trace and recording of a best run show (post-evaluation
+  // sample `ShowcaseCondition()`, which runs it): the one the thesis' figures show.
+  virtual int ShowcaseCondition() const { return 0; }
 
   // A fresh episode (allocates its mjData).
   virtual std::unique_ptr<Episode> NewEpisode() const = 0;

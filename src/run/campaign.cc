@@ -239,15 +239,19 @@ size_t BestRun(const std::vector<RunRecord>& runs) {
   return best;
 }
 
-// Post-evaluation sample 0 of the run's best genome, as `replay --sample 0` runs it.
-TrialId FirstSample(const Experiment& e) { return TrialId(PostEvaluationSeed(e.seed, 0), 0); }
+// The post-evaluation sample of the scenario's showcase condition (experiment B: 20 robots, 10
+// preys; otherwise sample 0), as `replay --sample K` runs it.
+TrialId ShowcaseSample(const Experiment& e) {
+  const int sample = e.scenario->ShowcaseCondition();
+  return TrialId(PostEvaluationSeed(e.seed, sample), sample);
+}
 
-// Writes the per-step trace of the best run's sample 0 unless it exists.
+// Writes the per-step trace of the best run's showcase sample unless it exists.
 void TraceBestRun(const RunPaths& run, const Genome& genome, const std::string& path,
                   const CampaignServices& services) {
   if (PathExists(path)) return;
   const Experiment e = RunExperiment(run, services);
-  WriteFileAtomically(path, TraceTrial(*e.scenario, genome, FirstSample(e)));
+  WriteFileAtomically(path, TraceTrial(*e.scenario, genome, ShowcaseSample(e)));
   Say(services, "wrote " + path);
 }
 
@@ -259,24 +263,24 @@ void RemoveStaleVideoParts(const std::string& path) {
     if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove(entry.path());
 }
 
-// Renders the best run's sample 0 unless the video exists (or there is no renderer).
+// Renders the best run's showcase sample unless the video exists (or there is no renderer).
 void RenderBestRun(const Campaign& campaign, const RunPaths& run, const Genome& genome,
                    const std::string& path, const CampaignServices& services) {
   if (!services.render || PathExists(path)) return;
   RemoveStaleVideoParts(path);
   const Experiment e = RunExperiment(run, services);
-  services.render(e, genome, FirstSample(e), campaign.video, path);
+  services.render(e, genome, ShowcaseSample(e), campaign.video, path);
   Say(services, "wrote " + path);
 }
 
-// Records the best run's sample 0 in full and as a viewer page unless the page exists (or
+// Records the best run's showcase sample in full and as a viewer page unless the page exists (or
 // there is no recorder); the page is written last, so its presence means both are complete.
 void RecordBestRun(const RunPaths& run, const Genome& genome, const std::string& record,
                    const std::string& page, const CampaignServices& services) {
   if (!services.record || PathExists(page)) return;
   RemoveStaleVideoParts(record);  // "<record>.part-<pid>" a kill -9 left (hdf5_record.h)
   const Experiment e = RunExperiment(run, services);
-  services.record(e, genome, FirstSample(e), record, page);
+  services.record(e, genome, ShowcaseSample(e), record, page);
   Say(services, "wrote " + record + " and " + page);
 }
 

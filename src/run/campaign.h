@@ -6,7 +6,8 @@
 //   DIR/<setup>/run_<k>/          run k = 1..runs of the setup: a run folder (run_dir.h),
 //                                 post-evaluated (evaluation.csv, evaluation_summary.yaml)
 //   DIR/<setup>/best_trace.csv    per-step trace of the setup's best run, post-evaluation
-//                                 sample 0 (columns as `replay --trace`)
+//                                 sample Scenario::ShowcaseCondition() (0, or experiment B's
+//                                 20 robots x 10 preys: sample 8; columns as `replay --trace`)
 //   DIR/<setup>/best.mp4          video of the same trial
 //   DIR/<setup>/best.h5, best.html  the same trial recorded in full (`replay --record`) and
 //                                 as the interactive page of `view` (docs/recording.md)

@@ -46,6 +46,18 @@ MOOV=$(grep -abo moov "$TMP/trial.mp4" | head -n 1 | cut -d: -f1)
 MDAT=$(grep -abo mdat "$TMP/trial.mp4" | head -n 1 | cut -d: -f1)
 [ -n "$MOOV" ] && [ -n "$MDAT" ] && [ "$MOOV" -lt "$MDAT" ] || fail "moov ($MOOV) is not before mdat ($MDAT)"
 
+# --- render without --speed: the 300 s trial of dynamic.yaml at 5x (300 / 60 s = 5, one of 1,
+# 2, 5, 10, ...) is a 60 s video; its first 130 s at 5x too (130 / 60 = 2.2 -> 5): 26 s ---------
+"$BIN" render "$RUN" --config "$SRC/configs/foraging/dynamic.yaml" --fps 5 --size 160x120 \
+  -o "$TMP/default.mp4" </dev/null >"$TMP/default.log" 2>&1 ||
+  fail "render without --speed exited with $?: $(cat "$TMP/default.log")"
+grep -q "(60.00 s), 299.0 s simulated at 5x" "$TMP/default.log" || fail "default speed: $(tail -1 "$TMP/default.log")"
+ffprobe -v error -show_entries format=duration -of default=nw=1 "$TMP/default.mp4" |
+  grep -qx "duration=60.000000" || fail "the default-speed video is not 60 s long"
+"$BIN" render "$RUN" --config "$SRC/configs/foraging/dynamic.yaml" --seconds 130 --fps 5 \
+  --size 160x120 -o "$TMP/first.mp4" </dev/null >"$TMP/first.log" 2>&1 || fail "render --seconds 130 failed"
+grep -q "(26.00 s), 129.0 s simulated at 5x" "$TMP/first.log" || fail "--seconds 130: $(tail -1 "$TMP/first.log")"
+
 # --- snapshot ---------------------------------------------------------------------------------
 "$BIN" snapshot "$RUN" --sample 1 --at 40,5,20 --size 160x120 --trails off -o "$TMP/frames" \
   >"$TMP/snapshot.log" 2>&1 || fail "snapshot exited with $?: $(cat "$TMP/snapshot.log")"
