@@ -11,6 +11,7 @@ add_library(swarmsense_renderers STATIC
   sector_meshes.cc
   trails.cc
   overlays.cc
+  annotations.cc
   episode_renderer.cc
   frame_schedule.cc
   video_writer.cc

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "renderers/annotations.h"
 #include "renderers/offscreen_context.h"
 #include "renderers/overlays.h"
 #include "renderers/sector_meshes.h"
@@ -77,11 +78,37 @@ RobotExtent MeasureRobot(const mjModel* m, int body) {
   return hull;
 }
 
-// Font scale for an image `height` pixels tall (mjtFontScale).
-int FontScale(int height) {
-  if (height < 600) return mjFONTSCALE_100;
-  return height < 1000 ? mjFONTSCALE_150 : mjFONTSCALE_200;
+// What a body looks like from above: its first visible geom's colour, the radius of its
+// visible geoms around its origin and their top.
+struct BodyLook {
+  float rgba[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+  double radius = 0;  // m
+  double top = 0;     // m above the body's origin
+};
+
+BodyLook MeasureLook(const mjModel* m, int body) {
+  BodyLook look;
+  bool coloured = false;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != body || m->geom_group[g] < 0 || m->geom_group[g] >= 5) continue;
+    if (m->geom_type[g] == mjGEOM_PLANE || m->geom_rgba[4 * g + 3] == 0) continue;
+    if (!coloured) std::copy(m->geom_rgba + 4 * g, m->geom_rgba + 4 * g + 4, look.rgba);
+    coloured = true;
+    const mjtNum* pos = m->geom_pos + 3 * g;
+    const double reach = std::hypot(GeomHalfExtent(m, g, 0), GeomHalfExtent(m, g, 1));
+    look.radius = std::max(look.radius, std::hypot(pos[0], pos[1]) + reach);
+    look.top = std::max(look.top, pos[2] + GeomHalfExtent(m, g, 2));
+  }
+  return look;
 }
+
+// Minimum on-screen radii in pixels of robots and task objects for an image `height` px tall
+// (5 and 3 px at 720 px, never below 3 and 2), and the heading mark's length in robot radii.
+double MinRobotPx(int height) { return std::max(3.0, 5.0 * height / 720); }
+double MinTargetPx(int height) { return std::max(2.0, 3.0 * height / 720); }
+constexpr double kHeadingRadii = 1.7;
+constexpr int kMinLegendHeight = 360;  // px: smaller frames have no room for a legend
+constexpr float kHeading[4] = {0.08f, 0.08f, 0.08f, 1.0f};
 
 }  // namespace
 
@@ -113,6 +140,7 @@ struct EpisodeRenderer::Impl {
   std::vector<int> mobile_roots;         // top-level bodies with joints: the robots
   bool on_water = false;                 // the ground is a geom named "water"
   std::vector<RobotExtent> hulls;        // per mobile root
+  std::vector<BodyLook> looks;           // per body
   std::vector<ThrustArrowSize> thrust_sizes;  // per view.thrusts entry, this frame
   std::vector<int> mocap_body;           // per mocap index: its body
   std::vector<char> hidden;              // per body: a hidden marker this frame
@@ -125,6 +153,11 @@ struct EpisodeRenderer::Impl {
   void AddBackground(const SceneView& view);
   void AddOverlays(const SceneView& view);
   void SizeThrustArrows(const SceneView& view);
+  int RootOf(const Vec2& robot) const;
+  std::vector<char> RobotRoots(const SceneView& view) const;  // per body: a robot's root
+  void AddMinimumSizes(const SceneView& view, double line_px);
+  std::vector<LegendEntry> Legend(const SceneView& view) const;
+  void DrawAnnotations(const SceneView& view, int step, const mjrRect& viewport);
   void Draw(const SceneView& view, int step, std::vector<uint8_t>* pixels, bool shadows = false);
   double HalfHeight(const SceneView& view) const;
   double CameraHeight(const SceneView& view) const;
@@ -151,6 +184,7 @@ EpisodeRenderer::EpisodeRenderer(const std::string& scene_xml, int width, int he
   for (int b = 1; b < m->nbody; ++b)
     if (m->body_parentid[b] == 0 && m->body_jntnum[b] > 0) r.mobile_roots.push_back(b);
   for (int b : r.mobile_roots) r.hulls.push_back(MeasureRobot(m, b));
+  for (int b = 0; b < m->nbody; ++b) r.looks.push_back(MeasureLook(m, b));
   r.on_water = mj_name2id(m, mjOBJ_GEOM, "water") >= 0;
   r.hidden.assign(m->nbody, 0);
   r.mocap_body.assign(m->nmocap, 0);
@@ -233,7 +267,7 @@ void EpisodeRenderer::Impl::Draw(const SceneView& view, int step, std::vector<ui
   scene.flags[mjRND_SHADOW] = shadows;
   scene.lights[0].castshadow = shadows;
   mjr_render(viewport, &scene, &context);
-  if (style.text && step >= 0) DrawText(view, step, viewport);
+  if (style.text && step >= 0) DrawAnnotations(view, step, viewport);
   pixels->resize(static_cast<size_t>(width) * height * 3);
   mjr_readPixels(pixels->data(), nullptr, viewport, &context);
 }
@@ -265,19 +299,11 @@ void EpisodeRenderer::Impl::PlaceState(const mjData* state, const SceneView& vie
 
 void EpisodeRenderer::Impl::EditModelGeoms(const SceneView& view) {
   const mjModel* m = model.get();
-  const mjData* d = data.get();
   // robot i of the view is the mobile top-level body closest to its centre
   std::vector<char> black(m->nbody, 0);
   for (int i : view.carrying) {
     if (i < 0 || i >= static_cast<int>(view.robots.size())) continue;
-    int best = -1;
-    double best_d2 = INFINITY;
-    for (int b : mobile_roots) {
-      const double dx = d->xpos[3 * b] - view.robots[i].x(),
-                   dy = d->xpos[3 * b + 1] - view.robots[i].y();
-      if (dx * dx + dy * dy < best_d2) best_d2 = dx * dx + dy * dy, best = b;
-    }
-    if (best >= 0) black[best] = 1;
+    if (const int root = RootOf(view.robots[i]); root >= 0) black[root] = 1;
   }
   // drop hidden markers' geoms, paint carrying robots black
   int kept = 0;
@@ -291,6 +317,120 @@ void EpisodeRenderer::Impl::EditModelGeoms(const SceneView& view) {
     scene.geoms[kept++] = geom;
   }
   scene.ngeom = kept;
+}
+
+int EpisodeRenderer::Impl::RootOf(const Vec2& robot) const {
+  // the mobile top-level body whose origin is closest to the robot's centre
+  const mjData* d = data.get();
+  int best = -1;
+  double best_d2 = INFINITY;
+  for (int b : mobile_roots) {
+    const double dx = d->xpos[3 * b] - robot.x(), dy = d->xpos[3 * b + 1] - robot.y();
+    if (dx * dx + dy * dy < best_d2) best_d2 = dx * dx + dy * dy, best = b;
+  }
+  return best;
+}
+
+std::vector<char> EpisodeRenderer::Impl::RobotRoots(const SceneView& view) const {
+  std::vector<char> is_robot(model->nbody, 0);
+  for (const Vec2& robot : view.robots)
+    if (const int root = RootOf(robot); root >= 0) is_robot[root] = 1;
+  return is_robot;
+}
+
+void EpisodeRenderer::Impl::AddMinimumSizes(const SceneView& view, double line_px) {
+  // bodies smaller on screen than the minimum get a disc of their colour under them (over the
+  // floor overlays), such robots a dark heading mark over them
+  const mjData* d = data.get();
+  const double metres_per_px = HalfHeight(view) / (height / 2.0);
+  const double rim_z = kRimLift * CameraHeight(view), disc_z = kDiscLift * CameraHeight(view);
+  const std::vector<char> is_robot = RobotRoots(view);
+  auto grow = [&](int body, double min_px, bool outline) {
+    const BodyLook& look = looks[body];
+    const double radius = std::max(look.radius, min_px * metres_per_px);
+    if (look.radius >= min_px * metres_per_px) return radius;
+    // a robot's disc has a dark rim, so that it reads over its own colour (B's blue robots
+    // over their blue sensor sectors)
+    const Vec2 centre(d->xpos[3 * body], d->xpos[3 * body + 1]);
+    if (outline)
+      AddDisc(centre, radius + std::max(1.0, line_px) * metres_per_px, rim_z, kHeading, &scene);
+    AddDisc(centre, radius, disc_z, look.rgba, &scene);
+    return radius;
+  };
+  for (int b : mobile_roots) {
+    const bool small = looks[b].radius < MinRobotPx(height) * metres_per_px;
+    const double radius =
+        grow(b, is_robot[b] ? MinRobotPx(height) : MinTargetPx(height), is_robot[b]);
+    if (!is_robot[b] || !small) continue;
+    // a grown robot's heading: its x axis, from half its shown radius to kHeadingRadii x it
+    const Vec2 centre(d->xpos[3 * b], d->xpos[3 * b + 1]);
+    const Vec2 heading = Vec2(d->xmat[9 * b], d->xmat[9 * b + 3]).normalized();
+    AddLine(centre + 0.5 * radius * heading, centre + kHeadingRadii * radius * heading,
+            d->xpos[3 * b + 2] + looks[b].top + 0.005, std::max(1.0, line_px), kHeading, &scene);
+  }
+  // task objects; a detected one (highlight 1) ringed at 2.2 radii, the target (2) at 3 radii
+  // with a line twice as wide
+  for (const SceneView::Marker& marker : view.markers) {
+    if (!marker.visible || marker.mocap < 0 || marker.mocap >= model->nmocap) continue;
+    const double radius = grow(mocap_body[marker.mocap], MinTargetPx(height), false);
+    if (marker.highlight > 0)
+      AddRing(marker.position, (marker.highlight == 2 ? 3.0 : 2.2) * radius, kEstimateHeight,
+              marker.highlight * std::max(1.0, line_px), kHeading, &scene);
+  }
+}
+
+std::vector<LegendEntry> EpisodeRenderer::Impl::Legend(const SceneView& view) const {
+  // the robots, the task objects, then each overlay the frame shows (sectors as they look over
+  // a light floor)
+  std::vector<LegendEntry> entries;
+  auto add = [&](const std::string& label, const float* rgba) {
+    LegendEntry e{label, {rgba[0], rgba[1], rgba[2], 1}};
+    if (rgba[3] < 1)
+      for (int k = 0; k < 3; ++k) e.rgba[k] = rgba[3] * rgba[k] + (1 - rgba[3]) * 0.9f;
+    entries.push_back(e);
+  };
+  const int robot = view.robots.empty() ? -1 : RootOf(view.robots[0]);
+  if (robot >= 0) add("robot", looks[robot].rgba);
+  int target = -1;
+  if (!view.markers.empty() && view.markers[0].mocap < model->nmocap)
+    target = mocap_body[view.markers[0].mocap];
+  const std::vector<char> is_robot = RobotRoots(view);
+  for (int b : mobile_roots)
+    if (target < 0 && !is_robot[b]) target = b;
+  if (!view.target_name.empty() && target >= 0) add(view.target_name, looks[target].rgba);
+  const OverlayPalette& palette = on_water ? WaterPalette() : FloorPalette();
+  const char* kinds[3] = {"sensor", "wall sensor", "robot sensor"};
+  for (int kind = 0; kind < 3 && style.sectors; ++kind)
+    if (std::any_of(view.sectors.begin(), view.sectors.end(),
+                    [&](const SceneView::Sector& s) { return s.kind == kind; }) &&
+        (kind != 1 || style.wall_sectors))
+      add(kinds[kind], SectorColour(kind, palette));
+  auto highlighted = [&](int level) {
+    return std::any_of(view.markers.begin(), view.markers.end(),
+                       [&](const SceneView::Marker& m) { return m.visible && m.highlight == level; });
+  };
+  if (highlighted(1)) add("ring: detected", kHeading);
+  if (highlighted(2)) add("thick ring: target", kHeading);
+  if (style.links && !view.links.empty()) add("message", palette.link);
+  if (style.estimates && !view.estimates.empty()) add("estimate", palette.estimate);
+  if (style.trails && !view.robots.empty()) add("trail", palette.trail);
+  return entries;
+}
+
+void EpisodeRenderer::Impl::DrawAnnotations(const SceneView& view, int step,
+                                            const mjrRect& viewport) {
+  // the text box, each label beside its place, the scale bar and the legend
+  DrawText(view, step, viewport);
+  const double px_per_m = (height / 2.0) / HalfHeight(view);
+  const int margin = AnnotationMargin(height);
+  for (const SceneView::Label& label : view.labels) {
+    const int x = static_cast<int>(width / 2.0 + (label.position.x() - view.frame_center.x()) * px_per_m);
+    const int y = static_cast<int>(height / 2.0 + (label.position.y() - view.frame_center.y()) * px_per_m);
+    if (x >= 0 && x < width && y >= 0 && y < height)
+      DrawTextAt(viewport, x + margin, y - margin, label.text, context);
+  }
+  DrawScaleBar(viewport, px_per_m, context);
+  if (height >= kMinLegendHeight) DrawLegend(viewport, Legend(view), context);
 }
 
 void EpisodeRenderer::Impl::AddOverlays(const SceneView& view) {
@@ -310,8 +450,9 @@ void EpisodeRenderer::Impl::AddOverlays(const SceneView& view) {
     link_z = std::max(link_z, estimate_z + 0.01);
   }
   if (style.links) AddLinks(view, line_px, link_z, palette, &scene);
-  if (style.estimates) AddEstimates(view, marker_m, estimate_z, palette, &scene);
+  if (style.estimates) AddEstimates(view, 1.5 * marker_m, 2 * line_px, estimate_z, palette, &scene);
   if (style.trails) AddTrails(trails, view, line_px, camera_height, palette, &scene);
+  AddMinimumSizes(view, line_px);
   if (style.thrusts && !view.thrusts.empty()) {
     SizeThrustArrows(view);
     AddThrusts(view, thrust_sizes, &scene);
@@ -393,18 +534,21 @@ void EpisodeRenderer::Impl::SetCameraAndLight(const SceneView& view) {
 }
 
 void EpisodeRenderer::Impl::DrawText(const SceneView& view, int step, const mjrRect& viewport) {
-  // one item a line in the top-left corner: step, time, fitness, then the caption's items
-  // (separated by two spaces, e.g. "preys 3  range 1.95 m  opening 45 deg")
-  char head[160];
-  std::snprintf(head, sizeof(head), "T = %d\nt = %.1f s\nfitness %.4g", step, view.time,
-                view.fitness);
-  std::string text = head;
+  // in the top-left corner: step, time, fitness, then the caption's items (separated by two
+  // spaces, e.g. "preys 3  range 1.95 m  opening 45 deg"), packed into lines at most 40 % of
+  // the frame's width
+  char head[3][64];
+  std::snprintf(head[0], sizeof(head[0]), "T = %d", step);
+  std::snprintf(head[1], sizeof(head[1]), "t = %.1f s", view.time);
+  std::snprintf(head[2], sizeof(head[2]), "fitness %.4g", view.fitness);
+  std::vector<std::string> items = {head[0], head[1], head[2]};
   for (size_t begin = 0; begin < view.caption.size();) {
     const size_t end = std::min(view.caption.find("  ", begin), view.caption.size());
-    if (end > begin) text.append("\n").append(view.caption, begin, end - begin);
+    if (end > begin) items.push_back(view.caption.substr(begin, end - begin));
     begin = view.caption.find_first_not_of(' ', end);
     if (begin == std::string::npos) break;
   }
+  const std::string text = PackLines(items, static_cast<int>(0.4 * width), context);
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, text.c_str(), "", &context);
 }
 

@@ -12,8 +12,9 @@ constexpr float kTargetSector[4] = {0.10f, 0.35f, 0.95f, 0.40f};  // prey / reso
 constexpr float kWallSector[4] = {0.95f, 0.65f, 0.20f, 0.18f};    // wall sensors
 constexpr float kRobotSector[4] = {0.60f, 0.25f, 0.80f, 0.25f};   // robot sensors
 constexpr float kTrail[4] = {0.45f, 0.45f, 0.50f, 1.0f};
-constexpr float kLink[4] = {0.10f, 0.30f, 0.85f, 1.0f};
-constexpr float kEstimate[4] = {1.0f, 0.50f, 0.0f, 1.0f};
+// links teal and estimates magenta: colours no sector, robot or prey uses
+constexpr float kLink[4] = {0.0f, 0.60f, 0.55f, 1.0f};
+constexpr float kEstimate[4] = {0.90f, 0.0f, 0.75f, 1.0f};
 // on water (0.16, 0.42, 0.62): white wakes for trails, green links
 constexpr float kWaterTrail[4] = {0.92f, 0.95f, 1.0f, 1.0f};
 constexpr float kWaterLink[4] = {0.30f, 0.95f, 0.40f, 1.0f};
@@ -107,17 +108,36 @@ void AddLinks(const SceneView& view, double width_px, double z, const OverlayPal
     AddLine(link.from, link.to, z, width_px, palette.link, scene);
 }
 
-void AddEstimates(const SceneView& view, double radius, double z, const OverlayPalette& palette,
-                  mjvScene* scene) {
-  for (const Vec2& estimate : view.estimates) {
-    mjvGeom* geom = NextGeom(scene);
-    if (!geom) return;
-    // a flat disc, seen from above
-    const mjtNum size[3] = {radius, radius, 0.002};
-    const mjtNum pos[3] = {estimate.x(), estimate.y(), z};
-    mjv_initGeom(geom, mjGEOM_CYLINDER, size, pos, nullptr, palette.estimate);
-    MarkDecor(geom, palette.estimate);
+void AddEstimates(const SceneView& view, double radius, double width_px, double z,
+                  const OverlayPalette& palette, mjvScene* scene) {
+  // a cross (x) `radius` m from its centre to each tip: a shape no body or sector has
+  const double r = radius / std::sqrt(2.0);
+  for (const Vec2& e : view.estimates) {
+    AddLine(e + Vec2(-r, -r), e + Vec2(r, r), z, width_px, palette.estimate, scene);
+    AddLine(e + Vec2(-r, r), e + Vec2(r, -r), z, width_px, palette.estimate, scene);
   }
+}
+
+void AddRing(const Vec2& centre, double radius, double z, double width_px, const float rgba[4],
+             mjvScene* scene) {
+  // kRingSegments chords
+  constexpr int kRingSegments = 24;
+  for (int k = 0; k < kRingSegments; ++k) {
+    const double a = 2 * M_PI * k / kRingSegments, b = 2 * M_PI * (k + 1) / kRingSegments;
+    AddLine(centre + radius * Vec2(std::cos(a), std::sin(a)),
+            centre + radius * Vec2(std::cos(b), std::sin(b)), z, width_px, rgba, scene);
+  }
+}
+
+void AddDisc(const Vec2& centre, double radius, double z, const float rgba[4], mjvScene* scene) {
+  mjvGeom* geom = NextGeom(scene);
+  if (!geom) return;
+  // a flat cylinder, seen from above (mjv_initGeom takes a model geom's size: radius, half
+  // height)
+  const mjtNum size[3] = {radius, 0.0005, 0};
+  const mjtNum pos[3] = {centre.x(), centre.y(), z};
+  mjv_initGeom(geom, mjGEOM_CYLINDER, size, pos, nullptr, rgba);
+  MarkDecor(geom, rgba);
 }
 
 const float* ThrustColour(double fraction) {

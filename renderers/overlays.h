@@ -23,6 +23,8 @@ inline constexpr double kWallSectorLift = 0.2e-5;
 inline constexpr double kSectorLift = 0.3e-5;
 inline constexpr double kSectorSlab = 0.02e-5;
 inline constexpr double kTrailOverSectorsLift = 0.4e-5;  // on water: trails over the sectors
+inline constexpr double kRimLift = 0.5e-5;   // a grown robot's dark rim, over every floor layer
+inline constexpr double kDiscLift = 0.6e-5;  // a grown body's disc, over its rim
 inline constexpr double kEstimateHeight = 0.08;  // m
 inline constexpr double kLinkHeight = 0.09;      // m
 
@@ -67,10 +69,17 @@ void AddTrails(const Trails& trails, const SceneView& view, double width_px, dou
 void AddLinks(const SceneView& view, double width_px, double z, const OverlayPalette& palette,
               mjvScene* scene);
 
-// The view's estimated target positions as discs of `radius` m at height `z`
-// (kEstimateHeight on a floor).
-void AddEstimates(const SceneView& view, double radius, double z, const OverlayPalette& palette,
-                  mjvScene* scene);
+// The view's estimated target positions as crosses (x) of lines `width_px` wide reaching
+// `radius` m from their centre, at height `z` (kEstimateHeight on a floor).
+void AddEstimates(const SceneView& view, double radius, double width_px, double z,
+                  const OverlayPalette& palette, mjvScene* scene);
+
+// A circle of `radius` m at height `z`, its line `width_px` wide (a highlighted task object).
+void AddRing(const Vec2& centre, double radius, double z, double width_px, const float rgba[4],
+             mjvScene* scene);
+
+// A flat disc of `radius` m at height `z` (a body's minimum on-screen size).
+void AddDisc(const Vec2& centre, double radius, double z, const float rgba[4], mjvScene* scene);
 
 // How one thruster's arrow is drawn (metres): its length at full thrust, the half width of its
 // shaft and the height it is drawn at. The arrow is MuJoCo's mjGEOM_ARROW, flattened: a shaft

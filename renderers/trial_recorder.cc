@@ -25,10 +25,56 @@ TrialResult ReplayForRendering(const Scenario& scenario, std::span<const double>
   return RunTrial(scenario, *episode, genome, trial, show);
 }
 
+namespace {
+
+// `view` with the frame `frame`, in `*out`.
+const SceneView& Framed(const SceneView& view, const TrialFrame& frame, SceneView* out) {
+  *out = view;
+  out->frame_center = 0.5 * (frame.lo + frame.hi);
+  out->frame_half_extent = 0.5 * (frame.hi - frame.lo);
+  return *out;
+}
+
+// An even number of pixels near `value`, within 16..4096 (the renderer's sizes).
+int EvenSide(double value) {
+  return std::clamp(2 * static_cast<int>(std::lround(value / 2)), 16, 4096);
+}
+
+}  // namespace
+
+std::pair<int, int> AutoFrameSize(const TrialFrame& frame, int height) {
+  const Vec2 extent = (frame.hi - frame.lo).cwiseMax(Vec2::Constant(1e-9));
+  const int h = EvenSide(height);
+  return {EvenSide(h * extent.x() / extent.y()), h};
+}
+
+TrialFrame FrameOfTrial(const Scenario& scenario, std::span<const double> genome,
+                        const TrialId& trial, double seconds) {
+  auto episode = scenario.NewEpisode();
+  SceneView view;
+  TrialFrame frame{Vec2::Constant(INFINITY), Vec2::Constant(-INFINITY)};
+  auto widen = [&](const Episode& e) {
+    scenario.View(e, &view);
+    if (seconds > 0 && view.time > seconds + 1e-9) return;
+    frame.lo = frame.lo.cwiseMin(view.frame_center - view.frame_half_extent);
+    frame.hi = frame.hi.cwiseMax(view.frame_center + view.frame_half_extent);
+  };
+  // the initial state, then every step, as ReplayForRendering shows them
+  scenario.Begin(*episode, genome, trial);
+  widen(*episode);
+  RunTrial(scenario, *episode, genome, trial, widen);
+  return frame;
+}
+
 VideoReport RecordVideo(const Scenario& scenario, std::span<const double> genome,
                         const TrialId& trial, const VideoPlan& plan, EpisodeRenderer& renderer,
                         VideoWriter& writer) {
   VideoReport report;
+  // one frame for the whole video (a scene that follows its robots would jump otherwise)
+  const TrialFrame frame =
+      plan.frame ? *plan.frame : FrameOfTrial(scenario, genome, trial, plan.seconds);
+  SceneView framed;
+  auto fix = [&](const SceneView& view) -> const SceneView& { return Framed(view, frame, &framed); };
   std::optional<FrameSchedule> schedule;  // known once the control step's length is
   Image initial;                          // step 0's picture, until then
   auto emit = [&](const Image& image, int copies) {
@@ -39,7 +85,7 @@ VideoReport RecordVideo(const Scenario& scenario, std::span<const double> genome
       scenario, genome, trial, renderer, [&](const Episode& e, const SceneView& view) {
         // step 0: keep its picture; the schedule needs the step length
         if (e.step == 0) {
-          initial = renderer.Render(scenario.PhysicsState(e), view, 0);
+          initial = renderer.Render(scenario.PhysicsState(e), fix(view), 0);
           ++report.rendered;
           return;
         }
@@ -53,7 +99,7 @@ VideoReport RecordVideo(const Scenario& scenario, std::span<const double> genome
         // the frames nearest to this state, if any
         const int copies = schedule->FramesOf(view.time, dt, report.frames);
         if (copies == 0) return;
-        emit(renderer.Render(scenario.PhysicsState(e), view, e.step), copies);
+        emit(renderer.Render(scenario.PhysicsState(e), fix(view), e.step), copies);
         ++report.rendered;
         report.simulated = view.time;
       });
@@ -65,11 +111,18 @@ VideoReport RecordVideo(const Scenario& scenario, std::span<const double> genome
 TrialResult RecordStills(const Scenario& scenario, std::span<const double> genome,
                          const TrialId& trial, const std::vector<int>& steps,
                          EpisodeRenderer& renderer,
-                         const std::function<void(int step, const Image& image)>& on_frame) {
+                         const std::function<void(int step, const Image& image)>& on_frame,
+                         const std::optional<StillsZoom>& zoom) {
+  TrialFrame frame = FrameOfTrial(scenario, genome, trial, 0);
+  SceneView framed;
   return ReplayForRendering(
       scenario, genome, trial, renderer, [&](const Episode& e, const SceneView& view) {
         if (std::find(steps.begin(), steps.end(), e.step) == steps.end()) return;
-        on_frame(e.step, renderer.Render(scenario.PhysicsState(e), view, e.step));
+        // the close-up: around the followed robot, wherever it is
+        if (zoom && zoom->robot < static_cast<int>(view.robots.size()))
+          frame = {view.robots[zoom->robot] - Vec2::Constant(zoom->half),
+                   view.robots[zoom->robot] + Vec2::Constant(zoom->half)};
+        on_frame(e.step, renderer.Render(scenario.PhysicsState(e), Framed(view, frame, &framed), e.step));
       });
 }
 

@@ -6,7 +6,9 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "renderers/episode_renderer.h"
@@ -23,11 +25,24 @@ TrialResult ReplayForRendering(const Scenario& scenario, std::span<const double>
                                const TrialId& trial, EpisodeRenderer& renderer,
                                const StateObserver& on_state);
 
+// The smallest region holding every frame (SceneView::frame_center +- frame_half_extent) the
+// trial's views ask for over its first `seconds` (0: the whole trial), by replaying it once.
+struct TrialFrame {
+  Vec2 lo, hi;
+};
+TrialFrame FrameOfTrial(const Scenario& scenario, std::span<const double> genome,
+                        const TrialId& trial, double seconds);
+
+// A frame size `height` px tall (even, 16..4096) and as wide as `frame` in proportion (even,
+// 16..4096): the picture `--size auto` gives, with no margin to fill.
+std::pair<int, int> AutoFrameSize(const TrialFrame& frame, int height);
+
 // What part of a trial a video shows, and how fast.
 struct VideoPlan {
   double seconds = 0;  // simulated seconds from the start; 0 = the whole trial
   int fps = 30;        // video frames per second
   double speed = 1;    // simulated seconds per video second
+  std::optional<TrialFrame> frame;  // the video's frame; FrameOfTrial when not given
 };
 
 struct VideoReport {
@@ -38,16 +53,25 @@ struct VideoReport {
 };
 
 // Records the trial as a video into `writer` (whose fps must be plan.fps); Finish() is the
-// caller's. Frame k shows the state nearest to simulated time k * speed / fps.
+// caller's. Frame k shows the state nearest to simulated time k * speed / fps, every frame
+// framed as FrameOfTrial (the scene never re-frames during a video).
 VideoReport RecordVideo(const Scenario& scenario, std::span<const double> genome,
                         const TrialId& trial, const VideoPlan& plan, EpisodeRenderer& renderer,
                         VideoWriter& writer);
 
-// Renders the states after the control steps in `steps` (0 = the initial state) and hands
-// each picture to `on_frame` in step order; returns the trial's result.
+// Renders the states after the control steps in `steps` (0 = the initial state), each framed
+// as FrameOfTrial frames the whole trial, and hands each picture to `on_frame` in step order;
+// returns the trial's result.
+// With `zoom`, each still is framed on robot `zoom->robot` instead, `zoom->half` m each way
+// around it (thesis Figure 3.5's close-up).
+struct StillsZoom {
+  int robot = 0;      // index into SceneView::robots
+  double half = 1.5;  // m
+};
 TrialResult RecordStills(const Scenario& scenario, std::span<const double> genome,
                          const TrialId& trial, const std::vector<int>& steps,
                          EpisodeRenderer& renderer,
-                         const std::function<void(int step, const Image& image)>& on_frame);
+                         const std::function<void(int step, const Image& image)>& on_frame,
+                         const std::optional<StillsZoom>& zoom = std::nullopt);
 
 }  // namespace swarmsense

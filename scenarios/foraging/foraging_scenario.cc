@@ -230,8 +230,19 @@ void ForagingScenario::View(const Episode& episode, SceneView* view) const {
   for (const SensorMount& mount : world_.wall_mounts)
     view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction,
                              config_.wall_range, config_.wall_opening, 1});
-  // preys are the display scene's mocap bodies 0 .. preys-1
+  // preys are the display scene's mocap bodies 0 .. preys-1; each prey sensor's pick is
+  // highlighted (walls not occluding, as drawn), the closest of them as the target
   for (int i = 0; i < config_.preys; ++i) view->markers.push_back({i, ep.preys[i], true});
+  const Rotation2 rotation(pose.heading);
+  ConeHit target;
+  for (const SensorMount& mount : world_.prey_mounts) {
+    const ConeHit hit = ClosestInCone(
+        MountedCone(pose, rotation, mount, ep.range_used, std::cos(0.5 * ep.opening_used)), ep.preys);
+    if (hit.target < 0) continue;
+    view->markers[hit.target].highlight = 1;
+    if (target.target < 0 || hit.distance < target.distance) target = hit;
+  }
+  if (target.target >= 0) view->markers[target.target].highlight = 2;
   view->robots.push_back(pose.position());
   AddThrusts(world_.robot, ep.data.get(), view);
   const double half = 0.5 * config_.arena_size + config_.wall_thickness;

@@ -261,6 +261,7 @@ void IntruderScenario::View(const Episode& episode, SceneView* view) const {
     for (const Vec2& estimate : ep.estimates[r]) view->estimates.push_back(estimate);
   }
   // the frame follows the swarm and the intruder
+  view->target_name = "intruder";
   view->frame_center = 0.5 * (lo + hi);
   view->frame_half_extent = (0.5 * (hi - lo) + Vec2(5, 5)).cwiseMax(Vec2(12, 12));
   view->time = ep.step * config_.control_dt;

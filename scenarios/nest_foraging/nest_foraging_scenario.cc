@@ -274,6 +274,37 @@ const mjData* NestForagingScenario::PhysicsState(const Episode& episode) const {
   return Cast(episode).data.get();
 }
 
+namespace {
+
+// One label per remembered place: how many robots remember it, and the age of their memories
+// ("memory: 3 robots, 12-40 s old").
+void AddMemoryLabels(const NestForagingEpisode& ep, double now, SceneView* view) {
+  struct Place {
+    Vec2 position;
+    int robots = 0;
+    double youngest = INFINITY, oldest = 0;
+  };
+  std::vector<Place> places;
+  for (const ObservationMemory& memory : ep.memories)
+    for (const Observation& entry : memory.entries()) {
+      auto place = std::find_if(places.begin(), places.end(), [&](const Place& p) {
+        return (p.position - entry.position).norm() < 1e-9;
+      });
+      if (place == places.end()) place = places.insert(places.end(), Place{entry.position});
+      place->robots += 1;
+      place->youngest = std::min(place->youngest, now - entry.time);
+      place->oldest = std::max(place->oldest, now - entry.time);
+    }
+  for (const Place& p : places) {
+    char text[96];
+    std::snprintf(text, sizeof(text), "memory: %d robot%s, %.0f-%.0f s old", p.robots,
+                  p.robots == 1 ? "" : "s", p.youngest, p.oldest);
+    view->labels.push_back({p.position, text});
+  }
+}
+
+}  // namespace
+
 void NestForagingScenario::View(const Episode& episode, SceneView* view) const {
   const NestForagingEpisode& ep = Cast(episode);
   *view = SceneView();
@@ -295,9 +326,14 @@ void NestForagingScenario::View(const Episode& episode, SceneView* view) const {
       for (const Received<std::vector<Observation>>& m : ep.channel.Inbox(r))
         view->links.push_back({ep.positions.at(m.sender), ep.positions.at(r)});
   }
-  // the nest (mocap 0) and the cluster (mocap 1); the frame follows swarm, nest and cluster
+  // the nest (mocap 0) and the cluster (mocap 1), labelled; the frame follows swarm, nest and
+  // cluster
   view->markers.push_back({0, Vec2::Zero(), true});
   view->markers.push_back({1, ep.cluster.position, true});
+  view->target_name = "";
+  view->labels.push_back({Vec2::Zero(), "nest"});
+  view->labels.push_back({ep.cluster.position, "cluster: " + std::to_string(ep.cluster.units) + " units"});
+  AddMemoryLabels(ep, ep.step * config_.control_dt, view);
   view->frame_center = 0.5 * (lo + hi);
   view->frame_half_extent = (0.5 * (hi - lo) + Vec2(5, 5)).cwiseMax(Vec2(10, 10));
   view->time = ep.step * config_.control_dt;

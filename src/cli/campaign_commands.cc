@@ -7,6 +7,7 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <tuple>
 
 #include "renderers/episode_renderer.h"
 #include "renderers/render_style.h"
@@ -47,20 +48,25 @@ std::string DefaultCampaignDir(const std::string& file) {
   return "campaigns/" + stem;
 }
 
+constexpr int kAutoVideoHeight = 480;  // px, of a campaign's `video: {size: auto}`
+
 // Renders one trial to an MP4 with the default look (top-down, sectors, trails).
 void RenderTrial(const Experiment& e, const Genome& genome, const TrialId& trial,
                  const CampaignVideo& video, const std::string& path) {
-  VideoSettings settings;
-  settings.width = video.width;
-  settings.height = video.height;
-  settings.fps = video.fps;
   VideoPlan plan;
   plan.seconds = video.seconds;
   plan.fps = video.fps;
   plan.speed = video.speed;
+  plan.frame = FrameOfTrial(*e.scenario, genome, trial, plan.seconds);
+  // the given size, or (auto) kAutoVideoHeight px tall and as wide as the scene
+  VideoSettings settings;
+  std::tie(settings.width, settings.height) =
+      video.width > 0 ? std::make_pair(video.width, video.height)
+                      : AutoFrameSize(*plan.frame, kAutoVideoHeight);
+  settings.fps = video.fps;
   VideoWriter writer(path, settings);
   EpisodeRenderer renderer(e.scenario->SceneXml(trial.sample % e.scenario->Conditions()),
-                           video.width, video.height, RenderStyle{});
+                           settings.width, settings.height, RenderStyle{});
   RecordVideo(*e.scenario, genome, trial, plan, renderer, writer);
   writer.Finish();
 }

@@ -15,6 +15,7 @@
 #include <optional>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include "renderers/episode_renderer.h"
 #include "renderers/png_writer.h"
@@ -43,6 +44,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kMaxDefaultVideoSeconds = 60;  // a video without --speed lasts at most this
+constexpr int kAutoHeight = 720;                 // px, of a `--size auto` picture
 
 // Flags every rendering command takes: which trial, and how it looks.
 const std::vector<std::string> kTrialFlags = {"genome", "sample", "seed", "config", "fidelity"};
@@ -90,11 +92,29 @@ double Number(const CliArgs& args, const std::string& flag, double def, double l
 }
 
 // --size WxH (src/config/frame_size.h).
-std::pair<int, int> SizeFlag(const CliArgs& args, const std::string& def) {
-  const std::string text = args.Get("size", def);
+// --size WxH, or nullopt for `auto` (the default): kAutoHeight px tall and as wide as the
+// trial's frame in proportion (AutoFrameSize), so that no margin is left to fill.
+std::optional<std::pair<int, int>> SizeFlag(const CliArgs& args) {
+  const std::string text = args.Get("size", "auto");
+  if (text == "auto") return std::nullopt;
   const std::optional<FrameSize> size = ParseFrameSize(text);
-  if (!size) throw InputError("--size must be " + FrameSizeRule() + ", got " + QuotedValue(text));
-  return {size->width, size->height};
+  if (!size)
+    throw InputError("--size must be " + FrameSizeRule() + " or auto, got " + QuotedValue(text));
+  return std::make_pair(size->width, size->height);
+}
+
+// Robots in the trial's scene (for --follow): its initial view's.
+int RobotCount(const Experiment& e, const TrialId& trial) {
+  auto episode = e.scenario->NewEpisode();
+  e.scenario->Begin(*episode, Genome(e.scenario->GenomeLength(), 0.0), trial);
+  SceneView view;
+  e.scenario->View(*episode, &view);
+  return std::max(1, static_cast<int>(view.robots.size()));
+}
+
+// The frame size: --size's, or the automatic one for `frame`.
+std::pair<int, int> SizeFor(const std::optional<std::pair<int, int>>& given, const TrialFrame& frame) {
+  return given ? *given : AutoFrameSize(frame, kAutoHeight);
 }
 
 // The style: --style FILE (strict), then the flags on top of it.
@@ -161,14 +181,13 @@ int CommandRender(const CliArgs& given) {
   args.Check(Join(Join(kTrialFlags, kLookFlags), {"seconds", "fps", "speed", "codec", "out"}), 1,
              1);
   // every flag and the output path before any work
-  const auto [width, height] = SizeFlag(args, "1280x720");
+  const std::optional<std::pair<int, int>> size = SizeFlag(args);
   VideoPlan plan;
   plan.seconds = Number(args, "seconds", 0, 0, 1e9);
   plan.fps = static_cast<int>(args.Integer("fps", 30, 1, 240));
   const double speed = Number(args, "speed", 1, 1e-3, 1e6);
   VideoSettings settings;
-  settings.width = width;
-  settings.height = height;
+  std::tie(settings.width, settings.height) = size.value_or(std::make_pair(kAutoHeight, kAutoHeight));
   settings.fps = plan.fps;
   settings.codec = args.Get("codec", settings.codec);
   CheckVideoRequest(out, settings);
@@ -179,6 +198,10 @@ int CommandRender(const CliArgs& given) {
   const Genome genome = ChosenGenome(args, paths, e).genes;
   const TrialId trial = ChosenTrial(args, e);
   plan.speed = args.Has("speed") ? speed : DefaultSpeed(e, plan.seconds);
+  // the video's one frame, and its size from it unless --size gives one
+  plan.frame = FrameOfTrial(*e.scenario, genome, trial, plan.seconds);
+  std::tie(settings.width, settings.height) = SizeFor(size, *plan.frame);
+  const int width = settings.width, height = settings.height;
   // Ctrl-C / SIGTERM: the writer stops at the next frame and removes its temporary file
   const InterruptHandlers handlers;
   VideoReport report;
@@ -204,9 +227,9 @@ int CommandRender(const CliArgs& given) {
 int CommandSnapshot(const CliArgs& given) {
   CliArgs args = given;
   const std::string out = TakeOutput(&args, "FOLDER");
-  args.Check(Join(Join(kTrialFlags, kLookFlags), {"at", "out"}), 1, 1);
+  args.Check(Join(Join(kTrialFlags, kLookFlags), {"at", "follow", "zoom", "out"}), 1, 1);
   RequireFolderPath(out, args.Has("out") ? "--out" : "-o");
-  const auto [width, height] = SizeFlag(args, "1280x720");
+  const std::optional<std::pair<int, int>> size = SizeFlag(args);
   const RenderStyle style = Style(args);
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);
@@ -232,7 +255,17 @@ int CommandSnapshot(const CliArgs& given) {
     throw InputError(std::string("snapshot output: ") + error.what());
   }
   if (::access(out.c_str(), W_OK) != 0) throw InputError("cannot write into " + out);
-  // one PNG per step, as the replay passes it
+  // --follow K [--zoom M]: a close-up of robot K, M m each way (thesis Figure 3.5)
+  std::optional<StillsZoom> zoom;
+  if (args.Has("follow") || args.Has("zoom")) {
+    zoom.emplace();
+    zoom->robot = static_cast<int>(args.Integer("follow", 0, 0, RobotCount(e, trial) - 1));
+    zoom->half = Number(args, "zoom", zoom->half, 0.05, 1e4);
+  }
+  // one PNG per step, as the replay passes it, in the trial's frame (or the close-up's)
+  const TrialFrame frame = zoom ? TrialFrame{Vec2::Constant(-zoom->half), Vec2::Constant(zoom->half)}
+                                : FrameOfTrial(*e.scenario, genome, trial, 0);
+  const auto [width, height] = SizeFor(size, frame);
   EpisodeRenderer renderer(TrialScene(e, trial), width, height, style);
   std::vector<std::string> written;
   const TrialResult result =
@@ -241,7 +274,7 @@ int CommandSnapshot(const CliArgs& given) {
         std::snprintf(name, sizeof(name), "step_%06d.png", step);
         written.push_back((fs::path(out) / name).string());
         WritePng(written.back(), image);
-      });
+      }, zoom);
   PrintTrialResult(*e.scenario, result);
   for (const std::string& file : written) std::cout << "wrote " << file << "\n";
   if (written.size() < steps.size()) {

@@ -74,16 +74,20 @@ const std::vector<Verb>& Verbs() {
        CommandBench},
       {"render",
        "  swarmsense render RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]\n"
-       "                            [--seconds T] [--fidelity F] [--size 1280x720] [--fps 30]\n"
+       "                            [--seconds T] [--fidelity F] [--size WxH|auto] [--fps 30]\n"
        "                            [--speed X] [--codec libx264] [LOOK FLAGS] -o FILE.mp4\n"
        "      replay trial K exactly (as replay does) into an H.264 MP4 (off-screen, no display);\n"
        "      --speed X = simulated seconds per video second (default: the smallest of 1, 2, 5,\n"
-       "      10, 20, ... that keeps the video within 60 s), --seconds T = only the first T s\n",
+       "      10, 20, ... that keeps the video within 60 s), --seconds T = only the first T s;\n"
+       "      --size auto (the default): 720 px tall and as wide as the scene, framed once\n",
        CommandRender},
       {"snapshot",
        "  swarmsense snapshot RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]\n"
-       "                              --at 40,55,85,100 [--size WxH] [LOOK FLAGS] -o DIR\n"
-       "      PNG stills of trial K at the given control steps (DIR/step_000040.png, ...)\n",
+       "                              --at 40,55,85,100 [--size WxH|auto] [--follow R [--zoom M]]\n"
+       "                              [LOOK FLAGS] -o DIR\n"
+       "      PNG stills of trial K at the given control steps (DIR/step_000040.png, ...); --follow R:\n"
+       "      a close-up of robot R, M m (default 1.5) each way (thesis Figure 3.5); the preys each\n"
+       "      prey sensor picks are ringed, the closest of them (the target) with a thick ring\n",
        CommandSnapshot},
       {"bench-render",
        "  swarmsense bench-render [CONFIG] [--frames N] [--threads 1] [--png DIR]\n"

@@ -23,6 +23,8 @@ struct SceneView {
     int mocap = 0;  // mocap index in the display model
     Vec2 position = Vec2::Zero();
     bool visible = true;
+    // 1: a sensor's pick this step (detected), 2: the closest of those (the target); 0: none
+    int highlight = 0;
   };
   // A message exchanged at this step.
   struct Link {
@@ -34,6 +36,12 @@ struct SceneView {
     double z = 0;                // its height, m
     double direction = 0;        // the push's direction, world frame
     double fraction = 0;         // thrust / maximal thrust, in [-1, 1]
+  };
+
+  // A named place written on the picture, e.g. "nest" or "cluster: 12 units".
+  struct Label {
+    Vec2 position = Vec2::Zero();
+    std::string text;
   };
 
   std::vector<Sector> sectors;
@@ -48,6 +56,10 @@ struct SceneView {
   double time = 0;     // s
   double fitness = 0;  // so far
   std::string caption;  // scenario-specific text, e.g. "range 1.95 m  opening 45 deg"
+  std::vector<Label> labels;
+  // the legend's name for the task objects (markers, or the bodies that are not robots:
+  // experiment B's preys); "" = none in the legend
+  std::string target_name = "prey";
 };
 
 }  // namespace swarmsense

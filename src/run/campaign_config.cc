@@ -48,10 +48,14 @@ CampaignVideo ReadVideo(ConfigNode video) {
   v.seconds = video.Number("seconds", v.seconds, 0, 1e6);
   v.speed = video.Number("speed", v.speed, 1e-3, 1e6);
   v.fps = static_cast<int>(video.Integer("fps", v.fps, 1, 240));
-  const std::string size = video.Text("size", "640x360");
+  const std::string size = video.Text("size", "auto");
+  if (size == "auto") {
+    v.width = v.height = 0;  // from the trial's frame (src/cli/campaign_commands.cc)
+    return v;
+  }
   const std::optional<FrameSize> frame = ParseFrameSize(size);
   if (!frame)
-    throw InputError(video.Where("size") + ": must be " + FrameSizeRule() + ", got " +
+    throw InputError(video.Where("size") + ": must be " + FrameSizeRule() + " or auto, got " +
                      QuotedValue(size));
   v.width = frame->width;
   v.height = frame->height;

@@ -35,7 +35,7 @@ struct CampaignSetup {
 struct CampaignVideo {
   double seconds = 30;         // simulated seconds shown (0 = the whole trial)
   double speed = 10;           // simulated seconds per video second
-  int width = 640, height = 360;  // pixels, even
+  int width = 0, height = 0;   // pixels, even; 0 x 0 = auto: 480 px tall, as wide as the scene
   int fps = 30;                // video frames per second
 };
 

@@ -59,9 +59,13 @@ void RequireNewRunDir(const RunPaths& paths) {
 void RequireRunDir(const RunPaths& paths) {
   if (!std::filesystem::is_directory(paths.dir))
     throw InputError(paths.dir + ": no such run folder");
-  for (const std::string& file : {paths.config(), paths.checkpoint()})
-    if (!PathExists(file))
-      throw InputError(paths.dir + ": not a swarmsense run folder (" + file + " is missing)");
+  if (!PathExists(paths.config()))
+    throw InputError(paths.dir + ": not a swarmsense run folder (" + paths.config() +
+                     " is missing)");
+  // a published run (results/) keeps its best genome without the checkpoint
+  if (!PathExists(paths.checkpoint()) && !PathExists(paths.best_genome()))
+    throw InputError(paths.dir + ": not a swarmsense run folder (" + paths.best_genome() +
+                     " and " + paths.checkpoint() + " are missing)");
 }
 
 void RequireResumableRunDir(const RunPaths& paths) {

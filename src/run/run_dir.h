@@ -40,7 +40,8 @@ void CreateRunDir(const RunPaths& paths);
 // nothing but its lock file and what a start killed before writing config.yaml left (removed).
 void RequireNewRunDir(const RunPaths& paths);
 
-// Throws InputError unless `dir` is a run folder (config.yaml and checkpoint.txt present).
+// Throws InputError unless `dir` is a run folder: config.yaml and checkpoint.txt or best.txt
+// present (a run published without its checkpoint can still be replayed and evaluated).
 void RequireRunDir(const RunPaths& paths);
 
 // Throws InputError unless `dir` is a run folder that --resume can continue: config.yaml

@@ -286,12 +286,18 @@ TEST_F(BadInput, EvaluateOnAFolderThatIsNotARun) {
   EXPECT_EQ(o.err, "swarmsense: " + dir + ": not a swarmsense run folder (" + dir +
                        "/config.yaml is missing)\n");
   EXPECT_EQ(Snapshot(dir), (std::map<std::string, std::string>{{"notes.txt", "hello\n"}}));
-  // a folder with a config but no checkpoint is no run either
+  // a folder with a config but neither a best genome nor a checkpoint is no run either
   WriteText(dir + "/config.yaml", ReadText(Run() + "/config.yaml"));
   const Outcome p = RunSwarmsense({"replay", dir, "--sample", "0"}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
   EXPECT_EQ(p.err, "swarmsense: " + dir + ": not a swarmsense run folder (" + dir +
-                       "/checkpoint.txt is missing)\n");
+                       "/best.txt and " + dir + "/checkpoint.txt are missing)\n");
+  // with the best genome (a run published in results/) it replays as the run itself does
+  WriteText(dir + "/best.txt", ReadText(Run() + "/best.txt"));
+  const Outcome published = RunSwarmsense({"replay", dir, "--sample", "0"}, tmp_.path("cli"));
+  const Outcome original = RunSwarmsense({"replay", Run(), "--sample", "0"}, tmp_.path("cli"));
+  EXPECT_EQ(published.code, 0) << published.err;
+  EXPECT_EQ(published.out, original.out);
   // no folder at all
   const Outcome q = RunSwarmsense({"evaluate", tmp_.path("absent")}, tmp_.path("cli"));
   EXPECT_EQ(q.code, 2);

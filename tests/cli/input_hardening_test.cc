@@ -357,7 +357,7 @@ TEST_F(InputHardening, CampaignVideoSizeIsRangeChecked) {
     } catch (const InputError& e) {
       EXPECT_EQ(std::string(e.what()),
                 campaign + ":4: video.size: must be WIDTHxHEIGHT, both even, width in 16..7680 "
-                           "and height in 16..4320 (e.g. 1280x720), got '" + size + "'");
+                           "and height in 16..4320 (e.g. 1280x720) or auto, got '" + size + "'");
     }
   }
 }
@@ -410,7 +410,7 @@ TEST_F(InputHardening, RenderOutputChecksComeFirst) {
   };
   ExpectRefused(render({"--size", "4294967312x16", "-o", "a.mp4"}),
                 "--size must be WIDTHxHEIGHT, both even, width in 16..7680 and height in "
-                "16..4320 (e.g. 1280x720), got '4294967312x16'");
+                "16..4320 (e.g. 1280x720) or auto, got '4294967312x16'");
   ExpectRefused(render({"-o", "x.avi"}),
                 "x.avi: videos are written as MP4 only; name the file *.mp4 (got '.avi')");
   ExpectRefused(render({"--codec", "mjpeg", "-o", "a.mp4"}),

@@ -189,11 +189,12 @@ TEST_F(ThrustOverlayTest, LinksAndEstimatesShowOverHullsOnWater) {
   style.thrusts = false;
   EpisodeRenderer renderer(kScene, kWidth, kHeight, style);
   // on water both go over the tallest hull: estimates at 0.15 + 0.06 = 0.21 m, links 0.01 m
-  // higher; an estimate (a disc of 0.012 x 2 = 0.024 m) on the hull, a link across it
+  // higher; an estimate (a magenta cross 1.5 x 0.012 x 2 = 0.036 m from its centre to each tip)
+  // on the hull, a link across it
   view_.estimates.push_back(Vec2(0.1, 0.1));
   view_.links.push_back({Vec2(-0.2, -1.5), Vec2(-0.2, 1.5)});
   const Image& image = renderer.Render(data_.get(), view_, 0);
-  const double estimate[3] = {1.0, 0.5, 0.0}, link[3] = {0.3, 0.95, 0.4};
+  const double estimate[3] = {0.9, 0.0, 0.75}, link[3] = {0.3, 0.95, 0.4};
   ExpectColour(image, PixelOf(0.1, 0.1, 0.21), estimate, "estimate over the hull");
   // the link (green on water, 1 px wide) in one of the columns around x -0.2
   auto link_in_row = [&](double y, double z) {

@@ -143,5 +143,39 @@ TEST_F(TrialRecorderTest, StillsAtTheAskedStepsAreTheSameEveryReplay) {
   EXPECT_NE(a[0].second, a[2].second) << "the robot moved and the text changed";
 }
 
+
+// Nest foraging frames its swarm, nest and cluster at each step (5 m around them, at least
+// 10 m each way): a video is framed once, by the union of every step's frame.
+TEST(FrameOfTrial, TheUnionOfEveryFrameOverTheShownSeconds) {
+  const Experiment e = LoadExperiment(SourcePath("configs/nest_foraging/collective.yaml"),
+                                      {{"trial.steps", "40"}}, ScenarioNames(), MakeScenario);
+  const Genome genome(e.scenario->GenomeLength(), 0.7);
+  const TrialId trial(PostEvaluationSeed(e.seed, 0), 0);
+  const TrialFrame frame = FrameOfTrial(*e.scenario, genome, trial, 0);
+  const TrialFrame first_second = FrameOfTrial(*e.scenario, genome, trial, 1.0);
+  // every step's frame by hand, replaying the same trial
+  Vec2 lo = Vec2::Constant(INFINITY), hi = Vec2::Constant(-INFINITY), lo1 = lo, hi1 = hi;
+  auto episode = e.scenario->NewEpisode();
+  SceneView view;
+  auto note = [&](const Episode& ep) {
+    e.scenario->View(ep, &view);
+    lo = lo.cwiseMin(view.frame_center - view.frame_half_extent);
+    hi = hi.cwiseMax(view.frame_center + view.frame_half_extent);
+    if (ep.step <= 10) {  // 1 s of 0.1 s steps
+      lo1 = lo1.cwiseMin(view.frame_center - view.frame_half_extent);
+      hi1 = hi1.cwiseMax(view.frame_center + view.frame_half_extent);
+    }
+  };
+  e.scenario->Begin(*episode, genome, trial);
+  note(*episode);
+  RunTrial(*e.scenario, *episode, genome, trial, note);
+  EXPECT_EQ(frame.lo, lo);
+  EXPECT_EQ(frame.hi, hi);
+  EXPECT_EQ(first_second.lo, lo1);
+  EXPECT_EQ(first_second.hi, hi1);
+  // at least the 20 x 20 m of one frame
+  EXPECT_GE((frame.hi - frame.lo).minCoeff(), 20.0);
+}
+
 }  // namespace
 }  // namespace swarmsense

@@ -61,9 +61,9 @@ TEST(CampaignConfig, SetupsInFileOrderWithCampaignOverridesFirst) {
   // run k evolves with seed + k - 1
   EXPECT_EQ(CampaignRunSeed(c, 1), 7u);
   EXPECT_EQ(CampaignRunSeed(c, 3), 9u);
-  // defaults of the video
-  EXPECT_EQ(c.video.width, 640);
-  EXPECT_EQ(c.video.height, 360);
+  // defaults of the video: size auto (0 x 0: 480 px tall, as wide as the scene)
+  EXPECT_EQ(c.video.width, 0);
+  EXPECT_EQ(c.video.height, 0);
 }
 
 TEST(CampaignConfig, UnknownKeyNamesFileLineKeyAndAllowedKeys) {
