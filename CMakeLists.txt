@@ -73,6 +73,7 @@ add_library(swarmsense_core STATIC
   src/eval/evaluator.cc
   src/mpi/trial_chunks.cc
   src/mpi/result_codec.cc
+  src/mpi/generation_codec.cc
   src/run/experiment_config.cc
   src/run/run_dir.cc
   src/run/run_lock.cc
@@ -142,6 +143,7 @@ add_executable(swarmsense
   src/cli/commands.cc
   src/cli/evolve_target.cc
   src/cli/evolve_mpi_command.cc
+  src/cli/mpi_job.cc
   src/cli/run_selection.cc
   src/cli/bench_command.cc
   src/cli/bench_measure.cc

@@ -2,6 +2,7 @@
 
 #include "src/cli/evolve_mpi_command.h"
 #include "src/cli/evolve_target.h"
+#include "src/cli/mpi_job.h"
 #include "src/cli/run_selection.h"
 
 #include <filesystem>
@@ -28,7 +29,7 @@ namespace swarmsense {
 int CommandEvolve(const CliArgs& args) {
   // --mpi: every rank of the MPI job runs this (src/cli/evolve_mpi_command.h)
   if (args.Has("mpi")) return CommandEvolveMpi(args);
-  RefuseMpiJobWithoutMpiFlag();
+  RefuseMpiJobWithoutMpiFlag(args);
   EvolveOptions options;
   options.progress = &std::cout;
   const EvolveTarget target = LoadEvolveTarget(args);

@@ -52,13 +52,14 @@ Experiment LoadResumedRun(const CliArgs& args, const RunPaths& paths) {
 EvolveTarget LoadEvolveTarget(const CliArgs& args) {
   if (args.Has("resume")) {
     // continue a run from its own config and checkpoint
-    args.Check({"resume", "threads", "mpi"}, 0, 0);
+    args.Check({"resume", "threads", "mpi", "mpi-timeout"}, 0, 0);
     const RunPaths paths(args.Get("resume", ""));
     return EvolveTarget{LoadResumedRun(args, paths), paths, true};
   }
   std::vector<std::string> allowed = {"out"};
   for (const auto& [flag, key] : kScaleFlags) allowed.push_back(flag);
   allowed.push_back("mpi");
+  allowed.push_back("mpi-timeout");
   args.Check(allowed, 1, 1);
   // the config with the scale flags on top; every error surfaces before any output exists
   ConfigOverrides overrides;

@@ -22,9 +22,11 @@ class Evaluator : public TrialBatchRunner {
   // Result of genome g with seed s (sample index s) at index g * seeds.size() + s.
   std::vector<TrialResult> Run(std::span<const Genome> genomes,
                                std::span<const uint64_t> seeds) override;
-  // Trials [first, first + count) of that layout only (a distributed worker's chunk).
+  // Trials [first, first + count) of that layout only (a distributed worker's chunk); with
+  // `while_waiting`, its call runs on this thread every period while the trials run.
   std::vector<TrialResult> RunSlice(std::span<const Genome> genomes,
-                                    std::span<const uint64_t> seeds, int first, int count);
+                                    std::span<const uint64_t> seeds, int first, int count,
+                                    const WhileWaiting* while_waiting = nullptr);
   // "threads N".
   std::string Describe() const override;
 

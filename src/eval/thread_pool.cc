@@ -22,7 +22,8 @@ ThreadPool::~ThreadPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-void ThreadPool::ParallelFor(int count, const std::function<void(int, int)>& task) {
+void ThreadPool::ParallelFor(int count, const std::function<void(int, int)>& task,
+                             const WhileWaiting* while_waiting) {
   if (count <= 0) return;
   std::unique_lock<std::mutex> lock(mutex_);
   // publish the batch, then wait until every index has finished
@@ -32,7 +33,17 @@ void ThreadPool::ParallelFor(int count, const std::function<void(int, int)>& tas
   finished_ = 0;
   ++batch_;
   wake_.notify_all();
-  done_.wait(lock, [this] { return finished_ == count_; });
+  const auto all_done = [this] { return finished_ == count_; };
+  if (while_waiting) {
+    // wake every period for the caller's call, outside the lock
+    while (!done_.wait_for(lock, while_waiting->period, all_done)) {
+      lock.unlock();
+      while_waiting->call();
+      lock.lock();
+    }
+  } else {
+    done_.wait(lock, all_done);
+  }
   task_ = nullptr;
 }
 

@@ -4,6 +4,7 @@
 // balance; each task writes only its own result slot, so no locks are needed in the work.
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -11,6 +12,13 @@
 #include <vector>
 
 namespace swarmsense {
+
+// What the thread that called ParallelFor does while it waits: `call()` about every `period`
+// (an MPI worker's heartbeat: only that thread may talk to MPI).
+struct WhileWaiting {
+  std::chrono::milliseconds period{1000};
+  std::function<void()> call;
+};
 
 class ThreadPool {
  public:
@@ -23,8 +31,10 @@ class ThreadPool {
   int size() const { return static_cast<int>(workers_.size()); }
 
   // Runs task(index, worker) for index in [0, count) and returns when all are done;
-  // worker in [0, size()) identifies the thread, for per-thread scratch state.
-  void ParallelFor(int count, const std::function<void(int index, int worker)>& task);
+  // worker in [0, size()) identifies the thread, for per-thread scratch state; with
+  // `while_waiting`, its call runs on the calling thread every period until then.
+  void ParallelFor(int count, const std::function<void(int index, int worker)>& task,
+                   const WhileWaiting* while_waiting = nullptr);
 
  private:
   void WorkerLoop(int worker);

@@ -9,8 +9,19 @@
 #include <mpi.h>
 
 #include <string>
+#include <vector>
 
 namespace swarmsense {
+
+// Sleeps a little longer each time nothing has happened yet (10 us doubling to 250 us).
+class Backoff {
+ public:
+  void Sleep();
+  void Reset() { delay_us_ = 10; }
+
+ private:
+  int delay_us_ = 10;
+};
 
 // Prints "swarmsense: rank R: <message>; ending the job ..." and ends every rank of the job
 // (MPI_Abort, exit code 1): for failures in the middle of a generation, where the other ranks
@@ -23,10 +34,19 @@ void CheckMpi(int rc, const char* what);
 // Waits until `request` completes, sleeping while it is pending.
 void WaitWithoutSpinning(MPI_Request* request, const char* what);
 
-// Waits for a message with `tag` from any rank, sleeping while there is none; its status.
-MPI_Status ProbeWithoutSpinning(int tag, const char* what);
+// Waits for a message with `tag` from `source` (or MPI_ANY_SOURCE), sleeping while there is
+// none, and receives it as bytes.
+std::vector<char> ReceiveBytesWithoutSpinning(int source, int tag, const char* what);
 
 // Broadcasts `count` values of `type` at `data` from rank 0 (a collective).
 void BroadcastFromRankZero(void* data, int count, MPI_Datatype type, const char* what);
+
+// Every rank's thread count and host name, on rank 0 (a collective at start; the other ranks
+// get empty lists).
+struct RankFacts {
+  std::vector<int> threads;        // per rank
+  std::vector<std::string> hosts;  // per rank: MPI_Get_processor_name
+};
+RankFacts GatherRankFacts(int threads);
 
 }  // namespace swarmsense

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "src/eval/evaluator.h"
+#include "src/mpi/generation_codec.h"
 #include "src/mpi/mpi_calls.h"
-#include "src/mpi/mpi_protocol.h"
 #include "src/mpi/result_codec.h"
 #include "src/mpi/trial_chunks.h"
 
@@ -16,25 +16,32 @@ namespace swarmsense {
 
 namespace {
 
-// One generation's genomes and seeds, as rank 0 broadcast them.
-struct Generation {
-  std::vector<Genome> genomes;
-  std::vector<uint64_t> seeds;
-};
+// Empty kTagHeartbeat messages to rank 0, at most one on its way at a time.
+class Heartbeat {
+ public:
+  explicit Heartbeat(std::chrono::milliseconds period) {
+    while_waiting_.period = period;
+    while_waiting_.call = [this] { Send(); };
+  }
+  ~Heartbeat() {
+    if (request_ != MPI_REQUEST_NULL) MPI_Request_free(&request_);
+  }
+  // What the pool's caller does while a chunk runs.
+  const WhileWaiting* while_waiting() { return &while_waiting_; }
 
-Generation ReceiveGeneration(const GenerationHeader& header) {
-  std::vector<double> genes(header.genomes * header.genes);
-  BroadcastFromRankZero(genes.data(), static_cast<int>(genes.size()), MPI_DOUBLE,
-                        "broadcast of the genomes");
-  Generation generation;
-  generation.seeds.resize(header.samples);
-  BroadcastFromRankZero(generation.seeds.data(), static_cast<int>(header.samples), MPI_UINT64_T,
-                        "broadcast of the seeds");
-  for (int64_t g = 0; g < header.genomes; ++g)
-    generation.genomes.emplace_back(genes.begin() + g * header.genes,
-                                    genes.begin() + (g + 1) * header.genes);
-  return generation;
-}
+ private:
+  void Send() {
+    // the previous one still on its way: rank 0 is busy, and this one adds nothing
+    int done = 1;
+    if (request_ != MPI_REQUEST_NULL)
+      CheckMpi(MPI_Test(&request_, &done, MPI_STATUS_IGNORE), "sending a heartbeat");
+    if (!done) return;
+    CheckMpi(MPI_Isend(nullptr, 0, MPI_CHAR, 0, kTagHeartbeat, MPI_COMM_WORLD, &request_),
+             "sending a heartbeat");
+  }
+  WhileWaiting while_waiting_;
+  MPI_Request request_ = MPI_REQUEST_NULL;
+};
 
 // Sends the last chunk's results (the request for the next) and returns the next chunk.
 TrialRange RequestChunk(std::vector<char>& results) {
@@ -51,32 +58,31 @@ TrialRange RequestChunk(std::vector<char>& results) {
 }
 
 // Serves generations until released; the exit code rank 0 sent.
-int ServeGenerations(const Scenario& scenario, ThreadPool& pool) {
-  // rank 0 learns how many threads this rank has
-  const int threads = pool.size();
-  CheckMpi(MPI_Gather(&threads, 1, MPI_INT, nullptr, 0, MPI_INT, 0, MPI_COMM_WORLD),
-           "MPI_Gather (worker threads)");
+int ServeGenerations(const Scenario& scenario, ThreadPool& pool, const MpiLiveness& liveness) {
+  // rank 0 learns how many threads this rank has, and its host
+  GatherRankFacts(pool.size());
   Evaluator evaluator(scenario, pool);
+  Heartbeat heartbeat(liveness.HeartbeatPeriod());
   for (;;) {
-    GenerationHeader header;
-    BroadcastFromRankZero(&header, 4, MPI_INT64_T, "broadcast of the generation header");
-    if (header.kind == GenerationHeader::kStop) return static_cast<int>(header.genomes);
-    const Generation generation = ReceiveGeneration(header);
+    const GenerationMessage generation = DecodeGeneration(
+        ReceiveBytesWithoutSpinning(0, kTagGeneration, "receiving the generation"));
+    if (generation.header.kind == GenerationHeader::kStop)
+      return static_cast<int>(generation.header.genomes);
     // chunks until rank 0 has none left for this generation
     std::vector<char> results;
     for (TrialRange chunk = RequestChunk(results); !chunk.empty(); chunk = RequestChunk(results))
       results = EncodeTrialResults(
-          chunk.begin,
-          evaluator.RunSlice(generation.genomes, generation.seeds, chunk.begin, chunk.size()));
+          chunk.begin, evaluator.RunSlice(generation.genomes, generation.seeds, chunk.begin,
+                                          chunk.size(), heartbeat.while_waiting()));
   }
 }
 
 }  // namespace
 
-int ServeTrials(const Scenario& scenario, ThreadPool& pool) {
+int ServeTrials(const Scenario& scenario, ThreadPool& pool, const MpiLiveness& liveness) {
   // an error here must end the job: rank 0 would wait for this rank's results forever
   try {
-    return ServeGenerations(scenario, pool);
+    return ServeGenerations(scenario, pool, liveness);
   } catch (const std::exception& e) {
     AbortJob(std::string("error: ") + e.what());
   }

@@ -330,7 +330,7 @@ TEST_F(BadInput, ResumeTakesNoScaleFlags) {
       RunSwarmsense({"evolve", "--resume", Run(), "--population", "20"}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown flag --population for 'evolve'; allowed: --resume, "
-                   "--threads, --mpi\n");
+                   "--threads, --mpi, --mpi-timeout\n");
 }
 
 // FNV-1a 64 of `body` as the checkpoint's checksum line writes it.
@@ -568,7 +568,7 @@ TEST_F(BadInput, UnknownFlag) {
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown flag --popsize for 'evolve'; allowed: --out, "
                    "--generations, --population, --samples, --steps, --threads, --seed, "
-                   "--hidden, --fidelity, --algorithm, --mpi\n");
+                   "--hidden, --fidelity, --algorithm, --mpi, --mpi-timeout\n");
   EXPECT_FALSE(PathExists(out));
   const Outcome p = RunSwarmsense({"evaluate", Run(), "--sample", "3"}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);

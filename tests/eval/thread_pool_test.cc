@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -145,6 +146,33 @@ TEST(ThreadPool, DestroyWithoutWorkAndAfterWork) {
     busy.reset();
     EXPECT_EQ(calls.load(), 100);
   }
+}
+
+TEST(ThreadPool, WhileWaitingCallsTheCallerAboutEveryPeriod) {
+  // one task of about 300 ms with a period of 20 ms: the caller is woken about 15 times (at
+  // least 5 even on a loaded machine), always on its own thread
+  ThreadPool pool(1);
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<bool> task_done{false};
+  int calls = 0, calls_on_caller = 0, calls_after_done = 0;
+  WhileWaiting while_waiting{std::chrono::milliseconds(20), [&] {
+                               ++calls;
+                               calls_on_caller += std::this_thread::get_id() == caller;
+                               calls_after_done += task_done.load();
+                             }};
+  pool.ParallelFor(1, [&](int, int) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    task_done = true;
+  }, &while_waiting);
+  EXPECT_GE(calls, 5);
+  EXPECT_LE(calls, 16);  // 300 / 20 = 15 periods, at most one call per period
+  EXPECT_EQ(calls_on_caller, calls);
+  // a call may begin just as the task ends, but none once ParallelFor has seen it done
+  EXPECT_LE(calls_after_done, 1);
+  // a batch far shorter than the period: no call at all
+  calls = 0;
+  pool.ParallelFor(3, [](int, int) {}, &while_waiting);
+  EXPECT_EQ(calls, 0);
 }
 
 }  // namespace
