@@ -84,8 +84,10 @@ add_library(swarmsense_core STATIC
   src/run/transfer.cc
   src/run/robustness.cc
   src/run/faults_file.cc
+  src/run/slurm_options.cc
   src/run/campaign_config.cc
   src/run/campaign.cc
+  src/run/slurm_jobs.cc
 )
 target_include_directories(swarmsense_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmsense_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp tinyxml2::tinyxml2
@@ -149,6 +151,7 @@ add_executable(swarmsense
   src/cli/bench_measure.cc
   src/cli/render_commands.cc
   src/cli/campaign_commands.cc
+  src/cli/slurm_submit.cc
   src/cli/robustness_command.cc
   src/cli/view_command.cc
 )

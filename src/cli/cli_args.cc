@@ -67,7 +67,8 @@ CliArgs ParseCli(int argc, const char* const* argv) {
     // each flag once; switches take no value
     const std::string flag = word.substr(2);
     if (args.Has(flag)) throw InputError(CappedText(word) + " is given twice; give it once");
-    if (word == "--mpi" || word == "--help") {
+    if (word == "--mpi" || word == "--help" || word == "--slurm" || word == "--dry-run" ||
+        word == "--finish") {
       args.flags[flag] = "on";
       continue;
     }

@@ -42,6 +42,14 @@ namespace swarmsense {
 
 namespace {
 
+// Bad input, as main prints it. Rank 0 prints it itself, before MPI_Finalize and before its
+// workers are released: a worker that ends first with exit code 2 makes mpirun end the job,
+// and rank 0's message with it.
+void PrintInputError(const InputError& error) {
+  std::cerr << "swarmsense: " << error.what() << "\n";
+  std::cerr.flush();
+}
+
 // Runs `job.load` on every rank (a collective). Returns its experiment when every rank loaded
 // the same. Else rank 0 throws its error, or one naming the ranks that failed (main prints it,
 // once), the other ranks return null, and a worker whose own load failed while rank 0's worked
@@ -94,9 +102,10 @@ int RunOnRankZero(const MpiJob& job, const MpiSession& mpi, const MpiLiveness& l
   int code = 1;
   try {
     code = job.run(runner);
-  } catch (const InputError&) {
+  } catch (const InputError& error) {
+    PrintInputError(error);  // before the workers are released, and can end the job
     runner.ReleaseWorkers(2);
-    throw;
+    return 2;
   } catch (...) {
     runner.ReleaseWorkers(1);
     throw;
@@ -109,18 +118,24 @@ int RunOnRankZero(const MpiJob& job, const MpiSession& mpi, const MpiLiveness& l
 
 int RunMpiJob(const MpiJob& job, const CliArgs& args) {
   MpiSession mpi;
-  if (mpi.size() < 2)
-    throw InputError(
-        "--mpi needs at least 2 ranks (rank 0 runs the evolution, ranks 1..N-1 "
-        "its trials), got 1: run `mpirun -np N swarmsense ... --mpi` with "
-        "N >= 2, or drop --mpi");
-  MpiLiveness liveness;
-  const Experiment* experiment = LoadOnEveryRank(job, args, mpi, &liveness);
-  if (!experiment) return 2;
-  if (mpi.rank() == 0) return RunOnRankZero(job, mpi, liveness);
-  // a worker: the trials on its own thread pool (threads from the config or --threads)
-  ThreadPool pool(experiment->threads);
-  return ServeTrials(*experiment->scenario, pool, liveness);
+  // bad input is printed here (PrintInputError), not by main
+  try {
+    if (mpi.size() < 2)
+      throw InputError(
+          "--mpi needs at least 2 ranks (rank 0 runs the evolution, ranks 1..N-1 "
+          "its trials), got 1: run `mpirun -np N swarmsense ... --mpi` with "
+          "N >= 2, or drop --mpi");
+    MpiLiveness liveness;
+    const Experiment* experiment = LoadOnEveryRank(job, args, mpi, &liveness);
+    if (!experiment) return 2;
+    if (mpi.rank() == 0) return RunOnRankZero(job, mpi, liveness);
+    // a worker: the trials on its own thread pool (threads from the config or --threads)
+    ThreadPool pool(experiment->threads);
+    return ServeTrials(*experiment->scenario, pool, liveness);
+  } catch (const InputError& error) {
+    PrintInputError(error);
+    return 2;
+  }
 }
 
 }  // namespace swarmsense

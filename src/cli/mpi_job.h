@@ -27,8 +27,9 @@ struct MpiJob {
 };
 
 // Runs `job` on this rank with --mpi-timeout from `args` (LivenessFromFlags) and returns its
-// exit code. Throws InputError (printed by rank 0 only) on bad input, on a build without MPI,
-// or in a job of a single rank.
+// exit code. Bad input (a flag, the config, ranks that load different things, a job of a
+// single rank) is printed by rank 0 only, before any rank can end the job, and every rank
+// returns 2; a build without MPI throws InputError.
 int RunMpiJob(const MpiJob& job, const CliArgs& args);
 
 // --mpi-timeout SECONDS (an integer in [1, 86400], default kDefaultMpiTimeoutS).

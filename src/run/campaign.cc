@@ -1,10 +1,12 @@
 #include "src/run/campaign.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "src/config/config_node.h"
@@ -12,6 +14,8 @@
 #include "src/core/input_error.h"
 #include "src/core/interrupt.h"
 #include "src/core/logged_error.h"
+#include "src/core/did_you_mean.h"
+#include "src/core/quoted_value.h"
 #include "src/core/shell_quote.h"
 #include "src/eval/trial.h"
 #include "src/run/evolution_run.h"
@@ -131,6 +135,7 @@ Checkpoint EvolveRun(const Campaign& campaign, const CampaignSetup& setup, int r
                      const RunPaths& paths, const CampaignServices& services) {
   EvolveOptions options;
   options.progress = services.progress;
+  options.runner = services.runner;
   if (PathExists(paths.config())) {
     const Experiment e = RunExperiment(paths, services);
     if (PathExists(paths.checkpoint())) {
@@ -334,52 +339,40 @@ SetupFacts Facts(const RunPaths& first_run, const CampaignServices& services) {
   return f;
 }
 
-// Every evaluation.csv and checkpoint already in the campaign folder, read before any work so
-// that damaged data stops the campaign before anything is written.
-void CheckExistingRuns(const Campaign& campaign, const CampaignPaths& paths) {
-  for (int run = 1; run <= campaign.runs; ++run) {
-    for (const CampaignSetup& setup : campaign.setups) {
-      const RunPaths run_paths(paths.run_dir(setup.name, run));
-      if (PathExists(run_paths.evaluation_csv()) && PathExists(run_paths.evaluation_summary())) {
-        RunRecord record;
-        ReadEvaluation(run_paths.evaluation_csv(), &record);
-      }
-      if (PathExists(run_paths.checkpoint()))
-        ReadCheckpoint(run_paths, ExpectedCheckpoint(campaign, run, run_paths, nullptr));
-    }
+// The evaluation.csv and checkpoint of run `run` of `setup` if there are some, read so that
+// damaged data stops the campaign before anything is written.
+void CheckExistingRun(const Campaign& campaign, const CampaignPaths& paths,
+                      const CampaignSetup& setup, int run) {
+  const RunPaths run_paths(paths.run_dir(setup.name, run));
+  if (PathExists(run_paths.evaluation_csv()) && PathExists(run_paths.evaluation_summary())) {
+    RunRecord record;
+    ReadEvaluation(run_paths.evaluation_csv(), &record);
   }
+  if (PathExists(run_paths.checkpoint()))
+    ReadCheckpoint(run_paths, ExpectedCheckpoint(campaign, run, run_paths, nullptr));
 }
 
-// Every run, then each setup's best run's trace and video, then the two index files.
-void RunEverything(const Campaign& campaign, const CampaignPaths& paths,
-                   const CampaignServices& services) {
-  // every run: evolve, post-evaluate (run 1 of every setup first, then run 2, ...)
-  std::vector<std::vector<RunRecord>> records(campaign.setups.size());
-  const int total = campaign.runs * static_cast<int>(campaign.setups.size());
-  double worked_seconds = 0;  // on runs that had work left, this session
-  int worked_runs = 0, index = 0;
-  for (int run = 1; run <= campaign.runs; ++run) {
-    for (size_t s = 0; s < campaign.setups.size(); ++s) {
-      const CampaignSetup& setup = campaign.setups[s];
-      const RunPaths run_paths(paths.run_dir(setup.name, run));
-      const auto start = std::chrono::steady_clock::now();
-      const Checkpoint c = EvolveRun(campaign, setup, run, run_paths, services);
-      PostEvaluateRun(campaign, run_paths, c, services);
-      records[s].push_back(RecordRun(campaign, run, run_paths, c));
-      // where the campaign is, and when it will be done at this session's pace
-      ++index;
-      const double took =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (took < 1) continue;  // finished in an earlier session
-      worked_seconds += took;
-      ++worked_runs;
-      Say(services, "run " + std::to_string(index) + "/" + std::to_string(total) + " done (" +
-                        setup.name + " run " + std::to_string(run) + ", " +
-                        FormatDuration(took) + "); ETA " +
-                        FormatDuration(worked_seconds / worked_runs * (total - index)));
-    }
-  }
-  // each setup's best run: trace and video; then the index files
+// Every evaluation.csv and checkpoint already in the campaign folder, read before any work.
+void CheckExistingRuns(const Campaign& campaign, const CampaignPaths& paths) {
+  for (const CampaignRunId& id : CampaignRuns(campaign))
+    CheckExistingRun(campaign, paths, campaign.setups[id.setup], id.run);
+}
+
+// Evolves (or resumes, or skips) and post-evaluates one run; its record.
+RunRecord WorkOnRun(const Campaign& campaign, const CampaignPaths& paths,
+                    const CampaignRunId& id, const CampaignServices& services) {
+  const CampaignSetup& setup = campaign.setups[id.setup];
+  const RunPaths run_paths(paths.run_dir(setup.name, id.run));
+  const Checkpoint c = EvolveRun(campaign, setup, id.run, run_paths, services);
+  PostEvaluateRun(campaign, run_paths, c, services);
+  return RecordRun(campaign, id.run, run_paths, c);
+}
+
+// Each setup's best run: trace, video and record; then the index files. `records[s]` holds
+// setup s's runs 1..runs.
+void WriteBestRunsAndIndex(const Campaign& campaign, const CampaignPaths& paths,
+                           const std::vector<std::vector<RunRecord>>& records,
+                           const CampaignServices& services) {
   std::string runs_csv = RunsCsvHeader();
   std::string setups_csv = SetupsCsvHeader();
   for (size_t s = 0; s < campaign.setups.size(); ++s) {
@@ -400,35 +393,50 @@ void RunEverything(const Campaign& campaign, const CampaignPaths& paths,
   Say(services, "wrote " + paths.runs_csv() + " and " + paths.setups_csv());
 }
 
-}  // namespace
-
-void CheckCampaign(const Campaign& campaign, const CampaignServices& services) {
-  for (const CampaignSetup& setup : campaign.setups) {
-    try {
-      SetupExperiment(campaign, setup, 1, services);
-    } catch (const InputError& error) {
-      throw InputError(campaign.source + ": setups." + setup.name + ": " + error.what());
-    }
+// Every run, then each setup's best run's trace and video, then the two index files.
+void RunEverything(const Campaign& campaign, const CampaignPaths& paths,
+                   const CampaignServices& services) {
+  // every run: evolve, post-evaluate (run 1 of every setup first, then run 2, ...)
+  std::vector<std::vector<RunRecord>> records(campaign.setups.size());
+  const std::vector<CampaignRunId> runs = CampaignRuns(campaign);
+  const int total = static_cast<int>(runs.size());
+  double worked_seconds = 0;  // on runs that had work left, this session
+  int worked_runs = 0, index = 0;
+  for (const CampaignRunId& id : runs) {
+    const auto start = std::chrono::steady_clock::now();
+    records[id.setup].push_back(WorkOnRun(campaign, paths, id, services));
+    // where the campaign is, and when it will be done at this session's pace
+    ++index;
+    const double took =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (took < 1) continue;  // finished in an earlier session
+    worked_seconds += took;
+    ++worked_runs;
+    Say(services, "run " + std::to_string(index) + "/" + std::to_string(total) + " done (" +
+                      campaign.setups[id.setup].name + " run " + std::to_string(id.run) + ", " +
+                      FormatDuration(took) + "); ETA " +
+                      FormatDuration(worked_seconds / worked_runs * (total - index)));
   }
+  WriteBestRunsAndIndex(campaign, paths, records, services);
 }
 
-void RunCampaign(const Campaign& campaign, const CampaignPaths& paths,
-                 const CampaignServices& services) {
-  // the folder, its lock, then (with the lock held) this campaign's record and its data
-  CreateCampaignDir(paths);
-  const FolderLock lock(paths.dir);
-  RecordCampaign(campaign, paths);
-  CheckExistingRuns(campaign, paths);
-  const std::string resume =
-      !services.resume_command.empty()
-          ? services.resume_command
-          : "swarmsense campaign " + ShellQuote(campaign.source) + " --out " +
-                ShellQuote(paths.dir);
+// The command that resumes the campaign: the caller's, or `swarmsense campaign FILE --out DIR`.
+std::string ResumeText(const Campaign& campaign, const CampaignPaths& paths,
+                       const CampaignServices& services) {
+  return !services.resume_command.empty()
+             ? services.resume_command
+             : "swarmsense campaign " + ShellQuote(campaign.source) + " --out " +
+                   ShellQuote(paths.dir);
+}
+
+// Runs `work`, logging in the campaign's log.txt a signal or a failure, with how to resume.
+template <typename Work>
+void WithCampaignLog(const CampaignPaths& paths, const std::string& resume,
+                     const std::string& started, Work work) {
   RunLog log(paths.log());
-  log.Line("campaign " + campaign.source + ": " + resume);
-  // a signal or a failure: logged here (and in the run's log), with how to resume
+  log.Line(started);
   try {
-    RunEverything(campaign, paths, services);
+    work();
   } catch (Interrupted& interrupted) {
     interrupted.set_message("interrupted by " + SignalName(interrupted.signal()) +
                             "; the campaign keeps everything finished: resume it with `" +
@@ -447,7 +455,164 @@ void RunCampaign(const Campaign& campaign, const CampaignPaths& paths,
     throw LoggedError(UserFacingText(error), "resume the campaign with `" + resume + "`",
                       paths.log());
   }
-  log.Line("complete");
+}
+
+// Without the lock: the folder holds this campaign's campaign.yaml (PrepareCampaign wrote it).
+void RequireRecordedCampaign(const Campaign& campaign, const CampaignPaths& paths) {
+  if (!PathExists(paths.config()))
+    throw InputError(paths.dir + ": holds no campaign.yaml; prepare the folder first (`swarmsense "
+                     "campaign " + ShellQuote(campaign.source) + " --slurm --dry-run --out " +
+                     ShellQuote(paths.dir) + "`, or run the whole campaign)");
+  if (ReadFileOrThrow(paths.config(), "campaign record") != EmitYaml(campaign.effective))
+    throw InputError(paths.dir + ": holds another campaign (its campaign.yaml differs from " +
+                     campaign.source + "); choose another --out");
+}
+
+// How far an unfinished run got: "not started", "at generation 4 of 30", "not post-evaluated".
+std::string Progress(const RunPaths& run, const Checkpoint* c, int generations) {
+  if (!c) return PathExists(run.config()) ? "before its first generation" : "not started";
+  if (c->generations_done < generations)
+    return "at generation " + std::to_string(c->generations_done) + " of " +
+           std::to_string(generations);
+  return "not post-evaluated";
+}
+
+}  // namespace
+
+std::vector<CampaignRunId> CampaignRuns(const Campaign& campaign) {
+  std::vector<CampaignRunId> runs;
+  for (int run = 1; run <= campaign.runs; ++run)
+    for (size_t s = 0; s < campaign.setups.size(); ++s) runs.push_back({s, run});
+  return runs;
+}
+
+std::string CampaignRunName(const Campaign& campaign, const CampaignRunId& id) {
+  return campaign.setups[id.setup].name + ":" + std::to_string(id.run);
+}
+
+CampaignRunId ParseCampaignRun(const Campaign& campaign, const std::string& text,
+                               const std::string& flag) {
+  // SETUP, a colon, then the run number in [1, runs]
+  std::vector<std::string> names;
+  for (const CampaignSetup& setup : campaign.setups) names.push_back(setup.name);
+  const std::string rule = flag + " must be SETUP:RUN (e.g. " + names.front() +
+                           ":1) with RUN in [1, " + std::to_string(campaign.runs) + "], got " +
+                           QuotedValue(text);
+  const size_t colon = text.rfind(':');
+  if (colon == std::string::npos) throw InputError(rule);
+  const std::string setup = text.substr(0, colon), number = text.substr(colon + 1);
+  const auto found = std::find(names.begin(), names.end(), setup);
+  if (found == names.end()) {
+    std::string list;
+    for (size_t i = 0; i < names.size() && i < 8; ++i) list += (i ? ", " : "") + names[i];
+    throw InputError(flag + ": " + campaign.source + " has no setup " + QuotedValue(setup) +
+                     DidYouMean(setup, names) + "; its setups: " + list +
+                     (names.size() > 8 ? ", ..." : ""));
+  }
+  CampaignRunId id;
+  id.setup = static_cast<size_t>(found - names.begin());
+  const bool digits = !number.empty() && number.size() <= 9 &&
+                      number.find_first_not_of("0123456789") == std::string::npos;
+  id.run = digits ? std::stoi(number) : 0;
+  if (id.run < 1 || id.run > campaign.runs) throw InputError(rule);
+  return id;
+}
+
+void CheckCampaign(const Campaign& campaign, const CampaignServices& services) {
+  for (const CampaignSetup& setup : campaign.setups) {
+    try {
+      SetupExperiment(campaign, setup, 1, services);
+    } catch (const InputError& error) {
+      throw InputError(campaign.source + ": setups." + setup.name + ": " + error.what());
+    }
+  }
+}
+
+void RunCampaign(const Campaign& campaign, const CampaignPaths& paths,
+                 const CampaignServices& services) {
+  // the folder, its lock, then (with the lock held) this campaign's record and its data
+  CreateCampaignDir(paths);
+  const FolderLock lock(paths.dir);
+  RecordCampaign(campaign, paths);
+  CheckExistingRuns(campaign, paths);
+  const std::string resume = ResumeText(campaign, paths, services);
+  WithCampaignLog(paths, resume, "campaign " + campaign.source + ": " + resume,
+                  [&] { RunEverything(campaign, paths, services); });
+  RunLog(paths.log()).Line("complete");
+}
+
+void PrepareCampaign(const Campaign& campaign, const CampaignPaths& paths) {
+  CreateCampaignDir(paths);
+  const FolderLock lock(paths.dir);
+  RecordCampaign(campaign, paths);
+  CheckExistingRuns(campaign, paths);
+}
+
+bool CampaignRunFinished(const Campaign& campaign, const CampaignPaths& paths,
+                         const CampaignRunId& id) {
+  const RunPaths run(paths.run_dir(campaign.setups[id.setup].name, id.run));
+  return PathExists(run.checkpoint()) && PathExists(run.evaluation_csv()) &&
+         PathExists(run.evaluation_summary());
+}
+
+Experiment CampaignRunExperiment(const Campaign& campaign, const CampaignPaths& paths,
+                                 const CampaignRunId& id, const CampaignServices& services) {
+  const CampaignSetup& setup = campaign.setups[id.setup];
+  const RunPaths run(paths.run_dir(setup.name, id.run));
+  return PathExists(run.config()) ? RunExperiment(run, services)
+                                  : SetupExperiment(campaign, setup, id.run, services);
+}
+
+void RunCampaignRun(const Campaign& campaign, const CampaignPaths& paths,
+                    const CampaignRunId& id, const CampaignServices& services) {
+  // the folder must hold this campaign; the run's own data is checked before any work
+  RequireRecordedCampaign(campaign, paths);
+  CheckExistingRun(campaign, paths, campaign.setups[id.setup], id.run);
+  const std::string name = CampaignRunName(campaign, id);
+  WithCampaignLog(paths, ResumeText(campaign, paths, services), "run " + name + ": started",
+                  [&] { WorkOnRun(campaign, paths, id, services); });
+  RunLog(paths.log()).Line("run " + name + ": finished");
+}
+
+void FinishCampaign(const Campaign& campaign, const CampaignPaths& paths,
+                    const CampaignServices& services) {
+  // the campaign's lock, then every run's data, and which runs are not finished
+  RequireRecordedCampaign(campaign, paths);
+  const FolderLock lock(paths.dir);
+  CheckExistingRuns(campaign, paths);
+  const std::string resume = ResumeText(campaign, paths, services);
+  std::vector<std::vector<RunRecord>> records(campaign.setups.size());
+  std::vector<std::string> unfinished;
+  for (size_t s = 0; s < campaign.setups.size(); ++s) {
+    // the setup's sizes (the same for every run of it), then each run's final checkpoint
+    const CampaignSetup& setup = campaign.setups[s];
+    const Experiment e = SetupExperiment(campaign, setup, 1, services);
+    for (int k = 1; k <= campaign.runs; ++k) {
+      const CampaignRunId id{s, k};
+      const RunPaths run(paths.run_dir(setup.name, k));
+      std::optional<Checkpoint> c;
+      if (PathExists(run.checkpoint()))
+        c = ReadCheckpoint(run, ExpectedCheckpoint(campaign, k, run, &e));
+      if (!c || c->generations_done < e.evolution.generations ||
+          !CampaignRunFinished(campaign, paths, id)) {
+        unfinished.push_back(CampaignRunName(campaign, id) + " " +
+                             Progress(run, c ? &*c : nullptr, e.evolution.generations));
+        continue;
+      }
+      records[s].push_back(RecordRun(campaign, k, run, *c));
+    }
+  }
+  if (!unfinished.empty()) {
+    std::string list;
+    for (size_t i = 0; i < unfinished.size() && i < 5; ++i) list += (i ? ", " : "") + unfinished[i];
+    if (unfinished.size() > 5) list += ", ...";
+    throw InputError(paths.dir + ": " + std::to_string(unfinished.size()) + " of " +
+                     std::to_string(campaign.runs * campaign.setups.size()) +
+                     " runs are not finished (" + list + "); finish them with `" + resume + "`");
+  }
+  WithCampaignLog(paths, resume, "campaign " + campaign.source + ": the final step",
+                  [&] { WriteBestRunsAndIndex(campaign, paths, records, services); });
+  RunLog(paths.log()).Line("complete");
 }
 
 }  // namespace swarmsense

@@ -26,12 +26,19 @@
 // stops it (InputError naming file and line) before anything is written. SIGINT / SIGTERM
 // stop it between trials (Interrupted says how to resume); other failures are logged in
 // DIR/log.txt (or the run's) and rethrown as LoggedError.
+//
+// The same campaign in parts, for a batch system (src/run/slurm_jobs.h): PrepareCampaign
+// records it in its folder; RunCampaignRun does one run (evolve, post-evaluate) without the
+// campaign's lock, so that many run at once, each holding its own run folder's lock;
+// FinishCampaign then does the rest (traces, videos, records, index files). The files are those
+// of RunCampaign, bit for bit (the `seconds` column and log.txt aside).
 #pragma once
 
 #include <functional>
 #include <ostream>
 #include <string>
 
+#include "src/eval/trial_batch_runner.h"
 #include "src/evolution/genome.h"
 #include "src/run/campaign_config.h"
 
@@ -66,9 +73,26 @@ struct CampaignServices {
                      const std::string& record, const std::string& page)>
       record;
   int threads = 0;                   // worker threads (0 = all); results do not depend on it
+  TrialBatchRunner* runner = nullptr;  // runs evolution trials (e.g. on MPI ranks); null: a
+                                       // local pool of `threads`
   std::ostream* progress = nullptr;  // a line per step of the campaign
   std::string resume_command;        // the command that resumes it (default: campaign FILE --out DIR)
 };
+
+// One run of a campaign: a setup (index in campaign.setups) and a run number (1-based).
+struct CampaignRunId {
+  size_t setup = 0;
+  int run = 1;
+};
+
+// Every run in the order a campaign runs them: run 1 of every setup, then run 2, ...
+std::vector<CampaignRunId> CampaignRuns(const Campaign& campaign);
+
+// "SETUP:K" (e.g. "dynamic_h3:2"), the name of a run; ParseCampaignRun reads it back and throws
+// InputError naming `flag`, the setups and the runs allowed.
+std::string CampaignRunName(const Campaign& campaign, const CampaignRunId& id);
+CampaignRunId ParseCampaignRun(const Campaign& campaign, const std::string& text,
+                               const std::string& flag);
 
 // Loads every setup's config with its overrides; throws InputError naming the campaign file
 // and the setup for the first that fails. No file is written.
@@ -78,5 +102,32 @@ void CheckCampaign(const Campaign& campaign, const CampaignServices& services);
 // something other than this campaign, is in use by another process, or holds damaged data.
 void RunCampaign(const Campaign& campaign, const CampaignPaths& paths,
                  const CampaignServices& services);
+
+// Makes the campaign folder (or checks it holds this campaign), records campaign.yaml and
+// checks the data already there, holding the folder's lock only meanwhile; the same
+// InputErrors as RunCampaign.
+void PrepareCampaign(const Campaign& campaign, const CampaignPaths& paths);
+
+// True when the run is evolved and post-evaluated (its evaluation files exist; they are
+// written after the last generation).
+bool CampaignRunFinished(const Campaign& campaign, const CampaignPaths& paths,
+                         const CampaignRunId& id);
+
+// The experiment run `id` evolves in: its own config.yaml once it has one, else its setup's
+// config with the campaign's overrides and seed.
+Experiment CampaignRunExperiment(const Campaign& campaign, const CampaignPaths& paths,
+                                 const CampaignRunId& id, const CampaignServices& services);
+
+// Evolves (or resumes, or skips when finished) and post-evaluates one run, in a folder
+// PrepareCampaign prepared (InputError otherwise, or if it holds another campaign). Holds the
+// run's lock, not the campaign's. Failures are logged in DIR/log.txt, as RunCampaign's.
+void RunCampaignRun(const Campaign& campaign, const CampaignPaths& paths,
+                    const CampaignRunId& id, const CampaignServices& services);
+
+// The rest of RunCampaign once every run is finished: each setup's best run traced, rendered
+// and recorded, then runs.csv and setups.csv. Throws InputError naming the unfinished runs (and
+// `services.resume_command`, how to finish them) before writing anything if some are not.
+void FinishCampaign(const Campaign& campaign, const CampaignPaths& paths,
+                    const CampaignServices& services);
 
 }  // namespace swarmsense

@@ -108,8 +108,11 @@ Campaign LoadCampaign(const std::string& path) {
   for (const auto& entry : raw_setups)
     c.setups.push_back(ReadSetup(setups, raw_setups, entry.first.Scalar(), shared));
   c.video = ReadVideo(root.Child("video"));
+  c.slurm = ReadSlurmSection(root.Child("slurm"));
   root.Finish();
+  // where the runs go is not what they are: a campaign folder records the rest
   c.effective = root.Effective();
+  c.effective.remove("slurm");
   return c;
 }
 

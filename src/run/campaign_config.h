@@ -10,6 +10,8 @@
 //       config: configs/foraging/dynamic.yaml   # relative to the swarmsense source folder
 //       overrides: {controller.hidden: 3}       # on top of the campaign's overrides
 //   video: {seconds: 30, speed: 10, size: 640x360, fps: 30}   # each setup's best run
+//   slurm: {partition: batch, time: "1-00:00:00", cpus_per_task: 16}   # campaign --slurm
+//                            # (src/run/slurm_options.h; not part of the effective campaign)
 //
 // `seed` and `threads` cannot be overridden (the campaign sets them). Every setup's config is
 // loaded with its overrides before any work, so a wrong key anywhere stops the campaign first.
@@ -22,6 +24,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "src/run/experiment_config.h"
+#include "src/run/slurm_options.h"
 
 namespace swarmsense {
 
@@ -46,7 +49,9 @@ struct Campaign {
   int samples = 100;           // post-evaluation samples per condition
   std::vector<CampaignSetup> setups;
   CampaignVideo video;
-  YAML::Node effective;        // every key with defaults filled in (campaign.yaml)
+  SlurmOptions slurm;          // how `campaign --slurm` submits it
+  YAML::Node effective;        // every key with defaults filled in, `slurm:` aside
+                               // (campaign.yaml)
 };
 
 // Master seed of run `run` (1-based) of every setup.

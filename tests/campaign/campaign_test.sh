@@ -149,7 +149,7 @@ grep -q 'holds another campaign' "$TMP/other.log" || fail "no 'holds another cam
 sed 's/^samples: 5$/sampels: 5/' "$CAMPAIGN" >"$TMP/typo.yaml"
 "$BIN" campaign "$TMP/typo.yaml" --out "$TMP/typo" >"$TMP/typo.log" 2>&1
 [ $? -eq 2 ] || fail "a mistyped campaign key did not exit with 2"
-grep -qF "swarmsense: $TMP/typo.yaml:6: unknown key 'sampels' (did you mean 'samples'?); allowed here: overrides, runs, samples, seed, setups, video" "$TMP/typo.log" ||
+grep -qF "swarmsense: $TMP/typo.yaml:6: unknown key 'sampels' (did you mean 'samples'?); allowed here: overrides, runs, samples, seed, setups, slurm, video" "$TMP/typo.log" ||
   fail "unexpected message for a mistyped key: $(cat "$TMP/typo.log")"
 [ -e "$TMP/typo" ] && fail "a campaign with a mistyped key wrote $TMP/typo"
 

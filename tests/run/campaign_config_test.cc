@@ -74,7 +74,7 @@ TEST(CampaignConfig, UnknownKeyNamesFileLineKeyAndAllowedKeys) {
                    "here: config, faults, overrides");
   EXPECT_EQ(LoadError(tmp, "run: 2\nsetups:\n  a: {config: x.yaml}\n"),
             file + ":1: unknown key 'run' (did you mean 'runs'?); allowed here: overrides, runs, "
-                   "samples, seed, setups, video");
+                   "samples, seed, setups, slurm, video");
 }
 
 TEST(CampaignConfig, BadValuesAreInputErrors) {
