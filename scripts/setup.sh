@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libassimp-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   libopenmpi-dev openmpi-bin
+  slurm-wlm munge
   libhdf5-dev zlib1g-dev
   python3 python3-matplotlib python3-scipy python3-h5py chromium nodejs
 )

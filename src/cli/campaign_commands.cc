@@ -215,7 +215,8 @@ int SubmitCampaign(const CliArgs& args, const Campaign& campaign, const Campaign
   if (!tasks.empty()) {
     const std::string array = SubmitBatchScript(sbatch, {}, jobs.runs_script(), "the job array");
     final_options.push_back("--dependency=afterok:" + array);
-    std::cout << "submitted job array " << array << " (" << tasks.size() << " tasks)\n";
+    std::cout << "submitted job array " << array << " (" << tasks.size()
+              << (tasks.size() == 1 ? " task)\n" : " tasks)\n");
     log.Line("slurm: submitted job array " + array + ", tasks " + SlurmArraySpec(tasks));
   }
   const std::string final_job =

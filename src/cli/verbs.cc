@@ -29,7 +29,8 @@ const std::vector<Verb>& Verbs() {
        "  swarmsense evolve --resume RUN_DIR [--threads N]\n"
        "      continue an interrupted run from its last complete generation\n"
        "  mpirun -np N swarmsense evolve CONFIG [flags] --mpi | evolve --resume RUN_DIR --mpi\n"
-       "      the same run with its trials on MPI ranks 1..N-1 (identical results; rank 0 writes)\n",
+       "      the same run with its trials on MPI ranks 1..N-1 (identical results; rank 0 writes);\n"
+       "      --mpi-timeout S (default 60): a worker silent that long ends the job, named\n",
        CommandEvolve},
       {"evaluate",
        "  swarmsense evaluate RUN_DIR [--samples 100] [--genome FILE] [--config FILE] [--threads N]\n"
@@ -93,7 +94,15 @@ const std::vector<Verb>& Verbs() {
        "  swarmsense campaign FILE.yaml [--threads N] [--out DIR]\n"
        "      every run of every setup of a campaign (configs/campaigns/), each post-evaluated, a\n"
        "      trace and a video of each setup's best run, DIR/runs.csv and DIR/setups.csv (default\n"
-       "      DIR campaigns/<file>); re-running the same command resumes an interrupted campaign\n",
+       "      DIR campaigns/<file>); re-running the same command resumes an interrupted campaign\n"
+       "  swarmsense campaign FILE.yaml --slurm [--dry-run] [--out DIR] [--partition P] [--account A]\n"
+       "                                [--time T] [--cpus-per-task N] [--ranks N]\n"
+       "      the same results through SLURM: DIR/slurm/runs.sbatch, a job array of one task per\n"
+       "      unfinished run, and final.sbatch after it (traces, videos, index files, report),\n"
+       "      submitted with sbatch unless --dry-run; flags override the file's slurm: section;\n"
+       "      --ranks N >= 2 runs each run on N MPI ranks; run it again to submit what is unfinished\n"
+       "  swarmsense campaign FILE.yaml --only-run SETUP:RUN [--threads N] [--mpi] | --finish\n"
+       "      what the jobs run: one run (evolve, post-evaluate), or the final step\n",
        CommandCampaign},
       {"report",
        "  swarmsense report CAMPAIGN_DIR|RUN_DIR [--out DIR]\n"
