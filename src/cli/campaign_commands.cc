@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -167,6 +168,22 @@ std::string ResubmitCommand(const CliArgs& args, const CampaignPaths& paths) {
          ShellQuote(paths.dir);
 }
 
+// Throws InputError while squeue lists a job of the campaign's last submission (jobs.txt): its
+// tasks and a new submission's would meet on the same runs.
+void RequireEarlierJobsGone(const std::string& squeue, const SlurmJobPaths& jobs) {
+  if (!PathExists(jobs.jobs())) return;
+  std::vector<std::string> ids;
+  std::istringstream lines(ReadFileOrThrow(jobs.jobs(), "job list"));
+  for (std::string what, id; lines >> what >> id;) ids.push_back(id);
+  const std::vector<std::string> queued = QueuedJobs(squeue, ids);
+  if (queued.empty()) return;
+  std::string list;
+  for (const std::string& id : queued) list += (list.empty() ? "" : " ") + id;
+  throw InputError("--slurm: job(s) " + list + " of this campaign's last submission (" +
+                   jobs.jobs() + ") are still queued or running; submit again once they have "
+                   "ended (squeue), or cancel them first (scancel " + list + ")");
+}
+
 // --slurm [--dry-run]: the job scripts of what is unfinished, submitted unless --dry-run.
 int SubmitCampaign(const CliArgs& args, const Campaign& campaign, const CampaignPaths& paths) {
   const SlurmOptions options = SlurmOptionsFromFlags(args, campaign);
@@ -178,10 +195,14 @@ int SubmitCampaign(const CliArgs& args, const Campaign& campaign, const Campaign
   RequireScriptSafePath(target.campaign_file, "the campaign file");
   RequireScriptSafePath(target.binary, "the swarmsense binary");
   const bool dry = args.Has("dry-run");
-  const std::string sbatch = dry ? "" : FindSbatch();
-  if (!dry && sbatch.empty())
-    throw InputError("--slurm: sbatch is not in PATH (SLURM's client commands); run this on "
-                     "the cluster's login node, or add --dry-run to only write the job scripts");
+  const std::string sbatch = dry ? "" : FindProgram("sbatch");
+  const std::string squeue = dry ? "" : FindProgram("squeue");
+  if (!dry && (sbatch.empty() || squeue.empty()))
+    throw InputError("--slurm: sbatch and squeue are not in PATH (SLURM's client commands); run "
+                     "this on the cluster's login node, or add --dry-run to only write the job "
+                     "scripts");
+  const SlurmJobPaths jobs(target.paths);
+  if (!dry) RequireEarlierJobsGone(squeue, jobs);
   // the folder records the campaign; then which runs are left
   PrepareCampaign(campaign, paths);
   std::vector<int> tasks;
@@ -189,7 +210,6 @@ int SubmitCampaign(const CliArgs& args, const Campaign& campaign, const Campaign
   for (size_t k = 0; k < runs.size(); ++k)
     if (!CampaignRunFinished(campaign, paths, runs[k])) tasks.push_back(static_cast<int>(k));
   // the scripts (the array's only when it has tasks)
-  const SlurmJobPaths jobs(target.paths);
   MakeDirectories(jobs.logs());
   if (!tasks.empty())
     WriteFileAtomically(jobs.runs_script(), SlurmRunsScript(campaign, target, options, tasks));
@@ -209,11 +229,14 @@ int SubmitCampaign(const CliArgs& args, const Campaign& campaign, const Campaign
               << "--kill-on-invalid-dep=yes " << jobs.final_script() << "\n";
     return 0;
   }
-  // the array, then the final job once every task has succeeded
+  // the array, then the final job once every task has succeeded; their ids in jobs.txt
   RunLog log(paths.log());
   std::vector<std::string> final_options = after_kill;
+  std::string submitted;
   if (!tasks.empty()) {
     const std::string array = SubmitBatchScript(sbatch, {}, jobs.runs_script(), "the job array");
+    submitted = "array " + array + "\n";
+    WriteFileAtomically(jobs.jobs(), submitted);
     final_options.push_back("--dependency=afterok:" + array);
     std::cout << "submitted job array " << array << " (" << tasks.size()
               << (tasks.size() == 1 ? " task)\n" : " tasks)\n");
@@ -221,6 +244,7 @@ int SubmitCampaign(const CliArgs& args, const Campaign& campaign, const Campaign
   }
   const std::string final_job =
       SubmitBatchScript(sbatch, final_options, jobs.final_script(), "the final job");
+  WriteFileAtomically(jobs.jobs(), submitted + "final " + final_job + "\n");
   std::cout << "submitted final job " << final_job
             << (tasks.empty() ? "" : " (it runs once every task has succeeded)")
             << "; if a task fails or times out, run this command again: it submits what is "

@@ -11,6 +11,8 @@
 //                            (traces, videos, records, runs.csv, setups.csv) and `report DIR`
 //   DIR/slurm/logs/task_K.out, final.out   each task's and the final job's output, appended
 //                            across submissions (SLURM's own lines, e.g. a time-out, included)
+//   DIR/slurm/jobs.txt       the last submission's job ids ("array 12", "final 13"): a new
+//                            submission is refused while squeue still lists one of them
 //
 // Paths in the scripts are absolute: the binary, the campaign file and the folder must be on a
 // file system every node sees.
@@ -31,6 +33,7 @@ struct SlurmJobPaths {
   std::string runs_script() const { return dir + "/runs.sbatch"; }
   std::string final_script() const { return dir + "/final.sbatch"; }
   std::string logs() const { return dir + "/logs"; }
+  std::string jobs() const { return dir + "/jobs.txt"; }
 };
 
 // What the scripts run: absolute paths of the binary, the campaign file and its folder.

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # swarmsense on a real SLURM: a single-node cluster (munged, slurmctld, slurmd: this machine,
 # tests/slurm/slurm_cluster.sh) runs
-#   1. `campaign --slurm`: a tiny campaign as a job array; one task is cancelled (scancel)
-#      mid-run, so the final job never runs; re-submitting runs only that task and the final
-#      job; every file (runs.csv, each run's, the traces, videos, records) and the report's
-#      tables equal a local `campaign` and `report`'s, the seconds and logs aside;
+#   1. `campaign --slurm`: a tiny campaign as a job array (submitting it again at once is
+#      refused); one task is cancelled (scancel) mid-run, so the final job never runs; once
+#      the queue is empty, re-submitting runs only that task and the final job; every file
+#      (runs.csv, each run's, the traces, videos, records) and the report's tables equal a
+#      local `campaign` and `report`'s, the seconds and logs aside;
 #   2. `campaign --slurm --ranks 2`: each run under `srun --mpi=pmix` with --mpi, the same files;
 #   3. scripts/slurm/evolve.sbatch: `evolve --mpi` under srun, cancelled mid-run and submitted
 #      again (it resumes), equal to a local evolve.
@@ -133,6 +134,11 @@ ARRAY=$(job_id "$TMP/submit1.log" "job array")
 FINAL=$(job_id "$TMP/submit1.log" "final job")
 [ -n "$ARRAY" ] && [ -n "$FINAL" ] || fail "no job ids in the output of campaign --slurm"
 grep -qx '#SBATCH --array=0-3' "$SL/slurm/runs.sbatch" || fail "the first array is not 0-3"
+# submitting again while those jobs are queued (the final job waits for the array) is refused
+"$BIN" campaign "$CAMPAIGN" --slurm --out "$SL" --time 10 >"$TMP/early.log" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "job(s) $ARRAY $FINAL of this campaign's last submission .* are still queued or running" "$TMP/early.log" ||
+  fail "a submission while the last one's jobs are queued was not refused (exit $rc): $(cat "$TMP/early.log")"
 # task 1 is run fixed:1: cancel it once its first generation is done
 wait_for_generation "$SL/fixed/run_1" 1
 scancel "${ARRAY}_1" || fail "scancel ${ARRAY}_1 exited with $?"
