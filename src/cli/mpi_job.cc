@@ -9,21 +9,23 @@ namespace swarmsense {
 
 MpiLiveness LivenessFromFlags(const CliArgs& args) {
   MpiLiveness liveness;
-  liveness.timeout_s = static_cast<double>(
-      args.Integer("mpi-timeout", kDefaultMpiTimeoutS, 1, 86400));
+  liveness.timeout_s =
+      static_cast<double>(args.Integer("mpi-timeout", kDefaultMpiTimeoutS, 1, 86400));
   return liveness;
 }
 
 void RefuseMpiJobWithoutMpiFlag(const CliArgs& args) {
   if (args.Has("mpi-timeout"))
-    throw InputError("--mpi-timeout goes with --mpi (how long a silent MPI worker is waited "
-                     "for); add --mpi or drop --mpi-timeout");
+    throw InputError(
+        "--mpi-timeout goes with --mpi (how long a silent MPI worker is waited "
+        "for); add --mpi or drop --mpi-timeout");
   // Open MPI's mpirun tells every process the job's size
   const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
   if (size && std::atoi(size) > 1)
     throw InputError(args.command + " runs under mpirun with " + std::string(size) +
                      " ranks but without --mpi: every rank would do all the work on its own; "
-                     "add --mpi (mpirun -np N swarmsense " + args.command + " ... --mpi)");
+                     "add --mpi (mpirun -np N swarmsense " +
+                     args.command + " ... --mpi)");
 }
 
 }  // namespace swarmsense

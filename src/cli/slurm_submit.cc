@@ -101,8 +101,8 @@ std::string SubmitBatchScript(const std::string& sbatch, const std::vector<std::
   const std::string id = line.substr(0, line.find(';'));
   const bool numeric = !id.empty() && id.find_first_not_of("0123456789") == std::string::npos;
   if (!run.ok || !numeric)
-    throw InputError("sbatch refused " + what + " (" + script + "): " +
-                     CappedText(FirstLine(run.err).empty() ? line : FirstLine(run.err)));
+    throw InputError("sbatch refused " + what + " (" + script +
+                     "): " + CappedText(FirstLine(run.err).empty() ? line : FirstLine(run.err)));
   return id;
 }
 
@@ -111,8 +111,10 @@ std::vector<std::string> QueuedJobs(const std::string& squeue,
   // every queued job's own id (an array task's is its array's: %F)
   const ProgramOutput run = RunProgram({squeue, "--noheader", "--format=%F"});
   if (!run.ok)
-    throw InputError("squeue failed, so whether the campaign's earlier jobs still run is not "
-                     "known: " + CappedText(FirstLine(run.err)));
+    throw InputError(
+        "squeue failed, so whether the campaign's earlier jobs still run is not "
+        "known: " +
+        CappedText(FirstLine(run.err)));
   std::vector<std::string> queued;
   std::istringstream lines(run.out);
   for (std::string line; std::getline(lines, line);) {

@@ -18,6 +18,7 @@ std::string SubmitBatchScript(const std::string& sbatch, const std::vector<std::
 
 // Those of `jobs` (job ids, an array's as its own id) that `squeue` still lists, pending or
 // running. Throws InputError when squeue fails (the controller cannot be reached).
-std::vector<std::string> QueuedJobs(const std::string& squeue, const std::vector<std::string>& jobs);
+std::vector<std::string> QueuedJobs(const std::string& squeue,
+                                    const std::vector<std::string>& jobs);
 
 }  // namespace swarmsense

@@ -67,12 +67,12 @@ class MpiTrialRunner : public TrialBatchRunner {
 
   int ranks_;
   MpiLiveness liveness_;
-  std::vector<int> threads_;       // per rank (rank 0's entry unused)
+  std::vector<int> threads_;        // per rank (rank 0's entry unused)
   std::vector<std::string> hosts_;  // per rank
   int all_threads_ = 0;
   GenerationTraffic last_;
-  std::vector<char> message_;            // the generation (or stop) being sent
-  std::vector<MPI_Request> sends_;       // one per worker (index rank - 1)
+  std::vector<char> message_;             // the generation (or stop) being sent
+  std::vector<MPI_Request> sends_;        // one per worker (index rank - 1)
   std::vector<Clock::time_point> heard_;  // per rank: last message, or when rank 0 began to wait
   Clock::time_point last_listen_;         // rank 0's previous look for messages
 };

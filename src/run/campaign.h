@@ -15,6 +15,7 @@
 //                                 min,max,run_dir,seconds
 //   DIR/setups.csv                setup,config,scenario,variant,hidden,genes,runs,best_run,
 //                                 best_mean,trace,video
+//   DIR/slurm/                    `campaign --slurm`'s job scripts and logs (slurm_jobs.h)
 //
 // Order: run 1 of every setup, then run 2, ...; each run evolves (or resumes from its
 // checkpoint, or is skipped when finished), then is post-evaluated unless its summary exists;

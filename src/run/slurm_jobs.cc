@@ -18,8 +18,8 @@ std::string JobName(const SlurmJobTarget& target) {
 }
 
 // The #SBATCH lines every job shares: name, CPUs, time, partition, account, output.
-void PutCommonOptions(std::ostringstream& out, const std::string& name,
-                      const SlurmOptions& options, const std::string& log) {
+void PutCommonOptions(std::ostringstream& out, const std::string& name, const SlurmOptions& options,
+                      const std::string& log) {
   out << "#SBATCH --job-name=" << name << "\n";
   out << "#SBATCH --cpus-per-task=" << options.cpus_per_task << "\n";
   if (!options.time.empty()) out << "#SBATCH --time=" << options.time << "\n";

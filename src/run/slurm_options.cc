@@ -67,10 +67,12 @@ std::string SlurmTextProblem(const std::string& key, const std::string& value) {
   if (key == "time" && !IsSlurmTime(value))
     return "must be a SLURM time limit (MINUTES, MINUTES:SECONDS, HOURS:MINUTES:SECONDS, "
            "DAYS-HOURS, DAYS-HOURS:MINUTES, DAYS-HOURS:MINUTES:SECONDS or UNLIMITED, e.g. "
-           "'1-00:00:00' or '90'), got " + QuotedValue(value);
+           "'1-00:00:00' or '90'), got " +
+           QuotedValue(value);
   if (key == "partition" && !IsSlurmName(value, true))
     return "must be a partition name (letters, digits, '_', '.', '-'; ',' between several), "
-           "got " + QuotedValue(value);
+           "got " +
+           QuotedValue(value);
   if (key == "account" && !IsSlurmName(value, false))
     return "must be an account name (letters, digits, '_', '.', '-'), got " + QuotedValue(value);
   return "";

@@ -21,8 +21,8 @@ using testing::TempDir;
 // A campaign of setups `a` and `b`, 2 runs each, with `extra` appended to its file.
 Campaign TwoByTwo(const TempDir& tmp, const std::string& extra = "") {
   const std::string path = tmp.path("c.yaml");
-  WriteFileAtomically(path, "runs: 2\nsetups:\n  a: {config: x.yaml}\n  b: {config: y.yaml}\n" +
-                                extra);
+  WriteFileAtomically(path,
+                      "runs: 2\nsetups:\n  a: {config: x.yaml}\n  b: {config: y.yaml}\n" + extra);
   return LoadCampaign(path);
 }
 
@@ -44,8 +44,8 @@ TEST(SlurmJobs, ArraySpecJoinsConsecutiveTasks) {
 
 TEST(SlurmJobs, TimeLimitsInSlurmsFormatsOnly) {
   // sbatch --time: M, M:S, H:M:S, D-H, D-H:M, D-H:M:S, UNLIMITED
-  for (const char* good : {"90", "5:30", "24:00:00", "1-00:00:00", "2-12", "3-4:30", "UNLIMITED",
-                           "0:30"})
+  for (const char* good :
+       {"90", "5:30", "24:00:00", "1-00:00:00", "2-12", "3-4:30", "UNLIMITED", "0:30"})
     EXPECT_EQ(SlurmTextProblem("time", good), "") << good;
   for (const char* bad : {"24h", "0", "0:00", "1:60", "1-24", "1-2:3:4:5", "1:2:3:4", "-5", "",
                           "1:", ":5", "10 ", "1d"})
@@ -93,11 +93,13 @@ TEST(SlurmJobs, BadSectionValuesNameFileLineAndKey) {
   EXPECT_EQ(LoadError(tmp, "slurm:\n  ranks: many\n"),
             file + ":6: slurm.ranks: must be an integer in [1, 4096], got 'many'");
   EXPECT_EQ(LoadError(tmp, "slurm:\n  partition: a b\n"),
-            file + ":6: slurm.partition: must be a partition name (letters, digits, '_', '.', "
-                   "'-'; ',' between several), got 'a b'");
+            file +
+                ":6: slurm.partition: must be a partition name (letters, digits, '_', '.', "
+                "'-'; ',' between several), got 'a b'");
   EXPECT_EQ(LoadError(tmp, "slurm:\n  tme: 10\n"),
-            file + ":6: unknown key 'slurm.tme' (did you mean 'time'?); allowed here: account, "
-                   "cpus_per_task, partition, ranks, time");
+            file +
+                ":6: unknown key 'slurm.tme' (did you mean 'time'?); allowed here: account, "
+                "cpus_per_task, partition, ranks, time");
 }
 
 TEST(SlurmJobs, RunsInCampaignOrderWithTheirNames) {
@@ -168,8 +170,9 @@ TEST(SlurmJobs, RunsScriptHoldsEveryRunAndOnlyTheGivenTasks) {
   EXPECT_EQ(one.find("--account"), std::string::npos);
   EXPECT_EQ(one.find("--time"), std::string::npos);
   EXPECT_TRUE(HasLine(one, "RUNS=(a:1 b:1 a:2 b:2)"));
-  EXPECT_TRUE(HasLine(one, "exec /opt/ss/swarmsense campaign /data/c.yaml --out /data/out "
-                           "--only-run \"$RUN\" --threads \"$SLURM_CPUS_PER_TASK\""));
+  EXPECT_TRUE(HasLine(one,
+                      "exec /opt/ss/swarmsense campaign /data/c.yaml --out /data/out "
+                      "--only-run \"$RUN\" --threads \"$SLURM_CPUS_PER_TASK\""));
   // 3 ranks of 8 threads: 2 tasks allocated (the workers), 3 started, rank 0 beside rank 1
   options.ranks = 3;
   options.cpus_per_task = 8;
@@ -183,24 +186,27 @@ TEST(SlurmJobs, RunsScriptHoldsEveryRunAndOnlyTheGivenTasks) {
   EXPECT_TRUE(HasLine(mpi, "#SBATCH --partition=batch"));
   EXPECT_TRUE(HasLine(mpi, "#SBATCH --account=p1"));
   EXPECT_TRUE(HasLine(mpi, "#SBATCH --time=2-00:00:00"));
-  EXPECT_TRUE(HasLine(mpi, "exec srun --mpi=pmix --overcommit --ntasks=3 "
-                           "--cpus-per-task=\"$SLURM_CPUS_PER_TASK\" \\"));
-  EXPECT_TRUE(HasLine(mpi, "  /opt/ss/swarmsense campaign /data/c.yaml --out /data/out "
-                           "--only-run \"$RUN\" --threads \"$SLURM_CPUS_PER_TASK\" --mpi"));
+  EXPECT_TRUE(HasLine(mpi,
+                      "exec srun --mpi=pmix --overcommit --ntasks=3 "
+                      "--cpus-per-task=\"$SLURM_CPUS_PER_TASK\" \\"));
+  EXPECT_TRUE(HasLine(mpi,
+                      "  /opt/ss/swarmsense campaign /data/c.yaml --out /data/out "
+                      "--only-run \"$RUN\" --threads \"$SLURM_CPUS_PER_TASK\" --mpi"));
   // the final job: finish, then report
   const std::string final_job = SlurmFinalScript(c, target, options);
   EXPECT_TRUE(HasLine(final_job, "#SBATCH --job-name=swarmsense-c-final"));
   EXPECT_TRUE(HasLine(final_job, "#SBATCH --ntasks=1"));
   EXPECT_TRUE(HasLine(final_job, "#SBATCH --output=/data/out/slurm/logs/final.out"));
-  EXPECT_TRUE(HasLine(final_job, "/opt/ss/swarmsense campaign /data/c.yaml --out /data/out "
-                                 "--finish --threads \"$SLURM_CPUS_PER_TASK\""));
+  EXPECT_TRUE(HasLine(final_job,
+                      "/opt/ss/swarmsense campaign /data/c.yaml --out /data/out "
+                      "--finish --threads \"$SLURM_CPUS_PER_TASK\""));
   EXPECT_TRUE(HasLine(final_job, "/opt/ss/swarmsense report /data/out"));
 }
 
 TEST(SlurmJobs, PathsThatCannotStandInAScriptAreRefused) {
   EXPECT_NO_THROW(RequireScriptSafePath("/data/runs/exp_a-1.2/x", "--out"));
-  for (const char* bad : {"/data/my runs", "/data/it's", "/data/100%", "/data/$HOME", "/a\\b",
-                          "/a`id`", "/a\"b"})
+  for (const char* bad :
+       {"/data/my runs", "/data/it's", "/data/100%", "/data/$HOME", "/a\\b", "/a`id`", "/a\"b"})
     EXPECT_THROW(RequireScriptSafePath(bad, "--out"), InputError) << bad;
 }
 
