@@ -6,7 +6,8 @@
 #      the queue is empty, re-submitting runs only that task and the final job; every file
 #      (runs.csv, each run's, the traces, videos, records) and the report's tables equal a
 #      local `campaign` and `report`'s, the seconds and logs aside;
-#   2. `campaign --slurm --ranks 2`: each run under `srun --mpi=pmix` with --mpi, the same files;
+#   2. `campaign --slurm --ranks 2`: each run under `srun --mpi=pmix` with --mpi, the same files
+#      (and an unknown --partition refused with sbatch's message);
 #   3. scripts/slurm/evolve.sbatch: `evolve --mpi` under srun, cancelled mid-run and submitted
 #      again (it resumes), equal to a local evolve.
 # Skips (77) when the daemons cannot start here (not root, slurm-wlm or munge missing, no
@@ -178,6 +179,12 @@ done
 sed -e 's/^runs: 2$/runs: 1/' -e '/^  fixed:$/,/^    config: .*fixed.yaml$/d' "$SRC/configs/campaigns/ci_tiny.yaml" >"$TMP/one.yaml"
 "$BIN" campaign "$TMP/one.yaml" --threads 2 --out "$TMP/one_local" >"$TMP/one_local.log" 2>&1 ||
   fail "the local one-run campaign exited with $?"
+# a partition the cluster does not have: sbatch's own message, exit 2, nothing queued
+"$BIN" campaign "$TMP/one.yaml" --slurm --partition nowhere --out "$TMP/one_nowhere" >"$TMP/nowhere.log" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "swarmsense: sbatch refused the job array (.*runs.sbatch): sbatch: error: invalid partition specified: nowhere" "$TMP/nowhere.log" ||
+  fail "an unknown partition was not refused with sbatch's message (exit $rc): $(cat "$TMP/nowhere.log")"
+[ -z "$(squeue -h -o %i)" ] || fail "a refused submission left jobs queued"
 "$BIN" campaign "$TMP/one.yaml" --slurm --ranks 2 --cpus-per-task 1 --time 10 --out "$TMP/one_mpi" \
   >"$TMP/one_submit.log" 2>&1 || fail "campaign --slurm --ranks 2 exited with $?"
 grep -q "array 0, 2 ranks x 1 CPU each" "$TMP/one_submit.log" || fail "unexpected submission: $(cat "$TMP/one_submit.log")"
