@@ -73,6 +73,7 @@ add_library(swarmsense_core STATIC
   src/eval/evaluator.cc
   src/mpi/trial_chunks.cc
   src/mpi/result_codec.cc
+  src/mpi/generation_codec.cc
   src/run/experiment_config.cc
   src/run/run_dir.cc
   src/run/run_lock.cc
@@ -83,8 +84,10 @@ add_library(swarmsense_core STATIC
   src/run/transfer.cc
   src/run/robustness.cc
   src/run/faults_file.cc
+  src/run/slurm_options.cc
   src/run/campaign_config.cc
   src/run/campaign.cc
+  src/run/slurm_jobs.cc
 )
 target_include_directories(swarmsense_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmsense_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp tinyxml2::tinyxml2
@@ -142,11 +145,13 @@ add_executable(swarmsense
   src/cli/commands.cc
   src/cli/evolve_target.cc
   src/cli/evolve_mpi_command.cc
+  src/cli/mpi_job.cc
   src/cli/run_selection.cc
   src/cli/bench_command.cc
   src/cli/bench_measure.cc
   src/cli/render_commands.cc
   src/cli/campaign_commands.cc
+  src/cli/slurm_submit.cc
   src/cli/robustness_command.cc
   src/cli/view_command.cc
 )
