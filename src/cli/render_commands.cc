@@ -91,8 +91,7 @@ double Number(const CliArgs& args, const std::string& flag, double def, double l
   return value;
 }
 
-// --size WxH (src/config/frame_size.h).
-// --size WxH, or nullopt for `auto` (the default): kAutoHeight px tall and as wide as the
+// --size WxH (src/config/frame_size.h), or nullopt for `auto` (the default): kAutoHeight px tall and as wide as the
 // trial's frame in proportion (AutoFrameSize), so that no margin is left to fill.
 std::optional<std::pair<int, int>> SizeFlag(const CliArgs& args) {
   const std::string text = args.Get("size", "auto");
@@ -248,13 +247,6 @@ int CommandSnapshot(const CliArgs& given) {
   if (steps.empty()) throw InputError("--at needs at least one control step");
   std::sort(steps.begin(), steps.end());
   steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
-  // the output folder, writable, before any work
-  try {
-    MakeDirectories(out);
-  } catch (const std::exception& error) {
-    throw InputError(std::string("snapshot output: ") + error.what());
-  }
-  if (::access(out.c_str(), W_OK) != 0) throw InputError("cannot write into " + out);
   // --follow K [--zoom M]: a close-up of robot K, M m each way (thesis Figure 3.5)
   std::optional<StillsZoom> zoom;
   if (args.Has("follow") || args.Has("zoom")) {
@@ -262,6 +254,13 @@ int CommandSnapshot(const CliArgs& given) {
     zoom->robot = static_cast<int>(args.Integer("follow", 0, 0, RobotCount(e, trial) - 1));
     zoom->half = Number(args, "zoom", zoom->half, 0.05, 1e4);
   }
+  // the output folder, writable, before any work
+  try {
+    MakeDirectories(out);
+  } catch (const std::exception& error) {
+    throw InputError(std::string("snapshot output: ") + error.what());
+  }
+  if (::access(out.c_str(), W_OK) != 0) throw InputError("cannot write into " + out);
   // one PNG per step, as the replay passes it, in the trial's frame (or the close-up's)
   const TrialFrame frame = zoom ? TrialFrame{Vec2::Constant(-zoom->half), Vec2::Constant(zoom->half)}
                                 : FrameOfTrial(*e.scenario, genome, trial, 0);
