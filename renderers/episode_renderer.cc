@@ -53,52 +53,34 @@ double GeomHalfExtent(const mjModel* m, int g, int axis) {
   }
 }
 
-// A robot's own geoms (groups 0-4) in its body frame: what sizes its thrust arrows.
-struct RobotExtent {
-  int body = -1;
-  double length = 0.5;  // m, along the body's x axis
-  double top = 0;       // m above the body's origin
-};
-
-RobotExtent MeasureRobot(const mjModel* m, int body) {
-  RobotExtent hull;
-  hull.body = body;
-  double lo = INFINITY, hi = -INFINITY, top = -INFINITY;
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_bodyid[g] != body || m->geom_group[g] < 0 || m->geom_group[g] >= 5) continue;
-    if (m->geom_type[g] == mjGEOM_PLANE || m->geom_type[g] == mjGEOM_HFIELD) continue;
-    if (m->geom_rgba[4 * g + 3] == 0) continue;  // invisible (e.g. a drone's bumper)
-    const mjtNum* pos = m->geom_pos + 3 * g;
-    const double x = GeomHalfExtent(m, g, 0), z = GeomHalfExtent(m, g, 2);
-    lo = std::min(lo, pos[0] - x);
-    hi = std::max(hi, pos[0] + x);
-    top = std::max(top, pos[2] + z);
-  }
-  if (hi > lo) hull.length = hi - lo, hull.top = top;
-  return hull;
-}
-
-// What a body looks like from above: its first visible geom's colour, the radius of its
-// visible geoms around its origin and their top.
+// What a body looks like, from its visible geoms (groups 0-4, alpha > 0, no planes or height
+// fields) in its own frame: the first one's colour, their radius around its origin, their
+// length along its x axis (what sizes a robot's thrust arrows) and their top.
 struct BodyLook {
   float rgba[4] = {0.5f, 0.5f, 0.5f, 1.0f};
-  double radius = 0;  // m
-  double top = 0;     // m above the body's origin
+  double radius = 0;    // m
+  double length = 0.5;  // m, along the body's x axis (0.5 without visible geoms)
+  double top = 0;       // m above the body's origin
 };
 
 BodyLook MeasureLook(const mjModel* m, int body) {
   BodyLook look;
   bool coloured = false;
+  double lo = INFINITY, hi = -INFINITY;
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_bodyid[g] != body || m->geom_group[g] < 0 || m->geom_group[g] >= 5) continue;
-    if (m->geom_type[g] == mjGEOM_PLANE || m->geom_rgba[4 * g + 3] == 0) continue;
+    if (m->geom_type[g] == mjGEOM_PLANE || m->geom_type[g] == mjGEOM_HFIELD) continue;
+    if (m->geom_rgba[4 * g + 3] == 0) continue;  // invisible (e.g. a drone's bumper)
     if (!coloured) std::copy(m->geom_rgba + 4 * g, m->geom_rgba + 4 * g + 4, look.rgba);
     coloured = true;
     const mjtNum* pos = m->geom_pos + 3 * g;
-    const double reach = std::hypot(GeomHalfExtent(m, g, 0), GeomHalfExtent(m, g, 1));
-    look.radius = std::max(look.radius, std::hypot(pos[0], pos[1]) + reach);
+    const double x = GeomHalfExtent(m, g, 0);
+    look.radius = std::max(look.radius, std::hypot(pos[0], pos[1]) + std::hypot(x, GeomHalfExtent(m, g, 1)));
     look.top = std::max(look.top, pos[2] + GeomHalfExtent(m, g, 2));
+    lo = std::min(lo, pos[0] - x);
+    hi = std::max(hi, pos[0] + x);
   }
+  if (hi > lo) look.length = hi - lo;
   return look;
 }
 
@@ -139,7 +121,6 @@ struct EpisodeRenderer::Impl {
   Trails trails;
   std::vector<int> mobile_roots;         // top-level bodies with joints: the robots
   bool on_water = false;                 // the ground is a geom named "water"
-  std::vector<RobotExtent> hulls;        // per mobile root
   std::vector<BodyLook> looks;           // per body
   std::vector<ThrustArrowSize> thrust_sizes;  // per view.thrusts entry, this frame
   std::vector<int> mocap_body;           // per mocap index: its body
@@ -183,7 +164,6 @@ EpisodeRenderer::EpisodeRenderer(const std::string& scene_xml, int width, int he
   r.sectors = SectorMeshes(m);
   for (int b = 1; b < m->nbody; ++b)
     if (m->body_parentid[b] == 0 && m->body_jntnum[b] > 0) r.mobile_roots.push_back(b);
-  for (int b : r.mobile_roots) r.hulls.push_back(MeasureRobot(m, b));
   for (int b = 0; b < m->nbody; ++b) r.looks.push_back(MeasureLook(m, b));
   r.on_water = mj_name2id(m, mjOBJ_GEOM, "water") >= 0;
   r.hidden.assign(m->nbody, 0);
@@ -444,8 +424,7 @@ void EpisodeRenderer::Impl::AddOverlays(const SceneView& view) {
   double link_z = kLinkHeight, estimate_z = kEstimateHeight;
   if (on_water) {
     double top = 0;
-    for (const RobotExtent& hull : hulls)
-      top = std::max(top, data->xpos[3 * hull.body + 2] + hull.top);
+    for (int b : mobile_roots) top = std::max(top, data->xpos[3 * b + 2] + looks[b].top);
     estimate_z = std::max(estimate_z, top + kThrustClearance + 0.01);
     link_z = std::max(link_z, estimate_z + 0.01);
   }
@@ -467,18 +446,12 @@ void EpisodeRenderer::Impl::SizeThrustArrows(const SceneView& view) {
   thrust_sizes.assign(view.thrusts.size(), ThrustArrowSize());
   for (size_t i = 0; i < view.thrusts.size(); ++i) {
     const SceneView::Thrust& thrust = view.thrusts[i];
-    const RobotExtent* best = nullptr;
-    double best_d2 = INFINITY;
-    for (const RobotExtent& hull : hulls) {
-      const double dx = d->xpos[3 * hull.body] - thrust.origin.x(),
-                   dy = d->xpos[3 * hull.body + 1] - thrust.origin.y();
-      if (dx * dx + dy * dy < best_d2) best_d2 = dx * dx + dy * dy, best = &hull;
-    }
-    const double length = best ? best->length : RobotExtent().length;
+    const int root = RootOf(thrust.origin);
+    const double length = root >= 0 ? looks[root].length : BodyLook().length;
     ThrustArrowSize& size = thrust_sizes[i];
     size.full_length = kThrustArrowLength * length;
     size.half_width = std::max(kThrustHalfWidth * length, kThrustMinHalfWidthPx * metres_per_px);
-    size.z = (best ? d->xpos[3 * best->body + 2] + best->top : thrust.z) + kThrustClearance;
+    size.z = (root >= 0 ? d->xpos[3 * root + 2] + looks[root].top : thrust.z) + kThrustClearance;
   }
 }
 
