@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Optimizer benchmark (issue 16): every algorithm at the same evaluation budget, SEEDS seeds
 # each, on experiment A (foraging, dynamic sensors) and experiment B (predator_prey,
-# collective sensors; no behaviour descriptor, so no map_elites or novelty there). After a
+# collective sensors; descriptor: dispersion x distance to the closest prey). After a
 # run, each generation k * EVERY (and the last) contributes the run's best genome so far (the
 # generation genome with the highest fitness in evolution up to then), post-evaluated on POST
 # fresh samples per condition (`swarmsense evaluate --genome`). The plot: median over seeds
@@ -11,9 +11,9 @@
 # Scale (environment): SEEDS=10 POPULATION=20 GENERATIONS=20 SAMPLES_A=3 STEPS_A=1000
 #   POPULATION_B=10 GENERATIONS_B=5 SAMPLES_B=9 STEPS_B=500 POST=10 EVERY=5 THREADS=0
 # (1,200 trials per run of A, 450 per run of B; on the shared 2-core machine a run of A took
-# ~18 s and one of B ~22 s with its post-evaluations, so about 35 minutes in all)
+# ~18 s and one of B ~22 s with its post-evaluations, so about 40 minutes in all)
 #   A_ALGORITHMS="ga cmaes sep_cmaes openai_es map_elites novelty"
-#   B_ALGORITHMS="ga cmaes sep_cmaes openai_es"  BIN=build/release/swarmsense
+#   B_ALGORITHMS="ga cmaes sep_cmaes openai_es map_elites novelty"  BIN=build/release/swarmsense
 # Every algorithm gets the same population, so the same evaluations per generation. A killed
 # benchmark continues where it stopped when started again (runs resume, finished
 # post-evaluations are kept). Writes OUT_DIR/{a,b}/ALGORITHM/seedN/ (run folders, post/),
@@ -27,7 +27,7 @@ POST=${POST:-10}
 EVERY=${EVERY:-5}
 THREADS=${THREADS:-0}
 A_ALGORITHMS=${A_ALGORITHMS-"ga cmaes sep_cmaes openai_es map_elites novelty"}
-B_ALGORITHMS=${B_ALGORITHMS-"ga cmaes sep_cmaes openai_es"}  # empty: A only
+B_ALGORITHMS=${B_ALGORITHMS-"ga cmaes sep_cmaes openai_es map_elites novelty"}  # empty: A only
 trap 'echo "optimizer-benchmark: a command failed (line $LINENO)" >&2' ERR
 
 # evolve (or resume) one run, then post-evaluate its best-so-far genomes

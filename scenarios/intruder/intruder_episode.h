@@ -42,6 +42,8 @@ struct IntruderEpisode : Episode {
   // fitness accumulators
   int covered_steps = 0;        // steps with the intruder within a drone's intruder range
   double closeness_sum = 0;     // sum over steps of max(0, 1 - closest / closeness_range)
+  double dispersion_sum = 0;    // sum over steps of the drones' mean distance to their centroid
+  std::vector<Vec2> drones_now; // drone positions after this step's physics
   int first_covered_step = -1;  // first step it was covered, -1 if never
 };
 

@@ -7,6 +7,7 @@
 #include "scenarios/common/fault_inputs.h"
 #include "scenarios/common/network_state.h"
 #include "scenarios/common/start_layout.h"
+#include "scenarios/common/swarm_spread.h"
 #include "scenarios/common/thrust_view.h"
 #include "scenarios/intruder/intruder_episode.h"
 #include "src/sensors/cone_sensor.h"
@@ -53,7 +54,18 @@ std::vector<std::string> IntruderScenario::GeneRoles() const {
 }
 
 std::vector<std::string> IntruderScenario::TermNames() const {
-  return {"covered", "closeness", "first_detection_s"};
+  return {"covered", "closeness", "first_detection_s", "dispersion"};
+}
+
+std::vector<DescriptorAxis> IntruderScenario::DescriptorAxes() const {
+  // the waypoints' square bounds where the drones have reason to go; beyond is the last bin
+  return {{"dispersion", 0, config_.area_size / std::sqrt(2.0)}, {"closeness", 0, 1}};
+}
+
+Descriptor IntruderScenario::TrialDescriptor(const TrialResult& result) const {
+  // a trial that failed before its result may lack its terms: the axes' low ends
+  if (result.terms.size() < kIntruderTermCount) return {0, 0};
+  return {result.terms[kIntruderTermDispersion], result.terms[kIntruderTermCloseness]};
 }
 
 std::unique_ptr<Episode> IntruderScenario::NewEpisode() const {
@@ -103,7 +115,7 @@ void IntruderScenario::Begin(Episode& episode, std::span<const double> genome,
   ep.estimates.assign(n, {});
   ep.intruder_left = ep.intruder_right = 0;
   ep.covered_steps = 0;
-  ep.closeness_sum = 0;
+  ep.closeness_sum = ep.dispersion_sum = 0;
   ep.first_covered_step = -1;
   mj_forward(m, ep.data.get());
 }
@@ -168,14 +180,16 @@ static void SenseDrone(const IntruderConfig& c, const IntruderWorld& w, Intruder
 // Coverage and closeness of this step (after physics).
 static void Score(const IntruderConfig& c, const IntruderWorld& w, IntruderEpisode& ep) {
   const Vec2 intruder = w.intruder.GetPose(ep.data.get()).position();
+  ep.drones_now.clear();
+  for (const DiffDrive& drone : w.drones) ep.drones_now.push_back(drone.GetPose(ep.data.get()).position());
   double closest = INFINITY;
-  for (const DiffDrive& drone : w.drones)
-    closest = std::min(closest, (drone.GetPose(ep.data.get()).position() - intruder).norm());
+  for (const Vec2& drone : ep.drones_now) closest = std::min(closest, (drone - intruder).norm());
   if (closest <= c.intruder_range) {
     ++ep.covered_steps;
     if (ep.first_covered_step < 0) ep.first_covered_step = ep.step;
   }
   ep.closeness_sum += std::max(0.0, 1 - closest / c.closeness_range);
+  ep.dispersion_sum += MeanDistanceToCentroid(ep.drones_now);
 }
 
 void IntruderScenario::Step(Episode& episode) const {
@@ -225,7 +239,7 @@ TrialResult IntruderScenario::Result(const Episode& episode) const {
   const double covered = ep.covered_steps / steps, closeness = ep.closeness_sum / steps;
   const int first = ep.first_covered_step < 0 ? ep.step : ep.first_covered_step;
   TrialResult r;
-  r.terms = {covered, closeness, first * config_.control_dt};
+  r.terms = {covered, closeness, first * config_.control_dt, ep.dispersion_sum / steps};
   r.fitness = covered + config_.closeness_weight * closeness;
   return r;
 }

@@ -36,6 +36,7 @@ enum IntruderTerm {
   kIntruderTermCovered,        // fraction of steps the intruder was within a drone's range
   kIntruderTermCloseness,      // mean of max(0, 1 - closest / closeness_range)
   kIntruderTermFirstDetection, // s until it was first within range (the trial's length if never)
+  kIntruderTermDispersion,     // mean over steps of the drones' mean distance to their centroid, m
   kIntruderTermCount
 };
 
@@ -50,6 +51,9 @@ class IntruderScenario : public Scenario {
   int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;
   double WorstFitness() const override { return -1.0; }
+  // (dispersion, closeness): the trial's kIntruderTermDispersion and kIntruderTermCloseness.
+  std::vector<DescriptorAxis> DescriptorAxes() const override;
+  Descriptor TrialDescriptor(const TrialResult& result) const override;
 
   std::unique_ptr<Episode> NewEpisode() const override;
   void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;

@@ -44,6 +44,8 @@ struct NestForagingEpisode : Episode {
   int foraged = 0;
   int clusters_depleted = 0;
   double bootstrap_cluster = 0, bootstrap_nest = 0;
+  // sums over steps and robots (behaviour descriptor): distance from the nest (m), carrying
+  double nest_distance_sum = 0, carrying_sum = 0;
 };
 
 }  // namespace swarmsense

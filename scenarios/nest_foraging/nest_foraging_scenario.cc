@@ -57,7 +57,19 @@ std::vector<std::string> NestForagingScenario::GeneRoles() const {
 }
 
 std::vector<std::string> NestForagingScenario::TermNames() const {
-  return {"foraged", "bootstrap_cluster", "bootstrap_nest", "clusters_depleted"};
+  return {"foraged", "bootstrap_cluster", "bootstrap_nest", "clusters_depleted", "nest_distance",
+          "carrying"};
+}
+
+std::vector<DescriptorAxis> NestForagingScenario::DescriptorAxes() const {
+  // clusters appear at most half the area's diagonal from the nest; beyond is the last bin
+  return {{"nest_distance", 0, config_.area / std::sqrt(2.0)}, {"carrying", 0, 1}};
+}
+
+Descriptor NestForagingScenario::TrialDescriptor(const TrialResult& result) const {
+  // a trial that failed before its result may lack its terms: the axes' low ends
+  if (result.terms.size() < 6) return {0, 0};
+  return {result.terms[4], result.terms[5]};
 }
 
 double NestForagingScenario::WorstFitness() const {
@@ -115,6 +127,7 @@ void NestForagingScenario::Begin(Episode& episode, std::span<const double> genom
   ep.gripper.assign(n, 0);
   ep.foraged = ep.clusters_depleted = 0;
   ep.bootstrap_cluster = ep.bootstrap_nest = 0;
+  ep.nest_distance_sum = ep.carrying_sum = 0;
   mj_forward(m, ep.data.get());
 }
 
@@ -248,6 +261,8 @@ void NestForagingScenario::Step(Episode& episode) const {
   for (const DiffDrive& robot : world_.robots) positions.push_back(robot.GetPose(d).position());
   DepositAndPick(config_, ep, positions);
   for (int r = 0; r < n; ++r) {
+    ep.nest_distance_sum += positions[r].norm();
+    ep.carrying_sum += ep.carrying[r] ? 1 : 0;
     if (ep.carrying[r])
       ep.bootstrap_nest += BootstrapTerm(positions[r].norm(), config_.area, config_.nest_weight, config_.literal_bootstrap);
     else
@@ -264,8 +279,10 @@ std::string NestForagingScenario::Problem(const Episode& episode) const {
 TrialResult NestForagingScenario::Result(const Episode& episode) const {
   const NestForagingEpisode& ep = Cast(episode);
   TrialResult r;
+  const double robot_steps = std::max(ep.step, 1) * static_cast<double>(config_.robots);
   r.terms = {static_cast<double>(ep.foraged), ep.bootstrap_cluster, ep.bootstrap_nest,
-             static_cast<double>(ep.clusters_depleted)};
+             static_cast<double>(ep.clusters_depleted), ep.nest_distance_sum / robot_steps,
+             ep.carrying_sum / robot_steps};
   r.fitness = ep.foraged + ep.bootstrap_cluster + ep.bootstrap_nest;
   return r;
 }

@@ -52,6 +52,10 @@ class NestForagingScenario : public Scenario {
   int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;
   double WorstFitness() const override;
+  // (nest_distance, carrying): the mean distance of the robots from the nest (m) and the
+  // fraction of robot-steps spent carrying a unit, over the trial.
+  std::vector<DescriptorAxis> DescriptorAxes() const override;
+  Descriptor TrialDescriptor(const TrialResult& result) const override;
 
   std::unique_ptr<Episode> NewEpisode() const override;
   void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;

@@ -50,9 +50,12 @@ struct PredatorPreyEpisode : Episode {
   std::vector<PreyState> prey_states;
   std::vector<double> prey_wheels;            // left, right per prey, m/s
   std::vector<char> captured_now;             // 1 if captured (and replaced) this step
+  // positions after this step's physics (and replacements), for captures and descriptors
+  std::vector<Vec2> predators_now, preys_now;
   // fitness accumulators
   int captured = 0;
   double bootstrap_sum = 0;  // sum over steps and robots of eye_max
+  double dispersion_sum = 0, prey_distance_sum = 0;  // sums over steps (behaviour descriptor)
 };
 
 }  // namespace swarmsense

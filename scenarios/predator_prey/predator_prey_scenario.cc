@@ -7,6 +7,7 @@
 #include "scenarios/common/fault_inputs.h"
 #include "scenarios/common/network_state.h"
 #include "scenarios/common/start_layout.h"
+#include "scenarios/common/swarm_spread.h"
 #include "scenarios/common/thrust_view.h"
 #include "scenarios/predator_prey/predator_prey_episode.h"
 #include "src/core/files.h"
@@ -109,7 +110,19 @@ std::vector<std::string> PredatorPreyScenario::GeneRoles() const {
 }
 
 std::vector<std::string> PredatorPreyScenario::TermNames() const {
-  return {"preys", "bootstrap", "robots", "preys_present"};
+  return {"preys", "bootstrap", "robots", "preys_present", "dispersion", "prey_distance"};
+}
+
+std::vector<DescriptorAxis> PredatorPreyScenario::DescriptorAxes() const {
+  // no mean distance in the square arena exceeds its diagonal (half of it about the centroid)
+  const double diagonal = config_.arena_size * std::sqrt(2.0);
+  return {{"dispersion", 0, diagonal / 2}, {"prey_distance", 0, diagonal}};
+}
+
+Descriptor PredatorPreyScenario::TrialDescriptor(const TrialResult& result) const {
+  // a trial that failed before its result may lack its terms: the axes' low ends
+  if (result.terms.size() < kPredatorPreyTermCount) return {0, 0};
+  return {result.terms[kPpTermDispersion], result.terms[kPpTermPreyDistance]};
 }
 
 std::string PredatorPreyScenario::ConditionName(int condition) const {
@@ -170,6 +183,7 @@ void PredatorPreyScenario::Begin(Episode& episode, std::span<const double> genom
   ep.captured_now.assign(preys, 0);
   ep.captured = 0;
   ep.bootstrap_sum = 0;
+  ep.dispersion_sum = ep.prey_distance_sum = 0;
   mj_forward(m, ep.data);
 }
 
@@ -365,7 +379,10 @@ void PredatorPreyScenario::Step(Episode& episode) const {
     v.speed_limit.Apply(m, ep.data);
   }
   // captures at the new positions; a captured prey reappears away from every predator
-  std::vector<Vec2> predators_now, preys_now;
+  std::vector<Vec2>& predators_now = ep.predators_now;
+  std::vector<Vec2>& preys_now = ep.preys_now;
+  predators_now.clear();
+  preys_now.clear();
   for (const DiffDrive& robot : v.predators) predators_now.push_back(robot.GetPose(ep.data).position());
   for (const DiffDrive& robot : v.preys) preys_now.push_back(robot.GetPose(ep.data).position());
   for (int j = 0; j < preys; ++j) {
@@ -383,6 +400,9 @@ void PredatorPreyScenario::Step(Episode& episode) const {
   }
   // bootstrap: the best eye reading of every robot this step
   for (int r = 0; r < robots; ++r) ep.bootstrap_sum += ep.eye_max[r];
+  // the behaviour descriptor's measures, after the replacements
+  ep.dispersion_sum += MeanDistanceToCentroid(predators_now);
+  ep.prey_distance_sum += MeanDistanceToClosest(predators_now, preys_now);
   ++ep.step;
 }
 
@@ -396,8 +416,10 @@ TrialResult PredatorPreyScenario::Result(const Episode& episode) const {
   const Combination& combination = world_.variants[ep.variant].combination;
   const double bootstrap = ep.bootstrap_sum * config_.bootstrap_weight;
   TrialResult r;
+  const double steps = std::max(ep.step, 1);
   r.terms = {static_cast<double>(ep.captured), bootstrap, static_cast<double>(combination.robots),
-             static_cast<double>(combination.preys)};
+             static_cast<double>(combination.preys), ep.dispersion_sum / steps,
+             ep.prey_distance_sum / steps};
   r.fitness = (ep.captured + bootstrap) / combination.robots;
   return r;
 }

@@ -38,6 +38,8 @@ enum PredatorPreyTerm {
   kPpTermBootstrap,  // 1e-5 * sum of max(PL, PR), before dividing by the robots
   kPpTermRobots,     // NR
   kPpTermPreys,      // preys in the arena
+  kPpTermDispersion,    // mean over steps of the predators' mean distance to their centroid, m
+  kPpTermPreyDistance,  // mean over steps and predators of the distance to the closest prey, m
   kPredatorPreyTermCount
 };
 
@@ -52,6 +54,9 @@ class PredatorPreyScenario : public Scenario {
   int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;
   double WorstFitness() const override { return -1.0; }
+  // (dispersion, prey_distance): the trial's kPpTermDispersion and kPpTermPreyDistance.
+  std::vector<DescriptorAxis> DescriptorAxes() const override;
+  Descriptor TrialDescriptor(const TrialResult& result) const override;
   int Conditions() const override { return static_cast<int>(config_.combinations.size()); }
   std::string ConditionName(int condition) const override;
   // The combination with the most robots, then the most preys (the thesis' 20 x 10).

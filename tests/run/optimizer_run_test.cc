@@ -185,18 +185,19 @@ TEST(AlgorithmConfig, UnknownNamesAndForeignKeysAreRefused) {
               HasSubstr("evolution.population: must be an integer in [2, 100000]"));
 }
 
-TEST(AlgorithmConfig, DescriptorAlgorithmsNeedAScenarioWithOne) {
-  // experiment B (predator_prey) has no behaviour descriptor yet
+TEST(AlgorithmConfig, DescriptorAlgorithmsNeedAGridOfTheDescriptorsDimension) {
+  // every scenario has a 2-D descriptor: experiment B's swarm too
+  TempDir tmp;
+  WriteFileAtomically(tmp.path("b.yaml"), "scenario: predator_prey\nsetup: collective\nevolution:\n"
+                                          "  algorithm: map_elites\n  grid: [10, 10, 10]\n");
   try {
-    Load({{"evolution.algorithm", "map_elites"}}, "configs/predator_prey/collective.yaml");
-    FAIL() << "map_elites accepted without a descriptor";
+    LoadExperiment(tmp.path("b.yaml"), {}, ScenarioNames(), MakeScenario);
+    FAIL() << "a 3-D grid accepted for experiment B's 2-D descriptor";
   } catch (const InputError& error) {
-    EXPECT_THAT(error.what(), HasSubstr("collective.yaml (command line): evolution.algorithm: "));
-    EXPECT_THAT(error.what(), HasSubstr("map_elites needs a behaviour descriptor, which "
-                                        "scenario 'predator_prey' does not define"));
+    EXPECT_THAT(error.what(), HasSubstr("b.yaml:5: evolution.grid: must list 2 cell counts, "
+                                        "one per descriptor axis of predator_prey, got 3"));
   }
   // a grid of the wrong dimension, on line 12 of this file
-  TempDir tmp;
   std::string text = Read(SourcePath("configs/foraging/dynamic.yaml"));
   const std::string ga = "  algorithm: ga ";
   ASSERT_NE(text.find(ga), std::string::npos);

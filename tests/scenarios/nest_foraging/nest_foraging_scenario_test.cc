@@ -109,6 +109,30 @@ TEST(NestForaging, VirtualSensorReadsTheMemoryLikeAnOnboardSensorAt120Metres) {
   for (int k = 6; k < 12; ++k) EXPECT_EQ(in[k], 0.0) << "virtual input " << k;
 }
 
+TEST(NestForaging, DescriptorIsTheDistanceFromTheNestAndTheFractionOfTimeCarrying) {
+  // robot 0 picks a unit at (30.5, 30) in step 1 and carries it in both steps; robot 1 waits
+  // at (-40, -40) with nothing: 2 of 4 robot-steps carrying, distances sqrt(1830.25) = 42.781 m
+  // and sqrt(3200) = 56.569 m from the nest at the origin
+  Trial t("onboard", /*gripper=*/true);
+  t.ep().cluster = {7, Vec2(30, 30), 5};
+  t.Place(0, 30.5, 30, 0);
+  t.Place(1, -40, -40, 0);
+  t.Step();
+  t.Step();
+  const TrialResult r = t.e.scenario->Result(*t.episode);
+  const Descriptor d = t.e.scenario->TrialDescriptor(r);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_NEAR(d[0], (42.78142 + 56.56854) / 2, 1e-5);
+  EXPECT_DOUBLE_EQ(d[1], 0.5);
+  // the axes: up to half the 120 m area's diagonal, and a fraction
+  const std::vector<DescriptorAxis> axes = t.e.scenario->DescriptorAxes();
+  ASSERT_EQ(axes.size(), 2u);
+  EXPECT_EQ(axes[0].name, "nest_distance");
+  EXPECT_NEAR(axes[0].hi, 84.85281, 1e-5);
+  EXPECT_EQ(axes[1].name, "carrying");
+  EXPECT_EQ(axes[1].hi, 1.0);
+}
+
 TEST(NestForaging, PickingTheLastUnitReplacesTheClusterAndTheNestCountsItOnce) {
   Trial t("collective", /*gripper=*/true);
   t.ep().cluster = {7, Vec2(30, 30), 1};

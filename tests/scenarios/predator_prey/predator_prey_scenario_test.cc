@@ -262,6 +262,39 @@ TEST(PredatorPrey, CaptureCountsAndTheCapturedPreyReappearsAwayFromPredators) {
   EXPECT_EQ(r.terms[kPpTermPreys], 2);
 }
 
+TEST(PredatorPrey, DescriptorIsTheSwarmsDispersionAndItsDistanceToPreys) {
+  // 5 still predators in a cross of arm 2 m (centroid the origin: mean distance 8 / 5 = 1.6 m)
+  // and 2 preys in the north corners, too far to see them (so they stand still): closest prey
+  // sqrt(26.5) = 5.14782 m from the west, east and north predators, sqrt(62.5) = 7.90569 m from
+  // the south one and sqrt(40.5) = 6.36396 m from the centre one
+  const Experiment e = Load("collective");
+  auto episode = e.scenario->NewEpisode();
+  auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+  e.scenario->Begin(ep, Genome(e.scenario->GenomeLength(), 0.0), TrialId(3, 0));
+  Placement place(e, ep);
+  ASSERT_EQ(place.Variant().combination.robots, 5);
+  ASSERT_EQ(place.Variant().combination.preys, 2);
+  const double cross[5][2] = {{-2, 0}, {2, 0}, {0, 2}, {0, -2}, {0, 0}};
+  for (int i = 0; i < 5; ++i) place.Predator(i, cross[i][0], cross[i][1], 0);
+  place.Prey(0, 4.5, 4.5, 0);
+  place.Prey(1, -4.5, 4.5, 0);
+  mj_forward(place.Variant().model.get(), ep.data);
+  e.scenario->Step(ep);
+  e.scenario->Step(ep);
+  ASSERT_EQ(ep.captured, 0);
+  const Descriptor d = e.scenario->TrialDescriptor(e.scenario->Result(ep));
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_NEAR(d[0], 1.6, 1e-9);
+  EXPECT_NEAR(d[1], (3 * 5.147815 + 7.905694 + 6.363961) / 5, 1e-6);
+  // the axes: half the 10 m arena's diagonal about the centroid, the diagonal to a prey
+  const std::vector<DescriptorAxis> axes = e.scenario->DescriptorAxes();
+  ASSERT_EQ(axes.size(), 2u);
+  EXPECT_EQ(axes[0].name, "dispersion");
+  EXPECT_NEAR(axes[0].hi, 7.071068, 1e-6);
+  EXPECT_EQ(axes[1].name, "prey_distance");
+  EXPECT_NEAR(axes[1].hi, 14.142136, 1e-6);
+}
+
 TEST(PredatorPrey, EveryBodyStartsApartAndPreysClearOfTheStartSquare) {
   // 20 predators in the 0.5 m square, 10 preys: centres at least 0.1 + 0.01 m apart
   const Experiment e = Load("onboard");
