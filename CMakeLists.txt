@@ -103,6 +103,7 @@ add_library(swarmsense_scenarios STATIC
   scenarios/common/thrust_view.cc
   scenarios/common/start_layout.cc
   scenarios/common/fault_inputs.cc
+  scenarios/common/sensor_profiles.cc
   scenarios/foraging/foraging_config.cc
   scenarios/foraging/foraging_world.cc
   scenarios/foraging/foraging_scenario.cc

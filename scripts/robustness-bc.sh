@@ -5,7 +5,13 @@
 # (robots that stop moving) 0..50 %, on the same seeds; then one figure per experiment and
 # sweep with both setups' curves.
 #
-#   scripts/robustness-bc.sh [--samples N] [--threads T] [--out DIR] CAMPAIGN_B CAMPAIGN_C [...]
+#   scripts/robustness-bc.sh [--samples N] [--threads T] [--out DIR] [--setup-config]
+#                            CAMPAIGN_B CAMPAIGN_C [...]
+#
+# --samples N is per condition (experiment B has 9 combinations of robots and preys).
+# --setup-config evaluates in each setup's own config (setups.csv's config column, run from the
+# repository's root) instead of the run's: without the campaign's overrides, so at the thesis'
+# trial length (500 s) where a campaign evolved on shorter trials (experiment B: 100 s).
 #
 # Writes DIR (default results/robustness):
 #   DIR/<campaign>/<setup>/robustness_<key>.csv, .png, .svg   one setup, one sweep
@@ -16,6 +22,7 @@ set -euo pipefail
 SAMPLES=100
 THREADS=0
 OUT=results/robustness
+SETUP_CONFIG=0
 SWARMSENSE=${SWARMSENSE:-build/release/swarmsense}
 SWEEPS=("communication.loss=0,0.1,0.2,0.3,0.4,0.5" "robots.stop_fraction=0,0.1,0.2,0.3,0.4,0.5")
 CAMPAIGNS=()
@@ -24,20 +31,21 @@ while [ $# -gt 0 ]; do
     --samples) SAMPLES=$2; shift 2 ;;
     --threads) THREADS=$2; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
+    --setup-config) SETUP_CONFIG=1; shift ;;
     -*) echo "robustness-bc.sh: unknown flag $1" >&2; exit 2 ;;
     *) CAMPAIGNS+=("${1%/}"); shift ;;
   esac
 done
 [ ${#CAMPAIGNS[@]} -gt 0 ] || { echo "usage: robustness-bc.sh [--samples N] [--threads T] [--out DIR] CAMPAIGN_DIR..." >&2; exit 2; }
 
-# The best run of SETUP in CAMPAIGN (setups.csv's best_run column).
-best_run() {
-  local campaign=$1 setup=$2
-  /usr/bin/python3 - "$campaign/setups.csv" "$setup" <<'PY'
+# COLUMN of SETUP's row in CAMPAIGN's setups.csv (best_run, config).
+setup_column() {
+  local campaign=$1 setup=$2 column=$3
+  /usr/bin/python3 - "$campaign/setups.csv" "$setup" "$column" <<'PY'
 import csv, sys
 for row in csv.DictReader(open(sys.argv[1])):
     if row["setup"] == sys.argv[2]:
-        print(row["best_run"]); break
+        print(row[sys.argv[3]]); break
 else:
     sys.exit("%s: no setup %s" % (sys.argv[1], sys.argv[2]))
 PY
@@ -46,10 +54,12 @@ PY
 for campaign in "${CAMPAIGNS[@]}"; do
   name=$(basename "$campaign")
   for setup in collective onboard; do
-    run="$campaign/$setup/run_$(best_run "$campaign" "$setup")"
+    run="$campaign/$setup/run_$(setup_column "$campaign" "$setup" best_run)"
+    config=()
+    [ "$SETUP_CONFIG" = 0 ] || config=(--config "$(setup_column "$campaign" "$setup" config)")
     for sweep in "${SWEEPS[@]}"; do
       "$SWARMSENSE" robustness "$run" --sweep "$sweep" --samples "$SAMPLES" --threads "$THREADS" \
-        -o "$OUT/$name/$setup"
+        "${config[@]}" -o "$OUT/$name/$setup"
     done
   done
   for sweep in "${SWEEPS[@]}"; do

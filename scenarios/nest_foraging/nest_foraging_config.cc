@@ -43,6 +43,9 @@ NestForagingConfig ReadNestForagingConfig(ConfigNode& root) {
   ReadCone(sensors.Child("robot"), &c.robot_range, &c.robot_opening);
   ReadCone(sensors.Child("nest"), &c.nest_range, &c.nest_opening);
   ReadCone(sensors.Child("ideal"), &c.ideal_range, &c.ideal_opening);
+  const bool ideal = c.sensing == ResourceSensing::kIdeal;
+  c.profiles = ReadSwarmProfiles(sensors, ideal ? c.ideal_range : c.onboard_range,
+                                 ideal ? c.ideal_opening : c.onboard_opening, 100000);
   c.units_scale = sensors.Number("units_scale", c.units_scale, 1e-3, 1e6);
   ConfigNode memory = root.Child("memory");
   c.seconds_per_unit = memory.Number("seconds_per_unit", c.seconds_per_unit, 0, 1e6);

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "scenarios/common/sensor_profiles.h"
 #include "src/config/config_node.h"
 #include "src/control/ctrnn.h"
 #include "src/faults/fault_config.h"
@@ -49,6 +50,9 @@ struct NestForagingConfig {
   double robot_range = 20.0, robot_opening = 90 * M_PI / 180;
   double nest_range = 120.0, nest_opening = 90 * M_PI / 180;
   double ideal_range = 120.0, ideal_opening = 90 * M_PI / 180;
+  // heterogeneous swarms: profiles of the resource sensors (onboard; the ideal ones in the
+  // ideal setup); profile 0 is the sensor above
+  SwarmProfiles profiles;
   double units_scale = 15.0;  // units input = units / units_scale
   // memory and communication
   double seconds_per_unit = 20.0;  // an entry expires units * this after it was observed

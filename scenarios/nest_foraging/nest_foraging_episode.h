@@ -24,7 +24,8 @@ struct ResourceCluster {
 
 struct NestForagingEpisode : Episode {
   DataPtr data;
-  std::vector<Ctrnn> networks;  // one per robot: same genome, own state
+  std::vector<Ctrnn> networks;  // one per robot: its profile's genes, own state
+  std::vector<int> profile;     // per robot: its sensor profile (config.profiles)
   Rng world_rng{0};             // start poses, clusters
   Rng noise_rng{0};             // wheel noise
   TrialFaults faults;           // this trial's faults (none without a faults: section)

@@ -53,7 +53,7 @@ std::vector<std::string> NestForagingScenario::InputNames() const {
 }
 
 std::vector<std::string> NestForagingScenario::GeneRoles() const {
-  return CtrnnGeneRoles(layout_, InputNames(), {"left", "right", "gripper"}, {});
+  return config_.profiles.GeneRoles(CtrnnGeneRoles(layout_, InputNames(), {"left", "right", "gripper"}, {}));
 }
 
 std::vector<std::string> NestForagingScenario::TermNames() const {
@@ -110,7 +110,10 @@ void NestForagingScenario::Begin(Episode& episode, std::span<const double> genom
   ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
   ep.faults.Draw(config_.faults, trial.seed, config_.robots, input_kinds_, config_.steps, config_.control_dt);
   const int n = config_.robots;
-  ep.networks.assign(n, Ctrnn(layout_, config_.ctrnn, genome));
+  ep.profile = config_.profiles.Assign(n);
+  ep.networks.clear();
+  for (int r = 0; r < n; ++r)
+    ep.networks.emplace_back(layout_, config_.ctrnn, config_.profiles.NetworkGenes(genome, ep.profile[r]));
   // robots spread in the nest (start_layout.h), random headings; then the cluster
   const std::vector<Vec2> starts = SpreadStarts(world_.start, n, world_.start_spacing, ep.world_rng, config_.start_where);
   for (int r = 0; r < n; ++r)
@@ -149,10 +152,13 @@ static void SenseRobot(const NestForagingConfig& c, const NestForagingWorld& w,
   int k = 0;
   const Vec2 cluster[] = {ep.cluster.position};
   const auto cluster_units = [&ep](int) { return static_cast<double>(ep.cluster.units); };
+  // the robot's profile: the range and opening of its resource sensors
+  const SensorProfile& own = c.profiles.profiles[ep.profile[r]];
+  const double cos_half = w.cos_half_profile[ep.profile[r]];
   if (c.sensing == ResourceSensing::kIdeal) {
     // the cluster itself, all around, 120 m
     for (const SensorMount& mount : w.ideal) {
-      ReadResourceCone(MountedCone(pose, rotation, mount, c.ideal_range, w.cos_half_ideal), cluster,
+      ReadResourceCone(MountedCone(pose, rotation, mount, own.range, cos_half), cluster,
                        c.units_scale, cluster_units, in + k);
       k += 2;
     }
@@ -160,7 +166,7 @@ static void SenseRobot(const NestForagingConfig& c, const NestForagingWorld& w,
     // onboard: the cluster within 5 m, remembered when seen
     bool seen = false;
     for (const SensorMount& mount : w.onboard) {
-      ReadResourceCone(MountedCone(pose, rotation, mount, c.onboard_range, w.cos_half_onboard), cluster,
+      ReadResourceCone(MountedCone(pose, rotation, mount, own.range, cos_half), cluster,
                        c.units_scale, cluster_units, in + k);
       seen = seen || (in[k] > 0 && ep.faults.SensorWorking(r, ep.step, k));  // a failed sensor remembers nothing
       k += 2;
@@ -333,9 +339,9 @@ void NestForagingScenario::View(const Episode& episode, SceneView* view) const {
     AddThrusts(world_.robots[r], ep.data.get(), view);
     lo = lo.cwiseMin(pose.position());
     hi = hi.cwiseMax(pose.position());
+    const SensorProfile& own = config_.profiles.profiles[config_.profiles.Of(r, config_.robots)];
     for (const SensorMount& mount : world_.onboard)
-      view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction,
-                               config_.onboard_range, config_.onboard_opening, 0});
+      view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction, own.range, own.opening, 0});
     if (r < static_cast<int>(ep.carrying.size()) && ep.carrying[r]) view->carrying.push_back(r);
     if (r < static_cast<int>(ep.memories.size()))
       for (const Observation& e : ep.memories[r].entries()) view->estimates.push_back(e.position);

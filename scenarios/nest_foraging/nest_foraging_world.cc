@@ -70,6 +70,7 @@ NestForagingWorld BuildNestForagingWorld(const NestForagingConfig& c) {
   w.robot = ReadMounts(m, "r0_", "robot", 4, kSource);
   w.nest = ReadMounts(m, "r0_", "nest", 4, kSource);
   w.cos_half_onboard = std::cos(0.5 * c.onboard_opening);
+  for (const SensorProfile& p : c.profiles.profiles) w.cos_half_profile.push_back(std::cos(0.5 * p.opening));
   w.cos_half_virtual = std::cos(0.5 * c.virtual_opening);
   w.cos_half_robot = std::cos(0.5 * c.robot_opening);
   w.cos_half_nest = std::cos(0.5 * c.nest_opening);

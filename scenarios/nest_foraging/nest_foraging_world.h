@@ -30,6 +30,7 @@ struct NestForagingWorld {
   // sensor mounts (robot frame), the same on every robot
   std::vector<SensorMount> onboard, virtual_sensors, robot, nest, ideal;
   // cosines of half the openings
+  std::vector<double> cos_half_profile;  // cos(opening / 2) of each profile's resource sensor
   double cos_half_onboard = 0, cos_half_virtual = 0, cos_half_robot = 0, cos_half_nest = 0,
          cos_half_ideal = 0;
   int substeps = 1;

@@ -23,6 +23,9 @@ static void ReadSensors(ConfigNode sensors, PredatorPreyConfig& c) {
   c.wall_opening = wall.Number("opening_deg", c.wall_opening / kDeg, 0, 360) * kDeg;
   c.wall_rays = static_cast<int>(wall.Integer("rays", c.wall_rays, 1, 100));
   ReadCone(sensors.Child("ideal"), &c.ideal_range, &c.ideal_opening);
+  const bool ideal = c.sensing == PreySensing::kIdeal;
+  c.profiles = ReadSwarmProfiles(sensors, ideal ? c.ideal_range : c.eye_range,
+                                 ideal ? c.ideal_opening : c.eye_opening, 100);
 }
 
 PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/common/sensor_profiles.h"
 #include "src/config/config_node.h"
 #include "src/control/ctrnn.h"
 #include "src/faults/fault_config.h"
@@ -67,6 +68,9 @@ struct PredatorPreyConfig {
   double wall_range = 0.5, wall_opening = 90 * M_PI / 180;
   int wall_rays = 7;
   double ideal_range = 3.0, ideal_opening = 90 * M_PI / 180;
+  // heterogeneous swarms: profiles of the prey sensors (the eyes; the ideal sensors in the
+  // ideal setup); profile 0 is the sensor above
+  SwarmProfiles profiles;
   // communication
   double comm_range = 3.0;         // m
   double assumed_distance = 0.55;  // m, a lone observer's estimate along its bearing

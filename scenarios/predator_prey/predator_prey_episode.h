@@ -30,7 +30,8 @@ struct PredatorPreyEpisode : Episode {
   std::vector<DataPtr> variant_data;  // one mjData per compiled combination, allocated once
   int variant = 0;                    // the combination of this trial
   mjData* data = nullptr;             // variant_data[variant]
-  std::vector<Ctrnn> networks;        // one per predator: same genome, own state
+  std::vector<Ctrnn> networks;        // one per predator: its profile's genes, own state
+  std::vector<int> profile;           // per predator: its sensor profile (config.profiles)
   Rng world_rng{0};                   // placement of robots and preys, spin directions
   Rng noise_rng{0};                   // wheel noise
   TrialFaults faults;           // this trial's faults (none without a faults: section)

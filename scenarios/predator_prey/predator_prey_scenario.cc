@@ -106,7 +106,7 @@ std::vector<std::string> PredatorPreyScenario::InputNames() const {
 }
 
 std::vector<std::string> PredatorPreyScenario::GeneRoles() const {
-  return CtrnnGeneRoles(layout_, InputNames(), {"left", "right"}, {});
+  return config_.profiles.GeneRoles(CtrnnGeneRoles(layout_, InputNames(), {"left", "right"}, {}));
 }
 
 std::vector<std::string> PredatorPreyScenario::TermNames() const {
@@ -158,7 +158,10 @@ void PredatorPreyScenario::Begin(Episode& episode, std::span<const double> genom
   ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
   const int robots = v.combination.robots, preys = v.combination.preys;
   ep.faults.Draw(config_.faults, trial.seed, robots, input_kinds_, config_.steps, config_.control_dt);
-  ep.networks.assign(robots, Ctrnn(layout_, config_.ctrnn, genome));
+  ep.profile = config_.profiles.Assign(robots);
+  ep.networks.clear();
+  for (int r = 0; r < robots; ++r)
+    ep.networks.emplace_back(layout_, config_.ctrnn, config_.profiles.NetworkGenes(genome, ep.profile[r]));
   // predators spread in the start square, preys away from it, random headings
   std::vector<Vec2> predators, prey_starts;
   PlaceStarts(config_, world_, v, ep.world_rng, &predators, &prey_starts);
@@ -207,16 +210,16 @@ static void ReadPoses(const PredatorPreyVariant& v, PredatorPreyEpisode& ep) {
 
 // The prey in either eye's view whose bearing is closest to the robot's heading, among the
 // preys `near` (indices in increasing order, every prey within the eyes' range among them).
-static PreySighting BestSighting(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
+static PreySighting BestSighting(const SensorProfile& eyes, const PredatorPreyWorld& w,
                                  const PredatorPreyEpisode& ep, const Pose2& pose,
                                  std::span<const int> near) {
   PreySighting best;
   double best_off = INFINITY;
-  const double half = 0.5 * c.eye_opening;
+  const double half = 0.5 * eyes.opening;
   for (int j : near) {
     // in range, then inside one of the eyes' cones (eyes sit at the centre)
     const Vec2 offset = ep.prey_positions[j] - pose.position();
-    if (offset.squaredNorm() >= c.eye_range * c.eye_range) continue;
+    if (offset.squaredNorm() >= eyes.range * eyes.range) continue;
     const double bearing = WrapAngle(std::atan2(offset.y(), offset.x()) - pose.heading);
     bool seen = false;
     for (const SensorMount& eye : w.eyes) seen = seen || std::fabs(WrapAngle(bearing - eye.direction)) < half;
@@ -267,18 +270,20 @@ static void SensePredator(const PredatorPreyConfig& c, const PredatorPreyWorld& 
   ep.prey_grid.Near(pose.position(), w.prey_reach, &prey_near);
   preys.clear();
   for (int j : prey_near) preys.push_back(ep.prey_positions[j]);
-  // prey sensing of the setup
+  // prey sensing of the setup, with the range and opening of the robot's profile
+  const SensorProfile& own = c.profiles.profiles[ep.profile[r]];
+  const double cos_half = w.cos_half_profile[ep.profile[r]];
   if (c.sensing == PreySensing::kIdeal) {
     ep.eye_max[r] = 0;
     for (const SensorMount& mount : w.ideal) {
-      in[k] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.ideal_range, w.cos_half_ideal), preys), c.ideal_range);
+      in[k] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, own.range, cos_half), preys), own.range);
       ep.eye_max[r] = std::max(ep.eye_max[r], in[k++]);
     }
   } else {
     for (const SensorMount& eye : w.eyes)
-      in[k++] = BearingReading(BestAlignedInCone(MountedCone(pose, rotation, eye, c.eye_range, w.cos_half_eye), preys), c.eye_opening);
+      in[k++] = BearingReading(BestAlignedInCone(MountedCone(pose, rotation, eye, own.range, cos_half), preys), own.opening);
     ep.eye_max[r] = std::max(in[0], in[1]);
-    ep.sightings[r] = BestSighting(c, w, ep, pose, prey_near);
+    ep.sightings[r] = BestSighting(own, w, ep, pose, prey_near);
     // only a working eye that sees a prey makes a sighting (src/faults/trial_faults.h)
     if (ep.faults.SensorsFaulty() && !((in[0] > 0 && ep.faults.SensorWorking(r, ep.step, 0)) ||
                                        (in[1] > 0 && ep.faults.SensorWorking(r, ep.step, 1))))
@@ -440,15 +445,14 @@ void PredatorPreyScenario::View(const Episode& episode, SceneView* view) const {
   const PredatorPreyEpisode& ep = Cast(episode);
   const PredatorPreyVariant& v = world_.variants[ep.variant];
   *view = SceneView();
-  // target sensors of every predator (eyes or ideal sensors), links, estimates
-  for (const DiffDrive& robot : v.predators) {
-    const Pose2 pose = robot.GetPose(ep.data);
+  // target sensors of every predator (eyes or ideal sensors, its profile's), links, estimates
+  for (int r = 0; r < v.combination.robots; ++r) {
+    const Pose2 pose = v.predators[r].GetPose(ep.data);
     view->robots.push_back(pose.position());
-    AddThrusts(robot, ep.data, view);
+    AddThrusts(v.predators[r], ep.data, view);
+    const SensorProfile& own = config_.profiles.profiles[config_.profiles.Of(r, v.combination.robots)];
     for (const SensorMount& mount : config_.sensing == PreySensing::kIdeal ? world_.ideal : world_.eyes)
-      view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction,
-                               config_.sensing == PreySensing::kIdeal ? config_.ideal_range : config_.eye_range,
-                               config_.sensing == PreySensing::kIdeal ? config_.ideal_opening : config_.eye_opening, 0});
+      view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction, own.range, own.opening, 0});
   }
   for (const DiffDrive& prey : v.preys) AddThrusts(prey, ep.data, view);
   for (int r = 0; r < v.combination.robots && r < static_cast<int>(ep.estimates.size()); ++r) {

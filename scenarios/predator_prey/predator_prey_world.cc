@@ -117,8 +117,10 @@ PredatorPreyWorld BuildPredatorPreyWorld(const PredatorPreyConfig& c) {
   for (double direction : EvenDirections(kRobotSensors))
     w.prey_robot.push_back({Vec2::Zero(), direction, Vec2(std::cos(direction), std::sin(direction))});
   // how far from a predator's centre its prey sensors reach: the preys' grid cell
-  for (const SensorMount& mount : w.eyes) w.prey_reach = std::max(w.prey_reach, c.eye_range + mount.offset.norm());
-  for (const SensorMount& mount : w.ideal) w.prey_reach = std::max(w.prey_reach, c.ideal_range + mount.offset.norm());
+  const double longest = c.profiles.MaxRange();  // every profile's eyes or ideal sensors
+  for (const SensorMount& mount : w.eyes) w.prey_reach = std::max(w.prey_reach, longest + mount.offset.norm());
+  for (const SensorMount& mount : w.ideal) w.prey_reach = std::max(w.prey_reach, longest + mount.offset.norm());
+  for (const SensorProfile& p : c.profiles.profiles) w.cos_half_profile.push_back(std::cos(0.5 * p.opening));
   w.cos_half_eye = std::cos(0.5 * c.eye_opening);
   w.cos_half_collective = std::cos(0.5 * c.collective_opening);
   w.cos_half_robot = std::cos(0.5 * c.robot_opening);

@@ -56,6 +56,7 @@ struct PredatorPreyWorld {
   double sensor_height = 0;  // m, z of every ray
   int substeps = 1;
   double predator_spacing = 0, prey_spacing = 0;  // m, least centre distances at the start
+  std::vector<double> cos_half_profile;  // cos(opening / 2) of each profile's prey sensor
   double prey_reach = 0;  // m, farthest a prey sensor (eye or ideal) sees from the robot's centre
 };
 

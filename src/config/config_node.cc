@@ -90,6 +90,13 @@ bool ConfigNode::Has(const std::string& key) const {
   return Get(state_->node, key).has_value();
 }
 
+std::vector<std::string> ConfigNode::Keys() const {
+  std::vector<std::string> keys;
+  if (state_->node && state_->node.IsMap())
+    for (const auto& entry : state_->node) keys.push_back(entry.first.Scalar());
+  return keys;
+}
+
 std::optional<std::string> ConfigNode::Lookup(const std::string& key) {
   state_->known.push_back(key);
   const std::optional<YAML::Node> value = Get(state_->node, key);

@@ -46,6 +46,8 @@ class ConfigNode {
   ConfigNode Child(const std::string& key);
   // True when `key` is present in the file.
   bool Has(const std::string& key) const;
+  // The keys present in this map, in file order (for maps of names, e.g. robot profiles).
+  std::vector<std::string> Keys() const;
 
   // Throws InputError for the first key in this map or a child map that nobody read.
   void Finish() const;

@@ -109,6 +109,27 @@ TEST(NestForaging, VirtualSensorReadsTheMemoryLikeAnOnboardSensorAt120Metres) {
   for (int k = 6; k < 12; ++k) EXPECT_EQ(in[k], 0.0) << "virtual input " << k;
 }
 
+TEST(NestForaging, ALongRangeProfileSeesTheClusterFromFartherThanTheRest) {
+  // robot 0 of 2 (fraction 0.5) has 20 m onboard sensors, robot 1 the thesis' 5 m; the cluster
+  // is 10 m dead ahead of both
+  Trial t("onboard", false, {{"sensors.profiles.long.fraction", "0.5"},
+                             {"sensors.profiles.long.range", "20"}});
+  EXPECT_EQ(t.ep().profile, (std::vector<int>{1, 0}));
+  t.ep().cluster = {4, Vec2(10, 0), 10};
+  t.Place(0, 0, 0, 0);
+  t.Place(1, 10, 10, -M_PI / 2);
+  t.Step();
+  // robot 0: both sensors (at +-15 deg, 90 deg wide) see it: (20 - ~10) / 20 and 10 / 15 units
+  EXPECT_NEAR(t.Inputs(0)[0], 0.5, 0.005);
+  EXPECT_NEAR(t.Inputs(0)[1], 10.0 / 15.0, 1e-12);
+  EXPECT_NEAR(t.Inputs(0)[2], 0.5, 0.005);
+  // robot 1 sees nothing and remembers nothing
+  EXPECT_EQ(t.Inputs(1)[0], 0.0);
+  EXPECT_EQ(t.Inputs(1)[2], 0.0);
+  EXPECT_TRUE(t.ep().memories[1].entries().empty());
+  EXPECT_EQ(t.ep().memories[0].entries().size(), 1u);
+}
+
 TEST(NestForaging, DescriptorIsTheDistanceFromTheNestAndTheFractionOfTimeCarrying) {
   // robot 0 picks a unit at (30.5, 30) in step 1 and carries it in both steps; robot 1 waits
   // at (-40, -40) with nothing: 2 of 4 robot-steps carrying, distances sqrt(1830.25) = 42.781 m

@@ -169,6 +169,59 @@ TEST(PredatorPrey, OnboardSetupSharesNothing) {
   EXPECT_NEAR(ep.inputs[1], 30.0 / 45.0, 1e-9);
 }
 
+TEST(PredatorPrey, ALongRangeProfileSeesFartherThanTheRestOfTheSwarmAndSharesIt) {
+  // a heterogeneous swarm: robot 0 of 5 (fraction 0.2) has 3 m eyes, the others the thesis'
+  // 0.8 m; each of robots 0 and 1 has a prey 2 m dead ahead, too far for the prey to see it
+  const Experiment e = Load("collective", {{"sensors.profiles.long.fraction", "0.2"},
+                                           {"sensors.profiles.long.range", "3"}});
+  auto episode = e.scenario->NewEpisode();
+  auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+  e.scenario->Begin(ep, Genome(e.scenario->GenomeLength(), 0.0), TrialId(3, 0));
+  EXPECT_EQ(ep.profile, (std::vector<int>{1, 0, 0, 0, 0}));
+  Placement place(e, ep);
+  place.Predator(0, -3, 2, 0);
+  place.Prey(0, -1, 2, 0);
+  place.Predator(1, -3, -2, 0);
+  place.Prey(1, -1, -2, 0);
+  place.Predator(2, -2.5, 0, M_PI / 2);  // 2.06 m from robot 0: within communication range
+  place.ParkOthers(3, 2);
+  e.scenario->Step(ep);
+  e.scenario->Step(ep);
+  // robot 0's eyes at +-15 deg see its prey 15 deg off their axes: (45 - 15) / 45; robot 1's
+  // 0.8 m eyes see nothing
+  EXPECT_NEAR(ep.inputs[0], 30.0 / 45.0, 1e-9);
+  EXPECT_NEAR(ep.inputs[1], 30.0 / 45.0, 1e-9);
+  EXPECT_EQ(ep.inputs[14 + 0], 0.0);
+  EXPECT_EQ(ep.inputs[14 + 1], 0.0);
+  // robot 2 heard robot 0's sighting: one observer, so an estimate 0.55 m along its bearing
+  ASSERT_EQ(ep.estimates[2].size(), 1u);
+  EXPECT_NEAR(ep.estimates[2][0].x(), -3 + 0.55, 1e-6);
+  EXPECT_NEAR(ep.estimates[2][0].y(), 2, 1e-6);
+}
+
+TEST(PredatorPrey, PerProfileGenomesGiveEachProfileItsOwnNetwork) {
+  const Experiment shared = Load("onboard", {{"sensors.profiles.long.fraction", "0.2"}});
+  const Experiment own = Load("onboard", {{"sensors.profiles.long.fraction", "0.2"},
+                                          {"sensors.profile_genomes", "per_profile"}});
+  EXPECT_EQ(shared.scenario->GenomeLength(), 242);
+  EXPECT_EQ(own.scenario->GenomeLength(), 2 * 242);
+  const std::vector<std::string> roles = own.scenario->GeneRoles();
+  ASSERT_EQ(roles.size(), 484u);
+  EXPECT_EQ(roles[0].rfind("default: ", 0), 0u);
+  EXPECT_EQ(roles[242].rfind("long: ", 0), 0u);
+  // a genome whose default half is zeros (wheels still) and whose long half drives the left
+  // wheel's output bias to +10 (Z(10) ~ 1: forward at full speed): only robot 0 moves
+  Genome genome(484, 0.0);
+  genome[242 + 242 - 2] = 10;  // the long network's first output bias
+  auto episode = own.scenario->NewEpisode();
+  auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+  own.scenario->Begin(ep, genome, TrialId(3, 0));
+  own.scenario->Step(ep);
+  EXPECT_GT(ep.wheels[0], 0.05);
+  EXPECT_EQ(ep.wheels[2], 0.0);
+  EXPECT_EQ(ep.wheels[3], 0.0);
+}
+
 // The decision of prey 0 after one step with predators placed around it.
 struct PreyCase {
   double prey_x, prey_y, prey_heading;
