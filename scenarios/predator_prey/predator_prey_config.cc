@@ -28,6 +28,18 @@ static void ReadSensors(ConfigNode sensors, PredatorPreyConfig& c) {
                                  ideal ? c.ideal_opening : c.eye_opening, 100);
 }
 
+// communication.fusion and its filter's settings (communication.kalman).
+static void ReadFusion(ConfigNode& comm, PredatorPreyConfig& c) {
+  c.kalman_fusion = comm.Choice("fusion", "none", {"none", "kalman"}) == "kalman";
+  ConfigNode k = comm.Child("kalman");
+  c.tracker.velocity = k.Flag("velocity", c.tracker.velocity);
+  c.tracker.bearing_sd = k.Number("bearing_sd_deg", c.tracker.bearing_sd / kDeg, 1e-3, 90) * kDeg;
+  c.tracker.accel_sd = k.Number("accel_sd", c.tracker.accel_sd, 0, 100);
+  c.tracker.position_sd = k.Number("position_sd", c.tracker.position_sd, 1e-3, 100);
+  c.tracker.speed_sd = k.Number("speed_sd", c.tracker.speed_sd, 0, 100);
+  c.track_timeout = k.Number("timeout_s", c.track_timeout, 0, 1e6);
+}
+
 PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
   PredatorPreyConfig c;
   c.setup_name = root.Choice("setup", "collective", {"collective", "onboard", "ideal"});
@@ -71,6 +83,7 @@ PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
   ConfigNode comm = root.Child("communication");
   c.comm_range = comm.Number("range", c.comm_range, 0, 1000);
   c.assumed_distance = comm.Number("assumed_distance", c.assumed_distance, 0, 100);
+  ReadFusion(comm, c);
   ConfigNode fitness = root.Child("fitness");
   c.bootstrap_weight = fitness.Number("bootstrap_weight", c.bootstrap_weight, 0, 1);
   // wheeled: 2 steps per control step with implicit wheel servos (docs/wheeled-speed.md)

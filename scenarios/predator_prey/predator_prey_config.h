@@ -11,6 +11,7 @@
 #include "src/control/ctrnn.h"
 #include "src/faults/fault_config.h"
 #include "src/physics/diff_drive.h"
+#include "src/sensors/bearing_tracker.h"
 
 namespace swarmsense {
 
@@ -75,6 +76,11 @@ struct PredatorPreyConfig {
   double comm_range = 3.0;         // m
   double assumed_distance = 0.55;  // m, a lone observer's estimate along its bearing
   bool exact_triangulation = false;  // jbot_compat.exact_triangulation
+  // fused estimates (collective setup): none (the thesis': each step's bearings alone) or a
+  // Kalman filter per prey over the bearings of every step (src/sensors/bearing_tracker.h)
+  bool kalman_fusion = false;
+  TrackerOptions tracker;
+  double track_timeout = 1.0;  // s: a track nobody saw for longer is dropped
   // fitness (eq. 4.2-4.3)
   double bootstrap_weight = 1e-5;
   // physics

@@ -11,6 +11,7 @@
 #include "src/faults/trial_faults.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/physics/pose2.h"
+#include "src/sensors/bearing_tracker.h"
 
 namespace swarmsense {
 
@@ -18,6 +19,13 @@ namespace swarmsense {
 struct PreySighting {
   int prey = -1;
   double bearing = 0;  // rad, counter-clockwise from the sender's heading
+};
+
+// One prey a predator tracks (communication.fusion: kalman).
+struct PreyTrack {
+  int prey = -1;
+  int last_seen = 0;  // step of its last bearing
+  BearingTrack filter;
 };
 
 // The flee state machine of one prey.
@@ -46,6 +54,7 @@ struct PredatorPreyEpisode : Episode {
   std::vector<double> wheels;                 // left, right per predator, m/s
   std::vector<PreySighting> sightings;
   std::vector<std::vector<Vec2>> estimates;   // world frame, per predator
+  std::vector<std::vector<PreyTrack>> tracks; // per predator, by prey index (fusion: kalman)
   std::vector<double> eye_max;                // max(PL, PR) (ideal: max prey sensor) this step
   // per prey
   std::vector<PreyState> prey_states;

@@ -181,6 +181,7 @@ void PredatorPreyScenario::Begin(Episode& episode, std::span<const double> genom
   ep.wheels.assign(2 * robots, 0.0);
   ep.sightings.assign(robots, PreySighting());
   ep.estimates.assign(robots, {});
+  ep.tracks.assign(robots, {});
   ep.eye_max.assign(robots, 0.0);
   ep.prey_wheels.assign(2 * preys, 0.0);
   ep.captured_now.assign(preys, 0);
@@ -228,6 +229,34 @@ static PreySighting BestSighting(const SensorProfile& eyes, const PredatorPreyWo
   return best;
 }
 
+// Every track of one predator one control step on.
+static void PredictTracks(const PredatorPreyConfig& c, std::vector<PreyTrack>& tracks) {
+  for (PreyTrack& t : tracks) t.filter.Predict(c.control_dt);
+}
+
+// This step's bearing lines towards `prey` fused into its track (a new track starts at `now`,
+// the lines' own estimate); tracks stay sorted by prey index.
+static void FuseIntoTrack(const PredatorPreyConfig& c, int step, int prey, const Vec2& now,
+                          std::span<const Bearing> lines, std::vector<PreyTrack>* tracks) {
+  auto it = std::lower_bound(tracks->begin(), tracks->end(), prey,
+                             [](const PreyTrack& t, int p) { return t.prey < p; });
+  if (it == tracks->end() || it->prey != prey) {
+    tracks->insert(it, PreyTrack{prey, step, BearingTrack(c.tracker, now)});
+    return;
+  }
+  for (const Bearing& line : lines) it->filter.Update(line);
+  it->last_seen = step;
+}
+
+// Drops the tracks nobody saw for longer than the timeout; the others' positions are the
+// predator's estimates.
+static void TrackEstimates(const PredatorPreyConfig& c, int step, std::vector<PreyTrack>* tracks,
+                           std::vector<Vec2>* estimates) {
+  const double timeout_steps = c.track_timeout / c.control_dt;
+  std::erase_if(*tracks, [&](const PreyTrack& t) { return step - t.last_seen > timeout_steps; });
+  for (const PreyTrack& t : *tracks) estimates->push_back(t.filter.position());
+}
+
 // Estimated prey positions (world) from this robot's own sighting and last step's messages.
 static void EstimatePreys(const PredatorPreyConfig& c, PredatorPreyEpisode& ep, int r) {
   const Pose2& me = ep.predators[r];
@@ -244,16 +273,22 @@ static void EstimatePreys(const PredatorPreyConfig& c, PredatorPreyEpisode& ep, 
   }
   std::stable_sort(lines.begin(), lines.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
-  // one estimate per prey
+  // one estimate per prey: this step's lines alone, or fused into its track
   ep.estimates[r].clear();
+  if (c.kalman_fusion) PredictTracks(c, ep.tracks[r]);
   thread_local std::vector<Bearing> group;
   for (size_t i = 0; i < lines.size();) {
     group.clear();
     const int prey = lines[i].first;
     for (; i < lines.size() && lines[i].first == prey; ++i) group.push_back(lines[i].second);
     const bool exact = c.exact_triangulation && group.size() >= 2;
-    ep.estimates[r].push_back(exact ? ep.prey_positions[prey] : EstimateFromBearings(group, c.assumed_distance));
+    const Vec2 now = exact ? ep.prey_positions[prey] : EstimateFromBearings(group, c.assumed_distance);
+    if (c.kalman_fusion)
+      FuseIntoTrack(c, ep.step, prey, now, group, &ep.tracks[r]);
+    else
+      ep.estimates[r].push_back(now);
   }
+  if (c.kalman_fusion) TrackEstimates(c, ep.step, &ep.tracks[r], &ep.estimates[r]);
 }
 
 // Every input of predator r (layout in the header), and its sighting for this step.

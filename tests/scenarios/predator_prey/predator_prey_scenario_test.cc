@@ -135,6 +135,31 @@ TEST(PredatorPrey, CollectiveReadingEqualsAnOnboardConeReadingOfTheTriangulatedP
   for (int k = 3; k < 6; ++k) EXPECT_EQ(in[k], 0.0) << "collective sensor " << k - 2;
 }
 
+TEST(PredatorPrey, KalmanFusionKeepsAPreyNobodySeesForTheTimeoutThenDropsIt) {
+  const Experiment e = Load("collective", {{"communication.fusion", "kalman"}});
+  auto episode = e.scenario->NewEpisode();
+  auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+  e.scenario->Begin(ep, Genome(e.scenario->GenomeLength(), 0.0), TrialId(5, 0));
+  TwoObserversAndAListener(e, ep);
+  // the listener's track starts at the two bearings' intersection, the prey itself, and the
+  // exact bearings of the next steps leave it there
+  for (int k = 0; k < 5; ++k) e.scenario->Step(ep);
+  ASSERT_EQ(ep.estimates[2].size(), 1u);
+  EXPECT_NEAR(ep.estimates[2][0].x(), 0.0, 1e-9);
+  EXPECT_NEAR(ep.estimates[2][0].y(), 0.0, 1e-9);
+  ASSERT_EQ(ep.tracks[2].size(), 1u);
+  EXPECT_EQ(ep.tracks[2][0].prey, 0);
+  // the prey jumps out of every eye: the track coasts (still at the origin, no velocity seen)
+  // for the 1 s timeout, 10 steps, and is gone after it
+  Placement(e, ep).Prey(0, 4, 4, 0);
+  mj_forward(Placement(e, ep).Variant().model.get(), ep.data);
+  for (int k = 0; k < 9; ++k) e.scenario->Step(ep);
+  ASSERT_EQ(ep.estimates[2].size(), 1u);
+  EXPECT_NEAR(ep.estimates[2][0].norm(), 0.0, 1e-9);
+  for (int k = 0; k < 3; ++k) e.scenario->Step(ep);
+  EXPECT_TRUE(ep.estimates[2].empty());
+}
+
 TEST(PredatorPrey, ALoneObserverPlacesThePrey55CentimetresAlongItsBearing) {
   const Experiment e = Load("collective");
   auto episode = e.scenario->NewEpisode();
