@@ -50,6 +50,7 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   c.wall_range = wall.Number("range", c.wall_range, 1e-3, 1000);
   c.wall_opening = wall.Number("opening_deg", c.wall_opening / kDeg, 0, 360) * kDeg;
   c.wall_rays = static_cast<int>(wall.Integer("rays", c.wall_rays, 1, 100));
+  c.wall_dynamic = wall.Flag("dynamic", c.wall_dynamic);
   // fitness
   ConfigNode fitness = root.Child("fitness");
   c.bootstrap_distance = fitness.Number("bootstrap_distance", c.bootstrap_distance, 1e-3, 1000);

@@ -51,6 +51,7 @@ struct ForagingConfig {
   double wall_range = 0.5;
   double wall_opening = 90 * M_PI / 180;
   int wall_rays = 7;
+  bool wall_dynamic = false;  // the network sets the wall sensors' range (an extra output)
   // fitness (eq. 3.3-3.5)
   double bootstrap_distance = 1.5;  // m
   double bootstrap_weight = 5e-6;

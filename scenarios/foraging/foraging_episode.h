@@ -22,6 +22,7 @@ struct ForagingEpisode : Episode {
   // prey-sensor limits: in effect for the next sensing, and those used in the last one
   double range = 0, opening = 0;
   double range_used = 0, opening_used = 0;
+  double wall_range = 0, wall_range_used = 0;  // m, the wall sensors' (set by the network if dynamic)
   // the last step's inputs and commands
   std::vector<double> inputs;
   double wheel_left = 0, wheel_right = 0;  // m/s, after noise
@@ -32,7 +33,7 @@ struct ForagingEpisode : Episode {
   int preys_consumed = 0;
   double bootstrap = 0;
   int collision_steps = 0;
-  double range_sum = 0, opening_sum = 0;
+  double range_sum = 0, opening_sum = 0, wall_range_sum = 0;
 };
 
 }  // namespace swarmsense

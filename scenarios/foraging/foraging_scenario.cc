@@ -24,7 +24,7 @@ ForagingScenario::ForagingScenario(const ForagingConfig& config)
     : config_(config), world_(BuildForagingWorld(config)) {
   layout_.inputs = config.prey_sensors + config.wall_sensors;
   layout_.hidden = config.hidden;
-  layout_.outputs = config.setup == SensorSetup::kDynamic ? 5 : 3;
+  layout_.outputs = (config.setup == SensorSetup::kDynamic ? 5 : 3) + (config.wall_dynamic ? 1 : 0);
   layout_.extra_genes = config.setup == SensorSetup::kGenome ? 2 : 0;
   input_kinds_.assign(layout_.inputs, InputKind::kProximity);  // prey and wall sensors
 }
@@ -34,13 +34,16 @@ std::vector<std::string> ForagingScenario::GeneRoles() const {
   for (int k = 0; k < config_.prey_sensors; ++k) inputs.push_back("prey" + std::to_string(k));
   for (int k = 0; k < config_.wall_sensors; ++k) inputs.push_back("wall" + std::to_string(k));
   if (config_.setup == SensorSetup::kDynamic) outputs.insert(outputs.end(), {"range", "opening"});
+  if (config_.wall_dynamic) outputs.push_back("wall_range");
   if (config_.setup == SensorSetup::kGenome) extra = {"sensor opening gene", "sensor range gene"};
   return CtrnnGeneRoles(layout_, inputs, outputs, extra);
 }
 
 std::vector<std::string> ForagingScenario::TermNames() const {
-  return {"preys", "bootstrap", "collision_penalty", "collision_steps", "mean_range",
-          "mean_opening_deg"};
+  std::vector<std::string> names = {"preys", "bootstrap", "collision_penalty", "collision_steps",
+                                    "mean_range", "mean_opening_deg"};
+  if (config_.wall_dynamic) names.push_back("mean_wall_range");
+  return names;
 }
 
 std::vector<DescriptorAxis> ForagingScenario::DescriptorAxes() const {
@@ -107,11 +110,12 @@ void ForagingScenario::Begin(Episode& episode, std::span<const double> genome,
   }
   ep.range_used = ep.range;
   ep.opening_used = ep.opening;
+  ep.wall_range = ep.wall_range_used = config_.wall_range;
   // accumulators
   ep.wheel_left = ep.wheel_right = 0;
   ep.actuator_active = false;
   ep.preys_consumed = ep.collision_steps = 0;
-  ep.bootstrap = ep.range_sum = ep.opening_sum = 0;
+  ep.bootstrap = ep.range_sum = ep.opening_sum = ep.wall_range_sum = 0;
   mj_forward(m, d);
   ep.closest_prey = 0;
   ep.consumed = -1;
@@ -126,6 +130,7 @@ static void Sense(const ForagingConfig& c, const ForagingWorld& w, ForagingEpiso
   if (c.prey_occlusion) occlusion = {m, d, w.wall_groups, w.sensor_height};
   ep.range_used = ep.range;
   ep.opening_used = ep.opening;
+  ep.wall_range_used = ep.wall_range;
   // the rotation and the cone's half-angle once for all sensors
   const Rotation2 rotation(pose.heading);
   const double cos_half = std::cos(0.5 * ep.opening);
@@ -138,7 +143,7 @@ static void Sense(const ForagingConfig& c, const ForagingWorld& w, ForagingEpiso
   for (size_t k = 0; k < w.wall_mounts.size(); ++k)
     ep.inputs[first_wall + k] =
         ReadRaySensor(m, d, MountOrigin(pose, rotation, w.wall_mounts[k]), rotation.c, rotation.s,
-                      w.sensor_height, w.wall_sensors[k], w.obstacles);
+                      w.sensor_height, w.wall_sensors[k], w.obstacles, ep.wall_range);
 }
 
 // Consumes the closest prey within reach of `robot`, replacing it; true if one was eaten.
@@ -177,6 +182,7 @@ void ForagingScenario::Step(Episode& episode) const {
     ep.range = out[3] * config_.prey_range;
     ep.opening = out[4] * config_.prey_opening;
   }
+  if (config_.wall_dynamic) ep.wall_range = out[layout_.outputs - 1] * config_.wall_range;
   // simulate, noting any contact with a wall
   bool touched_wall = false;
   for (int i = 0; i < world_.substeps; ++i) {
@@ -196,6 +202,7 @@ void ForagingScenario::Step(Episode& episode) const {
   ep.collision_steps += touched_wall ? 1 : 0;
   ep.range_sum += ep.range_used;
   ep.opening_sum += ep.opening_used;
+  ep.wall_range_sum += ep.wall_range_used;
   ++ep.step;
 }
 
@@ -211,6 +218,7 @@ TrialResult ForagingScenario::Result(const Episode& episode) const {
   r.terms = {static_cast<double>(ep.preys_consumed), ep.bootstrap, penalty,
              static_cast<double>(ep.collision_steps), ep.range_sum / steps,
              ep.opening_sum / steps * 180 / M_PI};
+  if (config_.wall_dynamic) r.terms.push_back(ep.wall_range_sum / steps);
   r.fitness = ep.preys_consumed + ep.bootstrap - penalty;
   return r;
 }
@@ -229,7 +237,7 @@ void ForagingScenario::View(const Episode& episode, SceneView* view) const {
                              ep.range_used, ep.opening_used, 0});
   for (const SensorMount& mount : world_.wall_mounts)
     view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction,
-                             config_.wall_range, config_.wall_opening, 1});
+                             ep.wall_range_used, config_.wall_opening, 1});
   // preys are the display scene's mocap bodies 0 .. preys-1; each prey sensor's pick is
   // highlighted (walls not occluding, as drawn), the closest of them as the target
   for (int i = 0; i < config_.preys; ++i) view->markers.push_back({i, ep.preys[i], true});
@@ -253,6 +261,10 @@ void ForagingScenario::View(const Episode& episode, SceneView* view) const {
   std::snprintf(caption, sizeof(caption), "preys %d  range %.2f m  opening %.0f deg",
                 ep.preys_consumed, ep.range_used, ep.opening_used * 180 / M_PI);
   view->caption = caption;
+  if (config_.wall_dynamic) {
+    std::snprintf(caption, sizeof(caption), "  wall range %.2f m", ep.wall_range_used);
+    view->caption += caption;
+  }
 }
 
 std::vector<std::string> ForagingScenario::TraceColumns() const {

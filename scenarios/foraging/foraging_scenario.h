@@ -9,6 +9,8 @@
 //   [2] prey actuator: active when > 0.5; consumes the closest prey within 0.15 m
 //   [3] range, [4] opening (dynamic setup only): range = o * 3 m, opening = o * 90 deg,
 //       applied from the next step's sensing
+//   [last] wall range (sensors.wall.dynamic: true, any setup): o * sensors.wall.range, for
+//       every wall sensor, from the next step's sensing (issue 18: several sensors controlled)
 // Genome-encoded setup: 2 extra genes after the network's, read from the end:
 //   range = (g_last + 10) / 20 * 3 m, opening = (g_second_last + 10) / 20 * 90 deg.
 //

@@ -70,15 +70,20 @@ double RayObstacles::Cast(const mjModel* m, const mjData* d, const mjtNum pnt[3]
 
 double ReadRaySensor(const mjModel* m, const mjData* d, const Vec2& origin, double c, double s,
                      double z, const RaySensor& sensor, const RayObstacles& obstacles) {
+  return ReadRaySensor(m, d, origin, c, s, z, sensor, obstacles, sensor.range());
+}
+
+double ReadRaySensor(const mjModel* m, const mjData* d, const Vec2& origin, double c, double s,
+                     double z, const RaySensor& sensor, const RayObstacles& obstacles, double range) {
   thread_local std::vector<int> candidates;
-  if (!obstacles.Near(origin, sensor.range(), &candidates)) return 0.0;
+  if (range <= 0 || !obstacles.Near(origin, range, &candidates)) return 0.0;
   // rotate the robot-frame rays by the heading and cast them
   const mjtNum point[3] = {origin.x(), origin.y(), z};
   double sum = 0;
   for (const Vec2& ray : sensor.rays()) {
     const mjtNum vec[3] = {c * ray.x() - s * ray.y(), s * ray.x() + c * ray.y(), 0};
     const double dist = obstacles.Cast(m, d, point, vec, candidates);
-    if (dist >= 0 && dist < sensor.range()) sum += (sensor.range() - dist) / sensor.range();
+    if (dist >= 0 && dist < range) sum += (range - dist) / range;
   }
   return sum / sensor.rays().size();
 }

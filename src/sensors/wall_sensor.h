@@ -58,5 +58,9 @@ class RayObstacles {
 // (cos, sin of the heading) `c`, `s`, rays at height `z`, against `obstacles`.
 double ReadRaySensor(const mjModel* m, const mjData* d, const Vec2& origin, double c, double s,
                      double z, const RaySensor& sensor, const RayObstacles& obstacles);
+// The same with the rays cut at `range` (m) in place of the sensor's own: a sensor whose range
+// the network sets. A range of 0 reads 0.
+double ReadRaySensor(const mjModel* m, const mjData* d, const Vec2& origin, double c, double s,
+                     double z, const RaySensor& sensor, const RayObstacles& obstacles, double range);
 
 }  // namespace swarmsense

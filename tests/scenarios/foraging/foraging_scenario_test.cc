@@ -39,8 +39,9 @@ ForagingConfig Config(SensorSetup setup) {
   return c;
 }
 
-// Output biases in the genome (output order: left, right, actuator[, range, opening]).
-enum Output { kLeft, kRight, kActuator, kRange, kOpening };
+// Output biases in the genome (output order: left, right, actuator[, range, opening][, wall
+// range]; kWallRange is the dynamic setup's with dynamic walls).
+enum Output { kLeft, kRight, kActuator, kRange, kOpening, kWallRange };
 
 std::vector<double> BiasGenome(const ForagingScenario& s, std::initializer_list<std::pair<Output, double>> biases) {
   std::vector<double> genome(s.GenomeLength(), 0.0);
@@ -233,6 +234,32 @@ TEST(ForagingScenario, WallSensorInputsNearTheEastWall) {
   EXPECT_EQ(t.ep.inputs[6], 0.0);
   // nothing touched: no collision
   EXPECT_EQ(t.ep.collision_steps, 0);
+}
+
+TEST(ForagingScenario, TheNetworkSetsTheWallSensorsRangeWithDynamicWalls) {
+  // as in WallSensorInputsNearTheEastWall, but the wall range output's bias is ln 4, so
+  // o = Z(ln 4) = 0.8 and the range 0.8 x 0.5 = 0.4 m from the second step on: wall sensor
+  // 0's rays at 0, +-15, +-30 deg reach the face at 0.3 / cos a < 0.4 m, the +-45 deg ones
+  // (0.4243 m) do not -> (0.1 + 2 (0.4 - 0.310583) + 2 (0.4 - 0.346410)) / 0.4 / 7 = 0.137862;
+  // the side sensors' edge rays (0.4773 m) miss
+  ForagingConfig c = Config(SensorSetup::kDynamic);
+  c.wall_dynamic = true;
+  const ForagingScenario s(c);
+  EXPECT_EQ(s.layout().outputs, 6);
+  EXPECT_EQ(s.GeneRoles()[s.layout().NetworkGenes() - 1], "bias out:wall_range");
+  Trial t(s, BiasGenome(s, {{kWallRange, std::log(4.0)}}), 1, {3.6625, 0, 0});
+  t.Steps(1);
+  EXPECT_NEAR(t.ep.inputs[4], 0.296425, 1e-6);  // the first step senses at the config's 0.5 m
+  t.Steps(1);
+  EXPECT_NEAR(t.ep.wall_range_used, 0.4, 1e-12);
+  EXPECT_NEAR(t.ep.inputs[4], 0.137862, 1e-6);
+  EXPECT_EQ(t.ep.inputs[5], 0.0);
+  EXPECT_EQ(t.ep.inputs[7], 0.0);
+  // the mean wall range over the two steps, a term of its own
+  const TrialResult r = s.Result(t.ep);
+  ASSERT_EQ(r.terms.size(), 7u);
+  EXPECT_NEAR(r.terms[6], (0.5 + 0.4) / 2, 1e-12);
+  EXPECT_EQ(s.TermNames().back(), "mean_wall_range");
 }
 
 TEST(ForagingScenario, WheelOutputsBecomeWheelSpeeds) {
