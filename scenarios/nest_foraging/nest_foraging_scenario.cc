@@ -263,7 +263,8 @@ void NestForagingScenario::Step(Episode& episode) const {
     world_.speed_limit.Apply(m, d);
   }
   // the task at the new positions, then the bootstrap terms
-  std::vector<Vec2> positions;
+  thread_local std::vector<Vec2> positions;  // no allocation per step
+  positions.clear();
   for (const DiffDrive& robot : world_.robots) positions.push_back(robot.GetPose(d).position());
   DepositAndPick(config_, ep, positions);
   for (int r = 0; r < n; ++r) {
