@@ -64,6 +64,7 @@ add_library(swarmsense_core STATIC
   src/sensors/sensor_mount.cc
   src/sensors/triangulation.cc
   src/sensors/bearing_tracker.cc
+  src/sensors/ray_scanner.cc
   src/comm/neighbor_grid.cc
   src/faults/fault_config.cc
   src/faults/trial_faults.cc

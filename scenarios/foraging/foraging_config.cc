@@ -2,6 +2,7 @@
 
 #include "scenarios/common/scenario_config.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "src/core/files.h"
@@ -10,6 +11,21 @@
 namespace swarmsense {
 
 static constexpr double kDeg = M_PI / 180;
+
+// sensors.scanner: off unless it has rays; its rays split evenly into its bins.
+static void ReadScanner(ConfigNode node, ForagingConfig& c) {
+  const int rays = static_cast<int>(node.Integer("rays", 0, 0, 3600));
+  c.scanner_on = rays > 0;
+  c.scanner.rays = std::max(rays, 1);
+  c.scanner.bins = static_cast<int>(node.Integer("bins", c.scanner.bins, 1, 64));
+  if (c.scanner_on && rays % c.scanner.bins != 0)
+    node.Fail("rays", "must be a multiple of sensors.scanner.bins (" + std::to_string(c.scanner.bins) +
+                          "), got " + std::to_string(rays));
+  c.scanner.range = node.Number("range", c.scanner.range, 1e-3, 1000);
+  c.scanner_fov = node.Number("fov_deg", c.scanner_fov / kDeg, 1e-3, 360) * kDeg;
+  c.scanner_dynamic = node.Flag("dynamic", c.scanner_dynamic);
+  c.scanner.prey_radius = node.Number("prey_radius", c.scanner.prey_radius, 1e-4, 10);
+}
 
 ForagingConfig ReadForagingConfig(ConfigNode& root) {
   ForagingConfig c;
@@ -41,7 +57,7 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   // sensors
   ConfigNode sensors = root.Child("sensors");
   ConfigNode prey = sensors.Child("prey");
-  c.prey_sensors = static_cast<int>(prey.Integer("count", c.prey_sensors, 1, 64));
+  c.prey_sensors = static_cast<int>(prey.Integer("count", c.prey_sensors, 0, 64));
   c.prey_range = prey.Number("range", c.prey_range, 1e-3, 1000);
   c.prey_opening = prey.Number("opening_deg", c.prey_opening / kDeg, 0, 360) * kDeg;
   c.prey_occlusion = prey.Flag("occlusion", c.prey_occlusion);
@@ -51,6 +67,7 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   c.wall_opening = wall.Number("opening_deg", c.wall_opening / kDeg, 0, 360) * kDeg;
   c.wall_rays = static_cast<int>(wall.Integer("rays", c.wall_rays, 1, 100));
   c.wall_dynamic = wall.Flag("dynamic", c.wall_dynamic);
+  ReadScanner(sensors.Child("scanner"), c);
   // fitness
   ConfigNode fitness = root.Child("fitness");
   c.bootstrap_distance = fitness.Number("bootstrap_distance", c.bootstrap_distance, 1e-3, 1000);

@@ -9,6 +9,7 @@
 #include "src/control/ctrnn.h"
 #include "src/faults/fault_config.h"
 #include "src/physics/diff_drive.h"
+#include "src/sensors/ray_scanner.h"
 
 namespace swarmsense {
 
@@ -52,6 +53,11 @@ struct ForagingConfig {
   double wall_opening = 90 * M_PI / 180;
   int wall_rays = 7;
   bool wall_dynamic = false;  // the network sets the wall sensors' range (an extra output)
+  // a ray scanner at the robot's centre (issue 18; off when scanner_on is false)
+  bool scanner_on = false;
+  ScannerShape scanner;
+  double scanner_fov = 2 * M_PI;  // rad, its widest (and, not dynamic, its only) field of view
+  bool scanner_dynamic = true;    // two extra outputs set its field of view and turn
   // fitness (eq. 3.3-3.5)
   double bootstrap_distance = 1.5;  // m
   double bootstrap_weight = 5e-6;

@@ -23,6 +23,8 @@ struct ForagingEpisode : Episode {
   double range = 0, opening = 0;
   double range_used = 0, opening_used = 0;
   double wall_range = 0, wall_range_used = 0;  // m, the wall sensors' (set by the network if dynamic)
+  double scan_fov = 0, scan_turn = 0;          // rad, the scanner's view (set by the network if dynamic)
+  double scan_fov_used = 0, scan_turn_used = 0;
   // the last step's inputs and commands
   std::vector<double> inputs;
   double wheel_left = 0, wheel_right = 0;  // m/s, after noise
@@ -33,7 +35,7 @@ struct ForagingEpisode : Episode {
   int preys_consumed = 0;
   double bootstrap = 0;
   int collision_steps = 0;
-  double range_sum = 0, opening_sum = 0, wall_range_sum = 0;
+  double range_sum = 0, opening_sum = 0, wall_range_sum = 0, scan_fov_sum = 0;
 };
 
 }  // namespace swarmsense

@@ -22,27 +22,39 @@ const ForagingEpisode& Cast(const Episode& e) { return static_cast<const Foragin
 
 ForagingScenario::ForagingScenario(const ForagingConfig& config)
     : config_(config), world_(BuildForagingWorld(config)) {
-  layout_.inputs = config.prey_sensors + config.wall_sensors;
+  layout_.inputs = config.prey_sensors + config.wall_sensors + (config.scanner_on ? config.scanner.bins : 0);
   layout_.hidden = config.hidden;
-  layout_.outputs = (config.setup == SensorSetup::kDynamic ? 5 : 3) + (config.wall_dynamic ? 1 : 0);
+  // outputs: wheels and actuator, the prey sensors' limits, the wall range, the scanner's view
+  int next = config.setup == SensorSetup::kDynamic ? 5 : 3;
+  if (config.wall_dynamic) wall_output_ = next++;
+  if (config.scanner_on && config.scanner_dynamic) scan_output_ = next, next += 2;
+  layout_.outputs = next;
   layout_.extra_genes = config.setup == SensorSetup::kGenome ? 2 : 0;
   input_kinds_.assign(layout_.inputs, InputKind::kProximity);  // prey and wall sensors
 }
 
 std::vector<std::string> ForagingScenario::GeneRoles() const {
-  std::vector<std::string> inputs, outputs = {"left", "right", "actuator"}, extra;
+  std::vector<std::string> inputs, extra;
   for (int k = 0; k < config_.prey_sensors; ++k) inputs.push_back("prey" + std::to_string(k));
   for (int k = 0; k < config_.wall_sensors; ++k) inputs.push_back("wall" + std::to_string(k));
-  if (config_.setup == SensorSetup::kDynamic) outputs.insert(outputs.end(), {"range", "opening"});
-  if (config_.wall_dynamic) outputs.push_back("wall_range");
+  for (int k = 0; config_.scanner_on && k < config_.scanner.bins; ++k) inputs.push_back("scan" + std::to_string(k));
   if (config_.setup == SensorSetup::kGenome) extra = {"sensor opening gene", "sensor range gene"};
-  return CtrnnGeneRoles(layout_, inputs, outputs, extra);
+  return CtrnnGeneRoles(layout_, inputs, OutputNames(), extra);
+}
+
+std::vector<std::string> ForagingScenario::OutputNames() const {
+  std::vector<std::string> outputs = {"left", "right", "actuator"};
+  if (config_.setup == SensorSetup::kDynamic) outputs.insert(outputs.end(), {"range", "opening"});
+  if (wall_output_ >= 0) outputs.push_back("wall_range");
+  if (scan_output_ >= 0) outputs.insert(outputs.end(), {"scan_fov", "scan_turn"});
+  return outputs;
 }
 
 std::vector<std::string> ForagingScenario::TermNames() const {
   std::vector<std::string> names = {"preys", "bootstrap", "collision_penalty", "collision_steps",
                                     "mean_range", "mean_opening_deg"};
   if (config_.wall_dynamic) names.push_back("mean_wall_range");
+  if (config_.scanner_on) names.push_back("mean_scan_fov_deg");
   return names;
 }
 
@@ -111,11 +123,13 @@ void ForagingScenario::Begin(Episode& episode, std::span<const double> genome,
   ep.range_used = ep.range;
   ep.opening_used = ep.opening;
   ep.wall_range = ep.wall_range_used = config_.wall_range;
+  ep.scan_fov = ep.scan_fov_used = config_.scanner_fov;
+  ep.scan_turn = ep.scan_turn_used = 0;
   // accumulators
   ep.wheel_left = ep.wheel_right = 0;
   ep.actuator_active = false;
   ep.preys_consumed = ep.collision_steps = 0;
-  ep.bootstrap = ep.range_sum = ep.opening_sum = ep.wall_range_sum = 0;
+  ep.bootstrap = ep.range_sum = ep.opening_sum = ep.wall_range_sum = ep.scan_fov_sum = 0;
   mj_forward(m, d);
   ep.closest_prey = 0;
   ep.consumed = -1;
@@ -131,6 +145,8 @@ static void Sense(const ForagingConfig& c, const ForagingWorld& w, ForagingEpiso
   ep.range_used = ep.range;
   ep.opening_used = ep.opening;
   ep.wall_range_used = ep.wall_range;
+  ep.scan_fov_used = ep.scan_fov;
+  ep.scan_turn_used = ep.scan_turn;
   // the rotation and the cone's half-angle once for all sensors
   const Rotation2 rotation(pose.heading);
   const double cos_half = std::cos(0.5 * ep.opening);
@@ -144,6 +160,10 @@ static void Sense(const ForagingConfig& c, const ForagingWorld& w, ForagingEpiso
     ep.inputs[first_wall + k] =
         ReadRaySensor(m, d, MountOrigin(pose, rotation, w.wall_mounts[k]), rotation.c, rotation.s,
                       w.sensor_height, w.wall_sensors[k], w.obstacles, ep.wall_range);
+  if (c.scanner_on)
+    w.scanner.Read(m, d, pose.position(), w.prey_z, pose.heading, ep.scan_fov, ep.scan_turn, ep.preys,
+                   w.prey_z, w.obstacles,
+                   std::span<double>(ep.inputs).subspan(first_wall + w.wall_mounts.size(), c.scanner.bins));
 }
 
 // Consumes the closest prey within reach of `robot`, replacing it; true if one was eaten.
@@ -182,7 +202,11 @@ void ForagingScenario::Step(Episode& episode) const {
     ep.range = out[3] * config_.prey_range;
     ep.opening = out[4] * config_.prey_opening;
   }
-  if (config_.wall_dynamic) ep.wall_range = out[layout_.outputs - 1] * config_.wall_range;
+  if (wall_output_ >= 0) ep.wall_range = out[wall_output_] * config_.wall_range;
+  if (scan_output_ >= 0) {
+    ep.scan_fov = out[scan_output_] * config_.scanner_fov;
+    ep.scan_turn = (out[scan_output_ + 1] - 0.5) * 2 * M_PI;
+  }
   // simulate, noting any contact with a wall
   bool touched_wall = false;
   for (int i = 0; i < world_.substeps; ++i) {
@@ -203,6 +227,7 @@ void ForagingScenario::Step(Episode& episode) const {
   ep.range_sum += ep.range_used;
   ep.opening_sum += ep.opening_used;
   ep.wall_range_sum += ep.wall_range_used;
+  ep.scan_fov_sum += ep.scan_fov_used;
   ++ep.step;
 }
 
@@ -219,6 +244,7 @@ TrialResult ForagingScenario::Result(const Episode& episode) const {
              static_cast<double>(ep.collision_steps), ep.range_sum / steps,
              ep.opening_sum / steps * 180 / M_PI};
   if (config_.wall_dynamic) r.terms.push_back(ep.wall_range_sum / steps);
+  if (config_.scanner_on) r.terms.push_back(ep.scan_fov_sum / steps * 180 / M_PI);
   r.fitness = ep.preys_consumed + ep.bootstrap - penalty;
   return r;
 }
@@ -238,6 +264,9 @@ void ForagingScenario::View(const Episode& episode, SceneView* view) const {
   for (const SensorMount& mount : world_.wall_mounts)
     view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction,
                              ep.wall_range_used, config_.wall_opening, 1});
+  if (config_.scanner_on)
+    view->sectors.push_back({pose.position(), pose.heading + ep.scan_turn_used, config_.scanner.range,
+                             ep.scan_fov_used, 0});
   // preys are the display scene's mocap bodies 0 .. preys-1; each prey sensor's pick is
   // highlighted (walls not occluding, as drawn), the closest of them as the target
   for (int i = 0; i < config_.preys; ++i) view->markers.push_back({i, ep.preys[i], true});
@@ -258,11 +287,21 @@ void ForagingScenario::View(const Episode& episode, SceneView* view) const {
   view->time = ep.step * config_.control_dt;
   view->fitness = Result(episode).fitness;
   char caption[128];
-  std::snprintf(caption, sizeof(caption), "preys %d  range %.2f m  opening %.0f deg",
-                ep.preys_consumed, ep.range_used, ep.opening_used * 180 / M_PI);
+  // the task's count, then the limits of every sensor the robot has
+  std::snprintf(caption, sizeof(caption), "preys %d", ep.preys_consumed);
   view->caption = caption;
+  if (config_.prey_sensors > 0) {
+    std::snprintf(caption, sizeof(caption), "  range %.2f m  opening %.0f deg", ep.range_used,
+                  ep.opening_used * 180 / M_PI);
+    view->caption += caption;
+  }
   if (config_.wall_dynamic) {
     std::snprintf(caption, sizeof(caption), "  wall range %.2f m", ep.wall_range_used);
+    view->caption += caption;
+  }
+  if (config_.scanner_on) {
+    std::snprintf(caption, sizeof(caption), "  scan %.0f deg, turned %.0f deg", ep.scan_fov_used * 180 / M_PI,
+                  ep.scan_turn_used * 180 / M_PI);
     view->caption += caption;
   }
 }
@@ -273,6 +312,7 @@ std::vector<std::string> ForagingScenario::TraceColumns() const {
                                       "range",      "opening_deg", "closest_prey"};
   for (int k = 0; k < config_.prey_sensors; ++k) columns.push_back("prey_" + std::to_string(k));
   for (int k = 0; k < config_.wall_sensors; ++k) columns.push_back("wall_" + std::to_string(k));
+  for (int k = 0; config_.scanner_on && k < config_.scanner.bins; ++k) columns.push_back("scan_" + std::to_string(k));
   columns.insert(columns.end(), {"preys", "fitness"});
   return columns;
 }
@@ -293,8 +333,7 @@ TrialStateLayout ForagingScenario::StateLayout(const Episode&) const {
   const std::vector<std::string> columns = TraceColumns();
   // inputs as in the trace (prey_k, wall_k), outputs as in the header
   for (int k = 0; k < layout_.inputs; ++k) layout.input_names.push_back(columns[11 + k]);
-  layout.output_names = {"left", "right", "actuator"};
-  if (config_.setup == SensorSetup::kDynamic) layout.output_names.insert(layout.output_names.end(), {"range", "opening"});
+  layout.output_names = OutputNames();
   layout.hidden = layout_.hidden;
   layout.control_dt = config_.control_dt;
   layout.counter_names = TermNames();

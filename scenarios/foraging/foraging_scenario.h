@@ -9,8 +9,11 @@
 //   [2] prey actuator: active when > 0.5; consumes the closest prey within 0.15 m
 //   [3] range, [4] opening (dynamic setup only): range = o * 3 m, opening = o * 90 deg,
 //       applied from the next step's sensing
-//   [last] wall range (sensors.wall.dynamic: true, any setup): o * sensors.wall.range, for
-//       every wall sensor, from the next step's sensing (issue 18: several sensors controlled)
+//   then, with sensors.wall.dynamic (any setup): wall range = o * sensors.wall.range for every
+//       wall sensor; with a dynamic scanner: its field of view o * sensors.scanner.fov_deg and
+//       turn (o - 0.5) * 360 deg from the heading; each from the next step's sensing (issue 18)
+// With sensors.scanner (rays > 0) its bins come after the wall sensors' inputs
+// (src/sensors/ray_scanner.h); sensors.prey.count may then be 0, the scanner in their place.
 // Genome-encoded setup: 2 extra genes after the network's, read from the end:
 //   range = (g_last + 10) / 20 * 3 m, opening = (g_second_last + 10) / 20 * 90 deg.
 //
@@ -74,9 +77,13 @@ class ForagingScenario : public Scenario {
   const CtrnnLayout& layout() const { return layout_; }
 
  private:
+  // The network's output names, in order (the header's list).
+  std::vector<std::string> OutputNames() const;
+
   ForagingConfig config_;
   ForagingWorld world_;
   CtrnnLayout layout_;
+  int wall_output_ = -1, scan_output_ = -1;  // index of the wall range / scanner fov output
   std::vector<InputKind> input_kinds_;  // of every input, for the sensor faults
 };
 

@@ -72,6 +72,8 @@ ForagingWorld BuildForagingWorld(const ForagingConfig& c) {
     w.wall_sensors.emplace_back(w.wall_mounts.back().direction, c.wall_range, c.wall_opening, c.wall_rays);
   }
   w.obstacles = RayObstacles(m, w.wall_groups);
+  w.scanner = RayScanner(c.scanner);
+  w.prey_z = c.scanner.prey_half_height;  // models/prey.xml: the marker stands on the floor
   w.sensor_height = m->body_pos[3 * w.robot.base_body() + 2];
   w.substeps = static_cast<int>(std::lround(c.control_dt / c.timestep));
   return w;

@@ -19,6 +19,7 @@
 #include "src/physics/kinematic_speed_limit.h"
 #include "src/physics/kinematic_walls.h"
 #include "src/physics/mujoco_runtime.h"
+#include "src/sensors/ray_scanner.h"
 #include "src/sensors/sensor_mount.h"
 #include "src/sensors/wall_sensor.h"
 
@@ -38,6 +39,8 @@ struct ForagingWorld {
   std::vector<RaySensor> wall_sensors;           // rays of each wall sensor, robot frame
   mjtByte wall_groups[mjNGROUP] = {0, 1, 0, 0, 0, 0};  // geom groups rays see
   RayObstacles obstacles;                        // for skipping rays far from every wall
+  RayScanner scanner;                            // sensors.scanner (when on)
+  double prey_z = 0;                             // m, the height of the preys' cylinders' middle
   double sensor_height = 0;                      // m, z of rays and sight lines
   int substeps = 1;                              // MuJoCo steps per control step
 };

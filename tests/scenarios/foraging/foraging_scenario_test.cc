@@ -16,6 +16,7 @@
 
 #include "scenarios/foraging/foraging_episode.h"
 #include "src/core/rng.h"
+#include "src/physics/mujoco_runtime.h"
 #include "src/eval/trial.h"
 #include "tests/test_util.h"
 
@@ -260,6 +261,99 @@ TEST(ForagingScenario, TheNetworkSetsTheWallSensorsRangeWithDynamicWalls) {
   ASSERT_EQ(r.terms.size(), 7u);
   EXPECT_NEAR(r.terms[6], (0.5 + 0.4) / 2, 1e-12);
   EXPECT_EQ(s.TermNames().back(), "mean_wall_range");
+}
+
+// A fixed 360-degree scanner of 8 rays in 4 bins in place of the prey cones.
+ForagingConfig ScannerConfig() {
+  ForagingConfig c = Config(SensorSetup::kFixed);
+  c.prey_sensors = 0;
+  c.scanner_on = true;
+  c.scanner.rays = 8;
+  c.scanner.bins = 4;
+  c.scanner_dynamic = false;
+  return c;
+}
+
+TEST(ForagingScenario, ScannerBinsReadTheClosestPreyOnTheirRays) {
+  // rays at -157.5, -112.5, ..., 157.5 deg; bin 2 holds the rays at 22.5 and 67.5 deg. A prey
+  // 1.5 m away at 22.5 deg: the ray meets its 2.5 cm cylinder at 1.475 m -> (3 - 1.475) / 3;
+  // a prey at 2 m on the ray at -112.5 deg (bin 0) -> (3 - 1.975) / 3; one at 10 deg falls
+  // between rays and is not seen
+  const ForagingScenario s(ScannerConfig());
+  ASSERT_EQ(s.layout().inputs, 4 + 4);
+  Trial t(s, BiasGenome(s, {}));
+  t.ep.preys[0] = Polar(1.5, 22.5);
+  t.ep.preys[1] = Polar(2.0, -112.5);
+  t.ep.preys[2] = Polar(1.0, 10);
+  t.Steps(1);
+  EXPECT_NEAR(t.ep.inputs[4 + 0], (3 - 1.975) / 3, 1e-9);
+  EXPECT_EQ(t.ep.inputs[4 + 1], 0.0);
+  EXPECT_NEAR(t.ep.inputs[4 + 2], (3 - 1.475) / 3, 1e-9);
+  EXPECT_EQ(t.ep.inputs[4 + 3], 0.0);
+  EXPECT_EQ(s.TermNames().back(), "mean_scan_fov_deg");
+  EXPECT_NEAR(s.Result(t.ep).terms.back(), 360.0, 1e-9);
+}
+
+TEST(ForagingScenario, ADynamicScannerNarrowsAndTurnsItsView) {
+  // outputs: left, right, actuator, fov, turn. Biases ln(1/3) and ln 3 give o = 0.25 and
+  // 0.75: fov 90 deg, turn +90 deg; rays at 90 + 90 ((i + 0.5) / 8 - 0.5) deg, ray 4 at 95.625
+  // deg (bin 2). A prey 1.5 m away there reads (3 - 1.475) / 3 from the second step on
+  ForagingConfig c = ScannerConfig();
+  c.scanner_dynamic = true;
+  const ForagingScenario s(c);
+  ASSERT_EQ(s.layout().outputs, 5);
+  Trial t(s, BiasGenome(s, {{kRange, std::log(1.0 / 3)}, {kOpening, std::log(3.0)}}));
+  t.ep.preys[0] = Polar(1.5, 95.625);
+  t.Steps(1);
+  EXPECT_EQ(t.ep.inputs[4 + 2], 0.0);  // the first step looks all around: no ray at 95.6 deg
+  t.Steps(1);
+  EXPECT_NEAR(t.ep.scan_fov_used, M_PI / 2, 1e-12);
+  EXPECT_NEAR(t.ep.scan_turn_used, M_PI / 2, 1e-12);
+  EXPECT_NEAR(t.ep.inputs[4 + 2], (3 - 1.475) / 3, 1e-9);
+  for (int b : {0, 1, 3}) EXPECT_EQ(t.ep.inputs[4 + b], 0.0) << "bin " << b;
+}
+
+TEST(ForagingScenario, ScannerReadingsEqualMujocosOwnRaysOverThePreyGeoms) {
+  // the display scene has every prey as a 2.5 cm cylinder geom (group 3) and the walls (group
+  // 1): mj_ray from the robot's centre at the preys' mid-height, along each scanner ray, gives
+  // what the scanner reads, for 35 random preys and 20 random poses of a 32-ray scanner
+  ForagingConfig c = ScannerConfig();
+  c.scanner.rays = 32;
+  const ForagingScenario s(c);
+  const mjModel* display = nullptr;
+  ModelPtr model = CompileMjcf(s.world().display_xml, "display.xml", "test");
+  display = model.get();
+  DataPtr data = MakeData(display);
+  Rng rng(7);
+  const mjtByte groups[mjNGROUP] = {0, 1, 0, 1, 0, 0};
+  int seen = 0;  // bins that see a prey, over all poses
+  for (int pose = 0; pose < 20; ++pose) {
+    Trial t(s, BiasGenome(s, {}), 1, {rng.Uniform(-3.9, 3.9), rng.Uniform(-3.9, 3.9), rng.Uniform(-M_PI, M_PI)});
+    for (Vec2& prey : t.ep.preys) prey = Vec2(rng.Uniform(-3.95, 3.95), rng.Uniform(-3.95, 3.95));
+    const Pose2 at = t.pose();
+    t.Steps(1);
+    // the same scene in the display model
+    mju_copy(data->qpos, t.ep.data->qpos, display->nq);
+    for (int i = 0; i < c.preys; ++i) {
+      data->mocap_pos[3 * i] = t.ep.preys[i].x();
+      data->mocap_pos[3 * i + 1] = t.ep.preys[i].y();
+    }
+    mj_forward(display, data.get());
+    double expected[4] = {0, 0, 0, 0};
+    for (int i = 0; i < 32; ++i) {
+      const double angle = s.world().scanner.RayAngle(i, at.heading, 2 * M_PI, 0);
+      const mjtNum point[3] = {at.x, at.y, 0.01}, vec[3] = {std::cos(angle), std::sin(angle), 0};
+      int geom = -1;
+      const double x = mj_ray(display, data.get(), point, vec, groups, 1, -1, &geom);
+      if (geom < 0 || display->geom_group[geom] != 3 || x >= 3) continue;
+      expected[i / 8] = std::max(expected[i / 8], (3 - x) / 3);
+    }
+    for (int b = 0; b < 4; ++b) {
+      EXPECT_NEAR(t.ep.inputs[4 + b], expected[b], 1e-9) << "pose " << pose << ", bin " << b;
+      seen += expected[b] > 0;
+    }
+  }
+  EXPECT_GT(seen, 10);  // 17 of the 80 with this seed: the comparison is not between zeros
 }
 
 TEST(ForagingScenario, WheelOutputsBecomeWheelSpeeds) {
