@@ -68,6 +68,8 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   c.wall_rays = static_cast<int>(wall.Integer("rays", c.wall_rays, 1, 100));
   c.wall_dynamic = wall.Flag("dynamic", c.wall_dynamic);
   ReadScanner(sensors.Child("scanner"), c);
+  if (c.prey_sensors == 0 && !c.scanner_on)
+    prey.Fail("count", "0 leaves the robot blind to preys: give it sensors.scanner (rays > 0) in their place, or count >= 1");
   // fitness
   ConfigNode fitness = root.Child("fitness");
   c.bootstrap_distance = fitness.Number("bootstrap_distance", c.bootstrap_distance, 1e-3, 1000);

@@ -5,9 +5,13 @@
 // every term must match to the last bit. B's eyes reach 4 m and C's world is 20 m with 10 m
 // onboard sensors, so that in these short trials predators see preys and share sightings and
 // robots see and share clusters (collective and onboard numbers differ: messages count).
+// Terms added since (the behaviour descriptors' measures of B, C and the intruder task) come
+// after the old ones; each line is compared over the fields it had then.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -114,10 +118,25 @@ std::vector<Case> Cases() {
   };
 }
 
+// Each line of `now` cut to as many space-separated fields as the same line of `before` has.
+std::string LeadingFields(const std::string& now, const std::string& before) {
+  std::istringstream now_lines(now), before_lines(before);
+  std::string out, line, reference;
+  while (std::getline(now_lines, line)) {
+    const size_t fields = std::getline(before_lines, reference)
+                              ? std::count(reference.begin(), reference.end(), ' ') + 1
+                              : 0;
+    size_t cut = 0;
+    for (size_t f = 0; f < fields && cut != std::string::npos; ++f) cut = line.find(' ', cut + (f > 0));
+    out += line.substr(0, cut) + "\n";
+  }
+  return out;
+}
+
 TEST(NoFaultBaseline, EveryScenarioGivesTheNumbersOfBeforeFaults) {
   for (const Case& c : Cases()) {
     const std::string now = Numbers(c.config, c.overrides, c.samples);
-    EXPECT_EQ(now, c.before) << c.config << " now gives:\n" << now;
+    EXPECT_EQ(LeadingFields(now, c.before), c.before) << c.config << " now gives:\n" << now;
   }
 }
 
