@@ -1,0 +1,26 @@
+seed: 1
+runs: 5
+samples: 100
+overrides:
+  evolution.population: 40
+  evolution.generations: 50
+  evolution.samples: 5
+  trial.steps: 5000
+setups:
+  collective:
+    config: configs/nest_foraging/collective.yaml
+    overrides:
+      {}
+  onboard:
+    config: configs/nest_foraging/onboard.yaml
+    overrides:
+      {}
+  ideal:
+    config: configs/nest_foraging/ideal.yaml
+    overrides:
+      {}
+video:
+  seconds: 120
+  speed: 20
+  fps: 30
+  size: 640x360

@@ -1,0 +1,8 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 1.1395564861666903, sd: 2.6599738645364015, median: 0.02965304198817812, min: 0.01677414371250252, max: 12.119460795656936}
+foraged: {mean: 1.1, sd: 2.638104614983257, median: 0, min: 0, max: 12}
+bootstrap_cluster: {mean: 0.02955948597366266, sd: 0.005239339472257629, median: 0.02965304198817812, min: 0.01677414371250252, max: 0.04043490730235375}
+bootstrap_nest: {mean: 0.009997000193027673, sd: 0.02263045967118918, median: 0, min: 0, max: 0.08810455583819539}
+clusters_depleted: {mean: 0.08, sd: 0.272659924344291, median: 0, min: 0, max: 1}
