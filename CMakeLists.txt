@@ -102,6 +102,7 @@ add_library(swarmsense_scenarios STATIC
   scenarios/registry.cc
   scenarios/common/scenario_config.cc
   scenarios/common/robot_sites.cc
+  scenarios/common/swarm_scene.cc
   scenarios/common/thrust_view.cc
   scenarios/common/start_layout.cc
   scenarios/common/fault_inputs.cc

@@ -244,7 +244,7 @@ TrialResult IntruderScenario::Result(const Episode& episode) const {
   return r;
 }
 
-std::string IntruderScenario::SceneXml(int) const { return world_.xml; }
+std::string IntruderScenario::SceneXml(int) const { return world_.display_xml; }
 
 const mjModel* IntruderScenario::PhysicsModel(const Episode&) const { return world_.model.get(); }
 

@@ -23,27 +23,27 @@ std::string DroneSites(const IntruderConfig& c, const std::string& prefix) {
 
 }  // namespace
 
-std::string IntruderSceneXml(const IntruderConfig& c) {
+std::string IntruderSceneXml(const IntruderConfig& c, SceneUse use) {
   // open water (drawn over the area and a margin), the drones, the intruder
   MjcfComposer scene(SceneSkeletonXml("intruder", c.timestep, c.drones + 1,
                                       GroundXml(c.area_size, true),
                                       FidelityOptionAttributes(c.fidelity, c.water)),
                      kSource);
   scene.AddInstance(ResolveDataPath("models/arena.xml"), "");
-  for (int i = 0; i < c.drones; ++i) {
-    scene.AddInstance(c.drone_model, RobotPrefix('r', i));
-    scene.AppendToBody(RobotPrefix('r', i) + "base", DroneSites(c, RobotPrefix('r', i)));
-  }
+  for (int i = 0; i < c.drones; ++i)
+    AddSwarmRobot(scene, c.drone_model, 'r', i, use,
+                  [&](const std::string& prefix) { return DroneSites(c, prefix); });
   scene.AddInstance(c.intruder_model, RobotPrefix('q', 0));
   return scene.Xml();
 }
 
 IntruderWorld BuildIntruderWorld(const IntruderConfig& c) {
   IntruderWorld w;
-  w.xml = IntruderSceneXml(c);
+  w.xml = IntruderSceneXml(c, SceneUse::kPhysics);
+  w.display_xml = IntruderSceneXml(c, SceneUse::kDisplay);
   w.model = CompileMjcf(w.xml, "intruder.xml", "intruder scene (" + c.drone_model + ")");
   const mjModel* m = w.model.get();
-  for (int i = 0; i < c.drones; ++i) w.drones.emplace_back(m, RobotPrefix('r', i), c.fidelity, c.drone_model, c.water);
+  w.drones = SwarmDrives(m, 'r', c.drones, c.fidelity, c.drone_model, c.water);
   w.intruder = DiffDrive(m, RobotPrefix('q', 0), c.fidelity, c.intruder_model, c.water);
   // the drones' start disc, clear of each other and of the intruder's start ring
   const double drone_radius = w.drones.front().body_radius();

@@ -2,13 +2,15 @@
 // (models/drone_<fidelity>.xml, prefixes "r0_", "r1_", ...) and one intruder boat
 // (models/intruder_<fidelity>.xml, prefix "q0_"). Every drone's base carries the sites
 // "<prefix><kind>_<k>" of its sensors, kind intruder, collective (collective setup) or robot,
-// 4 each at 0/90/180/270 deg; all drones share the mounts, read once from r0.
+// 4 each at 0/90/180/270 deg; all drones share the mounts, read once from r0 (in the scene
+// MuJoCo steps only r0 carries its sites and decorative geoms: scenarios/common/swarm_scene.h).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "scenarios/common/start_layout.h"
+#include "scenarios/common/swarm_scene.h"
 #include "scenarios/intruder/intruder_config.h"
 #include "src/physics/diff_drive.h"
 #include "src/physics/kinematic_speed_limit.h"
@@ -18,7 +20,8 @@
 namespace swarmsense {
 
 struct IntruderWorld {
-  std::string xml;
+  std::string xml;          // the scene stepped (SceneUse::kPhysics)
+  std::string display_xml;  // the scene drawn (SceneUse::kDisplay)
   ModelPtr model;
   std::vector<DiffDrive> drones;
   DiffDrive intruder;
@@ -33,7 +36,7 @@ struct IntruderWorld {
 // closer than their bodies, or an intruder that could start touching them.
 IntruderWorld BuildIntruderWorld(const IntruderConfig& config);
 
-// The scene's MJCF.
-std::string IntruderSceneXml(const IntruderConfig& config);
+// The scene's MJCF: the one stepped, or the one drawn.
+std::string IntruderSceneXml(const IntruderConfig& config, SceneUse use);
 
 }  // namespace swarmsense

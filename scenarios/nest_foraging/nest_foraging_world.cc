@@ -30,18 +30,17 @@ std::string RobotSites(const NestForagingConfig& c, const std::string& prefix) {
 
 }  // namespace
 
-std::string NestForagingSceneXml(const NestForagingConfig& c, bool with_markers) {
+std::string NestForagingSceneXml(const NestForagingConfig& c, SceneUse use) {
   // an unbounded plane (drawn over the foraging square and a margin), then the robots
   MjcfComposer scene(SceneSkeletonXml("nest_foraging", c.timestep, c.robots,
                                       GroundXml(c.area, c.fidelity == Fidelity::kAquatic),
                                       FidelityOptionAttributes(c.fidelity, c.water)),
                      "nest-foraging scene");
   scene.AddInstance(ResolveDataPath("models/arena.xml"), "");
-  for (int i = 0; i < c.robots; ++i) {
-    scene.AddInstance(c.model, RobotPrefix('r', i));
-    scene.AppendToBody(RobotPrefix('r', i) + "base", RobotSites(c, RobotPrefix('r', i)));
-  }
-  if (with_markers) {
+  for (int i = 0; i < c.robots; ++i)
+    AddSwarmRobot(scene, c.model, 'r', i, use,
+                  [&](const std::string& prefix) { return RobotSites(c, prefix); });
+  if (use == SceneUse::kDisplay) {
     scene.AddInstance(ResolveDataPath("models/nest.xml"), "nest_");
     scene.AddInstance(ResolveDataPath("models/resource_cluster.xml"), "cluster_");
   }
@@ -50,11 +49,11 @@ std::string NestForagingSceneXml(const NestForagingConfig& c, bool with_markers)
 
 NestForagingWorld BuildNestForagingWorld(const NestForagingConfig& c) {
   NestForagingWorld w;
-  w.xml = NestForagingSceneXml(c, false);
-  w.display_xml = NestForagingSceneXml(c, true);
+  w.xml = NestForagingSceneXml(c, SceneUse::kPhysics);
+  w.display_xml = NestForagingSceneXml(c, SceneUse::kDisplay);
   w.model = CompileMjcf(w.xml, "nest_foraging.xml", "nest-foraging scene (" + c.model + ")");
   const mjModel* m = w.model.get();
-  for (int i = 0; i < c.robots; ++i) w.robots.emplace_back(m, RobotPrefix('r', i), c.fidelity, c.model, c.water);
+  w.robots = SwarmDrives(m, 'r', c.robots, c.fidelity, c.model, c.water);
   // robots start in the nest, apart; contacts within the wheels' speed
   const double radius = w.robots.front().body_radius();
   w.start_spacing = 2 * radius + c.start_gap;

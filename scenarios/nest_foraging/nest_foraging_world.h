@@ -3,13 +3,15 @@
 // ("<prefix><kind>_<k>", kind onboard, virtual, robot, nest or ideal). The nest and the
 // resource cluster are task state; the display scene adds them as mocap bodies (nest = mocap 0,
 // cluster = mocap 1, models/nest.xml and models/resource_cluster.xml), so an episode's qpos
-// and qvel apply to it unchanged.
+// and qvel apply to it unchanged. In the scene MuJoCo steps only r0 carries its sites and
+// decorative geoms (scenarios/common/swarm_scene.h).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "scenarios/common/start_layout.h"
+#include "scenarios/common/swarm_scene.h"
 #include "scenarios/nest_foraging/nest_foraging_config.h"
 #include "src/physics/diff_drive.h"
 #include "src/physics/kinematic_speed_limit.h"
@@ -19,8 +21,8 @@
 namespace swarmsense {
 
 struct NestForagingWorld {
-  std::string xml;          // the physics scene
-  std::string display_xml;  // with nest and cluster markers
+  std::string xml;          // the scene stepped (SceneUse::kPhysics)
+  std::string display_xml;  // the scene drawn, with nest and cluster markers
   ModelPtr model;
   std::vector<DiffDrive> robots;
   StartArea start;        // the robots' centres start in it: the nest (its radius less a body
@@ -36,8 +38,8 @@ struct NestForagingWorld {
   int substeps = 1;
 };
 
-// The scene's MJCF, with or without the display markers.
-std::string NestForagingSceneXml(const NestForagingConfig& config, bool with_markers);
+// The scene's MJCF: the one stepped, or the one drawn (every robot whole, and the markers).
+std::string NestForagingSceneXml(const NestForagingConfig& config, SceneUse use);
 
 // Assembles and compiles the world; throws InputError on a bad model file.
 NestForagingWorld BuildNestForagingWorld(const NestForagingConfig& config);

@@ -465,7 +465,7 @@ TrialResult PredatorPreyScenario::Result(const Episode& episode) const {
 }
 
 std::string PredatorPreyScenario::SceneXml(int condition) const {
-  return world_.variants.at(condition % Conditions()).xml;
+  return world_.variants.at(condition % Conditions()).display_xml;
 }
 
 const mjModel* PredatorPreyScenario::PhysicsModel(const Episode& episode) const {

@@ -5,6 +5,7 @@
 
 #include "scenarios/common/robot_sites.h"
 #include "scenarios/common/scenario_config.h"
+#include "scenarios/common/swarm_scene.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/physics/mjcf_composer.h"
@@ -54,7 +55,8 @@ StartArea FitPredatorStart(const PredatorPreyConfig& c, int robots, double spaci
 
 }  // namespace
 
-std::string PredatorPreySceneXml(const PredatorPreyConfig& c, const Combination& combination) {
+std::string PredatorPreySceneXml(const PredatorPreyConfig& c, const Combination& combination,
+                                 SceneUse use) {
   MjcfComposer scene(SceneSkeletonXml("predator_prey", c.timestep,
                                       combination.robots + combination.preys,
                                       WalledArenaXml(c.arena_size, c.wall_thickness, c.wall_height,
@@ -65,15 +67,14 @@ std::string PredatorPreySceneXml(const PredatorPreyConfig& c, const Combination&
   // predators, then preys, each with its sensor sites
   const double predator_radius = BodyRadius(c.predator_model, c.fidelity);
   const double prey_radius = BodyRadius(c.prey_model, c.fidelity);
-  for (int i = 0; i < combination.robots; ++i) {
-    scene.AddInstance(c.predator_model, RobotPrefix('r', i));
-    scene.AppendToBody(RobotPrefix('r', i) + "base", PredatorSites(c, RobotPrefix('r', i), predator_radius));
-  }
-  for (int j = 0; j < combination.preys; ++j) {
-    scene.AddInstance(c.prey_model, RobotPrefix('q', j));
-    scene.AppendToBody(RobotPrefix('q', j) + "base",
-                       SensorSitesXml(RobotPrefix('q', j), "wall", {kPreyWallDirection, -kPreyWallDirection}, prey_radius));
-  }
+  for (int i = 0; i < combination.robots; ++i)
+    AddSwarmRobot(scene, c.predator_model, 'r', i, use, [&](const std::string& prefix) {
+      return PredatorSites(c, prefix, predator_radius);
+    });
+  for (int j = 0; j < combination.preys; ++j)
+    AddSwarmRobot(scene, c.prey_model, 'q', j, use, [&](const std::string& prefix) {
+      return SensorSitesXml(prefix, "wall", {kPreyWallDirection, -kPreyWallDirection}, prey_radius);
+    });
   return scene.Xml();
 }
 
@@ -83,12 +84,11 @@ PredatorPreyWorld BuildPredatorPreyWorld(const PredatorPreyConfig& c) {
     // one compiled scene per combination
     PredatorPreyVariant v;
     v.combination = combination;
-    v.xml = PredatorPreySceneXml(c, combination);
+    v.xml = PredatorPreySceneXml(c, combination, SceneUse::kPhysics);
+    v.display_xml = PredatorPreySceneXml(c, combination, SceneUse::kDisplay);
     v.model = CompileMjcf(v.xml, "predator_prey.xml", "predator-prey scene (" + c.predator_model + ")");
-    for (int i = 0; i < combination.robots; ++i)
-      v.predators.emplace_back(v.model.get(), RobotPrefix('r', i), c.fidelity, c.predator_model, c.water);
-    for (int j = 0; j < combination.preys; ++j)
-      v.preys.emplace_back(v.model.get(), RobotPrefix('q', j), c.fidelity, c.prey_model, c.water);
+    v.predators = SwarmDrives(v.model.get(), 'r', combination.robots, c.fidelity, c.predator_model, c.water);
+    v.preys = SwarmDrives(v.model.get(), 'q', combination.preys, c.fidelity, c.prey_model, c.water);
     v.obstacles = RayObstacles(v.model.get(), w.wall_groups);
     // where the predators start; every robot within its wheels' speed in contacts
     const double radius = v.predators.front().body_radius();

@@ -6,13 +6,15 @@
 // (models/prey_robot_<fidelity>.xml, prefixes "q0_", ...). Every predator's base carries one
 // site per sensor, named "<prefix><kind>_<k>" with kind eye, collective, robot, wall or ideal
 // (only those its setup uses); every prey's base carries "q<j>_wall_<k>" for its two wall
-// sensors. All predators share the same mounts, read once from r0.
+// sensors. All predators share the same mounts, read once from r0; in the scene MuJoCo steps
+// only r0 and q0 carry their sites and decorative geoms (scenarios/common/swarm_scene.h).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "scenarios/common/start_layout.h"
+#include "scenarios/common/swarm_scene.h"
 #include "scenarios/predator_prey/predator_prey_config.h"
 #include "src/physics/diff_drive.h"
 #include "src/physics/kinematic_speed_limit.h"
@@ -28,7 +30,8 @@ inline constexpr double kPreyWallMargin = 0.1;  // m, closest a prey centre is p
 // One compiled scene.
 struct PredatorPreyVariant {
   Combination combination;
-  std::string xml;
+  std::string xml;          // the scene stepped (SceneUse::kPhysics)
+  std::string display_xml;  // the scene drawn (SceneUse::kDisplay)
   ModelPtr model;
   std::vector<DiffDrive> predators;
   std::vector<DiffDrive> preys;
@@ -65,6 +68,7 @@ struct PredatorPreyWorld {
 PredatorPreyWorld BuildPredatorPreyWorld(const PredatorPreyConfig& config);
 
 // The MJCF of one combination.
-std::string PredatorPreySceneXml(const PredatorPreyConfig& config, const Combination& combination);
+std::string PredatorPreySceneXml(const PredatorPreyConfig& config, const Combination& combination,
+                                 SceneUse use);
 
 }  // namespace swarmsense

@@ -55,6 +55,14 @@ static int FreeJoint(const mjModel* m, int base_body, const std::string& source,
   return m->body_jntadr[base_body];
 }
 
+// The radius of `body`'s first geom (a capsule's: its radius plus half its length).
+static double FirstGeomRadius(const mjModel* m, int body, const std::string& source) {
+  const int geom = m->body_geomadr[body];
+  if (geom < 0) throw InputError(source + ": the robot's base has no geom");
+  const double radius = m->geom_size[3 * geom];
+  return m->geom_type[geom] == mjGEOM_CAPSULE ? radius + m->geom_size[3 * geom + 1] : radius;
+}
+
 // Distance between two named geoms or sites of the robot, in the base's frame.
 static double Spacing(const mjModel* m, mjtObj type, int a, int b, int base_body) {
   mjtNum pa[3], pb[3];
@@ -69,7 +77,7 @@ static double Spacing(const mjModel* m, mjtObj type, int a, int b, int base_body
 }
 
 DiffDrive::DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidelity,
-                     const std::string& source, const Water& water)
+                     const std::string& source, const Water& water, const DiffDrive* same_model)
     : fidelity_(fidelity) {
   base_body_ = Require(m, mjOBJ_BODY, prefix + "base", source, "body");
   // joints and actuators of the fidelity
@@ -90,11 +98,14 @@ DiffDrive::DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidel
     right_motor_ = Require(m, mjOBJ_ACTUATOR, prefix + "right_" + motor, source, "actuator");
     base_z_ = m->qpos0[qpos_ + 2];
   }
-  // wheel base from the wheels, else the model's numeric, else the thrusters' spacing (no
-  // mjData: large scenes have many robots)
+  // wheel base from the wheels (a twin's, when this instance has no decorations), else the
+  // model's numeric, else the thrusters' spacing (no mjData: large scenes have many robots)
   const int left = mj_name2id(m, mjOBJ_GEOM, (prefix + "left_wheel").c_str());
   const int right = mj_name2id(m, mjOBJ_GEOM, (prefix + "right_wheel").c_str());
-  if (fidelity != Fidelity::kAquatic && left >= 0 && right >= 0) {
+  if (fidelity != Fidelity::kAquatic && same_model) {
+    wheel_base_ = same_model->wheel_base_;
+    wheel_radius_ = same_model->wheel_radius_;
+  } else if (fidelity != Fidelity::kAquatic && left >= 0 && right >= 0) {
     wheel_base_ = Spacing(m, mjOBJ_GEOM, left, right, base_body_);
     wheel_radius_ = m->geom_size[3 * left];
   } else {
@@ -111,11 +122,9 @@ DiffDrive::DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidel
       wheel_base_ = declared;
     }
   }
-  // the body's radius: its first geom's
-  const int body_geom = m->body_geomadr[base_body_];
-  body_radius_ = m->geom_size[3 * body_geom];
-  if (m->geom_type[body_geom] == mjGEOM_CAPSULE) body_radius_ += m->geom_size[3 * body_geom + 1];
-  if (fidelity == Fidelity::kAquatic) SetUpThrusters(m, prefix, water, source);
+  // the body's radius: its first geom's (the twin's)
+  body_radius_ = same_model ? same_model->body_radius_ : FirstGeomRadius(m, base_body_, source);
+  if (fidelity == Fidelity::kAquatic) SetUpThrusters(m, prefix, water, source, same_model);
   if (fidelity == Fidelity::kWheeled) SetUpImplicitServos(m, prefix, source);
 }
 
@@ -165,7 +174,7 @@ double DiffDrive::ServoControl(const mjData* d, int side, double w_cmd) const {
 }
 
 void DiffDrive::SetUpThrusters(const mjModel* m, const std::string& prefix, const Water& water,
-                               const std::string& source) {
+                               const std::string& source, const DiffDrive* same_model) {
   // the water is the scene's medium (WaterOptionAttributes)
   if (m->opt.density <= 0)
     throw InputError(source + ": the aquatic fidelity needs a scene with water (option density > 0)");
@@ -190,7 +199,8 @@ void DiffDrive::SetUpThrusters(const mjModel* m, const std::string& prefix, cons
   if (!m->actuator_ctrllimited[left_motor_])
     throw InputError(source + ": the thruster actuators need a ctrlrange (the maximal thrust)");
   max_thrust_ = m->actuator_ctrlrange[2 * left_motor_ + 1];
-  hydrostatics_ = HullHydrostatics(m, base_body_, prefix, water, source);
+  hydrostatics_ = same_model ? same_model->hydrostatics_.OnBody(base_body_)
+                             : HullHydrostatics(m, base_body_, prefix, water, source);
 }
 
 Pose2 DiffDrive::GetPose(const mjData* d) const {

@@ -69,9 +69,12 @@ class DiffDrive {
  public:
   DiffDrive() = default;
   // Looks up the robot `prefix` in `m`; throws InputError naming `source` if a part is missing.
-  // `water` is the aquatic fidelity's (waves for the hull's buoyancy).
+  // `water` is the aquatic fidelity's (waves for the hull's buoyancy). `same_model`: another
+  // instance of the same model file in `m` whose wheel and body geometry this one shares, for
+  // an instance added without its decorative geoms (MjcfComposer::Parts::kPhysicsOnly).
   DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidelity,
-            const std::string& source, const Water& water = Water());
+            const std::string& source, const Water& water = Water(),
+            const DiffDrive* same_model = nullptr);
 
   // Current planar pose, read from qpos.
   Pose2 GetPose(const mjData* d) const;
@@ -108,9 +111,10 @@ class DiffDrive {
   bool implicit_servos() const { return left_wheel_dof_ >= 0; }  // wheeled, "implicit_servo"
 
  private:
-  // Drag coefficients, thrust limit and hydrostatics of the aquatic drone.
+  // Drag coefficients, thrust limit and hydrostatics of the aquatic drone (the hull's of
+  // `same_model`, if given).
   void SetUpThrusters(const mjModel* m, const std::string& prefix, const Water& water,
-                      const std::string& source);
+                      const std::string& source, const DiffDrive* same_model);
   // The implicit servos' wheel dofs and scales, when the model asks for them (wheeled).
   void SetUpImplicitServos(const mjModel* m, const std::string& prefix, const std::string& source);
   // The set-point `w_cmd` (rad/s) of motor `side` (0 left, 1 right) as ctrl, implicit when the model asks for it.

@@ -29,6 +29,14 @@ class HullHydrostatics {
   HullHydrostatics(const mjModel* m, int base_body, const std::string& prefix, const Water& water,
                    const std::string& source, double damping_ratio = 0.3);
 
+  // The same hull on `base_body`, another instance of the same model (one without its
+  // decorative geoms, the hull among them: MjcfComposer::Parts::kPhysicsOnly).
+  HullHydrostatics OnBody(int base_body) const {
+    HullHydrostatics twin = *this;
+    twin.body_ = base_body;
+    return twin;
+  }
+
   // Writes the buoyancy and damping of the hull's state in `d` (qpos, qvel of its free joint
   // at `qpos_address` / `dof_address`) into d->xfrc_applied. Call before every mj_step.
   void Apply(mjData* d, int qpos_address, int dof_address) const;

@@ -91,7 +91,44 @@ XMLElement* MjcfComposer::Section(const char* name) {
   return section;
 }
 
-void MjcfComposer::AddInstance(const std::string& model_path, const std::string& prefix) {
+// The names that the model's instance sections (actuators, sensors, contact pairs...) refer to.
+static std::set<std::string> ReferencedNames(const XMLElement* root) {
+  std::set<std::string> names;
+  std::function<void(const XMLElement*)> visit = [&](const XMLElement* e) {
+    for (const char* attribute : kNameAttributes)
+      if (const char* value = e->Attribute(attribute); value && std::strcmp(attribute, "name") != 0)
+        names.insert(value);
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) visit(c);
+  };
+  for (const char* name : kInstanceSections)
+    for (const XMLElement* s = root->FirstChildElement(name); s; s = s->NextSiblingElement(name))
+      visit(s);
+  return names;
+}
+
+static bool AttributeIs(const XMLElement* e, const char* attribute, const char* value) {
+  const char* v = e->Attribute(attribute);
+  return v && std::strcmp(v, value) == 0;
+}
+
+// Removes, in `body` and the bodies inside it, every geom that neither collides nor weighs
+// (explicit contype, conaffinity and mass of 0) and that no other element names.
+static void RemoveDecorativeGeoms(XMLElement* body, const std::set<std::string>& referenced) {
+  for (XMLElement* c = body->FirstChildElement(); c;) {
+    XMLElement* next = c->NextSiblingElement();
+    const char* name = c->Attribute("name");
+    if (std::strcmp(c->Name(), "geom") == 0 && AttributeIs(c, "contype", "0") &&
+        AttributeIs(c, "conaffinity", "0") && AttributeIs(c, "mass", "0") &&
+        !(name && referenced.count(name)))
+      body->DeleteChild(c);
+    else if (std::strcmp(c->Name(), "body") == 0)
+      RemoveDecorativeGeoms(c, referenced);
+    c = next;
+  }
+}
+
+void MjcfComposer::AddInstance(const std::string& model_path, const std::string& prefix,
+                               Parts parts) {
   // the model file must be an MJCF document of its own
   XMLDocument model;
   const std::string text = ReadFileOrThrow(model_path, "MJCF model", kMaxModelFileBytes);
@@ -108,12 +145,15 @@ void MjcfComposer::AddInstance(const std::string& model_path, const std::string&
         for (const XMLElement* c = s->FirstChildElement(); c; c = c->NextSiblingElement())
           Section(name)->InsertEndChild(c->DeepClone(scene_.get()));
   }
-  // bodies of the worldbody, then the sections that refer to them
+  // bodies of the worldbody (without decorations, if asked), then the sections that refer to them
+  const std::set<std::string> referenced =
+      parts == Parts::kPhysicsOnly ? ReferencedNames(root) : std::set<std::string>();
   for (const XMLElement* wb = root->FirstChildElement("worldbody"); wb;
        wb = wb->NextSiblingElement("worldbody"))
     for (const XMLElement* body = wb->FirstChildElement("body"); body;
          body = body->NextSiblingElement("body")) {
       XMLElement* copy = body->DeepClone(scene_.get())->ToElement();
+      if (parts == Parts::kPhysicsOnly) RemoveDecorativeGeoms(copy, referenced);
       PrefixNames(copy, prefix);
       Section("worldbody")->InsertEndChild(copy);
     }

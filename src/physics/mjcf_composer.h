@@ -28,9 +28,20 @@ class MjcfComposer {
   ~MjcfComposer();
   MjcfComposer(MjcfComposer&&) noexcept;
 
+  // What AddInstance copies of a model's bodies.
+  enum class Parts {
+    kAll,
+    // without decorative geoms: explicitly contype="0" conaffinity="0" mass="0" and named by
+    // no other element of the model. They neither collide nor weigh, yet mj_step places every
+    // geom each step: a scene's physics needs them on no robot but the one its geometry is
+    // read from (the display scene keeps them all).
+    kPhysicsOnly,
+  };
+
   // Copies one instance of the model in `model_path` with names prefixed by `prefix`.
   // Throws InputError naming the file when it is missing or not MJCF.
-  void AddInstance(const std::string& model_path, const std::string& prefix);
+  void AddInstance(const std::string& model_path, const std::string& prefix,
+                   Parts parts = Parts::kAll);
 
   // Parses `element_xml` (one or more elements) and appends it inside the body `body_name`
   // (already prefixed). Throws InputError when the body does not exist.

@@ -126,6 +126,58 @@ TEST(MjcfComposer, TwoInstancesGetPrefixedNamesAndCompile) {
   testing::ExpectNoMujocoWarnings(d.get());
 }
 
+// A robot whose base has a colliding shell, two decorative geoms (one named by a contact
+// pair), a non-colliding geom that weighs, a geom that collides but weighs nothing, and an arm
+// with a decorative geom of its own.
+constexpr const char* kDecoratedRobot = R"(<mujoco model="decorated">
+  <worldbody>
+    <body name="base" pos="0 0 0.1">
+      <joint name="slide" type="slide" axis="1 0 0"/>
+      <geom name="shell" type="sphere" size="0.05" mass="1"/>
+      <geom name="badge" type="box" size="0.01 0.01 0.01" contype="0" conaffinity="0" mass="0"/>
+      <geom name="paired" type="box" size="0.01 0.01 0.01" contype="0" conaffinity="0" mass="0"/>
+      <geom name="ballast" type="box" size="0.01 0.01 0.01" contype="0" conaffinity="0" mass="0.5"/>
+      <geom name="bumper" type="box" size="0.01 0.01 0.01" mass="0"/>
+      <site name="tip" pos="0.05 0 0"/>
+      <body name="arm" pos="0.1 0 0">
+        <joint name="elbow" type="hinge" axis="0 1 0"/>
+        <geom name="arm_geom" type="capsule" size="0.01 0.02" mass="0.1"/>
+        <geom name="arm_stripe" type="box" size="0.01 0.01 0.01" contype="0" conaffinity="0" mass="0"/>
+      </body>
+    </body>
+  </worldbody>
+  <contact>
+    <pair geom1="paired" geom2="shell"/>
+  </contact>
+</mujoco>
+)";
+
+TEST(MjcfComposer, PhysicsOnlyInstancesLoseExactlyTheirUnnamedDecorativeGeoms) {
+  TempDir dir;
+  const std::string robot = WriteFile(dir, "decorated.xml", kDecoratedRobot);
+  MjcfComposer scene(kScene, "test scene");
+  scene.AddInstance(robot, "a_");
+  scene.AddInstance(robot, "b_", MjcfComposer::Parts::kPhysicsOnly);
+  ModelPtr m = CompileMjcf(scene.Xml(), "composed.xml", "composed");
+  // a_ whole (7 geoms), b_ without badge and arm_stripe (5), and the floor
+  EXPECT_EQ(m->ngeom, 1 + 7 + 5);
+  for (const char* name : {"a_badge", "a_arm_stripe", "b_shell", "b_paired", "b_ballast", "b_bumper", "b_arm_geom"})
+    EXPECT_GE(mj_name2id(m.get(), mjOBJ_GEOM, name), 0) << name;
+  for (const char* name : {"b_badge", "b_arm_stripe"})
+    EXPECT_EQ(mj_name2id(m.get(), mjOBJ_GEOM, name), -1) << name;
+  // the model's own site, bodies and joints stay; masses and inertias are the same
+  EXPECT_GE(mj_name2id(m.get(), mjOBJ_SITE, "b_tip"), 0);
+  EXPECT_EQ(m->nbody, 5);
+  EXPECT_EQ(m->njnt, 4);
+  for (const char* body : {"base", "arm"}) {
+    const int a = mj_name2id(m.get(), mjOBJ_BODY, (std::string("a_") + body).c_str());
+    const int b = mj_name2id(m.get(), mjOBJ_BODY, (std::string("b_") + body).c_str());
+    EXPECT_EQ(m->body_mass[a], m->body_mass[b]) << body;
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(m->body_inertia[3 * a + k], m->body_inertia[3 * b + k]) << body;
+  }
+  EXPECT_DOUBLE_EQ(m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, "b_base")], 1.5);  // shell + ballast
+}
+
 TEST(MjcfComposer, EmptyPrefixKeepsNames) {
   TempDir dir;
   const std::string robot = WriteFile(dir, "robot.xml", kRobot);

@@ -14,6 +14,7 @@
 #include "src/core/input_error.h"
 #include "src/eval/trial.h"
 #include "src/run/experiment_config.h"
+#include "src/physics/mujoco_runtime.h"
 #include "src/sensors/cone_sensor.h"
 #include "tests/test_util.h"
 
@@ -93,6 +94,31 @@ TEST(PredatorPrey, SampleKRunsCombinationKModNine) {
 
 // A campaign shows the thesis' 20 robots x 10 preys: combination 8 of the robots-major order
 // above.
+TEST(PredatorPrey, OnlyTheFirstRobotsCarrySitesAndDecorationsInTheSceneStepped) {
+  const Experiment e = Load("collective");
+  const PredatorPreyVariant& v = Pp(e).world().variants.back();  // 20 predators, 10 preys
+  const mjModel* m = v.model.get();
+  ModelPtr display = CompileMjcf(e.scenario->SceneXml(8), "display.xml", "test");
+  // a collective predator's sites: 2 eyes, 4 collective, 4 robot, 4 wall; a prey's 2 wall
+  EXPECT_EQ(m->nsite, 14 + 2);
+  EXPECT_EQ(display->nsite, 20 * 14 + 10 * 2);
+  // geoms: floor, 4 walls, r0 and q0 whole (chassis, nose, 2 wheels), the others a chassis
+  EXPECT_EQ(m->ngeom, 5 + 4 + 4 + 19 + 9);
+  EXPECT_EQ(display->ngeom, 5 + 30 * 4);
+  EXPECT_GE(mj_name2id(m, mjOBJ_GEOM, "r0_nose"), 0);
+  EXPECT_EQ(mj_name2id(m, mjOBJ_GEOM, "r1_nose"), -1);
+  EXPECT_EQ(mj_name2id(m, mjOBJ_SITE, "r1_eye_0"), -1);
+  EXPECT_GE(mj_name2id(display.get(), mjOBJ_SITE, "r19_eye_0"), 0);
+  // the same bodies and joints, so a state of one is a state of the other; every predator
+  // shares r0's 10 cm wheel base and 5 cm body radius
+  EXPECT_EQ(m->nbody, display->nbody);
+  EXPECT_EQ(m->nq, display->nq);
+  for (const DiffDrive& predator : v.predators) {
+    EXPECT_DOUBLE_EQ(predator.wheel_base(), 0.1);
+    EXPECT_DOUBLE_EQ(predator.body_radius(), 0.05);
+  }
+}
+
 TEST(PredatorPrey, ShowcaseConditionIsTheMostRobotsThenTheMostPreys) {
   const Experiment e = Load("collective");
   EXPECT_EQ(e.scenario->ShowcaseCondition(), 8);
