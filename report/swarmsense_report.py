@@ -345,6 +345,26 @@ def build_figures(setups, tables, figures_dir, gaps=None):
     return figures
 
 
+BENCHMARK_CAPTION = ("The optimizer benchmark (scripts/optimizer-benchmark.sh; its numbers in "
+                     "optimizer_benchmark.csv beside this campaign): each run's best genome so "
+                     "far, post-evaluated, against the evaluations used; median over seeds, band: "
+                     "quartiles; dashed: the GA's final median. %s")
+
+
+def benchmark_figures(campaign_dir, figures_dir):
+    """The optimizer benchmark's figure, when the campaign folder holds its numbers."""
+    path = os.path.join(campaign_dir, "optimizer_benchmark.csv")
+    if not os.path.isfile(path):
+        return []
+    import optimizer_benchmark_figure
+    try:
+        rows = optimizer_benchmark_figure.read_rows(path)
+    except (KeyError, ValueError) as error:
+        raise DataError("%s: not the optimizer benchmark's table (%s)" % (path, error))
+    summary = "; ".join(line.strip() for line in optimizer_benchmark_figure.summary(rows))
+    return [(optimizer_benchmark_figure.draw(rows, figures_dir), BENCHMARK_CAPTION % summary)]
+
+
 def write_report(campaign_dir, out_dir, final_dir):
     """Every table, figure and the page into out_dir (links as seen from final_dir)."""
     setups = load_campaign(campaign_dir)
@@ -372,6 +392,7 @@ def write_report(campaign_dir, out_dir, final_dir):
         write_atomically(os.path.join(out_dir, "gap_per_generation.csv"), gap_csv(gaps))
     # figures, then the page that shows everything
     figures = build_figures(setups, tables, figures_dir, gaps)
+    figures += benchmark_figures(campaign_dir, figures_dir)
     page = report_html.page(campaign_dir, final_dir, setups, tables, TABLES, TITLES, notes,
                             figures, labels, summary, compute)
     write_atomically(os.path.join(out_dir, "index.html"), page)

@@ -9,9 +9,9 @@
 #
 #   scripts/optimizer-benchmark.sh [OUT_DIR]        (default runs/optimizer-benchmark)
 # Scale (environment): SEEDS=10 POPULATION=20 GENERATIONS=20 SAMPLES_A=3 STEPS_A=1000
-#   POPULATION_B=10 GENERATIONS_B=5 SAMPLES_B=9 STEPS_B=500 POST=10 EVERY=5 THREADS=0
-# (1,200 trials per run of A, 450 per run of B; on the shared 2-core machine a run of A took
-# ~18 s and one of B ~22 s with its post-evaluations, so about 40 minutes in all)
+#   POPULATION_B=20 GENERATIONS_B=15 SAMPLES_B=9 STEPS_B=1000 POST=10 EVERY=5 THREADS=0
+# (1,200 trials per run of A, 2,700 per run of B; on the 2-core machine, beside a build, a run
+# of A took ~3 s and one of B ~65 s with its post-evaluations: about 70 minutes in all)
 #   A_ALGORITHMS="ga cmaes sep_cmaes openai_es map_elites novelty"
 #   B_ALGORITHMS="ga cmaes sep_cmaes openai_es map_elites novelty"  BIN=build/release/swarmsense
 # Every algorithm gets the same population, so the same evaluations per generation. A killed
@@ -70,6 +70,6 @@ start=$(date +%s)
 experiment a configs/foraging/dynamic.yaml "$A_ALGORITHMS" "${POPULATION:-20}" \
   "${GENERATIONS:-20}" "${SAMPLES_A:-3}" "${STEPS_A:-1000}"
 [[ -z "$B_ALGORITHMS" ]] || experiment b configs/predator_prey/collective.yaml "$B_ALGORITHMS" \
-  "${POPULATION_B:-10}" "${GENERATIONS_B:-5}" "${SAMPLES_B:-9}" "${STEPS_B:-500}"
+  "${POPULATION_B:-20}" "${GENERATIONS_B:-15}" "${SAMPLES_B:-9}" "${STEPS_B:-1000}"
 "${SWARMSENSE_PYTHON:-/usr/bin/python3}" "$(dirname "$0")/optimizer_benchmark_plot.py" "$OUT" "$EVERY"
 echo "optimizer-benchmark: $(( $(date +%s) - start )) s; $OUT/benchmark.csv, $OUT/benchmark.png"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Copies what issue 14 asks to keep of a finished campaign into results/<name>/:
-# the campaign file, campaign.yaml, log.txt, runs.csv, setups.csv, each run's config.yaml,
+# the campaign file, campaign.yaml, log.txt, runs.csv, setups.csv (and optimizer_benchmark.csv,
+# when the optimizer benchmark's numbers were put beside the campaign), each run's config.yaml,
 # generations.csv, evaluation files, best.txt and gap cache, each setup's best trace, video
 # and viewer page, and the report. Per-generation genomes and checkpoints stay behind (they
 # are what makes a campaign folder large). Refuses any file over 2 MB and a total over 30 MB.
@@ -29,7 +30,7 @@ mkdir -p "$tmp"
 
 # campaign-wide files
 cp "$campaign_file" "$tmp/campaign_file.yaml"
-for f in campaign.yaml log.txt runs.csv setups.csv; do
+for f in campaign.yaml log.txt runs.csv setups.csv optimizer_benchmark.csv; do
   copy_if_there "$src/$f" "$tmp/"
 done
 cp -r "$src/report" "$tmp/report"
