@@ -68,8 +68,8 @@ std::vector<DescriptorAxis> NestForagingScenario::DescriptorAxes() const {
 
 Descriptor NestForagingScenario::TrialDescriptor(const TrialResult& result) const {
   // a trial that failed before its result may lack its terms: the axes' low ends
-  if (result.terms.size() < 6) return {0, 0};
-  return {result.terms[4], result.terms[5]};
+  if (result.terms.size() < kNestForagingTermCount) return {0, 0};
+  return {result.terms[kNfTermNestDistance], result.terms[kNfTermCarrying]};
 }
 
 double NestForagingScenario::WorstFitness() const {

@@ -38,6 +38,8 @@ enum NestForagingTerm {
   kNfTermBootstrapCluster,  // the not-carrying part of the bootstrap sum
   kNfTermBootstrapNest,     // the carrying part
   kNfTermClustersDepleted,  // clusters emptied during the trial
+  kNfTermNestDistance,      // mean over robot-steps of the distance from the nest, m (descriptor)
+  kNfTermCarrying,          // fraction of robot-steps carrying a unit (descriptor)
   kNestForagingTermCount
 };
 
