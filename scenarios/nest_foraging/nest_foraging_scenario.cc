@@ -417,6 +417,11 @@ void NestForagingScenario::State(const Episode& episode, TrialState* state) cons
   state->wheels = ep.wheels;
   for (int r = 0; r < config_.robots; ++r) {
     state->robots.push_back(world_.robots[r].GetPose(ep.data.get()));
+    if (config_.profiles.Heterogeneous()) {  // each robot's own target sensor, for the viewer
+      const SensorProfile& own = config_.profiles.profiles[ep.profile[r]];
+      state->sensor_range.push_back(own.range);
+      state->sensor_opening.push_back(own.opening);
+    }
     AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r], state);
     state->carrying.push_back(ep.carrying[r]);
     const std::span<const Observation> entries = ep.memories[r].entries();

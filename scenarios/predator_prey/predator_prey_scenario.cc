@@ -557,6 +557,11 @@ void PredatorPreyScenario::State(const Episode& episode, TrialState* state) cons
   state->wheels = ep.wheels;
   for (int r = 0; r < robots; ++r) {
     state->robots.push_back(v.predators[r].GetPose(ep.data));
+    if (config_.profiles.Heterogeneous()) {  // each robot's own target sensor, for the viewer
+      const SensorProfile& own = config_.profiles.profiles[ep.profile[r]];
+      state->sensor_range.push_back(own.range);
+      state->sensor_opening.push_back(own.opening);
+    }
     AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r], state);
     state->posted.push_back(collective && ep.step > 0 && ep.sightings[r].prey >= 0 ? 1 : 0);
     for (const Received<PreySighting>& m : ep.channel.Inbox(r)) state->messages.push_back({m.sender, r, m.distance});

@@ -64,7 +64,7 @@ struct TrialState {
   std::vector<double> inputs;   // layout.input_names.size() per robot, in [0, 1]
   std::vector<double> outputs;  // layout.output_names.size() per robot, in [0, 1]
   std::vector<double> hidden;   // layout.hidden per robot, the CTRNN states H_i
-  std::vector<double> sensor_range, sensor_opening;  // per robot (experiment A), m, rad; else empty
+  std::vector<double> sensor_range, sensor_opening;  // per robot (experiment A, heterogeneous swarms), m, rad; else empty
   std::vector<int> carrying;    // per robot (experiment C); else empty
   std::vector<int> posted;      // per robot: 1 if it broadcast during this step
   // task objects

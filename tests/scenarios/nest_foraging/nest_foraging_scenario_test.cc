@@ -14,6 +14,7 @@
 #include "scenarios/registry.h"
 #include "src/eval/evaluator.h"
 #include "src/eval/trial.h"
+#include "src/eval/trial_state.h"
 #include "src/run/experiment_config.h"
 #include "src/sensors/cone_sensor.h"
 #include "tests/test_util.h"
@@ -128,6 +129,13 @@ TEST(NestForaging, ALongRangeProfileSeesTheClusterFromFartherThanTheRest) {
   EXPECT_EQ(t.Inputs(1)[2], 0.0);
   EXPECT_TRUE(t.ep().memories[1].entries().empty());
   EXPECT_EQ(t.ep().memories[0].entries().size(), 1u);
+  // the trial's state (recordings, the viewer) gives each robot its own sensor: 20 m and 5 m,
+  // both 90 deg wide
+  TrialState state;
+  t.e.scenario->State(*t.episode, &state);
+  EXPECT_EQ(state.sensor_range, (std::vector<double>{20, 5}));
+  ASSERT_EQ(state.sensor_opening.size(), 2u);
+  for (double opening : state.sensor_opening) EXPECT_NEAR(opening, M_PI / 2, 1e-12);
 }
 
 TEST(NestForaging, DescriptorIsTheDistanceFromTheNestAndTheFractionOfTimeCarrying) {

@@ -13,6 +13,7 @@
 #include "src/eval/evaluator.h"
 #include "src/core/input_error.h"
 #include "src/eval/trial.h"
+#include "src/eval/trial_state.h"
 #include "src/run/experiment_config.h"
 #include "src/physics/mujoco_runtime.h"
 #include "src/sensors/cone_sensor.h"
@@ -248,6 +249,23 @@ TEST(PredatorPrey, ALongRangeProfileSeesFartherThanTheRestOfTheSwarmAndSharesIt)
   ASSERT_EQ(ep.estimates[2].size(), 1u);
   EXPECT_NEAR(ep.estimates[2][0].x(), -3 + 0.55, 1e-6);
   EXPECT_NEAR(ep.estimates[2][0].y(), 2, 1e-6);
+  // the trial's state (recordings, the viewer) gives every robot its own eyes: 3 m for robot 0,
+  // 0.8 m for the others, all 90 deg wide
+  TrialState state;
+  e.scenario->State(ep, &state);
+  EXPECT_EQ(state.sensor_range, (std::vector<double>{3, 0.8, 0.8, 0.8, 0.8}));
+  ASSERT_EQ(state.sensor_opening.size(), 5u);
+  for (double opening : state.sensor_opening) EXPECT_NEAR(opening, 90 * M_PI / 180, 1e-12);
+}
+
+TEST(PredatorPrey, AHomogeneousSwarmLeavesThePerRobotSensorToTheLayout) {
+  const Experiment e = Load("collective");
+  auto episode = e.scenario->NewEpisode();
+  e.scenario->Begin(*episode, Genome(e.scenario->GenomeLength(), 0.0), TrialId(3, 0));
+  TrialState state;
+  e.scenario->State(*episode, &state);
+  EXPECT_TRUE(state.sensor_range.empty());
+  EXPECT_DOUBLE_EQ(e.scenario->StateLayout(*episode).sector_range, 0.8);
 }
 
 TEST(PredatorPrey, PerProfileGenomesGiveEachProfileItsOwnNetwork) {
