@@ -360,7 +360,10 @@ def benchmark_figures(campaign_dir, figures_dir):
     try:
         rows = optimizer_benchmark_figure.read_rows(path)
     except (KeyError, ValueError) as error:
-        raise DataError("%s: not the optimizer benchmark's table (%s)" % (path, error))
+        raise DataError("%s: not the optimizer benchmark's table (columns %s; %s)" %
+                        (path, ",".join(optimizer_benchmark_figure.COLUMNS), error))
+    if not rows:
+        raise DataError("%s: the optimizer benchmark's table has no rows" % path)
     summary = "; ".join(line.strip() for line in optimizer_benchmark_figure.summary(rows))
     return [(optimizer_benchmark_figure.draw(rows, figures_dir), BENCHMARK_CAPTION % summary)]
 

@@ -2,7 +2,8 @@
 # The optimizer benchmark's summary and figure (report/optimizer_benchmark_figure.py, issue 16)
 # on a hand-made benchmark.csv: the GA ends at a median of 2.9 after 1,200 evaluations; CMA-ES
 # reaches 3.0 at 600 (half the GA's), novelty never gets there; experiment B has no GA row, so
-# it gets no summary. The figure is written as PNG and SVG.
+# it gets no summary. The figure is written as PNG and SVG. A campaign folder's table that is
+# empty or has other columns is a DataError naming the file, before any figure.
 #
 #   bash optimizer_benchmark_figure_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
@@ -42,5 +43,24 @@ optimizer_benchmark"
 [[ $(cat "$TMP/summary.txt") == "$expected" ]] || fail "summary: $(cat "$TMP/summary.txt")"
 for ext in png svg; do
   [[ -s $TMP/optimizer_benchmark.$ext ]] || fail "no optimizer_benchmark.$ext"
+done
+# a campaign folder's table that is empty or not the benchmark's: a DataError naming the file
+for table in "experiment,algorithm,evaluations,seeds,median,q1,q3" "setup,fitness
+ga,1.5"; do
+  mkdir -p "$TMP/campaign"
+  printf '%s\n' "$table" >"$TMP/campaign/optimizer_benchmark.csv"
+  "$PYTHON" - "$SRC/report" "$TMP/campaign" >"$TMP/bad.txt" 2>&1 <<'PY'
+import sys
+sys.path.insert(0, sys.argv[1])
+import swarmsense_report as r
+from campaign_data import DataError
+try:
+    r.benchmark_figures(sys.argv[2], sys.argv[2])
+    print("no error")
+except DataError as error:
+    print("DataError:", error)
+PY
+  grep -q "^DataError: $TMP/campaign/optimizer_benchmark.csv: " "$TMP/bad.txt" ||
+    fail "bad table '$table': $(cat "$TMP/bad.txt")"
 done
 echo "optimizer_benchmark_figure_test: ok"
