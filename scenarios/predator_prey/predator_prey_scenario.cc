@@ -387,6 +387,17 @@ static void PreyDecides(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
   ep.prey_wheels[2 * j + 1] = right;
 }
 
+// Whether any of `points` is within `radius` of `centre` (|p - centre| <= radius, the square
+// root taken only where the squared distance is within rounding of radius^2: bit-identical).
+static bool AnyWithin(std::span<const Vec2> points, const Vec2& centre, double radius) {
+  const double far2 = radius * radius * (1 + 1e-9);
+  for (const Vec2& p : points) {
+    const double d2 = (p - centre).squaredNorm();
+    if (d2 <= far2 && std::sqrt(d2) <= radius) return true;
+  }
+  return false;
+}
+
 void PredatorPreyScenario::Step(Episode& episode) const {
   PredatorPreyEpisode& ep = Cast(episode);
   const PredatorPreyVariant& v = world_.variants[ep.variant];
@@ -427,8 +438,7 @@ void PredatorPreyScenario::Step(Episode& episode) const {
   for (const DiffDrive& robot : v.preys) preys_now.push_back(robot.GetPose(ep.data).position());
   for (int j = 0; j < preys; ++j) {
     const Vec2 prey = preys_now[j];
-    bool caught = false;
-    for (const Vec2& p : predators_now) caught = caught || (p - prey).norm() <= config_.capture_radius;
+    const bool caught = AnyWithin(predators_now, prey, config_.capture_radius);
     ep.captured_now[j] = caught;
     if (!caught) continue;
     ++ep.captured;

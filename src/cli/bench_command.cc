@@ -118,14 +118,21 @@ YAML::Node SweepableConfig(const std::string& config) {
   return root;
 }
 
+// How the sweep starts its swarm: in the config's start square (grown to fit the swarm, so
+// packed as tightly at every size), or spread over a square half the arena's side (so the
+// density is the same from the first step).
+enum class SweepStart { kPacked, kSpread };
+
 // A predator-prey config at `robots` robots and half as many preys, its arena grown to keep
 // the density of 20 robots in the config's arena; written to a temporary file.
-std::string SweepConfig(const std::string& config, int robots) {
+std::string SweepConfig(const std::string& config, int robots, SweepStart start) {
   YAML::Node root = SweepableConfig(config);
   const double arena = root["arena"] && root["arena"]["size"] ? root["arena"]["size"].as<double>() : 10.0;
+  const double size = arena * std::sqrt(static_cast<double>(robots) / kSweepReferenceRobots);
   root["combinations"]["robots"] = std::vector<int>{robots};
   root["combinations"]["preys"] = std::vector<int>{std::max(1, robots / 2)};
-  root["arena"]["size"] = arena * std::sqrt(static_cast<double>(robots) / kSweepReferenceRobots);
+  root["arena"]["size"] = size;
+  if (start == SweepStart::kSpread) root["predator"]["start_square"] = size / 2;
   char path[] = "/tmp/swarmsense_sweep_XXXXXX.yaml";
   const int fd = mkstemps(path, 5);
   if (fd < 0) throw std::runtime_error("bench --sweep: cannot create a temporary config");
@@ -134,34 +141,48 @@ std::string SweepConfig(const std::string& config, int robots) {
   return path;
 }
 
-// The sweep table: one row per robot count, kinematic fidelity unless --fidelity says.
+// One row of the sweep table: the swarm of `robots` started as `start` says; returns the
+// cost of a robot-step in microseconds.
+double SweepRow(const std::string& config, const std::string& fidelity, int robots, SweepStart start,
+                double first_cost, const BenchOptions& o) {
+  // the temporary config goes whether or not it loads
+  const std::string path = SweepConfig(config, robots, start);
+  std::optional<Experiment> loaded;
+  try {
+    loaded = Load(path, fidelity);
+  } catch (...) {
+    std::filesystem::remove(path);
+    throw;
+  }
+  std::filesystem::remove(path);
+  const Experiment& e = *loaded;
+  const BenchFigures f = MeasureOneGenome(*e.scenario, BenchGenome(e), 0, o.seconds, 1, kRounds);
+  const double cost = 1e6 / (f.scenario * robots);  // microseconds per robot per control step
+  const double arena = e.effective["arena"]["size"].as<double>();
+  std::printf("%7d %6d %8.1f %7s %13.0f %13.0f %8.1f%% %15.2f %9.2fx %8.1f\n", robots, std::max(1, robots / 2),
+              arena, start == SweepStart::kPacked ? "packed" : "spread", f.raw, f.scenario,
+              f.overhead_percent(), cost, cost / (first_cost > 0 ? first_cost : cost), f.peak_mb);
+  return cost;
+}
+
+// The sweep table: two rows per robot count (packed start, spread start), kinematic fidelity
+// unless --fidelity says; "vs first" compares each row with the first count's of its start.
 void SweepTable(const std::string& config, const std::string& fidelity, const std::vector<int>& counts,
                 const BenchOptions& o) {
   SweepableConfig(config);  // refused before any figure is printed
   std::printf("sweep at constant density (%d robots and %d preys per 10 x 10 m), %s, one thread\n",
               kSweepReferenceRobots, kSweepReferenceRobots / 2, fidelity.c_str());
-  std::printf("%7s %6s %8s %13s %13s %9s %15s %10s %8s\n", "robots", "preys", "arena m", "raw mj_step/s",
-              "swarmsense/s", "overhead", "us/robot-step", "vs first", "peak MB");
-  double first_cost = 0;
-  for (int robots : counts) {
-    // the temporary config goes whether or not it loads
-    const std::string path = SweepConfig(config, robots);
-    std::optional<Experiment> loaded;
-    try {
-      loaded = Load(path, fidelity);
-    } catch (...) {
-      std::filesystem::remove(path);
-      throw;
+  std::printf("(packed: the config's start square, grown to fit, so at the start every robot is within "
+              "the others' range at any size; spread: a start square half the arena's side)\n");
+  std::printf("%7s %6s %8s %7s %13s %13s %9s %15s %10s %8s\n", "robots", "preys", "arena m", "start",
+              "raw mj_step/s", "swarmsense/s", "overhead", "us/robot-step", "vs first", "peak MB");
+  double first[2] = {0, 0};
+  for (int robots : counts)
+    for (SweepStart start : {SweepStart::kPacked, SweepStart::kSpread}) {
+      double& reference = first[start == SweepStart::kPacked ? 0 : 1];
+      const double cost = SweepRow(config, fidelity, robots, start, reference, o);
+      if (reference == 0) reference = cost;
     }
-    std::filesystem::remove(path);
-    const Experiment& e = *loaded;
-    const BenchFigures f = MeasureOneGenome(*e.scenario, BenchGenome(e), 0, o.seconds, 1, kRounds);
-    const double cost = 1e6 / (f.scenario * robots);  // microseconds per robot per control step
-    if (first_cost == 0) first_cost = cost;
-    const double arena = e.effective["arena"]["size"].as<double>();
-    std::printf("%7d %6d %8.1f %13.0f %13.0f %8.1f%% %15.2f %9.2fx %8.1f\n", robots, std::max(1, robots / 2),
-                arena, f.raw, f.scenario, f.overhead_percent(), cost, cost / first_cost, f.peak_mb);
-  }
 }
 
 }  // namespace

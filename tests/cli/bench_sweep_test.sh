@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# bench --sweep: 80 robots at the density of 20 in 10 x 10 m get a 20 m arena (10 * sqrt(80/20))
+# and 40 preys, once with the config's packed start and once spread; each is the first row of
+# its start, so 1.00x; a spec that is not robots=N,... is refused before any figure.
+#
+#   bash bench_sweep_test.sh SWARMSENSE_BINARY SOURCE_DIR
+set -u
+
+BIN=${1:?usage: bench_sweep_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+SRC=${2:?usage: bench_sweep_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+fail() {
+  echo "FAIL (bench_sweep_test): $*" >&2
+  exit 1
+}
+
+"$BIN" bench "$SRC/configs/predator_prey/collective.yaml" --seconds 1 --sweep robots=80 >"$TMP/sweep.log" 2>&1 ||
+  fail "bench --sweep exited with $?: $(cat "$TMP/sweep.log")"
+# rows: robots preys arena start raw/s swarmsense/s overhead us/robot-step vs-first peak-MB
+rows=$(awk '$1 == 80' "$TMP/sweep.log")
+[ "$(echo "$rows" | wc -l)" = 2 ] || fail "expected 2 rows for 80 robots: $(cat "$TMP/sweep.log")"
+echo "$rows" | awk 'NR == 1 && $4 != "packed" {exit 1} NR == 2 && $4 != "spread" {exit 1}' ||
+  fail "rows not packed then spread: $rows"
+echo "$rows" | awk '$2 != 40 || $3 != "20.0" || $9 != "1.00x" || !($5 > 0) || !($6 > 0) || !($8 > 0) {exit 1}' ||
+  fail "expected 40 preys, a 20.0 m arena, 1.00x and positive rates: $rows"
+# cost per robot-step = 1e6 / (control steps per second x robots), within print rounding
+echo "$rows" | awk '{c = 1e6 / ($6 * 80); if (c - $8 > 0.006 || $8 - c > 0.006) exit 1}' ||
+  fail "us/robot-step is not 1e6 / (steps/s x 80): $rows"
+
+"$BIN" bench "$SRC/configs/predator_prey/collective.yaml" --sweep preys=5 >"$TMP/bad.log" 2>&1 && fail "robots-less spec accepted"
+grep -q "expected robots=N1,N2" "$TMP/bad.log" || fail "unclear error: $(cat "$TMP/bad.log")"
+grep -q "raw mj_step" "$TMP/bad.log" && fail "figures printed before the error: $(cat "$TMP/bad.log")"
+echo "bench_sweep_test: ok"
