@@ -100,8 +100,12 @@ HOST=$(hostname)
 grep -q "swarmsense: rank 0: rank 1 on host $HOST sent nothing for $TIMEOUT s while rank 0 waited for its trials (--mpi-timeout $TIMEOUT): it is stopped, hung or cut off; ending the job" "$TMP/hung.log" ||
   fail "no message naming rank 1 and host $HOST"
 grep "sent nothing" "$TMP/hung.log"
-kill -0 "$WORKER" 2>/dev/null && [ "$(ps -o stat= -p "$WORKER")" != "Z" ] &&
-  fail "the stopped worker $WORKER still exists after the job ended"
+# mpirun kills the stopped worker as it ends; the kernel may take a moment to remove it
+gone_by=$((SECONDS + 10))
+while kill -0 "$WORKER" 2>/dev/null && [ "$(ps -o stat= -p "$WORKER")" != "Z" ]; do
+  [ "$SECONDS" -lt "$gone_by" ] || fail "the stopped worker $WORKER still exists 10 s after the job ended"
+  sleep 0.1
+done
 done_gens=$(sed -n 's/^generations_done \([0-9]*\)$/\1/p' "$TMP/hung/checkpoint.txt")
 [ -n "$done_gens" ] && [ "$done_gens" -ge 1 ] && [ "$done_gens" -lt "$GENERATIONS" ] ||
   fail "checkpoint holds '$done_gens' generations, expected 1..$((GENERATIONS - 1))"
