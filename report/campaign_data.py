@@ -38,6 +38,9 @@ class Setup:
         self.video = _path(campaign_dir, row["video"])
         self.where = row.where
         self.runs = []
+        # the campaign's overrides of this setup beyond its scale (sensors, communication...):
+        # a setup with any is a variant of ours, not the thesis' (load_campaign fills them in)
+        self.own_keys = []
 
     def run_means(self):
         """Post-evaluated mean fitness of each run's best genome."""
@@ -280,4 +283,18 @@ def load_campaign(campaign_dir):
                                          if k.startswith(prefix)})
         if s.trace and os.path.exists(s.trace):
             read_numeric_csv(s.trace, TRACE_HEADER)
+        s.own_keys = own_override_keys(campaign, s.name)
     return setups
+
+
+# override keys that set a campaign's scale; any other override makes a setup our own variant
+SCALE_PREFIXES = ("evolution.", "trial.", "controller.")
+
+
+def own_override_keys(campaign, setup_name):
+    """The keys the campaign overrides on a setup (its own overrides and the campaign's) that
+    are not scale keys, sorted: e.g. ["sensors.scanner.rays"]."""
+    keys = set()
+    for prefix in ("overrides.", "setups.%s.overrides." % setup_name):
+        keys |= {k[len(prefix):] for k in campaign if k.startswith(prefix)}
+    return sorted(k for k in keys if not k.startswith(SCALE_PREFIXES))

@@ -44,8 +44,17 @@ CLAIMS = {
 RANGE_GAP_M = 0.112
 
 
+def is_thesis_setup(setup):
+    """Whether a setup is one of the thesis' (no campaign override beyond the scale: not a
+    heterogeneous swarm, a scanner, fused estimates...)."""
+    return not getattr(setup, "own_keys", [])
+
+
 def thesis_result(setup):
-    """The thesis' result for a setup (foraging: only at the thesis' hidden count), or None."""
+    """The thesis' result for a setup (foraging: only at the thesis' hidden count), or None;
+    None for a setup of ours (is_thesis_setup)."""
+    if not is_thesis_setup(setup):
+        return None
     return RESULTS.get((setup.scenario, setup.variant, setup.hidden)) or RESULTS.get(
         (setup.scenario, setup.variant, None))
 
@@ -53,15 +62,18 @@ def thesis_result(setup):
 def thesis_other_config_result(setup, stem):
     """The thesis' result for a setup post-evaluated in config `stem`: OTHER_CONFIG_RESULTS,
     else the setup's own result when the config is the setup's own (e.g. at the thesis' trial
-    length), else None."""
+    length), else None; None for a setup of ours (is_thesis_setup)."""
+    if not is_thesis_setup(setup):
+        return None
     own = os.path.splitext(os.path.basename(setup.config))[0]
     return OTHER_CONFIG_RESULTS.get((setup.scenario, setup.variant, stem)) or (
         thesis_result(setup) if stem == own else None)
 
 
 def thesis_claim(setup_a, setup_b):
-    """The thesis' claim about two setups' variants, whichever order, or ''."""
-    if setup_a.scenario != setup_b.scenario:
+    """The thesis' claim about two setups' variants, whichever order, or ''; '' when either is
+    a setup of ours (is_thesis_setup)."""
+    if setup_a.scenario != setup_b.scenario or not (is_thesis_setup(setup_a) and is_thesis_setup(setup_b)):
         return ""
     key = (setup_a.scenario, setup_a.variant, setup_b.variant)
     reverse = (setup_a.scenario, setup_b.variant, setup_a.variant)
