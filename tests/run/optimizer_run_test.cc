@@ -124,9 +124,10 @@ TEST_P(EveryAlgorithm, SameFilesWithOneAndTwoThreads) {
   ExpectSameFiles(a, b);
   // 3 generation genomes + 6 other entries (+ MAP-Elites' archive.csv)
   EXPECT_EQ(a.size(), 3u + 6u + (GetParam() == "map_elites"));
-  if (GetParam() == "map_elites")
+  if (GetParam() == "map_elites") {
     EXPECT_THAT(a.at("archive.csv"),
                 HasSubstr("cell,mean_range_bin,mean_opening_deg_bin,fitness,mean_range,"));
+  }
   EXPECT_THAT(a.at("config.yaml"), HasSubstr("algorithm: " + GetParam()));
   // not a degenerate run: the genomes of generation 0 differ in fitness
   const Checkpoint c = ParseCheckpoint(Read(one.checkpoint()), one.checkpoint());

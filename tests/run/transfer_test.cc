@@ -65,7 +65,11 @@ TEST(Transfer, DropAndTestAgainstTheEvolvedRow) {
   // evolved fitnesses {2, 4}, transferred {1, 1}: drop (3 - 1) / 3 = 66.7 %, U = 0
   auto trials = [](std::initializer_list<double> fitness) {
     std::vector<TrialResult> out;
-    for (double f : fitness) out.push_back(TrialResult{.fitness = f});
+    for (double f : fitness) {
+      TrialResult r;
+      r.fitness = f;
+      out.push_back(r);
+    }
     return out;
   };
   const TransferRow home = CompareTransfer("kinematic", trials({2, 4}), nullptr);
