@@ -58,6 +58,16 @@ for setup_dir in "$src"/*/; do
   done
 done
 
+# every file the report's page links must be published too (a page reported where a file
+# that is left out, e.g. a large best.html, still existed: report the published folder again)
+missing=$(grep -o -E '(href|src)="[^"#:]+"' "$tmp/report/index.html" | sed -E 's/^(href|src)="(.*)"$/\2/' |
+  sort -u | while read -r link; do [ -e "$tmp/report/$link" ] || echo "  $link"; done)
+if [ -n "$missing" ]; then
+  echo "publish-results: $src/report/index.html links files that are not published:" >&2
+  echo "$missing" >&2
+  exit 1
+fi
+
 # the limits of issue 14
 big=$(find "$tmp" -type f -size +2M)
 if [ -n "$big" ]; then
