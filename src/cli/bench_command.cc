@@ -124,7 +124,8 @@ YAML::Node SweepableConfig(const std::string& config) {
 enum class SweepStart { kPacked, kSpread };
 
 // A predator-prey config at `robots` robots and half as many preys, its arena grown to keep
-// the density of 20 robots in the config's arena; written to a temporary file.
+// the density of 20 robots in the config's arena (and, spread, its start square half the
+// arena's side); written to a temporary file.
 std::string SweepConfig(const std::string& config, int robots, SweepStart start) {
   YAML::Node root = SweepableConfig(config);
   const double arena = root["arena"] && root["arena"]["size"] ? root["arena"]["size"].as<double>() : 10.0;
