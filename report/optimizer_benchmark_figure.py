@@ -9,7 +9,10 @@ optimizer_benchmark.csv) both use them.
 """
 
 import csv
+import io
 import os
+
+from atomic_files import write_atomically
 
 import matplotlib
 
@@ -33,10 +36,12 @@ def read_rows(path):
 
 
 def write_rows(path, rows):
-    with open(path, "w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(COLUMNS)
-        writer.writerows([[row[c] for c in COLUMNS] for row in rows])
+    """benchmark.csv, whole or not at all."""
+    text = io.StringIO()
+    writer = csv.writer(text)
+    writer.writerow(COLUMNS)
+    writer.writerows([[row[c] for c in COLUMNS] for row in rows])
+    write_atomically(path, text.getvalue())
 
 
 def _curves(rows, experiment):

@@ -29,6 +29,7 @@ import traceback  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
+from atomic_files import write_atomically  # noqa: E402
 from campaign_data import (TRACE_HEADER, DataError, load_campaign, read_numeric_csv,  # noqa: E402
                            read_threads)
 from report_format import display_columns  # noqa: E402
@@ -45,16 +46,6 @@ def import_builders():
     import report_html
     import report_tables
     from report_stats import mean_sd
-
-
-def write_atomically(path, text):
-    """Writes text to path through a temporary file beside it."""
-    tmp = path + ".tmp"
-    with open(tmp, "w", newline="") as f:
-        f.write(text)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
 
 
 def format_cell(value):

@@ -17,6 +17,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "report"))
 import optimizer_benchmark_figure as figure  # noqa: E402
+from atomic_files import write_atomically  # noqa: E402
 
 
 def read_csv(path):
@@ -70,8 +71,7 @@ def main(out, every):
     figure.write_rows(os.path.join(out, "benchmark.csv"), rows)
     figure.draw(rows, out, "benchmark", formats=("png",))
     lines = figure.summary(rows)
-    with open(os.path.join(out, "benchmark_summary.txt"), "w") as f:
-        f.write("\n".join(lines) + "\n")
+    write_atomically(os.path.join(out, "benchmark_summary.txt"), "\n".join(lines) + "\n")
     print("\n".join(lines))
 
 
