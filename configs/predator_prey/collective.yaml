@@ -51,3 +51,4 @@ fitness:
 jbot_compat:
   output_accumulation: false
   exact_triangulation: false
+  unlimited_communication: false  # true: no range limit, as the original code

@@ -91,6 +91,9 @@ PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
   ConfigNode compat = root.Child("jbot_compat");
   c.ctrnn.output_accumulation = compat.Flag("output_accumulation", false);
   c.exact_triangulation = compat.Flag("exact_triangulation", false);
+  // the original code had no range limit: messages reach every robot in the walled arena
+  c.unlimited_communication = compat.Flag("unlimited_communication", false);
+  if (c.unlimited_communication) c.comm_range = UnlimitedRange(c.arena_size);
   return c;
 }
 

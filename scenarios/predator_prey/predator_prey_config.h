@@ -3,6 +3,7 @@
 // scenarios/predator_prey/README.md for every key and the choices SPEC leaves open.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,8 @@ struct PredatorPreyConfig {
   double comm_range = 3.0;         // m
   double assumed_distance = 0.55;  // m, a lone observer's estimate along its bearing
   bool exact_triangulation = false;  // jbot_compat.exact_triangulation
+  bool unlimited_communication = false;  // jbot_compat.unlimited_communication: comm_range is
+                                         // then UnlimitedRange(arena_size)
   // fused estimates (collective setup): none (the thesis': each step's bearings alone) or a
   // Kalman filter per prey over the bearings of every step (src/sensors/bearing_tracker.h)
   bool kalman_fusion = false;
@@ -89,5 +92,9 @@ struct PredatorPreyConfig {
 
 // Reads the scenario's keys from the config root (throws InputError on bad input).
 PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root);
+
+// A communication range that reaches every robot of a walled square arena of side `arena` m:
+// its diagonal plus 1 m (jbot_compat.unlimited_communication, the original code's way).
+inline double UnlimitedRange(double arena) { return std::sqrt(2.0) * arena + 1.0; }
 
 }  // namespace swarmsense

@@ -206,6 +206,28 @@ TEST(PredatorPrey, ALoneObserverPlacesThePrey55CentimetresAlongItsBearing) {
   EXPECT_NEAR(ep.estimates[1][0].y(), 0.0, 1e-9);
 }
 
+TEST(PredatorPrey, UnlimitedCommunicationReachesAListenerFarBeyondThreeMetres) {
+  // the observer at (-0.6, 0) sees the prey at the origin; the listener at (3.4, -4) is
+  // sqrt(4^2 + 4^2) = 5.66 m from it: beyond the thesis' 3 m, inside the original code's
+  // unlimited range (the 10 m arena's diagonal + 1 m = 15.142 m)
+  for (const bool unlimited : {false, true}) {
+    const Experiment e = Load("collective", {{"jbot_compat.unlimited_communication",
+                                              unlimited ? "true" : "false"}});
+    EXPECT_NEAR(Pp(e).config().comm_range, unlimited ? 10 * std::sqrt(2.0) + 1 : 3.0, 1e-12);
+    auto episode = e.scenario->NewEpisode();
+    auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
+    e.scenario->Begin(ep, Genome(e.scenario->GenomeLength(), 0.0), TrialId(5, 0));
+    Placement place(e, ep);
+    place.Prey(0, 0, 0, 0);
+    place.Predator(0, -0.6, 0, 0);
+    place.Predator(1, 3.4, -4.0, M_PI);
+    place.ParkOthers(2, 1);
+    e.scenario->Step(ep);
+    e.scenario->Step(ep);
+    EXPECT_EQ(ep.estimates[1].size(), unlimited ? 1u : 0u) << "unlimited " << unlimited;
+  }
+}
+
 TEST(PredatorPrey, OnboardSetupSharesNothing) {
   const Experiment e = Load("onboard");
   auto episode = e.scenario->NewEpisode();
