@@ -153,7 +153,8 @@ def compared_pairs(setups):
 
 def mann_whitney_table(setups):
     """Mann-Whitney U tests between setups: over the runs' post-evaluated means (as the thesis
-    compares its 30 runs), and over the post-evaluation samples of the two best runs."""
+    compares its 30 runs), and over the post-evaluation samples of the two best runs, which
+    compare two controllers, not two setups, and so carry no thesis claim (issue 28)."""
     rows = []
     for a, b in compared_pairs(setups):
         levels = [("runs", a.run_means(), b.run_means()),
@@ -166,7 +167,8 @@ def mann_whitney_table(setups):
                 "n_a": test["n1"], "n_b": test["n2"],
                 "mean_a": mean_sd(x)[0], "mean_b": mean_sd(y)[0],
                 "u": test["u"], "p": test["p"], "a12": test["a12"], "r": test["r"],
-                "thesis": thesis_claim(a, b),
+                # two best runs' samples compare two controllers, not two setups: no claim
+                "thesis": thesis_claim(a, b) if level == "runs" else "",
             })
     return rows
 

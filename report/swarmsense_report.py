@@ -145,7 +145,9 @@ NOTES = {
                    "task_*_rescaled: " + RESCALE_NOTE + " thesis: the "
                    "thesis' mean ± sd (thesis_source).",
     "mann_whitney": "level runs: the runs' post-evaluated means (n = runs per setup); "
-                    "best_samples: the two best runs' post-evaluation samples. u: U of setup_a "
+                    "best_samples: the two best runs' post-evaluation samples, two controllers "
+                    "rather than two setups (each best run was picked on these very samples), so "
+                    "never a thesis claim. u: U of setup_a "
                     "(ties count 1/2); p: two-sided (scipy.stats.mannwhitneyu); a12: "
                     "Vargha-Delaney A12 = u / (n_a n_b), the chance that setup_a beats setup_b; "
                     "r: rank-biserial correlation 2 A12 - 1.",

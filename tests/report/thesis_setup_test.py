@@ -8,6 +8,7 @@ import tempfile
 import unittest
 
 from campaign_data import own_override_keys, read_yaml
+from report_tables import mann_whitney_table
 from thesis_values import thesis_claim, thesis_result
 
 # the shape of configs/campaigns/dynamic_sensors_a.yaml's effective campaign.yaml
@@ -37,6 +38,41 @@ setups:
 class FakeSetup:
     def __init__(self, variant, own_keys, hidden="3"):
         self.scenario, self.variant, self.hidden, self.own_keys = "foraging", variant, hidden, own_keys
+
+
+class FakeRun:
+    def __init__(self, samples):
+        self.samples = samples
+
+    def evaluation(self):
+        return [{"fitness": v} for v in self.samples]
+
+
+class FakeCampaignSetup(FakeSetup):
+    """A setup with two runs: run means `means`, the best run's samples `best_samples`."""
+
+    def __init__(self, name, variant, means, best_samples):
+        super().__init__(variant, [])
+        self.name, self._means, self._best = name, means, FakeRun(best_samples)
+
+    def run_means(self):
+        return self._means
+
+    def best(self):
+        return self._best
+
+
+class ClaimLevelTest(unittest.TestCase):
+    def test_best_samples_compare_two_controllers_and_carry_no_thesis_claim(self):
+        # issue 28: the best run is picked on the very samples the test uses, so only the
+        # run-level row may stand beside the thesis' claim
+        dynamic = FakeCampaignSetup("dynamic_h3", "dynamic", [3, 4], [5, 6, 7])
+        fixed = FakeCampaignSetup("fixed_h6", "fixed", [1, 2], [1, 2, 3])
+        rows = {r["level"]: r for r in mann_whitney_table([dynamic, fixed])}
+        self.assertEqual(rows["runs"]["thesis"], "dynamic > fixed, p < 0.05")
+        self.assertEqual(rows["best_samples"]["thesis"], "")
+        # U over the best samples: 5, 6, 7 beat 1, 2, 3 in all 9 pairs
+        self.assertEqual(rows["best_samples"]["u"], 9.0)
 
 
 class ThesisSetupTest(unittest.TestCase):
