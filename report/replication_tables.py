@@ -49,13 +49,16 @@ def read_rows(path):
 
 def write_table(path, rows):
     """Writes `rows` (dicts with the same keys) as CSV, whole, and prints them as markdown."""
+    if not rows:
+        raise SystemExit("replication_tables: nothing to write into %s: no runs.csv found beside "
+                         "it (docs/campaigns.md, 'The replication at the thesis' level')" % path)
     with open(path + ".tmp", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
         writer.writeheader()
         writer.writerows(rows)
     os.replace(path + ".tmp", path)
     keys = list(rows[0].keys())
-    print("\n%s\n\n| %s |\n|%s|" % (path, " | ".join(keys), "---|" * len(keys)))
+    print("\n%s\n\n| %s |\n|%s" % (path, " | ".join(keys), "---|" * len(keys)))
     for row in rows:
         print("| %s |" % " | ".join(short(row[k]) for k in keys))
 
@@ -120,9 +123,11 @@ def claim_rows(name, folder):
     for test in ("wilcoxon_p", "mw_p"):
         for row, adjusted in zip(rows, holm([r[test] for r in rows])):
             row[test + "_holm"] = adjusted
+    # the design's rule: the paired test decides; the unpaired one is reported beside it
     for row in rows:
         row["holds"] = "yes" if row["wilcoxon_p_holm"] < 0.05 and row["mean_difference"] > 0 \
             else "no"
+        row["holds_mw"] = "yes" if row["mw_p_holm"] < 0.05 and row["a12"] > 0.5 else "no"
     return rows
 
 

@@ -1,0 +1,94 @@
+# post-evaluation of results/experiment_b_powered/collective/run_3/best.txt
+config: "runs/replication/replication/experiment_b/collective/run_3/config.yaml"
+trial_steps: 5000
+samples: 450
+failed: 0
+fitness: {mean: 0.012396715719943956, sd: 0.038627898459832936, median: 0.0001256190868411147, min: 0, max: 0.4008065304923651}
+preys: {mean: 0.16444444444444445, sd: 0.4762303514962261, median: 0, min: 0, max: 4}
+bootstrap: {mean: 0.0021376723917919944, sd: 0.0025961478973891687, median: 0.0011421184329379695, min: 0, max: 0.01656788071943472}
+robots: {mean: 11.666666666666666, sd: 6.243036209536663, median: 10, min: 5, max: 20}
+preys_present: {mean: 5.666666666666667, sd: 3.3035042472810514, median: 5, min: 2, max: 10}
+dispersion: {mean: 5.418829002623639, sd: 0.6596168870432988, median: 5.612372710975171, min: 2.917912448135364, max: 6.266854259879488}
+prey_distance: {mean: 3.673105718878599, sd: 1.4013998444087274, median: 3.4281709884087856, min: 1.2547938441322357, max: 7.912889945758689}
+conditions:
+  "5 robots, 2 preys":
+    samples: 50
+    fitness: {mean: 4.785164225637448e-05, sd: 8.647093834104747e-05, median: 0, min: 0, max: 0.0004229024157715483}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.00023925821128187243, sd: 0.0004323546917052374, median: 0, min: 0, max: 0.0021145120788577413}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 4.897027544819178, sd: 0.8693852896270806, median: 5.101042159986533, min: 3.0284052320639456, max: 6.266854259879488}
+    prey_distance: {mean: 4.791386344217312, sd: 1.2759529523089388, median: 4.7193272960203405, min: 2.6240495634213836, max: 7.339355248895097}
+  "5 robots, 5 preys":
+    samples: 50
+    fitness: {mean: 0.004127088310531627, sd: 0.028306788166247657, median: 9.554529823665631e-05, min: 0, max: 0.20028050153903396}
+    preys: {mean: 0.02, sd: 0.14142135623730936, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.000635441552658141, sd: 0.0007399899169097003, median: 0.00047772649118328153, min: 0, max: 0.0033455797137121575}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 4.899231025617206, sd: 0.977496060606717, median: 5.190850511199123, min: 2.917912448135364, max: 6.239229618453169}
+    prey_distance: {mean: 3.666165919209005, sd: 0.9831840937852294, median: 3.5989308258201214, min: 1.7397055784641644, max: 6.025200526002108}
+  "5 robots, 10 preys":
+    samples: 50
+    fitness: {mean: 0.020275354474009695, sd: 0.07291940469344296, median: 0.00022430160672422728, min: 0, max: 0.4008065304923651}
+    preys: {mean: 0.1, sd: 0.36421567954234163, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.001376772370048476, sd: 0.0011464216636920843, median: 0.0011215080336211365, min: 0, max: 0.0045824818030710136}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.306818213587158, sd: 0.6959183592326472, median: 5.421802299232471, min: 3.2835360548733954, max: 6.189702557036437}
+    prey_distance: {mean: 2.5416001096701284, sd: 0.6818878528587448, median: 2.500720512227967, min: 1.532769667619121, max: 4.255756598559647}
+  "10 robots, 2 preys":
+    samples: 50
+    fitness: {mean: 0.006075287404505807, sd: 0.024045156550557792, median: 1.143299045157647e-05, min: 0, max: 0.10036883269597648}
+    preys: {mean: 0.06, sd: 0.2398979374820953, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0007528740450580675, sd: 0.0017403237991671912, median: 0.0001143299045157647, min: 0, max: 0.00908214727432855}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.464838535722046, sd: 0.5387103189182993, median: 5.658108025841274, min: 3.64077171205743, max: 6.128006138991461}
+    prey_distance: {mean: 5.493358010769217, sd: 0.9693216975230933, median: 5.265428731316167, min: 3.7545036444845783, max: 7.912889945758689}
+  "10 robots, 5 preys":
+    samples: 50
+    fitness: {mean: 0.010157393844246475, sd: 0.03032098411982656, median: 0.00011556825022845882, min: 0, max: 0.10033553659486819}
+    preys: {mean: 0.1, sd: 0.30304576336566297, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.001573938442464766, sd: 0.0015226418467855138, median: 0.000995729170042829, min: 0, max: 0.006968062188569641}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.491246177603637, sd: 0.42170980722787116, median: 5.531453094638641, min: 4.222175980341008, max: 6.209224446925516}
+    prey_distance: {mean: 3.4774464344821023, sd: 0.7735739301606555, median: 3.322592587167672, min: 1.8862523712157218, max: 5.7960770498638325}
+  "10 robots, 10 preys":
+    samples: 50
+    fitness: {mean: 0.020308854917429578, sd: 0.045215992118028826, median: 0.0003607942780330885, min: 2.079389200381269e-05, max: 0.20067165822793204}
+    preys: {mean: 0.2, sd: 0.45175395145262565, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.0030885491742957943, sd: 0.0017121663704516667, median: 0.002807947541656491, min: 0.00020793892003812691, max: 0.007764091480168655}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.556778500732691, sd: 0.5130678706219189, median: 5.656954539881401, min: 4.051651549982735, max: 6.142462891051379}
+    prey_distance: {mean: 2.456089884692822, sd: 0.5927260005745852, median: 2.420483622484344, min: 1.432604000913138, max: 3.8781399508835843}
+  "20 robots, 2 preys":
+    samples: 50
+    fitness: {mean: 0.006071074765685897, sd: 0.01929749551143224, median: 4.7234977773714326e-05, min: 0, max: 0.10028091393384353}
+    preys: {mean: 0.12, sd: 0.3854496446637728, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.0014214953137179063, sd: 0.0014855562671698198, median: 0.0008901645048251005, min: 0, max: 0.005618278676870542}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.727341881193698, sd: 0.23431722690853765, median: 5.811407830746008, min: 4.967595473147414, max: 6.060039495054133}
+    prey_distance: {mean: 5.079298266523928, sd: 0.7863595037424077, median: 4.872853603820561, min: 4.052748813030723, max: 7.16454942043996}
+  "20 robots, 5 preys":
+    samples: 50
+    fitness: {mean: 0.01820756446020156, sd: 0.0281470086898736, median: 0.0002615035411272916, min: 9.582858026070947e-06, max: 0.10013719557718911}
+    preys: {mean: 0.36, sd: 0.5627918743883488, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.004151289204031188, sd: 0.002674573521701281, median: 0.003332059454810067, min: 0.00019165716052141894, max: 0.012720653723051999}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.7080074174607764, sd: 0.2525644690869513, median: 5.769356683881011, min: 5.017926768898935, max: 6.176268734882981}
+    prey_distance: {mean: 3.2674870574285286, sd: 0.7269686186979436, median: 3.235143920431935, min: 1.6028833057543173, max: 5.018502899904001}
+  "20 robots, 10 preys":
+    samples: 50
+    fitness: {mean: 0.02629997166062859, sd: 0.046652150163601545, median: 0.00030244358763033833, min: 4.8420034756937834e-05, max: 0.20082839403597172}
+    preys: {mean: 0.52, sd: 0.9310954706743048, median: 0, min: 0, max: 4}
+    bootstrap: {mean: 0.005999433212571741, sd: 0.0035241268515909235, median: 0.0058555412513902425, min: 0.0009684006951387567, max: 0.01656788071943472}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.718171726876412, sd: 0.27263222794029046, median: 5.741750413988025, min: 4.773333977415067, max: 6.126198449507399}
+    prey_distance: {mean: 2.2851194429143518, sd: 0.4844956579068475, median: 2.314363467547504, min: 1.2547938441322357, max: 3.6019219622240626}

@@ -1,0 +1,94 @@
+# post-evaluation of results/experiment_b_powered/onboard/run_6/best.txt
+config: "runs/replication/replication/experiment_b/onboard/run_6/config.yaml"
+trial_steps: 5000
+samples: 450
+failed: 0
+fitness: {mean: 0.011277789674140818, sd: 0.033558129011063136, median: 0.00012255744812237092, min: 0, max: 0.30020068259099797}
+preys: {mean: 0.15333333333333332, sd: 0.40161145335445636, median: 0, min: 0, max: 3}
+bootstrap: {mean: 0.0020241767307725227, sd: 0.0024366689371812114, median: 0.0011364994495346623, min: 0, max: 0.01726971176104152}
+robots: {mean: 11.666666666666666, sd: 6.243036209536663, median: 10, min: 5, max: 20}
+preys_present: {mean: 5.666666666666667, sd: 3.3035042472810514, median: 5, min: 2, max: 10}
+dispersion: {mean: 5.187260247668908, sd: 0.6710974228095402, median: 5.41077547241329, min: 0.6679554458401935, max: 5.924090140783104}
+prey_distance: {mean: 3.5993383120475033, sd: 1.336324890739907, median: 3.3997553473850397, min: 1.2980318957558945, max: 8.159315360962763}
+conditions:
+  "5 robots, 2 preys":
+    samples: 50
+    fitness: {mean: 0.008039744358237889, sd: 0.039640591821527855, median: 0, min: 0, max: 0.20052829271000566}
+    preys: {mean: 0.04, sd: 0.1979486637221575, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.00019872179118944175, sd: 0.00044632111266390626, median: 0, min: 0, max: 0.002641463550028276}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 4.675019458961684, sd: 0.9839721227183718, median: 4.746637088754536, min: 0.7736278241877703, max: 5.897377340143477}
+    prey_distance: {mean: 5.227073974025865, sd: 1.0770199403702707, median: 5.006156007094589, min: 3.0194365290530865, max: 8.159315360962763}
+  "5 robots, 5 preys":
+    samples: 50
+    fitness: {mean: 0.004143877714544172, sd: 0.02829942926752588, median: 6.440133910245024e-05, min: 0, max: 0.20024449446939324}
+    preys: {mean: 0.02, sd: 0.14142135623730936, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0007193885727208595, sd: 0.0009530950061096286, median: 0.0003220066955122512, min: 0, max: 0.0036279688269530426}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 4.810077825793058, sd: 0.9053038106025713, median: 4.9183053229785045, min: 0.6679554458401935, max: 5.8854741024045145}
+    prey_distance: {mean: 3.4587141399102537, sd: 0.7958389250091953, median: 3.392864012275443, min: 1.751582932064097, max: 5.506032331886443}
+  "5 robots, 10 preys":
+    samples: 50
+    fitness: {mean: 0.008244909183985957, sd: 0.03960930563963913, median: 0.00021067003804280828, min: 0, max: 0.2003591666003654}
+    preys: {mean: 0.04, sd: 0.1979486637221575, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.001224545919929795, sd: 0.0011099804684333537, median: 0.0010533501902140413, min: 0, max: 0.0050612656900319184}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 4.94781047950491, sd: 0.7080233599652818, median: 5.0115739131098485, min: 3.073979334594739, max: 5.856505456456971}
+    prey_distance: {mean: 2.4868381477585126, sd: 0.6256077433077172, median: 2.420239446783248, min: 1.641792641364536, max: 4.644912396977041}
+  "10 robots, 2 preys":
+    samples: 50
+    fitness: {mean: 4.503853459798537e-05, sd: 8.366294663558872e-05, median: 9.2291197175147e-06, min: 0, max: 0.000459750455352548}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.0004503853459798535, sd: 0.0008366294663558872, median: 9.229119717514699e-05, min: 0, max: 0.00459750455352548}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.288965962595199, sd: 0.3887295859305226, median: 5.402918365153026, min: 4.169780334741782, max: 5.81406466398368}
+    prey_distance: {mean: 5.0060178938209745, sd: 0.7398145733173375, median: 4.884601677697991, min: 3.6849522682931215, max: 6.723277010202667}
+  "10 robots, 5 preys":
+    samples: 50
+    fitness: {mean: 0.014152229088758581, sd: 0.049548523270646176, median: 9.808530513172586e-05, min: 0, max: 0.30020068259099797}
+    preys: {mean: 0.14, sd: 0.49528388066742085, median: 0, min: 0, max: 3}
+    bootstrap: {mean: 0.001522290887585792, sd: 0.0013055415318133164, median: 0.0009496450444600884, min: 0, max: 0.005040935683026232}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.226083350204911, sd: 0.48297282308317524, median: 5.3987705685190495, min: 4.0350469457577764, max: 5.846208127486227}
+    prey_distance: {mean: 3.301132513028266, sd: 0.6982903223651962, median: 3.3699763187561373, min: 2.1174395278155465, max: 4.840229335252306}
+  "10 robots, 10 preys":
+    samples: 50
+    fitness: {mean: 0.018338390568331194, sd: 0.0388405150433808, median: 0.0003615828302056847, min: 2.4081017829963748e-05, max: 0.10066770397066957}
+    preys: {mean: 0.18, sd: 0.38808793449160356, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0033839056833119313, sd: 0.002046407992706727, median: 0.003135910732801604, min: 0.00024081017829963747, max: 0.008393674181697732}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.150430717073575, sd: 0.5711082402909439, median: 5.252541455327821, min: 3.2452565733388865, max: 5.924090140783104}
+    prey_distance: {mean: 2.3540327361584517, sd: 0.5132173026411319, median: 2.2888796295746126, min: 1.3989284388470524, max: 3.5244388460855705}
+  "20 robots, 2 preys":
+    samples: 50
+    fitness: {mean: 0.01007411884432882, sd: 0.020227523518076905, median: 6.281323196037912e-05, min: 0, max: 0.0503622561526908}
+    preys: {mean: 0.2, sd: 0.40406101782088427, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.001482376886576364, sd: 0.0014304730708115598, median: 0.0011371566533566713, min: 0, max: 0.007245123053815989}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.608287125952532, sd: 0.20264303786728385, median: 5.677668429453808, min: 4.754554763918459, max: 5.835975295021837}
+    prey_distance: {mean: 4.983492100132508, sd: 0.6874454294745806, median: 4.8808511296215835, min: 3.6123172493922953, max: 6.881472289316265}
+  "20 robots, 5 preys":
+    samples: 50
+    fitness: {mean: 0.012148154237336813, sd: 0.023852077390891402, median: 0.00015123949677206061, min: 0, max: 0.10023271687681086}
+    preys: {mean: 0.24, sd: 0.4763809143009451, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.002963084746736175, sd: 0.0018551958892589347, median: 0.002852670648162766, min: 0, max: 0.006739248311356341}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.4788549449206085, sd: 0.35938456750105097, median: 5.615154844527353, min: 4.416698452046739, max: 5.893432390958544}
+    prey_distance: {mean: 3.378471632547101, sd: 0.7486944549403032, median: 3.355238579807274, min: 2.0935717826169773, max: 5.6338249837967505}
+  "20 robots, 10 preys":
+    samples: 50
+    fitness: {mean: 0.02631364453714612, sd: 0.030713678989575114, median: 0.0006234059990481861, min: 0.00011316956240550731, max: 0.10040905973522563}
+    preys: {mean: 0.52, sd: 0.6141195788629906, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.006272890742922482, sd: 0.0031473371626574782, median: 0.0053265655871135645, min: 0.002263391248110146, max: 0.01726971176104152}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.499812364013694, sd: 0.32375542073892233, median: 5.6094675455308955, min: 4.571119472413837, max: 5.882575841033258}
+    prey_distance: {mean: 2.1982716710456023, sd: 0.4005748579278848, median: 2.1815207072748786, min: 1.2980318957558945, max: 3.333689841496872}
