@@ -52,13 +52,15 @@ for name in pilot_a_stop_while_picking pilot_a_output_accumulation; do
     --out $ps/$name/range_gap_runs.csv $out/$name
 done
 
+step "2: re-evolution pilot of B (the B confirmatory campaign's protocol waits for it)"
+campaign pilot_b_trial_500s
+pe $out/pilot_b_trial_500s $ps/pilot_b_trial_500s --samples 50
+
 step "5: experiment A at 1,000 generations"
 campaign experiment_a_long
 pe $out/experiment_a_long $rep/experiment_a_long --samples 100
 
-step "2: re-evolution pilots of B and C"
-campaign pilot_b_trial_500s
-pe $out/pilot_b_trial_500s $ps/pilot_b_trial_500s --samples 50
+step "2: re-evolution pilot of C"
 campaign pilot_c_samples_30
 pe $out/pilot_c_samples_30 $ps/pilot_c_samples_30 --samples 100
 
