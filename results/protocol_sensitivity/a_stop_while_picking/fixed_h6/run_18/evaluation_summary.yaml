@@ -1,0 +1,12 @@
+# post-evaluation of results/experiment_a_powered/fixed_h6/run_18/best.txt
+config: "runs/replication/protocol_sensitivity/a_stop_while_picking/fixed_h6/run_18/config.yaml"
+trial_steps: 3000
+samples: 100
+failed: 0
+fitness: {mean: 0.008503179837002495, sd: 0.003176968079730867, median: 0.00897405368990202, min: -0.0004703404130905514, max: 0.013414505168242165}
+preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+bootstrap: {mean: 0.008503179837002495, sd: 0.003176968079730867, median: 0.00897405368990202, min: -0.0004703404130905514, max: 0.013414505168242165}
+collision_penalty: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+collision_steps: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

@@ -1,0 +1,12 @@
+# post-evaluation of results/experiment_a_powered/fixed_h6/run_20/best.txt
+config: "runs/replication/protocol_sensitivity/a_stop_while_picking/fixed_h6/run_20/config.yaml"
+trial_steps: 3000
+samples: 100
+failed: 0
+fitness: {mean: 0.00845866668051057, sd: 0.0029208186999048124, median: 0.008786357391385358, min: 0.0003733064505434112, max: 0.013468507777772162}
+preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+bootstrap: {mean: 0.00845866668051057, sd: 0.0029208186999048124, median: 0.008786357391385358, min: 0.0003733064505434112, max: 0.013468507777772162}
+collision_penalty: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+collision_steps: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

@@ -1,0 +1,94 @@
+# post-evaluation of results/experiment_b_powered/collective/run_3/best.txt
+config: "runs/replication/protocol_sensitivity/b_exact_triangulation/collective/run_3/config.yaml"
+trial_steps: 5000
+samples: 180
+failed: 0
+fitness: {mean: 0.014609446878099328, sd: 0.046607575731904174, median: 0.00011996141224658856, min: 0, max: 0.4008065304923651}
+preys: {mean: 0.17777777777777778, sd: 0.49754206532310874, median: 0, min: 0, max: 4}
+bootstrap: {mean: 0.002002712521763066, sd: 0.002394138029865351, median: 0.00102047501819844, min: 0, max: 0.015024020838673215}
+robots: {mean: 11.666666666666666, sd: 6.253490645343331, median: 10, min: 5, max: 20}
+preys_present: {mean: 5.666666666666667, sd: 3.309036214729456, median: 5, min: 2, max: 10}
+dispersion: {mean: 5.432913936944746, sd: 0.6401829900995246, median: 5.591571189030622, min: 2.917912448135364, max: 6.266940466854289}
+prey_distance: {mean: 3.709505894788905, sd: 1.3723506004043289, median: 3.5089402674300496, min: 1.5398412314545704, max: 7.912889945758689}
+conditions:
+  "5 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 3.848845573367312e-05, sd: 6.820671716564058e-05, median: 0, min: 0, max: 0.00020635399926338354}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.00019244227866836562, sd: 0.0003410335858282029, median: 0, min: 0, max: 0.0010317699963169177}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.230164103254706, sd: 0.6876532440724964, median: 5.339433047185563, min: 3.7086508515327026, max: 6.266940466854289}
+    prey_distance: {mean: 5.004034512760176, sd: 1.1858953159201457, median: 4.8643066073276735, min: 2.9159905140422087, max: 7.339355248895097}
+  "5 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.010111291892356244, sd: 0.044761459721841174, median: 5.0297106904512765e-05, min: 0, max: 0.20028049958803146}
+    preys: {mean: 0.05, sd: 0.2236067977499789, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0005564594617812151, sd: 0.0008063676679579398, median: 0.0002514855345225638, min: 0, max: 0.0033455900139659944}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 4.771188288046298, sd: 1.0473634429353573, median: 5.17757353816924, min: 2.917912448135364, max: 6.239229618453169}
+    prey_distance: {mean: 3.510958243862395, sd: 0.880252173862389, median: 3.5678177032461167, min: 2.13471854264393, max: 5.085510872309596}
+  "5 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.030286187915820557, sd: 0.09799328307539176, median: 0.00020813210854934693, min: 0, max: 0.4008065304923651}
+    preys: {mean: 0.15, sd: 0.4893604849295929, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.001430939579102768, sd: 0.001280021172513465, median: 0.0010406605427467346, min: 0, max: 0.004032652461825316}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.420979856046854, sd: 0.7158037820912666, median: 5.545442465513958, min: 3.2835360548733954, max: 6.170558172559514}
+    prey_distance: {mean: 2.4311714298504272, sd: 0.6003506108988436, median: 2.314940882198015, min: 1.6357577015092857, max: 3.7135078039399536}
+  "10 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.010063927188818687, sd: 0.0308694798070046, median: 2.7773928963554206e-05, min: 0, max: 0.10036863850020075}
+    preys: {mean: 0.1, sd: 0.30779350562554625, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0006392718881868655, sd: 0.0010044601187757388, median: 0.00027773928963554205, min: 0, max: 0.0036863850020074406}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.4552476481156615, sd: 0.49191120468800215, median: 5.618106346415798, min: 4.265038199827529, max: 6.050498520083747}
+    prey_distance: {mean: 5.524812731173683, sd: 0.9806050832968056, median: 5.447919395813624, min: 3.890566852415415, max: 7.912889945758689}
+  "10 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.015171103316452583, sd: 0.036685211114768086, median: 0.00013044624878513598, min: 0, max: 0.10033553279970778}
+    preys: {mean: 0.15, sd: 0.36634754853252316, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0017110331645258197, sd: 0.0015174747095882464, median: 0.00130446248785136, min: 0, max: 0.00492115601538938}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.434599446560525, sd: 0.4149631993519828, median: 5.573523897681935, min: 4.222175980341008, max: 5.87672353360418}
+    prey_distance: {mean: 3.720594008457623, sd: 0.8589698462088976, median: 3.4853033544309198, min: 2.4069313688901413, max: 5.7960770498638325}
+  "10 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.015278619635064244, sd: 0.04902197983357509, median: 0.0002521728375729504, min: 2.079389200381269e-05, max: 0.20067296294448264}
+    preys: {mean: 0.15, sd: 0.4893604849295929, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.0027861963506424043, sd: 0.0018040695351401522, median: 0.0025217283757295035, min: 0.00020793892003812691, max: 0.006729629444826588}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.451853994846265, sd: 0.6402206749908765, median: 5.690910903314598, min: 4.051651549982735, max: 6.100626005034832}
+    prey_distance: {mean: 2.5798898250353997, sd: 0.6402865437802713, median: 2.594368637150205, min: 1.5398412314545704, max: 3.8781783847280056}
+  "20 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.010072403527306244, sd: 0.0262104985048614, median: 4.1254880915225295e-05, min: 0, max: 0.10028092792460681}
+    preys: {mean: 0.2, sd: 0.523148363780597, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.0014480705461248837, sd: 0.0016787739852211143, median: 0.0008250976183045058, min: 0, max: 0.005618558492136291}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.709395911566784, sd: 0.2044482491708615, median: 5.726327545844574, min: 5.35705121726169, max: 6.060039495054133}
+    prey_distance: {mean: 4.885232139300591, sd: 0.6884324333302283, median: 4.7712696817720115, min: 4.052748813030723, max: 6.824015144460942}
+  "20 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.015188326563464694, sd: 0.023506180454450923, median: 0.00026033074804823135, min: 9.582858026070947e-06, max: 0.05029337009695391}
+    preys: {mean: 0.3, sd: 0.47016234598162715, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0037665312692939253, sd: 0.0022395188027724195, median: 0.003260040227207093, min: 0.00019165716052141894, max: 0.008251646342752906}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.704341595428612, sd: 0.29026792212971236, median: 5.778652881441522, min: 5.017988930385149, max: 6.176268672460732}
+    prey_distance: {mean: 3.3213991592428465, sd: 0.774309340641864, median: 3.3767310520304368, min: 1.7045908650727797, max: 4.70620546801029}
+  "20 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.025274673407877073, sd: 0.04742946813231779, median: 0.00029235953609746076, min: 4.842330074861192e-05, max: 0.20075120104193367}
+    preys: {mean: 0.5, sd: 0.9459053029269173, median: 0, min: 0, max: 4}
+    bootstrap: {mean: 0.005493468157541351, sd: 0.0034759437830115215, median: 0.005570348529683943, min: 0.0009684660149722385, max: 0.015024020838673215}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.718454588637026, sd: 0.28223253559206307, median: 5.7029953087737635, min: 5.130121684744851, max: 6.126195295693254}
+    prey_distance: {mean: 2.407461003417027, sd: 0.5316755019246644, median: 2.4451154722701105, min: 1.5660739775228174, max: 3.6019219622240626}

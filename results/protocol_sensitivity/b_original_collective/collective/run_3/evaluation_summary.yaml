@@ -1,0 +1,94 @@
+# post-evaluation of results/experiment_b_powered/collective/run_3/best.txt
+config: "runs/replication/protocol_sensitivity/b_original_collective/collective/run_3/config.yaml"
+trial_steps: 5000
+samples: 180
+failed: 0
+fitness: {mean: 0.014609446657305711, sd: 0.046607575700829795, median: 0.00011996141224658859, min: 0, max: 0.4008065304923651}
+preys: {mean: 0.17777777777777778, sd: 0.49754206532310874, median: 0, min: 0, max: 4}
+bootstrap: {mean: 0.0020027081582480654, sd: 0.002394130539179902, median: 0.00102047501819844, min: 0, max: 0.015024020838673265}
+robots: {mean: 11.666666666666666, sd: 6.253490645343331, median: 10, min: 5, max: 20}
+preys_present: {mean: 5.666666666666667, sd: 3.309036214729456, median: 5, min: 2, max: 10}
+dispersion: {mean: 5.432914475085914, sd: 0.6401829690099822, median: 5.591570873069033, min: 2.917912448135364, max: 6.266940466854289}
+prey_distance: {mean: 3.709507103658122, sd: 1.3723520294628249, median: 3.5089411857296025, min: 1.5398412314545704, max: 7.912889945758689}
+conditions:
+  "5 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 3.848845573367312e-05, sd: 6.820671716564058e-05, median: 0, min: 0, max: 0.00020635399926338354}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.00019244227866836562, sd: 0.0003410335858282029, median: 0, min: 0, max: 0.0010317699963169177}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.230164103254706, sd: 0.6876532440724964, median: 5.339433047185563, min: 3.7086508515327026, max: 6.266940466854289}
+    prey_distance: {mean: 5.004034512760176, sd: 1.1858953159201457, median: 4.8643066073276735, min: 2.9159905140422087, max: 7.339355248895097}
+  "5 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.010111291892356244, sd: 0.044761459721841174, median: 5.0297106904512765e-05, min: 0, max: 0.20028049958803146}
+    preys: {mean: 0.05, sd: 0.2236067977499789, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0005564594617812151, sd: 0.0008063676679579395, median: 0.0002514855345225638, min: 0, max: 0.0033455900139659927}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 4.77118822202297, sd: 1.0473635145054796, median: 5.17757353816924, min: 2.917912448135364, max: 6.239229618453169}
+    prey_distance: {mean: 3.5109583258298946, sd: 0.8802521008955848, median: 3.5678177032461167, min: 2.13471854264393, max: 5.085510872309596}
+  "5 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.030286187915820557, sd: 0.09799328307539176, median: 0.00020813210854934693, min: 0, max: 0.4008065304923651}
+    preys: {mean: 0.15, sd: 0.4893604849295929, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.001430939579102768, sd: 0.001280021172513465, median: 0.0010406605427467346, min: 0, max: 0.004032652461825316}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.420979856046854, sd: 0.7158037820912666, median: 5.545442465513958, min: 3.2835360548733954, max: 6.170558172559514}
+    prey_distance: {mean: 2.4311714298504272, sd: 0.6003506108988436, median: 2.314940882198015, min: 1.6357577015092857, max: 3.7135078039399536}
+  "10 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.010063927188818687, sd: 0.0308694798070046, median: 2.7773928963554206e-05, min: 0, max: 0.10036863850020075}
+    preys: {mean: 0.1, sd: 0.30779350562554625, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0006392718881868601, sd: 0.001004460118775736, median: 0.00027773928963554205, min: 0, max: 0.0036863850020074406}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.455247178148229, sd: 0.4919108775908187, median: 5.618106346415798, min: 4.265038199827529, max: 6.050498520083747}
+    prey_distance: {mean: 5.52481317291063, sd: 0.9806052747525964, median: 5.447919395813624, min: 3.890566852415415, max: 7.912889945758689}
+  "10 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.015171103346151881, sd: 0.03668521110221802, median: 0.0001304462487745557, min: 0, max: 0.10033553279970778}
+    preys: {mean: 0.15, sd: 0.36634754853252316, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0017110334615188434, sd: 0.0015174752720176973, median: 0.0013044624877455568, min: 0, max: 0.0049211560153573424}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.434600218552392, sd: 0.4149639111822576, median: 5.573523660466497, min: 4.222175980341008, max: 5.87672353688186}
+    prey_distance: {mean: 3.7205931364974276, sd: 0.8589696797268208, median: 3.4853033544309198, min: 2.4069318100874986, max: 5.7960770498638325}
+  "10 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.015278619558243384, sd: 0.04902197969287291, median: 0.0002521728277144116, min: 2.079389200381269e-05, max: 0.20067296294448264}
+    preys: {mean: 0.15, sd: 0.4893604849295929, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.002786195582433829, sd: 0.0018040695009630247, median: 0.002521728277144116, min: 0.00020793892003812691, max: 0.006729629444826588}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.451853474978701, sd: 0.6402201731714456, median: 5.690910965053654, min: 4.051653693203407, max: 6.100623948127599}
+    prey_distance: {mean: 2.5798892158709927, sd: 0.640286582028396, median: 2.594368639670566, min: 1.5398412314545704, max: 3.878174172581401}
+  "20 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.010072403527060183, sd: 0.026210498504957443, median: 4.1254880915225295e-05, min: 0, max: 0.10028092792460681}
+    preys: {mean: 0.2, sd: 0.523148363780597, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.0014480705412036605, sd: 0.0016787739875225058, median: 0.0008250976183045058, min: 0, max: 0.005618558492136291}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.709396247861035, sd: 0.2044494596811941, median: 5.726326783837724, min: 5.35705121726169, max: 6.0600389637732865}
+    prey_distance: {mean: 4.88524523575865, sd: 0.6884292487514656, median: 4.7712696817720115, min: 4.052749068338007, max: 6.824015144460942}
+  "20 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.015188325520064983, sd: 0.023506181151671593, median: 0.00026032034903376676, min: 9.582858026070728e-06, max: 0.05029337009695391}
+    preys: {mean: 0.3, sd: 0.47016234598162715, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0037665104012997385, sd: 0.002239503491647457, median: 0.003260040227207061, min: 0.00019165716052141457, max: 0.008251646342752906}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.704341861808777, sd: 0.2902678504219834, median: 5.778653416712228, min: 5.017988764973104, max: 6.176269538012066}
+    prey_distance: {mean: 3.3213986436253755, sd: 0.7743096511960508, median: 3.376731040397048, min: 1.7045908650727797, max: 4.706208241925007}
+  "20 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.025274672511501867, sd: 0.04742946788049619, median: 0.00029235924020738405, min: 4.842330074861192e-05, max: 0.20075120104193367}
+    preys: {mean: 0.5, sd: 0.9459053029269173, median: 0, min: 0, max: 4}
+    bootstrap: {mean: 0.005493450230037304, sd: 0.0034759351176588704, median: 0.005570349387228116, min: 0.0009684660149722385, max: 0.015024020838673265}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.718459113099586, sd: 0.28222615112339605, median: 5.702996803134841, min: 5.130121684744851, max: 6.126195030991613}
+    prey_distance: {mean: 2.4074602598195334, sd: 0.5316782176971667, median: 2.445123016672029, min: 1.5660737796130797, max: 3.6019219622240626}

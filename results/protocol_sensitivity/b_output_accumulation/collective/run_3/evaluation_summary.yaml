@@ -1,0 +1,94 @@
+# post-evaluation of results/experiment_b_powered/collective/run_3/best.txt
+config: "runs/replication/protocol_sensitivity/b_output_accumulation/collective/run_3/config.yaml"
+trial_steps: 5000
+samples: 180
+failed: 0
+fitness: {mean: 0.008499776573242678, sd: 0.03015535570113173, median: 0.000148692442036331, min: 0, max: 0.2004329215346532}
+preys: {mean: 0.1, sd: 0.33593029338119174, median: 0, min: 0, max: 2}
+bootstrap: {mean: 0.0019545505545282738, sd: 0.002012976923268334, median: 0.001293194954533551, min: 0, max: 0.01260250255223974}
+robots: {mean: 11.666666666666666, sd: 6.253490645343331, median: 10, min: 5, max: 20}
+preys_present: {mean: 5.666666666666667, sd: 3.309036214729456, median: 5, min: 2, max: 10}
+dispersion: {mean: 5.48511324795306, sd: 0.6672048068837877, median: 5.635380198028846, min: 2.942722222781666, max: 6.2928147828957925}
+prey_distance: {mean: 3.758145202552585, sd: 1.4237208263395869, median: 3.4660135502887917, min: 1.3164714626565786, max: 7.895747991330547}
+conditions:
+  "5 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 7.161406109579624e-05, sd: 0.00015788149148227083, median: 0, min: 0, max: 0.000670415359009896}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.00035807030547898124, sd: 0.0007894074574113537, median: 0, min: 0, max: 0.00335207679504948}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.186158898576687, sd: 0.7905628553239452, median: 5.3281796139645055, min: 3.2988232948845653, max: 6.2928147828957925}
+    prey_distance: {mean: 4.957355682284459, sd: 1.3457763792748925, median: 4.848413129485033, min: 2.1736870603130876, max: 7.288383222615212}
+  "5 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.00010371363858217234, sd: 0.00013537699199862405, median: 4.5881759987478714e-05, min: 0, max: 0.0005703335989941048}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.0005185681929108617, sd: 0.00067688495999312, median: 0.00022940879993739357, min: 0, max: 0.002851667994970524}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 4.852754342487199, sd: 0.9851846406273361, median: 5.1968758239874475, min: 2.942722222781666, max: 6.246823534527522}
+    prey_distance: {mean: 3.5724320988930103, sd: 0.8752241844039639, median: 3.619121542305203, min: 2.0501817361783976, max: 5.109286998615634}
+  "5 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.020270735260971066, sd: 0.0615846927673164, median: 0.0002149116303169355, min: 1.480336075476461e-06, max: 0.2004329215346532}
+    preys: {mean: 0.1, sd: 0.30779350562554625, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0013536763048553485, sd: 0.0010877288864309365, median: 0.0010745581515846775, min: 7.401680377382305e-06, max: 0.003906928913305833}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.495942215130171, sd: 0.7754600023563831, median: 5.674665005400989, min: 3.144126440585688, max: 6.1796071455254005}
+    prey_distance: {mean: 2.605580599424308, sd: 0.7331190983480388, median: 2.5632990758373855, min: 1.3164714626565786, max: 3.9626551469433826}
+  "10 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.0050775507242131115, sd: 0.022381637805173146, median: 4.612163074996237e-05, min: 0, max: 0.10016581185278779}
+    preys: {mean: 0.05, sd: 0.22360679774997888, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0007755072421311122, sd: 0.0009298564751263919, median: 0.0004612163074996237, min: 0, max: 0.002905207217387252}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.516755863123351, sd: 0.6087528842492531, median: 5.792413612304378, min: 3.7567550728966657, max: 6.122368348760037}
+    prey_distance: {mean: 5.696031307696608, sd: 1.031605620797591, median: 5.7157728781711015, min: 3.7111688773168674, max: 7.895747991330547}
+  "10 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.010154529597518416, sd: 0.030840650383615525, median: 0.000126516075621888, min: 0, max: 0.10035222712103735}
+    preys: {mean: 0.1, sd: 0.30779350562554625, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0015452959751841452, sd: 0.0013109867994804817, median: 0.00126516075621888, min: 0, max: 0.004722717679112444}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.475382507930378, sd: 0.41854057109729403, median: 5.5589623501636645, min: 4.177253139090892, max: 5.977033424358974}
+    prey_distance: {mean: 3.7921255878521274, sd: 0.8933637807501347, median: 3.5127310604317974, min: 2.4752938698836564, max: 6.066807931738041}
+  "10 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.015335708056587793, sd: 0.036579918590678884, median: 0.0004599709866306349, min: 7.757564797920828e-06, max: 0.10022119198224402}
+    preys: {mean: 0.15, sd: 0.36634754853252316, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.003357080565877948, sd: 0.0015996391469321736, median: 0.0030568262486899895, min: 7.757564797920828e-05, max: 0.0057047168643949205}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.51336031146199, sd: 0.6796507144217269, median: 5.728142544603457, min: 3.9990345001041416, max: 6.26928672447971}
+    prey_distance: {mean: 2.4945232577478405, sd: 0.7853170602858913, median: 2.6320243756575272, min: 1.4903531689277054, max: 4.007372383337885}
+  "20 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.007579974619235093, sd: 0.02451406028561616, median: 5.276620594021825e-05, min: 0, max: 0.100226486916735}
+    preys: {mean: 0.15, sd: 0.4893604849295929, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.001599492384701829, sd: 0.0017456375055265939, median: 0.001055324118804365, min: 0, max: 0.006004606868220799}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.773755734175626, sd: 0.22636137896127959, median: 5.789338337374486, min: 5.37300264204253, max: 6.1515785769292295}
+    prey_distance: {mean: 4.980598566188965, sd: 0.6522162814088293, median: 4.885121960774077, min: 4.009081886533294, max: 6.907203833851941}
+  "20 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.010171136626377936, sd: 0.020497371161874302, median: 0.00020298298765417659, min: 1.245754090443842e-05, max: 0.05020121018144012}
+    preys: {mean: 0.2, sd: 0.4103913408340617, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0034227325275587297, sd: 0.0017213912936189712, median: 0.003475312978075175, min: 0.0002491508180887684, max: 0.006796670619299797}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.765571343519577, sd: 0.2907758904129051, median: 5.774348987956277, min: 5.0969195909917255, max: 6.197976342520868}
+    prey_distance: {mean: 3.2951829384811333, sd: 0.7059265188079562, median: 3.314593960691546, min: 2.046303154840986, max: 4.73633980343651}
+  "20 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.007733026574602775, sd: 0.024481514760473787, median: 0.00022652221952937273, min: 7.034822116371337e-05, max: 0.10026706174929587}
+    preys: {mean: 0.15, sd: 0.4893604849295929, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.004660531492055505, sd: 0.002388418636736829, median: 0.0045304443905874545, min: 0.0014069644232742673, max: 0.01260250255223974}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.78633801517259, sd: 0.2652968723633565, median: 5.831662514709635, min: 5.288155199228095, max: 6.207317739212691}
+    prey_distance: {mean: 2.4294767844048075, sd: 0.5818463216164489, median: 2.6219235945696355, min: 1.5084362986880593, max: 3.6606501069826263}

@@ -1,0 +1,94 @@
+# post-evaluation of results/experiment_b_powered/onboard/run_1/best.txt
+config: "runs/replication/protocol_sensitivity/b_output_accumulation/onboard/run_1/config.yaml"
+trial_steps: 5000
+samples: 180
+failed: 0
+fitness: {mean: 0.013235277231955498, sd: 0.042467323042714326, median: 0.000115145589251974, min: 0, max: 0.3008734730808982}
+preys: {mean: 0.16666666666666666, sd: 0.49012596716267864, median: 0, min: 0, max: 3}
+bootstrap: {mean: 0.0020577168252358664, sd: 0.0025646911503666714, median: 0.0011365439733814443, min: 0, max: 0.017839058752850526}
+robots: {mean: 11.666666666666666, sd: 6.253490645343331, median: 10, min: 5, max: 20}
+preys_present: {mean: 5.666666666666667, sd: 3.309036214729456, median: 5, min: 2, max: 10}
+dispersion: {mean: 5.576517433926759, sd: 0.5528975410473266, median: 5.7045061524692855, min: 2.4275397042132743, max: 6.285773512885322}
+prey_distance: {mean: 3.7319855229531074, sd: 1.3278661490143424, median: 3.5583951985939866, min: 1.407124534236983, max: 6.903847102399244}
+conditions:
+  "5 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.00010668618013252359, sd: 0.00015602350510798252, median: 9.378936441040477e-06, min: 0, max: 0.00047866520946470965}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.0005334309006626179, sd: 0.0007801175255399126, median: 4.689468220520238e-05, min: 0, max: 0.002393326047323548}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.346421716266723, sd: 0.8792995261095381, median: 5.476675359306479, min: 2.4275397042132743, max: 6.2278275095141336}
+    prey_distance: {mean: 4.912781476802111, sd: 1.1384741207668003, median: 5.083278007223621, min: 2.971575573643442, max: 6.7156886214229194}
+  "5 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.00014273770094866493, sd: 0.00019571014254400306, median: 8.013353307044346e-05, min: 0, max: 0.0007312514481481552}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.0007136885047433248, sd: 0.0009785507127200153, median: 0.0004006676653522173, min: 0, max: 0.0036562572407407763}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.168326058276271, sd: 0.7233328216224362, median: 5.520876407551146, min: 3.625210002546965, max: 6.222284349592748}
+    prey_distance: {mean: 3.785120232339918, sd: 0.7880615946935758, median: 3.7702135897732507, min: 2.659950751527967, max: 5.3376330174276605}
+  "5 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.04029823693705148, sd: 0.08213047941969405, median: 0.00030103709166056324, min: 0, max: 0.20056555538381754}
+    preys: {mean: 0.2, sd: 0.41039134083406165, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0014911846852574077, sd: 0.0012109612131461227, median: 0.0014252189123610528, min: 0, max: 0.005238136251352267}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.436499019360424, sd: 0.6379927110362729, median: 5.5598322660721085, min: 4.122742245091496, max: 6.285773512885322}
+    prey_distance: {mean: 2.5287570449267607, sd: 0.6684124263547175, median: 2.628598190697187, min: 1.6413312844447727, max: 3.975715982329995}
+  "10 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 4.556725581953757e-05, sd: 8.060089218242675e-05, median: 1.7515627312476952e-05, min: 0, max: 0.00027391793605751697}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.0004556725581953756, sd: 0.0008060089218242674, median: 0.0001751562731247695, min: 0, max: 0.0027391793605751696}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.382164055680438, sd: 0.41572929532171987, median: 5.47081840919045, min: 4.494284839140118, max: 5.906964360682358}
+    prey_distance: {mean: 4.959278786943047, sd: 0.9556691695583355, median: 5.023445131181461, min: 2.7240388846634205, max: 6.517649261755268}
+  "10 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.005134507432443054, sd: 0.02235879121865326, median: 8.188316451688171e-05, min: 1.953580001787594e-06, max: 0.10012443158260734}
+    preys: {mean: 0.05, sd: 0.22360679774997888, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0013450743244305514, sd: 0.0014699094034795377, median: 0.0008188316451688172, min: 1.953580001787594e-05, max: 0.005830854342057354}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.575635625555041, sd: 0.43627729879257776, median: 5.717815907362494, min: 4.7525572644687575, max: 6.2327689671450175}
+    prey_distance: {mean: 3.7030208363056802, sd: 0.7895200693798163, median: 3.630180758277829, min: 2.832124265154165, max: 5.943472451076424}
+  "10 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.020381479117025047, sd: 0.06970043149232316, median: 0.0004119115318101675, min: 0, max: 0.3008734730808982}
+    preys: {mean: 0.2, sd: 0.6958523739384591, median: 0, min: 0, max: 3}
+    bootstrap: {mean: 0.0038147911702504965, sd: 0.002809330674821916, median: 0.004119115318101675, min: 0, max: 0.009183319321875988}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.778510108672116, sd: 0.28451563501354554, median: 5.742004770227517, min: 5.349575833766489, max: 6.272922619787281}
+    prey_distance: {mean: 2.2842663384676616, sd: 0.4631327451759331, median: 2.3024348459242443, min: 1.407124534236983, max: 3.025252000971401}
+  "20 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.010072266991710214, sd: 0.020543754167839746, median: 5.5869849349054904e-05, min: 0, max: 0.05017415769481666}
+    preys: {mean: 0.2, sd: 0.4103913408340617, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0014453398342042694, sd: 0.001264332187411338, median: 0.0009912568871892889, min: 0, max: 0.004439992696285066}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.845214597821434, sd: 0.22819879833749246, median: 5.873000441575832, min: 5.346631813892605, max: 6.209529102631254}
+    prey_distance: {mean: 5.332027764180541, sd: 0.7808836617799323, median: 5.202872135750515, min: 4.357031365614984, max: 6.903847102399244}
+  "20 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.01015478829045335, sd: 0.026158239956221654, median: 0.00011798941467925813, min: 1.1575381930414219e-05, max: 0.10010951598948252}
+    preys: {mean: 0.2, sd: 0.523148363780597, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.003095765809066995, sd: 0.0024128500421509726, median: 0.00230291178503948, min: 0.00023150763860828438, max: 0.00835669476926785}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.9034479811335085, sd: 0.17578164890969963, median: 5.889404293904965, min: 5.558022985705852, max: 6.225006691108996}
+    prey_distance: {mean: 3.5084291050488865, sd: 0.6766240976038191, median: 3.5268124756858397, min: 2.47629868454948, max: 4.700215396889515}
+  "20 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.03278122518201558, sd: 0.04381005871019776, median: 0.0003025605624443825, min: 0.00011366243539767315, max: 0.15034366116947798}
+    preys: {mean: 0.65, sd: 0.8750939799154206, median: 0, min: 0, max: 3}
+    bootstrap: {mean: 0.0056245036403117675, sd: 0.003836807032254566, median: 0.0046914537571758055, min: 0.002273248707953463, max: 0.017839058752850526}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.752437742574873, sd: 0.30646202450948773, median: 5.785025256884172, min: 4.983677637144553, max: 6.171932188575393}
+    prey_distance: {mean: 2.574188121563362, sd: 0.6950239242978236, median: 2.45338310756164, min: 1.514668406895595, max: 3.962086409665671}

@@ -1,0 +1,94 @@
+# post-evaluation of results/experiment_b_powered/onboard/run_5/best.txt
+config: "runs/replication/protocol_sensitivity/b_output_accumulation/onboard/run_5/config.yaml"
+trial_steps: 5000
+samples: 180
+failed: 0
+fitness: {mean: 0.00796835661715831, sd: 0.026909890986470997, median: 0.00013636394098005106, min: 0, max: 0.20059301675654423}
+preys: {mean: 0.1111111111111111, sd: 0.3644677590156453, median: 0, min: 0, max: 2}
+bootstrap: {mean: 0.002408248731729186, sd: 0.002762154326650916, median: 0.0013257452857705124, min: 0, max: 0.011572586398191507}
+robots: {mean: 11.666666666666666, sd: 6.253490645343331, median: 10, min: 5, max: 20}
+preys_present: {mean: 5.666666666666667, sd: 3.309036214729456, median: 5, min: 2, max: 10}
+dispersion: {mean: 5.062758186014917, sd: 0.7291661518554728, median: 5.362544741068886, min: 2.288932721076484, max: 5.873840825261882}
+prey_distance: {mean: 3.5999238265291678, sd: 1.4575466843523142, median: 3.368724384878166, min: 1.2424461874651593, max: 7.6090504498297244}
+conditions:
+  "5 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 4.205236443452437e-05, sd: 5.649082912346e-05, median: 5.126011994709315e-06, min: 0, max: 0.0001812503023987636}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.00021026182217262187, sd: 0.00028245414561730003, median: 2.5630059973546576e-05, min: 0, max: 0.000906251511993818}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 4.8276250540486645, sd: 0.8054319602472345, median: 4.991984202126107, min: 2.4150647848387066, max: 5.7272969340482325}
+    prey_distance: {mean: 5.216282241219572, sd: 1.160180916291339, median: 4.914607610775835, min: 3.6542539657388295, max: 7.6090504498297244}
+  "5 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.0001100503364914877, sd: 0.0001344864215418277, median: 5.326852638174843e-05, min: 0, max: 0.0004303517298526956}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.0005502516824574383, sd: 0.0006724321077091384, median: 0.00026634263190874216, min: 0, max: 0.0021517586492634778}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 4.597191981944949, sd: 1.0134770728564702, median: 5.115745763375488, min: 2.288932721076484, max: 5.722682801484727}
+    prey_distance: {mean: 3.2206890629101395, sd: 0.6241751168068744, median: 3.2902971300935295, min: 2.1669355649767468, max: 4.39148627251993}
+  "5 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.0002853059388157784, sd: 0.0001869246578472826, median: 0.00029580317912209365, min: 7.104909785243127e-06, max: 0.0006845015981828444}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.0014265296940788915, sd: 0.0009346232892364131, median: 0.0014790158956104684, min: 3.552454892621563e-05, max: 0.003422507990914222}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 4.513772599938605, sd: 0.9938605481585602, median: 4.675702670676903, min: 2.8601271572441886, max: 5.7955326585375095}
+    prey_distance: {mean: 2.4227206846935996, sd: 0.7528854410402351, median: 2.3350288009098428, min: 1.2424461874651593, max: 3.9796719750055605}
+  "10 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.005052099216738666, sd: 0.0223699750556943, median: 3.294840708716613e-06, min: 0, max: 0.10009083274354802}
+    preys: {mean: 0.05, sd: 0.22360679774997888, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0005209921673866576, sd: 0.0008979230228578106, median: 3.2948407087166125e-05, min: 0, max: 0.0034128363076028254}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 4.95188596214123, sd: 0.6251564341101725, median: 5.035760957488301, min: 3.48118994317225, max: 5.873840825261882}
+    prey_distance: {mean: 5.2665637462642785, sd: 1.0525757042097357, median: 5.158263644221887, min: 3.548657370314701, max: 7.225817862093805}
+  "10 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.01020744392577965, sd: 0.04481247668343631, median: 0.00014097489091781544, min: 0, max: 0.20059301675654423}
+    preys: {mean: 0.1, sd: 0.44721359549995776, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.0020744392577964925, sd: 0.0020185081269329394, median: 0.0014097489091781544, min: 0, max: 0.0079938121480987}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.012769094036299, sd: 0.5257554085811887, median: 5.1976381750419876, min: 3.60051419917398, max: 5.597364608566627}
+    prey_distance: {mean: 3.593780262838815, sd: 0.9159573957477827, median: 3.523544261334086, min: 2.1564662202081077, max: 6.553912620223784}
+  "10 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.025347339148162264, sd: 0.04448582916697137, median: 0.0004126961043137759, min: 0, max: 0.10056848226668125}
+    preys: {mean: 0.25, sd: 0.4442616583193193, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0034733914816226404, sd: 0.0019173663652088725, median: 0.0036152982274971954, min: 0, max: 0.0067137376284392624}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.363636241587743, sd: 0.47986796418799926, median: 5.539037541260894, min: 4.0038453937923775, max: 5.729830323230324}
+    prey_distance: {mean: 2.243426575422797, sd: 0.49787393875401875, median: 2.227640072095184, min: 1.3653167364840513, max: 3.33328068079141}
+  "20 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.002581883180366867, sd: 0.011187052011165008, median: 7.260770616204059e-05, min: 0, max: 0.05010968569372044}
+    preys: {mean: 0.05, sd: 0.22360679774997894, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0016376636073373366, sd: 0.0012334800947948433, median: 0.0014521541232408119, min: 0, max: 0.005134683605504084}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.474870936903871, sd: 0.23502006658275024, median: 5.51590236702053, min: 4.579353707526114, max: 5.699601301033046}
+    prey_distance: {mean: 5.170731517478602, sd: 0.8198327799438762, median: 5.232017535675553, min: 3.8327297337995443, max: 6.447014186196853}
+  "20 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.010205052744470896, sd: 0.02617059569223292, median: 0.00023249766278644988, min: 2.4530817384797997e-05, max: 0.10018034974827353}
+    preys: {mean: 0.2, sd: 0.523148363780597, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.004101054889417842, sd: 0.0024741005720813323, median: 0.003996225090332246, min: 0.00049061634769596, max: 0.00939543203889477}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.549806232136542, sd: 0.13212450682657875, median: 5.558951229389738, min: 5.305695456610441, max: 5.779145693402291}
+    prey_distance: {mean: 3.1973934483639166, sd: 0.5438798060437607, median: 3.161824648290305, min: 2.3363495072310196, max: 4.142968360987194}
+  "20 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.017883982699164636, sd: 0.029322076778367113, median: 0.0005219781570871582, min: 0.00014039065550782616, max: 0.10031466431481868}
+    preys: {mean: 0.35, sd: 0.5871429486123998, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.0076796539832927595, sd: 0.0025664483994331877, median: 0.007251824109216887, min: 0.0028078131101565234, max: 0.011572586398191507}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.273265571396353, sd: 0.4308220822955395, median: 5.430172954584349, min: 3.930059620520579, max: 5.698899744878235}
+    prey_distance: {mean: 2.0677268995708, sd: 0.2986211807969801, median: 2.0119987904355328, min: 1.609483361259653, max: 2.784829442903468}

@@ -1,0 +1,94 @@
+# post-evaluation of results/experiment_b_powered/onboard/run_6/best.txt
+config: "runs/replication/protocol_sensitivity/b_output_accumulation/onboard/run_6/config.yaml"
+trial_steps: 5000
+samples: 180
+failed: 0
+fitness: {mean: 0.014598832524534837, sd: 0.04314664731129066, median: 0.00010469591203195593, min: 0, max: 0.20050839241158352}
+preys: {mean: 0.15, sd: 0.38801889028483866, median: 0, min: 0, max: 2}
+bootstrap: {mean: 0.0018410823595076129, sd: 0.002360011615543731, median: 0.001087798290403851, min: 0, max: 0.012263913822841359}
+robots: {mean: 11.666666666666666, sd: 6.253490645343331, median: 10, min: 5, max: 20}
+preys_present: {mean: 5.666666666666667, sd: 3.309036214729456, median: 5, min: 2, max: 10}
+dispersion: {mean: 5.520245789895049, sd: 0.5251641089377659, median: 5.670274221440563, min: 3.3086504928070126, max: 6.267825126239232}
+prey_distance: {mean: 3.768179379539131, sd: 1.4782494950040932, median: 3.555306361136332, min: 1.2855752977320551, max: 8.24081185015064}
+conditions:
+  "5 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.010010929115513517, sd: 0.044742418459935936, median: 0, min: 0, max: 0.2001003920799612}
+    preys: {mean: 0.05, sd: 0.22360679774997894, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 5.464557756758756e-05, sd: 0.00012029272004376603, median: 0, min: 0, max: 0.000501960399805921}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.048849176200549, sd: 0.7160259771726406, median: 5.21609884322885, min: 3.569759903577468, max: 6.046732576925235}
+    prey_distance: {mean: 5.705694773953493, sd: 1.253325846572706, median: 5.569303544676911, min: 3.8906491131534064, max: 8.24081185015064}
+  "5 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.030197970556787017, sd: 0.07333443252972713, median: 8.917954918210194e-05, min: 0, max: 0.20050839241158352}
+    preys: {mean: 0.15, sd: 0.36634754853252327, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0009898527839350781, sd: 0.0014704629955292696, median: 0.0004458977459105098, min: 0, max: 0.005599546793763278}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.167152565879711, sd: 0.660064457381433, median: 5.3286118509012415, min: 3.3086504928070126, max: 6.013513751610149}
+    prey_distance: {mean: 3.538404253510143, sd: 0.9426546954212854, median: 3.482199736843026, min: 1.814426438165643, max: 5.977831309668886}
+  "5 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.020238100594126132, sd: 0.061617935715508936, median: 0.00022591781395365034, min: 1.652260528076657e-05, max: 0.20046146938193013}
+    preys: {mean: 0.1, sd: 0.30779350562554625, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.001190502970630628, sd: 0.0006475582548311713, median: 0.0011295890697682518, min: 8.261302640383286e-05, max: 0.0023073469096505134}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.29636285385852, sd: 0.5253950297732957, median: 5.352939329895315, min: 4.27606057899476, max: 6.096684457900184}
+    prey_distance: {mean: 2.8251465456014677, sd: 0.9196399638278603, median: 2.652748621690961, min: 1.653065453551881, max: 5.21062873916763}
+  "10 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 3.845493167173595e-05, sd: 4.6662716021433064e-05, median: 2.9088252883990817e-05, min: 0, max: 0.00013603641174976576}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.0003845493167173595, sd: 0.00046662716021433063, median: 0.0002908825288399082, min: 0, max: 0.0013603641174976576}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.594316344307715, sd: 0.40448337795607947, median: 5.647085970483278, min: 4.795774743847315, max: 6.256366800086761}
+    prey_distance: {mean: 5.342680641465439, sd: 0.9984908248179808, median: 5.229295264607903, min: 2.927953117374652, max: 7.518972129327229}
+  "10 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.010116279778968531, sd: 0.03080137869001525, median: 0.0001292048418630308, min: 0, max: 0.10018999182574802}
+    preys: {mean: 0.1, sd: 0.30779350562554625, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0011627977896853377, sd: 0.0009408209399813311, median: 0.001292048418630308, min: 0, max: 0.002935520076269137}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.635150062103711, sd: 0.37427139083398603, median: 5.693575377251687, min: 4.794992804532899, max: 6.267825126239232}
+    prey_distance: {mean: 3.4257475095865417, sd: 0.6108914726936137, median: 3.3298709210211905, min: 2.4406963282397767, max: 4.331037029291921}
+  "10 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.025296776207790056, sd: 0.05501665498663298, median: 0.00031446481152552644, min: 7.06442490978753e-05, max: 0.2001952516048764}
+    preys: {mean: 0.25, sd: 0.5501196042201808, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.0029677620779005355, sd: 0.001701262072065759, median: 0.002968088697915169, min: 0.0007064424909787529, max: 0.007188872787877839}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.604998338067862, sd: 0.4165860104208834, median: 5.772981483114884, min: 4.464789030895694, max: 6.173951251350563}
+    prey_distance: {mean: 2.403865121277593, sd: 0.4309443756044644, median: 2.382389961973554, min: 1.659841077506919, max: 3.1344762868171756}
+  "20 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.005044824994370475, sd: 0.015417186747322032, median: 1.780407400865202e-05, min: 0, max: 0.05015121339202268}
+    preys: {mean: 0.1, sd: 0.30779350562554625, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0008964998874094948, sd: 0.0011201601791625548, median: 0.00035608148017304044, min: 0, max: 0.0035200264937930792}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.829897591175548, sd: 0.12468422810514276, median: 5.8375130010149645, min: 5.569826516037446, max: 5.995164394530095}
+    prey_distance: {mean: 5.130637849566097, sd: 0.7797661943189557, median: 5.181672341215355, min: 3.8320981126687257, max: 6.824864727228382}
+  "20 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.007614875035248869, sd: 0.01834155777256964, median: 8.693463548146414e-05, min: 0, max: 0.05024254327017197}
+    preys: {mean: 0.15, sd: 0.36634754853252316, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.002297500704977363, sd: 0.0014193072224209687, median: 0.0017386927096292829, min: 0, max: 0.00485086540343929}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.748873976972216, sd: 0.2779581276089827, median: 5.824516262786417, min: 4.739170449291897, max: 6.03412846117658}
+    prey_distance: {mean: 3.423205463429272, sd: 0.5826416902545248, median: 3.4318234556952696, min: 2.37722131230811, max: 4.478322056850892}
+  "20 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.02283128150633726, sd: 0.030281481256654204, median: 0.0004385580501782239, min: 0.00014873409766816504, max: 0.10048655475222598}
+    preys: {mean: 0.45, sd: 0.6048053188292993, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.006625630126745127, sd: 0.0029551883057754662, median: 0.005784255381037289, min: 0.0029746819533633005, max: 0.012263913822841359}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.756611200489609, sd: 0.3793967197450187, median: 5.884717112052227, min: 4.7352451373135, max: 6.149664829387663}
+    prey_distance: {mean: 2.1182322574621546, sd: 0.44513892493995955, median: 2.1075852163072635, min: 1.2855752977320551, max: 2.9550723941643464}

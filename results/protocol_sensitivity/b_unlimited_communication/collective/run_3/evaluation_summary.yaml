@@ -1,0 +1,94 @@
+# post-evaluation of results/experiment_b_powered/collective/run_3/best.txt
+config: "runs/replication/protocol_sensitivity/b_unlimited_communication/collective/run_3/config.yaml"
+trial_steps: 5000
+samples: 180
+failed: 0
+fitness: {mean: 0.014609278425589125, sd: 0.046607597965484394, median: 0.00011996141224658859, min: 0, max: 0.4008065304923651}
+preys: {mean: 0.17777777777777778, sd: 0.49754206532310874, median: 0, min: 0, max: 4}
+bootstrap: {mean: 0.0020007541294553032, sd: 0.002391447026250409, median: 0.0010204728711099942, min: 0, max: 0.015041439861402701}
+robots: {mean: 11.666666666666666, sd: 6.253490645343331, median: 10, min: 5, max: 20}
+preys_present: {mean: 5.666666666666667, sd: 3.309036214729456, median: 5, min: 2, max: 10}
+dispersion: {mean: 5.43289457253318, sd: 0.6401744915903063, median: 5.591571132293973, min: 2.917912448135364, max: 6.266854259879488}
+prey_distance: {mean: 3.70969760501007, sd: 1.3722097154679547, median: 3.508539892964759, min: 1.5398416442232228, max: 7.912889945758689}
+conditions:
+  "5 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 3.848870801590239e-05, sd: 6.82070821077843e-05, median: 0, min: 0, max: 0.0002063531404280052}
+    preys: {mean: 0, sd: 0, median: 0, min: 0, max: 0}
+    bootstrap: {mean: 0.000192443540079512, sd: 0.00034103541053892155, median: 0, min: 0, max: 0.001031765702140026}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.230160261194692, sd: 0.6876465234205684, median: 5.339437730072817, min: 3.7086508515327026, max: 6.266854259879488}
+    prey_distance: {mean: 5.004042935865174, sd: 1.1859012675568044, median: 4.8643066073276735, min: 2.9159905140422087, max: 7.339355248895097}
+  "5 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.010111290342146109, sd: 0.04476146054138544, median: 5.0297106904512765e-05, min: 0, max: 0.20028050153903396}
+    preys: {mean: 0.05, sd: 0.2236067977499789, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0005564517107305436, sd: 0.0008063623703478052, median: 0.0002514855345225638, min: 0, max: 0.0033455797137121553}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 4.771185036325106, sd: 1.0473631958609744, median: 5.177526541198935, min: 2.917912448135364, max: 6.239229618453169}
+    prey_distance: {mean: 3.5109737894324113, sd: 0.8802567769150607, median: 3.5678177032461167, min: 2.13471854264393, max: 5.085510872309596}
+  "5 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.030286186526728674, sd: 0.09799328352108484, median: 0.00020813210854934693, min: 0, max: 0.4008065304923651}
+    preys: {mean: 0.15, sd: 0.4893604849295929, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.0014309326336433685, sd: 0.0012800174395361933, median: 0.0010406605427467346, min: 0, max: 0.004032652461825316}
+    robots: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.420984328791141, sd: 0.7158070605994981, median: 5.545445306317557, min: 3.2835360548733954, max: 6.170558172559514}
+    prey_distance: {mean: 2.431179083079651, sd: 0.6003436507674077, median: 2.314940882198015, min: 1.6357577015092857, max: 3.7135078039399536}
+  "10 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.010063936758233045, sd: 0.030869509753867666, median: 2.777507463516143e-05, min: 0, max: 0.10036883269597648}
+    preys: {mean: 0.1, sd: 0.30779350562554625, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0006393675823304351, sd: 0.0010047679166142877, median: 0.0002777507463516143, min: 0, max: 0.003688326959764778}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.455235911913265, sd: 0.49190215291988776, median: 5.618106346415798, min: 4.265038199827529, max: 6.050498520083747}
+    prey_distance: {mean: 5.524797397033799, sd: 0.9806060429475738, median: 5.447742900348628, min: 3.890566852415415, max: 7.912889945758689}
+  "10 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.015171107150385499, sd: 0.03668520909474843, median: 0.0001304462487745557, min: 0, max: 0.10033553659486819}
+    preys: {mean: 0.15, sd: 0.36634754853252316, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0017110715038550072, sd: 0.0015175554633789217, median: 0.0013044624877455568, min: 0, max: 0.004921513008665598}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.434651107845133, sd: 0.4149756488952614, median: 5.573527260188552, min: 4.222175980341008, max: 5.87672353688186}
+    prey_distance: {mean: 3.7207236614424857, sd: 0.8588938104821457, median: 3.4853033539813856, min: 2.4070322820634193, max: 5.7960770498638325}
+  "10 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.015277340670139892, sd: 0.0490221050579451, median: 0.00025218786952137376, min: 2.079389200381269e-05, max: 0.20067165822793204}
+    preys: {mean: 0.15, sd: 0.4893604849295929, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.0027734067013988678, sd: 0.0017867044349767552, median: 0.0025218786952137372, min: 0.00020793892003812691, max: 0.006716582279320391}
+    robots: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.451882885709926, sd: 0.6402213205931687, median: 5.691218499722821, min: 4.051653693203407, max: 6.100603787702739}
+    prey_distance: {mean: 2.58146391187442, sd: 0.640655562359327, median: 2.604026734230219, min: 1.5398416442232228, max: 3.8781356703892285}
+  "20 robots, 2 preys":
+    samples: 20
+    fitness: {mean: 0.010072326313680876, sd: 0.026210491727991475, median: 4.124449585332334e-05, min: 0, max: 0.10028091393384353}
+    preys: {mean: 0.2, sd: 0.523148363780597, median: 0, min: 0, max: 2}
+    bootstrap: {mean: 0.0014465262736175005, sd: 0.0016765886022951967, median: 0.0008248899170664669, min: 0, max: 0.005618278676870542}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 2, sd: 0, median: 2, min: 2, max: 2}
+    dispersion: {mean: 5.709383176726284, sd: 0.2044519174109497, median: 5.726326783837724, min: 5.357051172496798, max: 6.0600389637732865}
+    prey_distance: {mean: 4.885228028589063, sd: 0.688434930672876, median: 4.771246077680171, min: 4.052749068338007, max: 6.824015144460942}
+  "20 robots, 5 preys":
+    samples: 20
+    fitness: {mean: 0.015188383843261627, sd: 0.02350608779964079, median: 0.00026032785977514716, min: 9.582858026070728e-06, max: 0.0502933451486432}
+    preys: {mean: 0.3, sd: 0.47016234598162715, median: 0, min: 0, max: 1}
+    bootstrap: {mean: 0.0037676768652325663, sd: 0.002243306345811686, median: 0.0032601303914256505, min: 0.00019165716052141457, max: 0.008285565489819098}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 5, sd: 0, median: 5, min: 5, max: 5}
+    dispersion: {mean: 5.704364256793837, sd: 0.290263044504511, median: 5.778478118601649, min: 5.017926585943171, max: 6.176269600434282}
+    prey_distance: {mean: 3.3213794837580535, sd: 0.7742820704165173, median: 3.375303445712798, min: 1.7045956431396725, max: 4.706206279132694}
+  "20 robots, 10 preys":
+    samples: 20
+    fitness: {mean: 0.025274445517710492, sd: 0.04742964031542554, median: 0.0002923300702092015, min: 4.8420034756937834e-05, max: 0.20075207199307013}
+    preys: {mean: 0.5, sd: 0.9459053029269173, median: 0, min: 0, max: 4}
+    bootstrap: {mean: 0.005488910354209927, sd: 0.0034729476137883397, median: 0.0055697546895688045, min: 0.0009684006951387567, max: 0.015041439861402701}
+    robots: {mean: 20, sd: 0, median: 20, min: 20, max: 20}
+    preys_present: {mean: 10, sd: 0, median: 10, min: 10, max: 10}
+    dispersion: {mean: 5.7182041874992455, sd: 0.28230288359815575, median: 5.703359605654255, min: 5.1301092469930465, max: 6.126198080141234}
+    prey_distance: {mean: 2.407490154015575, sd: 0.5315936787589152, median: 2.4451399259628355, min: 1.5655227115216974, max: 3.6019219622240626}
