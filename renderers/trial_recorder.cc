@@ -102,6 +102,7 @@ VideoReport RecordVideo(const Scenario& scenario, std::span<const double> genome
         emit(renderer.Render(scenario.PhysicsState(e), fix(view), e.step), copies);
         ++report.rendered;
         report.simulated = view.time;
+        if (plan.on_progress) plan.on_progress(report.frames, schedule->count());
       });
   // a trial of no steps still shows its start
   if (!schedule) emit(initial, 1);

@@ -43,6 +43,8 @@ struct VideoPlan {
   int fps = 30;        // video frames per second
   double speed = 1;    // simulated seconds per video second
   std::optional<TrialFrame> frame;  // the video's frame; FrameOfTrial when not given
+  // after each rendered state: video frames written so far, of the video's `total`
+  std::function<void(int frames, int total)> on_progress;
 };
 
 struct VideoReport {

@@ -33,6 +33,27 @@ def _style(k):
             "ms": max(3.0, 9.0 - 1.5 * k), "mfc": "none", "mew": 1.3}
 
 
+def variant_order(setups):
+    """The variants in the order of their first setup, each with that setup's colour and index
+    (so that a figure per variant colours ideal, onboard, ... as the figures per setup do)."""
+    seen = {}
+    for k, s in enumerate(setups):
+        seen.setdefault(s.variant, k)
+    return [(variant, "C%d" % k, k) for variant, k in seen.items()]
+
+
+def histogram_bins(values, most=30):
+    """Bin edges for a histogram of `values`: one bin per integer, centred on it, when every
+    value is an integer (counts such as preys consumed) and there are at most `most` of them
+    from the smallest to the largest; else about len / 4 bins (5 to `most`)."""
+    values = list(values)
+    if values and all(float(v).is_integer() for v in values):
+        lo, hi = int(min(values)), int(max(values))
+        if hi - lo + 1 <= most:
+            return [k - 0.5 for k in range(lo, hi + 2)]
+    return min(most, max(5, len(values) // 4))
+
+
 def _one(values):
     """The one value of a list, or None when they differ or there are none."""
     values = set(values)
@@ -259,7 +280,7 @@ def conditions(setups, table, out_dir):
         positions = [i + 1 - 0.4 + width * (k + 0.5) for i in range(len(combos))]
         box = ax.boxplot([groups[c] for c in combos], positions=positions, widths=width * 0.9,
                          patch_artist=True, manage_ticks=False)
-        colour = "C%d" % k
+        colour = "C%d" % setups.index(s)  # the setup's colour in every other figure
         for patch in box["boxes"]:
             patch.set_facecolor(colour)
             patch.set_alpha(0.6)
@@ -288,16 +309,15 @@ def complexity(setups, out_dir):
     """Genome complexity: post-evaluated fitness (mean +- sd over runs, mean - sd clipped at 0)
     against genome length, one colour and marker per variant, each point named by its setup."""
     fig, ax = plt.subplots(figsize=(8.5, 4.6))
-    variants = sorted({s.variant for s in setups})
     clips = []
-    for k, variant in enumerate(variants):
+    for variant, colour, k in variant_order(setups):
         mine = sorted((s for s in setups if s.variant == variant), key=lambda s: s.genes)
         stats = [mean_sd(s.run_means()) for s in mine]
         below, above, clipped, floor = clipped_errors(stats,
                                                       [v for s in mine for v in s.run_means()])
         clips += [floor] if clipped else []
         ax.errorbar([s.genes for s in mine], [m for m, _ in stats], yerr=[below, above],
-                    capsize=3, color="C%d" % k, label=variant, **_style(k))
+                    capsize=3, color=colour, label=variant, **_style(k))
         for s, (m, _) in zip(mine, stats):
             ax.annotate(s.name, (s.genes, m), textcoords="offset points", xytext=(4, 4),
                         fontsize=7)
@@ -313,14 +333,15 @@ def complexity(setups, out_dir):
     return _save(fig, out_dir, "genome_complexity")
 
 
-def gap_per_generation(series, out_dir):
+def gap_per_generation(series, out_dir, colours=None):
     """The dynamic sensor over evolution (issue 14, req. 4): per setup, the mean range - distance
     to the closest prey of each generation's best genome on a fixed post-evaluation trial; the
     best run with markers, other runs computed (cached) thin in the same colour; the thesis'
-    0.112 m dashed. series: [(setup name, [(run label, is best, rows)])]."""
+    0.112 m dashed. series: [(setup name, [(run label, is best, rows)])]; colours: each setup's
+    colour in the other figures (default C0, C1, ... in series order)."""
     fig, ax = plt.subplots(figsize=(9, 4.6))
     for k, (name, runs) in enumerate(series):
-        colour = "C%d" % k
+        colour = (colours or {}).get(name, "C%d" % k)
         for label, best, rows in sorted(runs, key=lambda r: r[1]):
             generations = [r["generation"] for r in rows]
             gaps = [r["gap_mean"] for r in rows]
@@ -399,8 +420,10 @@ def evaluation_histogram(name, fitness, unit, out_dir):
     """A single run's post-evaluation: histogram of the best genome's fitness per sample, its
     mean dashed."""
     fig, ax = plt.subplots(figsize=(8, 4.2))
-    ax.hist(fitness, bins=min(30, max(5, len(fitness) // 4)), color="tab:blue", alpha=0.7,
-            edgecolor="white")
+    bins = histogram_bins(fitness)
+    ax.hist(fitness, bins=bins, color="tab:blue", alpha=0.7, edgecolor="white")
+    if not isinstance(bins, int):
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     mean, sd = mean_sd(fitness)
     ax.axvline(mean, color="black", linestyle="--", label="mean %.4g ± %.3g (sd)" % (mean, sd))
     ax.set_xlabel("post-evaluated fitness (%s)" % unit)

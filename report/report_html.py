@@ -6,7 +6,8 @@ import os
 from report_format import display_columns
 
 # Checks, once the page has loaded, that every image decoded and every video has its
-# metadata; writes the outcome into #load-status (data-status="ok" or "error: ...").
+# metadata; writes the outcome into #load-status (data-status="ok" or "error: ..."), which
+# shows nothing unless something did not load.
 LOAD_CHECK = """
 <script>
 function checkMedia() {
@@ -17,8 +18,7 @@ function checkMedia() {
     if (video.readyState < 1) problems.push('video ' + video.getAttribute('src'));
   const status = document.getElementById('load-status');
   status.dataset.status = problems.length ? 'error: ' + problems.join(', ') : 'ok';
-  status.textContent = problems.length ? 'not loaded: ' + problems.join(', ')
-                                       : 'every figure and video loaded';
+  status.textContent = problems.length ? 'not loaded: ' + problems.join(', ') : '';
 }
 function whenVideosReady() {
   const videos = [...document.querySelectorAll('video')];
@@ -35,11 +35,14 @@ window.addEventListener('load', () => whenVideosReady().then(checkMedia));
 </script>
 """
 
+# where LOAD_CHECK writes (empty while it checks and when everything loaded)
+LOAD_STATUS = "<p id='load-status' data-status='pending'></p>"
+
 STYLE = """
 <style>
 body { font-family: sans-serif; margin: 2em; max-width: 1400px; }
-table { border-collapse: collapse; margin: 1em 0; font-size: 0.85em; }
-th, td { border: 1px solid #bbb; padding: 0.25em 0.5em; text-align: right; }
+table { border-collapse: collapse; margin: 1em 0; font-size: 0.8em; }
+th, td { border: 1px solid #bbb; padding: 0.2em 0.35em; text-align: right; }
 td { white-space: nowrap; }
 .table-scroll { overflow-x: auto; }
 .scale { background: #f6f6ee; border: 1px solid #ccb; padding: 0.5em 1em; }
@@ -56,9 +59,12 @@ figure img { max-width: 100%; border: 1px solid #ddd; }
 
 def _table(title, rows, columns, labels=None, level="h3"):
     shown = display_columns(columns, labels)
-    head = "".join("<th>%s</th>" % html.escape(label) for label, _ in shown)
-    body = "".join("<tr>%s</tr>" % "".join("<td>%s</td>" % html.escape(cell(r)) for _, cell in shown)
-                   for r in rows)
+    # headers may break after an underscore, so that a wide table fits 1400 px unscrolled
+    head = "".join("<th>%s</th>" % html.escape(label).replace("_", "_<wbr>") for label, _ in shown)
+    # and a "mean ± sd" cell takes two lines (mean, then ± sd), for the same reason
+    body = "".join("<tr>%s</tr>" % "".join(
+        "<td>%s</td>" % html.escape(cell(r)).replace(" ± ", "<br>± ") for _, cell in shown)
+        for r in rows)
     return ("<%s>%s</%s>\n<div class='table-scroll'><table><tr>%s</tr>%s</table></div>\n"
             % (level, html.escape(title), level, head, body))
 
@@ -114,7 +120,7 @@ def page(campaign_dir, out_dir, setups, tables, columns, titles, notes, figures,
         parts.append("<h2>Best controller of each setup</h2><div class='videos'>")
         parts.extend(_video(s, out_dir) for s in videos)
         parts.append("</div>")
-    parts.append("<p id='load-status' data-status='pending'>checking figures and videos</p>")
+    parts.append(LOAD_STATUS)
     parts.append(LOAD_CHECK)
     parts.append("</body></html>\n")
     return "\n".join(parts)

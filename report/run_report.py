@@ -223,8 +223,14 @@ def write_run_report(run_dir, out_dir, final_dir):
     parts.extend("<p>%s</p>" % html.escape(n) for n in notes)
     parts.append("<h2>Figures</h2>")
     parts.extend(report_html._figure(f, caption) for f, caption in figures)
-    parts.append("<p id='load-status' data-status='pending'>checking figures and videos</p>")
+    video = os.path.join(run_dir, "best.mp4")
+    if os.path.isfile(video):
+        parts.append("<h2>Video</h2>")
+        parts.append('<figure><video controls muted preload="auto" width="480" src="%s"></video>'
+                     '<figcaption>best.mp4 of the run folder</figcaption></figure>'
+                     % html.escape(os.path.relpath(video, final_dir)))
+    parts.append(report_html.LOAD_STATUS)
     parts.append(report_html.LOAD_CHECK)
     parts.append("</body></html>\n")
     _write(os.path.join(out_dir, "index.html"), "\n".join(parts))
-    return {"run": [row]}, figures, 0
+    return {"run": [row]}, figures, 1 if os.path.isfile(video) else 0

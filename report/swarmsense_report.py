@@ -320,7 +320,8 @@ def build_figures(setups, tables, figures_dir, gaps=None):
                         "Sensor range vs distance to the closest prey%s over %s (thesis Figure "
                         "3.4: a 30 s window)" % (reference, window)))
     if gaps:
-        figures.append((report_figures.gap_per_generation(gaps, figures_dir), GAP_CAPTION))
+        figures.append((report_figures.gap_per_generation(
+            gaps, figures_dir, {s.name: "C%d" % k for k, s in enumerate(setups)}), GAP_CAPTION))
     if "conditions" in tables:
         factors = {r["task_factor"] for r in tables["conditions"]}
         rescaled = any(isinstance(f, float) and abs(f - 1) > 1e-9 for f in factors)
@@ -471,8 +472,11 @@ def main(argv):
         return 1
     finally:
         shutil.rmtree(new_dir, ignore_errors=True)
-    print("wrote %s/index.html: %d tables, %d figures, %d videos" %
-          (out_dir, len(tables), len(figures), videos))
+    def counted(n, noun):
+        return "%d %s%s" % (n, noun, "" if n == 1 else "s")
+    print("wrote %s/index.html: %s, %s, %s" % (out_dir, counted(len(tables), "table"),
+                                                counted(len(figures), "figure"),
+                                                counted(videos, "video")))
     return 0
 
 

@@ -14,6 +14,7 @@
 #include "src/cli/bench_measure.h"
 #include "src/cli/commands.h"
 #include "src/config/config_node.h"
+#include "src/core/counted.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/eval/thread_pool.h"
@@ -193,7 +194,7 @@ int CommandBench(const CliArgs& args) {
   const std::string config = args.positional.empty() ? ResolveDataPath("configs/foraging/dynamic.yaml")
                                                      : args.positional[0];
   BenchOptions o;
-  o.seconds = static_cast<double>(args.Integer("seconds", 3, 1, 3600));
+  o.seconds = args.Number("seconds", 3, 0.1, 3600);
   o.threads = ResolveThreads(static_cast<int>(args.Integer("threads", 0, 0, 1024)));
   o.genomes = static_cast<int>(args.Integer("genomes", 4, 1, 1000));
   const std::string evolution = args.Get("evolution", "off");
@@ -202,8 +203,8 @@ int CommandBench(const CliArgs& args) {
   o.evolution = evolution == "on";
   std::vector<std::string> fidelities = FidelityNames();
   if (args.Has("fidelity")) fidelities = {FidelityName(FidelityFromName(args.Get("fidelity", ""), "--fidelity"))};
-  std::printf("swarmsense bench: %s, %.0f s per measurement (best of %d interleaved rounds), %d threads\n",
-              config.c_str(), o.seconds, kRounds, o.threads);
+  std::printf("swarmsense bench: %s, %g s per measurement (best of %d interleaved rounds), %s\n",
+              config.c_str(), o.seconds, kRounds, Counted(o.threads, "thread").c_str());
   if (args.Has("sweep")) {
     const std::vector<int> counts = SweepCounts(args.Get("sweep", ""));
     SweepTable(config, args.Get("fidelity", "kinematic"), counts, o);

@@ -1,7 +1,10 @@
 #include "src/cli/cli_args.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
+#include <cmath>
+#include <string>
 
 #include "src/core/did_you_mean.h"
 #include "src/core/files.h"
@@ -25,6 +28,26 @@ const OutputFlag kOutputFlags[] = {
     {"evaluate", "out", OutputKind::kFile},    {"replay", "trace", OutputKind::kFile},
     {"replay", "record", OutputKind::kFile},
     {"scene", "out", OutputKind::kFile},       {"render", "out", OutputKind::kFile}};
+
+// Commands whose --out may be given as -o too; render, snapshot, view and robustness read -o
+// themselves (src/cli/render_commands.h's TakeOutput), with what it names in their messages.
+const char* const kDashOCommands[] = {"evolve", "campaign", "report", "evaluate", "scene"};
+
+// For those commands: a positional "-o PATH" becomes the flag --out PATH.
+void DashOAsOut(CliArgs& args) {
+  if (std::find(std::begin(kDashOCommands), std::end(kDashOCommands), args.command) ==
+      std::end(kDashOCommands))
+    return;
+  auto& words = args.positional;
+  const auto dash_o = std::find(words.begin(), words.end(), "-o");
+  if (dash_o == words.end()) return;
+  if (dash_o + 1 == words.end()) throw InputError("-o needs a value (the output path)");
+  if (args.Has("out")) throw InputError("give -o or --out, not both");
+  args.flags["out"] = *(dash_o + 1);
+  words.erase(dash_o, dash_o + 2);
+  if (std::find(words.begin(), words.end(), "-o") != words.end())
+    throw InputError("-o is given twice; give it once");
+}
 
 // "1st", "2nd", "3rd", "4th", ...
 std::string Ordinal(size_t n) {
@@ -64,12 +87,24 @@ CliArgs ParseCli(int argc, const char* const* argv) {
       args.positional.push_back(word);
       continue;
     }
-    // each flag once; switches take no value
-    const std::string flag = word.substr(2);
-    if (args.Has(flag)) throw InputError(CappedText(word) + " is given twice; give it once");
-    if (word == "--mpi" || word == "--help" || word == "--slurm" || word == "--dry-run" ||
-        word == "--finish") {
+    // each flag once, as --flag value or --flag=value; switches take no value
+    const size_t equals = word.find('=');
+    const std::string flag = word.substr(2, equals == std::string::npos ? std::string::npos
+                                                                        : equals - 2);
+    if (args.Has(flag))
+      throw InputError(CappedText("--" + flag) + " is given twice; give it once");
+    const bool is_switch = flag == "mpi" || flag == "help" || flag == "slurm" ||
+                           flag == "dry-run" || flag == "finish";
+    if (is_switch && equals != std::string::npos)
+      throw InputError("--" + flag + " takes no value, got " + QuotedValue(word));
+    if (is_switch) {
       args.flags[flag] = "on";
+      continue;
+    }
+    if (equals != std::string::npos) {
+      if (equals + 1 == word.size())
+        throw InputError(CappedText(word) + " is empty; give a path or value after '='");
+      args.flags[flag] = word.substr(equals + 1);
       continue;
     }
     // the value: present and not the next flag (else Check reports it, once the flag is known)
@@ -90,6 +125,7 @@ CliArgs ParseCli(int argc, const char* const* argv) {
     args.positional.erase(h);
     args.flags["help"] = "on";
   }
+  DashOAsOut(args);
   CheckOutputPaths(args);
   return args;
 }
@@ -107,6 +143,10 @@ void CliArgs::Check(const std::vector<std::string>& allowed, size_t min_position
   }
   for (const auto& [flag, got] : missing_values)
     throw InputError("flag --" + CappedText(flag) + " needs a value" + got);
+  // -o left among the positionals: this command writes no output it names
+  if (std::find(positional.begin(), positional.end(), "-o") != positional.end())
+    throw InputError("'" + command + "' takes no -o (it has no output path); see `swarmsense " +
+                     command + " --help`");
   if (positional.size() < min_positional || positional.size() > max_positional)
     throw InputError("'" + command + "' takes " + std::to_string(min_positional) +
                      (max_positional == min_positional ? "" : " to " + std::to_string(max_positional)) +
@@ -139,6 +179,24 @@ long CliArgs::Integer(const std::string& flag, long def, long lo, long hi) const
       value > hi)
     throw InputError("--" + flag + " must be an integer in [" + std::to_string(lo) + ", " +
                      std::to_string(hi) + "], got " + QuotedValue(text));
+  return value;
+}
+
+double CliArgs::Number(const std::string& flag, double def, double lo, double hi) const {
+  if (!Has(flag)) return def;
+  // the whole text a number (stod alone accepts "3x"), within the range (NaN is not)
+  const std::string text = Get(flag, "");
+  size_t used = 0;
+  double value = NAN;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || std::isspace(static_cast<unsigned char>(text[0])) ||
+      !(value >= lo && value <= hi))
+    throw InputError("--" + flag + " must be a number in [" + ExactDouble(lo) + ", " +
+                     ExactDouble(hi) + "], got " + QuotedValue(text));
   return value;
 }
 

@@ -85,12 +85,16 @@ int CommandEvaluate(const CliArgs& args) {
   // every trial on fresh seeds, then the table and its summary
   ThreadPool pool(e.threads);
   const std::vector<TrialResult> trials = PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
-  std::string summary =
-      EvaluationSummary(*e.scenario, trials, args.Get("genome", paths.best_genome()));
+  // the file keeps every digit, the terminal shows 6 significant ones
+  const std::string genome_path = args.Get("genome", paths.best_genome());
+  std::string summary = EvaluationSummary(*e.scenario, trials, genome_path);
   summary.insert(summary.find('\n') + 1, ConfigLines(args, e));
+  std::string shown =
+      EvaluationSummary(*e.scenario, trials, genome_path, SummaryDigits::kShort);
+  shown.insert(shown.find('\n') + 1, ConfigLines(args, e));
   WriteFileAtomically(csv, EvaluationCsv(*e.scenario, trials));
   WriteFileAtomically(summary_path, summary);
-  std::cout << summary << "wrote " << csv << " and " << summary_path << "\n";
+  std::cout << shown << "wrote " << csv << " and " << summary_path << "\n";
   return 0;
 }
 
@@ -144,14 +148,17 @@ int CommandTransfer(const CliArgs& args) {
   // post-evaluate in each fidelity, compare with the evolved one
   ThreadPool pool(evolved.threads);
   std::vector<TransferRow> rows;
+  std::string written;  // "DIR/transfer_kinematic.csv, DIR/transfer_wheeled.csv"
   for (size_t i = 0; i < experiments.size(); ++i) {
     const Experiment& e = experiments[i];
     std::vector<TrialResult> trials = PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
-    WriteFileAtomically(paths.dir + "/transfer_" + fidelities[i] + ".csv", EvaluationCsv(*e.scenario, trials));
+    const std::string csv = paths.dir + "/transfer_" + fidelities[i] + ".csv";
+    WriteFileAtomically(csv, EvaluationCsv(*e.scenario, trials));
+    written += ", " + csv;
     rows.push_back(CompareTransfer(fidelities[i], std::move(trials), rows.empty() ? nullptr : &rows[0]));
   }
   WriteFileAtomically(paths.dir + "/transfer.csv", TransferCsv(rows));
-  std::cout << TransferTable(rows) << "wrote " << paths.dir << "/transfer.csv and transfer_<fidelity>.csv\n";
+  std::cout << TransferTable(rows) << "wrote " << paths.dir << "/transfer.csv" << written << "\n";
   return 0;
 }
 

@@ -27,16 +27,26 @@ std::string DefaultOutDir(const std::string& config, const Experiment& e) {
   return "runs/" + std::filesystem::path(config).stem().string() + "-seed" + std::to_string(e.seed);
 }
 
-// The run's own config.yaml with --threads on top. A run stopped before its first checkpoint
-// may be resumed from generation 0; if its config does not load either, nothing is lost by
-// starting again, and the message says so.
+// The run's own config.yaml with --threads (and --generations, an extension) on top. A run
+// stopped before its first checkpoint may be resumed from generation 0; if its config does not
+// load either, nothing is lost by starting again, and the message says so.
 Experiment LoadResumedRun(const CliArgs& args, const RunPaths& paths) {
   RequireResumableRunDir(paths);
   ConfigOverrides overrides;
   if (args.Has("threads"))
     overrides.push_back({"threads", args.Get("threads", ""), FlagOrigin(args, "threads")});
+  if (args.Has("generations"))
+    overrides.push_back(
+        {"evolution.generations", args.Get("generations", ""), FlagOrigin(args, "generations")});
   try {
-    return LoadConfig(paths.config(), overrides);
+    Experiment e = LoadConfig(paths.config(), overrides);
+    // an extension only: a run is never shortened
+    const int configured = ConfiguredGenerations(ReadFileOrThrow(paths.config(), "run config"));
+    if (e.evolution.generations < configured)
+      throw InputError(FlagOrigin(args, "generations") + ": " + paths.dir + " is a run of " +
+                       std::to_string(configured) +
+                       " generations; --resume extends a run (give more), it never shortens one");
+    return e;
   } catch (const InputError& error) {
     if (PathExists(paths.checkpoint())) throw;
     throw InputError(std::string(error.what()) +
@@ -52,7 +62,7 @@ Experiment LoadResumedRun(const CliArgs& args, const RunPaths& paths) {
 EvolveTarget LoadEvolveTarget(const CliArgs& args) {
   if (args.Has("resume")) {
     // continue a run from its own config and checkpoint
-    args.Check({"resume", "threads", "mpi", "mpi-timeout"}, 0, 0);
+    args.Check({"resume", "threads", "generations", "mpi", "mpi-timeout"}, 0, 0);
     const RunPaths paths(args.Get("resume", ""));
     return EvolveTarget{LoadResumedRun(args, paths), paths, true};
   }
@@ -81,6 +91,8 @@ int RunEvolveTarget(const EvolveTarget& target, const EvolveOptions& options) {
               << c.best_fitness << " (generation " << c.best_generation << ")\n";
     return 0;
   }
+  // a folder that holds something else is refused before the run is announced
+  CreateRunDir(paths);
   std::cout << "evolving " << e.scenario_name << "/" << e.scenario->Setup() << " ("
             << e.scenario->GenomeLength() << " genes) into " << paths.dir << "\n";
   const Checkpoint c = StartEvolution(e, paths, options);

@@ -24,6 +24,14 @@
 namespace swarmsense {
 namespace {
 
+// "unknown command 'evolv' (did you mean 'evolve'?); allowed: evolve, ..., help (...)".
+InputError UnknownVerb(const std::string& word) {
+  std::string list;
+  for (const std::string& name : VerbNames()) list += name + ", ";
+  return InputError("unknown command '" + CappedText(word) + "'" + DidYouMean(word, VerbNames()) +
+                    "; allowed: " + list + "help (`swarmsense help` lists what each does)");
+}
+
 // `help [VERB]`: every verb's usage, or one verb's.
 int PrintHelp(const CliArgs& args) {
   if (args.positional.empty()) {
@@ -31,9 +39,7 @@ int PrintHelp(const CliArgs& args) {
     return 0;
   }
   const Verb* verb = FindVerb(args.positional[0]);
-  if (!verb)
-    throw InputError("help: unknown command '" + args.positional[0] + "'" +
-                     DidYouMean(args.positional[0], VerbNames()));
+  if (!verb) throw InputError("help: " + std::string(UnknownVerb(args.positional[0]).what()));
   std::cout << VerbHelpText(*verb);
   return 0;
 }
@@ -50,13 +56,7 @@ int RunCommand(int argc, char** argv) {
   }
   // the verb, its help, or what the user probably meant
   const Verb* verb = FindVerb(args.command);
-  if (!verb) {
-    std::string list;
-    for (const std::string& name : VerbNames()) list += name + ", ";
-    throw InputError("unknown command '" + CappedText(args.command) + "'" +
-                     DidYouMean(args.command, VerbNames()) + "; allowed: " + list +
-                     "help (`swarmsense help` lists what each does)");
-  }
+  if (!verb) throw UnknownVerb(args.command);
   if (args.Has("help")) {
     std::cout << VerbHelpText(*verb);
     return 0;

@@ -76,19 +76,7 @@ namespace {
 
 // A number flag in [lo, hi].
 double Number(const CliArgs& args, const std::string& flag, double def, double lo, double hi) {
-  if (!args.Has(flag)) return def;
-  const std::string text = args.Get(flag, "");
-  size_t used = 0;
-  double value = NAN;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !(value >= lo && value <= hi))
-    throw InputError("--" + flag + " must be a number in [" + ExactDouble(lo) + ", " +
-                     ExactDouble(hi) + "], got " + QuotedValue(text));
-  return value;
+  return args.Number(flag, def, lo, hi);
 }
 
 // --size WxH (src/config/frame_size.h), or nullopt for `auto` (the default): kAutoHeight px tall and as wide as the
@@ -170,6 +158,25 @@ double DefaultSpeed(const Experiment& e, double seconds) {
   return speed;
 }
 
+using Clock = std::chrono::steady_clock;
+constexpr double kProgressSeconds = 3;  // s between two progress lines of a render
+
+// Prints "frames 240 of 900 (27%), 6 s so far, about 16 s left" at most every
+// kProgressSeconds, and for the last frame.
+std::function<void(int, int)> RenderProgressPrinter(Clock::time_point start) {
+  return [start, last = start](int frames, int total) mutable {
+    const Clock::time_point now = Clock::now();
+    if (frames < total && std::chrono::duration<double>(now - last).count() < kProgressSeconds)
+      return;
+    last = now;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    std::printf("frames %d of %d (%d%%), %.0f s so far, about %.0f s left\n", frames, total,
+                total > 0 ? 100 * frames / total : 100, elapsed,
+                frames > 0 ? elapsed * (total - frames) / frames : 0.0);
+    std::fflush(stdout);
+  };
+}
+
 }  // namespace
 
 std::string TakeOutputPath(CliArgs* args, const std::string& what) { return TakeOutput(args, what); }
@@ -201,6 +208,11 @@ int CommandRender(const CliArgs& given) {
   plan.frame = FrameOfTrial(*e.scenario, genome, trial, plan.seconds);
   std::tie(settings.width, settings.height) = SizeFor(size, *plan.frame);
   const int width = settings.width, height = settings.height;
+  // a line now and every few seconds: frames written, time taken, time left
+  std::printf("rendering %s: %dx%d at %d fps, %gx\n", out.c_str(), width, height, plan.fps,
+              plan.speed);
+  std::fflush(stdout);
+  plan.on_progress = RenderProgressPrinter(Clock::now());
   // Ctrl-C / SIGTERM: the writer stops at the next frame and removes its temporary file
   const InterruptHandlers handlers;
   VideoReport report;

@@ -26,8 +26,9 @@ const std::vector<Verb>& Verbs() {
        "                           [--algorithm ga|cmaes|sep_cmaes|openai_es|map_elites|novelty]\n"
        "      evolve controllers; writes DIR (default runs/<config>-seed<seed>); fidelity F is\n"
        "      kinematic, wheeled or aquatic; scenarios: foraging, predator_prey, nest_foraging, intruder\n"
-       "  swarmsense evolve --resume RUN_DIR [--threads N]\n"
-       "      continue an interrupted run from its last complete generation\n"
+       "  swarmsense evolve --resume RUN_DIR [--threads N] [--generations N]\n"
+       "      continue an interrupted run from its last complete generation; --generations N:\n"
+       "      extend it (finished or not) to N, as if started with N (noted in config.yaml, log.txt)\n"
        "  mpirun -np N swarmsense evolve CONFIG [flags] --mpi | evolve --resume RUN_DIR --mpi\n"
        "      the same run with its trials on MPI ranks 1..N-1 (identical results; rank 0 writes);\n"
        "      --mpi-timeout S (default 60): a worker silent that long ends the job, named\n",
@@ -144,7 +145,8 @@ std::string HelpText() {
   }
   text +=
       "  swarmsense help [VERB] | VERB --help | VERB -h | --version\n"
-      "      this text, one verb's, or the version and git revision\n";
+      "      this text, one verb's, or the version and git revision\n"
+      "  every flag also as --flag=value; -o PATH is --out PATH wherever a verb has --out\n";
   return text;
 }
 

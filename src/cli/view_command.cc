@@ -5,6 +5,7 @@
 #include "src/cli/commands.h"
 #include "src/cli/render_commands.h"
 #include "src/cli/run_selection.h"
+#include "src/core/counted.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/record/trial_recording.h"
@@ -30,8 +31,8 @@ int CommandView(const CliArgs& given) {
                             std::to_string(trial.sample);
   WriteFileAtomically(out, ViewerPage(recording, title));
   PrintTrialResult(*e.scenario, result);
-  std::cout << "wrote " << out << " (" << recording.steps() << " steps, " << recording.robots() << " "
-            << recording.layout().robot_kind << "s)\n";
+  std::cout << "wrote " << out << " (" << Counted(recording.steps(), "step") << ", "
+            << Counted(recording.robots(), recording.layout().robot_kind) << ")\n";
   return result.failed ? 1 : 0;
 }
 

@@ -3,7 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <memory>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
@@ -196,7 +201,7 @@ std::string RunConfigId(const std::string& config_yaml) {
   while (start < config_yaml.size()) {
     size_t end = config_yaml.find('\n', start);
     end = end == std::string::npos ? config_yaml.size() : end + 1;
-    if (config_yaml.compare(start, 8, "threads:") != 0)
+    if (config_yaml.compare(start, 8, "threads:") != 0 && config_yaml[start] != '#')
       kept.append(config_yaml, start, end - start);
     start = end;
   }
@@ -230,11 +235,77 @@ Checkpoint StartEvolution(const Experiment& e, const RunPaths& paths,
   });
 }
 
+int ConfiguredGenerations(const std::string& config_yaml) {
+  return YAML::Load(config_yaml)["evolution"]["generations"].as<int>();
+}
+
+// "# extended from 3 to 5 generations ...": the line an extension appends to config.yaml.
+constexpr char kExtensionNote[] = "# extended from ";
+
+// The run's config text with evolution.generations set to `generations` (the line of the
+// top-level evolution: map) and, with a `note`, a comment line recording the extension
+// (comments are not part of RunConfigId, so the text fingerprints as the config of a run
+// started with `generations`); without one, the last comment line dropped instead.
+static std::string WithGenerations(const std::string& config_yaml, int generations,
+                                   const std::string& note) {
+  const size_t line = config_yaml.find("\n  generations: ", config_yaml.find("\nevolution:\n"));
+  const size_t end = config_yaml.find('\n', line + 1);
+  std::string text = config_yaml.substr(0, line) + "\n  generations: " +
+                     std::to_string(generations) + config_yaml.substr(end);
+  if (!note.empty()) text += kExtensionNote + note + "\n";
+  if (note.empty()) text.erase(text.rfind('\n', text.size() - 2) + 1);
+  if (ConfiguredGenerations(text) != generations)
+    throw std::logic_error("config.yaml: evolution.generations not where it was written");
+  return text;
+}
+
+// The config text before the last extension, if its last line records one, else "".
+static std::string BeforeLastExtension(const std::string& config_yaml) {
+  const size_t last = config_yaml.rfind('\n', config_yaml.size() - 2) + 1;
+  if (config_yaml.compare(last, sizeof(kExtensionNote) - 1, kExtensionNote) != 0) return "";
+  const int before = std::atoi(config_yaml.c_str() + last + sizeof(kExtensionNote) - 1);
+  return WithGenerations(config_yaml, before, "");
+}
+
+// The run's checkpoint, checked against the run's config. A process stopped between an
+// extension's two writes (config.yaml, then checkpoint.txt) left a checkpoint of the config
+// before the extension: accepted, and given the extended config's fingerprint.
+static Checkpoint ReadRunCheckpoint(const RunPaths& paths, const std::string& config_yaml,
+                                    CheckpointExpected expected) {
+  const std::string text = ReadFileOrThrow(paths.checkpoint(), "checkpoint");
+  expected.config_id = RunConfigId(config_yaml);
+  try {
+    return ParseCheckpoint(text, paths.checkpoint(), expected);
+  } catch (const InputError& error) {
+    const std::string before = BeforeLastExtension(config_yaml);
+    if (before.empty()) throw;
+    expected.config_id = RunConfigId(before);
+    Checkpoint c;
+    try {
+      c = ParseCheckpoint(text, paths.checkpoint(), expected);
+    } catch (const InputError&) {
+      throw error;  // not the extension's leftover: the first complaint is the one that fits
+    }
+    c.config_id = RunConfigId(config_yaml);
+    WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
+    return c;
+  }
+}
+
+// "2026-12-23", today's local date.
+static std::string Today() {
+  char text[16];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(text, sizeof(text), "%Y-%m-%d", std::localtime(&now));
+  return text;
+}
+
 Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
                            const EvolveOptions& options) {
   RequireResumableRunDir(paths);
   const FolderLock lock(paths.dir);
-  const std::string config_yaml = ReadFileOrThrow(paths.config(), "run config");
+  std::string config_yaml = ReadFileOrThrow(paths.config(), "run config");
+  const int configured = ConfiguredGenerations(config_yaml);
   // no checkpoint: the run stopped before its first one, so it starts from generation 0
   const bool fresh = !PathExists(paths.checkpoint());
   Checkpoint c;
@@ -247,10 +318,8 @@ Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
     expected.generations = e.evolution.generations;
     expected.gene_limit = e.evolution.gene_limit;
     expected.seed = e.seed;
-    expected.config_id = RunConfigId(config_yaml);
     expected.config = paths.config();
-    c = ParseCheckpoint(ReadFileOrThrow(paths.checkpoint(), "checkpoint"), paths.checkpoint(),
-                        expected);
+    c = ReadRunCheckpoint(paths, config_yaml, expected);
     // the optimizer where the checkpoint left it (its state must fit its population)
     optimizer->Restore(c.generations_done, c.population, c.optimizer_state, paths.checkpoint());
   }
@@ -258,6 +327,21 @@ Checkpoint ResumeEvolution(const Experiment& e, const RunPaths& paths,
   RunLog log(paths.log());
   log.Line(fresh ? "resumed a run stopped before its first checkpoint: from generation 0"
                  : "resumed after generation " + std::to_string(c.generations_done));
+  // --generations beyond the config's: the config (and the checkpoint's fingerprint of it)
+  // becomes that of a run started with that many generations, the extension noted in both
+  if (e.evolution.generations != configured) {
+    const std::string note = std::to_string(configured) + " to " +
+                             std::to_string(e.evolution.generations) +
+                             " generations (evolve --resume --generations " +
+                             std::to_string(e.evolution.generations) + ") on " + Today();
+    config_yaml = WithGenerations(config_yaml, e.evolution.generations, note);
+    WriteFileAtomically(paths.config(), config_yaml);
+    if (!fresh) {
+      c.config_id = RunConfigId(config_yaml);
+      WriteFileAtomically(paths.checkpoint(), SerializeCheckpoint(c));
+    }
+    log.Line(kExtensionNote + 2 + note);
+  }
   return LogStop(e, paths, log, c, [&] {
     if (fresh) {
       c = FirstCheckpoint(e, config_yaml, *optimizer);

@@ -37,14 +37,21 @@ Checkpoint StartEvolution(const Experiment& experiment, const RunPaths& paths,
                           const EvolveOptions& options);
 
 // Continues the run in `paths.dir` from its checkpoint, or from generation 0 when the run
-// stopped before its first checkpoint. `experiment` must come from the run's own config.yaml.
+// stopped before its first checkpoint. `experiment` must come from the run's own config.yaml,
+// evolution.generations possibly raised: an extension, for which config.yaml gets the new
+// count and a line "# extended from G to N generations ... on DATE" (also in log.txt), and the
+// checkpoint the fingerprint of the new config. The extended run's files are those of a run
+// started with N generations (the comment line and log.txt aside).
 // Throws InputError if the checkpoint is corrupt, does not fit the config, or belongs to
 // another run (another seed or config).
 Checkpoint ResumeEvolution(const Experiment& experiment, const RunPaths& paths,
                            const EvolveOptions& options);
 
-// Fingerprint of a run's config.yaml text, its `threads:` line aside (threads do not change
-// results); stored in the checkpoint to tell its run.
+// evolution.generations of a run's config.yaml text.
+int ConfiguredGenerations(const std::string& config_yaml);
+
+// Fingerprint of a run's config.yaml text, its `threads:` line and comment lines aside
+// (threads do not change results); stored in the checkpoint to tell its run.
 std::string RunConfigId(const std::string& config_yaml);
 
 // "swarmsense evolve --resume DIR", the folder quoted for a shell when it needs it.

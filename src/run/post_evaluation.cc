@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "src/core/files.h"
@@ -53,14 +54,24 @@ std::string EvaluationCsv(const Scenario& scenario, const std::vector<TrialResul
   return out.str();
 }
 
+// `value` with every digit, or with 6 significant ones ("0.0142357", "11", "9.70213e-06").
+static std::string SummaryNumber(double value, SummaryDigits digits) {
+  if (digits == SummaryDigits::kExact) return ExactDouble(value);
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.6g", value);
+  return text;
+}
+
 // "name: {mean: .., sd: .., median: .., min: .., max: ..}" for the fitness and every term.
 static void SummaryBlock(std::ostringstream& out, const Scenario& scenario,
-                         const std::vector<const TrialResult*>& trials, const std::string& indent) {
+                         const std::vector<const TrialResult*>& trials, const std::string& indent,
+                         SummaryDigits digits) {
   auto line = [&](const std::string& name, std::vector<double> values) {
     const Statistics s = Describe(std::move(values));
-    out << indent << name << ": {mean: " << ExactDouble(s.mean) << ", sd: " << ExactDouble(s.sd)
-        << ", median: " << ExactDouble(s.median) << ", min: " << ExactDouble(s.min)
-        << ", max: " << ExactDouble(s.max) << "}\n";
+    const auto n = [digits](double v) { return SummaryNumber(v, digits); };
+    out << indent << name << ": {mean: " << n(s.mean) << ", sd: " << n(s.sd)
+        << ", median: " << n(s.median) << ", min: " << n(s.min) << ", max: " << n(s.max)
+        << "}\n";
   };
   std::vector<double> fitness;
   for (const TrialResult* t : trials) fitness.push_back(t->fitness);
@@ -74,7 +85,7 @@ static void SummaryBlock(std::ostringstream& out, const Scenario& scenario,
 }
 
 std::string EvaluationSummary(const Scenario& scenario, const std::vector<TrialResult>& trials,
-                              const std::string& genome_path) {
+                              const std::string& genome_path, SummaryDigits digits) {
   std::ostringstream out;
   out << "# post-evaluation of " << genome_path << "\n";
   out << "samples: " << trials.size() << "\n";
@@ -83,7 +94,7 @@ std::string EvaluationSummary(const Scenario& scenario, const std::vector<TrialR
       << "\n";
   std::vector<const TrialResult*> all;
   for (const TrialResult& t : trials) all.push_back(&t);
-  SummaryBlock(out, scenario, all, "");
+  SummaryBlock(out, scenario, all, "", digits);
   if (scenario.Conditions() == 1) return out.str();
   // the same statistics per condition
   out << "conditions:\n";
@@ -92,7 +103,7 @@ std::string EvaluationSummary(const Scenario& scenario, const std::vector<TrialR
     for (const TrialResult& t : trials)
       if (t.sample % scenario.Conditions() == c) some.push_back(&t);
     out << "  \"" << scenario.ConditionName(c) << "\":\n    samples: " << some.size() << "\n";
-    SummaryBlock(out, scenario, some, "    ");
+    SummaryBlock(out, scenario, some, "    ", digits);
   }
   return out.str();
 }

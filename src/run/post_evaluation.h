@@ -34,8 +34,11 @@ std::vector<TrialResult> PostEvaluate(const Scenario& scenario, const Genome& ge
 
 // One row per trial.
 std::string EvaluationCsv(const Scenario& scenario, const std::vector<TrialResult>& trials);
+// How a summary writes its numbers: every digit (files) or 6 significant ones (the terminal).
+enum class SummaryDigits { kExact, kShort };
 // Summary as YAML text (with a comment line naming the genome).
 std::string EvaluationSummary(const Scenario& scenario, const std::vector<TrialResult>& trials,
-                              const std::string& genome_path);
+                              const std::string& genome_path,
+                              SummaryDigits digits = SummaryDigits::kExact);
 
 }  // namespace swarmsense

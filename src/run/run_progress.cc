@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "src/core/counted.h"
+
 namespace swarmsense {
 
 std::string FormatDuration(double seconds) {
@@ -27,20 +29,29 @@ void RunProgress::Say(const std::string& line, bool log) {
 }
 
 void RunProgress::Start(int generations_done) {
+  session_start_ = last_line_ = Clock::now();
+  // a finished run: nothing to do, and how to get more
+  if (generations_done >= evolution_.generations) {
+    Say("run finished: all " + std::to_string(evolution_.generations) +
+            " generations are done; `" + resume_ + " --generations N` with N > " +
+            std::to_string(evolution_.generations) + " extends it",
+        false);
+    return;
+  }
   // generations x genomes x samples trials of so many control steps
   const long trials = static_cast<long>(evolution_.population) * evolution_.samples;
   const double steps = static_cast<double>(trials) * evolution_.generations * trial_steps_;
   char line[320];
   std::snprintf(line, sizeof(line),
-                "run size: generations 0-%d, %d genomes x %d samples = %ld trials of %d "
+                "run size: generations 0-%d, %s x %s = %s of %d "
                 "control steps each per generation (%.*g control steps in all)%s",
-                evolution_.generations - 1, evolution_.population, evolution_.samples, trials,
+                evolution_.generations - 1, Counted(evolution_.population, "genome").c_str(),
+                Counted(evolution_.samples, "sample").c_str(), Counted(trials, "trial").c_str(),
                 trial_steps_, steps < 1e6 ? 6 : 3, steps,
                 generations_done > 0
                     ? ("; continuing at generation " + std::to_string(generations_done)).c_str()
                     : "");
   Say(line, true);
-  session_start_ = last_line_ = Clock::now();
 }
 
 void RunProgress::Trials(int generation, int done, int total) {

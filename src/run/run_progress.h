@@ -25,7 +25,8 @@ class RunProgress {
   RunProgress(const EvolutionConfig& evolution, int trial_steps, std::ostream* out, RunLog& log,
               std::string resume);
 
-  // Before the first trial of this session: the run's size and where it starts.
+  // Before the first trial of this session: the run's size and where it starts (a finished
+  // run: how to extend it).
   void Start(int generations_done);
   // After each slice of generation `generation`'s trials: `done` of `total`.
   void Trials(int generation, int done, int total);

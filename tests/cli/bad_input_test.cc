@@ -549,6 +549,7 @@ TEST_F(BadInput, OutIntoANonEmptyFolder) {
                        "or continue that run with `swarmsense evolve --resume " +
                        dir + "`\n");
   EXPECT_EQ(Snapshot(dir), before) << "files in the --out folder were touched";
+  EXPECT_EQ(o.out, "") << "the run was announced before it was refused";
   // an existing run is refused the same way (TearDown checks it is untouched)
   const Outcome p = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), Run()),
                                tmp_.path("cli"));

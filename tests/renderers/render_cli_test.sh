@@ -35,8 +35,13 @@ for want in codec_name=h264 pix_fmt=yuv420p width=160 height=120 nb_read_frames=
 done
 # the trial is replay's sample 1: the same result line (seed, fitness, every term)
 "$BIN" replay "$RUN" --sample 1 >"$TMP/replay.log" 2>&1 || fail "replay exited with $?"
-[ "$(head -n 1 "$TMP/render.log")" = "$(head -n 1 "$TMP/replay.log")" ] ||
-  fail "render ran another trial: '$(head -n 1 "$TMP/render.log")' vs '$(head -n 1 "$TMP/replay.log")'"
+[ "$(grep '^seed ' "$TMP/render.log")" = "$(head -n 1 "$TMP/replay.log")" ] ||
+  fail "render ran another trial: '$(grep '^seed ' "$TMP/render.log")' vs '$(head -n 1 "$TMP/replay.log")'"
+# progress: what it renders first, then frame counts (every 3 s), the last one all 30 frames
+[ "$(head -n 1 "$TMP/render.log")" = "rendering $TMP/trial.mp4: 160x120 at 10 fps, 2x" ] ||
+  fail "render's first line: $(head -n 1 "$TMP/render.log")"
+grep -q '^frames 30 of 30 (100%), [0-9]* s so far, about 0 s left$' "$TMP/render.log" ||
+  fail "render's progress lacks its last frame: $(cat "$TMP/render.log")"
 ls "$TMP" | grep -q part && fail "a temporary file was left: $(ls "$TMP")"
 # the same trial gives the same video, byte for byte, with its index first (+faststart)
 "$BIN" render "$RUN" --sample 1 --speed 2 --fps 10 --size 160x120 -o "$TMP/again.mp4" \
@@ -54,6 +59,14 @@ MDAT=$(grep -abo mdat "$TMP/trial.mp4" | head -n 1 | cut -d: -f1)
 grep -q "(60.00 s), 299.0 s simulated at 5x" "$TMP/default.log" || fail "default speed: $(tail -1 "$TMP/default.log")"
 ffprobe -v error -show_entries format=duration -of default=nw=1 "$TMP/default.mp4" |
   grep -qx "duration=60.000000" || fail "the default-speed video is not 60 s long"
+# a line at least every 3 s: a render of T s shows at least floor(T / 3) + 1 of them (the last
+# one included), each with more frames than the one before
+TOOK=$(sed -n 's/^frames 300 of 300 (100%), \([0-9]*\) s so far.*/\1/p' "$TMP/default.log")
+[ -n "$TOOK" ] || fail "no last progress line: $(cat "$TMP/default.log")"
+LINES=$(grep -c '^frames ' "$TMP/default.log")
+[ "$LINES" -ge $((TOOK / 3)) ] || fail "$LINES progress lines in $TOOK s: $(cat "$TMP/default.log")"
+grep '^frames ' "$TMP/default.log" | awk '{ if ($2 <= last) exit 1; last = $2 }' ||
+  fail "progress lines do not count up: $(grep '^frames ' "$TMP/default.log")"
 "$BIN" render "$RUN" --config "$SRC/configs/foraging/dynamic.yaml" --seconds 130 --fps 5 \
   --size 160x120 -o "$TMP/first.mp4" </dev/null >"$TMP/first.log" 2>&1 || fail "render --seconds 130 failed"
 grep -q "(26.00 s), 129.0 s simulated at 5x" "$TMP/first.log" || fail "--seconds 130: $(tail -1 "$TMP/first.log")"

@@ -83,6 +83,8 @@ PY
 grep -q '^fixed,fixed,.*,$' "$REPORT/sensor_range.csv" || fail "sensor_range.csv gives the fixed setup a thesis gap"
 grep -q 'over t = 0-20 s (20 s: the whole trial' "$PAGE" || fail "the Figure 3.4 caption does not state its 20 s window"
 grep -q 'white-space: nowrap' "$PAGE" || fail "table cells may wrap"
+grep -q 'every figure and video loaded\|checking figures and videos' "$PAGE" &&
+  fail "the page shows the load check's own text"
 
 # 2. the check catches a missing figure
 mv "$CAMPAIGN/report/figures/sensor_range.png" "$TMP/sensor_range.png"

@@ -77,6 +77,15 @@ nice "$BIN" report "$FIXED" >"$TMP/fixed.log" 2>&1 || fail "report of the fixed 
 [ -e "$FIXED/gap_per_generation.csv" ] || [ -e "$FIXED/report/figures/gap_per_generation.png" ] &&
   fail "a fixed run got a gap per generation"
 grep -q 'no dynamic range' "$FIXED/report/index.html" || fail "the fixed run's page does not say why it has no gap"
+grep -q ', 0 videos$' "$TMP/fixed.log" ||
+  fail "the fixed run without a video: $(cat "$TMP/fixed.log")"
+# with best.mp4 in the run folder: the page shows it and the count says so
+nice "$BIN" render "$FIXED" --seconds 1 --fps 2 --size 160x120 -o "$FIXED/best.mp4" >/dev/null 2>&1 ||
+  fail "render into the fixed run failed"
+nice "$BIN" report "$FIXED" >"$TMP/fixed_video.log" 2>&1 || fail "report with a video exited with $?"
+grep -q ', 1 video$' "$TMP/fixed_video.log" || fail "report of a run with best.mp4: $(cat "$TMP/fixed_video.log")"
+grep -q '<video [^>]*src="../best.mp4"' "$FIXED/report/index.html" || fail "the run page does not show best.mp4"
+grep -q 'every figure and video loaded' "$FIXED/report/index.html" && fail "the page shows the load check's text"
 
 # 5. neither a run nor a campaign: refused (exit 2)
 mkdir -p "$TMP/empty"
