@@ -67,6 +67,12 @@ async function main() {
   out.decodedAt = await evaluate("viewer.stats().decodedAt");
   const t0 = await evaluate("viewer.stats().ticks"); await sleep(1000); out.idleTicksPerSecond = (await evaluate("viewer.stats().ticks")) - t0;
   out.steps = await evaluate("viewer.steps");
+  // the toggles shown, the legend's entries, and the toolbar's height (one row at 1400 px)
+  out.toggles = await evaluate(`Array.from(document.querySelectorAll("header input[type=checkbox]"))
+    .filter((box) => box.parentElement.style.display !== "none").map((box) => box.id.slice(2))`);
+  out.legend = await evaluate(`Array.from(document.querySelectorAll("#legend > span")).map((e) => e.textContent)`);
+  out.headerHeight = await evaluate(`document.querySelector("header").getBoundingClientRect().height`);
+  out.titleHeight = await evaluate(`document.getElementById("title").getBoundingClientRect().height`);
   out.hashStep0 = await evaluate(canvasHash);
   // scrub with the slider
   await evaluate(`(() => { const s = document.getElementById("scrub"); s.value = ${step}; s.dispatchEvent(new Event("input")); })()`);

@@ -54,6 +54,12 @@ f = h5py.File(sys.argv[2], "r")
 step, robot = int(sys.argv[3]), int(sys.argv[4])
 assert out["status"] == "ready", out["status"]
 assert out["steps"] == 601, out["steps"]
+# experiment B has messages and estimates, no memories, nest or clusters: no toggle or legend
+# entry for those; the toolbar is one row at 1400 px (a row of controls is about 30 px high)
+assert out["toggles"] == ["sectors", "links", "estimates", "trails"], out["toggles"]
+assert out["legend"] == ["predator", "selected / followed", "sensor sectors", "messages", "estimates (x)",
+                         "prey robot", "eaten / captured now"], out["legend"]
+assert out["headerHeight"] < 2 * out["titleHeight"] + 12, (out["headerHeight"], out["titleHeight"])
 # scrubbing to STEP changes the canvas; the trails toggle changes it, and back
 assert out["stepAfterScrub"] == step, out["stepAfterScrub"]
 assert out["hashScrubbed"] != out["hashStep0"], "scrubbing did not change the canvas"
