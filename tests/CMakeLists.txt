@@ -4,7 +4,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE SWARMSENSE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-add_executable(swarmsense_tests ${SWARMSENSE_TEST_SOURCES})
+# the command-line parser is the binary's own; its unit test (tests/cli/cli_args_test.cc) links it
+add_executable(swarmsense_tests ${SWARMSENSE_TEST_SOURCES} ${CMAKE_SOURCE_DIR}/src/cli/cli_args.cc)
 target_link_libraries(swarmsense_tests PRIVATE swarmsense_scenarios swarmsense_record GTest::gtest_main GTest::gmock)
 target_compile_definitions(swarmsense_tests PRIVATE
   SWARMSENSE_BINARY="$<TARGET_FILE:swarmsense>")

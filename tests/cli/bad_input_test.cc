@@ -332,11 +332,12 @@ TEST_F(BadInput, CorruptCheckpointOnResume) {
 }
 
 TEST_F(BadInput, ResumeTakesNoScaleFlags) {
+  // only --generations, which extends the run (tests/cli/extend_run_test.sh)
   const Outcome o =
       RunSwarmsense({"evolve", "--resume", Run(), "--population", "20"}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown flag --population for 'evolve'; allowed: --resume, "
-                   "--threads, --mpi, --mpi-timeout\n");
+                   "--threads, --generations, --mpi, --mpi-timeout\n");
 }
 
 // FNV-1a 64 of `body` as the checkpoint's checksum line writes it.
