@@ -52,6 +52,11 @@ for term in preys bootstrap collision_penalty collision_steps mean_range mean_op
   grep -q "^$term: {mean: .*, sd: .*, median: .*, min: .*, max: .*}$" "$SUMMARY" ||
     fail "summary lacks the statistics of $term"
 done
+# the terminal shows the summary with 6 significant digits (printf %.6g of the file's numbers)
+SHOWN=$(grep '^fitness: {mean: ' "$TMP/evaluate.log") || fail "evaluate did not print the fitness line"
+WANT=$(printf 'fitness: {mean: %.6g, sd: %.6g, median: %.6g, min: %.6g, max: %.6g}' $MEAN $SD $MEDIAN \
+  "$(field min)" "$(field max)")
+[ "$SHOWN" = "$WANT" ] || fail "evaluate printed '$SHOWN', not '$WANT'"
 # median (5 samples: the 3rd smallest) is the CSV's text; mean and sd agree with the rows
 SORTED_3=$(tail -n +2 "$CSV" | cut -d, -f3 | sort -g | sed -n 3p)
 [ "$MEDIAN" = "$SORTED_3" ] || fail "summary median $MEDIAN is not the middle fitness $SORTED_3"
