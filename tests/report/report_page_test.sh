@@ -67,7 +67,10 @@ grep -q '| dynamic | foraging | A (ch. 3) | 10 / 100 | 3 / 1000 | 2 / 10 | 200 /
   "$REPORT/scale.md" || fail "scale.md lacks the dynamic row: $(cat "$REPORT/scale.md")"
 grep -q 'Compute: evolution took .* (the runs.csv seconds column); the runs.* generations.csv seconds columns sum to' \
   "$PAGE" || fail "the page does not state the compute time"
-grep -q 'task_runs RESCALED x 15 mean ± sd' "$PAGE" || fail "the page's rescaled column does not say so"
+# (headers may break after '_': <wbr> marks where)
+sed 's/<wbr>//g' "$PAGE" | grep -q 'task_runs RESCALED x 15 mean ± sd' ||
+  fail "the page's rescaled column does not say so"
+grep -q 'task_<wbr>runs RESCALED' "$PAGE" || fail "a header cannot break after its underscores"
 # each rescaled count is the count x 15 (performance.csv, exact numbers)
 /usr/bin/python3 - "$REPORT/performance.csv" <<'PY' || fail "performance.csv: rescaled counts are not 15 x the counts"
 import csv, sys
