@@ -332,11 +332,12 @@ TEST_F(BadInput, CorruptCheckpointOnResume) {
 }
 
 TEST_F(BadInput, ResumeTakesNoScaleFlags) {
+  // only --generations, which extends the run (tests/cli/extend_run_test.sh)
   const Outcome o =
       RunSwarmsense({"evolve", "--resume", Run(), "--population", "20"}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown flag --population for 'evolve'; allowed: --resume, "
-                   "--threads, --mpi, --mpi-timeout\n");
+                   "--threads, --generations, --mpi, --mpi-timeout\n");
 }
 
 // FNV-1a 64 of `body` as the checkpoint's checksum line writes it.
@@ -549,6 +550,7 @@ TEST_F(BadInput, OutIntoANonEmptyFolder) {
                        "or continue that run with `swarmsense evolve --resume " +
                        dir + "`\n");
   EXPECT_EQ(Snapshot(dir), before) << "files in the --out folder were touched";
+  EXPECT_EQ(o.out, "") << "the run was announced before it was refused";
   // an existing run is refused the same way (TearDown checks it is untouched)
   const Outcome p = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), Run()),
                                tmp_.path("cli"));
