@@ -13,12 +13,8 @@ SRC=${2:?usage: campaign_damaged_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 # the CI campaign (seconds)
 CAMPAIGN=$SRC/configs/campaigns/ci_tiny.yaml
 
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (campaign_damaged_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 listing() { (cd "$1" && find . | sort && find . -type f | sort | xargs md5sum); }
 
 REF=$TMP/reference

@@ -13,22 +13,17 @@ SRC=${2:?usage: campaign_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SETUPS=(dynamic fixed)
 RUNS=2
 
-TMP=$(mktemp -d)
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 # ci_tiny with 1,000-step trials: a generation takes long enough (about 60 ms) for the kills
 # below to land inside a run, however fast the kinematic fidelity gets
 CAMPAIGN=$TMP/ci_tiny_1000.yaml
 sed 's/trial.steps: 200$/trial.steps: 1000/' "$SRC/configs/campaigns/ci_tiny.yaml" >"$CAMPAIGN"
 PID=
-cleanup() {
+on_exit() {
   if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
-  rm -rf "$TMP"
 }
-trap cleanup EXIT
-fail() {
-  echo "FAIL (campaign_test): $*" >&2
-  for f in "$TMP"/*.log; do [ -f "$f" ] && { echo "--- $f" >&2; tail -n 20 "$f" >&2; }; done
-  exit 1
-}
+on_fail() { show_tails 20 "$TMP"/*.log; }
 
 # --- 1. the uninterrupted campaign ------------------------------------------------------------
 REF=$TMP/reference

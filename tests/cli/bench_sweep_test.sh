@@ -8,12 +8,8 @@ set -u
 
 BIN=${1:?usage: bench_sweep_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: bench_sweep_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (bench_sweep_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 
 "$BIN" bench "$SRC/configs/predator_prey/collective.yaml" --seconds 1 --sweep robots=80 >"$TMP/sweep.log" 2>&1 ||
   fail "bench --sweep exited with $?: $(cat "$TMP/sweep.log")"

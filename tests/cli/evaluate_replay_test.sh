@@ -10,12 +10,8 @@ SRC=${2:?usage: evaluate_replay_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 CONFIG=$SRC/configs/foraging/dynamic.yaml
 STEPS=200
 
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (evaluate_replay_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 
 RUN=$TMP/run
 "$BIN" evolve "$CONFIG" --population 10 --generations 2 --samples 2 --steps "$STEPS" \

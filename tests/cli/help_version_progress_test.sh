@@ -8,12 +8,8 @@ set -u
 
 BIN=${1:?usage: help_version_progress_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: help_version_progress_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (help_version_progress_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 
 # --- help: `VERB --help`, `VERB -h` and `help VERB` print that verb's usage, exit 0 ---------
 for form in "evolve --help" "evolve -h" "help evolve"; do

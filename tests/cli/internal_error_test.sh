@@ -12,12 +12,8 @@ SRC=${2:?usage: internal_error_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 CONFIG=$SRC/configs/foraging/dynamic.yaml
 LIMIT_KB=700000
 
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (internal_error_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 
 # under the limit a tiny run works (else this machine needs more to start at all: skip)
 (ulimit -v $LIMIT_KB; "$BIN" evolve "$CONFIG" --generations 1 --population 6 --samples 1 \

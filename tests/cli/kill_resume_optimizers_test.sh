@@ -12,16 +12,11 @@ SRC=${2:?usage: kill_resume_optimizers_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 CONFIG=$SRC/configs/foraging/dynamic.yaml
 GENERATIONS=6
 
-TMP=$(mktemp -d)
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 PID=
-cleanup() {
+on_exit() {
   if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
-  rm -rf "$TMP"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL (kill_resume_optimizers_test): $*" >&2
-  exit 1
 }
 generations_done() {
   sed -n 's/^generations_done \([0-9][0-9]*\)$/\1/p' "$1/checkpoint.txt" 2>/dev/null

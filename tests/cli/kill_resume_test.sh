@@ -15,19 +15,13 @@ GENERATIONS=6
 # 1,500-step trials: a generation takes about 0.2 s, long enough for the kills to land in a run
 FLAGS=(--population 20 --generations "$GENERATIONS" --samples 2 --steps 1500 --threads 2)
 
-TMP=$(mktemp -d)
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 PID=
-cleanup() {
+on_exit() {
   if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
-  rm -rf "$TMP"
 }
-trap cleanup EXIT
-
-fail() {
-  echo "FAIL (kill_resume_test): $*" >&2
-  for f in "$TMP"/*.log; do [ -f "$f" ] && { echo "--- $f" >&2; cat "$f" >&2; }; done
-  exit 1
-}
+on_fail() { show_tails 0 "$TMP"/*.log; }
 
 # generations_done of a run folder's checkpoint ("" while there is none)
 generations_done() {

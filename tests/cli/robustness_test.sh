@@ -9,16 +9,12 @@ set -u
 
 BIN=${1:?usage: robustness_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: robustness_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 # experiment B with 4 m eyes, so that predators see preys (and faults matter) in 300 steps
 CONFIG=$TMP/collective.yaml
 sed 's/eyes: {range: 0.8,/eyes: {range: 4,/' "$SRC/configs/predator_prey/collective.yaml" >"$CONFIG"
-grep -q 'eyes: {range: 4,' "$CONFIG" || { echo "FAIL (robustness_test): no eyes line to edit" >&2; exit 1; }
-fail() {
-  echo "FAIL (robustness_test): $*" >&2
-  exit 1
-}
+grep -q 'eyes: {range: 4,' "$CONFIG" || fail "no eyes line to edit"
 
 RUN=$TMP/run
 "$BIN" evolve "$CONFIG" --population 6 --generations 2 --samples 1 --steps 300 --threads 2 \

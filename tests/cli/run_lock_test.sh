@@ -13,18 +13,13 @@ SRC=${2:?usage: run_lock_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 CONFIG=$SRC/configs/foraging/dynamic.yaml
 TINY=(--population 6 --samples 1 --steps 20 --threads 1)
 
-TMP=$(mktemp -d)
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 PID=
-cleanup() {
+on_exit() {
   if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
-  rm -rf "$TMP"
 }
-trap cleanup EXIT
-fail() {
-  echo "FAIL (run_lock_test): $*" >&2
-  for f in "$TMP"/*.log; do [ -f "$f" ] && { echo "--- $f" >&2; tail -n 5 "$f" >&2; }; done
-  exit 1
-}
+on_fail() { show_tails 5 "$TMP"/*.log; }
 
 # Waits until DIR/.lock names process PID (the holder has taken the lock).
 wait_for_lock() {

@@ -14,18 +14,13 @@ CONFIG=$SRC/configs/foraging/dynamic.yaml
 # 1,500-step trials: each generation long enough for a signal to land inside the run
 FLAGS=(--population 10 --samples 2 --steps 1500 --threads 2)
 
-TMP=$(mktemp -d)
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 PID=
-cleanup() {
+on_exit() {
   if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
-  rm -rf "$TMP"
 }
-trap cleanup EXIT
-fail() {
-  echo "FAIL (signals_test): $*" >&2
-  for f in "$TMP"/*.err; do [ -f "$f" ] && { echo "--- $f" >&2; tail -n 5 "$f" >&2; }; done
-  exit 1
-}
+on_fail() { show_tails 5 "$TMP"/*.err; }
 
 generations_done() { sed -n 's/^generations_done \([0-9][0-9]*\)$/\1/p' "$1/checkpoint.txt" 2>/dev/null; }
 # Waits until RUN's checkpoint shows at least N generations done while PID runs.

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -118,21 +119,26 @@ TEST(ThreadPool, SingleThreadRunsInIndexOrderOnWorkerZero) {
 }
 
 TEST(ThreadPool, UsesMoreThanOneWorkerWhenTasksBlock) {
-  // tasks that wait for each other can only finish if two workers run them concurrently
+  // two tasks that each wait until both have started can only finish if two workers run them
+  // at once: with one worker the first would wait for ever, so the wait gives up after 60 s
+  // (never reached when the pool is right, however loaded the machine) and says so
   ThreadPool pool(2);
-  std::atomic<int> arrived{0};
-  std::set<int> seen;
   std::mutex m;
+  std::condition_variable both_started;
+  int started = 0;
+  std::set<int> seen;
+  bool gave_up = false;
   pool.ParallelFor(2, [&](int, int worker) {
-    {
-      std::lock_guard<std::mutex> lock(m);
-      seen.insert(worker);
-    }
-    arrived.fetch_add(1);
-    for (int spin = 0; spin < 2000000 && arrived.load() < 2; ++spin) std::this_thread::yield();
+    std::unique_lock<std::mutex> lock(m);
+    seen.insert(worker);
+    ++started;
+    both_started.notify_all();
+    if (!both_started.wait_for(lock, std::chrono::seconds(60), [&] { return started == 2; }))
+      gave_up = true;
   });
-  EXPECT_EQ(arrived.load(), 2);
-  EXPECT_EQ(seen.size(), 2u) << "both tasks ran on the same worker";
+  EXPECT_FALSE(gave_up) << "a task waited 60 s for the other to start: they did not run at once";
+  EXPECT_EQ(started, 2);
+  EXPECT_EQ(seen, (std::set<int>{0, 1})) << "both tasks ran on the same worker";
 }
 
 TEST(ThreadPool, DestroyWithoutWorkAndAfterWork) {
@@ -148,31 +154,44 @@ TEST(ThreadPool, DestroyWithoutWorkAndAfterWork) {
   }
 }
 
-TEST(ThreadPool, WhileWaitingCallsTheCallerAboutEveryPeriod) {
-  // one task of about 300 ms with a period of 20 ms: the caller is woken about 15 times (at
-  // least 5 even on a loaded machine), always on its own thread
+TEST(ThreadPool, WhileWaitingCallsTheCallerEveryPeriodUntilDone) {
+  // the task ends only once the caller has been called 3 times, so the count does not depend
+  // on how fast anything runs; each call begins at least one period (5 ms) after the last one
+  // ended (the pool waits the whole period for its batch between calls), on the caller's
+  // thread; the task gives up after 60 s if no calls come (never, when the pool is right)
   ThreadPool pool(1);
   const std::thread::id caller = std::this_thread::get_id();
-  std::atomic<bool> task_done{false};
-  int calls = 0, calls_on_caller = 0, calls_after_done = 0;
-  WhileWaiting while_waiting{std::chrono::milliseconds(20), [&] {
-                               ++calls;
+  const auto period = std::chrono::milliseconds(5);
+  using Clock = std::chrono::steady_clock;
+  std::atomic<int> calls{0};
+  int calls_on_caller = 0;
+  std::vector<Clock::duration> gaps;  // from the end of one call to the start of the next
+  Clock::time_point last_end;
+  WhileWaiting while_waiting{period, [&] {
+                               const Clock::time_point start = Clock::now();
+                               if (calls.load() > 0) gaps.push_back(start - last_end);
                                calls_on_caller += std::this_thread::get_id() == caller;
-                               calls_after_done += task_done.load();
+                               calls.fetch_add(1);
+                               last_end = Clock::now();
                              }};
+  bool gave_up = false;
   pool.ParallelFor(1, [&](int, int) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    task_done = true;
+    const Clock::time_point deadline = Clock::now() + std::chrono::seconds(60);
+    while (calls.load() < 3 && !gave_up) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      gave_up = Clock::now() > deadline;
+    }
   }, &while_waiting);
-  EXPECT_GE(calls, 5);
-  EXPECT_LE(calls, 16);  // 300 / 20 = 15 periods, at most one call per period
-  EXPECT_EQ(calls_on_caller, calls);
-  // a call may begin just as the task ends, but none once ParallelFor has seen it done
-  EXPECT_LE(calls_after_done, 1);
-  // a batch far shorter than the period: no call at all
-  calls = 0;
-  pool.ParallelFor(3, [](int, int) {}, &while_waiting);
-  EXPECT_EQ(calls, 0);
+  ASSERT_FALSE(gave_up) << "the caller was called " << calls.load() << " times in 60 s";
+  EXPECT_GE(calls.load(), 3);
+  EXPECT_EQ(calls_on_caller, calls.load()) << "a call ran on another thread than the caller's";
+  for (size_t k = 0; k < gaps.size(); ++k)
+    EXPECT_GE(gaps[k], period) << "call " << k + 2 << " came before a whole period had passed";
+  const int at_return = calls.load();
+  // a batch done before its first period ends (an hour) gets no call at all
+  const WhileWaiting hourly{std::chrono::hours(1), [&] { calls.fetch_add(1); }};
+  pool.ParallelFor(3, [](int, int) {}, &hourly);
+  EXPECT_EQ(calls.load(), at_return);
 }
 
 }  // namespace

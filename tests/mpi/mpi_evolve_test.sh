@@ -14,23 +14,17 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
 MPIRUN=(mpirun --oversubscribe)
 
-TMP=$(mktemp -d)
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 JOB=
-cleanup() {
+on_exit() {
   # the killed job's process group, if it is still there
   if [ -n "$JOB" ]; then
     kill -9 -- "-$JOB" 2>/dev/null
     for p in $(pgrep -f -- "--out $TMP/killed"); do kill -9 "$p" 2>/dev/null; done
   fi
-  rm -rf "$TMP"
 }
-trap cleanup EXIT
-
-fail() {
-  echo "FAIL (mpi_evolve_test): $*" >&2
-  for f in "$TMP"/*.log; do [ -f "$f" ] && { echo "--- $f" >&2; tail -n 30 "$f" >&2; }; done
-  exit 1
-}
+on_fail() { show_tails 30 "$TMP"/*.log; }
 
 # 0. without MPI in the build: skip; with it, --mpi on one rank is a clear input error
 "$BIN" evolve "$CONFIG" --mpi >"$TMP/single.log" 2>&1

@@ -16,23 +16,18 @@ export OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
 MPIRUN=(mpirun --oversubscribe -np 3)
 TIMEOUT=3
 
-TMP=$(mktemp -d)
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 JOB=
-cleanup() {
+on_exit() {
   # a job still there, and every process of it, stopped ones included
   for p in $(pgrep -f -- "--out $TMP/hung" ; pgrep -f -- "--resume $TMP/hung"); do
     kill -CONT "$p" 2>/dev/null
     kill -9 "$p" 2>/dev/null
   done
   [ -n "$JOB" ] && kill -9 -- "-$JOB" 2>/dev/null
-  rm -rf "$TMP"
 }
-trap cleanup EXIT
-fail() {
-  echo "FAIL (mpi_hang_test): $*" >&2
-  for f in "$TMP"/*.log; do [ -f "$f" ] && { echo "--- $f" >&2; tail -n 20 "$f" >&2; }; done
-  exit 1
-}
+on_fail() { show_tails 20 "$TMP"/*.log; }
 
 "$BIN" evolve "$CONFIG" --mpi >"$TMP/single.log" 2>&1
 if grep -q "built without MPI" "$TMP/single.log"; then

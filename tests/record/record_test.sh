@@ -13,12 +13,8 @@ SRC=${2:?usage: record_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 PY=/usr/bin/python3
 CHECK=$SRC/tests/record/check_record.py
 
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (record_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 $PY -c 'import h5py' 2>/dev/null || fail "python3-h5py is missing (scripts/setup.sh)"
 
 # $1 config, $2 run folder, $3 steps: a tiny evolution

@@ -10,12 +10,8 @@ set -u
 BIN=${1:?usage: render_cli_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: render_cli_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (render_cli_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 
 RUN=$TMP/run
 "$BIN" evolve "$SRC/configs/foraging/dynamic.yaml" --population 6 --generations 1 --samples 1 \

@@ -10,12 +10,8 @@ set -u
 
 SRC=${2:?usage: optimizer_benchmark_figure_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 PYTHON=${SWARMSENSE_PYTHON:-/usr/bin/python3}
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (optimizer_benchmark_figure_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 
 cat >"$TMP/benchmark.csv" <<'CSV'
 experiment,algorithm,evaluations,seeds,median,q1,q3

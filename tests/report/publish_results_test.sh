@@ -8,12 +8,8 @@
 set -u
 
 SRC=${2:?usage: publish_results_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (publish_results_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 PUBLISH=$SRC/scripts/publish-results.sh
 
 C=$TMP/campaign

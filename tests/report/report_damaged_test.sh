@@ -10,12 +10,8 @@ set -u
 BIN=${1:?usage: report_damaged_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: report_damaged_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (report_damaged_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 
 # a campaign and its report
 GOOD=$TMP/good

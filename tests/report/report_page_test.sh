@@ -12,12 +12,8 @@ SRC=${2:?usage: report_page_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 CHROMIUM=/usr/bin/chromium
 SCREENSHOT=$PWD/report_page_screenshot.png
 
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (report_page_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 [ -x "$CHROMIUM" ] || fail "$CHROMIUM is missing (Debian package chromium, scripts/setup.sh)"
 
 # Chromium without a profile, network or background services; $1: extra flags, $2: page

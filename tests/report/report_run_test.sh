@@ -12,12 +12,8 @@ set -u
 BIN=${1:?usage: report_run_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: report_run_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (report_run_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 TINY=(--generations 3 --population 6 --samples 1 --steps 200 --threads 1)
 
 # 1. a tiny dynamic run and its report

@@ -22,26 +22,21 @@ HELPER=$SRC/tests/slurm/slurm_cluster.sh
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
 
-TMP=$(mktemp -d)
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 CLUSTER=$TMP/cluster
-cleanup() {
+on_exit() {
   # this private cluster's jobs, ended before its daemons (a job's processes outlive slurmd)
   if [ -n "${SLURM_CONF:-}" ]; then
     scancel --quiet --user="$(id -un)" 2>/dev/null
     for _ in $(seq 1 60); do [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break; sleep 0.5; done
   fi
   bash "$HELPER" stop "$CLUSTER"
-  rm -rf "$TMP"
 }
-trap cleanup EXIT
-fail() {
-  echo "FAIL (slurm_cluster_test): $*" >&2
-  for f in "$TMP"/*.log "$TMP"/*/slurm/logs/*.out "$TMP"/*.out; do
-    [ -f "$f" ] && { echo "--- $f" >&2; tail -n 15 "$f" >&2; }
-  done
+on_fail() {
+  show_tails 15 "$TMP"/*.log "$TMP"/*/slurm/logs/*.out "$TMP"/*.out
   [ -n "${SLURM_CONF:-}" ] && { echo "--- squeue" >&2; squeue >&2; }
   [ -f "$CLUSTER/slurmctld.log" ] && { echo "--- slurmctld.log" >&2; tail -n 15 "$CLUSTER/slurmctld.log" >&2; }
-  exit 1
 }
 
 # --- the cluster, or a skip ---------------------------------------------------------------------

@@ -18,12 +18,8 @@ STEP=300
 ROBOT=3
 SCREENSHOT=$PWD/view_page_screenshot.png
 
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (view_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 [ -x /usr/bin/chromium ] || fail "/usr/bin/chromium is missing (Debian package chromium, scripts/setup.sh)"
 command -v node >/dev/null || fail "node is missing (Debian package nodejs, scripts/setup.sh)"
 $PY -c 'import h5py' 2>/dev/null || fail "python3-h5py is missing (scripts/setup.sh)"
