@@ -11,7 +11,11 @@ BIN=${1:?usage: mpi_golden_hash_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: mpi_golden_hash_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 make_temp_dir
-on_fail() { show_tails 40 "$TMP"/*.log; }
+# the message of every case that failed, then the logs' ends
+on_fail() {
+  [ -f "$TMP/mpi.log" ] && grep -A 12 'Failure$' "$TMP/mpi.log" >&2
+  show_tails 20 "$TMP"/*.log
+}
 # the GoogleTest binary beside the swarmsense binary's build folder (tests/CMakeLists.txt)
 TESTS=$(dirname "$BIN")/tests/swarmsense_tests
 # CI runs as root; loopback only
@@ -26,8 +30,9 @@ fi
 command -v mpirun >/dev/null || fail "the binary has MPI but mpirun is not installed (openmpi-bin)"
 [ -x "$TESTS" ] || fail "no GoogleTest binary at $TESTS"
 
-timeout 600 nice mpirun --oversubscribe -np 3 "$TESTS" --gtest_filter=GoldenHashMpi.EveryCaseThroughMpi \
-  >"$TMP/mpi.log" 2>&1 || fail "mpirun -np 3 exited with $? (a case's message is in the log)"
+timeout 600 nice mpirun --oversubscribe -np 3 "$TESTS" --gtest_color=no \
+  --gtest_filter=GoldenHashMpi.EveryCaseThroughMpi >"$TMP/mpi.log" 2>&1 ||
+  fail "mpirun -np 3 exited with $? (a case's message is in the log)"
 # rank 0 ran every case (not skipped), and each of the 3 ranks passed
 cases=$(sed -n 's/^golden hashes through MPI: \([0-9]*\) cases$/\1/p' "$TMP/mpi.log")
 [ -n "$cases" ] && [ "$cases" -gt 0 ] || fail "rank 0 did not report the cases it checked (skipped?)"

@@ -8,7 +8,8 @@
 //
 // The trials of a case: genomes 0 and 1 of generation 0 of a seed-1 run (InitialPopulation)
 // times samples 0 and 1 of generation 0 (EvolutionSampleSeed; in experiment B, the conditions
-// "5 robots, 2 preys" and "5 robots, 5 preys"), StepsOf(fidelity) control steps each.
+// "5 robots, 2 preys" and "5 robots, 5 preys"), StepsOf(fidelity) control steps each, in a
+// world made small enough that every sensor acts within them (EventfulKeys).
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <ostream>
 #include <mujoco/mujoco.h>
 #include <sstream>
 #include <string>
@@ -76,9 +78,25 @@ struct GoldenCase {
   std::string Name() const { return scenario + " " + fidelity + " " + setup; }
 };
 
+// gtest prints a failing case by its name.
+void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.Name(); }
+
 // Control steps of a hashed trial: the wheeled and aquatic fidelities take 5-10 MuJoCo steps
 // per control step.
 int StepsOf(const std::string& fidelity) { return fidelity == "kinematic" ? 150 : 40; }
+
+// Keys that make a short trial eventful, so that every setup's own sensors, memories and
+// messages act within it and no two cases hash alike (GoldenHashFile.HashesDiffer): experiment
+// B in a 4 m arena (not 10 m) with eyes of 2 m (not 0.8 m), so that predators see preys from
+// the start; experiment C's clusters within 6 m of the nest (not 60 m), where the 5 m sensors
+// find them.
+ConfigOverrides EventfulKeys(const std::string& scenario, const std::string& config) {
+  if (scenario == "predator_prey" && config.find("/ideal.yaml") != std::string::npos)
+    return {{"arena.size", "4"}};
+  if (scenario == "predator_prey") return {{"arena.size", "4"}, {"sensors.eyes.range", "2"}};
+  if (scenario == "nest_foraging") return {{"world.area", "12"}};
+  return {};
+}
 
 // Every setup of every scenario in each of its fidelities, then the campaigns' variants (the
 // scanner, dynamic walls, fused estimates, heterogeneous swarms, faults) in the kinematic one.
@@ -139,6 +157,10 @@ std::vector<GoldenCase> GoldenCases() {
   variant("predator_prey", "faults", "collective", faults);
   variant("nest_foraging", "faults", "collective", faults);
   variant("intruder", "faults", "collective", faults);
+  for (GoldenCase& c : cases) {
+    const ConfigOverrides eventful = EventfulKeys(c.scenario, c.config);
+    c.variant.insert(c.variant.begin(), eventful.begin(), eventful.end());
+  }
   return cases;
 }
 
@@ -254,7 +276,7 @@ std::string ChangedMessage(const GoldenCase& c, const std::string& what, uint64_
 // The fitness of each trial, to tell what changed.
 std::string Fitnesses(const std::vector<TrialResult>& results) {
   std::string text = "fitness of the trials:";
-  for (const TrialResult& r : results) text += " " + ExactDouble(r.fitness);
+  for (const TrialResult& r : results) text.append(" ").append(ExactDouble(r.fitness));
   return text;
 }
 
@@ -278,6 +300,17 @@ TEST(GoldenHashFile, ListsEveryCaseOnce) {
     EXPECT_TRUE(false) << kGoldenFile << " lists " << name << ", which is no case of the test";
 }
 
+TEST(GoldenHashFile, HashesDiffer) {
+  // two cases with one hash would mean a setup or variant that its trials never exercise
+  std::map<uint64_t, std::string> seen;
+  for (const auto& [name, hashes] : ReadGoldenFile())
+    for (uint64_t hash : {hashes.results, hashes.states}) {
+      const auto [it, added] = seen.emplace(hash, name);
+      EXPECT_TRUE(added) << kGoldenFile << ": " << name << " and " << it->second
+                         << " share the hash " << Hex(hash) << ": their trials do not differ";
+    }
+}
+
 TEST_P(GoldenHash, SameBitsAsCommittedAtOneAndTwoThreads) {
   const GoldenCase& c = GetParam();
   const Experiment e = LoadCase(c);
@@ -293,12 +326,12 @@ TEST_P(GoldenHash, SameBitsAsCommittedAtOneAndTwoThreads) {
   const std::string new_line = c.Name() + " " + Hex(results) + " " + Hex(states);
   const std::map<std::string, Golden> golden = ReadGoldenFile();
   const auto it = golden.find(c.Name());
-  ASSERT_NE(it, golden.end()) << kGoldenFile << " has no line for " << c.Name()
+  ASSERT_TRUE(it != golden.end()) << kGoldenFile << " has no line for " << c.Name()
                               << "; once its trials are right, add:\n" << new_line;
-  EXPECT_EQ(results, it->second.results)
+  EXPECT_EQ(Hex(results), Hex(it->second.results))
       << ChangedMessage(c, "the fitness terms", it->second.results, results, new_line) << "\n"
       << Fitnesses(run.results);
-  EXPECT_EQ(states, it->second.states)
+  EXPECT_EQ(Hex(states), Hex(it->second.states))
       << ChangedMessage(c, "the final qpos/qvel", it->second.states, states, new_line);
 
   // the evaluator gives the same results at 1 and 2 threads
@@ -306,7 +339,7 @@ TEST_P(GoldenHash, SameBitsAsCommittedAtOneAndTwoThreads) {
     ThreadPool pool(threads);
     Evaluator evaluator(*e.scenario, pool);
     const std::vector<TrialResult> got = evaluator.Run(t.genomes, t.seeds);
-    EXPECT_EQ(ResultsHash(got), it->second.results)
+    EXPECT_EQ(Hex(ResultsHash(got)), Hex(it->second.results))
         << ChangedMessage(c, "the fitness terms through the evaluator at " +
                                  std::to_string(threads) + " thread(s)",
                           it->second.results, ResultsHash(got), new_line)
@@ -349,11 +382,11 @@ TEST(GoldenHashMpi, EveryCaseThroughMpi) {
       ADD_FAILURE() << kGoldenFile << " has no line for " << c.Name();
       continue;
     }
-    EXPECT_EQ(ResultsHash(got), it->second.results)
+    EXPECT_EQ(Hex(ResultsHash(got)), Hex(it->second.results))
         << "(" << c.scenario << ", " << c.fidelity << ", " << c.setup
         << "): the fitness terms through MPI (" << runner.Describe() << ") hashed "
         << Hex(ResultsHash(got)) << ", " << kGoldenFile << " has " << Hex(it->second.results)
-        << ". If GoldenHash/Cases." << c.scenario << "_" << c.fidelity << "_" << c.setup
+        << ". If Cases/GoldenHash.*/" << c.scenario << "_" << c.fidelity << "_" << c.setup
         << " passes, the local evaluator still gives the committed bits and MPI must give them "
            "too; if it fails, its message says what to do.\n"
         << Fitnesses(got);
