@@ -20,8 +20,10 @@ echo "$rows" | awk 'NR == 1 && $4 != "packed" {exit 1} NR == 2 && $4 != "spread"
   fail "rows not packed then spread: $rows"
 echo "$rows" | awk '$2 != 40 || $3 != "20.0" || $9 != "1.00x" || !($5 > 0) || !($6 > 0) || !($8 > 0) {exit 1}' ||
   fail "expected 40 preys, a 20.0 m arena, 1.00x and positive rates: $rows"
-# cost per robot-step = 1e6 / (control steps per second x robots), within print rounding
-echo "$rows" | awk '{c = 1e6 / ($6 * 80); if (c - $8 > 0.006 || $8 - c > 0.006) exit 1}' ||
+# cost per robot-step = 1e6 / (control steps per second x robots), within print rounding: of
+# the cost (0.005) and of the printed whole steps/s (0.5 of $6, which a loaded machine makes small)
+echo "$rows" | awk '{c = 1e6 / ($6 * 80); tol = 0.005 + c * 0.5 / $6 + 1e-9
+  if (c - $8 > tol || $8 - c > tol) exit 1}' ||
   fail "us/robot-step is not 1e6 / (steps/s x 80): $rows"
 
 "$BIN" bench "$SRC/configs/predator_prey/collective.yaml" --sweep preys=5 >"$TMP/bad.log" 2>&1 && fail "robots-less spec accepted"

@@ -11,14 +11,15 @@
 // "5 robots, 2 preys" and "5 robots, 5 preys"), StepsOf(fidelity) control steps each, in a
 // world made small enough that every sensor acts within them (EventfulKeys).
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <bit>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <ostream>
-#include <mujoco/mujoco.h>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -63,6 +64,7 @@ class Fnv1a {
   uint64_t hash_ = 0xcbf29ce484222325ULL;  // FNV's offset basis
 };
 
+// "0x" and 16 hex digits, as golden_hashes.txt writes a hash.
 std::string Hex(uint64_t value) {
   char text[19];
   std::snprintf(text, sizeof text, "0x%016llx", static_cast<unsigned long long>(value));
