@@ -7,6 +7,10 @@ file(GLOB_RECURSE SWARMSENSE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOUR
 # the command-line parser is the binary's own; its unit test (tests/cli/cli_args_test.cc) links it
 add_executable(swarmsense_tests ${SWARMSENSE_TEST_SOURCES} ${CMAKE_SOURCE_DIR}/src/cli/cli_args.cc)
 target_link_libraries(swarmsense_tests PRIVATE swarmsense_scenarios swarmsense_record GTest::gtest_main GTest::gmock)
+# with MPI, the golden hashes also run through MPI under mpirun (tests/mpi/mpi_golden_hash_test.sh)
+if(TARGET swarmsense_mpi)
+  target_link_libraries(swarmsense_tests PRIVATE swarmsense_mpi)
+endif()
 target_compile_definitions(swarmsense_tests PRIVATE
   SWARMSENSE_BINARY="$<TARGET_FILE:swarmsense>")
 add_dependencies(swarmsense_tests swarmsense)
