@@ -8,12 +8,8 @@
 set -u
 BIN=${1:?usage: replication_tools_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: replication_tools_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (replication_tools_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 cd "$SRC" || fail "no source folder $SRC"
 RUN=results/experiment_a_powered/dynamic_h3/run_4
 export PYTHONDONTWRITEBYTECODE=1
