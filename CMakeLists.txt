@@ -4,6 +4,16 @@ project(swarmsense VERSION 0.1.0 LANGUAGES CXX)
 # Options carry the project prefix.
 option(SWARMSENSE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SWARMSENSE_WERROR "Treat warnings as errors" OFF)
+# The Python module (python/): on by default when pybind11 is found (pybind11-dev, python3-dev).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)  # Debian's, whatever else is on the PATH
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+# (off by default until the module is verified on this branch; then ${pybind11_FOUND})
+option(SWARMSENSE_PYTHON "Build the Python module swarmsense (needs pybind11)" OFF)
 set(SWARMSENSE_MPI AUTO CACHE STRING
     "MPI evaluation (evolve --mpi): AUTO = on when Open MPI is found, ON = required, OFF")
 set_property(CACHE SWARMSENSE_MPI PROPERTY STRINGS AUTO ON OFF)
@@ -194,3 +204,10 @@ endif()
 
 # Renderers (OSMesa, FFmpeg), after the tests so that they can link the test binary.
 add_subdirectory(renderers)
+
+# The Python module (a shared object) links core and scenarios: position-independent code,
+# which leaves every trial's numbers as they were (tests/run/golden_hash_test.cc).
+if(SWARMSENSE_PYTHON)
+  set_target_properties(swarmsense_core swarmsense_scenarios PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
+endif()

@@ -12,6 +12,7 @@ packages=(
   slurm-wlm munge
   libhdf5-dev zlib1g-dev
   python3 python3-matplotlib python3-scipy python3-h5py chromium nodejs
+  pybind11-dev python3-dev python3-numpy
 )
 
 missing=()

@@ -24,8 +24,9 @@ foreach(script ${SWARMSENSE_TEST_SCRIPTS})
            COMMAND bash ${script} $<TARGET_FILE:swarmsense> ${CMAKE_SOURCE_DIR}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   # MPI tests exit 77 (skipped) when swarmsense was built without MPI, SLURM tests when the
-  # single-node cluster cannot start (tests/slurm/slurm_cluster.sh)
-  if(name MATCHES "^(mpi|slurm)_")
+  # single-node cluster cannot start (tests/slurm/slurm_cluster.sh), the Python test when the
+  # module was not built (SWARMSENSE_PYTHON)
+  if(name MATCHES "^(mpi|slurm|python)_")
     set_tests_properties(script.${name} PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endforeach()
