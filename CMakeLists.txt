@@ -4,7 +4,7 @@ project(swarmsense VERSION 0.1.0 LANGUAGES CXX)
 # Options carry the project prefix.
 option(SWARMSENSE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SWARMSENSE_WERROR "Treat warnings as errors" OFF)
-# The Python module (python/): on by default when pybind11 is found (pybind11-dev, python3-dev).
+# The Python module (python/): needs pybind11 (pybind11-dev, python3-dev).
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)  # Debian's, whatever else is on the PATH
 endif()
