@@ -186,7 +186,9 @@ class PyExperiment {
     py::array_t<double> fitness(n);
     py::array_t<bool> failed(n);
     const std::vector<std::string> names = e_.scenario->TermNames();
-    std::vector<py::array_t<double>> terms(names.size(), py::array_t<double>(n));
+    // one array per term (copies of a py::array_t would share one buffer)
+    std::vector<py::array_t<double>> terms;
+    for (size_t t = 0; t < names.size(); ++t) terms.emplace_back(n);
     for (py::ssize_t k = 0; k < n; ++k) {
       sample.mutable_at(k) = k;
       seed.mutable_at(k) = trials[k].seed;

@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 11.31931050767079, sd: 3.583542884982405, median: 12.009024917595307, min: 0.00988068192551043, max: 18.009253307543453}
+preys: {mean: 11.31, sd: 3.5836187342298613, median: 12, min: 0, max: 18}
+bootstrap: {mean: 0.009321267670790107, sd: 0.001347898069399036, median: 0.009635694127843743, min: 0.0011289028041536666, max: 0.011820185479300102}
+collision_penalty: {mean: 1.0759999999999999e-05, sd: 2.7464621871517812e-05, median: 0, min: 0, max: 0.000139}
+collision_steps: {mean: 10.76, sd: 27.464621871517824, median: 0, min: 0, max: 139}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

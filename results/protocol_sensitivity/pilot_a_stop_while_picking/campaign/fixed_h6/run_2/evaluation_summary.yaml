@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 11.269972508739377, sd: 4.744441780913645, median: 12.00920214800172, min: 0.013686043856508134, max: 20.010280241761624}
+preys: {mean: 11.26, sd: 4.7452687761154, median: 12, min: 0, max: 20}
+bootstrap: {mean: 0.010058768739375213, sd: 0.0016785661469102186, median: 0.0099481561281787, min: -0.00019148189782298275, max: 0.014005903948825095}
+collision_penalty: {mean: 8.625999999999998e-05, sd: 0.0001390007354097252, median: 0, min: 0, max: 0.000558}
+collision_steps: {mean: 86.26, sd: 139.00073540972522, median: 0, min: 0, max: 558}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 11.67971644858326, sd: 4.070544173329437, median: 13.009400425224028, min: 1.0115443052092434, max: 18.010855625999046}
+preys: {mean: 11.67, sd: 4.070229437853311, median: 13, min: 1, max: 18}
+bootstrap: {mean: 0.009765078583257786, sd: 0.0021544532912939557, median: 0.0099869293190889, min: -0.003039402325394928, max: 0.013029801195049125}
+collision_penalty: {mean: 4.863000000000001e-05, sd: 0.00013069462092754229, median: 0, min: 0, max: 0.00079}
+collision_steps: {mean: 48.63, sd: 130.69462092754222, median: 0, min: 0, max: 790}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

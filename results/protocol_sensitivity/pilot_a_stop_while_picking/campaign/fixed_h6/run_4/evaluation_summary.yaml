@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 9.748499170836983, sd: 2.890734511420612, median: 10.008304483782396, min: 0.006025885112627743, max: 16.010446212320208}
+preys: {mean: 9.74, sd: 2.8906676730401912, median: 10, min: 0, max: 16}
+bootstrap: {mean: 0.008505860836980123, sd: 0.0013580951395447084, median: 0.008466050584324682, min: 0.005216803213507852, max: 0.01118574814186606}
+collision_penalty: {mean: 6.69e-06, sd: 2.867501464073668e-05, median: 0, min: 0, max: 0.00022999999999999998}
+collision_steps: {mean: 6.69, sd: 28.67501464073669, median: 0, min: 0, max: 230}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 19.057910843137577, sd: 3.2723280831354837, median: 19.009671184047768, min: 7.994623868866741, max: 28.010194640840442}
+preys: {mean: 19.05, sd: 3.2702361450580977, median: 19, min: 8, max: 28}
+bootstrap: {mean: 0.007916973137575655, sd: 0.002871500449889654, median: 0.008732225731579803, min: -0.006003724171226532, max: 0.01019464084044391}
+collision_penalty: {mean: 6.130000000000001e-06, sd: 2.469435587581121e-05, median: 0, min: 0, max: 0.000185}
+collision_steps: {mean: 6.13, sd: 24.694355875811222, median: 0, min: 0, max: 185}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 19.798206896335564, sd: 4.163134607042649, median: 20.009041324460128, min: 3.010459060741493, max: 27.01042149599585}
+preys: {mean: 19.79, sd: 4.161621187601162, median: 20, min: 3, max: 27}
+bootstrap: {mean: 0.008366476335559356, sd: 0.0023386103777978335, median: 0.008932073895424308, min: -0.0013442077814125111, max: 0.010644299254546177}
+collision_penalty: {mean: 0.00015958, sd: 0.00033731207802241235, median: 0, min: 0, max: 0.001811}
+collision_steps: {mean: 159.58, sd: 337.31207802241227, median: 0, min: 0, max: 1811}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}
