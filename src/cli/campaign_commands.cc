@@ -230,9 +230,9 @@ int SubmitCampaign(const CliArgs& args, const Campaign& campaign, const Campaign
   const std::vector<std::string> after_kill = {"--kill-on-invalid-dep=yes"};
   if (dry) {
     std::cout << "dry run, nothing submitted; to submit:\n";
-    if (!tasks.empty()) std::cout << "  sbatch " << jobs.runs_script() << "\n";
+    if (!tasks.empty()) std::cout << "  sbatch " << ShellQuote(jobs.runs_script()) << "\n";
     std::cout << "  sbatch " << (tasks.empty() ? "" : "--dependency=afterok:ARRAY_JOB_ID ")
-              << "--kill-on-invalid-dep=yes " << jobs.final_script() << "\n";
+              << "--kill-on-invalid-dep=yes " << ShellQuote(jobs.final_script()) << "\n";
     return 0;
   }
   // the array, then the final job once every task has succeeded; their ids in jobs.txt

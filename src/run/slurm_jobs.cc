@@ -5,6 +5,7 @@
 
 #include "src/core/input_error.h"
 #include "src/core/quoted_value.h"
+#include "src/core/shell_quote.h"
 
 namespace swarmsense {
 
@@ -29,9 +30,10 @@ void PutCommonOptions(std::ostringstream& out, const std::string& name, const Sl
   out << "#SBATCH --open-mode=append\n";
 }
 
-// `BIN campaign FILE --out DIR`.
+// `BIN campaign FILE --out DIR`, each path one shell word whatever it holds.
 std::string CampaignCommand(const SlurmJobTarget& target) {
-  return target.binary + " campaign " + target.campaign_file + " --out " + target.paths.dir;
+  return ShellQuote(target.binary) + " campaign " + ShellQuote(target.campaign_file) + " --out " +
+         ShellQuote(target.paths.dir);
 }
 
 }  // namespace
@@ -77,7 +79,7 @@ std::string SlurmRunsScript(const Campaign& campaign, const SlurmJobTarget& targ
   // the table of every run, so that task K is run K whatever was submitted
   out << "RUNS=(";
   for (size_t k = 0; k < runs.size(); ++k)
-    out << (k == 0 ? "" : k % 8 == 0 ? "\n      " : " ") << CampaignRunName(campaign, runs[k]);
+    out << (k == 0 ? "" : k % 8 == 0 ? "\n      " : " ") << ShellQuote(CampaignRunName(campaign, runs[k]));
   out << ")\n";
   out << "RUN=${RUNS[$SLURM_ARRAY_TASK_ID]}\n";
   out << "echo \"swarmsense: task $SLURM_ARRAY_TASK_ID (job ${SLURM_ARRAY_JOB_ID}_"
@@ -107,7 +109,7 @@ std::string SlurmFinalScript(const Campaign& campaign, const SlurmJobTarget& tar
   out << "set -euo pipefail\n\n";
   out << "echo \"swarmsense: final job $SLURM_JOB_ID on $(hostname), $(date '+%F %T')\"\n";
   out << CampaignCommand(target) << " --finish --threads \"$SLURM_CPUS_PER_TASK\"\n";
-  out << target.binary << " report " << target.paths.dir << "\n";
+  out << ShellQuote(target.binary) << " report " << ShellQuote(target.paths.dir) << "\n";
   return out.str();
 }
 

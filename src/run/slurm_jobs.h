@@ -15,7 +15,8 @@
 //                            submission is refused while squeue still lists one of them
 //
 // Paths in the scripts are absolute: the binary, the campaign file and the folder must be on a
-// file system every node sees.
+// file system every node sees. In the scripts' commands every path and run name is one shell
+// word (ShellQuote, src/core/shell_quote.h), so `; & | < > ( ) * ? { }` in it run nothing.
 #pragma once
 
 #include <string>
@@ -56,8 +57,9 @@ std::string SlurmRunsScript(const Campaign& campaign, const SlurmJobTarget& targ
 std::string SlurmFinalScript(const Campaign& campaign, const SlurmJobTarget& target,
                              const SlurmOptions& options);
 
-// Throws InputError unless `path` can stand in an #SBATCH line and a script unquoted: no
-// spaces, quotes, '%', '\', '$' or control characters. `what` names it ("--out").
+// Throws InputError unless `path` can stand in an #SBATCH line (which sbatch reads without a
+// shell: no quoting there) and in the scripts' comments: no spaces, quotes, '%' (sbatch's
+// patterns), '\', '$', '`' or control characters. `what` names it ("--out").
 void RequireScriptSafePath(const std::string& path, const std::string& what);
 
 }  // namespace swarmsense

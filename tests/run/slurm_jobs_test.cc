@@ -203,6 +203,35 @@ TEST(SlurmJobs, RunsScriptHoldsEveryRunAndOnlyTheGivenTasks) {
   EXPECT_TRUE(HasLine(final_job, "/opt/ss/swarmsense report /data/out"));
 }
 
+TEST(SlurmJobs, MetacharactersInPathsAreQuotedInEveryCommand) {
+  // `; & | < > ( ) * ? { }` pass RequireScriptSafePath (#SBATCH lines take them) but would end
+  // or redirect a command: every path of a command line is one single-quoted word
+  TempDir tmp;
+  const Campaign c = TwoByTwo(tmp);
+  SlurmJobTarget target;
+  target.binary = "/opt/b(1)/swarmsense";
+  target.campaign_file = "/data/c;id.yaml";
+  target.paths = CampaignPaths("/scratch/a;id&|<>()*?{}");
+  for (const std::string& path : {target.binary, target.campaign_file, target.paths.dir})
+    EXPECT_NO_THROW(RequireScriptSafePath(path, "--out")) << path;
+  SlurmOptions options;
+  const std::string one = SlurmRunsScript(c, target, options, {0});
+  EXPECT_TRUE(HasLine(one,
+                      "exec '/opt/b(1)/swarmsense' campaign '/data/c;id.yaml' --out "
+                      "'/scratch/a;id&|<>()*?{}' --only-run \"$RUN\" --threads "
+                      "\"$SLURM_CPUS_PER_TASK\""));
+  options.ranks = 2;
+  EXPECT_TRUE(HasLine(SlurmRunsScript(c, target, options, {0}),
+                      "  '/opt/b(1)/swarmsense' campaign '/data/c;id.yaml' --out "
+                      "'/scratch/a;id&|<>()*?{}' --only-run \"$RUN\" --threads "
+                      "\"$SLURM_CPUS_PER_TASK\" --mpi"));
+  const std::string final_job = SlurmFinalScript(c, target, options);
+  EXPECT_TRUE(HasLine(final_job,
+                      "'/opt/b(1)/swarmsense' campaign '/data/c;id.yaml' --out "
+                      "'/scratch/a;id&|<>()*?{}' --finish --threads \"$SLURM_CPUS_PER_TASK\""));
+  EXPECT_TRUE(HasLine(final_job, "'/opt/b(1)/swarmsense' report '/scratch/a;id&|<>()*?{}'"));
+}
+
 TEST(SlurmJobs, PathsThatCannotStandInAScriptAreRefused) {
   EXPECT_NO_THROW(RequireScriptSafePath("/data/runs/exp_a-1.2/x", "--out"));
   for (const char* bad :
