@@ -4,12 +4,9 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <mutex>
-#include <system_error>
 
 #include "src/core/interrupt.h"
 
@@ -118,27 +115,6 @@ void RemoveRegisteredPartialFiles() {
   // unlink() is async-signal-safe; the paths are fixed storage
   for (Slot& slot : g_slots)
     if (slot.used.load()) ::unlink(slot.path);
-}
-
-void RemoveStalePartialFiles(const std::string& path) {
-  namespace fs = std::filesystem;
-  // siblings "<name>.part-<digits>" of a process that is gone
-  const fs::path target(path);
-  const std::string prefix = target.filename().string() + ".part-";
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::error_code error;
-  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
-    const std::string name = it->path().filename().string();
-    if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size() || name.size() > prefix.size() + 9)
-      continue;
-    const std::string digits = name.substr(prefix.size());
-    if (digits.find_first_not_of("0123456789") != std::string::npos) continue;
-    const pid_t pid = static_cast<pid_t>(std::stol(digits));
-    if (pid == ::getpid() || pid <= 0) continue;
-    if (::kill(pid, 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
-    std::error_code ignored;
-    fs::remove(it->path(), ignored);
-  }
 }
 
 std::string PartialFileName(const std::string& path) {

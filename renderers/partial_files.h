@@ -6,7 +6,8 @@
 // InterruptHandlers turns into an immediate exit), then take their previous course; exit()
 // unlinks it too. A first signal under InterruptHandlers only records itself (src/core/
 // interrupt.h): the writer then throws at its next frame and removes its file as any error does.
-// A kill -9 cannot be caught: RemoveStalePartialFiles() removes what such a process left.
+// A kill -9 cannot be caught: RemoveStalePartialFiles() (src/core/files.h) removes what such a
+// process left.
 #pragma once
 
 #include <string>
@@ -22,9 +23,6 @@ void UnregisterPartialFile(int slot);
 
 // Unlinks every registered file (async-signal-safe).
 void RemoveRegisteredPartialFiles();
-
-// Removes "<path>.part-<pid>" files beside `path` whose process no longer runs.
-void RemoveStalePartialFiles(const std::string& path);
 
 // "<path>.part-<pid>" for this process.
 std::string PartialFileName(const std::string& path);

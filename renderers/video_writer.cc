@@ -17,6 +17,7 @@ extern "C" {
 #include "renderers/ffmpeg_util.h"
 #include "renderers/partial_files.h"
 #include "src/config/frame_size.h"
+#include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/core/interrupt.h"
 #include "src/core/quoted_value.h"

@@ -58,6 +58,14 @@ std::string ConfigLines(const CliArgs& args, const Experiment& e) {
          "\ntrial_steps: " + e.effective["trial"]["steps"].as<std::string>() + "\n";
 }
 
+// True when paths `a` and `b` name the same file (spelt alike, or a link to it).
+bool SameFile(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+  return fs::weakly_canonical(fs::absolute(a, ec), ec) == fs::weakly_canonical(fs::absolute(b, ec), ec);
+}
+
 }  // namespace
 
 int CommandEvaluate(const CliArgs& args) {
@@ -97,6 +105,10 @@ int CommandEvaluate(const CliArgs& args) {
 int CommandReplay(const CliArgs& args) {
   args.Check({"sample", "seed", "genome", "config", "trace", "record", "fidelity", "faults"}, 1,
              1);
+  // the record would overwrite the trace just written
+  if (args.Has("trace") && args.Has("record") && SameFile(args.Get("trace", ""), args.Get("record", "")))
+    throw InputError("--trace " + args.Get("trace", "") + " and --record " + args.Get("record", "") +
+                     " name the same file; give each its own (e.g. trace.csv and trace.h5)");
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);
   const GenomeFile genome = ChosenGenome(args, paths, e);

@@ -1,6 +1,7 @@
 #include "src/core/files.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -165,13 +166,38 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
     }
     written += static_cast<size_t>(n);
   }
-  // make it durable, then swap it in
-  ::fsync(fd);
-  ::close(fd);
+  // make it durable (a full disk may only say so now: NFS, delayed allocation), then swap it in
+  const bool synced = ::fsync(fd) == 0;
+  const int sync_error = errno;
+  if (::close(fd) != 0 || !synced) {
+    const int err = synced ? errno : sync_error;
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(path + ": write failed (" + std::strerror(err) + ")");
+  }
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmp.c_str());
     throw std::runtime_error(path + ": rename failed (" + std::strerror(err) + ")");
+  }
+}
+
+void RemoveStalePartialFiles(const std::string& path) {
+  // siblings "<name>.part-<digits>" of a process that is gone
+  const fs::path target(path);
+  const std::string prefix = target.filename().string() + ".part-";
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code error;
+  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size() || name.size() > prefix.size() + 9)
+      continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (pid == ::getpid() || pid <= 0) continue;
+    if (::kill(pid, 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
+    std::error_code ignored;
+    fs::remove(it->path(), ignored);
   }
 }
 

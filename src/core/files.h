@@ -34,9 +34,14 @@ void RequireFolderPath(const std::string& path, const std::string& flag);
 void RequireOutputFilePath(const std::string& path, const std::string& flag);
 
 // Writes `content` to `path` atomically: a temporary file beside it, flushed and fsync'ed,
-// then renamed over `path`. A reader never sees a half-written file; on error the old file
-// stays and std::runtime_error is thrown.
+// then renamed over `path`. A reader never sees a half-written file; on error (a full disk:
+// at write, fsync or close) the temporary is removed, the old file stays and
+// std::runtime_error is thrown with the system's reason.
 void WriteFileAtomically(const std::string& path, const std::string& content);
+
+// Removes "<path>.part-<pid>" files beside `path` whose process no longer runs (what a render or
+// recording killed by kill -9 left).
+void RemoveStalePartialFiles(const std::string& path);
 
 // True when `path` exists (file or folder).
 bool PathExists(const std::string& path);

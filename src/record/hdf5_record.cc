@@ -4,9 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <filesystem>
 #include <stdexcept>
+
+#include "src/core/files.h"
 
 namespace swarmsense {
 
@@ -125,48 +125,60 @@ void WriteArray(hid_t file, const std::string& path, const RecordedArray& array,
   if (!array.columns.empty()) TextListAttribute(set.get(), "columns", array.columns, where);
 }
 
+// The file's attributes: the trial's texts, numbers and integers, its seed, the layout's names
+// and its drawn sensors.
+void FileAttributes(hid_t file, const TrialRecording& recording, const std::string& path) {
+  for (const auto& [name, value] : recording.text_attributes()) TextAttribute(file, name, value, path);
+  for (const auto& [name, value] : recording.number_attributes()) NumberAttribute(file, name, value, path);
+  for (const auto& [name, value] : recording.integer_attributes()) IntegerAttribute(file, name, value, path);
+  const uint64_t seed = recording.seed();
+  Handle seed_space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle seed_attribute(H5Acreate2(file, "seed", H5T_STD_U64LE, seed_space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                        H5Aclose);
+  Check(H5Awrite(Check(seed_attribute.get(), "create attribute seed", path), H5T_NATIVE_UINT64, &seed),
+        "write attribute seed", path);
+  const TrialStateLayout& layout = recording.layout();
+  TextListAttribute(file, "input_names", layout.input_names, path);
+  TextListAttribute(file, "output_names", layout.output_names, path);
+  TextListAttribute(file, "counter_names", layout.counter_names, path);
+  // the drawn target sensors: axes in the robot frame
+  Handle space(H5Screate_simple(1, std::vector<hsize_t>{layout.sector_directions.size()}.data(), nullptr), H5Sclose);
+  Handle sectors(H5Acreate2(file, "sector_directions", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                 H5Aclose);
+  if (!layout.sector_directions.empty())
+    H5Awrite(sectors.get(), H5T_NATIVE_DOUBLE, layout.sector_directions.data());
+  NumberAttribute(file, "sector_range", layout.sector_range, path);
+  NumberAttribute(file, "sector_opening", layout.sector_opening, path);
+}
+
+// The file's bytes, built in memory (HDF5's core driver, no backing store): a full disk can
+// then only fail our own write, with the system's reason, and HDF5 never holds a file it
+// could not flush (whose clean-up at exit crashed).
+std::string Hdf5Image(const TrialRecording& recording, const std::string& path) {
+  Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  Check(H5Pset_fapl_core(access.get(), 1 << 20, false), "keep the file in memory", path);
+  Handle file(Check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), "create the file", path),
+              H5Fclose);
+  FileAttributes(file.get(), recording, path);
+  for (const auto& [name, array] : recording.arrays()) WriteArray(file.get(), name, array, path);
+  // the image: its size, then its bytes
+  Check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), "flush the file", path);
+  const ssize_t size = H5Fget_file_image(file.get(), nullptr, 0);
+  if (size < 0) Check(-1, "build the file", path);
+  std::string image(static_cast<size_t>(size), '\0');
+  if (H5Fget_file_image(file.get(), image.data(), image.size()) != size) Check(-1, "build the file", path);
+  return image;
+}
+
 }  // namespace
 
 void WriteHdf5Record(const TrialRecording& recording, const std::string& path) {
-  // into a temporary beside the file, renamed when complete (as WriteFileAtomically does)
-  const std::string part = path + ".part-" + std::to_string(::getpid());
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as ids < 0, not as prints
-  try {
-    Handle file(Check(H5Fcreate(part.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create the file", path),
-                H5Fclose);
-    for (const auto& [name, value] : recording.text_attributes()) TextAttribute(file.get(), name, value, path);
-    for (const auto& [name, value] : recording.number_attributes()) NumberAttribute(file.get(), name, value, path);
-    for (const auto& [name, value] : recording.integer_attributes()) IntegerAttribute(file.get(), name, value, path);
-    const uint64_t seed = recording.seed();
-    Handle seed_space(H5Screate(H5S_SCALAR), H5Sclose);
-    Handle seed_attribute(H5Acreate2(file.get(), "seed", H5T_STD_U64LE, seed_space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                          H5Aclose);
-    Check(H5Awrite(Check(seed_attribute.get(), "create attribute seed", path), H5T_NATIVE_UINT64, &seed),
-          "write attribute seed", path);
-    const TrialStateLayout& layout = recording.layout();
-    TextListAttribute(file.get(), "input_names", layout.input_names, path);
-    TextListAttribute(file.get(), "output_names", layout.output_names, path);
-    TextListAttribute(file.get(), "counter_names", layout.counter_names, path);
-    // the drawn target sensors: axes in the robot frame
-    Handle space(H5Screate_simple(1, std::vector<hsize_t>{layout.sector_directions.size()}.data(), nullptr), H5Sclose);
-    Handle sectors(H5Acreate2(file.get(), "sector_directions", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                   H5Aclose);
-    if (!layout.sector_directions.empty())
-      H5Awrite(sectors.get(), H5T_NATIVE_DOUBLE, layout.sector_directions.data());
-    NumberAttribute(file.get(), "sector_range", layout.sector_range, path);
-    NumberAttribute(file.get(), "sector_opening", layout.sector_opening, path);
-    for (const auto& [name, array] : recording.arrays()) WriteArray(file.get(), name, array, path);
-    Check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), "flush the file", path);
-  } catch (...) {
-    std::remove(part.c_str());
-    throw;
-  }
-  std::error_code ec;
-  std::filesystem::rename(part, path, ec);
-  if (ec) {
-    std::remove(part.c_str());
-    throw std::runtime_error(path + ": cannot rename " + part + ": " + ec.message());
-  }
+  const std::string image = Hdf5Image(recording, path);
+  // what a recording killed mid-way left: FILE.part-PID (FILE.tmp, which WriteFileAtomically
+  // leaves when killed, is overwritten)
+  RemoveStalePartialFiles(path);
+  WriteFileAtomically(path, image);
 }
 
 }  // namespace swarmsense

@@ -12,8 +12,10 @@
 
 namespace swarmsense {
 
-// Writes `recording` to `path` through "<path>.part-<pid>", renamed when complete; throws
-// std::runtime_error naming the path when HDF5 cannot write it.
+// Writes `recording` to `path`: built in memory, then written atomically (WriteFileAtomically,
+// src/core/files.h), so a full disk gives the system's reason ("No space left on device") and
+// leaves nothing; "<path>.part-<pid>" files of recordings killed earlier are removed. Throws
+// std::runtime_error naming the path when HDF5 cannot build it or the file cannot be written.
 void WriteHdf5Record(const TrialRecording& recording, const std::string& path);
 
 }  // namespace swarmsense
