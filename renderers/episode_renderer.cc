@@ -13,6 +13,7 @@
 #include "renderers/overlays.h"
 #include "renderers/sector_meshes.h"
 #include "renderers/trails.h"
+#include "src/config/frame_size.h"
 #include "src/core/input_error.h"
 #include "src/physics/mujoco_runtime.h"
 
@@ -150,9 +151,9 @@ EpisodeRenderer::EpisodeRenderer(const std::string& scene_xml, int width, int he
                                  const RenderStyle& style)
     : impl_(std::make_unique<Impl>()) {
   Impl& r = *impl_;
-  if (width < 16 || height < 16 || width > 4096 || height > 4096 || width % 2 || height % 2)
+  if (!ParseFrameSize(std::to_string(width) + "x" + std::to_string(height)))
     throw InputError("frame size " + std::to_string(width) + "x" + std::to_string(height) +
-                     " must be even and in 16..4096");
+                     ": must be " + FrameSizeRule());
   r.width = width;
   r.height = height;
   r.style = style;

@@ -38,7 +38,8 @@ inline constexpr double kFrameMargin = 1.03;  // shown region / the view's frame
 
 class EpisodeRenderer {
  public:
-  // A renderer of `width` x `height` frames (even, 16..4096) for scenes of `scene_xml`.
+  // A renderer of `width` x `height` frames (ParseFrameSize's: even, 16..4096) for scenes of
+  // `scene_xml`.
   // Throws InputError when the scene does not compile, std::runtime_error without OSMesa.
   EpisodeRenderer(const std::string& scene_xml, int width, int height, const RenderStyle& style);
   ~EpisodeRenderer();

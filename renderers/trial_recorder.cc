@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "renderers/frame_schedule.h"
+#include "src/config/frame_size.h"
 #include "src/eval/trial.h"
 
 namespace swarmsense {
@@ -35,9 +36,9 @@ const SceneView& Framed(const SceneView& view, const TrialFrame& frame, SceneVie
   return *out;
 }
 
-// An even number of pixels near `value`, within 16..4096 (the renderer's sizes).
+// An even number of pixels near `value`, within the renderer's sizes (src/config/frame_size.h).
 int EvenSide(double value) {
-  return std::clamp(2 * static_cast<int>(std::lround(value / 2)), 16, 4096);
+  return std::clamp(2 * static_cast<int>(std::lround(value / 2)), kMinFrameSide, kMaxFrameSide);
 }
 
 }  // namespace

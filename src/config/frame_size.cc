@@ -24,16 +24,15 @@ std::optional<FrameSize> ParseFrameSize(const std::string& text) {
   // WIDTH 'x' HEIGHT, nothing else
   const size_t x = text.find('x');
   if (x == std::string::npos) return std::nullopt;
-  const std::optional<int> width = Side(text.substr(0, x), kMaxFrameWidth);
-  const std::optional<int> height = Side(text.substr(x + 1), kMaxFrameHeight);
+  const std::optional<int> width = Side(text.substr(0, x), kMaxFrameSide);
+  const std::optional<int> height = Side(text.substr(x + 1), kMaxFrameSide);
   if (!width || !height) return std::nullopt;
   return FrameSize{*width, *height};
 }
 
 std::string FrameSizeRule() {
-  return "WIDTHxHEIGHT, both even, width in " + std::to_string(kMinFrameSide) + ".." +
-         std::to_string(kMaxFrameWidth) + " and height in " + std::to_string(kMinFrameSide) +
-         ".." + std::to_string(kMaxFrameHeight) + " (e.g. 1280x720)";
+  return "WIDTHxHEIGHT, both even and in " + std::to_string(kMinFrameSide) + ".." +
+         std::to_string(kMaxFrameSide) + " (e.g. 1280x720)";
 }
 
 }  // namespace swarmsense

@@ -111,14 +111,64 @@ void CreateCampaignDir(const CampaignPaths& paths) {
   MakeDirectories(paths.dir);
 }
 
-// With the lock held: the folder holds this very campaign, or nothing yet (it gets
+// Keys of a campaign that only say how its best runs are shown: a change to them makes the
+// videos again, and no run.
+const char* const kPresentationKeys[] = {"video"};
+
+bool IsPresentationKey(const std::string& key) {
+  return std::find(std::begin(kPresentationKeys), std::end(kPresentationKeys), key) !=
+         std::end(kPresentationKeys);
+}
+
+// The top-level keys, presentation keys aside, in which the folder's campaign.yaml and
+// `campaign` differ (none when they record the same runs).
+std::vector<std::string> DifferingKeys(const Campaign& campaign, const CampaignPaths& paths) {
+  // both read back from text, so that each subtree is emitted alike
+  const YAML::Node recorded =
+      ParseYaml(ReadFileOrThrow(paths.config(), "campaign record"), paths.config());
+  const YAML::Node current = ParseYaml(EmitYaml(campaign.effective), campaign.source);
+  std::vector<std::string> keys;
+  const auto note = [&](const std::string& key) {
+    if (!IsPresentationKey(key) && std::find(keys.begin(), keys.end(), key) == keys.end())
+      keys.push_back(key);
+  };
+  if (!recorded.IsMap()) return {"campaign.yaml is not a map"};
+  for (const auto& entry : current) {
+    const std::string key = entry.first.Scalar();
+    if (!recorded[key] || EmitYaml(recorded[key]) != EmitYaml(entry.second)) note(key);
+  }
+  for (const auto& entry : recorded)
+    if (!current[entry.first.Scalar()]) note(entry.first.Scalar());
+  return keys;
+}
+
+// Throws InputError unless the folder's campaign.yaml records `campaign`, presentation keys
+// aside.
+void RequireSameRuns(const Campaign& campaign, const CampaignPaths& paths) {
+  const std::vector<std::string> keys = DifferingKeys(campaign, paths);
+  if (keys.empty()) return;
+  std::string list;
+  for (const std::string& key : keys) list += (list.empty() ? "" : ", ") + key;
+  throw InputError(paths.dir + ": holds another campaign (its campaign.yaml differs from " +
+                   campaign.source + " in " + list + "; only video: may change in a campaign's "
+                   "folder); choose another --out");
+}
+
+// With the lock held: the folder holds this very campaign (its video: may have changed: then the
+// record takes the new one and the videos made with the old one go), or nothing yet (it gets
 // campaign.yaml).
 void RecordCampaign(const Campaign& campaign, const CampaignPaths& paths) {
   const std::string yaml = EmitYaml(campaign.effective);
   if (PathExists(paths.config())) {
-    if (ReadFileOrThrow(paths.config(), "campaign record") != yaml)
-      throw InputError(paths.dir + ": holds another campaign (its campaign.yaml differs from " +
-                       campaign.source + "); choose another --out");
+    if (ReadFileOrThrow(paths.config(), "campaign record") == yaml) return;
+    RequireSameRuns(campaign, paths);
+    for (const CampaignSetup& setup : campaign.setups) {
+      std::error_code ignored;
+      fs::remove(paths.video(setup.name), ignored);
+    }
+    WriteFileAtomically(paths.config(), yaml);
+    RunLog(paths.log()).Line("video: changed in " + campaign.source +
+                             "; the videos are made again, every run is kept");
     return;
   }
   for (const auto& entry : fs::directory_iterator(paths.dir))
@@ -260,19 +310,10 @@ void TraceBestRun(const RunPaths& run, const Genome& genome, const std::string& 
   Say(services, "wrote " + path);
 }
 
-// Deletes what a render killed mid-way left: "<path>.part-<pid>" (renderers/video_writer.h).
-void RemoveStaleVideoParts(const std::string& path) {
-  const fs::path video(path);
-  const std::string prefix = video.filename().string() + ".part-";
-  for (const auto& entry : fs::directory_iterator(video.parent_path()))
-    if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove(entry.path());
-}
-
 // Renders the best run's showcase sample unless the video exists (or there is no renderer).
 void RenderBestRun(const Campaign& campaign, const RunPaths& run, const Genome& genome,
                    const std::string& path, const CampaignServices& services) {
   if (!services.render || PathExists(path)) return;
-  RemoveStaleVideoParts(path);
   const Experiment e = RunExperiment(run, services);
   services.render(e, genome, ShowcaseSample(e), campaign.video, path);
   Say(services, "wrote " + path);
@@ -283,7 +324,6 @@ void RenderBestRun(const Campaign& campaign, const RunPaths& run, const Genome& 
 void RecordBestRun(const RunPaths& run, const Genome& genome, const std::string& record,
                    const std::string& page, const CampaignServices& services) {
   if (!services.record || PathExists(page)) return;
-  RemoveStaleVideoParts(record);  // "<record>.part-<pid>" a kill -9 left (hdf5_record.h)
   const Experiment e = RunExperiment(run, services);
   services.record(e, genome, ShowcaseSample(e), record, page);
   Say(services, "wrote " + record + " and " + page);
@@ -467,9 +507,7 @@ void RequireRecordedCampaign(const Campaign& campaign, const CampaignPaths& path
     throw InputError(paths.dir + ": holds no campaign.yaml; prepare the folder first (`swarmsense "
                      "campaign " + ShellQuote(campaign.source) + " --slurm --dry-run --out " +
                      ShellQuote(paths.dir) + "`, or run the whole campaign)");
-  if (ReadFileOrThrow(paths.config(), "campaign record") != EmitYaml(campaign.effective))
-    throw InputError(paths.dir + ": holds another campaign (its campaign.yaml differs from " +
-                     campaign.source + "); choose another --out");
+  RequireSameRuns(campaign, paths);  // video: may differ: no run uses it
 }
 
 // How far an unfinished run got: "not started", "at generation 4 of 30", "not post-evaluated".
@@ -583,6 +621,7 @@ void FinishCampaign(const Campaign& campaign, const CampaignPaths& paths,
   // the campaign's lock, then every run's data, and which runs are not finished
   RequireRecordedCampaign(campaign, paths);
   const FolderLock lock(paths.dir);
+  RecordCampaign(campaign, paths);  // a changed video: goes into the record, old videos go
   CheckExistingRuns(campaign, paths);
   const std::string resume = ResumeText(campaign, paths, services);
   std::vector<std::vector<RunRecord>> records(campaign.setups.size());

@@ -347,7 +347,8 @@ TEST_F(InputHardening, FlagOverAMalformedConfig) {
 
 TEST_F(InputHardening, CampaignVideoSizeIsRangeChecked) {
   // 4294967312x16 wrapped to 16x16
-  for (const char* size : {"4294967312x16", "16x4294967312", "8000x720", "641x360", "-640x360"}) {
+  for (const char* size :
+       {"4294967312x16", "16x4294967312", "8000x720", "7680x4320", "641x360", "-640x360"}) {
     const std::string campaign = scratch_.path("campaign.yaml");
     WriteText(campaign, std::string("setups:\n  a:\n    config: configs/foraging/dynamic.yaml\n") +
                         "video: {size: " + size + "}\n");
@@ -356,8 +357,8 @@ TEST_F(InputHardening, CampaignVideoSizeIsRangeChecked) {
       ADD_FAILURE() << size << " was accepted";
     } catch (const InputError& e) {
       EXPECT_EQ(std::string(e.what()),
-                campaign + ":4: video.size: must be WIDTHxHEIGHT, both even, width in 16..7680 "
-                           "and height in 16..4320 (e.g. 1280x720) or auto, got '" + size + "'");
+                campaign + ":4: video.size: must be WIDTHxHEIGHT, both even and in 16..4096 "
+                           "(e.g. 1280x720) or auto, got '" + size + "'");
     }
   }
 }
@@ -409,8 +410,12 @@ TEST_F(InputHardening, RenderOutputChecksComeFirst) {
     return RunSwarmsense(args, scratch_.path("cli"), work_.path());
   };
   ExpectRefused(render({"--size", "4294967312x16", "-o", "a.mp4"}),
-                "--size must be WIDTHxHEIGHT, both even, width in 16..7680 and height in "
-                "16..4320 (e.g. 1280x720) or auto, got '4294967312x16'");
+                "--size must be WIDTHxHEIGHT, both even and in 16..4096 (e.g. 1280x720) or auto, "
+                "got '4294967312x16'");
+  // the renderer's real limit, named with the flag
+  ExpectRefused(render({"--size", "7680x4320", "-o", "a.mp4"}),
+                "--size must be WIDTHxHEIGHT, both even and in 16..4096 (e.g. 1280x720) or auto, "
+                "got '7680x4320'");
   ExpectRefused(render({"-o", "x.avi"}),
                 "x.avi: videos are written as MP4 only; name the file *.mp4 (got '.avi')");
   ExpectRefused(render({"--codec", "mjpeg", "-o", "a.mp4"}),

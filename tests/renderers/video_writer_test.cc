@@ -182,8 +182,7 @@ TEST(VideoWriter, OnlyMp4AndTheListedEncoders) {
   VideoSettings odd = Small();
   odd.width = 33;
   EXPECT_EQ(ErrorOf([&] { CheckVideoRequest(dir.path("x.mp4"), odd); }),
-            "video size 33x32: must be WIDTHxHEIGHT, both even, width in 16..7680 and height in "
-            "16..4320 (e.g. 1280x720)");
+            "video size 33x32: must be WIDTHxHEIGHT, both even and in 16..4096 (e.g. 1280x720)");
   EXPECT_EQ(FilesIn(dir.path()), 0);
   // every listed encoder writes a file that decodes; upper-case .MP4 is an MP4 too
   for (const auto& [codec, note] : VideoCodecs()) {
