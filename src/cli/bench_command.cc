@@ -3,6 +3,7 @@
 // memory; optionally evolution-shaped figures and a sweep over the swarm's size.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <optional>
 #include <sstream>
 
+#include "scenarios/predator_prey/predator_prey_world.h"
 #include "scenarios/registry.h"
 #include "src/cli/bench_measure.h"
 #include "src/cli/commands.h"
@@ -27,6 +29,11 @@ namespace {
 
 constexpr int kRounds = 5;                // interleaved rounds; each figure is the best of them
 constexpr int kSweepReferenceRobots = 20;  // the sweep's density: 20 robots per 10 x 10 m
+constexpr double kSweepSpareArena = 0.5;   // m, beyond the least arena that leaves preys room
+// Largest swarm of a sweep: 200 robots take 166 MB and run 1,061 steps/s packed (docs/
+// performance.md); MuJoCo 2.2.2's dense solver buffers grow with the square of the robots, and
+// 1,000 robots (3,000 dofs, about 1.2 GB per mjData) did not finish a row in 15 minutes.
+constexpr int kMaxSweepRobots = 200;
 
 struct BenchOptions {
   double seconds = 3;
@@ -100,8 +107,9 @@ std::vector<int> SweepCounts(const std::string& spec) {
   for (std::string item; std::getline(list, item, ',');) {
     char* end = nullptr;
     const long n = std::strtol(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0' || n < 1 || n > 1000)
-      throw InputError("--sweep: robot counts must be integers in [1, 1000], got '" + item + "'");
+    if (item.empty() || *end != '\0' || n < 1 || n > kMaxSweepRobots)
+      throw InputError("--sweep: robot counts must be integers in [1, " +
+                       std::to_string(kMaxSweepRobots) + "], got '" + item + "'");
     counts.push_back(static_cast<int>(n));
   }
   if (counts.empty()) throw InputError("--sweep: no robot counts in '" + spec + "'");
@@ -123,13 +131,27 @@ YAML::Node SweepableConfig(const std::string& config) {
 // density is the same from the first step).
 enum class SweepStart { kPacked, kSpread };
 
+// The least arena side that leaves room for preys prey_clearance from the start square and
+// kPreyWallMargin from the walls (scenarios/predator_prey/predator_prey_world.cc), with
+// kSweepSpareArena to spare: packed, around the config's start square; spread, around a start
+// square half the arena's side. A few robots at constant density would have less (1 robot:
+// 2.2 m).
+double LeastSweepArena(const Experiment& e, SweepStart start) {
+  const double clearance = e.effective["predator"]["prey_clearance"].as<double>();
+  const double start_square = e.effective["predator"]["start_square"].as<double>();
+  const double around = 2 * (clearance + kPreyWallMargin);
+  return (start == SweepStart::kPacked ? start_square + around : 2 * around) + kSweepSpareArena;
+}
+
 // A predator-prey config at `robots` robots and half as many preys, its arena grown to keep
-// the density of 20 robots in the config's arena (and, spread, its start square half the
-// arena's side); written to a temporary file.
-std::string SweepConfig(const std::string& config, int robots, SweepStart start) {
+// the density of 20 robots in the config's arena, and at least LeastSweepArena (and, spread,
+// its start square half the arena's side); written to a temporary file.
+std::string SweepConfig(const std::string& config, const Experiment& loaded, int robots,
+                        SweepStart start) {
   YAML::Node root = SweepableConfig(config);
-  const double arena = root["arena"] && root["arena"]["size"] ? root["arena"]["size"].as<double>() : 10.0;
-  const double size = arena * std::sqrt(static_cast<double>(robots) / kSweepReferenceRobots);
+  const double arena = loaded.effective["arena"]["size"].as<double>();
+  const double size = std::max(arena * std::sqrt(static_cast<double>(robots) / kSweepReferenceRobots),
+                               LeastSweepArena(loaded, start));
   root["combinations"]["robots"] = std::vector<int>{robots};
   root["combinations"]["preys"] = std::vector<int>{std::max(1, robots / 2)};
   root["arena"]["size"] = size;
@@ -142,15 +164,34 @@ std::string SweepConfig(const std::string& config, int robots, SweepStart start)
   return path;
 }
 
+// `message` about the sweep's temporary config `path`, said of the user's `config` instead:
+// "CONFIG (--sweep robots=N, packed): KEY: ..." (the temporary's line numbers mean nothing).
+std::string SweepError(std::string message, const std::string& path, const std::string& config,
+                       int robots, SweepStart start) {
+  if (message.rfind(path, 0) == 0) {
+    size_t rest = path.size();
+    if (rest < message.size() && message[rest] == ':') {
+      const size_t digits = message.find_first_not_of("0123456789", rest + 1);
+      if (digits != std::string::npos && digits > rest + 1 && message[digits] == ':') rest = digits;
+    }
+    message = message.substr(message.find_first_not_of(": ", rest));
+  }
+  return config + " (--sweep robots=" + std::to_string(robots) + ", " +
+         (start == SweepStart::kPacked ? "packed" : "spread") + " start): " + message;
+}
+
 // One row of the sweep table: the swarm of `robots` started as `start` says; returns the
 // cost of a robot-step in microseconds.
-double SweepRow(const std::string& config, const std::string& fidelity, int robots, SweepStart start,
-                double first_cost, const BenchOptions& o) {
-  // the temporary config goes whether or not it loads
-  const std::string path = SweepConfig(config, robots, start);
+double SweepRow(const std::string& config, const Experiment& original, const std::string& fidelity,
+                int robots, SweepStart start, double first_cost, const BenchOptions& o) {
+  // the temporary config goes whether or not it loads; its errors name the user's file
+  const std::string path = SweepConfig(config, original, robots, start);
   std::optional<Experiment> loaded;
   try {
     loaded = Load(path, fidelity);
+  } catch (const InputError& error) {
+    std::filesystem::remove(path);
+    throw InputError(SweepError(error.what(), path, config, robots, start));
   } catch (...) {
     std::filesystem::remove(path);
     throw;
@@ -171,6 +212,7 @@ double SweepRow(const std::string& config, const std::string& fidelity, int robo
 void SweepTable(const std::string& config, const std::string& fidelity, const std::vector<int>& counts,
                 const BenchOptions& o) {
   SweepableConfig(config);  // refused before any figure is printed
+  const Experiment original = Load(config, fidelity);
   std::printf("sweep at constant density (%d robots and %d preys per 10 x 10 m), %s, one thread\n",
               kSweepReferenceRobots, kSweepReferenceRobots / 2, fidelity.c_str());
   std::printf("(packed: the config's start square, grown to fit, so at the start every robot is within "
@@ -181,7 +223,7 @@ void SweepTable(const std::string& config, const std::string& fidelity, const st
   for (int robots : counts)
     for (SweepStart start : {SweepStart::kPacked, SweepStart::kSpread}) {
       double& reference = first[start == SweepStart::kPacked ? 0 : 1];
-      const double cost = SweepRow(config, fidelity, robots, start, reference, o);
+      const double cost = SweepRow(config, original, fidelity, robots, start, reference, o);
       if (reference == 0) reference = cost;
     }
 }
