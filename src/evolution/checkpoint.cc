@@ -250,6 +250,25 @@ std::string TextFingerprint(const std::string& text) {
   return hex;
 }
 
+size_t CheckpointBytesBound(const EvolutionConfig& config, int genes, size_t axes) {
+  constexpr double kNumberBytes = 25;       // "-0.12345678901234567e-100" and a space
+  constexpr double kHistoryRowBytes = 200;  // a generation's statistics
+  const double n = genes, population = config.population;
+  double numbers = (population + 1) * (n + 1);  // the population and the best genome
+  if (config.algorithm == "cmaes") numbers += n * n + 3 * n;
+  if (config.algorithm == "sep_cmaes") numbers += 4 * n;
+  if (config.algorithm == "openai_es") numbers += 3 * n;
+  if (config.algorithm == "map_elites") {
+    double cells = 1;
+    for (int side : config.map_elites.grid) cells *= side;
+    numbers += cells * (2 + axes + n);
+  }
+  if (config.algorithm == "novelty")
+    numbers += double(config.novelty.archive_per_generation) * config.generations * (axes + 1);
+  const double bytes = numbers * kNumberBytes + config.generations * kHistoryRowBytes;
+  return bytes >= 1e18 ? size_t(1e18) : static_cast<size_t>(bytes);
+}
+
 std::string SerializeCheckpoint(const Checkpoint& c) {
   std::ostringstream out;
   out << "swarmsense-checkpoint " << kVersion << "\n";

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "src/evolution/evolution_config.h"
 #include "src/evolution/genome.h"
 
 namespace swarmsense {
@@ -51,6 +52,12 @@ struct CheckpointExpected {
   std::string config_id;  // RunConfigId of the run's config.yaml (src/run/evolution_run.h)
   std::string config;     // the config's path, for messages
 };
+
+// An upper bound of the bytes a run's checkpoint can reach under `config` with `genes` genes and
+// `axes` descriptor axes: its population and best genome, one history row per generation and
+// the optimizer's state (full CMA-ES: the genes x genes covariance; MAP-Elites: every cell of
+// the grid; novelty search: its archive after the last generation), at 25 bytes a number.
+size_t CheckpointBytesBound(const EvolutionConfig& config, int genes, size_t axes);
 
 // Text form, checksum line included (version 2). A non-empty optimizer state follows the
 // population as "optimizer_state LINES" and its lines.

@@ -23,6 +23,10 @@
 
 namespace swarmsense {
 
+// Most genes full CMA-ES takes: its covariance has genes^2 entries and is decomposed (about
+// 9 genes^3 operations) every generation, between trials, where no signal is answered.
+inline constexpr int kMaxFullCmaesGenes = 1000;
+
 // The strategy parameters of the tutorial's Table 1 for dimension n and population lambda.
 struct CmaesParameters {
   int lambda = 0, mu = 0;

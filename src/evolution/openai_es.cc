@@ -113,6 +113,9 @@ void OpenAiEs::Restore(int generation, std::vector<Genome> population, const std
     if (std::fabs(t) > config_.gene_limit) r.Fail("theta leaves [-gene_limit, gene_limit]");
   first_moment_ = r.Values("first_moment", n_);
   second_moment_ = r.Values("second_moment", n_);
+  // Adam's second moment is a mean of squares: below 0 its square root is NaN, and so is theta
+  for (double v : second_moment_)
+    if (!(v >= 0)) r.Fail("second_moment must be at least 0 (a mean of squared gradients)");
   r.Finish();
   // the pairs follow from theta and the seed; they must be the checkpoint's population
   Sample(generation);

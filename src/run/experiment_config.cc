@@ -2,6 +2,7 @@
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/evolution/checkpoint.h"
 #include "src/evolution/cmaes.h"
 #include "src/evolution/optimizer.h"
 
@@ -100,6 +101,30 @@ static void RequireDescriptor(const Experiment& e) {
                      std::to_string(e.evolution.map_elites.grid.size()));
 }
 
+// What cannot work is refused before the first generation: a full CMA-ES whose covariance takes
+// too long to decompose (and to leave for a signal), a run whose checkpoint could not be read
+// back.
+static void RequireFeasibleRun(const Experiment& e) {
+  const int genes = e.scenario->GenomeLength();
+  if (e.evolution.algorithm == "cmaes" && genes > kMaxFullCmaesGenes)
+    throw InputError(e.evolution.where_algorithm + ": full CMA-ES keeps a " +
+                     std::to_string(genes) + " x " + std::to_string(genes) +
+                     " covariance and decomposes it every generation; it takes at most " +
+                     std::to_string(kMaxFullCmaesGenes) + " genes, the genome has " +
+                     std::to_string(genes) + "; use sep_cmaes (a diagonal covariance) or fewer "
+                     "genes (controller.hidden)");
+  const size_t bytes = CheckpointBytesBound(e.evolution, genes, e.scenario->DescriptorAxes().size());
+  if (bytes > kMaxInputFileBytes)
+    throw InputError(e.source + ": a run of " + std::to_string(e.evolution.population) +
+                     " genomes of " + std::to_string(genes) + " genes over " +
+                     std::to_string(e.evolution.generations) + " generations (" +
+                     e.evolution.algorithm + ") could write a checkpoint of up to " +
+                     std::to_string(bytes >> 20) + " MiB, above the " +
+                     std::to_string(kMaxInputFileBytes >> 20) +
+                     " MiB a checkpoint is read back at; use fewer genes (controller.hidden, "
+                     "sensors.profile_genomes: shared), genomes or generations");
+}
+
 Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overrides,
                           const std::vector<std::string>& scenario_names,
                           const ScenarioFactory& factory) {
@@ -131,6 +156,7 @@ Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overri
     e.evolution.population = CmaesDefaultPopulation(e.scenario->GenomeLength());
     e.effective["evolution"]["population"] = std::to_string(e.evolution.population);
   }
+  RequireFeasibleRun(e);
   return e;
 }
 

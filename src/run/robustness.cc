@@ -52,6 +52,10 @@ FaultSweep ParseFaultSweep(const std::string& text) {
   if (sweep.levels.size() < 2)
     throw InputError("--sweep: needs at least two values, got " + QuotedValue(text) + ": must be " +
                      kSweepRule);
+  if (sweep.levels.size() > kMaxSweepLevels)
+    throw InputError("--sweep: at most " + std::to_string(kMaxSweepLevels) +
+                     " values (each is a compiled copy of the scenario), got " +
+                     std::to_string(sweep.levels.size()) + "; sweep fewer levels, or in parts");
   return sweep;
 }
 

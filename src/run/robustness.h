@@ -25,7 +25,12 @@ struct FaultSweep {
   }
 };
 
-// Parses a --sweep value; InputError naming --sweep and what is allowed.
+// Most levels a sweep takes: each is a compiled copy of the scenario (about 5 ms and 130 kB;
+// 10,000 took 52 s and 1.3 GB before the first trial).
+inline constexpr size_t kMaxSweepLevels = 100;
+
+// Parses a --sweep value (2..kMaxSweepLevels levels); InputError naming --sweep and what is
+// allowed.
 FaultSweep ParseFaultSweep(const std::string& text);
 
 // The CSV of a sweep's rows (one per level, rows[0] the reference) and a short text table.

@@ -212,6 +212,28 @@ TEST(OpenAiEs, MirroredPairsSumToTwiceTheMean) {
   }
 }
 
+TEST(OpenAiEs, NegativeSecondMomentIsRefused) {
+  // Adam divides by sqrt(v): a forged v of -1 would make theta NaN and every trial fail
+  EvolutionConfig c = SphereConfig("openai_es", 8);
+  OpenAiEs a(c, 3, 5);
+  RunOnSphere(a, 2);
+  const std::string state = a.State();
+  const size_t line = state.find("second_moment ");
+  ASSERT_NE(line, std::string::npos);
+  const size_t first = state.find(' ', state.find(' ', line) + 1) + 1;  // after "second_moment 3"
+  std::string forged = state;
+  forged.replace(first, state.find(' ', first) - first, "-1");
+  OpenAiEs b(c, 3, 5);
+  try {
+    b.Restore(2, a.Population(), forged, "run/checkpoint.txt");
+    FAIL() << "a negative second moment was accepted:\n" << forged;
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("run/checkpoint.txt"));
+    EXPECT_THAT(error.what(), HasSubstr("second_moment must be at least 0"));
+  }
+  EXPECT_NO_THROW(b.Restore(2, a.Population(), state, "run/checkpoint.txt"));
+}
+
 TEST(OpenAiEs, CentredRanksByHand) {
   // fitness 3, 1, 2, 2: best first 0, 2, 3 (ties: lower index higher), 1
   // -> r / (n - 1) - 0.5 with r = 3, 2, 1, 0

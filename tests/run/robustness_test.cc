@@ -29,6 +29,24 @@ TEST(FaultSweep, RefusesMalformedSweeps) {
     EXPECT_THROW(ParseFaultSweep(bad), InputError) << bad;
 }
 
+TEST(FaultSweep, AtMostAHundredLevels) {
+  // 100 levels 0,1,...,99 pass; 101 and 10,000 are refused before any scenario is compiled
+  std::string levels = "0";
+  for (int i = 1; i < 100; ++i) levels += "," + std::to_string(i);
+  EXPECT_EQ(ParseFaultSweep("communication.loss=" + levels).levels.size(), 100u);
+  try {
+    ParseFaultSweep("communication.loss=" + levels + ",100");
+    FAIL() << "101 levels were accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--sweep: at most 100 values (each is a compiled copy of the scenario), got 101; "
+              "sweep fewer levels, or in parts");
+  }
+  std::string many = "0";
+  for (int i = 1; i < 10000; ++i) many += ",0";
+  EXPECT_THROW(ParseFaultSweep("communication.loss=" + many), InputError);
+}
+
 TEST(FaultSweep, CsvRowsAgainstTheFirstLevel) {
   // levels 0 and 0.5 with fitnesses {1, 2, 3} and {0, 1, 2}: means 2 and 1, drop 50 %;
   // U of {0, 1, 2} against {1, 2, 3}: pairs won 0 + 0.5 + 0.5 + 1 + 0.5 + ... see below
