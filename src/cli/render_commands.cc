@@ -192,19 +192,24 @@ int CommandRender(const CliArgs& given) {
   CheckVideoRequest(out, settings);
   RequireOutputFilePath(out, args.Has("out") ? "--out" : "-o");
   const RenderStyle style = Style(args);
-  const RunPaths paths(args.positional[0]);
-  const Experiment e = LoadRun(args, paths);
-  const Genome genome = ChosenGenome(args, paths, e).genes;
-  const TrialId trial = ChosenTrial(args, e);
-  plan.speed = args.Has("speed") ? speed : DefaultSpeed(e, plan.seconds);
-  // the video's one frame, and its size from it unless --size gives one
-  plan.frame = FrameOfTrial(*e.scenario, genome, trial, plan.seconds);
-  std::tie(settings.width, settings.height) = SizeFor(size, *plan.frame);
-  const int width = settings.width, height = settings.height;
-  // Ctrl-C / SIGTERM: the writer stops at the next frame and removes its temporary file
+  // Ctrl-C / SIGTERM from here on (the trial's frame is simulated first): said in a line, the
+  // writer stops at the next frame and removes its temporary file
   const InterruptHandlers handlers;
   VideoReport report;
+  int width = 0, height = 0;
+  std::optional<Experiment> loaded;
   try {
+    const RunPaths paths(args.positional[0]);
+    loaded = LoadRun(args, paths);
+    const Experiment& e = *loaded;
+    const Genome genome = ChosenGenome(args, paths, e).genes;
+    const TrialId trial = ChosenTrial(args, e);
+    plan.speed = args.Has("speed") ? speed : DefaultSpeed(e, plan.seconds);
+    // the video's one frame, and its size from it unless --size gives one
+    plan.frame = FrameOfTrial(*e.scenario, genome, trial, plan.seconds);
+    ThrowIfInterrupted();
+    std::tie(settings.width, settings.height) = SizeFor(size, *plan.frame);
+    width = settings.width, height = settings.height;
     VideoWriter writer(out, settings);
     EpisodeRenderer renderer(TrialScene(e, trial), width, height, style);
     report = RecordVideo(*e.scenario, genome, trial, plan, renderer, writer);
@@ -214,7 +219,7 @@ int CommandRender(const CliArgs& given) {
                             " was not written");
     throw;
   }
-  PrintTrialResult(*e.scenario, report.trial);
+  PrintTrialResult(*loaded->scenario, report.trial);
   std::printf(
       "wrote %s: %d frames of %dx%d at %d fps (%.2f s), %.1f s simulated at %gx, "
       "%d states rendered\n",

@@ -243,6 +243,13 @@ void ConfigNode::Finish() const {
   // every key in the file must have been read by somebody
   if (state_->node && state_->node.IsMap()) {
     for (const auto& entry : state_->node) {
+      std::string where = state_->file;
+      if (entry.first.Mark().line >= 0) where += ":" + std::to_string(entry.first.Mark().line + 1);
+      // a YAML complex key ("? [a, b]: 1") has no name to report
+      if (!entry.first.IsScalar())
+        throw InputError(where + ": a key" + (state_->path.empty() ? "" : " of " + state_->path.substr(0, state_->path.size() - 1)) +
+                         " is " + (entry.first.IsMap() ? "a map" : "a list") +
+                         " (a YAML complex key); keys are single words, e.g. 'population'");
       const std::string key = entry.first.Scalar();
       if (std::find(state_->known.begin(), state_->known.end(), key) != state_->known.end())
         continue;
@@ -251,8 +258,6 @@ void ConfigNode::Finish() const {
       allowed.erase(std::unique(allowed.begin(), allowed.end()), allowed.end());
       std::string list;
       for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      std::string where = state_->file;
-      if (entry.first.Mark().line >= 0) where += ":" + std::to_string(entry.first.Mark().line + 1);
       throw InputError(where + ": unknown key " + QuotedValue(state_->path + key) +
                        DidYouMean(key, allowed) + "; allowed here: " +
                        (list.empty() ? "(none)" : list));

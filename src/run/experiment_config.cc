@@ -8,15 +8,21 @@
 
 namespace swarmsense {
 
-// The GA's own keys, in the order they were read before there were other algorithms.
-static void ReadGa(ConfigNode& node, EvolutionConfig& c) {
-  c.population = static_cast<int>(node.Integer("population", c.population, 2, 100000));
-  // elites < population: the message says where the population came from (a flag, a line)
+// `elites`, below the population: the message says where the population came from (a flag, a
+// line).
+static void ReadElites(ConfigNode& node, EvolutionConfig& c) {
   c.elites = static_cast<int>(node.Integer("elites", c.elites, 1, 100000));
   if (c.elites >= c.population)
     node.Fail("elites", "must be less than evolution.population (" +
                             std::to_string(c.population) + ", " + node.Origin("population") +
-                            "), got " + std::to_string(c.elites));
+                            "), got " + std::to_string(c.elites) +
+                            (node.Has("elites") ? "" : " (the default)"));
+}
+
+// The GA's own keys, in the order they were read before there were other algorithms.
+static void ReadGa(ConfigNode& node, EvolutionConfig& c) {
+  c.population = static_cast<int>(node.Integer("population", c.population, 2, 100000));
+  ReadElites(node, c);
   c.generations = static_cast<int>(node.Integer("generations", c.generations, 1, 10000000));
   c.samples = static_cast<int>(node.Integer("samples", c.samples, 1, 100000));
   c.mutation_rate = node.Number("mutation_rate", c.mutation_rate, 0, 1);
@@ -64,7 +70,7 @@ static void ReadMapElites(ConfigNode& node, EvolutionConfig& c) {
 // Novelty search: the GA's breeding keys and the novelty score's.
 static void ReadNovelty(ConfigNode& node, EvolutionConfig& c) {
   ReadShared(node, c, 100);
-  c.elites = static_cast<int>(node.Integer("elites", c.elites, 1, c.population - 1));
+  ReadElites(node, c);
   c.mutation_rate = node.Number("mutation_rate", c.mutation_rate, 0, 1);
   c.mutation_sd = node.Number("mutation_sd", c.mutation_sd, 0, 100);
   NoveltyConfig& n = c.novelty;

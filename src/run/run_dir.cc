@@ -1,8 +1,13 @@
 #include "src/run/run_dir.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <system_error>
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
@@ -56,9 +61,27 @@ void RequireNewRunDir(const RunPaths& paths) {
   fs::remove(paths.config() + ".tmp");
 }
 
+namespace {
+
+// Throws InputError unless `paths.dir` is a folder this process may read and enter (a folder
+// on the way that it may not search, or the folder itself, is said so, not thrown as a
+// filesystem error).
+void RequireReadableRunFolder(const RunPaths& paths) {
+  std::error_code error;
+  const bool folder = fs::is_directory(paths.dir, error);
+  if (error && error != std::errc::no_such_file_or_directory && error != std::errc::not_a_directory)
+    throw InputError(paths.dir + ": cannot reach the run folder (" + error.message() +
+                     "); check the permissions of the folders on its path");
+  if (!folder) throw InputError(paths.dir + ": no such run folder");
+  if (::access(paths.dir.c_str(), R_OK | X_OK) != 0)
+    throw InputError(paths.dir + ": cannot read the run folder (" + std::strerror(errno) +
+                     "); check its permissions");
+}
+
+}  // namespace
+
 void RequireRunDir(const RunPaths& paths) {
-  if (!std::filesystem::is_directory(paths.dir))
-    throw InputError(paths.dir + ": no such run folder");
+  RequireReadableRunFolder(paths);
   if (!PathExists(paths.config()))
     throw InputError(paths.dir + ": not a swarmsense run folder (" + paths.config() +
                      " is missing)");
@@ -69,7 +92,7 @@ void RequireRunDir(const RunPaths& paths) {
 }
 
 void RequireResumableRunDir(const RunPaths& paths) {
-  if (!fs::is_directory(paths.dir)) throw InputError(paths.dir + ": no such run folder");
+  RequireReadableRunFolder(paths);
   if (PathExists(paths.config())) return;
   // a start stopped before its config was recorded: nothing to resume, nothing lost
   bool only_leftovers = true;

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Ctrl-C during `render` before its first frame (while the trial's frame is simulated: a
+# 200,000-step trial) says so in one line, exits 130 and leaves no video nor part of one.
+#
+#   bash render_interrupt_test.sh SWARMSENSE_BINARY SOURCE_DIR
+set -u
+set -m  # a background job of its own, which does not ignore SIGINT
+
+BIN=${1:?usage: render_interrupt_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+SRC=${2:?usage: render_interrupt_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+TMP=$(mktemp -d)
+PID=
+cleanup() {
+  if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
+  rm -rf "$TMP"
+}
+trap cleanup EXIT
+fail() {
+  echo "FAIL (render_interrupt_test): $*" >&2
+  exit 1
+}
+
+"$BIN" evolve "$SRC/configs/foraging/dynamic.yaml" --population 6 --generations 1 --samples 1 \
+  --steps 200000 --threads 2 --out "$TMP/run" >"$TMP/evolve.log" 2>&1 || fail "evolve exited with $?"
+"$BIN" render "$TMP/run" --size 64x48 -o "$TMP/v.mp4" >"$TMP/out.log" 2>"$TMP/err.log" &
+PID=$!
+sleep 0.5
+kill -INT "$PID"
+wait "$PID"
+code=$?
+PID=
+[ "$code" -eq 130 ] || fail "exit code $code, not 130: $(cat "$TMP/err.log")"
+[ "$(cat "$TMP/err.log")" = "swarmsense: interrupted by SIGINT; $TMP/v.mp4 was not written" ] ||
+  fail "stderr: '$(cat "$TMP/err.log")'"
+[ -z "$(find "$TMP" -maxdepth 1 -name 'v.mp4*' -print -quit)" ] || fail "left: $(find "$TMP" -name 'v.mp4*')"
+echo "render_interrupt_test: ok"
