@@ -94,6 +94,20 @@ static EvolutionConfig ReadEvolution(ConfigNode node) {
   return c;
 }
 
+// root.Finish(), with an evolution key the algorithm does not take blamed on the flag that chose
+// the algorithm (`--algorithm cmaes` beside the GA's elites: in the file).
+static void FinishSayingTheAlgorithm(ConfigNode& root, const EvolutionConfig& c) {
+  try {
+    root.Finish();
+  } catch (const InputError& error) {
+    const std::string what = error.what();
+    const std::string origin = root.Child("evolution").Origin("algorithm");
+    if (what.find(": unknown key 'evolution.") == std::string::npos || origin.rfind("set by", 0) != 0)
+      throw;
+    throw InputError(what + " (the keys of evolution.algorithm " + c.algorithm + ", " + origin + ")");
+  }
+}
+
 // The scenario has a descriptor, and MAP-Elites' grid one size per axis.
 static void RequireDescriptor(const Experiment& e) {
   const std::vector<DescriptorAxis> axes = e.scenario->DescriptorAxes();
@@ -153,7 +167,7 @@ Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overri
   e.evolution = ReadEvolution(root.Child("evolution"));
   // the scenario's own keys; then nothing may be left unread
   e.scenario = factory(e.scenario_name, root);
-  root.Finish();
+  FinishSayingTheAlgorithm(root, e.evolution);
   e.effective = root.Effective();
   // MAP-Elites and novelty search need the scenario's behaviour descriptor
   if (NeedsDescriptor(e.evolution.algorithm)) RequireDescriptor(e);

@@ -17,23 +17,9 @@ fail() {
   exit 1
 }
 
-# $1 the video: line; writes the tiny campaign file
+# $1 the video: line; writes the tiny campaign file (tests/campaign/tiny_campaign.yaml), 2 runs
 campaign_file() {
-  cat >"$TMP/c.yaml" <<EOF
-seed: 1
-runs: 2
-samples: 2
-overrides:
-  evolution.population: 6
-  evolution.elites: 1
-  evolution.generations: 2
-  evolution.samples: 1
-  trial.steps: 20
-setups:
-  dynamic:
-    config: configs/foraging/dynamic.yaml
-$1
-EOF
+  sed -e 's/^runs: 1$/runs: 2/' -e "s/^video: .*/$1/" "$SRC/tests/campaign/tiny_campaign.yaml" >"$TMP/c.yaml"
 }
 OUT=$TMP/out
 # the run folders' files, with their checksums (log.txt aside)
@@ -70,7 +56,7 @@ campaign_file "video: {seconds: 1, speed: 10, size: 7680x4320, fps: 5}"
 "$BIN" campaign "$TMP/c.yaml" --threads 1 --out "$TMP/big" >"$TMP/big.log" 2>&1
 code=$?
 [ "$code" -eq 2 ] || fail "video size 7680x4320 exited with $code, expected 2"
-grep -q "c.yaml:13: video.size: must be WIDTHxHEIGHT, both even and in 16..4096" "$TMP/big.log" ||
+grep -q "c.yaml:15: video.size: must be WIDTHxHEIGHT, both even and in 16..4096" "$TMP/big.log" ||
   fail "unexpected message: $(cat "$TMP/big.log")"
 [ ! -e "$TMP/big" ] || fail "the refused campaign made its folder"
 echo "ok: video change taken in, runs kept; other changes and impossible sizes refused"

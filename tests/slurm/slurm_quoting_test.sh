@@ -53,21 +53,7 @@ SS=$BINDIR/swarmsense
 CFDIR="$TMP/cf;:>PWNED;x"
 mkdir -p "$CFDIR"
 CF=$CFDIR/tiny.yaml
-cat >"$CF" <<'EOF'
-seed: 1
-runs: 1
-samples: 2
-overrides:
-  evolution.population: 6
-  evolution.elites: 1
-  evolution.generations: 2
-  evolution.samples: 1
-  trial.steps: 20
-setups:
-  dynamic:
-    config: configs/foraging/dynamic.yaml
-video: {seconds: 1, speed: 10, size: 64x48, fps: 5}
-EOF
+cp "$SRC/tests/campaign/tiny_campaign.yaml" "$CF"
 OUT="$TMP/out$METAS"
 
 # Fails unless file $1 holds exactly the lines $2...
