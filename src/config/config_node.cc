@@ -218,6 +218,23 @@ std::string ConfigNode::Text(const std::string& key, const std::string& def) {
   return result;
 }
 
+std::string ConfigNode::ValueText(const std::string& key) {
+  const std::optional<YAML::Node> value = Get(state_->node, key);
+  if (!value || !value->IsSequence()) return Text(key, "");
+  // a list of single values, recorded and returned in flow style
+  state_->known.push_back(key);
+  YAML::Node list(YAML::NodeType::Sequence);
+  list.SetStyle(YAML::EmitterStyle::Flow);
+  for (const YAML::Node& element : *value) {
+    if (!element.IsScalar()) Fail(key, "must be a single value or a list of single values");
+    list.push_back(element.Scalar());
+  }
+  state_->effective[key] = list;
+  YAML::Emitter out;
+  out << list;
+  return out.c_str();
+}
+
 std::optional<std::string> ConfigNode::OptionalText(const std::string& key) {
   const std::optional<std::string> value = Lookup(key);
   if (value) state_->effective[key] = *value;
@@ -415,11 +432,25 @@ void SetYamlPath(YAML::Node root, const std::string& dotted_key, const std::stri
     if (!existing || existing->IsNull()) chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
     chain.push_back(chain.back()[parts[i]]);
   }
-  // the leaf: a single value (a list or map there is the file's mistake, not replaced)
+  // the leaf: a single value (a list or map there is the file's mistake, not replaced), or a
+  // flow list "[a, b]" (a campaign's list override), which replaces a list
   const std::optional<YAML::Node> leaf = Get(chain.back(), parts.back());
-  if (leaf && (leaf->IsMap() || leaf->IsSequence()))
+  const bool list = value.size() >= 2 && value.front() == '[' && value.back() == ']';
+  if (leaf && (leaf->IsMap() || (leaf->IsSequence() && !list)))
     throw InputError(file + LineSuffix(*leaf) + ": " + dotted_key + ": must be a single value, not " +
                      Shape(*leaf) + because);
+  if (list) {
+    // fresh nodes (no file position) of the list's single values
+    YAML::Node fresh(YAML::NodeType::Sequence);
+    fresh.SetStyle(YAML::EmitterStyle::Flow);
+    for (const YAML::Node& element : ParseYaml(value, file + because)) {
+      if (!element.IsScalar())
+        throw InputError(file + because + ": " + dotted_key + ": a list of single values, got " + value);
+      fresh.push_back(element.Scalar());
+    }
+    chain.back()[parts.back()] = fresh;
+    return;
+  }
   chain.back()[parts.back()] = YAML::Node(value);  // a fresh node: no file position
 }
 

@@ -39,6 +39,9 @@ class ConfigNode {
                                    int64_t lo, int64_t hi);
   // Any text (file paths, names).
   std::string Text(const std::string& key, const std::string& def);
+  // A single value as text, or a list of single values as a flow list "[3, 3]" (an override's
+  // value, read back by SetYamlPath); "" when absent.
+  std::string ValueText(const std::string& key);
   // Any text, in the effective tree only when given: a key added later leaves the records of
   // files without it unchanged.
   std::optional<std::string> OptionalText(const std::string& key);
@@ -84,7 +87,9 @@ YAML::Node ReadYamlFile(const std::string& path, const std::string& what);
 
 // Sets "a.b.c" = value in `root` (a command-line override), creating maps on the way. Throws
 // InputError naming `file` and the line when the top level or a map on the way is a list or a
-// single value, or the leaf is a list or map: a flag never hides a malformed file.
+// single value, or the leaf is a list or map: a flag never hides a malformed file. A value
+// "[a, b, ...]" is a list (a campaign's list override, ConfigNode::ValueText), which may
+// replace the file's list.
 void SetYamlPath(YAML::Node root, const std::string& dotted_key, const std::string& value,
                  const std::string& file);
 

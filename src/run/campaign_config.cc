@@ -25,15 +25,16 @@ bool IsFolderName(const std::string& name) {
   return true;
 }
 
-// Reads an `overrides:` map of "dotted.key: value" pairs (any key: the experiment config
-// checks them) and appends them to `out`.
+// Reads an `overrides:` map of "dotted.key: value" pairs, a value a single one or a list
+// (`evolution.grid: [3, 3]`; any key: the experiment config checks them) and appends them to
+// `out`.
 void ReadOverrides(ConfigNode& parent, const YAML::Node& raw_parent, ConfigOverrides* out) {
   ConfigNode node = parent.Child("overrides");
   const YAML::Node raw = raw_parent["overrides"];
   if (!raw || raw.IsNull()) return;
   for (const auto& entry : raw) {
     const std::string key = entry.first.Scalar();
-    const std::string value = node.Text(key, "");
+    const std::string value = node.ValueText(key);
     if (CampaignOwnsKey(key))
       throw InputError(node.Where(key) + ": is set by the campaign (seed: and --threads), "
                                          "not by overrides");

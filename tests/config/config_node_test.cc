@@ -283,6 +283,23 @@ TEST(ConfigNode, SetYamlPathOverridesAnExistingValue) {
   EXPECT_NO_THROW(root.Finish());
 }
 
+TEST(ConfigNode, ListOverridesReplaceAList) {
+  // a campaign's `evolution.grid: [3, 3]`: read as the flow text "[3, 3]", set back as a list
+  ConfigNode campaign(ParseYaml("overrides:\n  evolution.grid: [3, 3]\n  seed: 4\n", "c.yaml"),
+                      "c.yaml");
+  ConfigNode overrides = campaign.Child("overrides");
+  EXPECT_EQ(overrides.ValueText("evolution.grid"), "[3, 3]");
+  EXPECT_EQ(overrides.ValueText("seed"), "4");
+  EXPECT_NO_THROW(campaign.Finish());
+  EXPECT_EQ(EmitYaml(campaign.Effective()), "overrides:\n  evolution.grid: [3, 3]\n  seed: 4\n");
+  YAML::Node document = ParseYaml("evolution:\n  grid: [10, 10]\n", "exp.yaml");
+  SetYamlPath(document, "evolution.grid", "[3, 3]", "exp.yaml");
+  ConfigNode root(document, "exp.yaml");
+  EXPECT_EQ(root.Child("evolution").IntegerList("grid", {}, 1, 100), (std::vector<int64_t>{3, 3}));
+  // a single value still does not replace a list
+  EXPECT_THROW(SetYamlPath(document, "evolution.grid", "3", "exp.yaml"), InputError);
+}
+
 // A flag never hides a malformed file: what is not a map on the way is the file's error.
 TEST(ConfigNode, SetYamlPathRefusesAScalarOrListOnTheWay) {
   YAML::Node scalar = ParseYaml("seed: 1\nphysics: fast\n", "exp.yaml");

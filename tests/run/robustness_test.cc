@@ -32,7 +32,7 @@ TEST(FaultSweep, RefusesMalformedSweeps) {
 TEST(FaultSweep, AtMostAHundredLevels) {
   // 100 levels 0,1,...,99 pass; 101 and 10,000 are refused before any scenario is compiled
   std::string levels = "0";
-  for (int i = 1; i < 100; ++i) levels += "," + std::to_string(i);
+  for (int i = 1; i < 100; ++i) levels.append(",").append(std::to_string(i));
   EXPECT_EQ(ParseFaultSweep("communication.loss=" + levels).levels.size(), 100u);
   try {
     ParseFaultSweep("communication.loss=" + levels + ",100");
