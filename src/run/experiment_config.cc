@@ -2,20 +2,27 @@
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/evolution/checkpoint.h"
 #include "src/evolution/cmaes.h"
 #include "src/evolution/optimizer.h"
 
 namespace swarmsense {
 
-// The GA's own keys, in the order they were read before there were other algorithms.
-static void ReadGa(ConfigNode& node, EvolutionConfig& c) {
-  c.population = static_cast<int>(node.Integer("population", c.population, 2, 100000));
-  // elites < population: the message says where the population came from (a flag, a line)
+// `elites`, below the population: the message says where the population came from (a flag, a
+// line).
+static void ReadElites(ConfigNode& node, EvolutionConfig& c) {
   c.elites = static_cast<int>(node.Integer("elites", c.elites, 1, 100000));
   if (c.elites >= c.population)
     node.Fail("elites", "must be less than evolution.population (" +
                             std::to_string(c.population) + ", " + node.Origin("population") +
-                            "), got " + std::to_string(c.elites));
+                            "), got " + std::to_string(c.elites) +
+                            (node.Has("elites") ? "" : " (the default)"));
+}
+
+// The GA's own keys, in the order they were read before there were other algorithms.
+static void ReadGa(ConfigNode& node, EvolutionConfig& c) {
+  c.population = static_cast<int>(node.Integer("population", c.population, 2, 100000));
+  ReadElites(node, c);
   c.generations = static_cast<int>(node.Integer("generations", c.generations, 1, 10000000));
   c.samples = static_cast<int>(node.Integer("samples", c.samples, 1, 100000));
   c.mutation_rate = node.Number("mutation_rate", c.mutation_rate, 0, 1);
@@ -63,7 +70,7 @@ static void ReadMapElites(ConfigNode& node, EvolutionConfig& c) {
 // Novelty search: the GA's breeding keys and the novelty score's.
 static void ReadNovelty(ConfigNode& node, EvolutionConfig& c) {
   ReadShared(node, c, 100);
-  c.elites = static_cast<int>(node.Integer("elites", c.elites, 1, c.population - 1));
+  ReadElites(node, c);
   c.mutation_rate = node.Number("mutation_rate", c.mutation_rate, 0, 1);
   c.mutation_sd = node.Number("mutation_sd", c.mutation_sd, 0, 100);
   NoveltyConfig& n = c.novelty;
@@ -87,6 +94,20 @@ static EvolutionConfig ReadEvolution(ConfigNode node) {
   return c;
 }
 
+// root.Finish(), with an evolution key the algorithm does not take blamed on the flag that chose
+// the algorithm (`--algorithm cmaes` beside the GA's elites: in the file).
+static void FinishSayingTheAlgorithm(ConfigNode& root, const EvolutionConfig& c) {
+  try {
+    root.Finish();
+  } catch (const InputError& error) {
+    const std::string what = error.what();
+    const std::string origin = root.Child("evolution").Origin("algorithm");
+    if (what.find(": unknown key 'evolution.") == std::string::npos || origin.rfind("set by", 0) != 0)
+      throw;
+    throw InputError(what + " (the keys of evolution.algorithm " + c.algorithm + ", " + origin + ")");
+  }
+}
+
 // The scenario has a descriptor, and MAP-Elites' grid one size per axis.
 static void RequireDescriptor(const Experiment& e) {
   const std::vector<DescriptorAxis> axes = e.scenario->DescriptorAxes();
@@ -98,6 +119,30 @@ static void RequireDescriptor(const Experiment& e) {
     throw InputError(e.evolution.where_grid + ": must list " + std::to_string(axes.size()) +
                      " cell counts, one per descriptor axis of " + e.scenario_name + ", got " +
                      std::to_string(e.evolution.map_elites.grid.size()));
+}
+
+// What cannot work is refused before the first generation: a full CMA-ES whose covariance takes
+// too long to decompose (and to leave for a signal), a run whose checkpoint could not be read
+// back.
+static void RequireFeasibleRun(const Experiment& e) {
+  const int genes = e.scenario->GenomeLength();
+  if (e.evolution.algorithm == "cmaes" && genes > kMaxFullCmaesGenes)
+    throw InputError(e.evolution.where_algorithm + ": full CMA-ES keeps a " +
+                     std::to_string(genes) + " x " + std::to_string(genes) +
+                     " covariance and decomposes it every generation; it takes at most " +
+                     std::to_string(kMaxFullCmaesGenes) + " genes, the genome has " +
+                     std::to_string(genes) + "; use sep_cmaes (a diagonal covariance) or fewer "
+                     "genes (controller.hidden)");
+  const size_t bytes = CheckpointBytesBound(e.evolution, genes, e.scenario->DescriptorAxes().size());
+  if (bytes > kMaxInputFileBytes)
+    throw InputError(e.source + ": a run of " + std::to_string(e.evolution.population) +
+                     " genomes of " + std::to_string(genes) + " genes over " +
+                     std::to_string(e.evolution.generations) + " generations (" +
+                     e.evolution.algorithm + ") could write a checkpoint of up to " +
+                     std::to_string(bytes >> 20) + " MiB, above the " +
+                     std::to_string(kMaxInputFileBytes >> 20) +
+                     " MiB a checkpoint is read back at; use fewer genes (controller.hidden, "
+                     "sensors.profile_genomes: shared), genomes or generations");
 }
 
 Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overrides,
@@ -122,7 +167,7 @@ Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overri
   e.evolution = ReadEvolution(root.Child("evolution"));
   // the scenario's own keys; then nothing may be left unread
   e.scenario = factory(e.scenario_name, root);
-  root.Finish();
+  FinishSayingTheAlgorithm(root, e.evolution);
   e.effective = root.Effective();
   // MAP-Elites and novelty search need the scenario's behaviour descriptor
   if (NeedsDescriptor(e.evolution.algorithm)) RequireDescriptor(e);
@@ -131,6 +176,7 @@ Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overri
     e.evolution.population = CmaesDefaultPopulation(e.scenario->GenomeLength());
     e.effective["evolution"]["population"] = std::to_string(e.evolution.population);
   }
+  RequireFeasibleRun(e);
   return e;
 }
 
