@@ -29,6 +29,6 @@ RUN=$TMP/run
 "$BIN" evaluate "$RUN" --samples 3 >"$TMP/evaluate.log" 2>&1 || fail "evaluate exited with $?"
 
 PYTHONPATH=$MODULE_DIR SWARMSENSE_TEST_RUN=$RUN SWARMSENSE_TEST_CONFIG=$CONFIG \
-  /usr/bin/python3 -m unittest -v "$SRC/tests/python/test_swarmsense.py" >"$TMP/unittest.log" 2>&1 ||
+  /usr/bin/python3 -m unittest discover -v -s "$SRC/tests/python" -p test_swarmsense.py >"$TMP/unittest.log" 2>&1 ||
   fail "the module's tests failed: $(cat "$TMP/unittest.log")"
 echo "ok: $(tail -n 1 "$TMP/unittest.log")"

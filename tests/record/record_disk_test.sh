@@ -64,7 +64,10 @@ fi
 # --- 2. kill -9 mid-recording; an older binary's leftover ---------------------------------------
 dead=$(sh -c 'echo $$')  # a pid whose process has ended
 head -c 1000000 /dev/zero >"$TMP/k.h5.part-$dead"
-"$BIN" replay "$TMP/run" --record "$TMP/k.h5" >/dev/null 2>&1 &
+# a trial of 50,000 steps, so that 0.2 s is mid-recording on any machine (the 1,000-step one can
+# be done by then: a finished k.h5 is not a leftover)
+sed 's/^  steps: .*/  steps: 50000/' "$TMP/run/config.yaml" >"$TMP/long.yaml"
+"$BIN" replay "$TMP/run" --config "$TMP/long.yaml" --record "$TMP/k.h5" >/dev/null 2>&1 &
 PID=$!
 sleep 0.2
 kill -9 "$PID" 2>/dev/null
