@@ -27,9 +27,9 @@
       <freejoint name="root"/>
       <inertial pos="0 0 0" mass="20" diaginertia="1.66933 1.66933 3.33333"/>
       <geom name="bumper" type="sphere" size="0.5" group="2" contype="2" conaffinity="2"
-            condim="1" priority="1" rgba="0.2 0.45 0.8 0"/>
+            condim="1" priority="1" rgba="0.95 0.55 0.1 0"/>
       <geom name="hull" type="box" size="0.5 0.5 0.15" pos="0 0 0.13" group="2"
-            contype="0" conaffinity="0" mass="0" rgba="0.2 0.45 0.8 1"/>
+            contype="0" conaffinity="0" mass="0" rgba="0.95 0.55 0.1 1"/>
       <geom name="deck" type="box" size="0.3 0.3 0.015" pos="0.05 0 0.28"
             group="2" contype="0" conaffinity="0" mass="0" rgba="0.92 0.92 0.92 1"/>
       <geom name="left_pod" type="cylinder" size="0.06 0.08" pos="-0.45 0.35 -0.012"

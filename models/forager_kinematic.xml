@@ -12,7 +12,7 @@
       <joint name="y" type="slide" axis="0 1 0"/>
       <joint name="yaw" type="hinge" axis="0 0 1"/>
       <geom name="chassis" type="sphere" size="0.5" mass="20" group="2" contype="2"
-            conaffinity="2" condim="1" priority="1" rgba="0.2 0.45 0.8 1"/>
+            conaffinity="2" condim="1" priority="1" rgba="0.95 0.55 0.1 1"/>
       <geom name="gripper" type="box" size="0.12 0.2 0.02" pos="0.42 0 0.45" group="2"
             contype="0" conaffinity="0" mass="0" rgba="0.9 0.9 0.9 1"/>
       <geom name="left_wheel" type="cylinder" size="0.2 0.04" pos="0 0.5 -0.3"

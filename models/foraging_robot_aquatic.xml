@@ -27,9 +27,9 @@
       <freejoint name="root"/>
       <inertial pos="0 0 0" mass="0.0675" diaginertia="3.48806e-05 3.48806e-05 6.32813e-05"/>
       <geom name="bumper" type="sphere" size="0.0375" group="2" contype="2" conaffinity="2"
-            condim="1" priority="1" rgba="0.2 0.5 0.85 0"/>
+            condim="1" priority="1" rgba="0.95 0.55 0.1 0"/>
       <geom name="hull" type="box" size="0.0375 0.0375 0.015" pos="0 0 0.003" group="2"
-            contype="0" conaffinity="0" mass="0" rgba="0.2 0.5 0.85 1"/>
+            contype="0" conaffinity="0" mass="0" rgba="0.95 0.55 0.1 1"/>
       <geom name="deck" type="box" size="0.0225 0.0225 0.0015" pos="0.00375 0 0.018"
             group="2" contype="0" conaffinity="0" mass="0" rgba="0.92 0.92 0.92 1"/>
       <geom name="left_pod" type="cylinder" size="0.0045 0.006" pos="-0.03375 0.02625 -0.0072"

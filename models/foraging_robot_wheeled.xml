@@ -11,7 +11,7 @@
     <body name="base" pos="0 0 0.025">
       <freejoint name="root"/>
       <geom name="chassis" type="cylinder" size="0.0375 0.015" mass="0.2" group="2" contype="2"
-            conaffinity="2" condim="1" priority="1" rgba="0.85 0.2 0.15 1"/>
+            conaffinity="2" condim="1" priority="1" rgba="0.95 0.55 0.1 1"/>
       <geom name="nose" type="box" size="0.012 0.006 0.002" pos="0.022 0 0.016" group="2"
             contype="0" conaffinity="0" mass="0" rgba="1 1 1 1"/>
       <geom name="front_caster" type="sphere" size="0.005" pos="0.025 0 -0.02" mass="0.001"

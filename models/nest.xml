@@ -4,7 +4,7 @@
   <worldbody>
     <body name="nest" mocap="true" pos="0 0 0.005">
       <geom name="disc" type="cylinder" size="3 0.005" group="3" contype="0" conaffinity="0"
-            rgba="0.85 0.7 0.2 0.7"/>
+            rgba="0.48 0.31 0.84 0.7"/>
     </body>
   </worldbody>
 </mujoco>

@@ -27,9 +27,9 @@
       <freejoint name="root"/>
       <inertial pos="0 0 0" mass="0.15" diaginertia="0.00013625 0.00013625 0.00025"/>
       <geom name="bumper" type="sphere" size="0.05" group="2" contype="2" conaffinity="2"
-            condim="1" priority="1" rgba="0.85 0.2 0.2 0"/>
+            condim="1" priority="1" rgba="0.1 0.65 0.1 0"/>
       <geom name="hull" type="box" size="0.05 0.05 0.02" pos="0 0 0.005" group="2"
-            contype="0" conaffinity="0" mass="0" rgba="0.95 0.55 0.1 1"/>
+            contype="0" conaffinity="0" mass="0" rgba="0.1 0.65 0.1 1"/>
       <geom name="deck" type="box" size="0.03 0.03 0.002" pos="0.005 0 0.025"
             group="2" contype="0" conaffinity="0" mass="0" rgba="0.92 0.92 0.92 1"/>
       <geom name="left_pod" type="cylinder" size="0.006 0.008" pos="-0.045 0.035 -0.009"

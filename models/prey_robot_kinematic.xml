@@ -13,7 +13,7 @@
       <joint name="y" type="slide" axis="0 1 0"/>
       <joint name="yaw" type="hinge" axis="0 0 1"/>
       <geom name="chassis" type="sphere" size="0.05" mass="0.15" group="2" contype="2"
-            conaffinity="2" condim="1" priority="1" rgba="0.95 0.55 0.1 1"/>
+            conaffinity="2" condim="1" priority="1" rgba="0.1 0.65 0.1 1"/>
       <geom name="nose" type="box" size="0.015 0.008 0.002" pos="0.03 0 0.045" group="2"
             contype="0" conaffinity="0" mass="0" rgba="1 1 1 1"/>
       <geom name="left_wheel" type="cylinder" size="0.02 0.004" pos="0 0.05 -0.03"

@@ -16,7 +16,7 @@
     <body name="base" pos="0 0 0.05">
       <freejoint name="root"/>
       <geom name="chassis" type="sphere" size="0.05" mass="0.15" group="2" contype="2"
-            conaffinity="2" condim="1" priority="1" rgba="0.95 0.55 0.1 1"/>
+            conaffinity="2" condim="1" priority="1" rgba="0.1 0.65 0.1 1"/>
       <geom name="nose" type="box" size="0.015 0.008 0.002" pos="0.03 0 0.045" group="2"
             contype="0" conaffinity="0" mass="0" rgba="1 1 1 1"/>
       <geom name="front_caster" type="sphere" size="0.01" pos="0.035 0 -0.04" mass="0.002"

@@ -3,23 +3,24 @@
 #include <algorithm>
 #include <cmath>
 
+#include "src/core/palette.h"
+
 namespace swarmsense {
 
 namespace {
 
-// Overlay colours (rgba): translucent fields of view, opaque lines and markers.
-constexpr float kTargetSector[4] = {0.10f, 0.35f, 0.95f, 0.40f};  // prey / resource sensors
-constexpr float kWallSector[4] = {0.95f, 0.65f, 0.20f, 0.18f};    // wall sensors
-constexpr float kRobotSector[4] = {0.60f, 0.25f, 0.80f, 0.25f};   // robot sensors
-constexpr float kTrail[4] = {0.45f, 0.45f, 0.50f, 1.0f};
-// links teal and estimates magenta: colours no sector, robot or prey uses
-constexpr float kLink[4] = {0.0f, 0.60f, 0.55f, 1.0f};
-constexpr float kEstimate[4] = {0.90f, 0.0f, 0.75f, 1.0f};
-// on water (0.16, 0.42, 0.62): white wakes for trails, green links
-constexpr float kWaterTrail[4] = {0.92f, 0.95f, 1.0f, 1.0f};
-constexpr float kWaterLink[4] = {0.30f, 0.95f, 0.40f, 1.0f};
-constexpr float kForwardThrust[4] = {1.0f, 0.90f, 0.0f, 1.0f};   // yellow
-constexpr float kReverseThrust[4] = {0.80f, 0.30f, 1.0f, 1.0f};  // purple
+// Overlay colours (rgba) from the palette (src/core/palette.h): translucent fields of view,
+// opaque lines and markers.
+constexpr float kTargetSectorRgba[4] = {kTargetSector.r, kTargetSector.g, kTargetSector.b, 0.40f};
+constexpr float kWallSectorRgba[4] = {kWallSector.r, kWallSector.g, kWallSector.b, 0.18f};
+constexpr float kRobotSectorRgba[4] = {kRobotSector.r, kRobotSector.g, kRobotSector.b, 0.25f};
+constexpr float kTrailRgba[4] = {kTrail.r, kTrail.g, kTrail.b, 1.0f};
+constexpr float kLinkRgba[4] = {kLink.r, kLink.g, kLink.b, 1.0f};
+constexpr float kEstimateRgba[4] = {kEstimate.r, kEstimate.g, kEstimate.b, 1.0f};
+constexpr float kWaterTrailRgba[4] = {kWaterTrail.r, kWaterTrail.g, kWaterTrail.b, 1.0f};
+constexpr float kWaterLinkRgba[4] = {kWaterLink.r, kWaterLink.g, kWaterLink.b, 1.0f};
+constexpr float kForwardThrust[4] = {kThrustForward.r, kThrustForward.g, kThrustForward.b, 1.0f};
+constexpr float kReverseThrust[4] = {kThrustReverse.r, kThrustReverse.g, kThrustReverse.b, 1.0f};
 
 // The next free decor geom of `scene`, or nullptr when the buffer is full.
 mjvGeom* NextGeom(mjvScene* scene) {
@@ -49,14 +50,15 @@ void AddBackground(const Vec2& center, double half_x, double half_y, const float
 }
 
 const OverlayPalette& FloorPalette() {
-  static const OverlayPalette palette = {kTargetSector, kWallSector, kRobotSector, kTrail,
-                                         kLink,         kEstimate,   kTrailLift};
+  static const OverlayPalette palette = {kTargetSectorRgba, kWallSectorRgba, kRobotSectorRgba,
+                                         kTrailRgba,        kLinkRgba,       kEstimateRgba,
+                                         kTrailLift};
   return palette;
 }
 
 const OverlayPalette& WaterPalette() {
-  static const OverlayPalette palette = {kTargetSector, kWallSector, kRobotSector,
-                                         kWaterTrail,   kWaterLink,  kEstimate,
+  static const OverlayPalette palette = {kTargetSectorRgba, kWallSectorRgba, kRobotSectorRgba,
+                                         kWaterTrailRgba,   kWaterLinkRgba,  kEstimateRgba,
                                          kTrailOverSectorsLift};
   return palette;
 }

@@ -8,6 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
+import palette  # noqa: E402
 from report_stats import mean_sd  # noqa: E402
 from report_tables import task_factor  # noqa: E402
 from thesis_values import RANGE_GAP_M, thesis_result, thesis_trial_seconds  # noqa: E402
@@ -240,10 +241,12 @@ def sensor_range(setup, trace, out_dir, which="best run"):
     fig, ax = plt.subplots(figsize=(8.5, 4.2))
     times = [r["time"] for r in rows]
     every = max(1, len(rows) // 25)
+    # the sensor's and the preys' colours of the video and the viewer (report/palette.py)
     ax.plot(times, [r["range"] for r in rows], label="sensor range", marker="o", ms=3,
-            markevery=every)
+            markevery=every, color=palette.hex("target_sector"))
     ax.plot(times, [r["closest_prey"] for r in rows], label="distance to the closest prey",
-            marker="s", ms=3, linestyle="--", markevery=(every // 2, every))
+            marker="s", ms=3, linestyle="--", markevery=(every // 2, every),
+            color=palette.hex("prey"))
     if setup.variant == "dynamic":
         ax.plot(times, [r["closest_prey"] + RANGE_GAP_M for r in rows], color="tab:red",
                 linestyle=":", linewidth=1,

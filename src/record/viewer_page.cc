@@ -3,11 +3,13 @@
 #include <zlib.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
 
 #include "src/core/files.h"
+#include "src/core/palette.h"
 
 namespace swarmsense {
 
@@ -145,6 +147,18 @@ std::vector<double> NetworkBlock(const TrialRecording& recording, int robot) {
   return block;
 }
 
+// The palette (src/core/palette.h) as JSON: {"robot":"#f28c1a",...}, CSS hex colours.
+std::string PaletteJson() {
+  std::string out = "{";
+  for (const NamedRgb& c : kPalette) {
+    char hex[8];
+    auto byte = [](float v) { return static_cast<int>(std::lround(255 * v)); };
+    std::snprintf(hex, sizeof(hex), "#%02x%02x%02x", byte(c.rgb.r), byte(c.rgb.g), byte(c.rgb.b));
+    out += std::string(out.size() > 1 ? "," : "") + Json(c.name) + ":" + Json(hex);
+  }
+  return out + "}";
+}
+
 }  // namespace
 
 std::string ViewerPage(const TrialRecording& recording, const std::string& title) {
@@ -188,7 +202,7 @@ std::string ViewerPage(const TrialRecording& recording, const std::string& title
        << ",\"outputNames\":" << Json(layout.output_names) << ",\"hidden\":" << layout.hidden
        << ",\"counterNames\":" << Json(layout.counter_names) << ",\"sectorDirections\":" << Json(layout.sector_directions)
        << ",\"sectorRange\":" << Json(layout.sector_range) << ",\"sectorOpening\":" << Json(layout.sector_opening)
-       << ",\"attributes\":{\"seed\":" << Json(std::to_string(recording.seed()));
+       << ",\"palette\":" << PaletteJson() << ",\"attributes\":{\"seed\":" << Json(std::to_string(recording.seed()));
   for (const auto& [name, value] : recording.text_attributes()) meta << "," << Json(name) << ":" << Json(value);
   for (const auto& [name, value] : recording.number_attributes()) meta << "," << Json(name) << ":" << Json(value);
   for (const auto& [name, value] : recording.integer_attributes()) meta << "," << Json(name) << ":" << value;
