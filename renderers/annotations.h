@@ -1,12 +1,15 @@
 // Internal: what the renderer writes over a rendered frame in 2D (after mjr_render, before
 // mjr_readPixels): the text box (step, time, fitness, the scenario's caption), a scale bar and
-// a legend of the colours on screen, and labels of named places (SceneView::labels). Sizes
-// follow the image's height, so a 320x240 frame and a 1920x1080 one read alike.
+// a legend whose swatches have the shapes of what they stand for, in bands left and right of
+// the world (episode_renderer.h), and labels of named places (SceneView::labels). Sizes follow
+// the image's height, so a 320x240 frame and a 1920x1080 one read alike. Rectangles are
+// MuJoCo's: pixels from the image's bottom-left corner.
 #pragma once
 
 #include <mujoco/mujoco.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "src/eval/scene_view.h"
@@ -25,24 +28,44 @@ int AnnotationMargin(int height);
 // `max_px` pixels long at `px_per_m` (at least 1 mm).
 double ScaleBarMetres(double px_per_m, double max_px);
 
-// A legend line: a colour swatch and what it stands for.
+// The shape of a legend swatch: what the thing looks like in the frame.
+enum class Swatch {
+  kDisc,       // a body (robot, prey, intruder)
+  kRing,       // a thin ring (a detected prey)
+  kThickRing,  // a ring twice as thick (the target)
+  kLine,       // a line (a message, a trail, a thrust)
+  kCross,      // an x (an estimate)
+  kSector,     // a circular sector (a sensor's field of view)
+};
+
+// A legend line: a swatch of a colour and shape, and what it stands for.
 struct LegendEntry {
   std::string label;
   float rgba[4];
+  Swatch shape = Swatch::kDisc;
 };
 
-// Draws the scale bar (dark, AnnotationMargin() thick, ScaleBarMetres(px_per_m, 1/5 of the
-// viewport's width) long) in the viewport's bottom-left corner with its length written above.
-void DrawScaleBar(const mjrRect& viewport, double px_per_m, const mjrContext& context);
+// Width in pixels of `text` in the normal font (its widest line).
+int TextWidth(const std::string& text, const mjrContext& context);
 
-// Draws the legend's entries, one a line, in the viewport's bottom-right corner: a swatch of
-// each colour (opaque) and its label.
-void DrawLegend(const mjrRect& viewport, const std::vector<LegendEntry>& entries,
-                const mjrContext& context);
+// Draws `shape` in colour `rgba` (opaque) filling the square `box`.
+void DrawSwatch(const mjrRect& box, Swatch shape, const float rgba[4]);
 
-// `items` joined into lines ('\n' between), two spaces between items on a line, each line at
-// most `max_px` wide in the normal font where its items allow (an item longer is a line).
-std::string PackLines(const std::vector<std::string>& items, int max_px, const mjrContext& context);
+// Draws the scale bar (dark, AnnotationMargin() thick, ScaleBarMetres(px_per_m, the band's
+// width less 4 margins) long) in the bottom-left corner of `band`, its length written above;
+// returns the rectangle it covers.
+mjrRect DrawScaleBar(const mjrRect& band, double px_per_m, const mjrContext& context);
+
+// Width in pixels of the legend of `entries` (swatch, gap, label and their margins).
+int LegendWidth(const std::vector<LegendEntry>& entries, int height, const mjrContext& context);
+
+// Draws the legend's entries, one a line from the top-left corner of `band`: a swatch, then its
+// label; returns the rectangle it covers, and each swatch's in `swatches` when given.
+mjrRect DrawLegend(const mjrRect& band, const std::vector<LegendEntry>& entries,
+                   const mjrContext& context, std::vector<mjrRect>* swatches = nullptr);
+
+// Width and height in pixels of the box mjr_overlay draws around `text` (lines '\n' apart).
+std::pair<int, int> TextBoxSize(const std::string& text, const mjrContext& context);
 
 // Draws `text` (lines separated by '\n') in a box whose top-left corner is pixel (x, y) of
 // the viewport (y counted from its bottom), as mjr_overlay draws its boxes; a box that would

@@ -14,6 +14,7 @@
 #include "renderers/sector_meshes.h"
 #include "renderers/trails.h"
 #include "src/core/input_error.h"
+#include "src/core/palette.h"
 #include "src/physics/mujoco_runtime.h"
 
 namespace swarmsense {
@@ -21,8 +22,9 @@ namespace swarmsense {
 namespace {
 
 constexpr int kOverlayGeoms = 20000;                   // scene room beyond the model's own geoms
-constexpr float kCarrying[3] = {0.05f, 0.05f, 0.05f};  // robots carrying something: black
-constexpr float kBackground[4] = {1.0f, 1.0f, 1.0f, 1.0f};  // beyond the floor: white
+// robots carrying something, and the ground beyond the floor (src/core/palette.h)
+constexpr float kCarryingRgb[3] = {kCarrying.r, kCarrying.g, kCarrying.b};
+constexpr float kBackgroundRgba[4] = {kBackground.r, kBackground.g, kBackground.b, 1.0f};
 // Thrust arrows: length at full thrust and shaft half width per metre of hull length, at least
 // kThrustMinHalfWidthPx pixels wide, drawn kThrustClearance m above the hull's highest point.
 constexpr double kThrustArrowLength = 1.0;
@@ -90,9 +92,71 @@ double MinRobotPx(int height) { return std::max(3.0, 5.0 * height / 720); }
 double MinTargetPx(int height) { return std::max(2.0, 3.0 * height / 720); }
 constexpr double kHeadingRadii = 1.7;
 constexpr int kMinLegendHeight = 360;  // px: smaller frames have no room for a legend
-constexpr float kHeading[4] = {0.08f, 0.08f, 0.08f, 1.0f};
+constexpr float kHeading[4] = {kInk.r, kInk.g, kInk.b, 1.0f};  // heading marks, rims, rings
+// legend swatches of bodies when no view tells the model's colour (the palette's)
+constexpr float kPreyRgba[4] = {kPrey.r, kPrey.g, kPrey.b, 1.0f};
+constexpr float kIntruderRgba[4] = {kIntruder.r, kIntruder.g, kIntruder.b, 1.0f};
+constexpr float kCarryingRgba[4] = {kCarrying.r, kCarrying.g, kCarrying.b, 1.0f};
+
+// The items of a caption: its parts two spaces or more apart.
+std::vector<std::string> CaptionItems(const std::string& caption) {
+  std::vector<std::string> items;
+  for (size_t begin = caption.find_first_not_of(' '); begin != std::string::npos;) {
+    const size_t end = std::min(caption.find("  ", begin), caption.size());
+    items.push_back(caption.substr(begin, end - begin));
+    begin = caption.find_first_not_of(' ', end);
+  }
+  return items;
+}
 
 }  // namespace
+
+void NoteContents(const SceneView& view, int step, VideoContents* c) {
+  // kinds of bodies and overlays, their names, and the text's widest values
+  c->robots |= !view.robots.empty();
+  if (!view.target_name.empty()) c->target_name = view.target_name;
+  for (const SceneView::Sector& sector : view.sectors)
+    if (sector.kind >= 0 && sector.kind < 3) {
+      c->sectors[sector.kind] = true;
+      c->sector_names[sector.kind] = view.sector_names[sector.kind];
+    }
+  for (const SceneView::Marker& marker : view.markers) {
+    c->detected |= marker.visible && marker.highlight == 1;
+    c->target |= marker.visible && marker.highlight == 2;
+  }
+  c->links |= !view.links.empty();
+  c->estimates |= !view.estimates.empty();
+  c->carrying |= !view.carrying.empty();
+  for (const SceneView::Thrust& thrust : view.thrusts) {
+    c->forward_thrust |= thrust.fraction > 0;
+    c->reverse_thrust |= thrust.fraction < 0;
+  }
+  if (std::isfinite(view.fitness)) {
+    c->fitness_magnitude = std::max(c->fitness_magnitude, std::abs(view.fitness));
+    c->negative_fitness |= view.fitness < 0;
+  }
+  c->last_step = std::max(c->last_step, step);
+  c->last_time = std::max(c->last_time, view.time);
+  const std::vector<std::string> items = CaptionItems(view.caption);
+  if (c->caption_items.size() < items.size()) c->caption_items.resize(items.size());
+  for (size_t i = 0; i < items.size(); ++i)
+    if (items[i].size() > c->caption_items[i].size()) c->caption_items[i] = items[i];
+}
+
+std::string FitnessText(double fitness, const VideoContents& c) {
+  // fixed point with 3-4 significant digits at the largest magnitude, padded to its width
+  const double most = c.fitness_magnitude;
+  char text[64];
+  if (most > 0 && (most < 1e-2 || most >= 1e5)) {
+    std::snprintf(text, sizeof(text), "%.3e", fitness);
+    return text;
+  }
+  const int digits = most >= 1 ? static_cast<int>(std::floor(std::log10(most))) + 1 : 1;
+  const int decimals = std::clamp(4 - digits, 0, 4);
+  const int width = digits + (decimals > 0 ? 1 + decimals : 0) + (c.negative_fitness ? 1 : 0);
+  std::snprintf(text, sizeof(text), "%*.*f", width, decimals, fitness);
+  return text;
+}
 
 struct EpisodeRenderer::Impl {
   Impl() {
@@ -128,6 +192,10 @@ struct EpisodeRenderer::Impl {
   std::vector<uint8_t> bottom_up;        // pixels as OpenGL reads them
   std::vector<uint8_t> plain, overlaid;  // nice quality: without shadows, without/with overlays
   Image image;
+  VideoContents fixed_contents, frame_contents;  // FixContents()'s, or this frame's own
+  bool contents_fixed = false;
+  int band = 0;  // px: each annotation band's width (0 without text)
+  AnnotationLayout layout;
 
   void PlaceState(const mjData* state, const SceneView& view);
   void EditModelGeoms(const SceneView& view);
@@ -137,13 +205,16 @@ struct EpisodeRenderer::Impl {
   int RootOf(const Vec2& robot) const;
   std::vector<char> RobotRoots(const SceneView& view) const;  // per body: a robot's root
   void AddMinimumSizes(const SceneView& view, double line_px);
-  std::vector<LegendEntry> Legend(const SceneView& view) const;
+  const VideoContents& Contents() const { return contents_fixed ? fixed_contents : frame_contents; }
+  std::vector<LegendEntry> Legend(const VideoContents& contents, const SceneView* view) const;
+  std::vector<std::string> TextLines(const SceneView& view, int step) const;
+  int BandWidth() const;
+  void PaintBands();
   void DrawAnnotations(const SceneView& view, int step, const mjrRect& viewport);
   void Draw(const SceneView& view, int step, std::vector<uint8_t>* pixels, bool shadows = false);
   double HalfHeight(const SceneView& view) const;
   double CameraHeight(const SceneView& view) const;
   void SetCameraAndLight(const SceneView& view);
-  void DrawText(const SceneView& view, int step, const mjrRect& viewport);
 };
 
 EpisodeRenderer::EpisodeRenderer(const std::string& scene_xml, int width, int height,
@@ -201,6 +272,13 @@ EpisodeRenderer::EpisodeRenderer(const std::string& scene_xml, int width, int he
 
 EpisodeRenderer::~EpisodeRenderer() = default;
 
+void EpisodeRenderer::FixContents(const VideoContents& contents) {
+  impl_->fixed_contents = contents;
+  impl_->contents_fixed = true;
+}
+
+const AnnotationLayout& EpisodeRenderer::layout() const { return impl_->layout; }
+
 int EpisodeRenderer::width() const { return impl_->width; }
 int EpisodeRenderer::height() const { return impl_->height; }
 
@@ -209,6 +287,12 @@ void EpisodeRenderer::Observe(const SceneView& view) { impl_->trails.Record(view
 const Image& EpisodeRenderer::Render(const mjData* state, const SceneView& view, int step) {
   Impl& r = *impl_;
   r.gl->MakeCurrent();
+  // what the legend and text box hold (the video's, else this frame's), and so the bands
+  if (!r.contents_fixed) {
+    r.frame_contents = VideoContents();
+    NoteContents(view, std::max(step, 0), &r.frame_contents);
+  }
+  r.band = r.BandWidth();
   // the episode's state in the display model, then the abstract scene, camera and light
   r.PlaceState(state, view);
   mjv_updateScene(r.model.get(), r.data.get(), &r.option, &r.perturb, &r.camera, mjCAT_ALL,
@@ -247,6 +331,7 @@ void EpisodeRenderer::Impl::Draw(const SceneView& view, int step, std::vector<ui
   scene.flags[mjRND_SHADOW] = shadows;
   scene.lights[0].castshadow = shadows;
   mjr_render(viewport, &scene, &context);
+  PaintBands();
   if (style.text && step >= 0) DrawAnnotations(view, step, viewport);
   pixels->resize(static_cast<size_t>(width) * height * 3);
   mjr_readPixels(pixels->data(), nullptr, viewport, &context);
@@ -255,7 +340,7 @@ void EpisodeRenderer::Impl::Draw(const SceneView& view, int step, std::vector<ui
 void EpisodeRenderer::Impl::AddBackground(const SceneView& view) {
   // the picture's ground beyond the scene's floor
   const double half_height = HalfHeight(view), half_width = half_height * width / height;
-  swarmsense::AddBackground(view.frame_center, 1.2 * half_width, 1.2 * half_height, kBackground,
+  swarmsense::AddBackground(view.frame_center, 1.2 * half_width, 1.2 * half_height, kBackgroundRgba,
                             &scene);
 }
 
@@ -292,7 +377,7 @@ void EpisodeRenderer::Impl::EditModelGeoms(const SceneView& view) {
     if (geom.objtype == mjOBJ_GEOM) {
       const int body = m->geom_bodyid[geom.objid];
       if (hidden[body]) continue;
-      if (black[m->body_rootid[body]]) std::copy(kCarrying, kCarrying + 3, geom.rgba);
+      if (black[m->body_rootid[body]]) std::copy(kCarryingRgb, kCarryingRgb + 3, geom.rgba);
     }
     scene.geoms[kept++] = geom;
   }
@@ -359,48 +444,93 @@ void EpisodeRenderer::Impl::AddMinimumSizes(const SceneView& view, double line_p
   }
 }
 
-std::vector<LegendEntry> EpisodeRenderer::Impl::Legend(const SceneView& view) const {
-  // the robots, the task objects, then each overlay the frame shows (sectors as they look over
-  // a light floor)
+std::vector<LegendEntry> EpisodeRenderer::Impl::Legend(const VideoContents& c,
+                                                        const SceneView* view) const {
+  // the robots, the task objects, then each overlay the trial shows (sectors as they look over
+  // the floor), each swatch in the shape of what it stands for; the bodies' colours are the
+  // display model's (the palette's, tests/core/palette_test.py), read from `view` when given
   std::vector<LegendEntry> entries;
-  auto add = [&](const std::string& label, const float* rgba) {
-    LegendEntry e{label, {rgba[0], rgba[1], rgba[2], 1}};
-    if (rgba[3] < 1)
-      for (int k = 0; k < 3; ++k) e.rgba[k] = rgba[3] * rgba[k] + (1 - rgba[3]) * 0.9f;
+  auto add = [&](const std::string& label, const float* rgba, Swatch shape) {
+    LegendEntry e{label, {rgba[0], rgba[1], rgba[2], 1}, shape};
+    if (rgba[3] < 1) {
+      const float floor[3] = {kFloor.r, kFloor.g, kFloor.b};
+      for (int k = 0; k < 3; ++k) e.rgba[k] = rgba[3] * rgba[k] + (1 - rgba[3]) * floor[k];
+    }
     entries.push_back(e);
   };
-  const int robot = view.robots.empty() ? -1 : RootOf(view.robots[0]);
-  if (robot >= 0) add("robot", looks[robot].rgba);
-  int target = -1;
-  if (!view.markers.empty() && view.markers[0].mocap < model->nmocap)
-    target = mocap_body[view.markers[0].mocap];
-  const std::vector<char> is_robot = RobotRoots(view);
-  for (int b : mobile_roots)
-    if (target < 0 && !is_robot[b]) target = b;
-  if (!view.target_name.empty() && target >= 0) add(view.target_name, looks[target].rgba);
+  const float robot_rgba[4] = {kRobot.r, kRobot.g, kRobot.b, 1};
+  const float* robot = robot_rgba;
+  const float* target = c.target_name == "intruder" ? kIntruderRgba : kPreyRgba;
+  if (view) {
+    // the model's own colours of robot 0 and of the first task object
+    const int root = view->robots.empty() ? -1 : RootOf(view->robots[0]);
+    if (root >= 0) robot = looks[root].rgba;
+    int body = -1;
+    if (!view->markers.empty() && view->markers[0].mocap < model->nmocap)
+      body = mocap_body[view->markers[0].mocap];
+    const std::vector<char> is_robot = RobotRoots(*view);
+    for (int b : mobile_roots)
+      if (body < 0 && !is_robot[b]) body = b;
+    if (body >= 0) target = looks[body].rgba;
+  }
+  if (c.robots) add("robot", robot, Swatch::kDisc);
+  if (c.carrying) add("carrying", kCarryingRgba, Swatch::kDisc);
+  if (!c.target_name.empty()) add(c.target_name, target, Swatch::kDisc);
   const OverlayPalette& palette = on_water ? WaterPalette() : FloorPalette();
-  const char* kinds[3] = {"sensor", "wall sensor", "robot sensor"};
   for (int kind = 0; kind < 3 && style.sectors; ++kind)
-    if (std::any_of(view.sectors.begin(), view.sectors.end(),
-                    [&](const SceneView::Sector& s) { return s.kind == kind; }) &&
-        (kind != 1 || style.wall_sectors))
-      add(kinds[kind], SectorColour(kind, palette));
-  auto highlighted = [&](int level) {
-    return std::any_of(view.markers.begin(), view.markers.end(),
-                       [&](const SceneView::Marker& m) { return m.visible && m.highlight == level; });
-  };
-  if (highlighted(1)) add("ring: detected", kHeading);
-  if (highlighted(2)) add("thick ring: target", kHeading);
-  if (style.links && !view.links.empty()) add("message", palette.link);
-  if (style.estimates && !view.estimates.empty()) add("estimate", palette.estimate);
-  if (style.trails && !view.robots.empty()) add("trail", palette.trail);
+    if (c.sectors[kind] && (kind != 1 || style.wall_sectors))
+      add(c.sector_names[kind], SectorColour(kind, palette), Swatch::kSector);
+  if (c.detected) add("detected", kHeading, Swatch::kRing);
+  if (c.target) add("target (closest)", kHeading, Swatch::kThickRing);
+  if (style.links && c.links) add("message", palette.link, Swatch::kLine);
+  if (style.estimates && c.estimates) add("estimate", palette.estimate, Swatch::kCross);
+  if (style.trails && c.robots) add("trail", palette.trail, Swatch::kLine);
+  if (style.thrusts && c.forward_thrust) add("thrust ahead", ThrustColour(1), Swatch::kLine);
+  if (style.thrusts && c.reverse_thrust) add("thrust astern", ThrustColour(-1), Swatch::kLine);
   return entries;
+}
+
+std::vector<std::string> EpisodeRenderer::Impl::TextLines(const SceneView& view, int step) const {
+  // step, time, fitness, then the caption's items (two spaces apart in SceneView::caption,
+  // e.g. "preys 3  range 1.95 m  opening 45 deg"), one a line
+  char head[3][64];
+  std::snprintf(head[0], sizeof(head[0]), "T = %d", step);
+  std::snprintf(head[1], sizeof(head[1]), "t = %.1f s", view.time);
+  std::snprintf(head[2], sizeof(head[2]), "fitness %s", FitnessText(view.fitness, Contents()).c_str());
+  std::vector<std::string> lines = {head[0], head[1], head[2]};
+  for (const std::string& item : CaptionItems(view.caption)) lines.push_back(item);
+  return lines;
+}
+
+int EpisodeRenderer::Impl::BandWidth() const {
+  // the widest of the text box (at the trial's last step and time, its largest fitness and
+  // longest caption items) and the legend, with margins; the world keeps at least 16 px
+  if (!style.text) return 0;
+  const VideoContents& c = Contents();
+  SceneView widest;
+  widest.time = c.last_time;
+  widest.fitness = c.negative_fitness ? -c.fitness_magnitude : c.fitness_magnitude;
+  std::string text;
+  for (const std::string& line : TextLines(widest, c.last_step)) text += line + "\n";
+  for (const std::string& item : c.caption_items) text += item + "\n";
+  int needed = TextBoxSize(text, context).first;
+  if (height >= kMinLegendHeight)
+    needed = std::max(needed, LegendWidth(Legend(c, nullptr), height, context));
+  const int margin = AnnotationMargin(height);
+  return std::clamp(needed + 2 * margin, 0, std::max(0, (width - 16) / 2));
+}
+
+void EpisodeRenderer::Impl::PaintBands() {
+  // the bands in the background's colour: nothing of the world shows under the annotations
+  if (band <= 0) return;
+  for (const mjrRect& r : {mjrRect{0, 0, band, height}, mjrRect{width - band, 0, band, height}})
+    mjr_rectangle(r, kBackground.r, kBackground.g, kBackground.b, 1);
 }
 
 void EpisodeRenderer::Impl::DrawAnnotations(const SceneView& view, int step,
                                             const mjrRect& viewport) {
-  // the text box, each label beside its place, the scale bar and the legend
-  DrawText(view, step, viewport);
+  // each label beside its place in the world; the text box and the scale bar in the left band,
+  // the legend in the right one
   const double px_per_m = (height / 2.0) / HalfHeight(view);
   const int margin = AnnotationMargin(height);
   for (const SceneView::Label& label : view.labels) {
@@ -409,8 +539,25 @@ void EpisodeRenderer::Impl::DrawAnnotations(const SceneView& view, int step,
     if (x >= 0 && x < width && y >= 0 && y < height)
       DrawTextAt(viewport, x + margin, y - margin, label.text, context);
   }
-  DrawScaleBar(viewport, px_per_m, context);
-  if (height >= kMinLegendHeight) DrawLegend(viewport, Legend(view), context);
+  // rectangles from the bottom-left corner, as the layout's boxes from the top-left
+  auto box = [&](const mjrRect& r) {
+    return AnnotationLayout::Box{r.left, height - r.bottom - r.height, r.width, r.height};
+  };
+  layout = AnnotationLayout();
+  layout.band = band;
+  const mjrRect left = {0, 0, band, height}, right = {width - band, 0, band, height};
+  std::string text;
+  for (const std::string& line : TextLines(view, step)) text += (text.empty() ? "" : "\n") + line;
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, left, text.c_str(), "", &context);
+  const auto [text_width, text_height] = TextBoxSize(text, context);
+  layout.text = {0, 0, text_width, text_height};
+  layout.scale_bar = box(DrawScaleBar(left, px_per_m, context));
+  if (height < kMinLegendHeight) return;
+  const std::vector<LegendEntry> entries = Legend(Contents(), &view);
+  for (const LegendEntry& e : entries) layout.labels.push_back(e.label);
+  std::vector<mjrRect> swatches;
+  layout.legend = box(DrawLegend(right, entries, context, &swatches));
+  for (const mjrRect& r : swatches) layout.swatches.push_back(box(r));
 }
 
 void EpisodeRenderer::Impl::AddOverlays(const SceneView& view) {
@@ -456,8 +603,8 @@ void EpisodeRenderer::Impl::SizeThrustArrows(const SceneView& view) {
 }
 
 double EpisodeRenderer::Impl::HalfHeight(const SceneView& view) const {
-  // the frame, with a margin, fitted to the image's aspect
-  const double aspect = static_cast<double>(width) / height;
+  // the frame, with a margin, fitted to the world's aspect (the image less the bands)
+  const double aspect = static_cast<double>(width - 2 * band) / height;
   return kFrameMargin *
          std::max({view.frame_half_extent.y(), view.frame_half_extent.x() / aspect, 1e-3});
 }
@@ -504,25 +651,6 @@ void EpisodeRenderer::Impl::SetCameraAndLight(const SceneView& view) {
     light.diffuse[k] = style.nice ? 0.62f : 0.55f;
     light.specular[k] = style.nice ? 0.15f : 0.0f;
   }
-}
-
-void EpisodeRenderer::Impl::DrawText(const SceneView& view, int step, const mjrRect& viewport) {
-  // in the top-left corner: step, time, fitness, then the caption's items (separated by two
-  // spaces, e.g. "preys 3  range 1.95 m  opening 45 deg"), packed into lines at most 40 % of
-  // the frame's width
-  char head[3][64];
-  std::snprintf(head[0], sizeof(head[0]), "T = %d", step);
-  std::snprintf(head[1], sizeof(head[1]), "t = %.1f s", view.time);
-  std::snprintf(head[2], sizeof(head[2]), "fitness %.4g", view.fitness);
-  std::vector<std::string> items = {head[0], head[1], head[2]};
-  for (size_t begin = 0; begin < view.caption.size();) {
-    const size_t end = std::min(view.caption.find("  ", begin), view.caption.size());
-    if (end > begin) items.push_back(view.caption.substr(begin, end - begin));
-    begin = view.caption.find_first_not_of(' ', end);
-    if (begin == std::string::npos) break;
-  }
-  const std::string text = PackLines(items, static_cast<int>(0.4 * width), context);
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, text.c_str(), "", &context);
 }
 
 }  // namespace swarmsense

@@ -42,10 +42,11 @@ int EvenSide(double value) {
 
 }  // namespace
 
-std::pair<int, int> AutoFrameSize(const TrialFrame& frame, int height) {
+std::pair<int, int> AutoFrameSize(const TrialFrame& frame, int height, bool annotated) {
   const Vec2 extent = (frame.hi - frame.lo).cwiseMax(Vec2::Constant(1e-9));
   const int h = EvenSide(height);
-  return {EvenSide(h * extent.x() / extent.y()), h};
+  const double bands = annotated ? 2 * kAutoBandShare * h : 0;
+  return {EvenSide(h * extent.x() / extent.y() + bands), h};
 }
 
 TrialFrame FrameOfTrial(const Scenario& scenario, std::span<const double> genome,
@@ -58,6 +59,7 @@ TrialFrame FrameOfTrial(const Scenario& scenario, std::span<const double> genome
     if (seconds > 0 && view.time > seconds + 1e-9) return;
     frame.lo = frame.lo.cwiseMin(view.frame_center - view.frame_half_extent);
     frame.hi = frame.hi.cwiseMax(view.frame_center + view.frame_half_extent);
+    NoteContents(view, e.step, &frame.contents);
   };
   // the initial state, then every step, as ReplayForRendering shows them
   scenario.Begin(*episode, genome, trial);
@@ -73,6 +75,7 @@ VideoReport RecordVideo(const Scenario& scenario, std::span<const double> genome
   // one frame for the whole video (a scene that follows its robots would jump otherwise)
   const TrialFrame frame =
       plan.frame ? *plan.frame : FrameOfTrial(scenario, genome, trial, plan.seconds);
+  renderer.FixContents(frame.contents);
   SceneView framed;
   auto fix = [&](const SceneView& view) -> const SceneView& { return Framed(view, frame, &framed); };
   std::optional<FrameSchedule> schedule;  // known once the control step's length is
@@ -115,6 +118,7 @@ TrialResult RecordStills(const Scenario& scenario, std::span<const double> genom
                          const std::function<void(int step, const Image& image)>& on_frame,
                          const std::optional<StillsZoom>& zoom) {
   TrialFrame frame = FrameOfTrial(scenario, genome, trial, 0);
+  renderer.FixContents(frame.contents);
   SceneView framed;
   return ReplayForRendering(
       scenario, genome, trial, renderer, [&](const Episode& e, const SceneView& view) {

@@ -26,16 +26,22 @@ TrialResult ReplayForRendering(const Scenario& scenario, std::span<const double>
                                const StateObserver& on_state);
 
 // The smallest region holding every frame (SceneView::frame_center +- frame_half_extent) the
-// trial's views ask for over its first `seconds` (0: the whole trial), by replaying it once.
+// trial's views ask for over its first `seconds` (0: the whole trial), by replaying it once,
+// and what those views show (the legend and text box of the whole video).
 struct TrialFrame {
   Vec2 lo, hi;
+  VideoContents contents;
 };
 TrialFrame FrameOfTrial(const Scenario& scenario, std::span<const double> genome,
                         const TrialId& trial, double seconds);
 
+// Room for each annotation band (episode_renderer.h) in `--size auto` frames, per px of height.
+inline constexpr double kAutoBandShare = 0.32;
+
 // A frame size `height` px tall (even, 16..4096) and as wide as `frame` in proportion (even,
-// 16..4096): the picture `--size auto` gives, with no margin to fill.
-std::pair<int, int> AutoFrameSize(const TrialFrame& frame, int height);
+// 16..4096), plus 2 x kAutoBandShare x height for the annotation bands when `annotated`: the
+// picture `--size auto` gives.
+std::pair<int, int> AutoFrameSize(const TrialFrame& frame, int height, bool annotated = true);
 
 // What part of a trial a video shows, and how fast.
 struct VideoPlan {
@@ -56,13 +62,14 @@ struct VideoReport {
 
 // Records the trial as a video into `writer` (whose fps must be plan.fps); Finish() is the
 // caller's. Frame k shows the state nearest to simulated time k * speed / fps, every frame
-// framed as FrameOfTrial (the scene never re-frames during a video).
+// framed as FrameOfTrial, with its legend and text format (the scene never re-frames, the
+// legend never changes during a video).
 VideoReport RecordVideo(const Scenario& scenario, std::span<const double> genome,
                         const TrialId& trial, const VideoPlan& plan, EpisodeRenderer& renderer,
                         VideoWriter& writer);
 
 // Renders the states after the control steps in `steps` (0 = the initial state), each framed
-// as FrameOfTrial frames the whole trial, and hands each picture to `on_frame` in step order;
+// as FrameOfTrial frames the whole trial (and with its legend), and hands each picture to `on_frame` in step order;
 // returns the trial's result.
 // With `zoom`, each still is framed on robot `zoom->robot` instead, `zoom->half` m each way
 // around it (thesis Figure 3.5's close-up).

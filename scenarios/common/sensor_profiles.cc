@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include "src/core/input_error.h"
 
@@ -79,6 +80,19 @@ SwarmProfiles ReadSwarmProfiles(ConfigNode& sensors, double base_range, double b
   // one network for all, or one per profile
   s.per_profile_genome = sensors.Choice("profile_genomes", "shared", {"shared", "per_profile"}) == "per_profile";
   return s;
+}
+
+std::string SwarmProfiles::RangesText() const {
+  double lo = INFINITY, hi = 0;
+  for (const SensorProfile& p : profiles)
+    if (p.range > 0) lo = std::min(lo, p.range), hi = std::max(hi, p.range);
+  char text[64];
+  if (hi == 0) return "0 m";
+  if (lo == hi)
+    std::snprintf(text, sizeof(text), "%.3g m", hi);
+  else
+    std::snprintf(text, sizeof(text), "%.3g-%.3g m", lo, hi);
+  return text;
 }
 
 }  // namespace swarmsense

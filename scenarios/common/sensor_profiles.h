@@ -38,6 +38,8 @@ struct SwarmProfiles {
   std::vector<int> Assign(int robots) const;
   // The longest range of any profile (m).
   double MaxRange() const;
+  // The profiles' ranges for a legend: "0.8 m", or "0.4-1.6 m" when they differ (0 m skipped).
+  std::string RangesText() const;
   // Genes of the whole genome for a network of `network_genes`, and robot profile k's share.
   int GenomeLength(int network_genes) const;
   std::span<const double> NetworkGenes(std::span<const double> genome, int profile) const;

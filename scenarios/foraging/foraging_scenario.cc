@@ -290,6 +290,7 @@ void ForagingScenario::View(const Episode& episode, SceneView* view) const {
   // the task's count, then the limits of every sensor the robot has
   std::snprintf(caption, sizeof(caption), "preys %d", ep.preys_consumed);
   view->caption = caption;
+  view->sector_names[0] = config_.scanner_on ? "prey sensors, scanner" : "prey sensors";
   if (config_.prey_sensors > 0) {
     std::snprintf(caption, sizeof(caption), "  range %.2f m  opening %.0f deg", ep.range_used,
                   ep.opening_used * 180 / M_PI);

@@ -284,6 +284,8 @@ void IntruderScenario::View(const Episode& episode, SceneView* view) const {
   std::snprintf(caption, sizeof(caption), "%s  %d drones  covered %.0f%%", config_.setup_name.c_str(),
                 config_.drones, 100 * Result(episode).terms[kIntruderTermCovered]);
   view->caption = caption;
+  std::snprintf(caption, sizeof(caption), "intruder sensors %.3g m", config_.intruder_range);
+  view->sector_names[0] = caption;
 }
 
 std::vector<std::string> IntruderScenario::TraceColumns() const {

@@ -366,6 +366,7 @@ void NestForagingScenario::View(const Episode& episode, SceneView* view) const {
   std::snprintf(caption, sizeof(caption), "%s  foraged %d  cluster %d units", config_.setup_name.c_str(),
                 ep.foraged, ep.cluster.units);
   view->caption = caption;
+  view->sector_names[0] = "resource sensors " + config_.profiles.RangesText();
 }
 
 std::vector<std::string> NestForagingScenario::TraceColumns() const {

@@ -513,6 +513,8 @@ void PredatorPreyScenario::View(const Episode& episode, SceneView* view) const {
   std::snprintf(caption, sizeof(caption), "%s  %d robots  %d preys  captured %d", config_.setup_name.c_str(),
                 v.combination.robots, v.combination.preys, ep.captured);
   view->caption = caption;
+  view->sector_names[0] = (config_.sensing == PreySensing::kIdeal ? "ideal sensors " : "eyes ") +
+                          config_.profiles.RangesText();
 }
 
 std::vector<std::string> PredatorPreyScenario::TraceColumns() const {

@@ -67,7 +67,7 @@ void RenderTrial(const Experiment& e, const Genome& genome, const TrialId& trial
   plan.fps = video.fps;
   plan.speed = video.speed;
   plan.frame = FrameOfTrial(*e.scenario, genome, trial, plan.seconds);
-  // the given size, or (auto) kAutoVideoHeight px tall and as wide as the scene
+  // the given size, or (auto) kAutoVideoHeight px tall and as wide as the scene and its bands
   VideoSettings settings;
   std::tie(settings.width, settings.height) =
       video.width > 0 ? std::make_pair(video.width, video.height)

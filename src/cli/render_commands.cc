@@ -80,7 +80,7 @@ double Number(const CliArgs& args, const std::string& flag, double def, double l
 }
 
 // --size WxH (src/config/frame_size.h), or nullopt for `auto` (the default): kAutoHeight px tall and as wide as the
-// trial's frame in proportion (AutoFrameSize), so that no margin is left to fill.
+// trial's frame in proportion plus the annotation bands (AutoFrameSize).
 std::optional<std::pair<int, int>> SizeFlag(const CliArgs& args) {
   const std::string text = args.Get("size", "auto");
   if (text == "auto") return std::nullopt;
@@ -100,8 +100,9 @@ int RobotCount(const Experiment& e, const TrialId& trial) {
 }
 
 // The frame size: --size's, or the automatic one for `frame`.
-std::pair<int, int> SizeFor(const std::optional<std::pair<int, int>>& given, const TrialFrame& frame) {
-  return given ? *given : AutoFrameSize(frame, kAutoHeight);
+std::pair<int, int> SizeFor(const std::optional<std::pair<int, int>>& given, const TrialFrame& frame,
+                            const RenderStyle& style) {
+  return given ? *given : AutoFrameSize(frame, kAutoHeight, style.text);
 }
 
 // The style: --style FILE (strict), then the flags on top of it.
@@ -206,7 +207,7 @@ int CommandRender(const CliArgs& given) {
   plan.speed = args.Has("speed") ? speed : DefaultSpeed(e, plan.seconds);
   // the video's one frame, and its size from it unless --size gives one
   plan.frame = FrameOfTrial(*e.scenario, genome, trial, plan.seconds);
-  std::tie(settings.width, settings.height) = SizeFor(size, *plan.frame);
+  std::tie(settings.width, settings.height) = SizeFor(size, *plan.frame, style);
   const int width = settings.width, height = settings.height;
   // a line now and every few seconds: frames written, time taken, time left
   std::printf("rendering %s: %dx%d at %d fps, %gx\n", out.c_str(), width, height, plan.fps,
@@ -276,7 +277,7 @@ int CommandSnapshot(const CliArgs& given) {
   // one PNG per step, as the replay passes it, in the trial's frame (or the close-up's)
   const TrialFrame frame = zoom ? TrialFrame{Vec2::Constant(-zoom->half), Vec2::Constant(zoom->half)}
                                 : FrameOfTrial(*e.scenario, genome, trial, 0);
-  const auto [width, height] = SizeFor(size, frame);
+  const auto [width, height] = SizeFor(size, frame, style);
   EpisodeRenderer renderer(TrialScene(e, trial), width, height, style);
   std::vector<std::string> written;
   const TrialResult result =

@@ -81,7 +81,7 @@ const std::vector<Verb>& Verbs() {
        "      replay trial K exactly (as replay does) into an H.264 MP4 (off-screen, no display);\n"
        "      --speed X = simulated seconds per video second (default: the smallest of 1, 2, 5,\n"
        "      10, 20, ... that keeps the video within 60 s), --seconds T = only the first T s;\n"
-       "      --size auto (the default): 720 px tall and as wide as the scene, framed once\n",
+       "      --size auto (the default): 720 px tall, as wide as the scene plus the annotation bands\n",
        CommandRender},
       {"snapshot",
        "  swarmsense snapshot RUN_DIR [--sample K | --seed S] [--genome FILE] [--config FILE]\n"

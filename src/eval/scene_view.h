@@ -60,6 +60,8 @@ struct SceneView {
   // the legend's name for the task objects (markers, or the bodies that are not robots:
   // experiment B's preys); "" = none in the legend
   std::string target_name = "prey";
+  // the legend's name for the sensors of each Sector::kind, e.g. "eyes 0.8 m"
+  std::string sector_names[3] = {"sensors", "wall sensors", "robot sensors"};
 };
 
 }  // namespace swarmsense

@@ -1,13 +1,17 @@
 // What the renderer writes and draws so that a frame reads at any size: the font scale, the
-// scale bar (length by hand from the camera model of episode_renderer.h), the legend's
-// swatches, minimum on-screen sizes with a heading mark, estimates as crosses, and labels.
+// scale bar (length by hand from the camera model of episode_renderer.h), the annotations in
+// their bands beside the world, the legend's swatches and their shapes, a legend fixed by
+// FixContents, the fitness's fixed format, minimum on-screen sizes with a heading mark,
+// estimates as crosses, and labels.
 #include "renderers/annotations.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <string>
+#include <vector>
 
 #include "renderers/episode_renderer.h"
 #include "src/physics/mujoco_runtime.h"
@@ -41,6 +45,12 @@ constexpr double kScale = 120 / 2.06;
 std::pair<int, int> PixelOf(double x, double y) {
   return {static_cast<int>(std::floor(kWidth / 2.0 + x * kScale)),
           static_cast<int>(std::floor(kHeight / 2.0 - y * kScale))};
+}
+
+// Pixels per metre of the 4 x 4 m frame in a w x h image with annotation bands `band` px wide
+// (episode_renderer.h): the half height 1.03 x max(2, 2 h / (w - 2 band)).
+double ScaleWithBands(int w, int h, int band) {
+  return (h / 2.0) / (1.03 * std::max(2.0, 2.0 * h / (w - 2.0 * band)));
 }
 
 // "(r, g, b)" of a pixel, for messages.
@@ -103,41 +113,150 @@ TEST(ScaleBar, TheLongestOneTwoOrFiveTimesAPowerOfTenThatFits) {
   EXPECT_DOUBLE_EQ(ScaleBarMetres(1000, 0.5), 1e-3);  // less than 1 mm: 1 mm
 }
 
-TEST_F(AnnotationsTest, ScaleBarIsOneMetreAt58PixelsPerMetre) {
+TEST_F(AnnotationsTest, ScaleBarFitsItsBand) {
   EpisodeRenderer renderer(kTinyScene, kWidth, kHeight, Only(true));
   const Image& image = renderer.Render(data_.get(), view_, 0);
-  // 320 / 5 = 64 px at most: 1 m = round(58.25) = 58 px; margin 240 / 60 = 4 px; the bar's
-  // bottom-left corner 8 px from the image's: columns 8..65, rows 240 - 8 - 4 = 228..231
+  // the text box's band narrows the world: the scale by hand from the band, the bar the
+  // longest 1-2-5 length within the band less 4 margins (240 / 60 = 4 px), its bottom-left
+  // corner 8 px from the image's: rows 240 - 8 - 4 = 228..231 from column 8
+  const int band = renderer.layout().band;
+  ASSERT_GT(band, 20);
+  const double scale = ScaleWithBands(kWidth, kHeight, band);
+  const double metres = ScaleBarMetres(scale, band - 16);
+  const int length = static_cast<int>(std::lround(metres * scale));
+  EXPECT_LE(length, band - 16);
   int dark = 0;
-  for (int u = 0; u < 120; ++u) dark += image.Pixel(u, 230)[0] < 60;
-  EXPECT_EQ(dark, 58);
+  for (int u = 0; u < kWidth / 2; ++u) dark += image.Pixel(u, 230)[0] < 60;
+  EXPECT_EQ(dark, length) << metres << " m at " << scale << " px/m";
   EXPECT_LT(image.Pixel(8, 230)[0], 60);
-  EXPECT_LT(image.Pixel(65, 230)[0], 60);
-  EXPECT_GT(image.Pixel(66, 230)[0], 150);
+  EXPECT_LT(image.Pixel(8 + length - 1, 230)[0], 60);
+  EXPECT_GT(image.Pixel(8 + length, 230)[0], 150);
 }
 
-TEST_F(AnnotationsTest, LegendShowsTheColoursOnScreenOnly) {
+TEST_F(AnnotationsTest, LegendShowsWhatTheFrameShowsWithoutContents) {
   RenderStyle style = Only(true);
   style.links = style.estimates = true;
   constexpr int w = 640, h = 480;
   EpisodeRenderer renderer(kTinyScene, w, h, style);
-  // no links and no estimates in the view: robot and prey swatches only, in the bottom-right
-  // quarter (the links' teal and the estimates' magenta nowhere there)
+  // no links and no estimates in the view: robot and prey swatches only, in the right band
+  // (the links' teal and the estimates' magenta nowhere there)
   const Image& plain = renderer.Render(data_.get(), view_, 0);
-  EXPECT_GT(CountColour(plain, w / 2, w, h / 2, h, 0.85, 0.2, 0.15), 4) << "robot swatch";
-  EXPECT_GT(CountColour(plain, w / 2, w, h / 2, h, 0.1, 0.65, 0.1), 4) << "prey swatch";
-  EXPECT_EQ(CountColour(plain, w / 2, w, h / 2, h, 0.0, 0.6, 0.55), 0);
-  EXPECT_EQ(CountColour(plain, w / 2, w, h / 2, h, 0.9, 0.0, 0.75), 0);
-  // a link and an estimate far from that quarter: their swatches appear
+  const int band = renderer.layout().band;
+  EXPECT_EQ(renderer.layout().labels, (std::vector<std::string>{"robot", "prey"}));
+  EXPECT_GT(CountColour(plain, w - band, w, 0, h, 0.85, 0.2, 0.15), 4) << "robot swatch";
+  EXPECT_GT(CountColour(plain, w - band, w, 0, h, 0.1, 0.65, 0.1), 4) << "prey swatch";
+  EXPECT_EQ(CountColour(plain, w - band, w, 0, h, 0.0, 0.6, 0.55), 0);
+  EXPECT_EQ(CountColour(plain, w - band, w, 0, h, 0.9, 0.0, 0.75), 0);
+  // a link and an estimate: their swatches appear
   view_.links.push_back({Vec2(-1.5, 1.5), Vec2(-0.5, 1.5)});
   view_.estimates.push_back(Vec2(-1.5, 1.0));
   const Image& both = renderer.Render(data_.get(), view_, 0);
-  EXPECT_GT(CountColour(both, w / 2, w, h / 2, h, 0.0, 0.6, 0.55), 4) << "message swatch";
-  EXPECT_GT(CountColour(both, w / 2, w, h / 2, h, 0.9, 0.0, 0.75), 4) << "estimate swatch";
-  // below 360 px there is no room for a legend: no robot swatch in that quarter at 320x240
+  const int wider = renderer.layout().band;
+  EXPECT_GT(CountColour(both, w - wider, w, 0, h, 0.0, 0.6, 0.55), 4) << "message swatch";
+  EXPECT_GT(CountColour(both, w - wider, w, 0, h, 0.9, 0.0, 0.75), 4) << "estimate swatch";
+  // below 360 px there is no room for a legend: no robot swatch in the right band at 320x240
   EpisodeRenderer small(kTinyScene, kWidth, kHeight, style);
   const Image& tiny = small.Render(data_.get(), view_, 0);
-  EXPECT_EQ(CountColour(tiny, kWidth / 2, kWidth, kHeight / 2, kHeight, 0.85, 0.2, 0.15), 0);
+  const int small_band = small.layout().band;
+  EXPECT_TRUE(small.layout().labels.empty());
+  EXPECT_EQ(CountColour(tiny, kWidth - small_band, kWidth, 0, kHeight, 0.85, 0.2, 0.15), 0);
+}
+
+TEST_F(AnnotationsTest, FixedContentsGiveOneLegendForEveryFrame) {
+  RenderStyle style = Only(true);
+  style.links = style.estimates = true;
+  constexpr int w = 640, h = 480;
+  EpisodeRenderer renderer(kTinyScene, w, h, style);
+  // a video whose trial has messages later on: the message swatch from the first frame on
+  VideoContents contents;
+  NoteContents(view_, 0, &contents);
+  SceneView later = view_;
+  later.links.push_back({Vec2(-1.5, 1.5), Vec2(-0.5, 1.5)});
+  later.fitness = 11.0;
+  NoteContents(later, 90, &contents);
+  renderer.FixContents(contents);
+  view_.fitness = 6.003;
+  const Image& first = renderer.Render(data_.get(), view_, 0);
+  EXPECT_EQ(renderer.layout().labels, (std::vector<std::string>{"robot", "prey", "message"}));
+  const int band = renderer.layout().band;
+  const std::vector<uint8_t> first_pixels = first.rgb;
+  const Image& last = renderer.Render(data_.get(), later, 90);
+  EXPECT_EQ(renderer.layout().band, band) << "the bands keep their width";
+  // the right band (the legend) is the same picture in both frames
+  int differ = 0;
+  for (int v = 0; v < h; ++v)
+    for (int u = w - band; u < w; ++u)
+      differ += std::memcmp(first_pixels.data() + 3 * (static_cast<size_t>(v) * w + u),
+                            last.Pixel(u, v), 3) != 0;
+  EXPECT_EQ(differ, 0);
+}
+
+TEST_F(AnnotationsTest, SwatchesHaveTheShapesOfWhatTheyStandFor) {
+  RenderStyle style = Only(true);
+  style.links = style.estimates = style.sectors = true;
+  constexpr int w = 1280, h = 720;
+  EpisodeRenderer renderer(kTinyScene, w, h, style);
+  view_.markers[0].highlight = 2;
+  SceneView detected = view_;
+  detected.markers[0].highlight = 1;
+  detected.links.push_back({Vec2(-1.5, 1.5), Vec2(-0.5, 1.5)});
+  detected.estimates.push_back(Vec2(-1.5, 1.0));
+  detected.sectors.push_back({Vec2(-1, 0.5), 0, 0.5, 1.0, 0});
+  detected.sector_names[0] = "eyes 0.8 m";
+  VideoContents contents;
+  NoteContents(view_, 0, &contents);
+  NoteContents(detected, 1, &contents);
+  renderer.FixContents(contents);
+  const Image& image = renderer.Render(data_.get(), view_, 0);
+  const AnnotationLayout& layout = renderer.layout();
+  ASSERT_EQ(layout.labels, (std::vector<std::string>{"robot", "prey", "eyes 0.8 m", "detected",
+                                                     "target (closest)", "message", "estimate"}));
+  ASSERT_EQ(layout.swatches.size(), layout.labels.size());
+  // a swatch's pixel at (fx, fy) of its half side from its centre (y down)
+  auto at = [&](size_t entry, double fx, double fy) {
+    const AnnotationLayout::Box& b = layout.swatches[entry];
+    const double half = b.width / 2.0;
+    return image.Pixel(static_cast<int>(b.left + half + fx * half),
+                       static_cast<int>(b.top + half + fy * half));
+  };
+  const double white = 1.0, ink = 0.08;
+  // robot: a disc (its centre in colour, its corner white)
+  EXPECT_TRUE(Near(at(0, 0, 0), 0.85, 0.2, 0.15)) << Rgb(at(0, 0, 0));
+  EXPECT_TRUE(Near(at(0, -0.95, -0.95), white, white, white)) << Rgb(at(0, -0.95, -0.95));
+  // sensor: a sector opening to the right from the left edge's middle (40 % blue over the floor)
+  EXPECT_TRUE(Near(at(2, 0.5, 0), 0.4 * 0.1 + 0.6 * 0.93, 0.4 * 0.35 + 0.6 * 0.93,
+                   0.4 * 0.95 + 0.6 * 0.93)) << Rgb(at(2, 0.5, 0));
+  EXPECT_TRUE(Near(at(2, -0.8, -0.8), white, white, white)) << Rgb(at(2, -0.8, -0.8));
+  // detected: a thin ring (white inside, ink on it); target: a thicker ring
+  EXPECT_TRUE(Near(at(3, 0, 0), white, white, white)) << Rgb(at(3, 0, 0));
+  EXPECT_TRUE(Near(at(3, 0.7, 0), ink, ink, ink)) << Rgb(at(3, 0.7, 0));
+  EXPECT_TRUE(Near(at(3, 0.4, 0), white, white, white)) << "thin: " << Rgb(at(3, 0.4, 0));
+  EXPECT_TRUE(Near(at(4, 0, 0), white, white, white)) << Rgb(at(4, 0, 0));
+  EXPECT_TRUE(Near(at(4, 0.45, 0), ink, ink, ink)) << "thick: " << Rgb(at(4, 0.45, 0));
+  // message: a horizontal line (colour at the centre, white above it)
+  EXPECT_TRUE(Near(at(5, 0.5, 0), 0.0, 0.6, 0.55)) << Rgb(at(5, 0.5, 0));
+  EXPECT_TRUE(Near(at(5, 0, -0.5), white, white, white)) << Rgb(at(5, 0, -0.5));
+  // estimate: an x (colour at the centre and on a diagonal, white straight above the centre)
+  EXPECT_TRUE(Near(at(6, 0, 0), 0.9, 0.0, 0.75)) << Rgb(at(6, 0, 0));
+  EXPECT_TRUE(Near(at(6, 0.5, 0.5), 0.9, 0.0, 0.75)) << Rgb(at(6, 0.5, 0.5));
+  EXPECT_TRUE(Near(at(6, 0, -0.6), white, white, white)) << Rgb(at(6, 0, -0.6));
+}
+
+TEST(FitnessText, OneWidthForTheWholeVideo) {
+  VideoContents c;
+  c.fitness_magnitude = 11;  // 2 digits before the point: 2 decimals, 5 characters
+  EXPECT_EQ(FitnessText(6.003, c), " 6.00");
+  EXPECT_EQ(FitnessText(11, c), "11.00");
+  c.fitness_magnitude = 0.5;
+  EXPECT_EQ(FitnessText(0.25, c), "0.250");
+  c.negative_fitness = true;
+  EXPECT_EQ(FitnessText(0.25, c), " 0.250");
+  EXPECT_EQ(FitnessText(-0.5, c), "-0.500");
+  c = VideoContents();
+  c.fitness_magnitude = 9.702e-06;  // below 0.01: scientific
+  EXPECT_EQ(FitnessText(9.702e-06, c), "9.702e-06");
+  EXPECT_EQ(FitnessText(0, c), "0.000e+00");
+  EXPECT_EQ(FitnessText(0, VideoContents()), "0.000");
 }
 
 TEST_F(AnnotationsTest, TinyBodiesGrowToTheMinimumWithAHeadingMark) {
@@ -176,8 +295,11 @@ TEST_F(AnnotationsTest, ALabelIsWrittenBelowRightOfItsPlace) {
   const std::vector<uint8_t> without = renderer.Render(data_.get(), view_, 0).rgb;
   view_.labels.push_back({Vec2(0.2, 1.0), "nest"});
   const Image& with = renderer.Render(data_.get(), view_, 0);
-  // every changed pixel lies right of and below (0.2, 1.0) (pixel (171, 61)), within 100 px
-  const auto [u, v] = PixelOf(0.2, 1.0);
+  // every changed pixel lies right of and below (0.2, 1.0), within 100 px (the camera model
+  // with the bands)
+  const double scale = ScaleWithBands(kWidth, kHeight, renderer.layout().band);
+  const int u = static_cast<int>(std::floor(kWidth / 2.0 + 0.2 * scale));
+  const int v = static_cast<int>(std::floor(kHeight / 2.0 - 1.0 * scale));
   int changed = 0, outside = 0;
   for (int row = 0; row < kHeight; ++row)
     for (int column = 0; column < kWidth; ++column) {
@@ -190,19 +312,39 @@ TEST_F(AnnotationsTest, ALabelIsWrittenBelowRightOfItsPlace) {
   EXPECT_EQ(outside, 0);
 }
 
-TEST_F(AnnotationsTest, TextCoversLittleOfTheFrameAtAnySize) {
+TEST_F(AnnotationsTest, AnnotationsStayInTheirBandsAtAnySize) {
   view_.caption = "preys 3  range 1.95 m  opening 45 deg";
-  for (const auto& [w, h] : {std::make_pair(320, 240), std::make_pair(1280, 720)}) {
-    EpisodeRenderer off(kTinyScene, w, h, Only(false)), on(kTinyScene, w, h, Only(true));
-    const std::vector<uint8_t> a = off.Render(data_.get(), view_, 12).rgb;
-    const std::vector<uint8_t>& b = on.Render(data_.get(), view_, 12).rgb;
-    size_t changed = 0;
-    for (size_t i = 0; i < a.size(); i += 3) changed += a[i] != b[i] || a[i + 1] != b[i + 1];
-    const double share = static_cast<double>(changed) / (w * h);
-    // before this (one item a line, 100 % font at any height) the box alone covered about half
-    // of a 320x240 frame; now 16.5 % there and 4.1 % at 1280x720 (text box and scale bar)
-    EXPECT_GT(share, 0.01) << w << "x" << h;
-    EXPECT_LT(share, 0.2) << w << "x" << h;
+  for (const auto& [w, h] : {std::make_pair(320, 240), std::make_pair(640, 360),
+                             std::make_pair(1280, 720)}) {
+    RenderStyle style = Only(true);
+    style.links = style.estimates = true;
+    view_.links = {{Vec2(-1.5, 1.5), Vec2(1.5, -1.5)}};
+    EpisodeRenderer renderer(kTinyScene, w, h, style);
+    // the same frame without annotations (step -1) and with them: every changed pixel lies
+    // in a band, and each band holds some (the text box left, the legend right from 360 px)
+    const std::vector<uint8_t> bare = renderer.Render(data_.get(), view_, -1).rgb;
+    const Image& annotated = renderer.Render(data_.get(), view_, 12);
+    const int band = renderer.layout().band;
+    int in_world = 0, left = 0, right = 0;
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u) {
+        if (std::memcmp(bare.data() + 3 * (static_cast<size_t>(v) * w + u), annotated.Pixel(u, v), 3) == 0)
+          continue;
+        in_world += u >= band && u < w - band;
+        left += u < band;
+        right += u >= w - band;
+      }
+    EXPECT_EQ(in_world, 0) << w << "x" << h;
+    EXPECT_GT(left, 100) << w << "x" << h;
+    if (h >= 360) EXPECT_GT(right, 100) << w << "x" << h;
+    // the frame (4 x 4 m with its 3 % margin) fits between the bands, by the camera model
+    const double scale = ScaleWithBands(w, h, band);
+    EXPECT_LE(2 * 2.06 * scale, w - 2 * band + 1) << w << "x" << h;
+    const AnnotationLayout& layout = renderer.layout();
+    EXPECT_LE(layout.text.left + layout.text.width, band) << "text box " << w << "x" << h;
+    EXPECT_LE(layout.scale_bar.left + layout.scale_bar.width, band) << "scale bar";
+    if (h >= 360) EXPECT_GE(layout.legend.left, w - band) << "legend";
+    if (h >= 360) EXPECT_LE(layout.legend.left + layout.legend.width, w) << "legend";
   }
 }
 

@@ -71,12 +71,12 @@ grep '^frames ' "$TMP/default.log" | awk '{ if ($2 <= last) exit 1; last = $2 }'
   --size 160x120 -o "$TMP/first.mp4" </dev/null >"$TMP/first.log" 2>&1 || fail "render --seconds 130 failed"
 grep -q "(26.00 s), 129.0 s simulated at 5x" "$TMP/first.log" || fail "--seconds 130: $(tail -1 "$TMP/first.log")"
 
-# --- render without --size: 720 px tall and as wide as the scene's frame (experiment A's
-# arena is square: 720x720, no margin to fill) -------------------------------------------------
+# --- render without --size: 720 px tall and as wide as the scene's frame plus the two
+# annotation bands (experiment A's arena is square: 720 + 2 x 0.32 x 720 = 1180.8 -> 1180) ------
 "$BIN" render "$RUN" --seconds 1 --fps 2 -o "$TMP/auto.mp4" </dev/null >"$TMP/auto.log" 2>&1 ||
   fail "render without --size exited with $?: $(cat "$TMP/auto.log")"
 ffprobe -v error -select_streams v:0 -show_entries stream=width,height -of csv=p=0 "$TMP/auto.mp4" |
-  grep -qx "720,720" || fail "auto size: $(tail -1 "$TMP/auto.log")"
+  grep -qx "1180,720" || fail "auto size: $(tail -1 "$TMP/auto.log")"
 
 # --- snapshot ---------------------------------------------------------------------------------
 "$BIN" snapshot "$RUN" --sample 1 --at 40,5,20 --size 160x120 --trails off -o "$TMP/frames" \
