@@ -152,7 +152,7 @@ std::string PaletteJson() {
   std::string out = "{";
   for (const NamedRgb& c : kPalette) {
     char hex[8];
-    auto byte = [](float v) { return static_cast<int>(std::lround(255 * v)); };
+    auto byte = [](float v) { return static_cast<int>(std::lround(255.0 * v)); };  // in double
     std::snprintf(hex, sizeof(hex), "#%02x%02x%02x", byte(c.rgb.r), byte(c.rgb.g), byte(c.rgb.b));
     out += std::string(out.size() > 1 ? "," : "") + Json(c.name) + ":" + Json(hex);
   }
