@@ -110,13 +110,14 @@ mjrRect DrawScaleBar(const mjrRect& band, double px_per_m, const mjrContext& con
 }
 
 int LegendWidth(const std::vector<LegendEntry>& entries, int height, const mjrContext& context) {
-  // as DrawLegend lays a line out: margin, swatch, margin, the label's box (4 margins of padding)
+  // as DrawLegend lays a line out: 2 margins, swatch, margin, the label's box (mjr_overlay pads
+  // a text by less than a character's height)
   const int margin = AnnotationMargin(height);
   const int swatch = std::max(5, context.charHeight);
   int widest = 0;
   for (const LegendEntry& entry : entries)
     widest = std::max(widest, TextWidth(entry.label, context));
-  return entries.empty() ? 0 : 2 * margin + swatch + margin + widest + 4 * margin;
+  return entries.empty() ? 0 : 2 * margin + swatch + margin + widest + context.charHeight;
 }
 
 mjrRect DrawLegend(const mjrRect& band, const std::vector<LegendEntry>& entries,

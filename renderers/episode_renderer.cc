@@ -513,11 +513,11 @@ int EpisodeRenderer::Impl::BandWidth() const {
   std::string text;
   for (const std::string& line : TextLines(widest, c.last_step)) text += line + "\n";
   for (const std::string& item : c.caption_items) text += item + "\n";
-  int needed = TextBoxSize(text, context).first;
-  if (height >= kMinLegendHeight)
-    needed = std::max(needed, LegendWidth(Legend(c, nullptr), height, context));
   const int margin = AnnotationMargin(height);
-  return std::clamp(needed + 2 * margin, 0, std::max(0, (width - 16) / 2));
+  int needed = TextBoxSize(text, context).first + 2 * margin;
+  if (height >= kMinLegendHeight)
+    needed = std::max(needed, LegendWidth(Legend(c, nullptr), height, context) + margin);
+  return std::clamp(needed, 0, std::max(0, (width - 16) / 2));
 }
 
 void EpisodeRenderer::Impl::PaintBands() {
@@ -533,11 +533,26 @@ void EpisodeRenderer::Impl::DrawAnnotations(const SceneView& view, int step,
   // the legend in the right one
   const double px_per_m = (height / 2.0) / HalfHeight(view);
   const int margin = AnnotationMargin(height);
+  // (within the world, between the bands; a label that would cover one already written goes
+  // below it: C's cluster and the memory of it share a place)
+  const mjrRect world = {band, 0, std::max(1, width - 2 * band), height};
+  std::vector<mjrRect> written;
   for (const SceneView::Label& label : view.labels) {
-    const int x = static_cast<int>(width / 2.0 + (label.position.x() - view.frame_center.x()) * px_per_m);
-    const int y = static_cast<int>(height / 2.0 + (label.position.y() - view.frame_center.y()) * px_per_m);
-    if (x >= 0 && x < width && y >= 0 && y < height)
-      DrawTextAt(viewport, x + margin, y - margin, label.text, context);
+    const int x = static_cast<int>(width / 2.0 + (label.position.x() - view.frame_center.x()) * px_per_m) - band;
+    int y = static_cast<int>(height / 2.0 + (label.position.y() - view.frame_center.y()) * px_per_m);
+    if (x < 0 || x >= world.width || y < 0 || y >= height) continue;
+    const auto [w, h] = TextBoxSize(label.text, context);
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (const mjrRect& r : written)
+        if (x + margin < r.left + r.width && r.left < x + margin + w && y - margin > r.bottom &&
+            y - margin - h < r.bottom + r.height) {
+          y = r.bottom + margin;  // its top just under the other's bottom
+          moved = true;
+        }
+    }
+    DrawTextAt(world, x + margin, y - margin, label.text, context);
+    written.push_back({x + margin, y - margin - h, w, h});
   }
   // rectangles from the bottom-left corner, as the layout's boxes from the top-left
   auto box = [&](const mjrRect& r) {

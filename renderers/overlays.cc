@@ -12,7 +12,7 @@ namespace {
 // Overlay colours (rgba) from the palette (src/core/palette.h): translucent fields of view,
 // opaque lines and markers.
 constexpr float kTargetSectorRgba[4] = {kTargetSector.r, kTargetSector.g, kTargetSector.b, 0.40f};
-constexpr float kWallSectorRgba[4] = {kWallSector.r, kWallSector.g, kWallSector.b, 0.18f};
+constexpr float kWallSectorRgba[4] = {kWallSector.r, kWallSector.g, kWallSector.b, 0.30f};
 constexpr float kRobotSectorRgba[4] = {kRobotSector.r, kRobotSector.g, kRobotSector.b, 0.25f};
 constexpr float kTrailRgba[4] = {kTrail.r, kTrail.g, kTrail.b, 1.0f};
 constexpr float kLinkRgba[4] = {kLink.r, kLink.g, kLink.b, 1.0f};

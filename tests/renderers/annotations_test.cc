@@ -291,25 +291,55 @@ TEST_F(AnnotationsTest, EstimatesAreMagentaCrosses) {
 }
 
 TEST_F(AnnotationsTest, ALabelIsWrittenBelowRightOfItsPlace) {
-  EpisodeRenderer renderer(kTinyScene, kWidth, kHeight, Only(true));
+  constexpr int w = 640, h = 480;  // room right of the place, inside the world
+  EpisodeRenderer renderer(kTinyScene, w, h, Only(true));
   const std::vector<uint8_t> without = renderer.Render(data_.get(), view_, 0).rgb;
   view_.labels.push_back({Vec2(0.2, 1.0), "nest"});
   const Image& with = renderer.Render(data_.get(), view_, 0);
   // every changed pixel lies right of and below (0.2, 1.0), within 100 px (the camera model
   // with the bands)
-  const double scale = ScaleWithBands(kWidth, kHeight, renderer.layout().band);
-  const int u = static_cast<int>(std::floor(kWidth / 2.0 + 0.2 * scale));
-  const int v = static_cast<int>(std::floor(kHeight / 2.0 - 1.0 * scale));
+  const double scale = ScaleWithBands(w, h, renderer.layout().band);
+  const int u = static_cast<int>(std::floor(w / 2.0 + 0.2 * scale));
+  const int v = static_cast<int>(std::floor(h / 2.0 - 1.0 * scale));
   int changed = 0, outside = 0;
-  for (int row = 0; row < kHeight; ++row)
-    for (int column = 0; column < kWidth; ++column) {
-      const size_t i = 3 * (static_cast<size_t>(row) * kWidth + column);
+  for (int row = 0; row < h; ++row)
+    for (int column = 0; column < w; ++column) {
+      const size_t i = 3 * (static_cast<size_t>(row) * w + column);
       if (without[i] == with.rgb[i] && without[i + 1] == with.rgb[i + 1]) continue;
       ++changed;
       outside += column < u || row < v || column > u + 100 || row > v + 100;
     }
   EXPECT_GT(changed, 20);
-  EXPECT_EQ(outside, 0);
+  EXPECT_EQ(outside, 0) << "band " << renderer.layout().band << ", place (" << u << ", " << v << ")";
+}
+
+TEST_F(AnnotationsTest, LabelsSharingAPlaceAreStacked) {
+  constexpr int w = 640, h = 480;
+  EpisodeRenderer renderer(kTinyScene, w, h, Only(true));
+  // rows that differ between two pictures: the first and the last
+  auto rows = [&](const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+    int first = -1, last = -1;
+    for (int row = 0; row < h; ++row)
+      for (int column = 0; column < w; ++column) {
+        const size_t i = 3 * (static_cast<size_t>(row) * w + column);
+        if (std::memcmp(a.data() + i, b.data() + i, 3) == 0) continue;
+        if (first < 0) first = row;
+        last = row;
+      }
+    return std::make_pair(first, last);
+  };
+  const std::vector<uint8_t> none = renderer.Render(data_.get(), view_, 0).rgb;
+  view_.labels.push_back({Vec2(0.2, 1.0), "cluster: 9 units"});
+  const std::vector<uint8_t> one = renderer.Render(data_.get(), view_, 0).rgb;
+  view_.labels.push_back({Vec2(0.2, 1.0), "memory: 7 robots"});
+  const std::vector<uint8_t> two = renderer.Render(data_.get(), view_, 0).rgb;
+  // C's cluster and the memory of it at one place: the second box begins where the first ends
+  const auto [first_top, first_bottom] = rows(none, one);
+  const auto [second_top, second_bottom] = rows(one, two);
+  ASSERT_GE(first_top, 0);
+  ASSERT_GE(second_top, 0);
+  EXPECT_GE(second_top, first_bottom - 1) << "first label rows " << first_top << "-" << first_bottom;
+  EXPECT_GT(second_bottom, first_bottom + 5);
 }
 
 TEST_F(AnnotationsTest, AnnotationsStayInTheirBandsAtAnySize) {
@@ -336,15 +366,19 @@ TEST_F(AnnotationsTest, AnnotationsStayInTheirBandsAtAnySize) {
       }
     EXPECT_EQ(in_world, 0) << w << "x" << h;
     EXPECT_GT(left, 100) << w << "x" << h;
-    if (h >= 360) EXPECT_GT(right, 100) << w << "x" << h;
+    if (h >= 360) {
+      EXPECT_GT(right, 100) << w << "x" << h;
+    }
     // the frame (4 x 4 m with its 3 % margin) fits between the bands, by the camera model
     const double scale = ScaleWithBands(w, h, band);
     EXPECT_LE(2 * 2.06 * scale, w - 2 * band + 1) << w << "x" << h;
     const AnnotationLayout& layout = renderer.layout();
     EXPECT_LE(layout.text.left + layout.text.width, band) << "text box " << w << "x" << h;
     EXPECT_LE(layout.scale_bar.left + layout.scale_bar.width, band) << "scale bar";
-    if (h >= 360) EXPECT_GE(layout.legend.left, w - band) << "legend";
-    if (h >= 360) EXPECT_LE(layout.legend.left + layout.legend.width, w) << "legend";
+    if (h >= 360) {
+      EXPECT_GE(layout.legend.left, w - band) << "legend";
+      EXPECT_LE(layout.legend.left + layout.legend.width, w) << "legend";
+    }
   }
 }
 
