@@ -131,6 +131,8 @@ mjrRect DrawLegend(const mjrRect& band, const std::vector<LegendEntry>& entries,
     const LegendEntry& entry = entries[i];
     const int bottom = top - static_cast<int>(i + 1) * line;
     const mjrRect square = {left, bottom + (line - swatch) / 2, swatch, swatch};
+    if (entry.backdrop[3] > 0)
+      mjr_rectangle(square, entry.backdrop[0], entry.backdrop[1], entry.backdrop[2], 1);
     DrawSwatch(square, entry.shape, entry.rgba);
     if (swatches) swatches->push_back(square);
     const mjrRect box = {left + swatch + margin, bottom, TextWidth(entry.label, context) + 4 * margin,

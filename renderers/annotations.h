@@ -43,6 +43,7 @@ struct LegendEntry {
   std::string label;
   float rgba[4];
   Swatch shape = Swatch::kDisc;
+  float backdrop[4] = {0, 0, 0, 0};  // the ground it is drawn on, when alpha > 0 (water)
 };
 
 // Width in pixels of `text` in the normal font (its widest line).

@@ -447,15 +447,17 @@ void EpisodeRenderer::Impl::AddMinimumSizes(const SceneView& view, double line_p
 std::vector<LegendEntry> EpisodeRenderer::Impl::Legend(const VideoContents& c,
                                                         const SceneView* view) const {
   // the robots, the task objects, then each overlay the trial shows (sectors as they look over
-  // the floor), each swatch in the shape of what it stands for; the bodies' colours are the
+  // the ground), each swatch in the shape of what it stands for, on water over a square of
+  // water (its white trails would not show on the white band); the bodies' colours are the
   // display model's (the palette's, tests/core/palette_test.py), read from `view` when given
   std::vector<LegendEntry> entries;
+  const Rgb ground = on_water ? kWater : kFloor;
   auto add = [&](const std::string& label, const float* rgba, Swatch shape) {
     LegendEntry e{label, {rgba[0], rgba[1], rgba[2], 1}, shape};
-    if (rgba[3] < 1) {
-      const float floor[3] = {kFloor.r, kFloor.g, kFloor.b};
-      for (int k = 0; k < 3; ++k) e.rgba[k] = rgba[3] * rgba[k] + (1 - rgba[3]) * floor[k];
-    }
+    const float under[3] = {ground.r, ground.g, ground.b};
+    if (rgba[3] < 1)
+      for (int k = 0; k < 3; ++k) e.rgba[k] = rgba[3] * rgba[k] + (1 - rgba[3]) * under[k];
+    if (on_water) std::copy(under, under + 3, e.backdrop), e.backdrop[3] = 1;
     entries.push_back(e);
   };
   const float robot_rgba[4] = {kRobot.r, kRobot.g, kRobot.b, 1};

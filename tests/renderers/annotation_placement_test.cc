@@ -100,6 +100,19 @@ TEST_P(AnnotationPlacement, AnnotationsCoverNothingOfTheWorld) {
       EXPECT_LE(layout.text.top + layout.text.height, layout.scale_bar.top) << "text over the bar";
       EXPECT_GE(layout.legend.left, w - band);
       EXPECT_LE(layout.legend.top + layout.legend.height, h);
+      // every swatch shows on its band: some of its pixels are not the band's white (the
+      // water's white trails get a square of water)
+      ASSERT_EQ(layout.swatches.size(), layout.labels.size());
+      for (size_t k = 0; k < layout.swatches.size(); ++k) {
+        const AnnotationLayout::Box& b = layout.swatches[k];
+        int coloured = 0;
+        for (int y = b.top; y < b.top + b.height; ++y)
+          for (int x = b.left; x < b.left + b.width; ++x) {
+            const uint8_t* p = image.Pixel(x, y);
+            coloured += p[0] < 235 || p[1] < 235 || p[2] < 235;
+          }
+        EXPECT_GE(coloured, 2) << "swatch of " << layout.labels[k];
+      }
     });
     EXPECT_EQ(shown, 3);
   }
