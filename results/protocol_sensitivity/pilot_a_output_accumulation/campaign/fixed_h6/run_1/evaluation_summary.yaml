@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 22.95763546227732, sd: 3.7229378767909704, median: 23.008991678228977, min: 9.990246486444597, max: 36.01031693545899}
+preys: {mean: 22.95, sd: 3.721015935999147, median: 23, min: 10, max: 36}
+bootstrap: {mean: 0.0076824522773156715, sd: 0.0029755761695853303, median: 0.008381442120864257, min: -0.008720513555403635, max: 0.010316935458988631}
+collision_penalty: {mean: 4.699e-05, sd: 0.0001923070196274172, median: 0, min: 0, max: 0.0011719999999999999}
+collision_steps: {mean: 46.99, sd: 192.30701962741693, median: 0, min: 0, max: 1172}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 21.69785861948588, sd: 2.770577568208471, median: 22.007941931961767, min: 12.996080818022719, max: 29.00946735653991}
+preys: {mean: 21.69, sd: 2.7695859005645693, median: 22, min: 13, max: 29}
+bootstrap: {mean: 0.007862729485889054, sd: 0.0018828134912205173, median: 0.0083090108293074, min: -0.003919181977281046, max: 0.009976436446658452}
+collision_penalty: {mean: 4.11e-06, sd: 1.3724485970393028e-05, median: 0, min: 0, max: 0.00010899999999999999}
+collision_steps: {mean: 4.11, sd: 13.724485970393033, median: 0, min: 0, max: 109}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}

@@ -1,0 +1,10 @@
+# post-evaluation of best.txt
+samples: 100
+failed: 0
+fitness: {mean: 21.627063794403675, sd: 4.476154819415262, median: 22.008523304860866, min: 7.992748236565841, max: 31.00924615508854}
+preys: {mean: 21.62, sd: 4.473897358652473, median: 22, min: 8, max: 31}
+bootstrap: {mean: 0.007179404403673213, sd: 0.003039921192350664, median: 0.008168357978515239, min: -0.010671170361423628, max: 0.009798107896187652}
+collision_penalty: {mean: 0.00011561000000000001, sd: 0.00023315486226536153, median: 0, min: 0, max: 0.001041}
+collision_steps: {mean: 115.61, sd: 233.15486226536186, median: 0, min: 0, max: 1041}
+mean_range: {mean: 3, sd: 0, median: 3, min: 3, max: 3}
+mean_opening_deg: {mean: 90.00000000000479, sd: 5.712978550373078e-14, median: 90.00000000000485, min: 90.00000000000485, max: 90.00000000000485}
