@@ -4,7 +4,8 @@
 #   scripts/replication/archive.sh QUEUE_OUT_DIR COMMIT [ARCHIVE]
 # writes ARCHIVE (default results/in_progress/replication-queue.tar.xz) whole (temporary file,
 # rename) with every file of QUEUE_OUT_DIR but the per-generation genomes (kept for
-# experiment_a_long, whose per-generation range gap needs them) and the HDF5 recordings, plus
+# experiment_a_long, whose per-generation range gap needs them), the HDF5 recordings and the
+# videos and viewer pages (a resumed campaign makes them again), plus
 # QUEUE_COMMIT naming the commit whose binary ran the queue. Resume: check that commit out,
 # build it, extract the archive into its runs/replication, re-run scripts/replication/queue.sh.
 set -euo pipefail
@@ -14,7 +15,7 @@ archive=${3:-results/in_progress/replication-queue.tar.xz}
 [ -d "$dir" ] || { echo "archive: $dir: no such folder" >&2; exit 2; }
 mkdir -p "$(dirname "$archive")"
 echo "$commit" >"$dir/QUEUE_COMMIT"
-tar -C "$dir" -cJf "$archive.part" --exclude='*.h5' --exclude='*.part-*' \
+tar -C "$dir" -cJf "$archive.part" --exclude='*.h5' --exclude='*.part-*' --exclude='*.mp4' --exclude='best.html' \
   --exclude='./pilot_*/*/run_*/genomes' --exclude='./experiment_*_confirmatory/*/run_*/genomes' .
 mv "$archive.part" "$archive"
 echo "archive: wrote $archive ($(du -h "$archive" | cut -f1))"
