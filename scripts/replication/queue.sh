@@ -46,6 +46,8 @@ step "3: the range gap of every dynamic run"
 
 step "2: re-evolution pilots of A"
 for name in pilot_a_stop_while_picking pilot_a_output_accumulation; do
+  # done: its post-evaluation table and range gaps are there (restore.sh copies the published ones)
+  if [ -f $ps/$name/runs.csv ] && [ -f $ps/$name/range_gap_runs.csv ]; then step "$name: done"; continue; fi
   campaign $name
   pe $out/$name $ps/$name --samples 100
   /usr/bin/python3 report/range_gap_runs.py --exe "$bin" --samples 10 --replication $ps/$name \
