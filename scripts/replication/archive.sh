@@ -17,7 +17,7 @@ archive=${3:-results/in_progress/replication-queue.tar.xz}
 mkdir -p "$(dirname "$archive")"
 echo "$commit" >"$dir/QUEUE_COMMIT"
 tar -C "$dir" -cJf "$archive.part" --exclude='*.h5' --exclude='*.part-*' --exclude='*.mp4' --exclude='best.html' \
-  --exclude='./pilot_*/*/run_*/genomes' --exclude='./experiment_*_confirmatory/*/run_*/genomes' \
+  --exclude='./pilot_*/*/run_*/genomes' --exclude='./experiment_*_confirmatory/*/run_*/genomes' --exclude='./experiment_*_confirmatory_ideal/*/run_*/genomes' \
   --exclude='./replication' --exclude='./protocol_sensitivity' --exclude='./pilot_a_*' .
 mv "$archive.part" "$archive"
 echo "archive: wrote $archive ($(du -h "$archive" | cut -f1))"

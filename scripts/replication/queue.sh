@@ -18,6 +18,13 @@ pe() { /usr/bin/python3 scripts/replication/post_evaluate_runs.py --exe "$bin" -
 # campaign NAME: configs/campaigns/NAME.yaml into OUT_DIR/NAME (resumes)
 campaign() { "$bin" campaign "configs/campaigns/$1.yaml" --threads 2 --out "$out/$1"; }
 
+# merge_runs OUT A B: A/runs.csv and B/runs.csv (same columns) as one OUT/runs.csv
+merge_runs() {
+  [ "$(head -1 "$2/runs.csv")" = "$(head -1 "$3/runs.csv")" ] || { echo "queue: $2, $3: runs.csv columns differ" >&2; exit 1; }
+  mkdir -p "$1"
+  { cat "$2/runs.csv"; tail -n +2 "$3/runs.csv"; } >"$1/runs.csv.part" && mv "$1/runs.csv.part" "$1/runs.csv"
+}
+
 rep=$out/replication
 ps=$out/protocol_sensitivity
 A=results/experiment_a_powered B=results/experiment_b_powered C=results/experiment_c_powered
@@ -54,9 +61,21 @@ for name in pilot_a_stop_while_picking pilot_a_output_accumulation; do
     --out $ps/$name/range_gap_runs.csv $out/$name
 done
 
-step "2: re-evolution pilot of B (the B confirmatory campaign's protocol waits for it)"
+step "2: re-evolution pilot of B"
 campaign pilot_b_trial_500s
 pe $out/pilot_b_trial_500s $ps/pilot_b_trial_500s --samples 50
+
+step "4: the confirmatory campaigns of B and C (fresh seeds 101-121, post-evaluated with 10100 + k)"
+conf=$out/confirmatory
+for exp in b c; do
+  # B's runs evolve on 100 s and are post-evaluated on 500 s; C's evolve on 500 s
+  if [ $exp = b ]; then flags="--samples 50 --set trial.steps=5000"; else flags="--samples 100"; fi
+  for part in "" _ideal; do
+    campaign experiment_${exp}_confirmatory$part
+    pe $out/experiment_${exp}_confirmatory$part $conf/experiment_${exp}${part:-_main} $flags --seed-base 10100
+  done
+  merge_runs $conf/experiment_$exp $conf/experiment_${exp}_main $conf/experiment_${exp}_ideal
+done
 
 step "5: experiment A at 1,000 generations"
 campaign experiment_a_long
