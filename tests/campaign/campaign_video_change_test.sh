@@ -9,13 +9,9 @@ set -u
 
 BIN=${1:?usage: campaign_video_change_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: campaign_video_change_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (campaign_video_change_test): $*" >&2
-  for f in "$TMP"/*.log; do [ -f "$f" ] && { echo "--- $f" >&2; tail -n 10 "$f" >&2; }; done
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
+on_fail() { show_tails 10 "$TMP"/*.log; }
 
 # $1 the video: line; writes the tiny campaign file (tests/campaign/tiny_campaign.yaml), 2 runs
 campaign_file() {

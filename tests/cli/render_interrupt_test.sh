@@ -8,23 +8,19 @@ set -m  # a background job of its own, which does not ignore SIGINT
 
 BIN=${1:?usage: render_interrupt_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: render_interrupt_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-TMP=$(mktemp -d)
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 PID=
-cleanup() {
-  if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
-  rm -rf "$TMP"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL (render_interrupt_test): $*" >&2
-  exit 1
-}
+on_exit() { if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi; }
 
 "$BIN" evolve "$SRC/configs/foraging/dynamic.yaml" --population 6 --generations 1 --samples 1 \
   --steps 200000 --threads 2 --out "$TMP/run" >"$TMP/evolve.log" 2>&1 || fail "evolve exited with $?"
 "$BIN" render "$TMP/run" --size 64x48 -o "$TMP/v.mp4" >"$TMP/out.log" 2>"$TMP/err.log" &
 PID=$!
-sleep 0.5
+# interrupt once render says it is rendering (its handlers are installed before that line;
+# a fixed sleep raced them on a loaded machine)
+for _ in $(seq 200); do grep -q '^rendering ' "$TMP/out.log" 2>/dev/null && break; sleep 0.1; done
+grep -q '^rendering ' "$TMP/out.log" || fail "render printed no 'rendering' line in 20 s: $(cat "$TMP/err.log")"
 kill -INT "$PID"
 wait "$PID"
 code=$?

@@ -8,12 +8,9 @@ set -u
 
 BIN=$(readlink -f "${1:?usage: unreadable_run_test.sh SWARMSENSE_BINARY SOURCE_DIR}")
 SRC=${2:?usage: unreadable_run_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-TMP=$(mktemp -d)
-trap 'chmod -R u+rwx "$TMP" 2>/dev/null; rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (unreadable_run_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
+on_exit() { chmod -R u+rwx "$TMP" 2>/dev/null; }
 chmod 755 "$TMP"
 AS=()
 if [ "$(id -u)" -eq 0 ]; then

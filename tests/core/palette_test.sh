@@ -8,12 +8,8 @@ set -u
 
 BIN=${1:?usage: palette_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: palette_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (palette_test): $*" >&2
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 
 "$BIN" evolve "$SRC/configs/foraging/dynamic.yaml" --population 6 --generations 1 --samples 1 \
   --steps 20 --threads 1 --out "$TMP/a" >"$TMP/evolve.log" 2>&1 || fail "evolve: $(cat "$TMP/evolve.log")"

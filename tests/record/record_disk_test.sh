@@ -12,18 +12,13 @@ set -u
 
 BIN=${1:?usage: record_disk_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: record_disk_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-TMP=$(mktemp -d)
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
 MNT=$TMP/mnt
 PID=
-cleanup() {
+on_exit() {
   [ -n "$PID" ] && kill -9 "$PID" 2>/dev/null
   mountpoint -q "$MNT" && umount "$MNT"
-  rm -rf "$TMP"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL (record_disk_test): $*" >&2
-  exit 1
 }
 
 # a tiny run of 1,000-step trials

@@ -11,13 +11,9 @@ set -u
 
 BIN=$(readlink -f "${1:?usage: slurm_quoting_test.sh SWARMSENSE_BINARY SOURCE_DIR}")
 SRC=$(readlink -f "${2:?usage: slurm_quoting_test.sh SWARMSENSE_BINARY SOURCE_DIR}")
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fail() {
-  echo "FAIL (slurm_quoting_test): $*" >&2
-  for f in "$TMP"/*.log "$TMP"/calls/*; do [ -f "$f" ] && { echo "--- $f" >&2; tail -n 20 "$f" >&2; }; done
-  exit 1
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+make_temp_dir
+on_fail() { show_tails 20 "$TMP"/*.log "$TMP"/calls/*; }
 
 # --- the fakes: each records its arguments; sbatch prints a job id, srun runs its command ------
 FAKE=$TMP/fake
