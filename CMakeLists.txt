@@ -3,7 +3,7 @@ project(swarmsense VERSION 0.1.0 LANGUAGES CXX)
 
 # Options carry the project prefix.
 option(SWARMSENSE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(SWARMSENSE_WERROR "Treat warnings as errors" OFF)
+option(SWARMSENSE_WERROR "Treat warnings as errors (on in the release preset, which CI builds)" OFF)
 # The Python module (python/): needs pybind11 (pybind11-dev, python3-dev).
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)  # Debian's, whatever else is on the PATH
@@ -29,6 +29,12 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 if(SWARMSENSE_WERROR)
   add_compile_options(-Werror)
+  # GCC 12 (Debian 12's) raises false alarms inside libstdc++'s inlined std::string and
+  # std::vector code at -O2 (GCC bugs 105329 and 107852: "may overlap up to 9223372036854775813
+  # bytes", "writing 1 or more bytes into a region of size 0"); they say nothing about our code
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-restrict -Wno-stringop-overflow)
+  endif()
 endif()
 
 # Dependencies, all from Debian's packages (see scripts/setup.sh).

@@ -211,7 +211,7 @@ struct EpisodeRenderer::Impl {
   std::vector<std::string> TextLines(const SceneView& view, int step) const;
   int BandWidth() const;
   void PaintBands();
-  void DrawAnnotations(const SceneView& view, int step, const mjrRect& viewport);
+  void DrawAnnotations(const SceneView& view, int step);
   void Draw(const SceneView& view, int step, std::vector<uint8_t>* pixels, bool shadows = false);
   double HalfHeight(const SceneView& view) const;
   double CameraHeight(const SceneView& view) const;
@@ -333,7 +333,7 @@ void EpisodeRenderer::Impl::Draw(const SceneView& view, int step, std::vector<ui
   scene.lights[0].castshadow = shadows;
   mjr_render(viewport, &scene, &context);
   PaintBands();
-  if (style.text && step >= 0) DrawAnnotations(view, step, viewport);
+  if (style.text && step >= 0) DrawAnnotations(view, step);
   pixels->resize(static_cast<size_t>(width) * height * 3);
   mjr_readPixels(pixels->data(), nullptr, viewport, &context);
 }
@@ -530,8 +530,7 @@ void EpisodeRenderer::Impl::PaintBands() {
     mjr_rectangle(r, kBackground.r, kBackground.g, kBackground.b, 1);
 }
 
-void EpisodeRenderer::Impl::DrawAnnotations(const SceneView& view, int step,
-                                            const mjrRect& viewport) {
+void EpisodeRenderer::Impl::DrawAnnotations(const SceneView& view, int step) {
   // each label beside its place in the world; the text box and the scale bar in the left band,
   // the legend in the right one
   const double px_per_m = (height / 2.0) / HalfHeight(view);

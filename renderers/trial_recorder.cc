@@ -54,7 +54,7 @@ TrialFrame FrameOfTrial(const Scenario& scenario, std::span<const double> genome
                         const TrialId& trial, double seconds) {
   auto episode = scenario.NewEpisode();
   SceneView view;
-  TrialFrame frame{Vec2::Constant(INFINITY), Vec2::Constant(-INFINITY)};
+  TrialFrame frame{Vec2::Constant(INFINITY), Vec2::Constant(-INFINITY), {}};
   auto widen = [&](const Episode& e) {
     scenario.View(e, &view);
     if (seconds > 0 && view.time > seconds + 1e-9) return;
@@ -125,9 +125,10 @@ TrialResult RecordStills(const Scenario& scenario, std::span<const double> genom
       scenario, genome, trial, renderer, [&](const Episode& e, const SceneView& view) {
         if (std::find(steps.begin(), steps.end(), e.step) == steps.end()) return;
         // the close-up: around the followed robot, wherever it is
-        if (zoom && zoom->robot < static_cast<int>(view.robots.size()))
-          frame = {view.robots[zoom->robot] - Vec2::Constant(zoom->half),
-                   view.robots[zoom->robot] + Vec2::Constant(zoom->half)};
+        if (zoom && zoom->robot < static_cast<int>(view.robots.size())) {
+          frame.lo = view.robots[zoom->robot] - Vec2::Constant(zoom->half);
+          frame.hi = view.robots[zoom->robot] + Vec2::Constant(zoom->half);
+        }
         on_frame(e.step, renderer.Render(scenario.PhysicsState(e), Framed(view, frame, &framed), e.step));
       });
 }

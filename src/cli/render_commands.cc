@@ -280,7 +280,7 @@ int CommandSnapshot(const CliArgs& given) {
   }
   if (::access(out.c_str(), W_OK) != 0) throw InputError("cannot write into " + out);
   // one PNG per step, as the replay passes it, in the trial's frame (or the close-up's)
-  const TrialFrame frame = zoom ? TrialFrame{Vec2::Constant(-zoom->half), Vec2::Constant(zoom->half)}
+  const TrialFrame frame = zoom ? TrialFrame{Vec2::Constant(-zoom->half), Vec2::Constant(zoom->half), {}}
                                 : FrameOfTrial(*e.scenario, genome, trial, 0);
   const auto [width, height] = SizeFor(size, frame, style);
   EpisodeRenderer renderer(TrialScene(e, trial), width, height, style);

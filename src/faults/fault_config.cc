@@ -1,5 +1,7 @@
 #include "src/faults/fault_config.h"
 
+#include "src/config/config_node.h"
+
 namespace swarmsense {
 
 const std::vector<std::string>& SensorFailureNames() {

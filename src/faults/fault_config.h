@@ -28,9 +28,11 @@
 #include <vector>
 
 #include "src/comm/channel_faults.h"
-#include "src/config/config_node.h"
 
 namespace swarmsense {
+
+class ConfigNode;  // src/config/config_node.h: only ReadFaults needs it, so the stepping
+                   // path that includes this header for FaultConfig never sees yaml-cpp
 
 enum class SensorFailure { kDead, kStuck };
 

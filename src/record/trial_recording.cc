@@ -63,7 +63,7 @@ auto Column(const std::vector<Item>& items, Get get) {
 
 }  // namespace
 
-void TrialRecording::Add(const TrialState& given) {
+void TrialRecording::Add(const TrialState& given, const SceneView& view) {
   if (given.step != steps_) {
     std::fprintf(stderr, "TrialRecording::Add: step %d after %d rows\n", given.step, steps_);
     std::abort();
@@ -75,11 +75,14 @@ void TrialRecording::Add(const TrialState& given) {
     s.messages.clear();
     robots_ = static_cast<int>(s.robots.size());
     preys_ = static_cast<int>(s.preys.size());
+    for (const SceneView::Sector& sector : view.sectors) wall_sensors_ |= sector.kind == 1;
+    detections_ = !view.markers.empty();
   }
   Row("time", {}, std::vector<double>{s.step * layout_.control_dt}, "s, time at the end of the step");
   AddRobots(s);
   AddTaskObjects(s);
   AddTables(s);
+  AddDrawn(s.step, view);
   ++steps_;
 }
 
@@ -164,6 +167,33 @@ void TrialRecording::AddTables(const TrialState& s) {
   }
 }
 
+void TrialRecording::AddDrawn(int step, const SceneView& view) {
+  // the wall sensors as the video draws them (experiment A), one row per sensor and step
+  if (wall_sensors_) {
+    std::vector<SceneView::Sector> walls;
+    for (const SceneView::Sector& sector : view.sectors)
+      if (sector.kind == 1) walls.push_back(sector);
+    Row("wall_sensors/step", {}, std::vector<int>(walls.size(), step), "step");
+    Row("wall_sensors/x", {}, Column(walls, [](const auto& w) { return w.origin.x(); }), "m, the sensor's origin");
+    Row("wall_sensors/y", {}, Column(walls, [](const auto& w) { return w.origin.y(); }), "m, the sensor's origin");
+    Row("wall_sensors/direction", {}, Column(walls, [](const auto& w) { return w.direction; }),
+        "rad, the sector's axis, world frame");
+    Row("wall_sensors/range", {}, Column(walls, [](const auto& w) { return w.range; }), "m");
+    Row("wall_sensors/opening", {}, Column(walls, [](const auto& w) { return w.opening; }), "rad, full opening");
+  }
+  // the task objects a sensor picked this step (1) and the closest of those, the target (2)
+  if (detections_) {
+    std::vector<SceneView::Marker> picked;
+    for (const SceneView::Marker& marker : view.markers)
+      if (marker.highlight > 0) picked.push_back(marker);
+    Row("detections/step", {}, std::vector<int>(picked.size(), step), "step");
+    Row("detections/x", {}, Column(picked, [](const auto& m) { return m.position.x(); }), "m");
+    Row("detections/y", {}, Column(picked, [](const auto& m) { return m.position.y(); }), "m");
+    Row("detections/level", {}, Column(picked, [](const auto& m) { return m.highlight; }),
+        "1 a sensor's pick this step, 2 the closest of them (the target)");
+  }
+}
+
 void TrialRecording::Finish(const TrialResult& result) {
   numbers_.push_back({"fitness", result.fitness});
   integers_.push_back({"failed", result.failed ? 1 : 0});
@@ -178,11 +208,14 @@ TrialRecording RecordTrial(const Scenario& scenario, std::span<const double> gen
   scenario.Begin(*episode, genome, trial);
   TrialRecording recording(scenario, trial, scenario.StateLayout(*episode));
   TrialState state;
+  SceneView view;
   scenario.State(*episode, &state);
-  recording.Add(state);
+  scenario.View(*episode, &view);
+  recording.Add(state, view);
   const TrialResult outcome = RunTrial(scenario, *episode, genome, trial, [&](const Episode& ep) {
     scenario.State(ep, &state);
-    recording.Add(state);
+    scenario.View(ep, &view);
+    recording.Add(state, view);
   });
   recording.Finish(outcome);
   if (result) *result = outcome;

@@ -32,8 +32,9 @@ class TrialRecording {
   // A recording of `scenario`'s trial `trial`, laid out as `layout` says.
   TrialRecording(const Scenario& scenario, const TrialId& trial, TrialStateLayout layout);
 
-  // Appends the state of the next step (0, 1, ...); aborts if a step is skipped.
-  void Add(const TrialState& state);
+  // Appends the state of the next step (0, 1, ...); aborts if a step is skipped. `view`, what
+  // the video draws of the same step, gives the wall sensors and the detections.
+  void Add(const TrialState& state, const SceneView& view);
   // The trial's outcome, once it has ended.
   void Finish(const TrialResult& result);
 
@@ -57,6 +58,8 @@ class TrialRecording {
   void AddRobots(const TrialState& state);
   void AddTaskObjects(const TrialState& state);
   void AddTables(const TrialState& state);
+  // The drawn wall sensors and the highlighted task objects of the step, as tables.
+  void AddDrawn(int step, const SceneView& view);
   // Appends one step's row: `values` must hold prod(shape) numbers (ints stored as int32).
   template <typename T>
   void Row(const std::string& path, std::vector<int> shape, const std::vector<T>& values,
@@ -68,6 +71,7 @@ class TrialRecording {
   std::vector<std::pair<std::string, double>> numbers_;
   std::vector<std::pair<std::string, int64_t>> integers_;
   int steps_ = 0, robots_ = 0, preys_ = 0;
+  bool wall_sensors_ = false, detections_ = false;  // tables kept, from step 0's view
   uint64_t seed_ = 0;
 };
 

@@ -179,7 +179,9 @@ std::string ViewerPage(const TrialRecording& recording, const std::string& title
       {"messages", {"sender", "receiver"}},
       {"estimates", {"robot", "x", "y"}},
       {"memories", {"robot", "cluster", "units", "x", "y", "time"}},
-      {"clusters", {"id", "units", "x", "y"}}};
+      {"clusters", {"id", "units", "x", "y"}},
+      {"wall_sensors", {"x", "y", "direction", "range", "opening"}},
+      {"detections", {"x", "y", "level"}}};
   for (const auto& [table, columns] : tables) {
     const RecordedArray* step = recording.Find(table + "/step");
     if (!step) continue;

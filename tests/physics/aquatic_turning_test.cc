@@ -100,8 +100,12 @@ TEST_P(AquaticTurning, SteadyMotionMatchesTheKinematicTwin) {
     std::printf("%s (%.3f, %.3f): yaw %.4f / %.4f, forward %.4f, over ground %.4f / %.4f\n", r.stem,
                 c.left, c.right, motion.yaw_rate, yaw_rate, motion.forward, motion.ground_speed, forward);
     EXPECT_NEAR(motion.yaw_rate, yaw_rate, 0.1 * std::fabs(yaw_rate) + 1e-3 * v / d);
-    if (c.speed == kAlongHeading) EXPECT_NEAR(motion.forward, forward, 0.1 * std::fabs(forward) + 1e-3 * v);
-    if (c.speed == kOverGround) EXPECT_NEAR(motion.ground_speed, forward, 0.1 * forward);
+    if (c.speed == kAlongHeading) {
+      EXPECT_NEAR(motion.forward, forward, 0.1 * std::fabs(forward) + 1e-3 * v);
+    }
+    if (c.speed == kOverGround) {
+      EXPECT_NEAR(motion.ground_speed, forward, 0.1 * forward);
+    }
   }
 }
 

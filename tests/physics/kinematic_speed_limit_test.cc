@@ -187,7 +187,9 @@ void SlidesAlongTheWall(double timestep, double overshoot) {
     const Pose2 pose = w.robot.GetPose(d);
     if (touched_at < 0 && pose.x > at_wall - 1e-4) touched_at = step;
     EXPECT_LT(pose.x, at_wall + overshoot) << "through the wall at step " << step;
-    if (touched_at >= 0 && step >= touched_at + 10) EXPECT_NEAR(pose.x, at_wall, 5e-4) << step;
+    if (touched_at >= 0 && step >= touched_at + 10) {
+      EXPECT_NEAR(pose.x, at_wall, 5e-4) << step;
+    }
     EXPECT_LE((pose.position() - last).norm(), kSpeed * 0.1 * (1 + 1e-9)) << step;
     last = pose.position();
   }

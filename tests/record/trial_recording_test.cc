@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <string>
 
@@ -62,6 +64,48 @@ TEST(TrialRecording, ForagingTrialIsUnchangedAndItsConsumptionsAreRecorded) {
   // step 0: before any step, inputs and outputs 0; time = step * 0.1 s
   for (int k = 0; k < 8; ++k) EXPECT_EQ(r.Find("robots/inputs")->values[k], 0);
   EXPECT_EQ(r.Find("time")->values[3000], 300.0);
+}
+
+// Experiment A's wall sensors and detections as recorded: configs/foraging/dynamic.yaml has 4
+// wall sensors of 0.5 m and 90 deg on the perimeter of the 3.75 cm robot, at 0, 90, 180 and 270
+// deg from its heading; a detected prey is a prey of that step within the prey sensors' range.
+TEST(TrialRecording, ForagingWallSensorsAndDetectionsAreAsDrawn) {
+  const Experiment e = Load("foraging/dynamic.yaml", 300);
+  const Genome genome = BiasGenome(*e.scenario, {{"bias out:left", 2.7}, {"bias out:right", 3}, {"bias out:actuator", 10},
+                                                 {"bias out:range", 10}, {"bias out:opening", 10}});
+  const TrialRecording r = RecordTrial(*e.scenario, genome, TrialId(7133073982253611287ull, 0));
+  const auto column = [&r](const std::string& path) -> const std::vector<double>& { return r.Find(path)->values; };
+  const std::vector<double>&step = column("wall_sensors/step"), &x = column("wall_sensors/x"),
+                            &y = column("wall_sensors/y"), &axis = column("wall_sensors/direction");
+  ASSERT_EQ(step.size(), 301u * 4);  // 4 rows a step, steps 0..300
+  for (size_t i = 0; i < step.size(); ++i) {
+    const int s = static_cast<int>(step[i]), k = static_cast<int>(i % 4);
+    EXPECT_EQ(s, static_cast<int>(i / 4));
+    const double rx = r.Find("robots/x")->values[s], ry = r.Find("robots/y")->values[s];
+    const double heading = r.Find("robots/heading")->values[s];
+    EXPECT_NEAR(std::hypot(x[i] - rx, y[i] - ry), 0.0375, 1e-12);
+    EXPECT_NEAR(std::remainder(axis[i] - heading - k * M_PI / 2, 2 * M_PI), 0, 1e-12);
+    EXPECT_NEAR(std::atan2(y[i] - ry, x[i] - rx), std::remainder(axis[i], 2 * M_PI), 1e-9);
+    EXPECT_EQ(column("wall_sensors/range")[i], 0.5);
+    EXPECT_NEAR(column("wall_sensors/opening")[i], M_PI / 2, 1e-15);
+  }
+  // detections: at most one target a step, each a prey of that step within range of the robot
+  const std::vector<double>&dstep = column("detections/step"), &level = column("detections/level");
+  ASSERT_FALSE(dstep.empty());
+  std::vector<int> targets(301, 0);
+  for (size_t i = 0; i < dstep.size(); ++i) {
+    const int s = static_cast<int>(dstep[i]);
+    targets[s] += level[i] == 2;
+    double closest = 1e9;
+    for (int j = 0; j < 35; ++j)
+      closest = std::min(closest, std::hypot(column("detections/x")[i] - r.Find("preys/x")->values[s * 35 + j],
+                                             column("detections/y")[i] - r.Find("preys/y")->values[s * 35 + j]));
+    EXPECT_EQ(closest, 0) << "row " << i << " is no prey of step " << s;
+    const double d = std::hypot(column("detections/x")[i] - r.Find("robots/x")->values[s],
+                                column("detections/y")[i] - r.Find("robots/y")->values[s]);
+    EXPECT_LE(d, r.Find("robots/sensor_range")->values[s] + 1e-12);
+  }
+  EXPECT_LE(*std::max_element(targets.begin(), targets.end()), 1);
 }
 
 // Experiment B, 20 predators driving straight (output biases 3), 10 preys, 600 steps: as
