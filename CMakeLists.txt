@@ -81,6 +81,7 @@ add_library(swarmsense_core STATIC
   src/stats/mann_whitney.cc
   src/eval/thread_pool.cc
   src/eval/trial.cc
+  src/eval/external_trial.cc
   src/eval/evaluator.cc
   src/mpi/trial_chunks.cc
   src/mpi/result_codec.cc
@@ -204,9 +205,10 @@ endif()
 # Renderers (OSMesa, FFmpeg), after the tests so that they can link the test binary.
 add_subdirectory(renderers)
 
-# The Python module (a shared object) links core and scenarios: position-independent code,
-# which leaves every trial's numbers as they were (tests/run/golden_hash_test.cc).
+# The Python module (a shared object) links core, scenarios and renderers: position-independent
+# code, which leaves every trial's numbers as they were (tests/run/golden_hash_test.cc).
 if(SWARMSENSE_PYTHON)
-  set_target_properties(swarmsense_core swarmsense_scenarios PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(swarmsense_core swarmsense_scenarios swarmsense_renderers
+                        PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_subdirectory(python)
 endif()

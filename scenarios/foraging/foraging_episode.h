@@ -25,7 +25,8 @@ struct ForagingEpisode : Episode {
   double wall_range = 0, wall_range_used = 0;  // m, the wall sensors' (set by the network if dynamic)
   double scan_fov = 0, scan_turn = 0;          // rad, the scanner's view (set by the network if dynamic)
   double scan_fov_used = 0, scan_turn_used = 0;
-  // the last step's inputs and commands
+  // the last step's pose at sensing, inputs and commands
+  Pose2 pose;
   std::vector<double> inputs;
   double wheel_left = 0, wheel_right = 0;  // m/s, after noise
   bool actuator_active = false;

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "scenarios/common/network_state.h"
+#include "scenarios/common/robot_outputs.h"
 #include "scenarios/common/thrust_view.h"
 #include "scenarios/foraging/foraging_episode.h"
 #include "src/sensors/cone_sensor.h"
@@ -136,8 +137,8 @@ void ForagingScenario::Begin(Episode& episode, std::span<const double> genome,
 }
 
 // Readings of every sensor at the robot's current pose (the input layout in the header).
-static void Sense(const ForagingConfig& c, const ForagingWorld& w, ForagingEpisode& ep,
-                  const Pose2& pose) {
+static void ReadSensors(const ForagingConfig& c, const ForagingWorld& w, ForagingEpisode& ep,
+                        const Pose2& pose) {
   const mjModel* m = w.model.get();
   const mjData* d = ep.data.get();
   Occlusion occlusion;
@@ -181,17 +182,21 @@ static bool Consume(const ForagingConfig& c, ForagingEpisode& ep, const Vec2& ro
   return true;
 }
 
-void ForagingScenario::Step(Episode& episode) const {
+void ForagingScenario::Sense(Episode& episode) const {
+  ForagingEpisode& ep = Cast(episode);
+  ep.pose = world_.robot.GetPose(ep.data.get());
+  ep.consumed = -1;
+  ReadSensors(config_, world_, ep, ep.pose);
+  ep.faults.ApplySensors(0, ep.step, ep.inputs);
+}
+
+void ForagingScenario::Act(Episode& episode, std::span<const double> outputs) const {
   ForagingEpisode& ep = Cast(episode);
   const mjModel* m = world_.model.get();
   mjData* d = ep.data.get();
-  const Pose2 pose = world_.robot.GetPose(d);
-  // sense and think
-  ep.consumed = -1;
-  Sense(config_, world_, ep, pose);
-  ep.faults.ApplySensors(0, ep.step, ep.inputs);
-  const std::span<const double> out = ep.network.Step(ep.inputs);
-  // act: wheels, prey actuator, sensor limits for the next step
+  const Pose2& pose = ep.pose;
+  // think, then act: wheels, prey actuator, sensor limits for the next step
+  const std::span<const double> out = RobotOutputs(ep.network, ep.inputs, outputs, 0);
   ep.wheel_left = WheelCommand(out[0], config_.max_speed, config_.wheel_noise, ep.noise_rng);
   ep.wheel_right = WheelCommand(out[1], config_.max_speed, config_.wheel_noise, ep.noise_rng);
   ep.actuator_active = out[2] > 0.5;
@@ -229,6 +234,10 @@ void ForagingScenario::Step(Episode& episode) const {
   ep.wall_range_sum += ep.wall_range_used;
   ep.scan_fov_sum += ep.scan_fov_used;
   ++ep.step;
+}
+
+std::span<const double> ForagingScenario::Inputs(const Episode& episode) const {
+  return Cast(episode).inputs;
 }
 
 std::string ForagingScenario::Problem(const Episode& episode) const {

@@ -6,6 +6,7 @@
 
 #include "scenarios/common/fault_inputs.h"
 #include "scenarios/common/network_state.h"
+#include "scenarios/common/robot_outputs.h"
 #include "scenarios/common/start_layout.h"
 #include "scenarios/common/swarm_spread.h"
 #include "scenarios/common/thrust_view.h"
@@ -192,24 +193,30 @@ static void Score(const IntruderConfig& c, const IntruderWorld& w, IntruderEpiso
   ep.dispersion_sum += MeanDistanceToCentroid(ep.drones_now);
 }
 
-void IntruderScenario::Step(Episode& episode) const {
+void IntruderScenario::Sense(Episode& episode) const {
   IntruderEpisode& ep = Cast(episode);
-  const mjModel* m = world_.model.get();
-  mjData* d = ep.data.get();
   const int n = config_.drones;
   // poses, then last step's messages arrive
   ReadPoses(world_, ep);
   for (int r = 0; r < n; ++r) ep.channel.SetMuted(r, ep.faults.Muted(r, ep.step));
   if (config_.sensing == IntruderSensing::kCollective) ep.channel.Deliver(ep.drones);
-  // every drone senses (and broadcasts what it sensed), then thinks
+  // every drone senses (and broadcasts what it sensed)
   for (int r = 0; r < n; ++r) {
     SenseDrone(config_, world_, ep, r, layout_.inputs);
     ep.faults.ApplySensors(r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
     if (config_.sensing == IntruderSensing::kCollective && ep.senses[r])
       ep.channel.Post(r, ep.drones[r], {Rotation2(-ep.drones[r].heading) * (ep.intruder.position() - ep.drone_positions[r])});
   }
+}
+
+void IntruderScenario::Act(Episode& episode, std::span<const double> outputs) const {
+  IntruderEpisode& ep = Cast(episode);
+  const mjModel* m = world_.model.get();
+  mjData* d = ep.data.get();
+  const int n = config_.drones;
+  // every drone thinks and drives
   for (int r = 0; r < n; ++r) {
-    const auto out = ep.networks[r].Step(std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
+    const auto out = RobotOutputs(ep.networks[r], std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs), outputs, r);
     ep.wheels[2 * r] = WheelCommand(out[0], config_.drone_speed, config_.wheel_noise, ep.noise_rng);
     ep.wheels[2 * r + 1] = WheelCommand(out[1], config_.drone_speed, config_.wheel_noise, ep.noise_rng);
     ep.faults.ApplyWheels(r, ep.step, &ep.wheels[2 * r], &ep.wheels[2 * r + 1]);
@@ -227,6 +234,10 @@ void IntruderScenario::Step(Episode& episode) const {
   }
   ++ep.step;
   Score(config_, world_, ep);
+}
+
+std::span<const double> IntruderScenario::Inputs(const Episode& episode) const {
+  return Cast(episode).inputs;
 }
 
 std::string IntruderScenario::Problem(const Episode& episode) const {

@@ -6,6 +6,7 @@
 
 #include "scenarios/common/fault_inputs.h"
 #include "scenarios/common/network_state.h"
+#include "scenarios/common/robot_outputs.h"
 #include "scenarios/common/start_layout.h"
 #include "scenarios/common/thrust_view.h"
 #include "scenarios/nest_foraging/nest_bootstrap.h"
@@ -218,10 +219,9 @@ static void DepositAndPick(const NestForagingConfig& c, NestForagingEpisode& ep,
   }
 }
 
-void NestForagingScenario::Step(Episode& episode) const {
+void NestForagingScenario::Sense(Episode& episode) const {
   NestForagingEpisode& ep = Cast(episode);
-  const mjModel* m = world_.model.get();
-  mjData* d = ep.data.get();
+  const mjData* d = ep.data.get();
   const int n = config_.robots;
   const double now = ep.step * config_.control_dt;
   // poses; last step's memories arrive; old entries expire
@@ -241,7 +241,7 @@ void NestForagingScenario::Step(Episode& episode) const {
         ep.memories[r].Merge(message.payload);
     ep.memories[r].Expire(now, config_.seconds_per_unit);
   }
-  // sense, broadcast, think
+  // sense, broadcast
   for (int r = 0; r < n; ++r) {
     SenseRobot(config_, world_, ep, r, layout_.inputs);
     ep.faults.ApplySensors(r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
@@ -249,8 +249,16 @@ void NestForagingScenario::Step(Episode& episode) const {
       ep.channel.Post(r, ep.poses[r], std::vector<Observation>(ep.memories[r].entries().begin(),
                                                                  ep.memories[r].entries().end()));
   }
+}
+
+void NestForagingScenario::Act(Episode& episode, std::span<const double> outputs) const {
+  NestForagingEpisode& ep = Cast(episode);
+  const mjModel* m = world_.model.get();
+  mjData* d = ep.data.get();
+  const int n = config_.robots;
+  // think, then grip and drive
   for (int r = 0; r < n; ++r) {
-    const auto out = ep.networks[r].Step(std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
+    const auto out = RobotOutputs(ep.networks[r], std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs), outputs, r);
     ep.wheels[2 * r] = WheelCommand(out[0], config_.max_speed, config_.wheel_noise, ep.noise_rng);
     ep.wheels[2 * r + 1] = WheelCommand(out[1], config_.max_speed, config_.wheel_noise, ep.noise_rng);
     ep.faults.ApplyWheels(r, ep.step, &ep.wheels[2 * r], &ep.wheels[2 * r + 1]);
@@ -277,6 +285,10 @@ void NestForagingScenario::Step(Episode& episode) const {
                                             config_.cluster_weight, config_.literal_bootstrap);
   }
   ++ep.step;
+}
+
+std::span<const double> NestForagingScenario::Inputs(const Episode& episode) const {
+  return Cast(episode).inputs;
 }
 
 std::string NestForagingScenario::Problem(const Episode& episode) const {

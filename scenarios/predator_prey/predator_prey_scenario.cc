@@ -6,6 +6,7 @@
 
 #include "scenarios/common/fault_inputs.h"
 #include "scenarios/common/network_state.h"
+#include "scenarios/common/robot_outputs.h"
 #include "scenarios/common/start_layout.h"
 #include "scenarios/common/swarm_spread.h"
 #include "scenarios/common/thrust_view.h"
@@ -398,24 +399,31 @@ static bool AnyWithin(std::span<const Vec2> points, const Vec2& centre, double r
   return false;
 }
 
-void PredatorPreyScenario::Step(Episode& episode) const {
+void PredatorPreyScenario::Sense(Episode& episode) const {
   PredatorPreyEpisode& ep = Cast(episode);
   const PredatorPreyVariant& v = world_.variants[ep.variant];
-  const mjModel* m = v.model.get();
-  const int robots = v.combination.robots, preys = v.combination.preys;
+  const int robots = v.combination.robots;
   // poses, then last step's messages arrive
   ReadPoses(v, ep);
   for (int r = 0; r < robots; ++r) ep.channel.SetMuted(r, ep.faults.Muted(r, ep.step));
   if (config_.sensing == PreySensing::kCollective) ep.channel.Deliver(ep.predators);
-  // every predator senses (and broadcasts what it saw), then thinks
+  // every predator senses (and broadcasts what it saw)
   for (int r = 0; r < robots; ++r) {
     SensePredator(config_, world_, v, ep, r, layout_.inputs);
     ep.faults.ApplySensors(r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
     if (config_.sensing == PreySensing::kCollective && ep.sightings[r].prey >= 0)
       ep.channel.Post(r, ep.predators[r], ep.sightings[r]);
   }
+}
+
+void PredatorPreyScenario::Act(Episode& episode, std::span<const double> outputs) const {
+  PredatorPreyEpisode& ep = Cast(episode);
+  const PredatorPreyVariant& v = world_.variants[ep.variant];
+  const mjModel* m = v.model.get();
+  const int robots = v.combination.robots, preys = v.combination.preys;
+  // every predator thinks and drives
   for (int r = 0; r < robots; ++r) {
-    const auto out = ep.networks[r].Step(std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
+    const auto out = RobotOutputs(ep.networks[r], std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs), outputs, r);
     ep.wheels[2 * r] = WheelCommand(out[0], config_.predator_speed, config_.wheel_noise, ep.noise_rng);
     ep.wheels[2 * r + 1] = WheelCommand(out[1], config_.predator_speed, config_.wheel_noise, ep.noise_rng);
     ep.faults.ApplyWheels(r, ep.step, &ep.wheels[2 * r], &ep.wheels[2 * r + 1]);
@@ -454,6 +462,10 @@ void PredatorPreyScenario::Step(Episode& episode) const {
   ep.dispersion_sum += MeanDistanceToCentroid(predators_now);
   ep.prey_distance_sum += MeanDistanceToClosest(predators_now, preys_now);
   ++ep.step;
+}
+
+std::span<const double> PredatorPreyScenario::Inputs(const Episode& episode) const {
+  return Cast(episode).inputs;
 }
 
 std::string PredatorPreyScenario::Problem(const Episode& episode) const {

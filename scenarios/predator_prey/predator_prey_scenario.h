@@ -64,7 +64,9 @@ class PredatorPreyScenario : public Scenario {
 
   std::unique_ptr<Episode> NewEpisode() const override;
   void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;
-  void Step(Episode& episode) const override;
+  void Sense(Episode& episode) const override;
+  void Act(Episode& episode, std::span<const double> outputs) const override;
+  std::span<const double> Inputs(const Episode& episode) const override;
   std::string Problem(const Episode& episode) const override;
   TrialResult Result(const Episode& episode) const override;
 

@@ -83,8 +83,20 @@ class Scenario {
   virtual std::unique_ptr<Episode> NewEpisode() const = 0;
   // Starts trial `trial` of `genome` (resets everything in the episode).
   virtual void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const = 0;
-  // One control step: sense, think, act, simulate, score.
-  virtual void Step(Episode& episode) const = 0;
+  // One control step: sense, think, act, simulate, score, each robot on its own network.
+  void Step(Episode& episode) const {
+    Sense(episode);
+    Act(episode, {});
+  }
+  // The same step in two halves, for a controller outside the episode (the Python module's
+  // environments): Sense() does everything up to the networks' inputs, which Inputs() then
+  // holds; Act() does the rest. Act() with `outputs` empty steps every robot's network on its
+  // inputs; else the robots act on `outputs` (robot-major, StateLayout's output_names.size()
+  // per robot, each in [0, 1]) in place of their networks', which are left as they were.
+  virtual void Sense(Episode& episode) const = 0;
+  virtual void Act(Episode& episode, std::span<const double> outputs) const = 0;
+  // The network inputs of the last Sense(), robot-major (input_names.size() per robot).
+  virtual std::span<const double> Inputs(const Episode& episode) const = 0;
   // Empty while sound; else what went wrong.
   virtual std::string Problem(const Episode& episode) const = 0;
   // The trial's result so far (at the end: its final result).

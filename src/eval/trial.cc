@@ -16,6 +16,11 @@ TrialResult RunTrial(const Scenario& scenario, Episode& episode, std::span<const
     if (observer) observer(episode);
     problem = scenario.Problem(episode);
   }
+  return TrialOutcome(scenario, episode, trial, problem);
+}
+
+TrialResult TrialOutcome(const Scenario& scenario, const Episode& episode, const TrialId& trial,
+                         const std::string& problem) {
   TrialResult result = scenario.Result(episode);
   result.seed = trial.seed;
   result.sample = trial.sample;
