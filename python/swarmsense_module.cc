@@ -1,9 +1,12 @@
-// The Python module `swarmsense` (docs/python.md): an experiment loaded from a config or a run
-// folder, evaluated in batches on the evaluator's thread pool with the GIL released.
+// The compiled part of the Python package `swarmsense` (swarmsense._core, docs/python.md): an
+// experiment loaded from a config or a run folder, evaluated in batches on the evaluator's
+// thread pool with the GIL released, and trials stepped from Python (python/py_trial.h) on
+// which swarmsense/envs.py builds the PettingZoo and Gymnasium environments.
 //
 //   exp = swarmsense.Experiment("configs/foraging/experiment_a.yaml", {"trial.steps": 200})
 //   out = exp.evaluate(genomes, generation=0)   # as evolve scores generation 0
 //   rows = exp.post_evaluate(genome, samples=100)  # as evaluate's evaluation.csv
+//   trial = swarmsense.Trial(exp, seed=7, condition=0)  # replay --seed 7's trial, step by step
 //
 // Bad input raises swarmsense.InputError (a ValueError) with the command line's message.
 #include <pybind11/numpy.h>
@@ -13,9 +16,11 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "python/py_trial.h"
 #include "scenarios/registry.h"
 #include "src/core/input_error.h"
 #include "src/eval/evaluator.h"
@@ -102,6 +107,22 @@ class PyExperiment {
                                          MeanFitness(results, count).data());
     out["seeds"] = py::array_t<uint64_t>(py::ssize_t(count), seeds.data());
     return out;
+  }
+
+  // Trial (seed, condition) of `genome` (zeros when not given) step by step; seed None: the
+  // seed `replay --sample condition` takes.
+  std::unique_ptr<PyTrial> NewTrial(py::object self, std::optional<uint64_t> seed, int condition,
+                                    std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> genome,
+                                    bool exact, bool trace) const {
+    const int size = e_.scenario->GenomeLength();
+    Genome genes(size, 0.0);
+    if (genome) {
+      if (genome->ndim() != 1 || genome->shape(0) != size)
+        throw InputError("genome must be a 1-d array of " + std::to_string(size) + " genes (genome_size)");
+      genes.assign(genome->data(), genome->data() + size);
+    }
+    return std::make_unique<PyTrial>(std::move(self), *e_.scenario, std::move(genes),
+                                     seed.value_or(PostEvaluationSeed(e_.seed, condition)), condition, exact, trace);
   }
 
   // Post-evaluation of `genome` on `samples` fresh seeds per condition, as `swarmsense
@@ -215,8 +236,9 @@ class PyExperiment {
 }  // namespace
 }  // namespace swarmsense
 
-PYBIND11_MODULE(swarmsense, m) {
+PYBIND11_MODULE(_core, m) {
   using swarmsense::PyExperiment;
+  using swarmsense::PyTrial;
   m.doc() = "swarmsense: evolutionary swarm robotics on MuJoCo (docs/python.md)";
   // bad input: the command line's message (file, line or key, what is allowed)
   py::register_exception<swarmsense::InputError>(m, "InputError", PyExc_ValueError);
@@ -244,4 +266,37 @@ PYBIND11_MODULE(swarmsense, m) {
       .def("post_evaluate", &PyExperiment::PostEvaluateGenome, py::arg("genome"),
            py::arg("samples") = 100, py::arg("threads") = 0,
            "evaluation.csv's columns for `samples` fresh seeds per condition");
+  // one trial stepped from Python: what the environments of swarmsense/envs.py drive
+  py::class_<PyTrial>(m, "Trial")
+      .def(py::init([](py::object experiment, std::optional<uint64_t> seed, int condition,
+                       std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> genome,
+                       bool exact, bool trace) {
+             const auto& x = experiment.cast<const PyExperiment&>();
+             return x.NewTrial(experiment, seed, condition, std::move(genome), exact, trace);
+           }),
+           py::arg("experiment"), py::arg("seed") = py::none(), py::arg("condition") = 0,
+           py::arg("genome") = py::none(), py::arg("exact") = false, py::arg("trace") = false,
+           "Trial (seed, condition) of `genome` as `replay --seed S --sample condition` runs it, "
+           "its robots acting on outputs given from Python; seed None: replay's default seed")
+      .def("reset", &PyTrial::Reset, py::arg("seed") = py::none(),
+           "Begins the trial again (with another seed when given); the first step's observations")
+      .def("step", &PyTrial::Step, py::arg("outputs"),
+           "One control step on outputs of shape (robots, outputs) in [0, 1]: (observations, over)")
+      .def("result", &PyTrial::Result, "(fitness, terms, failure) so far, as replay reports them")
+      .def("render", &PyTrial::Render, py::arg("width") = 640, py::arg("height") = 480,
+           "The episode drawn off screen (OSMesa): a (height, width, 3) uint8 array")
+      .def("trace", &PyTrial::Trace, "The trace rows so far (trace=True): (steps, len(trace_columns))")
+      .def_property_readonly("agents", &PyTrial::Agents)
+      .def_property_readonly("observation_names", [](const PyTrial& t) { return t.trial().layout().input_names; })
+      .def_property_readonly("action_names", [](const PyTrial& t) { return t.trial().layout().output_names; })
+      .def_property_readonly("hidden", [](const PyTrial& t) { return t.trial().layout().hidden; })
+      .def_property_readonly("control_dt", [](const PyTrial& t) { return t.trial().layout().control_dt; })
+      .def_property_readonly("term_names", [](const PyTrial& t) { return t.scenario().TermNames(); })
+      .def_property_readonly("trace_columns", [](const PyTrial& t) { return t.scenario().TraceColumns(); })
+      .def_property_readonly("condition_name", [](const PyTrial& t) { return t.scenario().ConditionName(t.condition()); })
+      .def_property_readonly("seed", &PyTrial::seed)
+      .def_property_readonly("condition", &PyTrial::condition)
+      .def_property_readonly("step_count", [](const PyTrial& t) { return t.trial().step(); })
+      .def_property_readonly("steps", [](const PyTrial& t) { return t.scenario().TrialSteps(); })
+      .def_property_readonly("over", [](const PyTrial& t) { return t.trial().over(); });
 }

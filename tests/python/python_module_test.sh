@@ -15,7 +15,7 @@ CONFIG=$SRC/configs/foraging/dynamic.yaml
 
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 
-if ! compgen -G "$MODULE_DIR/swarmsense*.so" >/dev/null; then
+if ! compgen -G "$MODULE_DIR/swarmsense/_core*.so" >/dev/null; then
   echo "skipped: no Python module in $MODULE_DIR (built with SWARMSENSE_PYTHON, needs pybind11-dev)"
   exit 77
 fi
