@@ -10,14 +10,10 @@ set -u
 
 BIN=${1:?usage: python_env_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: python_env_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-MODULE_DIR=$(dirname "$BIN")/python
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+. "$(dirname "${BASH_SOURCE[0]}")/python_lib.sh"
 
-if ! compgen -G "$MODULE_DIR/swarmsense/_core*.so" >/dev/null; then
-  echo "skipped: no Python module in $MODULE_DIR (built with SWARMSENSE_PYTHON, needs pybind11-dev)"
-  exit 77
-fi
+require_python_module "$BIN"
 make_temp_dir
 on_fail() { show_tails 0 "$TMP"/*.log; }
 

@@ -11,15 +11,11 @@ set -u
 
 BIN=${1:?usage: python_examples_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: python_examples_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-MODULE_DIR=$(dirname "$BIN")/python
 EXAMPLES=$SRC/examples/python
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+. "$(dirname "${BASH_SOURCE[0]}")/python_lib.sh"
 
-if ! compgen -G "$MODULE_DIR/swarmsense/_core*.so" >/dev/null; then
-  echo "skipped: no Python module in $MODULE_DIR (built with SWARMSENSE_PYTHON, needs pybind11-dev)"
-  exit 77
-fi
+require_python_module "$BIN"
 make_temp_dir
 on_fail() { show_tails 30 "$TMP"/*.log; }
 export PYTHONPATH=$MODULE_DIR PYTHONDONTWRITEBYTECODE=1
@@ -31,9 +27,10 @@ export PYTHONPATH=$MODULE_DIR PYTHONDONTWRITEBYTECODE=1
 grep -q "the same when evaluated again" "$TMP/deap.log" || fail "deap_cmaes.py's check is missing"
 echo "deap_cmaes.py: $(tail -n 1 "$TMP/deap.log")"
 
-# the PyTorch MLP: 2 generations of 2 antithetic pairs, trials of 30 steps
+# the PyTorch MLP: 2 generations of 2 antithetic pairs, trials of 60 steps in a 4 m arena with
+# 2 m eyes (where predators see preys from the start)
 /usr/bin/python3 "$EXAMPLES/torch_policy.py" "$SRC/configs/predator_prey/collective.yaml" --generations 2 \
-  --pairs 2 --steps 30 >"$TMP/torch.log" 2>&1
+  --pairs 2 --steps 60 --set arena.size=4 --set sensors.eyes.range=2 >"$TMP/torch.log" 2>&1
 code=$?
 if [ "$code" -eq 77 ]; then
   echo "torch_policy.py: $(tail -n 1 "$TMP/torch.log")"

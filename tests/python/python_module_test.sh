@@ -10,15 +10,11 @@ set -u
 
 BIN=${1:?usage: python_module_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 SRC=${2:?usage: python_module_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-MODULE_DIR=$(dirname "$BIN")/python
 CONFIG=$SRC/configs/foraging/dynamic.yaml
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+. "$(dirname "${BASH_SOURCE[0]}")/python_lib.sh"
 
-if ! compgen -G "$MODULE_DIR/swarmsense/_core*.so" >/dev/null; then
-  echo "skipped: no Python module in $MODULE_DIR (built with SWARMSENSE_PYTHON, needs pybind11-dev)"
-  exit 77
-fi
+require_python_module "$BIN"
 make_temp_dir
 on_fail() { show_tails 20 "$TMP"/*.log; }
 
