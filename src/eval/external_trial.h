@@ -2,7 +2,8 @@
 // docs/python.md): the caller reads the robots' network inputs, supplies their outputs for one
 // control step, and so on to the end. Given the outputs each robot's own network computes from
 // those inputs, it is the trial RunTrial runs for the same genome and TrialId, bit for bit
-// (the same Sense and Act in the same order; tests/eval/external_trial_test.cc).
+// (the same Sense and Act in the same order; tests/eval/external_trial_test.cc). The robots'
+// own networks are never stepped, so Scenario::State()'s outputs and hidden states stay 0.
 #pragma once
 
 #include <memory>

@@ -113,6 +113,35 @@ class ParallelEnvTest(unittest.TestCase):
         self.assertGreater(len(np.unique(image.reshape(-1, 3), axis=0)), 10)
 
 
+class ThreadsTest(unittest.TestCase):
+    def test_environments_on_threads_run_their_own_trials(self):
+        # two environments of one experiment stepped at once on two threads (the GIL released
+        # while they step) end as they do one after the other
+        import threading
+        exp = swarmsense.Experiment(B, overrides={"trial.steps": 20, "arena.size": 4})
+
+        def run(seed, out):
+            env = exp.parallel_env(seed=seed, condition=0, trace=True)
+            env.reset()
+            rng = np.random.default_rng(seed)
+            while env.agents:
+                *_, infos = env.step({a: rng.uniform(0, 1, 2) for a in env.agents})
+            out[seed] = env.trace()
+
+        alone, together = {}, {}
+        for seed in (1, 2):
+            run(seed, alone)
+        threads = [threading.Thread(target=run, args=(seed, together)) for seed in (1, 2)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        for seed in (1, 2):
+            np.testing.assert_array_equal(together[seed], alone[seed])
+        self.assertEqual(alone[1].shape, (20, len(exp.parallel_env().trace_columns)))
+        self.assertFalse(np.array_equal(alone[1], alone[2]))
+
+
 class GymEnvTest(unittest.TestCase):
     def test_one_robot(self):
         exp = swarmsense.Experiment(A, overrides={"trial.steps": 3})
