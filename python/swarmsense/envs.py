@@ -144,6 +144,10 @@ class ParallelEnv(_ParallelBase):
     def max_num_agents(self):
         return len(self.possible_agents)
 
+    @property
+    def unwrapped(self):
+        return self
+
     def observation_space(self, agent):
         return self.observation_spaces[self._known(agent)]
 
@@ -255,6 +259,10 @@ class GymEnv(_GymBase):
         o, r, te, tr, i = self.env.step({self.agent: action})
         a = self.agent
         return o[a], r[a], te[a], tr[a], i[a]
+
+    @property
+    def unwrapped(self):
+        return self
 
     def render(self):
         return self.env.render()

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -30,6 +31,9 @@ struct Case {
   ConfigOverrides keys;  // beyond the file's: short, eventful trials
   int sample;            // its condition (experiment B has several)
 };
+
+// gtest prints a case by its config file.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.config; }
 
 Experiment Load(const Case& c) {
   ConfigOverrides keys = {{"trial.steps", "60"}};  // the case's keys may shorten it more
@@ -93,7 +97,13 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"configs/foraging/genome.yaml", {}, 0},
                       Case{"configs/predator_prey/collective.yaml", {{"arena.size", "4"}, {"sensors.eyes.range", "2"}}, 1},
                       Case{"configs/nest_foraging/collective.yaml", {{"world.area", "12"}}, 0},
-                      Case{"configs/intruder/collective.yaml", {}, 0}));
+                      Case{"configs/intruder/collective.yaml", {}, 0}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      // "foraging_dynamic" for configs/foraging/dynamic.yaml
+      std::string name = info.param.config.substr(8, info.param.config.size() - 8 - 5);
+      std::replace(name.begin(), name.end(), '/', '_');
+      return name;
+    });
 
 TEST(ExternalTrial, SizesFollowTheCondition) {
   // experiment B's condition 1 is "5 robots, 5 preys" (the robots its predators), 2 wheel outputs each
@@ -106,6 +116,31 @@ TEST(ExternalTrial, SizesFollowTheCondition) {
   EXPECT_EQ(static_cast<int>(trial.Inputs().size()), 5 * trial.inputs());
   EXPECT_EQ(trial.step(), 0);
   EXPECT_FALSE(trial.over());
+}
+
+TEST(ExternalTrial, RobotsActOnTheOutputsGiven) {
+  // experiment A, kinematic: wheels at 0.5 stand still ((0.5 - 0.5) * 2 * max_speed, noise
+  // multiplies 0); range 1.0 and opening 0.25 of 3 m and 90 deg take effect from the next step
+  const Experiment e = Load({"configs/foraging/dynamic.yaml", {{"trial.steps", "3"}}, 0});
+  ExternalTrial trial(*e.scenario, Genome(e.scenario->GenomeLength(), 0.0));
+  trial.Begin(TrialId(7));
+  const std::vector<std::string> columns = e.scenario->TraceColumns();
+  const auto column = [&columns](const std::string& name) {
+    return std::find(columns.begin(), columns.end(), name) - columns.begin();
+  };
+  std::vector<std::vector<double>> rows;
+  while (!trial.over())
+    trial.Step(std::vector<double>{0.5, 0.5, 0.0, 1.0, 0.25},
+               [&](const Episode& ep) { e.scenario->TraceRow(ep, &rows.emplace_back()); });
+  ASSERT_EQ(rows.size(), 3u);
+  for (const std::vector<double>& row : rows) {
+    EXPECT_EQ(row[column("x")], 0.0);
+    EXPECT_EQ(row[column("y")], 0.0);
+    EXPECT_EQ(row[column("wheel_left")], 0.0);
+    EXPECT_EQ(row[column("actuator")], 0.0);
+  }
+  EXPECT_EQ(rows[2][column("range")], 3.0);
+  EXPECT_EQ(rows[2][column("opening_deg")], 22.5);
 }
 
 TEST(ExternalTrial, RefusesAWrongOutputCountAndAStepAfterTheEnd) {
