@@ -77,6 +77,7 @@ add_library(swarmsense_core STATIC
   src/comm/neighbor_grid.cc
   src/faults/fault_config.cc
   src/faults/trial_faults.cc
+  src/physics/pseudo_reality.cc
   src/memory/observation_memory.cc
   src/stats/mann_whitney.cc
   src/eval/thread_pool.cc
@@ -93,6 +94,7 @@ add_library(swarmsense_core STATIC
   src/run/evolution_run.cc
   src/run/post_evaluation.cc
   src/run/transfer.cc
+  src/run/transfer_card.cc
   src/run/robustness.cc
   src/run/faults_file.cc
   src/run/slurm_options.cc
@@ -166,6 +168,8 @@ add_executable(swarmsense
   src/cli/campaign_commands.cc
   src/cli/slurm_submit.cc
   src/cli/robustness_command.cc
+  src/cli/transfer_card_command.cc
+  src/cli/figure_script.cc
   src/cli/view_command.cc
 )
 target_link_libraries(swarmsense PRIVATE swarmsense_scenarios swarmsense_renderers swarmsense_record)

@@ -36,15 +36,16 @@ from report_format import display_columns  # noqa: E402
 import gap_per_generation  # noqa: E402
 
 # matplotlib and scipy take a second or two to import: not before the data has been read
-report_figures = report_html = report_tables = mean_sd = None
+report_figures = report_html = report_tables = transfer_tables = mean_sd = None
 
 
 def import_builders():
     """The modules that build tables and figures (matplotlib, scipy)."""
-    global report_figures, report_html, report_tables, mean_sd
+    global report_figures, report_html, report_tables, transfer_tables, mean_sd
     import report_figures
     import report_html
     import report_tables
+    import transfer_tables
     from report_stats import mean_sd
 
 
@@ -114,6 +115,9 @@ TABLES = {
                           "mean", "sd", "task", "task_mean", "task_sd", "task_factor",
                           "task_rescaled_mean", "largest_combination", "largest_task_mean",
                           "thesis_mean", "thesis_task_mean", "thesis_task_sd", "thesis_source"],
+    "transfer_orderings": ["ordering", "target", "n_better", "n_worse", "mean_better",
+                           "mean_worse", "u", "p", "a12", "holds"],
+    "transfer_tau": ["scenario", "target", "setups", "tau", "p"],
 }
 
 TITLES = {
@@ -124,6 +128,10 @@ TITLES = {
     "conditions": "Preys consumed per (robots, preys) combination (thesis Figure 4.5)",
     "other_evaluations": "Best genomes post-evaluated in other configs (`evaluate --config`, "
                          "`--faults`): the thesis' trial length, the scalability test",
+    "transfer_orderings": "Thesis orderings in every fidelity and over the pseudo-realities "
+                          "(transfer cards)",
+    "transfer_tau": "Kendall's tau between the setups' ranking in the evolved-in fidelity and "
+                    "in each other (transfer cards)",
 }
 
 RESCALE_NOTE = ("our counts x task_factor = the thesis' trial length / ours "
@@ -168,6 +176,15 @@ NOTES = {
                          "of the combination with the most robots and preys; thesis_*: the "
                          "thesis' value for this config (the scaled arena: ch. 4.2.2) or, for "
                          "the setup's own config, its Table 4.1 / 4.2 value.",
+    "transfer_orderings": "from each run's transfer_card.csv (`swarmsense transfer-card "
+                          "RUN_DIR`): a run's value in a target is its best genome's mean "
+                          "fitness there (pseudo_realities: the mean over the card's "
+                          "realities); the first target is the evolved-in fidelity. u, p, a12: "
+                          "two-sided Mann-Whitney over the runs' values (n = runs per setup); "
+                          "holds: the better setup's mean is larger and p < 0.05.",
+    "transfer_tau": "Kendall's tau-b (scipy.stats.kendalltau) between the setups' means over "
+                    "runs in the evolved-in fidelity and in the target, per task; 1: the same "
+                    "ranking, -1: reversed.",
 }
 
 
@@ -252,6 +269,14 @@ def build_tables(setups):
     others = report_tables.other_evaluation_table(setups)
     if others:
         tables["other_evaluations"] = others
+    # the transfer section, when runs have transfer cards
+    cards = transfer_tables.setup_cards(setups)
+    orderings = transfer_tables.ordering_rows(setups, cards) if cards else []
+    taus = transfer_tables.tau_rows(setups, cards) if cards else []
+    if orderings:
+        tables["transfer_orderings"] = orderings
+    if taus:
+        tables["transfer_tau"] = taus
     return tables
 
 

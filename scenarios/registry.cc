@@ -12,6 +12,10 @@ std::vector<std::string> ScenarioNames() {
   return {"foraging", "predator_prey", "nest_foraging", "intruder"};
 }
 
+std::vector<std::string> ScenarioFidelities(const std::string& name) {
+  return name == "intruder" ? IntruderFidelities() : FidelityNames();
+}
+
 std::unique_ptr<Scenario> MakeScenario(const std::string& name, ConfigNode& root) {
   if (name == "foraging") return std::make_unique<ForagingScenario>(ReadForagingConfig(root));
   if (name == "predator_prey")

@@ -13,6 +13,9 @@ namespace swarmsense {
 // Names accepted by MakeScenario.
 std::vector<std::string> ScenarioNames();
 
+// The fidelities scenario `name` runs in (src/physics/diff_drive.h's names), in their order.
+std::vector<std::string> ScenarioFidelities(const std::string& name);
+
 // Reads the scenario's keys from `root` and compiles its world.
 std::unique_ptr<Scenario> MakeScenario(const std::string& name, ConfigNode& root);
 

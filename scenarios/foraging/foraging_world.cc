@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "scenarios/common/scenario_config.h"
+#include "src/physics/pseudo_reality.h"
 #include "src/core/files.h"
 #include "src/physics/mjcf_composer.h"
 #include "src/physics/scene_xml.h"
@@ -61,9 +62,10 @@ ForagingWorld BuildForagingWorld(const ForagingConfig& c) {
   w.model = CompileMjcf(w.xml, "foraging.xml", "foraging scene (" + c.model_path + ")");
   const mjModel* m = w.model.get();
   w.robot = DiffDrive(m, "r0_", c.fidelity, c.model_path, c.water);
+  ApplyPseudoReality(c.faults.reality, c.fidelity, {&w.robot, 1}, w.model.get());
   w.walls = KinematicWalls(m, w.wall_groups);
   w.walls.Add(w.robot);
-  w.speed_limit.Add(w.robot, c.max_speed);
+  w.speed_limit.Add(w.robot, c.max_speed * c.faults.reality.SpeedScale());
   // ids looked up once
   for (int k = 0; k < c.prey_sensors; ++k)
     w.prey_mounts.push_back(MountFromSite(m, "r0_prey_sensor_" + std::to_string(k), "foraging scene"));

@@ -9,7 +9,7 @@ IntruderConfig ReadIntruderConfig(ConfigNode& root) {
   c.setup_name = root.Choice("setup", "collective", {"collective", "onboard"});
   c.sensing = c.setup_name == "collective" ? IntruderSensing::kCollective : IntruderSensing::kOnboard;
   // boats: a kinematic twin and the hull on water, no wheels
-  c.fidelity = ReadFidelity(root, "intruder", {"kinematic", "aquatic"});
+  c.fidelity = ReadFidelity(root, "intruder", IntruderFidelities());
   c.water = ReadWater(root);
   ReadController(root, c.hidden, &c.hidden, &c.ctrnn);
   // trial and area

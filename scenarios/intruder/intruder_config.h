@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "src/config/config_node.h"
 #include "src/control/ctrnn.h"
@@ -13,6 +14,12 @@
 #include "src/physics/diff_drive.h"
 
 namespace swarmsense {
+
+// The fidelities the intruder task has (no wheels on water).
+inline const std::vector<std::string>& IntruderFidelities() {
+  static const std::vector<std::string> names = {"kinematic", "aquatic"};
+  return names;
+}
 
 // Which intruder sensors the drones have.
 enum class IntruderSensing {

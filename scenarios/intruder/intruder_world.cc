@@ -4,6 +4,7 @@
 
 #include "scenarios/common/robot_sites.h"
 #include "scenarios/common/scenario_config.h"
+#include "src/physics/pseudo_reality.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/physics/mjcf_composer.h"
@@ -45,6 +46,7 @@ IntruderWorld BuildIntruderWorld(const IntruderConfig& c) {
   const mjModel* m = w.model.get();
   w.drones = SwarmDrives(m, 'r', c.drones, c.fidelity, c.drone_model, c.water);
   w.intruder = DiffDrive(m, RobotPrefix('q', 0), c.fidelity, c.intruder_model, c.water);
+  ApplyPseudoReality(c.faults.reality, c.fidelity, w.drones, w.model.get());
   // the drones' start disc, clear of each other and of the intruder's start ring
   const double drone_radius = w.drones.front().body_radius();
   if (c.start_spacing < 2 * drone_radius)
@@ -57,7 +59,7 @@ IntruderWorld BuildIntruderWorld(const IntruderConfig& c) {
                      " m is less than the start disc's radius (" + ExactDouble(w.start.size) +
                      " m) plus both body radii");
   // contacts within the set-points' speed: the intruder's reach 1.5 x its cruise speed
-  for (const DiffDrive& drone : w.drones) w.speed_limit.Add(drone, c.drone_speed);
+  for (const DiffDrive& drone : w.drones) w.speed_limit.Add(drone, c.drone_speed * c.faults.reality.SpeedScale());
   w.speed_limit.Add(w.intruder, kIntruderTurnSpeedUp * c.intruder_speed);
   // mounts, the same on every drone, and the cones' half-angles
   w.intruder_sensors = ReadMounts(m, "r0_", "intruder", 4, kSource);

@@ -5,6 +5,7 @@
 
 #include "scenarios/common/robot_sites.h"
 #include "scenarios/common/scenario_config.h"
+#include "src/physics/pseudo_reality.h"
 #include "src/core/files.h"
 #include "src/physics/mjcf_composer.h"
 #include "src/physics/scene_xml.h"
@@ -54,11 +55,12 @@ NestForagingWorld BuildNestForagingWorld(const NestForagingConfig& c) {
   w.model = CompileMjcf(w.xml, "nest_foraging.xml", "nest-foraging scene (" + c.model + ")");
   const mjModel* m = w.model.get();
   w.robots = SwarmDrives(m, 'r', c.robots, c.fidelity, c.model, c.water);
+  ApplyPseudoReality(c.faults.reality, c.fidelity, w.robots, w.model.get());
   // robots start in the nest, apart; contacts within the wheels' speed
   const double radius = w.robots.front().body_radius();
   w.start_spacing = 2 * radius + c.start_gap;
   w.start = FitStartArea({StartArea::kDisc, std::max(0.0, c.nest_radius - radius)}, c.robots, w.start_spacing);
-  for (const DiffDrive& robot : w.robots) w.speed_limit.Add(robot, c.max_speed);
+  for (const DiffDrive& robot : w.robots) w.speed_limit.Add(robot, c.max_speed * c.faults.reality.SpeedScale());
   // mounts, the same on every robot, and the cones' half-angles
   if (c.sensing == ResourceSensing::kIdeal) {
     w.ideal = ReadMounts(m, "r0_", "ideal", 4, kSource);

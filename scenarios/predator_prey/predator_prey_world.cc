@@ -6,6 +6,7 @@
 #include "scenarios/common/robot_sites.h"
 #include "scenarios/common/scenario_config.h"
 #include "scenarios/common/swarm_scene.h"
+#include "src/physics/pseudo_reality.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/physics/mjcf_composer.h"
@@ -89,6 +90,7 @@ PredatorPreyWorld BuildPredatorPreyWorld(const PredatorPreyConfig& c) {
     v.model = CompileMjcf(v.xml, "predator_prey.xml", "predator-prey scene (" + c.predator_model + ")");
     v.predators = SwarmDrives(v.model.get(), 'r', combination.robots, c.fidelity, c.predator_model, c.water);
     v.preys = SwarmDrives(v.model.get(), 'q', combination.preys, c.fidelity, c.prey_model, c.water);
+    ApplyPseudoReality(c.faults.reality, c.fidelity, v.predators, v.model.get());
     v.obstacles = RayObstacles(v.model.get(), w.wall_groups);
     // where the predators start; every robot within its wheels' speed in contacts
     const double radius = v.predators.front().body_radius();
@@ -98,7 +100,7 @@ PredatorPreyWorld BuildPredatorPreyWorld(const PredatorPreyConfig& c) {
     v.walls = KinematicWalls(v.model.get(), w.wall_groups);
     for (const DiffDrive& robot : v.predators) v.walls.Add(robot);
     for (const DiffDrive& robot : v.preys) v.walls.Add(robot);
-    for (const DiffDrive& predator : v.predators) v.speed_limit.Add(predator, c.predator_speed);
+    for (const DiffDrive& predator : v.predators) v.speed_limit.Add(predator, c.predator_speed * c.faults.reality.SpeedScale());
     for (const DiffDrive& prey : v.preys) v.speed_limit.Add(prey, c.prey_speed);
     w.variants.push_back(std::move(v));
   }

@@ -27,11 +27,13 @@ const OutputFlag kOutputFlags[] = {
     {"report", "out", OutputKind::kFolder},    {"snapshot", "out", OutputKind::kFolder},
     {"evaluate", "out", OutputKind::kFile},    {"replay", "trace", OutputKind::kFile},
     {"replay", "record", OutputKind::kFile},
-    {"scene", "out", OutputKind::kFile},       {"render", "out", OutputKind::kFile}};
+    {"scene", "out", OutputKind::kFile},       {"render", "out", OutputKind::kFile},
+    {"transfer-card", "out", OutputKind::kFolder}};
 
 // Commands whose --out may be given as -o too; render, snapshot, view and robustness read -o
 // themselves (src/cli/render_commands.h's TakeOutput), with what it names in their messages.
-const char* const kDashOCommands[] = {"evolve", "campaign", "report", "evaluate", "scene"};
+const char* const kDashOCommands[] = {"evolve", "campaign", "report", "evaluate", "scene",
+                                      "transfer-card"};
 
 // For those commands: a positional "-o PATH" becomes the flag --out PATH.
 void DashOAsOut(CliArgs& args) {

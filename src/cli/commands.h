@@ -11,6 +11,7 @@ int CommandEvaluate(const CliArgs& args);  // evaluate RUN_DIR [--samples N] [--
 int CommandReplay(const CliArgs& args);    // replay RUN_DIR [--sample K] --trace FILE
 int CommandBench(const CliArgs& args);     // bench [CONFIG] [--seconds S]
 int CommandTransfer(const CliArgs& args);  // transfer RUN_DIR --to F[,F...]
+int CommandTransferCard(const CliArgs& args);  // transfer-card RUN_DIR [--pseudo-realities K]
 int CommandRobustness(const CliArgs& args);  // robustness RUN_DIR --sweep KEY=v1,v2,...
 int CommandScene(const CliArgs& args);  // scene CONFIG [--out FILE]
 int CommandCampaign(const CliArgs& args);  // campaign FILE.yaml [--threads N] [--out DIR]

@@ -1,8 +1,5 @@
 // `swarmsense robustness`: the CLI side of src/run/robustness.h and of
 // report/robustness_figure.py.
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
@@ -13,6 +10,7 @@
 #include <string>
 
 #include "src/cli/commands.h"
+#include "src/cli/figure_script.h"
 #include "src/cli/render_commands.h"
 #include "src/cli/run_selection.h"
 #include "src/core/files.h"
@@ -23,44 +21,6 @@
 #include "src/run/run_lock.h"
 
 namespace swarmsense {
-
-namespace {
-
-// Debian's interpreter (SWARMSENSE_PYTHON overrides it), as `report` uses.
-std::string FigurePython() {
-  const char* given = std::getenv("SWARMSENSE_PYTHON");
-  return given && *given ? given : "/usr/bin/python3";
-}
-
-// True when `a` and `b` name the same folder.
-bool SameFolder(const std::string& a, const std::string& b) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  return fs::weakly_canonical(fs::absolute(a), ec) == fs::weakly_canonical(fs::absolute(b), ec);
-}
-
-// Runs report/robustness_figure.py CSV --out PREFIX; false (and a line saying so) if it fails.
-bool DrawFigure(const std::string& python, const std::string& script, const std::string& csv,
-                const std::string& prefix) {
-  std::cout.flush();
-  const pid_t child = ::fork();
-  if (child == 0) {
-    const char* argv[] = {python.c_str(), script.c_str(), csv.c_str(),
-                          "--out",        prefix.c_str(), nullptr};
-    ::execv(python.c_str(), const_cast<char* const*>(argv));
-    std::_Exit(127);
-  }
-  int status = 0;
-  if (child < 0 || ::waitpid(child, &status, 0) < 0 || !WIFEXITED(status) ||
-      WEXITSTATUS(status) != 0) {
-    std::cout << "the figure was not drawn (" << python << " " << script << " failed); the CSV is "
-              << csv << "\n";
-    return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 int CommandRobustness(const CliArgs& given) {
   CliArgs args = given;
@@ -91,12 +51,9 @@ int CommandRobustness(const CliArgs& given) {
   const GenomeFile genome = ChosenGenome(args, paths, levels[0]);
   const int samples = static_cast<int>(args.Integer("samples", 100, 1, 10000000)) *
                       levels[0].scenario->Conditions();
-  // where the CSV and the figure go, and the program that draws it
+  // where the CSV and the figure go
   const std::string out_dir = out_flag.empty() ? paths.dir : out_flag;
   RequireFolderPath(out_dir, given.Has("out") ? "--out" : "-o");
-  const std::string script = ResolveDataPath("report/robustness_figure.py");
-  const std::string python = FigurePython();
-  const bool can_draw = PathExists(script) && ::access(python.c_str(), X_OK) == 0;
   MakeDirectories(out_dir);
   std::optional<FolderLock> lock;
   if (SameFolder(out_dir, paths.dir)) lock.emplace(paths.dir);
@@ -116,12 +73,7 @@ int CommandRobustness(const CliArgs& given) {
   std::cout << RobustnessTable(sweep, rows) << "wrote " << stem << ".csv\n";
   lock.reset();
   // the figure (PNG and SVG) beside it
-  if (!can_draw) {
-    std::cout << "no figure: " << python << " or " << script
-              << " is missing (python3-matplotlib, scripts/setup.sh)\n";
-    return 0;
-  }
-  DrawFigure(python, script, stem + ".csv", stem);
+  DrawFigure("report/robustness_figure.py", stem + ".csv", stem);
   return 0;
 }
 

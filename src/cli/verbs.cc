@@ -56,6 +56,17 @@ const std::vector<Verb>& Verbs() {
        "      post-evaluate the best genome in other fidelities on the same seeds; drop and\n"
        "      Mann-Whitney U against the fidelity it evolved in (RUN_DIR/transfer.csv)\n",
        CommandTransfer},
+      {"transfer-card",
+       "  swarmsense transfer-card RUN_DIR [--samples 100] [--pseudo-realities 8] [--seed 1]\n"
+       "                                   [--genome FILE] [--threads N] [-o DIR]\n"
+       "      the best genome on the run's post-evaluation seeds in every fidelity of its task and\n"
+       "      in K (0..100) pseudo-realities of its own drawn from --seed (mass, gain, mismatch,\n"
+       "      friction or drag, sensor noise, latency); drop, A12 with a bootstrap 95 % interval and\n"
+       "      Mann-Whitney p against the evolved-in fidelity: DIR/transfer_card.csv, .yaml (the\n"
+       "      draws), .png, .svg (default DIR: RUN_DIR)\n"
+       "  swarmsense transfer-card RUN_DIR --reality NAME [--samples N] [--threads N] [-o DIR]\n"
+       "      re-run one reality of DIR/transfer_card.yaml: DIR/transfer_card_NAME.csv\n",
+       CommandTransferCard},
       {"robustness",
        "  swarmsense robustness RUN_DIR --sweep KEY=v1,v2,... [--samples 100] [--threads N]\n"
        "                              [--faults FILE.yaml] [--genome FILE] [--config FILE] [-o DIR]\n"

@@ -216,6 +216,12 @@ std::string ResolveDataPath(const std::string& path) {
   return !path.empty() && path[0] == '/' ? path : std::string(SWARMSENSE_SOURCE_DIR) + "/" + path;
 }
 
+bool SameFolder(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  return fs::weakly_canonical(fs::absolute(a), ec) == fs::weakly_canonical(fs::absolute(b), ec);
+}
+
 std::string ExactDouble(double value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);

@@ -46,6 +46,9 @@ void RemoveStalePartialFiles(const std::string& path);
 // True when `path` exists (file or folder).
 bool PathExists(const std::string& path);
 
+// True when folders `a` and `b` are the same one (spelt alike, or through a link).
+bool SameFolder(const std::string& a, const std::string& b);
+
 // Creates a folder and its parents; throws std::runtime_error on failure.
 void MakeDirectories(const std::string& path);
 

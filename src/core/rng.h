@@ -22,6 +22,7 @@ enum class RngPurpose : uint64_t {
   kOptimizerSample = 7,  // search distributions (CMA-ES, OpenAI-ES): sample k of a generation
   kArchive = 8,          // archive choices (MAP-Elites parents, novelty archive additions)
   kTrialFaults = 9,      // inside a trial: faults (src/faults/trial_faults.h), one id per kind
+  kPseudoReality = 10,   // a transfer card's pseudo-realities (src/physics/pseudo_reality.h)
 };
 
 // SplitMix64 finaliser: a bijective 64-bit mix.

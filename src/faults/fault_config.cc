@@ -50,6 +50,8 @@ FaultConfig ReadFaults(ConfigNode& root, double wheel_noise) {
   f.robots = ReadRobotFaults(node.Child("robots"));
   f.communication = ReadChannelFaults(node.Child("communication"));
   f.actuators = ReadActuatorFaults(node.Child("actuators"), wheel_noise);
+  // read only when given: the effective config of every other faults section stays as it was
+  if (node.Has("reality")) f.reality = ReadPseudoReality(node.Child("reality"));
   return f;
 }
 

@@ -19,6 +19,8 @@
 //     actuators:
 //       wheel_noise: 0.05          # sd of the multiplicative wheel-speed noise
 //       dead_wheel_probability: 0  # chance per robot and trial that one wheel never turns
+//     reality:                     # a pseudo-reality (src/physics/pseudo_reality.h)
+//       mass_scale: 1.1            # and gain, mismatch, friction_scale, drag_scale, latency_steps
 //
 // Readings are the network's sensor inputs in [0, 1]; noise, bias and range act before
 // clamping to [0, 1], failures after. See src/faults/trial_faults.h for how each is drawn.
@@ -29,6 +31,7 @@
 
 #include "src/comm/channel_faults.h"
 #include "src/config/config_node.h"
+#include "src/physics/pseudo_reality.h"
 
 namespace swarmsense {
 
@@ -64,11 +67,12 @@ struct FaultConfig {
   RobotFaults robots;
   ChannelFaults communication;
   ActuatorFaults actuators;
+  PseudoReality reality;  // the model's own physics unless `faults.reality` is given
 
   // True when any fault beyond the wheel noise is on.
   bool Any() const {
     return sensors.Any() || robots.Any() || communication.Any() ||
-           actuators.dead_wheel_probability > 0;
+           actuators.dead_wheel_probability > 0 || reality.Any();
   }
 };
 

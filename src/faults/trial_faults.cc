@@ -69,6 +69,8 @@ void TrialFaults::Draw(const FaultConfig& config, uint64_t trial_seed, int robot
       if (dead) dead_wheel_[r] = wheel;
     }
   }
+  // a reality's latency: nothing on the way at the start
+  pending_.assign(2 * static_cast<size_t>(config.reality.latency_steps) * robots, 0.0);
   channel_seed_ = DeriveSeed(trial_seed, RngPurpose::kTrialFaults,
                              {static_cast<uint64_t>(FaultStream::kCommunication)});
 }
@@ -99,10 +101,21 @@ void TrialFaults::ApplySensors(int robot, int step, std::span<double> readings, 
   }
 }
 
-void TrialFaults::ApplyWheels(int robot, int step, double* left, double* right) const {
+void TrialFaults::ApplyWheels(int robot, int step, double* left, double* right) {
+  const PseudoReality& reality = config_.reality;
+  // a reality's motors: what a set-point achieves on each side
+  if (reality.Any()) *left *= reality.LeftGain(), *right *= reality.RightGain();
   if (dead_wheel_[robot] == 0) *left = 0;
   if (dead_wheel_[robot] == 1) *right = 0;
   if (Stopped(robot, step)) *left = *right = 0;
+  // latency: the oldest set-point on its way goes to the wheels, this one joins the queue
+  const int delay = reality.latency_steps;
+  if (delay == 0) return;
+  double* queue = pending_.data() + 2 * delay * robot;
+  const double out_left = queue[0], out_right = queue[1];
+  std::copy(queue + 2, queue + 2 * delay, queue);
+  queue[2 * delay - 2] = *left, queue[2 * delay - 1] = *right;
+  *left = out_left, *right = out_right;
 }
 
 }  // namespace swarmsense

@@ -16,6 +16,9 @@
 // becomes 1 - (1 - p) / s, as if the range were s R (targets beyond R stay unseen); then
 // + b + N(0, noise_sd) on every reading, clamped to [0, 1]; then a failed sensor, from
 // failure_time on, reads 0 (dead) or what it read at its first faulty step (stuck).
+// Per step (ApplyWheels), under a pseudo-reality (faults.reality): the set-points times the
+// left and right gains, then dead wheels and stops, then latency_steps steps of delay (the
+// wheels get 0 until the first set-point arrives).
 #pragma once
 
 #include <cstdint>
@@ -57,8 +60,9 @@ class TrialFaults {
   // Robot r's readings at control step `step`, changed in place by its sensor faults;
   // readings[0] is input `first` (a part of the inputs may be done before the rest).
   void ApplySensors(int robot, int step, std::span<double> readings, int first = 0);
-  // Robot r's wheel set-points (m/s) at `step`: a dead wheel reads 0; a stopped robot 0, 0.
-  void ApplyWheels(int robot, int step, double* left, double* right) const;
+  // Robot r's wheel set-points (m/s) at `step`: a dead wheel reads 0; a stopped robot 0, 0;
+  // under a pseudo-reality, scaled and delayed (above). Call once per robot and step.
+  void ApplyWheels(int robot, int step, double* left, double* right);
 
   // False for input k of robot r once it has failed (its reading is then 0 or stuck): what
   // the robot remembers or tells others comes only from working sensors.
@@ -91,6 +95,8 @@ class TrialFaults {
   std::vector<double> bias_, range_scale_, stuck_value_;
   std::vector<char> failed_, stuck_set_;
   std::vector<int> stop_step_, mute_step_, dead_wheel_;
+  // per robot, latency_steps x (left, right) set-points on their way (oldest first)
+  std::vector<double> pending_;
 };
 
 }  // namespace swarmsense
