@@ -8,6 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
+from atomic_files import save_figure  # noqa: E402
 import palette  # noqa: E402
 from report_stats import mean_sd  # noqa: E402
 from report_tables import task_factor  # noqa: E402
@@ -106,14 +107,7 @@ def clip_text(floors):
 
 def _save(fig, out_dir, name):
     """Writes NAME.png and NAME.svg (no dates inside, so re-runs give the same files)."""
-    paths = []
-    for ext in ("png", "svg"):
-        path = os.path.join(out_dir, name + "." + ext)
-        tmp = path + ".tmp." + ext
-        fig.savefig(tmp, dpi=110, bbox_inches="tight",
-                    metadata={"Date": None} if ext == "svg" else {"Software": None})
-        os.replace(tmp, path)
-        paths.append(path)
+    save_figure(fig, os.path.join(out_dir, name))
     plt.close(fig)
     return name
 

@@ -19,6 +19,9 @@ sys.dont_write_bytecode = True  # nothing written into the source folder
 import csv  # noqa: E402
 import os  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from atomic_files import save_figure  # noqa: E402
+
 COLUMNS = ["key", "level", "samples", "failed", "mean", "sd", "median", "drop_percent", "u", "p",
            "effect"]
 MARKERS = "osD^vP*Xph<>"
@@ -93,14 +96,7 @@ def draw(sweeps, labels, out_prefix):
                  fontsize=9)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    written = []
-    for ext in ("png", "svg"):
-        path = out_prefix + "." + ext
-        tmp = path + ".tmp." + ext
-        fig.savefig(tmp, dpi=110, bbox_inches="tight",
-                    metadata={"Date": None} if ext == "svg" else {"Software": None})
-        os.replace(tmp, path)
-        written.append(path)
+    written = save_figure(fig, out_prefix)
     plt.close(fig)
     return written
 

@@ -21,6 +21,7 @@ import math  # noqa: E402
 import os  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from atomic_files import save_figure  # noqa: E402
 from palette import hex as colour  # noqa: E402
 
 COLUMNS = ["target", "kind", "mean", "sd", "drop", "a12", "a12_low", "a12_high", "p"]
@@ -102,14 +103,7 @@ def draw(card, title, out_prefix):
         ax.tick_params(labelsize=8)
     fig.suptitle("%s  (blue: fidelities, orange: pseudo-realities; filled: p < %.2g)" % (title, SIGNIFICANT),
                  fontsize=9)
-    written = []
-    for ext in ("png", "svg"):
-        path = out_prefix + "." + ext
-        tmp = path + ".tmp." + ext
-        fig.savefig(tmp, dpi=110, bbox_inches="tight",
-                    metadata={"Date": None} if ext == "svg" else {"Software": None})
-        os.replace(tmp, path)
-        written.append(path)
+    written = save_figure(fig, out_prefix)
     plt.close(fig)
     return written
 

@@ -1,5 +1,6 @@
 // `swarmsense transfer-card`: the CLI side of src/run/transfer_card.h and of
 // report/transfer_card_figure.py.
+#include <chrono>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -118,6 +119,7 @@ int CommandTransferCard(const CliArgs& args) {
   std::vector<double> baseline;
   for (size_t i = 0; i < targets.size(); ++i) {
     const Experiment& e = targets[i].experiment;
+    const auto start = std::chrono::steady_clock::now();
     std::vector<double> fitness;
     for (const TrialResult& t : PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool))
       fitness.push_back(t.fitness);
@@ -127,6 +129,8 @@ int CommandTransferCard(const CliArgs& args) {
                                   : static_cast<int>(i);
     rows.push_back(MakeCardRow(targets[i].name, targets[i].kind, row, fitness,
                                i == 0 ? std::span<const double>() : std::span<const double>(baseline), seed));
+    rows.back().seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   // --reality: the baseline and that reality beside the card, nothing of the card changed
   if (card) {

@@ -89,13 +89,14 @@ std::string TransferCardCsv(const std::vector<CardRow>& rows) {
 std::string TransferCardTable(const std::vector<CardRow>& rows) {
   std::ostringstream out;
   char line[256];
-  std::snprintf(line, sizeof(line), "%-12s %-15s %11s %11s %8s %6s %15s %9s\n", "target", "kind",
-                "mean", "sd", "drop", "A12", "95 % interval", "p");
+  std::snprintf(line, sizeof(line), "%-12s %-15s %11s %11s %8s %6s %15s %9s %8s\n", "target",
+                "kind", "mean", "sd", "drop", "A12", "95 % interval", "p", "seconds");
   out << line;
   for (const CardRow& r : rows) {
-    std::snprintf(line, sizeof(line), "%-12s %-15s %11.5g %11.5g %7.1f%% %6.3f  [%5.3f, %5.3f] %9.3g\n",
+    std::snprintf(line, sizeof(line),
+                  "%-12s %-15s %11.5g %11.5g %7.1f%% %6.3f  [%5.3f, %5.3f] %9.3g %8.2f\n",
                   r.target.c_str(), r.kind.c_str(), r.fitness.mean, r.fitness.sd, 100 * r.drop,
-                  r.a12, r.a12_low, r.a12_high, r.p);
+                  r.a12, r.a12_low, r.a12_high, r.p, r.seconds);
     out << line;
   }
   return out.str();

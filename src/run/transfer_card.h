@@ -35,6 +35,7 @@ struct CardRow {
   double drop = 0;
   double a12 = 0.5, a12_low = 0.5, a12_high = 0.5;
   double p = 1;
+  double seconds = 0;  // wall time of the target's trials (the terminal table only)
 };
 
 // A12 of `target` against `baseline` (the same length, pair k on the same seed) and its 95 %
@@ -55,7 +56,7 @@ CardRow MakeCardRow(const std::string& target, const std::string& kind, int row,
                     std::span<const double> fitness, std::span<const double> baseline,
                     uint64_t seed);
 
-// transfer_card.csv (every digit) and the same as a short text table.
+// transfer_card.csv (every digit) and a short text table (with each target's seconds).
 std::string TransferCardCsv(const std::vector<CardRow>& rows);
 std::string TransferCardTable(const std::vector<CardRow>& rows);
 

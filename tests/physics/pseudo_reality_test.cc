@@ -30,7 +30,7 @@ Experiment Foraging(const std::string& fidelity, ConfigOverrides overrides = {})
                         MakeScenario);
 }
 
-// The model an episode of `e` steps (the scenario's compiled world).
+// The model an episode of `e` steps (the scenario's compiled world; `e` must outlive it).
 struct Stepped {
   std::unique_ptr<Episode> episode;
   const mjModel* m;
@@ -58,14 +58,16 @@ TEST(PseudoReality, MassMujocoIntegratesIsModelMassTimesScale) {
 }
 
 TEST(PseudoReality, FrictionOfEveryGeomOnWheelsAndDragOnWater) {
-  const Stepped w = Model(Foraging("wheeled", {{"faults.reality.friction_scale", "1.2"}}));
+  const Experiment wheeled = Foraging("wheeled", {{"faults.reality.friction_scale", "1.2"}});
+  const Stepped w = Model(wheeled);
   // the ground plane and the wheels: friction 1 in models/arena.xml and the robot model
   EXPECT_NEAR(w.m->geom_friction[3 * mj_name2id(w.m, mjOBJ_GEOM, "r0_left_wheel")], 1.2, 1e-12);
   int ground = 0;
   while (w.m->geom_type[ground] != mjGEOM_PLANE) ++ground;
   EXPECT_NEAR(w.m->geom_friction[3 * ground], 1.2, 1e-12);
   EXPECT_EQ(w.m->geom_friction[3 * ground + 1], 0.005);  // torsional friction unchanged
-  const Stepped a = Model(Foraging("aquatic", {{"faults.reality.drag_scale", "0.8"}}));
+  const Experiment aquatic = Foraging("aquatic", {{"faults.reality.drag_scale", "0.8"}});
+  const Stepped a = Model(aquatic);
   // water of density 1000 kg/m^3, viscosity 0.0009 Pa s (docs/fidelities.md)
   EXPECT_NEAR(a.m->opt.density, 800, 1e-9);
   EXPECT_NEAR(a.m->opt.viscosity, 0.00072, 1e-15);
@@ -130,12 +132,14 @@ std::array<double, 3> Velocity(const Experiment& e, int steps, std::array<double
 }
 
 TEST(PseudoReality, KinematicRobotMovesAtGainTimesItsSetPoints) {
-  // a gain scales v and omega alike: the whole planar velocity of the first step by 1.1
+  // a gain scales v and omega alike: the whole planar velocity of the first step by 1.3; the
+  // nominal 0.0885 m/s becomes 0.115, above the model's top speed of 0.1 m/s, which the
+  // kinematic speed cap must let through (it rises with the gain)
   std::array<double, 3> p0, p1;
   const auto nominal = Velocity(Foraging("kinematic"), 1, &p0);
-  const auto faster = Velocity(Foraging("kinematic", {{"faults.reality.gain", "1.1"}}), 1, &p1);
-  ASSERT_GT(std::hypot(nominal[0], nominal[1]), 0.01);  // it does move
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(faster[k], 1.1 * nominal[k], 1e-12) << k;
+  const auto faster = Velocity(Foraging("kinematic", {{"faults.reality.gain", "1.3"}}), 1, &p1);
+  ASSERT_NEAR(std::hypot(nominal[0], nominal[1]), 0.0885, 5e-5);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(faster[k], 1.3 * nominal[k], 1e-12) << k;
 }
 
 TEST(PseudoReality, LatencyDelaysTheActionByExactlyOneStep) {
@@ -186,8 +190,9 @@ TEST(PseudoReality, DrawsStayInTheirRangesAndApplyWhereTheyBelong) {
 
 TEST(PseudoReality, NothingChangesWithoutAReality) {
   // an absent reality and one of the model's own values compile the same model, bit for bit
-  const Stepped a = Model(Foraging("wheeled"));
-  const Stepped b = Model(Foraging("wheeled", {{"faults.reality.mass_scale", "1"}}));
+  const Experiment nominal = Foraging("wheeled");
+  const Experiment same = Foraging("wheeled", {{"faults.reality.mass_scale", "1"}});
+  const Stepped a = Model(nominal), b = Model(same);
   for (int i = 0; i < a.m->nbody; ++i) EXPECT_EQ(a.m->body_mass[i], b.m->body_mass[i]);
   EXPECT_FALSE(PseudoReality().Any());
   EXPECT_EQ(PseudoReality().SpeedScale(), 1.0);
