@@ -60,6 +60,95 @@ int CardRealityIndex(const CardRecord& card, const std::string& yaml, const std:
                    (names.empty() ? "none" : names) + ")");
 }
 
+// What a transfer-card call runs: its targets (the baseline first) and how their rows are
+// numbered and seeded.
+struct CardPlan {
+  std::optional<CardRecord> card;  // --reality: the card read back
+  std::string yaml_path;           // OUT_DIR/transfer_card.yaml
+  std::vector<CardTarget> targets;
+  std::vector<DrawnReality> drawn;
+  int first_row_of_realities = 0;  // the row of drawn[0] in the whole card
+  int per_condition = 0;           // samples per condition
+  uint64_t seed = 1;
+};
+
+// --reality NAME: the card in OUT_DIR, which fixes the draw; InputError when it cannot.
+CardRecord CardToRerun(const CliArgs& args, const RunPaths& paths, const std::string& out_dir,
+                       const std::string& yaml_path) {
+  for (const char* flag : {"pseudo-realities", "seed"})
+    if (args.Has(flag))
+      throw InputError(std::string("--") + flag + " and --reality: the reality's card (" +
+                       yaml_path + ") fixes the draw; leave out --" + flag);
+  if (!PathExists(yaml_path))
+    throw InputError("--reality " + args.Get("reality", "") + ": " + yaml_path +
+                     " is missing; make the card first (swarmsense transfer-card " + paths.dir +
+                     (args.Has("out") ? " -o " + out_dir : "") + ")");
+  return ReadTransferCardYaml(yaml_path);
+}
+
+// Every flag, the card to re-run, every target's experiment: all bad input is refused here.
+CardPlan PlanCard(const CliArgs& args, const RunPaths& paths, const std::string& out_dir) {
+  CardPlan plan;
+  plan.yaml_path = out_dir + "/transfer_card.yaml";
+  if (args.Has("reality")) plan.card = CardToRerun(args, paths, out_dir, plan.yaml_path);
+  const int realities =
+      plan.card ? 1 : static_cast<int>(args.Integer("pseudo-realities", 8, 0, kMaxCardRealities));
+  plan.seed = plan.card ? plan.card->seed : args.Unsigned("seed", 1);
+  plan.per_condition = static_cast<int>(
+      args.Integer("samples", plan.card ? plan.card->samples : 100, 1, 10000000));
+  // the evolved-in fidelity first (the baseline)
+  Experiment evolved = LoadConfig(paths.config(), ThreadOverride(args));
+  const std::string home = evolved.effective["fidelity"].as<std::string>();
+  if (plan.card && plan.card->evolved_fidelity != home)
+    throw InputError("--reality: " + plan.yaml_path + " is the card of a run evolved in " +
+                     plan.card->evolved_fidelity + ", " + paths.dir + " evolved in " + home);
+  const std::vector<std::string> fidelities = ScenarioFidelities(evolved.scenario_name);
+  plan.targets.push_back({home, "fidelity", std::move(evolved)});
+  // the other fidelities (not for --reality), then the realities
+  if (!plan.card)
+    for (const std::string& f : fidelities)
+      if (f != home) plan.targets.push_back(FidelityTarget(args, paths, f));
+  plan.first_row_of_realities = static_cast<int>(fidelities.size());
+  if (plan.card) {
+    const int k = CardRealityIndex(*plan.card, plan.yaml_path, args.Get("reality", ""));
+    plan.drawn.push_back(plan.card->realities[k]);
+    plan.first_row_of_realities += k;
+  } else {
+    const Fidelity fidelity = FidelityFromName(home, paths.config());
+    for (int k = 0; k < realities; ++k) plan.drawn.push_back(DrawPseudoReality(plan.seed, k, fidelity));
+  }
+  for (const DrawnReality& r : plan.drawn) plan.targets.push_back(RealityTarget(args, paths, r));
+  return plan;
+}
+
+// Every target's trials on the run's post-evaluation seeds, each row against the baseline's.
+std::vector<CardRow> RunCard(const CardPlan& plan, const Genome& genome) {
+  const Experiment& evolved = plan.targets[0].experiment;
+  const int samples = plan.per_condition * evolved.scenario->Conditions();
+  ThreadPool pool(evolved.threads);
+  std::vector<CardRow> rows;
+  std::vector<double> baseline;
+  for (size_t i = 0; i < plan.targets.size(); ++i) {
+    const Experiment& e = plan.targets[i].experiment;
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<double> fitness;
+    for (const TrialResult& t : PostEvaluate(*e.scenario, genome, samples, e.seed, pool))
+      fitness.push_back(t.fitness);
+    if (i == 0) baseline = fitness;
+    // a reality keeps its row number in the whole card (and so its bootstrap stream)
+    const bool reality = plan.targets[i].kind == "pseudo_reality";
+    const size_t first_reality = plan.targets.size() - plan.drawn.size();
+    const int row = reality ? plan.first_row_of_realities + static_cast<int>(i - first_reality)
+                            : static_cast<int>(i);
+    rows.push_back(MakeCardRow(plan.targets[i].name, plan.targets[i].kind, row, fitness,
+                               i == 0 ? std::span<const double>() : std::span<const double>(baseline),
+                               plan.seed));
+    rows.back().seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return rows;
+}
+
 }  // namespace
 
 int CommandTransferCard(const CliArgs& args) {
@@ -67,83 +156,26 @@ int CommandTransferCard(const CliArgs& args) {
   const RunPaths paths(args.positional[0]);
   RequireRunDir(paths);
   const std::string out_dir = args.Get("out", paths.dir);
-  const std::string yaml_path = out_dir + "/transfer_card.yaml";
-  // --reality NAME re-runs one reality of an existing card, with the card's samples and seed
-  std::optional<CardRecord> card;
-  if (args.Has("reality")) {
-    for (const char* flag : {"pseudo-realities", "seed"})
-      if (args.Has(flag))
-        throw InputError(std::string("--") + flag + " and --reality: the reality's card (" +
-                         yaml_path + ") fixes the draw; leave out --" + flag);
-    if (!PathExists(yaml_path))
-      throw InputError("--reality " + args.Get("reality", "") + ": " + yaml_path +
-                       " is missing; make the card first (swarmsense transfer-card " + paths.dir +
-                       (args.Has("out") ? " -o " + out_dir : "") + ")");
-    card = ReadTransferCardYaml(yaml_path);
-  }
-  const int realities = card ? 1 : static_cast<int>(args.Integer("pseudo-realities", 8, 0, kMaxCardRealities));
-  const uint64_t seed = card ? card->seed : args.Unsigned("seed", 1);
-  const int per_condition = static_cast<int>(args.Integer("samples", card ? card->samples : 100, 1, 10000000));
-  // every target's experiment and the genome, before any trial: bad input is refused now
-  const Experiment evolved = LoadConfig(paths.config(), ThreadOverride(args));
-  const std::string home = evolved.effective["fidelity"].as<std::string>();
-  const Fidelity home_fidelity = FidelityFromName(home, paths.config());
+  const CardPlan plan = PlanCard(args, paths, out_dir);
+  const Experiment& evolved = plan.targets[0].experiment;
   const GenomeFile genome = ChosenGenome(args, paths, evolved);
-  if (card && card->evolved_fidelity != home)
-    throw InputError("--reality: " + yaml_path + " is the card of a run evolved in " +
-                     card->evolved_fidelity + ", " + paths.dir + " evolved in " + home);
-  // the evolved-in fidelity first (the baseline), the others (skipped by --reality), realities
-  std::vector<CardTarget> targets;
-  targets.push_back(FidelityTarget(args, paths, home));
-  const std::vector<std::string> fidelities = ScenarioFidelities(evolved.scenario_name);
-  for (const std::string& f : fidelities)
-    if (f != home && !card) targets.push_back(FidelityTarget(args, paths, f));
-  std::vector<DrawnReality> drawn;
-  int first_reality = 0;  // the index of drawn[0] among the card's realities
-  if (card) {
-    first_reality = CardRealityIndex(*card, yaml_path, args.Get("reality", ""));
-    drawn.push_back(card->realities[first_reality]);
-  } else {
-    for (int k = 0; k < realities; ++k) drawn.push_back(DrawPseudoReality(seed, k, home_fidelity));
-  }
-  for (const DrawnReality& r : drawn) targets.push_back(RealityTarget(args, paths, r));
   RequireFolderPath(out_dir, "--out");
   MakeDirectories(out_dir);
   std::optional<FolderLock> lock;
   if (SameFolder(out_dir, paths.dir)) lock.emplace(paths.dir);
-  // every target on the run's post-evaluation seeds, each against the evolved-in fidelity
   const InterruptHandlers handlers;
-  const int samples = per_condition * evolved.scenario->Conditions();
-  ThreadPool pool(evolved.threads);
-  std::vector<CardRow> rows;
-  std::vector<double> baseline;
-  for (size_t i = 0; i < targets.size(); ++i) {
-    const Experiment& e = targets[i].experiment;
-    const auto start = std::chrono::steady_clock::now();
-    std::vector<double> fitness;
-    for (const TrialResult& t : PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool))
-      fitness.push_back(t.fitness);
-    if (i == 0) baseline = fitness;
-    // a re-run reality keeps its row number in the whole card (and so its bootstrap stream)
-    const int row = card && i > 0 ? static_cast<int>(fidelities.size()) + first_reality
-                                  : static_cast<int>(i);
-    rows.push_back(MakeCardRow(targets[i].name, targets[i].kind, row, fitness,
-                               i == 0 ? std::span<const double>() : std::span<const double>(baseline), seed));
-    rows.back().seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
+  const std::vector<CardRow> rows = RunCard(plan, genome.genes);
   // --reality: the baseline and that reality beside the card, nothing of the card changed
-  if (card) {
-    const std::vector<CardRow> shown = {rows.front(), rows.back()};
-    const std::string csv = out_dir + "/transfer_card_" + drawn.front().name + ".csv";
-    WriteFileAtomically(csv, TransferCardCsv(shown));
-    std::cout << TransferCardTable(shown) << "wrote " << csv << "\n";
+  if (plan.card) {
+    const std::string csv = out_dir + "/transfer_card_" + plan.drawn.front().name + ".csv";
+    WriteFileAtomically(csv, TransferCardCsv(rows));
+    std::cout << TransferCardTable(rows) << "wrote " << csv << "\n";
     return 0;
   }
   // the card, its record and its figure
   const std::string stem = out_dir + "/transfer_card";
-  CardRecord record{paths.dir, args.Get("genome", paths.best_genome()), evolved.scenario_name, home,
-                    per_condition, seed, drawn};
+  const CardRecord record{paths.dir, args.Get("genome", paths.best_genome()), evolved.scenario_name,
+                          plan.targets[0].name, plan.per_condition, plan.seed, plan.drawn};
   WriteFileAtomically(stem + ".csv", TransferCardCsv(rows));
   WriteFileAtomically(stem + ".yaml", TransferCardYaml(record));
   std::cout << TransferCardTable(rows) << "wrote " << stem << ".csv and " << stem << ".yaml\n";
