@@ -78,8 +78,8 @@ def targets_of(runs):
 
 
 def ordering_rows(setups, cards=None):
-    """One row per thesis ordering (thesis_values.CLAIMS) between two setups with cards, per
-    target both have."""
+    """One row per thesis ordering (thesis_values.CLAIMS) between two thesis setups with cards
+    (the campaign's first setup of each variant), per target both have."""
     cards = setup_cards(setups) if cards is None else cards
     by_variant = {}
     for s in setups:
