@@ -608,8 +608,9 @@ TEST_F(BadInput, UnknownCommand) {
                                tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: unknown command 'evolv' (did you mean 'evolve'?); allowed: "
-                   "evolve, evaluate, replay, view, transfer, robustness, scene, bench, render, "
-                   "snapshot, bench-render, campaign, report, help (`swarmsense help` lists what "
+                   "evolve, evaluate, replay, view, transfer, transfer-card, robustness, scene, "
+                   "bench, render, snapshot, bench-render, campaign, report, help (`swarmsense "
+                   "help` lists what "
                    "each does)\n");
   EXPECT_EQ(o.out, "");
   // help is no error
