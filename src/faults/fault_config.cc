@@ -52,6 +52,11 @@ FaultConfig ReadFaults(ConfigNode& root, double wheel_noise) {
   f.robots = ReadRobotFaults(node.Child("robots"));
   f.communication = ReadChannelFaults(node.Child("communication"));
   f.actuators = ReadActuatorFaults(node.Child("actuators"), wheel_noise);
+  // read only when given: the effective config of every other faults section stays as it was
+  if (node.Has("reality")) {
+    ConfigNode reality = node.Child("reality");
+    f.reality = ReadPseudoReality(reality);
+  }
   return f;
 }
 
