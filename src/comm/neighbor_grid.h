@@ -1,9 +1,10 @@
 // Neighbour search on the plane with a uniform grid: who is within `radius` of robot i?
 //
 // Build() bins n positions into square cells of side `cell_size` (>= the query radius) in
-// O(n log n); a query looks at the 3 x 3 cells around the robot, so a swarm of n robots costs
-// O(n k) for k neighbours each instead of O(n^2). Works on an unbounded plane (cells are
-// sorted keys, not a fixed array). Neighbours come in increasing index order.
+// O(n log n); a query looks only at the cells that the query disc's bounding square touches
+// (at most 3 x 3, one key range per row of cells, so three binary searches at most), so a swarm
+// of n robots costs O(n k) for k neighbours each instead of O(n^2). Works on an unbounded plane
+// (cells are sorted keys, not a fixed array). Neighbours come in increasing index order.
 #pragma once
 
 #include <cstdint>
@@ -31,10 +32,13 @@ class NeighborGrid {
 
  private:
   struct Entry {
-    int64_t key;  // cell key, then index: a total order
+    int64_t key;    // cell key, then index: a total order
     int index;
+    Vec2 position;  // m, world: the scan reads it in entry order
   };
-  int64_t KeyOf(int64_t cx, int64_t cy) const;
+  // Row-major cell key, increasing in cy within a row of cells (cells within +-2^31 of the
+  // origin), so that a row's consecutive cells are one range of keys.
+  static int64_t KeyOf(int64_t cx, int64_t cy);
   int64_t CellOf(double coordinate) const;
   double cell_size_;
   std::vector<Vec2> positions_;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "src/core/rng.h"
@@ -24,6 +25,36 @@ TEST(NeighborGrid, FindsExactlyThoseWithinRadius) {
       if (j != i && (points[j] - points[i]).norm() <= 3.0) expected.push_back(j);
     ASSERT_EQ(found, expected) << "robot " << i;
   }
+}
+
+TEST(NeighborGrid, SmallRadiusInLargeCellsAndAnyOrder) {
+  // 0.5 m queries in 3 m cells (the preys' robot sensors on the predators' grid), around
+  // points on cell borders too (x = 3 and y = -3 exactly), against brute force; unsorted, the
+  // same set
+  Rng rng(5);
+  std::vector<Vec2> points;
+  for (int i = 0; i < 400; ++i) points.emplace_back(rng.Uniform(-10, 10), rng.Uniform(-10, 10));
+  points.emplace_back(3.0, -3.0);
+  points.emplace_back(3.0, -2.6);  // 0.4 m from the one before, across nothing but y
+  NeighborGrid grid(3.0);
+  grid.Build(points);
+  std::vector<int> found, unsorted;
+  for (size_t q = 0; q < points.size(); ++q) {
+    const Vec2 centre = points[q];
+    grid.Near(centre, 0.5, &found);
+    grid.Near(centre, 0.5, &unsorted, false);
+    std::vector<int> expected;
+    for (size_t j = 0; j < points.size(); ++j)
+      if ((points[j] - centre).squaredNorm() <= 0.25) expected.push_back(static_cast<int>(j));
+    ASSERT_EQ(found, expected) << "query " << q;
+    std::sort(unsorted.begin(), unsorted.end());
+    ASSERT_EQ(unsorted, expected) << "query " << q;
+  }
+  // the border point finds its neighbour 0.4 m away, and itself
+  grid.Neighbors(400, 0.5, &found);
+  EXPECT_TRUE(std::find(found.begin(), found.end(), 401) != found.end());
+  grid.Near(Vec2(3.0, -3.0), 0.5, &found);
+  EXPECT_TRUE(std::find(found.begin(), found.end(), 400) != found.end());
 }
 
 TEST(NeighborGrid, NearAPointThatIsNoRobot) {
