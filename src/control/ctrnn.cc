@@ -16,6 +16,30 @@ double TauFromGene(double gene) { return std::pow(10.0, -1.0 + 2.5 * (gene + 10.
 
 double Sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
+namespace {
+
+// `rows` x `cols` row-major `w` as `cols` x `rows`.
+std::vector<double> Transposed(const std::vector<double>& w, int rows, int cols) {
+  std::vector<double> t(w.size());
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) t[c * rows + r] = w[r * cols + c];
+  return t;
+}
+
+// sums[l] += w[j * stride + l] * x[j] for j = 0 .. rows-1 in that order, l = 0, 1.
+inline void AddColumnPair(const double* w, const double* x, int rows, int stride, double sums[2]) {
+  double s0 = sums[0], s1 = sums[1];
+  for (int j = 0; j < rows; ++j) {
+    const double xj = x[j];
+    s0 += w[j * stride] * xj;
+    s1 += w[j * stride + 1] * xj;
+  }
+  sums[0] = s0;
+  sums[1] = s1;
+}
+
+}  // namespace
+
 Ctrnn::Ctrnn(const CtrnnLayout& layout, const CtrnnOptions& options,
              std::span<const double> genome)
     : layout_(layout), options_(options) {
@@ -38,6 +62,8 @@ Ctrnn::Ctrnn(const CtrnnLayout& layout, const CtrnnOptions& options,
   for (double& t : tau_) t = TauFromGene(t);
   w_ho_ = take(hid * out);
   bias_out_ = take(out);
+  w_in_by_input_ = Transposed(w_in_, hid, in);
+  w_hh_by_source_ = Transposed(w_hh_, hid, hid);
   // per-trial state
   state_.assign(hid, 0.0);
   activation_.assign(hid, 0.0);
@@ -56,8 +82,17 @@ std::span<const double> Ctrnn::Step(std::span<const double> inputs) {
   // activations of the old states (kept from the last step; computed after a reset)
   if (!activation_valid_)
     for (int k = 0; k < hid; ++k) activation_[k] = Sigmoid(state_[k] + bias_[k]);
-  // derivative of every hidden state from old states only
-  for (int i = 0; i < hid; ++i) {
+  // derivative of every hidden state from old states only: -H_i, then the inputs j = 0 ..
+  // in-1, then the hidden k = 0 .. hid-1, in that order; two neurons at a time
+  int i = 0;
+  for (; i + 1 < hid; i += 2) {
+    double sums[2] = {-state_[i], -state_[i + 1]};
+    AddColumnPair(w_in_by_input_.data() + i, inputs.data(), in, hid, sums);
+    AddColumnPair(w_hh_by_source_.data() + i, activation_.data(), hid, hid, sums);
+    delta_[i] = sums[0];
+    delta_[i + 1] = sums[1];
+  }
+  if (i < hid) {  // the last of an odd count, alone
     double sum = -state_[i];
     for (int j = 0; j < in; ++j) sum += w_in_[i * in + j] * inputs[j];
     for (int k = 0; k < hid; ++k) sum += w_hh_[i * hid + k] * activation_[k];
