@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "scenarios/predator_prey/predator_prey_world.h"
 #include "scenarios/registry.h"
@@ -65,20 +67,28 @@ Genome BenchGenome(const Experiment& e) {
   return InitialPopulation(e.evolution, e.scenario->GenomeLength(), e.seed)[0];
 }
 
+// Each thread's efficiency in percent, "99/97".
+std::string PerThread(const std::vector<double>& efficiency) {
+  std::string text;
+  for (double e : efficiency) text += (text.empty() ? "" : "/") + std::to_string(std::lround(100 * e));
+  return text;
+}
+
 // The one-genome table: a row per fidelity.
 void OneGenomeTable(const std::string& config, const std::vector<std::string>& fidelities,
                     const CliArgs& args, const BenchOptions& o) {
-  std::printf("%-10s %-22s %13s %13s %9s %14s %8s %6s %8s\n", "fidelity", "condition",
+  std::printf("%-10s %-22s %13s %13s %9s %14s %8s %6s %-12s %8s\n", "fidelity", "condition",
               "raw mj_step/s", "swarmsense/s", "overhead", "all threads/s", "speedup", "eff.",
-              "peak MB");
+              "per thread", "peak MB");
   for (const std::string& fidelity : fidelities) {
     std::optional<Experiment> e = LoadIfSupported(config, fidelity, fidelities.size() > 1);
     if (!e) continue;
     const int sample = static_cast<int>(args.Integer("sample", e->scenario->Conditions() - 1, 0, 1000000));
     const BenchFigures f = MeasureOneGenome(*e->scenario, BenchGenome(*e), sample, o.seconds, o.threads, kRounds);
-    std::printf("%-10s %-22s %13.0f %13.0f %8.1f%% %14.0f %7.2fx %5.0f%% %8.1f\n", fidelity.c_str(),
+    std::printf("%-10s %-22s %13.0f %13.0f %8.1f%% %14.0f %7.2fx %5.0f%% %-12s %8.1f\n", fidelity.c_str(),
                 e->scenario->ConditionName(sample % e->scenario->Conditions()).c_str(), f.raw, f.scenario,
-                f.overhead_percent(), f.parallel, f.speedup(), 100 * f.efficiency(), f.peak_mb);
+                f.overhead_percent(), f.parallel, f.speedup, 100 * f.efficiency(),
+                PerThread(f.thread_efficiency).c_str(), f.peak_mb);
   }
 }
 
@@ -94,7 +104,7 @@ void EvolutionTable(const std::string& config, const std::vector<std::string>& f
     if (!e) continue;
     const EvolutionFigures f = MeasureEvolution(*e->scenario, e->evolution, e->seed, o.genomes, o.threads, 2);
     std::printf("%-10s %8d %16.0f %16.0f %7.2fx %5.0f%%\n", fidelity.c_str(), f.trials, f.one_thread,
-                f.all_threads, f.all_threads / f.one_thread, 100 * f.all_threads / f.one_thread / o.threads);
+                f.all_threads, f.speedup, 100 * f.speedup / o.threads);
   }
 }
 
@@ -255,8 +265,11 @@ int CommandBench(const CliArgs& args) {
   OneGenomeTable(config, fidelities, args, o);
   if (o.evolution) EvolutionTable(config, fidelities, o);
   std::printf("(control step = 0.1 s simulated; raw = mj_step alone along the same trial; overhead = "
-              "sensors + network + task; eff. = speedup per thread; peak MB = the process's peak "
-              "resident memory while the scene ran)\n");
+              "sensors + network + task; speedup = all threads over one thread in the same round (not "
+              "the ratio of the two best figures), the one-thread rate being the faster of that "
+              "round's one-thread run and of each thread; "
+              "eff. = speedup per thread; per thread = each thread's rate over that one-thread rate, "
+              "percent; peak MB = the process's peak resident memory while the scene ran)\n");
   return 0;
 }
 

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "src/cli/round_speedup.h"
 #include "src/eval/evaluator.h"
 #include "src/eval/thread_pool.h"
 #include "src/evolution/ga.h"
@@ -123,19 +124,18 @@ double RawSteps(const Scenario& scenario, Episode* episode, const Genome& genome
   return steps / Seconds(start);
 }
 
-// Total control steps per second of one thread per episode, each running the same trial,
+// Control steps per second of each thread, one per episode, each running the same trial,
 // all started together.
-double ParallelSteps(const Scenario& scenario, const std::vector<std::unique_ptr<Episode>>& episodes,
-                     const Genome& genome, const TrialId& trial, double seconds) {
+std::vector<double> ParallelSteps(const Scenario& scenario,
+                                  const std::vector<std::unique_ptr<Episode>>& episodes,
+                                  const Genome& genome, const TrialId& trial, double seconds) {
   const int threads = static_cast<int>(episodes.size());
   std::vector<double> rates(threads);
   std::vector<std::thread> workers;
   for (int t = 0; t < threads; ++t)
     workers.emplace_back([&, t] { rates[t] = ScenarioSteps(scenario, episodes[t].get(), genome, trial, seconds); });
   for (std::thread& worker : workers) worker.join();
-  double total = 0;
-  for (double rate : rates) total += rate;
-  return total;
+  return rates;
 }
 
 // Control steps per second of one batch of full-length trials on `pool`.
@@ -174,12 +174,17 @@ BenchFigures MeasureOneGenome(const Scenario& scenario, const Genome& genome, in
   const Recording recording = Record(scenario, episode, genome, trial);
   BenchFigures f;
   f.threads = threads;
-  // interleaved rounds, best of each kind
+  // interleaved rounds, best of each kind; the speedup from one round's own pair
   const double slice = seconds / rounds;
   for (int round = 0; round < rounds; ++round) {
     f.raw = std::max(f.raw, RawSteps(scenario, episode, genome, trial, recording, slice));
-    f.scenario = std::max(f.scenario, ScenarioSteps(scenario, episode, genome, trial, slice));
-    f.parallel = std::max(f.parallel, ParallelSteps(scenario, episodes, genome, trial, slice));
+    const double one = ScenarioSteps(scenario, episode, genome, trial, slice);
+    f.scenario = std::max(f.scenario, one);
+    const RoundSpeedup r = SameRoundSpeedup(one, ParallelSteps(scenario, episodes, genome, trial, slice));
+    if (r.all <= f.parallel) continue;
+    f.parallel = r.all;
+    f.speedup = r.speedup;
+    f.thread_efficiency = r.per_thread;
   }
   f.peak_mb = PeakMemoryMb();
   return f;
@@ -198,8 +203,10 @@ EvolutionFigures MeasureEvolution(const Scenario& scenario, const EvolutionConfi
     // a new batch of random genomes each round
     std::vector<Genome> batch = InitialPopulation(evolution, scenario.GenomeLength(), seed + round);
     batch.resize(std::min<size_t>(batch.size(), genomes));
-    f.one_thread = std::max(f.one_thread, EvolutionBatch(scenario, one, batch, seeds));
-    f.all_threads = std::max(f.all_threads, EvolutionBatch(scenario, all, batch, seeds));
+    const double one_rate = EvolutionBatch(scenario, one, batch, seeds);
+    const double all_rate = EvolutionBatch(scenario, all, batch, seeds);
+    f.one_thread = std::max(f.one_thread, one_rate);
+    if (all_rate > f.all_threads) f.all_threads = all_rate, f.speedup = all_rate / one_rate;
   }
   return f;
 }
