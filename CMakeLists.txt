@@ -67,6 +67,7 @@ add_library(swarmsense_core STATIC
   src/physics/kinematic_speed_limit.cc
   src/physics/kinematic_walls.cc
   src/physics/scene_xml.cc
+  src/physics/predefined_pairs.cc
   src/physics/buffer_sizes.cc
   src/sensors/cone_sensor.cc
   src/sensors/wall_sensor.cc

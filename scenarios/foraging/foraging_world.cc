@@ -5,6 +5,7 @@
 #include "scenarios/common/scenario_config.h"
 #include "src/core/files.h"
 #include "src/physics/mjcf_composer.h"
+#include "src/physics/predefined_pairs.h"
 #include "src/physics/scene_xml.h"
 #include "src/sensors/cone_sensor.h"
 
@@ -59,6 +60,13 @@ ForagingWorld BuildForagingWorld(const ForagingConfig& c) {
   w.xml = ForagingSceneXml(c, false);
   w.display_xml = ForagingSceneXml(c, true);
   w.model = CompileMjcf(w.xml, "foraging.xml", "foraging scene (" + c.model_path + ")");
+  // the kinematic robot's contacts from explicit pairs, without MuJoCo's broadphase (the same
+  // contacts: predefined_pairs.h)
+  const std::string pairs = c.fidelity == Fidelity::kKinematic ? PredefinedPairsXml(w.model.get()) : "";
+  if (!pairs.empty()) {
+    w.xml = WithPredefinedPairs(w.xml, pairs);
+    w.model = CompileMjcf(w.xml, "foraging.xml", "foraging scene (" + c.model_path + ")");
+  }
   const mjModel* m = w.model.get();
   w.robot = DiffDrive(m, "r0_", c.fidelity, c.model_path, c.water);
   w.walls = KinematicWalls(m, w.wall_groups);
