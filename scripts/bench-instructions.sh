@@ -4,13 +4,17 @@
 #   scripts/bench-instructions.sh [BINARY]            (default build/release/swarmsense)
 # Each scene is one evolved controller's trial replayed twice, at SHORT and LONG control steps
 # (default 100 and 300); instructions per step = (I(LONG) - I(SHORT)) / (LONG - SHORT), which
-# cancels start-up (loading, compiling the model) and keeps only stepping. Scenes, kinematic:
+# cancels start-up (loading, compiling the model) and keeps only stepping. Only the scenario's
+# Step is counted (callgrind --toggle-collect): the replay's trace row of every step (about
+# 17,000 instructions of number formatting, a third of experiment A's figure before this
+# option) is not what an evaluation pays; TOTAL=1 counts the whole process as before. Scenes,
+# kinematic:
 #   a      experiment A (1 robot, 35 preys): results/experiment_a_powered/dynamic_h3/run_4
 #   b20    experiment B, 20 predators + 10 preys (sample 8): the best collective run
 #   b100   experiment B's scaled arena, 100 predators + 50 preys: the same genome
 #   c      experiment C (10 robots): results/experiment_c_powered/collective/run_4
 # Prints one line per scene: scene, steps, instructions per control step. SHORT, LONG and
-# SCENES (e.g. SCENES="a b20") may be set in the environment.
+# SCENES (e.g. SCENES="a b20") and TOTAL may be set in the environment.
 # Debian 12's valgrind (3.19) cannot decode RDTSCP, which libhwy (linked through FFmpeg's
 # libjxl) runs in its start-up code (hwy::platform::TimerResolution); a one-function library
 # preloaded under valgrind answers that call instead. It touches no swarmsense code.
@@ -37,9 +41,13 @@ from post_evaluate_runs import set_key
 print(set_key(open(sys.argv[1]).read(), "trial.steps", sys.argv[2]), end="")' "$1" "$2" >"$3"
 }
 
+# only the scenario's Step, unless TOTAL=1
+collect=(--toggle-collect='swarmsense::*Scenario::Step(swarmsense::Episode&) const')
+[ "${TOTAL:-0}" = 1 ] && collect=()
+
 # instructions RUN CONFIG SAMPLE: callgrind's total for one replay
 instructions() {
-  LD_PRELOAD=$tmp/hwy_timer.so valgrind --tool=callgrind --callgrind-out-file=/dev/null \
+  LD_PRELOAD=$tmp/hwy_timer.so valgrind --tool=callgrind --callgrind-out-file=/dev/null "${collect[@]}" \
     "$bin" replay "$1" --config "$2" --sample "$3" 2>"$tmp/vg.txt" >/dev/null ||
     { echo "bench-instructions: valgrind failed: $(grep -v '^==' "$tmp/vg.txt" | head -3)" >&2; exit 1; }
   awk '/Collected :/ {print $NF}' "$tmp/vg.txt"
