@@ -104,7 +104,10 @@ TEST(CampaignConfig, EveryShippedCampaignAndItsSetupsLoad) {
     if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().string());
     const Campaign c = LoadCampaign(entry.path().string());
-    EXPECT_GE(c.setups.size(), 2u);
+    // one setup is a campaign too: the confirmatory ideal campaigns (issue 28) pair their runs
+    // with another campaign's by seed
+    EXPECT_GE(c.setups.size(), 1u);
+    EXPECT_GE(c.runs, 1);
     EXPECT_NO_THROW(CheckCampaign(c, services));
     ++files;
   }
