@@ -16,11 +16,11 @@ import sys
 
 sys.dont_write_bytecode = True  # nothing written into the source folder
 
-import csv  # noqa: E402
 import os  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from atomic_files import save_figure  # noqa: E402
+from checked_csv import InputProblem, read_checked_rows  # noqa: E402
 
 COLUMNS = ["key", "level", "samples", "failed", "mean", "sd", "median", "drop_percent", "u", "p",
            "effect"]
@@ -28,24 +28,10 @@ MARKERS = "osD^vP*Xph<>"
 SIGNIFICANT = 0.05
 
 
-class InputProblem(Exception):
-    pass
-
-
 def read_sweep(path):
     """The rows of one robustness CSV: (key, [(level text, mean, sd, p), ...])."""
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.reader(f))
-    except OSError as e:
-        raise InputProblem("%s: cannot read: %s" % (path, e.strerror))
-    if not rows or rows[0] != COLUMNS:
-        raise InputProblem("%s: not a robustness CSV (header must be %s)" % (path, ",".join(COLUMNS)))
     points, keys = [], set()
-    for line, row in enumerate(rows[1:], start=2):
-        if len(row) != len(COLUMNS):
-            raise InputProblem("%s:%d: %d columns, expected %d" % (path, line, len(row), len(COLUMNS)))
-        values = dict(zip(COLUMNS, row))
+    for line, values in read_checked_rows(path, COLUMNS, "a robustness CSV"):
         try:
             points.append((values["level"], float(values["mean"]), float(values["sd"]), float(values["p"])))
         except ValueError:

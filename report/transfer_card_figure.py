@@ -16,12 +16,12 @@ import sys
 
 sys.dont_write_bytecode = True  # nothing written into the source folder
 
-import csv  # noqa: E402
 import math  # noqa: E402
 import os  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from atomic_files import save_figure  # noqa: E402
+from checked_csv import InputProblem, read_checked_rows  # noqa: E402
 from palette import hex as colour  # noqa: E402
 
 COLUMNS = ["target", "kind", "mean", "sd", "drop", "a12", "a12_low", "a12_high", "p"]
@@ -30,24 +30,10 @@ NUMBERS = COLUMNS[2:]
 SIGNIFICANT = 0.05
 
 
-class InputProblem(Exception):
-    pass
-
-
 def read_card(path):
     """The rows of a transfer_card.csv, each a dict with numbers as floats; the first the baseline."""
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.reader(f))
-    except OSError as e:
-        raise InputProblem("%s: cannot read: %s" % (path, e.strerror))
-    if not rows or rows[0] != COLUMNS:
-        raise InputProblem("%s: not a transfer card (header must be %s)" % (path, ",".join(COLUMNS)))
     card = []
-    for line, row in enumerate(rows[1:], start=2):
-        if len(row) != len(COLUMNS):
-            raise InputProblem("%s:%d: %d columns, expected %d" % (path, line, len(row), len(COLUMNS)))
-        values = dict(zip(COLUMNS, row))
+    for line, values in read_checked_rows(path, COLUMNS, "a transfer card"):
         if values["kind"] not in KINDS:
             raise InputProblem("%s:%d: kind must be fidelity or pseudo_reality, got %r" % (path, line, values["kind"]))
         try:
