@@ -13,8 +13,12 @@ namespace swarmsense {
 
 PyTrial::PyTrial(py::object owner, const Scenario& scenario, std::vector<double> genome,
                  uint64_t seed, int condition, bool exact, bool trace)
-    : owner_(std::move(owner)), scenario_(scenario), trial_(scenario, std::move(genome)),
-      condition_(condition), exact_(exact), tracing_(trace) {
+    : owner_(std::move(owner)),
+      scenario_(scenario),
+      trial_(scenario, std::move(genome)),
+      condition_(condition),
+      exact_(exact),
+      tracing_(trace) {
   if (condition < 0 || condition >= scenario.Conditions())
     throw InputError("condition must be in 0.." + std::to_string(scenario.Conditions() - 1) +
                      " (exp.conditions), got " + std::to_string(condition));
@@ -36,7 +40,8 @@ py::array PyTrial::Reset(std::optional<uint64_t> seed) {
   return Observations();
 }
 
-py::tuple PyTrial::Step(const py::array_t<double, py::array::c_style | py::array::forcecast>& outputs) {
+py::tuple PyTrial::Step(
+    const py::array_t<double, py::array::c_style | py::array::forcecast>& outputs) {
   CheckOutputs(outputs);
   {
     const py::gil_scoped_release released;
@@ -55,7 +60,8 @@ py::tuple PyTrial::Step(const py::array_t<double, py::array::c_style | py::array
 py::tuple PyTrial::Result() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   const TrialResult result = trial_.Result();
-  return py::make_tuple(result.fitness, py::array_t<double>(py::ssize_t(result.terms.size()), result.terms.data()),
+  return py::make_tuple(result.fitness,
+                        py::array_t<double>(py::ssize_t(result.terms.size()), result.terms.data()),
                         result.failure);
 }
 
@@ -72,11 +78,13 @@ py::array_t<uint8_t> PyTrial::Render(int width, int height) {
     const std::lock_guard<std::mutex> lock(mutex_);
     // a renderer of this size (made on first use), its trails from the frames it drew
     if (!renderer_ || renderer_->width() != width || renderer_->height() != height)
-      renderer_ = std::make_unique<EpisodeRenderer>(scenario_.SceneXml(condition_), width, height, RenderStyle());
+      renderer_ = std::make_unique<EpisodeRenderer>(scenario_.SceneXml(condition_), width, height,
+                                                    RenderStyle());
     SceneView view;
     scenario_.View(trial_.episode(), &view);
     renderer_->Observe(view);
-    const Image& image = renderer_->Render(scenario_.PhysicsState(trial_.episode()), view, trial_.step());
+    const Image& image =
+        renderer_->Render(scenario_.PhysicsState(trial_.episode()), view, trial_.step());
     std::copy(image.rgb.begin(), image.rgb.end(), pixels);
   }
   return out;
@@ -94,7 +102,8 @@ py::array_t<double> PyTrial::Trace() const {
 
 std::vector<std::string> PyTrial::Agents() const {
   std::vector<std::string> names;
-  for (int r = 0; r < trial_.robots(); ++r) names.push_back(trial_.layout().robot_kind + "_" + std::to_string(r));
+  for (int r = 0; r < trial_.robots(); ++r)
+    names.push_back(trial_.layout().robot_kind + "_" + std::to_string(r));
   return names;
 }
 
@@ -108,20 +117,23 @@ py::array PyTrial::Observations() const {
   return out;
 }
 
-void PyTrial::CheckOutputs(const py::array_t<double, py::array::c_style | py::array::forcecast>& outputs) const {
+void PyTrial::CheckOutputs(
+    const py::array_t<double, py::array::c_style | py::array::forcecast>& outputs) const {
   if (trial_.over()) throw std::logic_error("the trial is over: reset() it first");
   const int robots = trial_.robots(), count = trial_.outputs();
   if (outputs.ndim() != 2 || outputs.shape(0) != robots || outputs.shape(1) != count)
-    throw InputError("actions must be of shape (" + std::to_string(robots) + ", " + std::to_string(count) +
-                     ") (robots, outputs), got " + py::str(py::tuple(py::cast(std::vector<py::ssize_t>(
-                         outputs.shape(), outputs.shape() + outputs.ndim())))).cast<std::string>());
+    throw InputError("actions must be of shape (" + std::to_string(robots) + ", " +
+                     std::to_string(count) + ") (robots, outputs), got " +
+                     py::str(py::tuple(py::cast(std::vector<py::ssize_t>(
+                                 outputs.shape(), outputs.shape() + outputs.ndim()))))
+                         .cast<std::string>());
   // network outputs: each in [0, 1], as a sigmoid gives them
   const double* v = outputs.data();
   for (int r = 0; r < robots; ++r)
     for (int k = 0; k < count; ++k)
       if (!(v[r * count + k] >= 0 && v[r * count + k] <= 1))
-        throw InputError("action " + trial_.layout().output_names.at(k) + " of " + Agents()[r] + " is " +
-                         py::repr(py::float_(v[r * count + k])).cast<std::string>() +
+        throw InputError("action " + trial_.layout().output_names.at(k) + " of " + Agents()[r] +
+                         " is " + py::repr(py::float_(v[r * count + k])).cast<std::string>() +
                          "; network outputs are in [0, 1]");
 }
 

@@ -30,7 +30,8 @@ class PyTrial {
   // Begins the trial again (with seed `seed` when given); the first step's observations.
   pybind11::array Reset(std::optional<uint64_t> seed);
   // One control step on `outputs` (robots x outputs, each in [0, 1]): (observations, over).
-  pybind11::tuple Step(const pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>& outputs);
+  pybind11::tuple Step(const pybind11::array_t<double, pybind11::array::c_style |
+                                                           pybind11::array::forcecast>& outputs);
   // The trial's result so far, as replay reports it: (fitness, terms array, failure text).
   pybind11::tuple Result() const;
   // The episode drawn by the OSMesa renderer: a (height, width, 3) uint8 array.
@@ -46,7 +47,8 @@ class PyTrial {
 
  private:
   pybind11::array Observations() const;
-  void CheckOutputs(const pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>& outputs) const;
+  void CheckOutputs(const pybind11::array_t<double, pybind11::array::c_style |
+                                                        pybind11::array::forcecast>& outputs) const;
 
   pybind11::object owner_;
   const Scenario& scenario_;

@@ -70,15 +70,16 @@ class PyExperiment {
 
   std::vector<std::string> Conditions() const {
     std::vector<std::string> names;
-    for (int k = 0; k < e_.scenario->Conditions(); ++k) names.push_back(e_.scenario->ConditionName(k));
+    for (int k = 0; k < e_.scenario->Conditions(); ++k)
+      names.push_back(e_.scenario->ConditionName(k));
     return names;
   }
 
   // The optimizer's generation-0 population, as evolve starts it: an (N, genome_size) array.
   py::array_t<double> InitialPopulation() const {
-    const std::vector<Genome> population =
-        MakeOptimizer(e_.evolution, e_.scenario->GenomeLength(), e_.seed,
-                      e_.scenario->DescriptorAxes())->Population();
+    const std::vector<Genome> population = MakeOptimizer(e_.evolution, e_.scenario->GenomeLength(),
+                                                         e_.seed, e_.scenario->DescriptorAxes())
+                                               ->Population();
     const py::ssize_t size = e_.scenario->GenomeLength();
     py::array_t<double> out({py::ssize_t(population.size()), size});
     auto rows = out.mutable_unchecked<2>();
@@ -91,8 +92,11 @@ class PyExperiment {
   py::dict Evaluate(const py::array_t<double, py::array::c_style | py::array::forcecast>& genomes,
                     int generation, int samples, int threads) {
     const std::vector<Genome> population = Rows(genomes, "genomes");
-    if (generation < 0) throw InputError("evaluate: generation must be >= 0, got " + std::to_string(generation));
-    if (samples < 0) throw InputError("evaluate: samples must be >= 0 (0: evolution.samples), got " + std::to_string(samples));
+    if (generation < 0)
+      throw InputError("evaluate: generation must be >= 0, got " + std::to_string(generation));
+    if (samples < 0)
+      throw InputError("evaluate: samples must be >= 0 (0: evolution.samples), got " +
+                       std::to_string(samples));
     const int count = samples > 0 ? samples : e_.evolution.samples;
     std::vector<uint64_t> seeds(count);
     for (int s = 0; s < count; ++s) seeds[s] = EvolutionSampleSeed(e_.seed, generation, s);
@@ -103,36 +107,41 @@ class PyExperiment {
       results = Runner(threads).Run(population, seeds);
     }
     py::dict out = Tables(results, static_cast<int>(population.size()), count);
-    out["fitness"] = py::array_t<double>(py::ssize_t(population.size()),
-                                         MeanFitness(results, count).data());
+    out["fitness"] =
+        py::array_t<double>(py::ssize_t(population.size()), MeanFitness(results, count).data());
     out["seeds"] = py::array_t<uint64_t>(py::ssize_t(count), seeds.data());
     return out;
   }
 
   // Trial (seed, condition) of `genome` (zeros when not given) step by step; seed None: the
   // seed `replay --sample condition` takes.
-  std::unique_ptr<PyTrial> NewTrial(py::object self, std::optional<uint64_t> seed, int condition,
-                                    std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> genome,
-                                    bool exact, bool trace) const {
+  std::unique_ptr<PyTrial> NewTrial(
+      py::object self, std::optional<uint64_t> seed, int condition,
+      std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> genome,
+      bool exact, bool trace) const {
     const int size = e_.scenario->GenomeLength();
     Genome genes(size, 0.0);
     if (genome) {
       if (genome->ndim() != 1 || genome->shape(0) != size)
-        throw InputError("genome must be a 1-d array of " + std::to_string(size) + " genes (genome_size)");
+        throw InputError("genome must be a 1-d array of " + std::to_string(size) +
+                         " genes (genome_size)");
       genes.assign(genome->data(), genome->data() + size);
     }
     return std::make_unique<PyTrial>(std::move(self), *e_.scenario, std::move(genes),
-                                     seed.value_or(PostEvaluationSeed(e_.seed, condition)), condition, exact, trace);
+                                     seed.value_or(PostEvaluationSeed(e_.seed, condition)),
+                                     condition, exact, trace);
   }
 
   // Post-evaluation of `genome` on `samples` fresh seeds per condition, as `swarmsense
   // evaluate --samples N` writes evaluation.csv: its columns, in its order.
-  py::dict PostEvaluateGenome(const py::array_t<double, py::array::c_style | py::array::forcecast>& genome,
-                              int samples, int threads) {
+  py::dict PostEvaluateGenome(
+      const py::array_t<double, py::array::c_style | py::array::forcecast>& genome, int samples,
+      int threads) {
     if (genome.ndim() != 1 || genome.shape(0) != e_.scenario->GenomeLength())
       throw InputError("post_evaluate: genome must be a 1-d array of " +
                        std::to_string(e_.scenario->GenomeLength()) + " genes (genome_size)");
-    if (samples < 1) throw InputError("post_evaluate: samples must be >= 1, got " + std::to_string(samples));
+    if (samples < 1)
+      throw InputError("post_evaluate: samples must be >= 1, got " + std::to_string(samples));
     const Genome genes(genome.data(), genome.data() + genome.shape(0));
     const int count = samples * e_.scenario->Conditions();
     std::vector<TrialResult> trials;
@@ -148,7 +157,9 @@ class PyExperiment {
  private:
   // threads 0: the config's `threads` (whose 0 is one per hardware thread).
   int ThreadCount(int threads) const {
-    if (threads < 0) throw InputError("threads must be >= 0 (0: the config's threads), got " + std::to_string(threads));
+    if (threads < 0)
+      throw InputError("threads must be >= 0 (0: the config's threads), got " +
+                       std::to_string(threads));
     return threads > 0 ? threads : e_.threads;
   }
 
@@ -169,9 +180,10 @@ class PyExperiment {
                            const std::string& what) const {
     const int size = e_.scenario->GenomeLength();
     if (a.ndim() != 2 || a.shape(1) != size)
-      throw InputError("evaluate: " + what + " must be an array of shape (N, " + std::to_string(size) +
-                       ") (genome_size " + std::to_string(size) + "), got " + std::to_string(a.ndim()) +
-                       " dimensions" + (a.ndim() == 2 ? " and " + std::to_string(a.shape(1)) + " columns" : ""));
+      throw InputError("evaluate: " + what + " must be an array of shape (N, " +
+                       std::to_string(size) + ") (genome_size " + std::to_string(size) + "), got " +
+                       std::to_string(a.ndim()) + " dimensions" +
+                       (a.ndim() == 2 ? " and " + std::to_string(a.shape(1)) + " columns" : ""));
     std::vector<Genome> rows(a.shape(0));
     for (py::ssize_t i = 0; i < a.shape(0); ++i) rows[i].assign(a.data(i, 0), a.data(i, 0) + size);
     return rows;
@@ -244,21 +256,34 @@ PYBIND11_MODULE(_core, m) {
   py::register_exception<swarmsense::InputError>(m, "InputError", PyExc_ValueError);
   py::class_<PyExperiment>(m, "Experiment")
       .def(py::init<const std::string&, const py::dict&>(), py::arg("config_path"),
-           py::arg("overrides") = py::dict(), "An experiment from a config file, with key.path overrides")
+           py::arg("overrides") = py::dict(),
+           "An experiment from a config file, with key.path overrides")
       .def_static("from_run", &PyExperiment::FromRun, py::arg("run_dir"),
-                  py::arg("overrides") = py::dict(), "The experiment of a run folder (its config.yaml)")
-      .def_property_readonly("genome_size", [](const PyExperiment& x) { return x.experiment().scenario->GenomeLength(); })
-      .def_property_readonly("gene_names", [](const PyExperiment& x) { return x.experiment().scenario->GeneRoles(); })
-      .def_property_readonly("term_names", [](const PyExperiment& x) { return x.experiment().scenario->TermNames(); })
+                  py::arg("overrides") = py::dict(),
+                  "The experiment of a run folder (its config.yaml)")
+      .def_property_readonly(
+          "genome_size",
+          [](const PyExperiment& x) { return x.experiment().scenario->GenomeLength(); })
+      .def_property_readonly(
+          "gene_names", [](const PyExperiment& x) { return x.experiment().scenario->GeneRoles(); })
+      .def_property_readonly(
+          "term_names", [](const PyExperiment& x) { return x.experiment().scenario->TermNames(); })
       .def_property_readonly("conditions", &PyExperiment::Conditions)
-      .def_property_readonly("scenario", [](const PyExperiment& x) { return x.experiment().scenario_name; })
-      .def_property_readonly("setup", [](const PyExperiment& x) { return x.experiment().scenario->Setup(); })
+      .def_property_readonly("scenario",
+                             [](const PyExperiment& x) { return x.experiment().scenario_name; })
+      .def_property_readonly("setup",
+                             [](const PyExperiment& x) { return x.experiment().scenario->Setup(); })
       .def_property_readonly("seed", [](const PyExperiment& x) { return x.experiment().seed; })
-      .def_property_readonly("trial_steps", [](const PyExperiment& x) { return x.experiment().scenario->TrialSteps(); })
-      .def_property_readonly("population", [](const PyExperiment& x) { return x.experiment().evolution.population; })
-      .def_property_readonly("samples", [](const PyExperiment& x) { return x.experiment().evolution.samples; })
+      .def_property_readonly(
+          "trial_steps",
+          [](const PyExperiment& x) { return x.experiment().scenario->TrialSteps(); })
+      .def_property_readonly(
+          "population", [](const PyExperiment& x) { return x.experiment().evolution.population; })
+      .def_property_readonly("samples",
+                             [](const PyExperiment& x) { return x.experiment().evolution.samples; })
       .def("initial_population", &PyExperiment::InitialPopulation,
-           "evolve's generation-0 population (the config's algorithm and seed), shape (N, genome_size)")
+           "evolve's generation-0 population (the config's algorithm and seed), shape (N, "
+           "genome_size)")
       .def("evaluate", &PyExperiment::Evaluate, py::arg("genomes"), py::arg("generation") = 0,
            py::arg("samples") = 0, py::arg("threads") = 0,
            "Generation g's trials of each genome row: fitness (N,), sample_fitness (N, S), "
@@ -269,7 +294,8 @@ PYBIND11_MODULE(_core, m) {
   // one trial stepped from Python: what the environments of swarmsense/envs.py drive
   py::class_<PyTrial>(m, "Trial")
       .def(py::init([](py::object experiment, std::optional<uint64_t> seed, int condition,
-                       std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> genome,
+                       std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>>
+                           genome,
                        bool exact, bool trace) {
              const auto& x = experiment.cast<const PyExperiment&>();
              return x.NewTrial(experiment, seed, condition, std::move(genome), exact, trace);
@@ -285,15 +311,23 @@ PYBIND11_MODULE(_core, m) {
       .def("result", &PyTrial::Result, "(fitness, terms, failure) so far, as replay reports them")
       .def("render", &PyTrial::Render, py::arg("width") = 640, py::arg("height") = 480,
            "The episode drawn off screen (OSMesa): a (height, width, 3) uint8 array")
-      .def("trace", &PyTrial::Trace, "The trace rows so far (trace=True): (steps, len(trace_columns))")
+      .def("trace", &PyTrial::Trace,
+           "The trace rows so far (trace=True): (steps, len(trace_columns))")
       .def_property_readonly("agents", &PyTrial::Agents)
-      .def_property_readonly("observation_names", [](const PyTrial& t) { return t.trial().layout().input_names; })
-      .def_property_readonly("action_names", [](const PyTrial& t) { return t.trial().layout().output_names; })
+      .def_property_readonly("observation_names",
+                             [](const PyTrial& t) { return t.trial().layout().input_names; })
+      .def_property_readonly("action_names",
+                             [](const PyTrial& t) { return t.trial().layout().output_names; })
       .def_property_readonly("hidden", [](const PyTrial& t) { return t.trial().layout().hidden; })
-      .def_property_readonly("control_dt", [](const PyTrial& t) { return t.trial().layout().control_dt; })
-      .def_property_readonly("term_names", [](const PyTrial& t) { return t.scenario().TermNames(); })
-      .def_property_readonly("trace_columns", [](const PyTrial& t) { return t.scenario().TraceColumns(); })
-      .def_property_readonly("condition_name", [](const PyTrial& t) { return t.scenario().ConditionName(t.condition()); })
+      .def_property_readonly("control_dt",
+                             [](const PyTrial& t) { return t.trial().layout().control_dt; })
+      .def_property_readonly("term_names",
+                             [](const PyTrial& t) { return t.scenario().TermNames(); })
+      .def_property_readonly("trace_columns",
+                             [](const PyTrial& t) { return t.scenario().TraceColumns(); })
+      .def_property_readonly(
+          "condition_name",
+          [](const PyTrial& t) { return t.scenario().ConditionName(t.condition()); })
       .def_property_readonly("seed", &PyTrial::seed)
       .def_property_readonly("condition", &PyTrial::condition)
       .def_property_readonly("step_count", [](const PyTrial& t) { return t.trial().step(); })

@@ -63,7 +63,8 @@ void DrawSwatch(const mjrRect& box, Swatch shape, const float rgba[4]) {
       const bool in = col < n && InSwatch(shape, (col + 0.5 - half) / half, y, w);
       if (in && run < 0) run = col;
       if (!in && run >= 0) {
-        mjr_rectangle({box.left + run, box.bottom + row, col - run, 1}, rgba[0], rgba[1], rgba[2], 1);
+        mjr_rectangle({box.left + run, box.bottom + row, col - run, 1}, rgba[0], rgba[1], rgba[2],
+                      1);
         run = -1;
       }
     }
@@ -135,8 +136,8 @@ mjrRect DrawLegend(const mjrRect& band, const std::vector<LegendEntry>& entries,
       mjr_rectangle(square, entry.backdrop[0], entry.backdrop[1], entry.backdrop[2], 1);
     DrawSwatch(square, entry.shape, entry.rgba);
     if (swatches) swatches->push_back(square);
-    const mjrRect box = {left + swatch + margin, bottom, TextWidth(entry.label, context) + 4 * margin,
-                         line};
+    const mjrRect box = {left + swatch + margin, bottom,
+                         TextWidth(entry.label, context) + 4 * margin, line};
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, box, entry.label.c_str(), nullptr, &context);
   }
   const int lines = static_cast<int>(entries.size());
@@ -158,8 +159,8 @@ void DrawTextAt(const mjrRect& viewport, int x, int y, const std::string& text,
   const auto [box_width, box_height] = TextBoxSize(text, context);
   if (x + box_width > viewport.width) x = std::max(0, x - box_width);
   if (y - box_height < 0) y = std::min(viewport.height, y + box_height);
-  const mjrRect below = {viewport.left + x, viewport.bottom,
-                         std::max(1, viewport.width - x), std::max(1, y)};
+  const mjrRect below = {viewport.left + x, viewport.bottom, std::max(1, viewport.width - x),
+                         std::max(1, y)};
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, below, text.c_str(), nullptr, &context);
 }
 

@@ -22,7 +22,7 @@ namespace swarmsense {
 
 namespace {
 
-constexpr int kOverlayGeoms = 20000;                   // scene room beyond the model's own geoms
+constexpr int kOverlayGeoms = 20000;  // scene room beyond the model's own geoms
 // robots carrying something, and the ground beyond the floor (src/core/palette.h)
 constexpr float kCarryingRgb[3] = {kCarrying.r, kCarrying.g, kCarrying.b};
 constexpr float kBackgroundRgba[4] = {kBackground.r, kBackground.g, kBackground.b, 1.0f};
@@ -78,7 +78,8 @@ BodyLook MeasureLook(const mjModel* m, int body) {
     coloured = true;
     const mjtNum* pos = m->geom_pos + 3 * g;
     const double x = GeomHalfExtent(m, g, 0);
-    look.radius = std::max(look.radius, std::hypot(pos[0], pos[1]) + std::hypot(x, GeomHalfExtent(m, g, 1)));
+    look.radius =
+        std::max(look.radius, std::hypot(pos[0], pos[1]) + std::hypot(x, GeomHalfExtent(m, g, 1)));
     look.top = std::max(look.top, pos[2] + GeomHalfExtent(m, g, 2));
     lo = std::min(lo, pos[0] - x);
     hi = std::max(hi, pos[0] + x);
@@ -184,13 +185,13 @@ struct EpisodeRenderer::Impl {
   mjvCamera camera;
   SectorMeshes sectors;
   Trails trails;
-  std::vector<int> mobile_roots;         // top-level bodies with joints: the robots
-  bool on_water = false;                 // the ground is a geom named "water"
-  std::vector<BodyLook> looks;           // per body
+  std::vector<int> mobile_roots;              // top-level bodies with joints: the robots
+  bool on_water = false;                      // the ground is a geom named "water"
+  std::vector<BodyLook> looks;                // per body
   std::vector<ThrustArrowSize> thrust_sizes;  // per view.thrusts entry, this frame
-  std::vector<int> mocap_body;           // per mocap index: its body
-  std::vector<char> hidden;              // per body: a hidden marker this frame
-  std::vector<uint8_t> bottom_up;        // pixels as OpenGL reads them
+  std::vector<int> mocap_body;                // per mocap index: its body
+  std::vector<char> hidden;                   // per body: a hidden marker this frame
+  std::vector<uint8_t> bottom_up;             // pixels as OpenGL reads them
   std::vector<uint8_t> plain, overlaid;  // nice quality: without shadows, without/with overlays
   Image image;
   VideoContents fixed_contents, frame_contents;  // FixContents()'s, or this frame's own
@@ -446,7 +447,7 @@ void EpisodeRenderer::Impl::AddMinimumSizes(const SceneView& view, double line_p
 }
 
 std::vector<LegendEntry> EpisodeRenderer::Impl::Legend(const VideoContents& c,
-                                                        const SceneView* view) const {
+                                                       const SceneView* view) const {
   // the robots, the task objects, then each overlay the trial shows (sectors as they look over
   // the ground), each swatch in the shape of what it stands for, on water over a square of
   // water (its white trails would not show on the white band); the bodies' colours are the
@@ -499,7 +500,8 @@ std::vector<std::string> EpisodeRenderer::Impl::TextLines(const SceneView& view,
   char head[3][64];
   std::snprintf(head[0], sizeof(head[0]), "T = %d", step);
   std::snprintf(head[1], sizeof(head[1]), "t = %.1f s", view.time);
-  std::snprintf(head[2], sizeof(head[2]), "fitness %s", FitnessText(view.fitness, Contents()).c_str());
+  std::snprintf(head[2], sizeof(head[2]), "fitness %s",
+                FitnessText(view.fitness, Contents()).c_str());
   std::vector<std::string> lines = {head[0], head[1], head[2]};
   for (const std::string& item : CaptionItems(view.caption)) lines.push_back(item);
   return lines;
@@ -540,8 +542,11 @@ void EpisodeRenderer::Impl::DrawAnnotations(const SceneView& view, int step) {
   const mjrRect world = {band, 0, std::max(1, width - 2 * band), height};
   std::vector<mjrRect> written;
   for (const SceneView::Label& label : view.labels) {
-    const int x = static_cast<int>(width / 2.0 + (label.position.x() - view.frame_center.x()) * px_per_m) - band;
-    int y = static_cast<int>(height / 2.0 + (label.position.y() - view.frame_center.y()) * px_per_m);
+    const int x =
+        static_cast<int>(width / 2.0 + (label.position.x() - view.frame_center.x()) * px_per_m) -
+        band;
+    int y =
+        static_cast<int>(height / 2.0 + (label.position.y() - view.frame_center.y()) * px_per_m);
     if (x < 0 || x >= world.width || y < 0 || y >= height) continue;
     const auto [w, h] = TextBoxSize(label.text, context);
     for (bool moved = true; moved;) {

@@ -23,8 +23,8 @@
 // Colours are the display model's own (lighting is one straight-down light that reproduces
 // each upward face's rgba); robots listed in view.carrying are drawn black. A display model
 // with a geom named "water" (aquatic scenes) gets the water overlay palette of overlays.h and
-// its robots' view.thrusts as arrows sized by each robot's length (renderers/README.md). The same state and
-// view always give the same pixels.
+// its robots' view.thrusts as arrows sized by each robot's length (renderers/README.md). The same
+// state and view always give the same pixels.
 #pragma once
 
 #include <memory>
@@ -47,10 +47,10 @@ inline constexpr double kFrameMargin = 1.03;  // shown region / the view's frame
 // drawn: the legend then lists every kind of thing the trial can show from the first frame on,
 // and the text box keeps one width and one number format for the whole video.
 struct VideoContents {
-  bool robots = false;          // a view with robots
-  std::string target_name;      // SceneView::target_name ("" none)
-  bool sectors[3] = {};         // a sector of each SceneView::Sector::kind
-  std::string sector_names[3];  // their names (SceneView::sector_names)
+  bool robots = false;                    // a view with robots
+  std::string target_name;                // SceneView::target_name ("" none)
+  bool sectors[3] = {};                   // a sector of each SceneView::Sector::kind
+  std::string sector_names[3];            // their names (SceneView::sector_names)
   bool detected = false, target = false;  // a marker highlighted 1 (detected), 2 (target)
   bool links = false, estimates = false, carrying = false;
   bool forward_thrust = false, reverse_thrust = false;
@@ -76,7 +76,7 @@ struct AnnotationLayout {
   };
   int band = 0;  // px: the bands left and right of the world that hold the annotations
   Box text, scale_bar, legend;
-  std::vector<Box> swatches;  // per legend entry, top down
+  std::vector<Box> swatches;        // per legend entry, top down
   std::vector<std::string> labels;  // per legend entry
 };
 

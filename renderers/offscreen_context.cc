@@ -31,13 +31,15 @@ const OsMesaApi& OsMesa() {
   std::call_once(once, [] {
     void* library = dlopen(kOsMesaLibrary, RTLD_NOW | RTLD_GLOBAL);
     if (!library) {
-      error = std::string("cannot load ") + kOsMesaLibrary + " (is libosmesa6 installed?): " + dlerror();
+      error = std::string("cannot load ") + kOsMesaLibrary +
+              " (is libosmesa6 installed?): " + dlerror();
       return;
     }
     // the four functions the context uses
     api.create = reinterpret_cast<decltype(api.create)>(dlsym(library, "OSMesaCreateContextExt"));
     api.destroy = reinterpret_cast<decltype(api.destroy)>(dlsym(library, "OSMesaDestroyContext"));
-    api.make_current = reinterpret_cast<decltype(api.make_current)>(dlsym(library, "OSMesaMakeCurrent"));
+    api.make_current =
+        reinterpret_cast<decltype(api.make_current)>(dlsym(library, "OSMesaMakeCurrent"));
     api.get_string = reinterpret_cast<decltype(api.get_string)>(dlsym(library, "glGetString"));
     if (!api.create || !api.destroy || !api.make_current || !api.get_string)
       error = std::string(kOsMesaLibrary) + " lacks an OSMesa or GL entry point";

@@ -57,8 +57,8 @@ const OverlayPalette& FloorPalette() {
 }
 
 const OverlayPalette& WaterPalette() {
-  static const OverlayPalette palette = {kTargetSectorRgba, kWallSectorRgba, kRobotSectorRgba,
-                                         kWaterTrailRgba,   kWaterLinkRgba,  kEstimateRgba,
+  static const OverlayPalette palette = {kTargetSectorRgba,    kWallSectorRgba, kRobotSectorRgba,
+                                         kWaterTrailRgba,      kWaterLinkRgba,  kEstimateRgba,
                                          kTrailOverSectorsLift};
   return palette;
 }
@@ -146,8 +146,7 @@ const float* ThrustColour(double fraction) {
   return fraction < 0 ? kReverseThrust : kForwardThrust;
 }
 
-void AddThrusts(const SceneView& view, const std::vector<ThrustArrowSize>& sizes,
-                mjvScene* scene) {
+void AddThrusts(const SceneView& view, const std::vector<ThrustArrowSize>& sizes, mjvScene* scene) {
   for (size_t i = 0; i < view.thrusts.size() && i < sizes.size(); ++i) {
     const SceneView::Thrust& thrust = view.thrusts[i];
     const ThrustArrowSize& size = sizes[i];

@@ -1,6 +1,7 @@
 // Overlays the renderer appends to a MuJoCo scene after mjv_updateScene: sensor sectors, robot
-// trails, communication links, estimated target positions and thrust arrows, all decor geoms. Positions
-// are world-frame metres; each function stops quietly when the scene's geom buffer is full.
+// trails, communication links, estimated target positions and thrust arrows, all decor geoms.
+// Positions are world-frame metres; each function stops quietly when the scene's geom buffer is
+// full.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -23,8 +24,8 @@ inline constexpr double kWallSectorLift = 0.2e-5;
 inline constexpr double kSectorLift = 0.3e-5;
 inline constexpr double kSectorSlab = 0.02e-5;
 inline constexpr double kTrailOverSectorsLift = 0.4e-5;  // on water: trails over the sectors
-inline constexpr double kRimLift = 0.5e-5;   // a grown robot's dark rim, over every floor layer
-inline constexpr double kDiscLift = 0.6e-5;  // a grown body's disc, over its rim
+inline constexpr double kRimLift = 0.5e-5;       // a grown robot's dark rim, over every floor layer
+inline constexpr double kDiscLift = 0.6e-5;      // a grown body's disc, over its rim
 inline constexpr double kEstimateHeight = 0.08;  // m
 inline constexpr double kLinkHeight = 0.09;      // m
 
@@ -98,7 +99,6 @@ const float* ThrustColour(double fraction);
 // |fraction| x full_length long, in plan view at height z (sizes[i] for view.thrusts[i]). A
 // stern thruster's forward thrust trails behind the hull; reverse thrust points over it.
 // Thrusts of fraction 0 draw nothing.
-void AddThrusts(const SceneView& view, const std::vector<ThrustArrowSize>& sizes,
-                mjvScene* scene);
+void AddThrusts(const SceneView& view, const std::vector<ThrustArrowSize>& sizes, mjvScene* scene);
 
 }  // namespace swarmsense

@@ -78,7 +78,9 @@ VideoReport RecordVideo(const Scenario& scenario, std::span<const double> genome
       plan.frame ? *plan.frame : FrameOfTrial(scenario, genome, trial, plan.seconds);
   renderer.FixContents(frame.contents);
   SceneView framed;
-  auto fix = [&](const SceneView& view) -> const SceneView& { return Framed(view, frame, &framed); };
+  auto fix = [&](const SceneView& view) -> const SceneView& {
+    return Framed(view, frame, &framed);
+  };
   std::optional<FrameSchedule> schedule;  // known once the control step's length is
   Image initial;                          // step 0's picture, until then
   auto emit = [&](const Image& image, int copies) {
@@ -129,7 +131,8 @@ TrialResult RecordStills(const Scenario& scenario, std::span<const double> genom
           frame.lo = view.robots[zoom->robot] - Vec2::Constant(zoom->half);
           frame.hi = view.robots[zoom->robot] + Vec2::Constant(zoom->half);
         }
-        on_frame(e.step, renderer.Render(scenario.PhysicsState(e), Framed(view, frame, &framed), e.step));
+        on_frame(e.step,
+                 renderer.Render(scenario.PhysicsState(e), Framed(view, frame, &framed), e.step));
       });
 }
 

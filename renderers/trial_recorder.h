@@ -45,9 +45,9 @@ std::pair<int, int> AutoFrameSize(const TrialFrame& frame, int height, bool anno
 
 // What part of a trial a video shows, and how fast.
 struct VideoPlan {
-  double seconds = 0;  // simulated seconds from the start; 0 = the whole trial
-  int fps = 30;        // video frames per second
-  double speed = 1;    // simulated seconds per video second
+  double seconds = 0;               // simulated seconds from the start; 0 = the whole trial
+  int fps = 30;                     // video frames per second
+  double speed = 1;                 // simulated seconds per video second
   std::optional<TrialFrame> frame;  // the video's frame; FrameOfTrial when not given
   // after each rendered state: video frames written so far, of the video's `total`
   std::function<void(int frames, int total)> on_progress;
@@ -69,10 +69,9 @@ VideoReport RecordVideo(const Scenario& scenario, std::span<const double> genome
                         VideoWriter& writer);
 
 // Renders the states after the control steps in `steps` (0 = the initial state), each framed
-// as FrameOfTrial frames the whole trial (and with its legend), and hands each picture to `on_frame` in step order;
-// returns the trial's result.
-// With `zoom`, each still is framed on robot `zoom->robot` instead, `zoom->half` m each way
-// around it (thesis Figure 3.5's close-up).
+// as FrameOfTrial frames the whole trial (and with its legend), and hands each picture to
+// `on_frame` in step order; returns the trial's result. With `zoom`, each still is framed on robot
+// `zoom->robot` instead, `zoom->half` m each way around it (thesis Figure 3.5's close-up).
 struct StillsZoom {
   int robot = 0;      // index into SceneView::robots
   double half = 1.5;  // m

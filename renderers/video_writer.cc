@@ -47,11 +47,12 @@ void CheckVideoRequest(const std::string& path, const VideoSettings& settings) {
     known = known || name == settings.codec;
   }
   if (!known)
-    throw InputError("unknown video codec " + QuotedValue(settings.codec) + "; allowed: " +
-                     allowed);
+    throw InputError("unknown video codec " + QuotedValue(settings.codec) +
+                     "; allowed: " + allowed);
   // a size yuv420p can hold
   const std::string size = std::to_string(settings.width) + "x" + std::to_string(settings.height);
-  if (!ParseFrameSize(size)) throw InputError("video size " + size + ": must be " + FrameSizeRule());
+  if (!ParseFrameSize(size))
+    throw InputError("video size " + size + ": must be " + FrameSizeRule());
 }
 
 struct VideoWriter::Impl {

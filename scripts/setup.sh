@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  cmake g++ make pkg-config
+  cmake g++ make pkg-config clang-format
   libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libassimp-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg

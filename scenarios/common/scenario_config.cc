@@ -29,11 +29,12 @@ Fidelity ReadFidelity(ConfigNode& root, const std::string& scenario,
                       const std::vector<std::string>& supported) {
   const std::string name = root.Choice("fidelity", "kinematic", FidelityNames());
   // a fidelity the scenario has no models for
-  if (!supported.empty() && std::find(supported.begin(), supported.end(), name) == supported.end()) {
+  if (!supported.empty() &&
+      std::find(supported.begin(), supported.end(), name) == supported.end()) {
     std::string list;
     for (const std::string& s : supported) list += (list.empty() ? "" : ", ") + s;
-    root.Fail("fidelity", "the " + scenario + " scenario has no " + name +
-                              " fidelity; it has: " + list);
+    root.Fail("fidelity",
+              "the " + scenario + " scenario has no " + name + " fidelity; it has: " + list);
   }
   return FidelityFromName(name, root.Where("fidelity"));
 }

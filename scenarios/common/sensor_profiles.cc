@@ -34,13 +34,15 @@ int SwarmProfiles::GenomeLength(int network_genes) const {
   return per_profile_genome ? network_genes * Count() : network_genes;
 }
 
-std::span<const double> SwarmProfiles::NetworkGenes(std::span<const double> genome, int profile) const {
+std::span<const double> SwarmProfiles::NetworkGenes(std::span<const double> genome,
+                                                    int profile) const {
   if (!per_profile_genome) return genome;
   const size_t genes = genome.size() / Count();
   return genome.subspan(profile * genes, genes);
 }
 
-std::vector<std::string> SwarmProfiles::GeneRoles(const std::vector<std::string>& network_roles) const {
+std::vector<std::string> SwarmProfiles::GeneRoles(
+    const std::vector<std::string>& network_roles) const {
   if (!per_profile_genome) return network_roles;
   std::vector<std::string> roles;
   for (const SensorProfile& p : profiles)
@@ -54,7 +56,8 @@ static void CheckName(ConfigNode& node, const std::string& name) {
     return std::isalnum(ch) || ch == '_';
   });
   if (!plain || name == "default")
-    node.Fail(name, "a profile name may hold only letters, digits and '_', and may not be 'default'");
+    node.Fail(name,
+              "a profile name may hold only letters, digits and '_', and may not be 'default'");
 }
 
 SwarmProfiles ReadSwarmProfiles(ConfigNode& sensors, double base_range, double base_opening,
@@ -78,7 +81,8 @@ SwarmProfiles ReadSwarmProfiles(ConfigNode& sensors, double base_range, double b
     s.profiles.push_back(profile);
   }
   // one network for all, or one per profile
-  s.per_profile_genome = sensors.Choice("profile_genomes", "shared", {"shared", "per_profile"}) == "per_profile";
+  s.per_profile_genome =
+      sensors.Choice("profile_genomes", "shared", {"shared", "per_profile"}) == "per_profile";
   return s;
 }
 

@@ -51,7 +51,8 @@ double StartArea::DistanceTo(const Vec2& p) const {
 
 double StartArea::Density(int count, double spacing) const {
   // the area grown by half a spacing all round
-  const double area = shape == kSquare ? std::pow(size + spacing, 2) : M_PI * std::pow(size + 0.5 * spacing, 2);
+  const double area =
+      shape == kSquare ? std::pow(size + spacing, 2) : M_PI * std::pow(size + 0.5 * spacing, 2);
   return count * M_PI * 0.25 * spacing * spacing / area;
 }
 
@@ -86,7 +87,8 @@ std::vector<Vec2> SpreadStarts(const StartArea& area, int count, double spacing,
   std::ostringstream message;
   message << where << ": cannot place " << count << " robots " << spacing << " m apart in a "
           << (area.shape == StartArea::kSquare ? "square of side " : "disc of radius ") << area.size
-          << " m (density " << area.Density(count, spacing) << ", at most " << kMaxStartDensity << ")";
+          << " m (density " << area.Density(count, spacing) << ", at most " << kMaxStartDensity
+          << ")";
   throw InputError(message.str());
 }
 

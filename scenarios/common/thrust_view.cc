@@ -10,7 +10,8 @@ void AddThrusts(const DiffDrive& drive, const mjData* d, SceneView* view) {
   const int actuators[2] = {drive.left_actuator(), drive.right_actuator()};
   for (int i = 0; i < 2; ++i) {
     const mjtNum* p = d->site_xpos + 3 * sites[i];
-    view->thrusts.push_back({Vec2(p[0], p[1]), p[2], heading, d->ctrl[actuators[i]] / drive.max_thrust()});
+    view->thrusts.push_back(
+        {Vec2(p[0], p[1]), p[2], heading, d->ctrl[actuators[i]] / drive.max_thrust()});
   }
 }
 

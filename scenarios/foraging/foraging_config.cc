@@ -1,10 +1,9 @@
 #include "scenarios/foraging/foraging_config.h"
 
-#include "scenarios/common/scenario_config.h"
-
 #include <algorithm>
 #include <cmath>
 
+#include "scenarios/common/scenario_config.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 
@@ -19,8 +18,8 @@ static void ReadScanner(ConfigNode node, ForagingConfig& c) {
   c.scanner.rays = std::max(rays, 1);
   c.scanner.bins = static_cast<int>(node.Integer("bins", c.scanner.bins, 1, 64));
   if (c.scanner_on && rays % c.scanner.bins != 0)
-    node.Fail("rays", "must be a multiple of sensors.scanner.bins (" + std::to_string(c.scanner.bins) +
-                          "), got " + std::to_string(rays));
+    node.Fail("rays", "must be a multiple of sensors.scanner.bins (" +
+                          std::to_string(c.scanner.bins) + "), got " + std::to_string(rays));
   c.scanner.range = node.Number("range", c.scanner.range, 1e-3, 1000);
   c.scanner_fov = node.Number("fov_deg", c.scanner_fov / kDeg, 1e-3, 360) * kDeg;
   c.scanner_dynamic = node.Flag("dynamic", c.scanner_dynamic);
@@ -69,7 +68,9 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   c.wall_dynamic = wall.Flag("dynamic", c.wall_dynamic);
   ReadScanner(sensors.Child("scanner"), c);
   if (c.prey_sensors == 0 && !c.scanner_on)
-    prey.Fail("count", "0 leaves the robot blind to preys: give it sensors.scanner (rays > 0) in their place, or count >= 1");
+    prey.Fail("count",
+              "0 leaves the robot blind to preys: give it sensors.scanner (rays > 0) in their "
+              "place, or count >= 1");
   // fitness
   ConfigNode fitness = root.Child("fitness");
   c.bootstrap_distance = fitness.Number("bootstrap_distance", c.bootstrap_distance, 1e-3, 1000);

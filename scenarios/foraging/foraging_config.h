@@ -37,11 +37,11 @@ struct ForagingConfig {
   double wall_height = 0.1;      // m
   int preys = 35;
   // robot
-  std::string model_path;  // MJCF of the robot for the fidelity
-  double max_speed = 0.1;       // m/s per wheel
-  double wheel_noise = 0.05;    // sd of the multiplicative wheel-speed noise
-  FaultConfig faults;           // the faults: section (src/faults/fault_config.h)
-  double consume_radius = 0.15;  // m, centre to centre
+  std::string model_path;           // MJCF of the robot for the fidelity
+  double max_speed = 0.1;           // m/s per wheel
+  double wheel_noise = 0.05;        // sd of the multiplicative wheel-speed noise
+  FaultConfig faults;               // the faults: section (src/faults/fault_config.h)
+  double consume_radius = 0.15;     // m, centre to centre
   bool stop_while_picking = false;  // jbot_compat.stop_while_picking
   // sensors (angles in radians here, degrees in the file)
   int prey_sensors = 4;
@@ -63,7 +63,8 @@ struct ForagingConfig {
   double bootstrap_weight = 5e-6;
   double collision_penalty = 1e-6;
   // physics
-  double timestep = 0.1;  // s, MuJoCo step for the fidelity (the kinematic default: one per control step)
+  double timestep =
+      0.1;  // s, MuJoCo step for the fidelity (the kinematic default: one per control step)
 };
 
 // Reads the scenario's keys from the config root (throws InputError on bad input).

@@ -17,13 +17,14 @@ struct ForagingEpisode : Episode {
   Ctrnn network;            // controller and its state
   Rng world_rng{0};         // prey placement
   Rng noise_rng{0};         // wheel noise
-  TrialFaults faults;           // this trial's faults (none without a faults: section)
+  TrialFaults faults;       // this trial's faults (none without a faults: section)
   std::vector<Vec2> preys;  // m, world positions of the preys
   // prey-sensor limits: in effect for the next sensing, and those used in the last one
   double range = 0, opening = 0;
   double range_used = 0, opening_used = 0;
-  double wall_range = 0, wall_range_used = 0;  // m, the wall sensors' (set by the network if dynamic)
-  double scan_fov = 0, scan_turn = 0;          // rad, the scanner's view (set by the network if dynamic)
+  double wall_range = 0,
+         wall_range_used = 0;          // m, the wall sensors' (set by the network if dynamic)
+  double scan_fov = 0, scan_turn = 0;  // rad, the scanner's view (set by the network if dynamic)
   double scan_fov_used = 0, scan_turn_used = 0;
   // the last step's pose at sensing, inputs and commands
   Pose2 pose;

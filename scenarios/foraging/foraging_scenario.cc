@@ -23,7 +23,8 @@ const ForagingEpisode& Cast(const Episode& e) { return static_cast<const Foragin
 
 ForagingScenario::ForagingScenario(const ForagingConfig& config)
     : config_(config), world_(BuildForagingWorld(config)) {
-  layout_.inputs = config.prey_sensors + config.wall_sensors + (config.scanner_on ? config.scanner.bins : 0);
+  layout_.inputs =
+      config.prey_sensors + config.wall_sensors + (config.scanner_on ? config.scanner.bins : 0);
   layout_.hidden = config.hidden;
   // outputs: wheels and actuator, the prey sensors' limits, the wall range, the scanner's view
   int next = config.setup == SensorSetup::kDynamic ? 5 : 3;
@@ -38,7 +39,8 @@ std::vector<std::string> ForagingScenario::GeneRoles() const {
   std::vector<std::string> inputs, extra;
   for (int k = 0; k < config_.prey_sensors; ++k) inputs.push_back("prey" + std::to_string(k));
   for (int k = 0; k < config_.wall_sensors; ++k) inputs.push_back("wall" + std::to_string(k));
-  for (int k = 0; config_.scanner_on && k < config_.scanner.bins; ++k) inputs.push_back("scan" + std::to_string(k));
+  for (int k = 0; config_.scanner_on && k < config_.scanner.bins; ++k)
+    inputs.push_back("scan" + std::to_string(k));
   if (config_.setup == SensorSetup::kGenome) extra = {"sensor opening gene", "sensor range gene"};
   return CtrnnGeneRoles(layout_, inputs, OutputNames(), extra);
 }
@@ -52,8 +54,8 @@ std::vector<std::string> ForagingScenario::OutputNames() const {
 }
 
 std::vector<std::string> ForagingScenario::TermNames() const {
-  std::vector<std::string> names = {"preys", "bootstrap", "collision_penalty", "collision_steps",
-                                    "mean_range", "mean_opening_deg"};
+  std::vector<std::string> names = {"preys",           "bootstrap",  "collision_penalty",
+                                    "collision_steps", "mean_range", "mean_opening_deg"};
   if (config_.wall_dynamic) names.push_back("mean_wall_range");
   if (config_.scanner_on) names.push_back("mean_scan_fov_deg");
   return names;
@@ -73,7 +75,8 @@ Descriptor ForagingScenario::TrialDescriptor(const TrialResult& result) const {
 double ForagingScenario::WorstFitness() const {
   // below the lowest fitness a sound trial can reach: no prey, always far, always colliding
   const double diagonal = config_.arena_size * std::sqrt(2.0);
-  const double far = std::max(0.0, (diagonal - config_.bootstrap_distance) / config_.bootstrap_distance);
+  const double far =
+      std::max(0.0, (diagonal - config_.bootstrap_distance) / config_.bootstrap_distance);
   return -config_.steps * (config_.collision_penalty + config_.bootstrap_weight * far) - 1.0;
 }
 
@@ -162,9 +165,10 @@ static void ReadSensors(const ForagingConfig& c, const ForagingWorld& w, Foragin
         ReadRaySensor(m, d, MountOrigin(pose, rotation, w.wall_mounts[k]), rotation.c, rotation.s,
                       w.sensor_height, w.wall_sensors[k], w.obstacles, ep.wall_range);
   if (c.scanner_on)
-    w.scanner.Read(m, d, pose.position(), w.prey_z, pose.heading, ep.scan_fov, ep.scan_turn, ep.preys,
-                   w.prey_z, w.obstacles,
-                   std::span<double>(ep.inputs).subspan(first_wall + w.wall_mounts.size(), c.scanner.bins));
+    w.scanner.Read(
+        m, d, pose.position(), w.prey_z, pose.heading, ep.scan_fov, ep.scan_turn, ep.preys,
+        w.prey_z, w.obstacles,
+        std::span<double>(ep.inputs).subspan(first_wall + w.wall_mounts.size(), c.scanner.bins));
 }
 
 // Consumes the closest prey within reach of `robot`, replacing it; true if one was eaten.
@@ -201,7 +205,8 @@ void ForagingScenario::Act(Episode& episode, std::span<const double> outputs) co
   ep.wheel_right = WheelCommand(out[1], config_.max_speed, config_.wheel_noise, ep.noise_rng);
   ep.actuator_active = out[2] > 0.5;
   const bool consumed = ep.actuator_active && Consume(config_, ep, pose.position());
-  if (config_.stop_while_picking && ep.actuator_active && !consumed) ep.wheel_left = ep.wheel_right = 0;
+  if (config_.stop_while_picking && ep.actuator_active && !consumed)
+    ep.wheel_left = ep.wheel_right = 0;
   ep.faults.ApplyWheels(0, ep.step, &ep.wheel_left, &ep.wheel_right);
   if (config_.setup == SensorSetup::kDynamic) {
     ep.range = out[3] * config_.prey_range;
@@ -219,7 +224,8 @@ void ForagingScenario::Act(Episode& episode, std::span<const double> outputs) co
     const bool stopped = world_.walls.Clip(m, d);
     mj_step(m, d);
     world_.speed_limit.Apply(m, d);
-    touched_wall = touched_wall || stopped || TouchesGroup(m, d, world_.robot.base_body(), kWallGroup);
+    touched_wall =
+        touched_wall || stopped || TouchesGroup(m, d, world_.robot.base_body(), kWallGroup);
   }
   // score at the new position
   const Vec2 robot = world_.robot.GetPose(d).position();
@@ -249,8 +255,11 @@ TrialResult ForagingScenario::Result(const Episode& episode) const {
   const double steps = std::max(1, ep.step);
   const double penalty = ep.collision_steps * config_.collision_penalty;
   TrialResult r;
-  r.terms = {static_cast<double>(ep.preys_consumed), ep.bootstrap, penalty,
-             static_cast<double>(ep.collision_steps), ep.range_sum / steps,
+  r.terms = {static_cast<double>(ep.preys_consumed),
+             ep.bootstrap,
+             penalty,
+             static_cast<double>(ep.collision_steps),
+             ep.range_sum / steps,
              ep.opening_sum / steps * 180 / M_PI};
   if (config_.wall_dynamic) r.terms.push_back(ep.wall_range_sum / steps);
   if (config_.scanner_on) r.terms.push_back(ep.scan_fov_sum / steps * 180 / M_PI);
@@ -274,8 +283,8 @@ void ForagingScenario::View(const Episode& episode, SceneView* view) const {
     view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction,
                              ep.wall_range_used, config_.wall_opening, 1});
   if (config_.scanner_on)
-    view->sectors.push_back({pose.position(), pose.heading + ep.scan_turn_used, config_.scanner.range,
-                             ep.scan_fov_used, 0});
+    view->sectors.push_back({pose.position(), pose.heading + ep.scan_turn_used,
+                             config_.scanner.range, ep.scan_fov_used, 0});
   // preys are the display scene's mocap bodies 0 .. preys-1; each prey sensor's pick is
   // highlighted (walls not occluding, as drawn), the closest of them as the target
   for (int i = 0; i < config_.preys; ++i) view->markers.push_back({i, ep.preys[i], true});
@@ -283,7 +292,8 @@ void ForagingScenario::View(const Episode& episode, SceneView* view) const {
   ConeHit target;
   for (const SensorMount& mount : world_.prey_mounts) {
     const ConeHit hit = ClosestInCone(
-        MountedCone(pose, rotation, mount, ep.range_used, std::cos(0.5 * ep.opening_used)), ep.preys);
+        MountedCone(pose, rotation, mount, ep.range_used, std::cos(0.5 * ep.opening_used)),
+        ep.preys);
     if (hit.target < 0) continue;
     view->markers[hit.target].highlight = 1;
     if (target.target < 0 || hit.distance < target.distance) target = hit;
@@ -310,19 +320,20 @@ void ForagingScenario::View(const Episode& episode, SceneView* view) const {
     view->caption += caption;
   }
   if (config_.scanner_on) {
-    std::snprintf(caption, sizeof(caption), "  scan %.0f deg, turned %.0f deg", ep.scan_fov_used * 180 / M_PI,
-                  ep.scan_turn_used * 180 / M_PI);
+    std::snprintf(caption, sizeof(caption), "  scan %.0f deg, turned %.0f deg",
+                  ep.scan_fov_used * 180 / M_PI, ep.scan_turn_used * 180 / M_PI);
     view->caption += caption;
   }
 }
 
 std::vector<std::string> ForagingScenario::TraceColumns() const {
-  std::vector<std::string> columns = {"step",       "time",        "x",          "y",
-                                      "heading",    "wheel_left",  "wheel_right", "actuator",
-                                      "range",      "opening_deg", "closest_prey"};
+  std::vector<std::string> columns = {"step",    "time",        "x",           "y",
+                                      "heading", "wheel_left",  "wheel_right", "actuator",
+                                      "range",   "opening_deg", "closest_prey"};
   for (int k = 0; k < config_.prey_sensors; ++k) columns.push_back("prey_" + std::to_string(k));
   for (int k = 0; k < config_.wall_sensors; ++k) columns.push_back("wall_" + std::to_string(k));
-  for (int k = 0; config_.scanner_on && k < config_.scanner.bins; ++k) columns.push_back("scan_" + std::to_string(k));
+  for (int k = 0; config_.scanner_on && k < config_.scanner.bins; ++k)
+    columns.push_back("scan_" + std::to_string(k));
   columns.insert(columns.end(), {"preys", "fitness"});
   return columns;
 }
@@ -330,9 +341,17 @@ std::vector<std::string> ForagingScenario::TraceColumns() const {
 void ForagingScenario::TraceRow(const Episode& episode, std::vector<double>* row) const {
   const ForagingEpisode& ep = Cast(episode);
   const Pose2 pose = world_.robot.GetPose(ep.data.get());
-  *row = {static_cast<double>(ep.step), ep.step * config_.control_dt, pose.x, pose.y, pose.heading,
-          ep.wheel_left, ep.wheel_right, ep.actuator_active ? 1.0 : 0.0, ep.range_used,
-          ep.opening_used * 180 / M_PI, ep.closest_prey};
+  *row = {static_cast<double>(ep.step),
+          ep.step * config_.control_dt,
+          pose.x,
+          pose.y,
+          pose.heading,
+          ep.wheel_left,
+          ep.wheel_right,
+          ep.actuator_active ? 1.0 : 0.0,
+          ep.range_used,
+          ep.opening_used * 180 / M_PI,
+          ep.closest_prey};
   row->insert(row->end(), ep.inputs.begin(), ep.inputs.end());
   row->push_back(ep.preys_consumed);
   row->push_back(Result(episode).fitness);
@@ -353,7 +372,8 @@ TrialStateLayout ForagingScenario::StateLayout(const Episode&) const {
                       {"max_prey_range", config_.prey_range},
                       {"max_prey_opening", config_.prey_opening},
                       {"wall_range", config_.wall_range}};
-  for (const SensorMount& mount : world_.prey_mounts) layout.sector_directions.push_back(mount.direction);
+  for (const SensorMount& mount : world_.prey_mounts)
+    layout.sector_directions.push_back(mount.direction);
   layout.sector_range = config_.prey_range;
   layout.sector_opening = config_.prey_opening;
   return layout;

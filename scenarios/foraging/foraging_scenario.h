@@ -86,7 +86,7 @@ class ForagingScenario : public Scenario {
   ForagingWorld world_;
   CtrnnLayout layout_;
   int wall_output_ = -1, scan_output_ = -1;  // index of the wall range / scanner fov output
-  std::vector<InputKind> input_kinds_;  // of every input, for the sensor faults
+  std::vector<InputKind> input_kinds_;       // of every input, for the sensor faults
 };
 
 }  // namespace swarmsense

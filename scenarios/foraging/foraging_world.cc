@@ -3,10 +3,10 @@
 #include <cmath>
 
 #include "scenarios/common/scenario_config.h"
-#include "src/physics/pseudo_reality.h"
 #include "src/core/files.h"
 #include "src/physics/mjcf_composer.h"
 #include "src/physics/predefined_pairs.h"
+#include "src/physics/pseudo_reality.h"
 #include "src/physics/scene_xml.h"
 #include "src/sensors/cone_sensor.h"
 
@@ -40,9 +40,9 @@ static std::string SensorSites(const ForagingConfig& c, double body_radius) {
                            EvenDirection(k, c.prey_sensors), 0);
   for (int k = 0; k < c.wall_sensors; ++k) {
     const double direction = EvenDirection(k, c.wall_sensors);
-    sites += SensorSiteXml("r0_wall_sensor_" + std::to_string(k),
-                           body_radius * Vec2(std::cos(direction), std::sin(direction)), direction,
-                           0);
+    sites +=
+        SensorSiteXml("r0_wall_sensor_" + std::to_string(k),
+                      body_radius * Vec2(std::cos(direction), std::sin(direction)), direction, 0);
   }
   return sites;
 }
@@ -63,7 +63,8 @@ ForagingWorld BuildForagingWorld(const ForagingConfig& c) {
   w.model = CompileMjcf(w.xml, "foraging.xml", "foraging scene (" + c.model_path + ")");
   // the kinematic robot's contacts from explicit pairs, without MuJoCo's broadphase (the same
   // contacts: predefined_pairs.h)
-  const std::string pairs = c.fidelity == Fidelity::kKinematic ? PredefinedPairsXml(w.model.get()) : "";
+  const std::string pairs =
+      c.fidelity == Fidelity::kKinematic ? PredefinedPairsXml(w.model.get()) : "";
   if (!pairs.empty()) {
     w.xml = WithPredefinedPairs(w.xml, pairs);
     w.model = CompileMjcf(w.xml, "foraging.xml", "foraging scene (" + c.model_path + ")");
@@ -76,10 +77,13 @@ ForagingWorld BuildForagingWorld(const ForagingConfig& c) {
   w.speed_limit.Add(w.robot, c.max_speed * c.faults.reality.SpeedScale());
   // ids looked up once
   for (int k = 0; k < c.prey_sensors; ++k)
-    w.prey_mounts.push_back(MountFromSite(m, "r0_prey_sensor_" + std::to_string(k), "foraging scene"));
+    w.prey_mounts.push_back(
+        MountFromSite(m, "r0_prey_sensor_" + std::to_string(k), "foraging scene"));
   for (int k = 0; k < c.wall_sensors; ++k) {
-    w.wall_mounts.push_back(MountFromSite(m, "r0_wall_sensor_" + std::to_string(k), "foraging scene"));
-    w.wall_sensors.emplace_back(w.wall_mounts.back().direction, c.wall_range, c.wall_opening, c.wall_rays);
+    w.wall_mounts.push_back(
+        MountFromSite(m, "r0_wall_sensor_" + std::to_string(k), "foraging scene"));
+    w.wall_sensors.emplace_back(w.wall_mounts.back().direction, c.wall_range, c.wall_opening,
+                                c.wall_rays);
   }
   w.obstacles = RayObstacles(m, w.wall_groups);
   w.scanner = RayScanner(c.scanner);

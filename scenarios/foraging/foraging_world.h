@@ -32,17 +32,17 @@ struct ForagingWorld {
   std::string display_xml;  // the same scene with prey markers, for renderers and `scene`
   ModelPtr model;           // compiled from `xml`
   DiffDrive robot;
-  KinematicWalls walls;                          // the robot, clipped before every mj_step
-  KinematicSpeedLimit speed_limit;               // the robot, applied after every mj_step
-  std::vector<SensorMount> prey_mounts;          // one per prey sensor
-  std::vector<SensorMount> wall_mounts;          // one per wall sensor
-  std::vector<RaySensor> wall_sensors;           // rays of each wall sensor, robot frame
+  KinematicWalls walls;                                // the robot, clipped before every mj_step
+  KinematicSpeedLimit speed_limit;                     // the robot, applied after every mj_step
+  std::vector<SensorMount> prey_mounts;                // one per prey sensor
+  std::vector<SensorMount> wall_mounts;                // one per wall sensor
+  std::vector<RaySensor> wall_sensors;                 // rays of each wall sensor, robot frame
   mjtByte wall_groups[mjNGROUP] = {0, 1, 0, 0, 0, 0};  // geom groups rays see
-  RayObstacles obstacles;                        // for skipping rays far from every wall
-  RayScanner scanner;                            // sensors.scanner (when on)
-  double prey_z = 0;                             // m, the height of the preys' cylinders' middle
-  double sensor_height = 0;                      // m, z of rays and sight lines
-  int substeps = 1;                              // MuJoCo steps per control step
+  RayObstacles obstacles;                              // for skipping rays far from every wall
+  RayScanner scanner;                                  // sensors.scanner (when on)
+  double prey_z = 0;         // m, the height of the preys' cylinders' middle
+  double sensor_height = 0;  // m, z of rays and sight lines
+  int substeps = 1;          // MuJoCo steps per control step
 };
 
 // The scene's MJCF text for `config`, with or without the prey markers.

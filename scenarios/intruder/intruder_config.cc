@@ -7,7 +7,8 @@ namespace swarmsense {
 IntruderConfig ReadIntruderConfig(ConfigNode& root) {
   IntruderConfig c;
   c.setup_name = root.Choice("setup", "collective", {"collective", "onboard"});
-  c.sensing = c.setup_name == "collective" ? IntruderSensing::kCollective : IntruderSensing::kOnboard;
+  c.sensing =
+      c.setup_name == "collective" ? IntruderSensing::kCollective : IntruderSensing::kOnboard;
   // boats: a kinematic twin and the hull on water, no wheels
   c.fidelity = ReadFidelity(root, "intruder", IntruderFidelities());
   c.water = ReadWater(root);
@@ -31,7 +32,8 @@ IntruderConfig ReadIntruderConfig(ConfigNode& root) {
   c.intruder_model = ReadModelPath(intruder, c.fidelity, "intruder");
   c.intruder_speed = intruder.Number("cruise_speed", c.intruder_speed, 0, 100);
   c.start_distance_min = intruder.Number("start_distance_min", c.start_distance_min, 0, 100000);
-  c.start_distance_max = intruder.Number("start_distance_max", c.start_distance_max, c.start_distance_min, 100000);
+  c.start_distance_max =
+      intruder.Number("start_distance_max", c.start_distance_max, c.start_distance_min, 100000);
   c.waypoint_radius = intruder.Number("waypoint_radius", c.waypoint_radius, 0.01, 1000);
   // sensors, communication, fitness, physics
   ConfigNode sensors = root.Child("sensors");

@@ -39,24 +39,24 @@ struct IntruderConfig {
   int hidden = 6;
   CtrnnOptions ctrnn;
   // trial
-  int steps = 3000;          // 300 s
-  double control_dt = 0.1;   // s
-  double area_size = 80;     // m, the square the intruder's waypoints lie in (open water)
+  int steps = 3000;         // 300 s
+  double control_dt = 0.1;  // s
+  double area_size = 80;    // m, the square the intruder's waypoints lie in (open water)
   // drones
   int drones = 8;
   std::string drone_model;
   double drone_speed = 1.5;    // m/s, set-points at most this
   double wheel_noise = 0.05;   // multiplicative noise on the set-points
-  FaultConfig faults;           // the faults: section (src/faults/fault_config.h)
+  FaultConfig faults;          // the faults: section (src/faults/fault_config.h)
   double start_radius = 5;     // m, drones start uniformly in this disc at the centre
   double start_spacing = 1.5;  // m, at least this far apart (centre to centre)
   std::string start_where;     // "file:line: drones.start_radius", for messages
   // intruder
   std::string intruder_model;
-  double intruder_speed = 0.9;        // m/s, cruising set-point
-  double start_distance_min = 10;     // m from the centre
+  double intruder_speed = 0.9;     // m/s, cruising set-point
+  double start_distance_min = 10;  // m from the centre
   double start_distance_max = 25;
-  double waypoint_radius = 3;         // m, a waypoint is reached within this distance
+  double waypoint_radius = 3;  // m, a waypoint is reached within this distance
   // drone sensors (angles in radians here, degrees in the file)
   double intruder_range = 10, intruder_opening = 90 * M_PI / 180;
   double collective_range = 40, collective_opening = 90 * M_PI / 180;

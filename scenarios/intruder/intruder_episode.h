@@ -40,11 +40,11 @@ struct IntruderEpisode : Episode {
   std::vector<std::vector<Vec2>> estimates;
   double intruder_left = 0, intruder_right = 0;  // the intruder's set-points, m/s
   // fitness accumulators
-  int covered_steps = 0;        // steps with the intruder within a drone's intruder range
-  double closeness_sum = 0;     // sum over steps of max(0, 1 - closest / closeness_range)
-  double dispersion_sum = 0;    // sum over steps of the drones' mean distance to their centroid
-  std::vector<Vec2> drones_now; // drone positions after this step's physics
-  int first_covered_step = -1;  // first step it was covered, -1 if never
+  int covered_steps = 0;         // steps with the intruder within a drone's intruder range
+  double closeness_sum = 0;      // sum over steps of max(0, 1 - closest / closeness_range)
+  double dispersion_sum = 0;     // sum over steps of the drones' mean distance to their centroid
+  std::vector<Vec2> drones_now;  // drone positions after this step's physics
+  int first_covered_step = -1;   // first step it was covered, -1 if never
 };
 
 }  // namespace swarmsense

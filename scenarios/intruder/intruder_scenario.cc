@@ -93,22 +93,28 @@ void IntruderScenario::Begin(Episode& episode, std::span<const double> genome,
   ep.step = 0;
   ep.world_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialWorld, {}));
   ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
-  ep.faults.Draw(config_.faults, trial.seed, config_.drones, input_kinds_, config_.steps, config_.control_dt);
+  ep.faults.Draw(config_.faults, trial.seed, config_.drones, input_kinds_, config_.steps,
+                 config_.control_dt);
   const int n = config_.drones;
   ep.networks.assign(n, Ctrnn(layout_, config_.ctrnn, genome));
   // drones spread in the start disc (start_layout.h), random headings
-  const std::vector<Vec2> starts = SpreadStarts(world_.start, n, config_.start_spacing, ep.world_rng, config_.start_where);
+  const std::vector<Vec2> starts =
+      SpreadStarts(world_.start, n, config_.start_spacing, ep.world_rng, config_.start_where);
   for (int r = 0; r < n; ++r)
-    world_.drones[r].SetPose(m, ep.data.get(), {starts[r].x(), starts[r].y(), ep.world_rng.Uniform(-M_PI, M_PI)});
+    world_.drones[r].SetPose(m, ep.data.get(),
+                             {starts[r].x(), starts[r].y(), ep.world_rng.Uniform(-M_PI, M_PI)});
   // the intruder at a random bearing and distance, heading anywhere, and its first waypoint
-  const double distance = ep.world_rng.Uniform(config_.start_distance_min, config_.start_distance_max);
+  const double distance =
+      ep.world_rng.Uniform(config_.start_distance_min, config_.start_distance_max);
   const double bearing = ep.world_rng.Uniform(-M_PI, M_PI);
-  world_.intruder.SetPose(m, ep.data.get(), {distance * std::cos(bearing), distance * std::sin(bearing),
-                                             ep.world_rng.Uniform(-M_PI, M_PI)});
+  world_.intruder.SetPose(m, ep.data.get(),
+                          {distance * std::cos(bearing), distance * std::sin(bearing),
+                           ep.world_rng.Uniform(-M_PI, M_PI)});
   ep.waypoint = RandomWaypoint(config_, ep.world_rng);
   // per-drone buffers and accumulators
   ep.channel.Reset(n, config_.comm_range);
-  if (config_.faults.communication.Any()) ep.channel.SetFaults(config_.faults.communication, ep.faults.ChannelSeed());
+  if (config_.faults.communication.Any())
+    ep.channel.SetFaults(config_.faults.communication, ep.faults.ChannelSeed());
   ep.drone_grid = NeighborGrid(config_.robot_range);
   ep.inputs.assign(n * layout_.inputs, 0.0);
   ep.wheels.assign(2 * n, 0.0);
@@ -141,7 +147,8 @@ static void EstimateIntruder(IntruderEpisode& ep, int r) {
   if (ep.senses[r]) ep.estimates[r].push_back(ep.intruder.position());
   for (const Received<IntruderSighting>& m : ep.channel.Inbox(r)) {
     const Rotation2 sender(m.sender_heading);
-    ep.estimates[r].push_back(me.position() + rotation * (m.sender_position + sender * m.payload.relative));
+    ep.estimates[r].push_back(me.position() +
+                              rotation * (m.sender_position + sender * m.payload.relative));
   }
 }
 
@@ -156,7 +163,10 @@ static void SenseDrone(const IntruderConfig& c, const IntruderWorld& w, Intruder
   const Vec2 intruder[1] = {ep.intruder.position()};
   ep.senses[r] = 0;
   for (const SensorMount& mount : w.intruder_sensors) {
-    in[k] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.intruder_range, w.cos_half_intruder), intruder), c.intruder_range);
+    in[k] = ProximityReading(
+        ClosestInCone(MountedCone(pose, rotation, mount, c.intruder_range, w.cos_half_intruder),
+                      intruder),
+        c.intruder_range);
     // a sensor that reads something and works is a sighting (a failed one tells nothing);
     // every sensor has its own input
     if (in[k] > 0 && ep.faults.SensorWorking(r, ep.step, k)) ep.senses[r] = 1;
@@ -166,7 +176,11 @@ static void SenseDrone(const IntruderConfig& c, const IntruderWorld& w, Intruder
   if (c.sensing == IntruderSensing::kCollective) {
     EstimateIntruder(ep, r);
     for (const SensorMount& mount : w.collective)
-      in[k++] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.collective_range, w.cos_half_collective), ep.estimates[r]), c.collective_range);
+      in[k++] = ProximityReading(
+          ClosestInCone(
+              MountedCone(pose, rotation, mount, c.collective_range, w.cos_half_collective),
+              ep.estimates[r]),
+          c.collective_range);
   }
   // other drones nearby (neighbour grid, not all pairs)
   thread_local std::vector<int> near;
@@ -175,14 +189,17 @@ static void SenseDrone(const IntruderConfig& c, const IntruderWorld& w, Intruder
   others.clear();
   for (int j : near) others.push_back(ep.drone_positions[j]);
   for (const SensorMount& mount : w.robot)
-    in[k++] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.robot_range, w.cos_half_robot), others), c.robot_range);
+    in[k++] = ProximityReading(
+        ClosestInCone(MountedCone(pose, rotation, mount, c.robot_range, w.cos_half_robot), others),
+        c.robot_range);
 }
 
 // Coverage and closeness of this step (after physics).
 static void Score(const IntruderConfig& c, const IntruderWorld& w, IntruderEpisode& ep) {
   const Vec2 intruder = w.intruder.GetPose(ep.data.get()).position();
   ep.drones_now.clear();
-  for (const DiffDrive& drone : w.drones) ep.drones_now.push_back(drone.GetPose(ep.data.get()).position());
+  for (const DiffDrive& drone : w.drones)
+    ep.drones_now.push_back(drone.GetPose(ep.data.get()).position());
   double closest = INFINITY;
   for (const Vec2& drone : ep.drones_now) closest = std::min(closest, (drone - intruder).norm());
   if (closest <= c.intruder_range) {
@@ -203,9 +220,12 @@ void IntruderScenario::Sense(Episode& episode) const {
   // every drone senses (and broadcasts what it sensed)
   for (int r = 0; r < n; ++r) {
     SenseDrone(config_, world_, ep, r, layout_.inputs);
-    ep.faults.ApplySensors(r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
+    ep.faults.ApplySensors(
+        r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
     if (config_.sensing == IntruderSensing::kCollective && ep.senses[r])
-      ep.channel.Post(r, ep.drones[r], {Rotation2(-ep.drones[r].heading) * (ep.intruder.position() - ep.drone_positions[r])});
+      ep.channel.Post(
+          r, ep.drones[r],
+          {Rotation2(-ep.drones[r].heading) * (ep.intruder.position() - ep.drone_positions[r])});
   }
 }
 
@@ -216,15 +236,19 @@ void IntruderScenario::Act(Episode& episode, std::span<const double> outputs) co
   const int n = config_.drones;
   // every drone thinks and drives
   for (int r = 0; r < n; ++r) {
-    const auto out = RobotOutputs(ep.networks[r], std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs), outputs, r);
+    const auto out = RobotOutputs(
+        ep.networks[r],
+        std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs), outputs, r);
     ep.wheels[2 * r] = WheelCommand(out[0], config_.drone_speed, config_.wheel_noise, ep.noise_rng);
-    ep.wheels[2 * r + 1] = WheelCommand(out[1], config_.drone_speed, config_.wheel_noise, ep.noise_rng);
+    ep.wheels[2 * r + 1] =
+        WheelCommand(out[1], config_.drone_speed, config_.wheel_noise, ep.noise_rng);
     ep.faults.ApplyWheels(r, ep.step, &ep.wheels[2 * r], &ep.wheels[2 * r + 1]);
   }
   // the intruder heads for its waypoint, the next one once there
   if ((ep.waypoint - ep.intruder.position()).norm() <= config_.waypoint_radius)
     ep.waypoint = RandomWaypoint(config_, ep.world_rng);
-  SteerTowards(ep.intruder, ep.waypoint, config_.intruder_speed, &ep.intruder_left, &ep.intruder_right);
+  SteerTowards(ep.intruder, ep.waypoint, config_.intruder_speed, &ep.intruder_left,
+               &ep.intruder_right);
   // physics, then the score of the new positions
   for (int i = 0; i < world_.substeps; ++i) {
     for (int r = 0; r < n; ++r) world_.drones[r].Drive(d, ep.wheels[2 * r], ep.wheels[2 * r + 1]);
@@ -292,15 +316,17 @@ void IntruderScenario::View(const Episode& episode, SceneView* view) const {
   view->time = ep.step * config_.control_dt;
   view->fitness = Result(episode).fitness;
   char caption[128];
-  std::snprintf(caption, sizeof(caption), "%s  %d drones  covered %.0f%%", config_.setup_name.c_str(),
-                config_.drones, 100 * Result(episode).terms[kIntruderTermCovered]);
+  std::snprintf(caption, sizeof(caption), "%s  %d drones  covered %.0f%%",
+                config_.setup_name.c_str(), config_.drones,
+                100 * Result(episode).terms[kIntruderTermCovered]);
   view->caption = caption;
   std::snprintf(caption, sizeof(caption), "intruder sensors %.3g m", config_.intruder_range);
   view->sector_names[0] = caption;
 }
 
 std::vector<std::string> IntruderScenario::TraceColumns() const {
-  std::vector<std::string> columns = {"step", "time", "covered", "fitness", "intruder_x", "intruder_y"};
+  std::vector<std::string> columns = {"step",    "time",       "covered",
+                                      "fitness", "intruder_x", "intruder_y"};
   // drone 0's pose, set-points and inputs
   for (const char* name : {"x0", "y0", "heading0", "left0", "right0"}) columns.push_back(name);
   for (const std::string& name : InputNames()) columns.push_back(name + "_0");
@@ -312,8 +338,17 @@ void IntruderScenario::TraceRow(const Episode& episode, std::vector<double>* row
   const Pose2 pose = world_.drones[0].GetPose(ep.data.get());
   const Pose2 intruder = world_.intruder.GetPose(ep.data.get());
   const TrialResult result = Result(episode);
-  *row = {static_cast<double>(ep.step), ep.step * config_.control_dt, result.terms[kIntruderTermCovered],
-          result.fitness, intruder.x, intruder.y, pose.x, pose.y, pose.heading, ep.wheels[0], ep.wheels[1]};
+  *row = {static_cast<double>(ep.step),
+          ep.step * config_.control_dt,
+          result.terms[kIntruderTermCovered],
+          result.fitness,
+          intruder.x,
+          intruder.y,
+          pose.x,
+          pose.y,
+          pose.heading,
+          ep.wheels[0],
+          ep.wheels[1]};
   row->insert(row->end(), ep.inputs.begin(), ep.inputs.begin() + layout_.inputs);
 }
 
@@ -327,11 +362,13 @@ TrialStateLayout IntruderScenario::StateLayout(const Episode&) const {
   layout.counter_names = TermNames();
   layout.counter_names.push_back("fitness");
   layout.robot_kind = "drone";
-  layout.constants = {{"area_size", config_.area_size},
-                      {"intruder_range", config_.intruder_range},
-                      {"comm_range", config_.sensing == IntruderSensing::kCollective ? config_.comm_range : 0.0},
-                      {"waypoint_radius", config_.waypoint_radius}};
-  for (const SensorMount& mount : world_.intruder_sensors) layout.sector_directions.push_back(mount.direction);
+  layout.constants = {
+      {"area_size", config_.area_size},
+      {"intruder_range", config_.intruder_range},
+      {"comm_range", config_.sensing == IntruderSensing::kCollective ? config_.comm_range : 0.0},
+      {"waypoint_radius", config_.waypoint_radius}};
+  for (const SensorMount& mount : world_.intruder_sensors)
+    layout.sector_directions.push_back(mount.direction);
   layout.sector_range = config_.intruder_range;
   layout.sector_opening = config_.intruder_opening;
   return layout;
@@ -347,9 +384,11 @@ void IntruderScenario::State(const Episode& episode, TrialState* state) const {
   state->wheels = ep.wheels;
   for (int r = 0; r < config_.drones; ++r) {
     state->robots.push_back(world_.drones[r].GetPose(ep.data.get()));
-    AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r], state);
+    AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r],
+                    state);
     state->posted.push_back(collective && ep.step > 0 && ep.senses[r] ? 1 : 0);
-    for (const Received<IntruderSighting>& m : ep.channel.Inbox(r)) state->messages.push_back({m.sender, r, m.distance});
+    for (const Received<IntruderSighting>& m : ep.channel.Inbox(r))
+      state->messages.push_back({m.sender, r, m.distance});
     for (const Vec2& estimate : ep.estimates[r]) state->estimates.push_back({r, estimate});
   }
   // the intruder and where it heads

@@ -33,10 +33,10 @@ namespace swarmsense {
 
 // Terms of TrialResult, in order.
 enum IntruderTerm {
-  kIntruderTermCovered,        // fraction of steps the intruder was within a drone's range
-  kIntruderTermCloseness,      // mean of max(0, 1 - closest / closeness_range)
-  kIntruderTermFirstDetection, // s until it was first within range (the trial's length if never)
-  kIntruderTermDispersion,     // mean over steps of the drones' mean distance to their centroid, m
+  kIntruderTermCovered,         // fraction of steps the intruder was within a drone's range
+  kIntruderTermCloseness,       // mean of max(0, 1 - closest / closeness_range)
+  kIntruderTermFirstDetection,  // s until it was first within range (the trial's length if never)
+  kIntruderTermDispersion,      // mean over steps of the drones' mean distance to their centroid, m
   kIntruderTermCount
 };
 
@@ -78,8 +78,8 @@ class IntruderScenario : public Scenario {
   // Names of the network inputs, in order.
   std::vector<std::string> InputNames() const;
   // The intruder's set-points (m/s) steering from `pose` towards `waypoint` at `cruise`.
-  static void SteerTowards(const Pose2& pose, const Vec2& waypoint, double cruise,
-                           double* left, double* right);
+  static void SteerTowards(const Pose2& pose, const Vec2& waypoint, double cruise, double* left,
+                           double* right);
 
  private:
   IntruderConfig config_;

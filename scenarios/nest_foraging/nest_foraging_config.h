@@ -33,19 +33,20 @@ struct NestForagingConfig {
   double control_dt = 0.1;  // s
   int robots = 10;
   // world (m)
-  double area = 120.0;            // side of the square around the nest where clusters appear
+  double area = 120.0;  // side of the square around the nest where clusters appear
   double nest_radius = 3.0;
   double cluster_radius = 1.5;
   int min_units = 5, max_units = 15;
   // robot
   std::string model;
-  double max_speed = 1.0;   // m/s
+  double max_speed = 1.0;  // m/s
   double wheel_noise = 0.05;
-  FaultConfig faults;           // the faults: section (src/faults/fault_config.h)
+  FaultConfig faults;       // the faults: section (src/faults/fault_config.h)
   double start_gap = 0.1;   // m, least gap between two robots at the start
   std::string start_where;  // "file:line: trial.robots", for messages
   // sensors (angles in radians here, degrees in the file)
-  double onboard_range = 5.0, onboard_opening = 90 * M_PI / 180, onboard_direction = 15 * M_PI / 180;
+  double onboard_range = 5.0, onboard_opening = 90 * M_PI / 180,
+         onboard_direction = 15 * M_PI / 180;
   double virtual_range = 120.0, virtual_opening = 90 * M_PI / 180;
   double robot_range = 20.0, robot_opening = 90 * M_PI / 180;
   double nest_range = 120.0, nest_opening = 90 * M_PI / 180;

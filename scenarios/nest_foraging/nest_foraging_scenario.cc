@@ -18,7 +18,9 @@ namespace swarmsense {
 namespace {
 
 NestForagingEpisode& Cast(Episode& e) { return static_cast<NestForagingEpisode&>(e); }
-const NestForagingEpisode& Cast(const Episode& e) { return static_cast<const NestForagingEpisode&>(e); }
+const NestForagingEpisode& Cast(const Episode& e) {
+  return static_cast<const NestForagingEpisode&>(e);
+}
 
 }  // namespace
 
@@ -44,7 +46,8 @@ std::vector<std::string> NestForagingScenario::InputNames() const {
   if (config_.sensing == ResourceSensing::kIdeal) {
     add("resource", 4, true);
   } else {
-    names.insert(names.end(), {"onboard_left", "onboard_left_units", "onboard_right", "onboard_right_units"});
+    names.insert(names.end(),
+                 {"onboard_left", "onboard_left_units", "onboard_right", "onboard_right_units"});
     add("virtual", 4, true);
   }
   add("robot", 4, false);
@@ -54,12 +57,13 @@ std::vector<std::string> NestForagingScenario::InputNames() const {
 }
 
 std::vector<std::string> NestForagingScenario::GeneRoles() const {
-  return config_.profiles.GeneRoles(CtrnnGeneRoles(layout_, InputNames(), {"left", "right", "gripper"}, {}));
+  return config_.profiles.GeneRoles(
+      CtrnnGeneRoles(layout_, InputNames(), {"left", "right", "gripper"}, {}));
 }
 
 std::vector<std::string> NestForagingScenario::TermNames() const {
-  return {"foraged", "bootstrap_cluster", "bootstrap_nest", "clusters_depleted", "nest_distance",
-          "carrying"};
+  return {"foraged",           "bootstrap_cluster", "bootstrap_nest",
+          "clusters_depleted", "nest_distance",     "carrying"};
 }
 
 std::vector<DescriptorAxis> NestForagingScenario::DescriptorAxes() const {
@@ -81,7 +85,8 @@ double NestForagingScenario::WorstFitness() const {
   const double reach = config_.steps * config_.control_dt * config_.max_speed;
   const double far = (std::sqrt(0.5) * config_.area + config_.nest_radius + reach) / config_.area;
   return -config_.steps * config_.robots * std::max(config_.cluster_weight, config_.nest_weight) *
-             far - 1.0;
+             far -
+         1.0;
 }
 
 std::unique_ptr<Episode> NestForagingScenario::NewEpisode() const {
@@ -109,21 +114,26 @@ void NestForagingScenario::Begin(Episode& episode, std::span<const double> genom
   ep.step = 0;
   ep.world_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialWorld, {}));
   ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
-  ep.faults.Draw(config_.faults, trial.seed, config_.robots, input_kinds_, config_.steps, config_.control_dt);
+  ep.faults.Draw(config_.faults, trial.seed, config_.robots, input_kinds_, config_.steps,
+                 config_.control_dt);
   const int n = config_.robots;
   ep.profile = config_.profiles.Assign(n);
   ep.networks.clear();
   for (int r = 0; r < n; ++r)
-    ep.networks.emplace_back(layout_, config_.ctrnn, config_.profiles.NetworkGenes(genome, ep.profile[r]));
+    ep.networks.emplace_back(layout_, config_.ctrnn,
+                             config_.profiles.NetworkGenes(genome, ep.profile[r]));
   // robots spread in the nest (start_layout.h), random headings; then the cluster
-  const std::vector<Vec2> starts = SpreadStarts(world_.start, n, world_.start_spacing, ep.world_rng, config_.start_where);
+  const std::vector<Vec2> starts =
+      SpreadStarts(world_.start, n, world_.start_spacing, ep.world_rng, config_.start_where);
   for (int r = 0; r < n; ++r)
-    world_.robots[r].SetPose(m, ep.data.get(), {starts[r].x(), starts[r].y(), ep.world_rng.Uniform(-M_PI, M_PI)});
+    world_.robots[r].SetPose(m, ep.data.get(),
+                             {starts[r].x(), starts[r].y(), ep.world_rng.Uniform(-M_PI, M_PI)});
   ep.cluster = NewCluster(config_, ep.world_rng, 0);
   // buffers and accumulators
   ep.robot_grid = NeighborGrid(config_.robot_range);
   ep.channel.Reset(n, config_.comm_range);
-  if (config_.faults.communication.Any()) ep.channel.SetFaults(config_.faults.communication, ep.faults.ChannelSeed());
+  if (config_.faults.communication.Any())
+    ep.channel.SetFaults(config_.faults.communication, ep.faults.ChannelSeed());
   ep.memories.assign(n, ObservationMemory());
   ep.carrying.assign(n, 0);
   ep.inputs.assign(n * layout_.inputs, 0.0);
@@ -169,7 +179,8 @@ static void SenseRobot(const NestForagingConfig& c, const NestForagingWorld& w,
     for (const SensorMount& mount : w.onboard) {
       ReadResourceCone(MountedCone(pose, rotation, mount, own.range, cos_half), cluster,
                        c.units_scale, cluster_units, in + k);
-      seen = seen || (in[k] > 0 && ep.faults.SensorWorking(r, ep.step, k));  // a failed sensor remembers nothing
+      seen = seen || (in[k] > 0 &&
+                      ep.faults.SensorWorking(r, ep.step, k));  // a failed sensor remembers nothing
       k += 2;
     }
     const double now = ep.step * c.control_dt;
@@ -179,10 +190,12 @@ static void SenseRobot(const NestForagingConfig& c, const NestForagingWorld& w,
     remembered.clear();
     const std::span<const Observation> entries = ep.memories[r].entries();
     for (const Observation& e : entries) remembered.push_back(e.position);
-    const auto remembered_units = [&entries](int i) { return static_cast<double>(entries[i].units); };
+    const auto remembered_units = [&entries](int i) {
+      return static_cast<double>(entries[i].units);
+    };
     for (const SensorMount& mount : w.virtual_sensors) {
-      ReadResourceCone(MountedCone(pose, rotation, mount, c.virtual_range, w.cos_half_virtual), remembered,
-                       c.units_scale, remembered_units, in + k);
+      ReadResourceCone(MountedCone(pose, rotation, mount, c.virtual_range, w.cos_half_virtual),
+                       remembered, c.units_scale, remembered_units, in + k);
       k += 2;
     }
   }
@@ -193,10 +206,14 @@ static void SenseRobot(const NestForagingConfig& c, const NestForagingWorld& w,
   others.clear();
   for (int j : near) others.push_back(ep.positions[j]);
   for (const SensorMount& mount : w.robot)
-    in[k++] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.robot_range, w.cos_half_robot), others), c.robot_range);
+    in[k++] = ProximityReading(
+        ClosestInCone(MountedCone(pose, rotation, mount, c.robot_range, w.cos_half_robot), others),
+        c.robot_range);
   const Vec2 nest[] = {Vec2::Zero()};
   for (const SensorMount& mount : w.nest)
-    in[k++] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.nest_range, w.cos_half_nest), nest), c.nest_range);
+    in[k++] = ProximityReading(
+        ClosestInCone(MountedCone(pose, rotation, mount, c.nest_range, w.cos_half_nest), nest),
+        c.nest_range);
   in[k++] = ep.carrying[r] ? 1.0 : 0.0;
 }
 
@@ -208,7 +225,8 @@ static void DepositAndPick(const NestForagingConfig& c, NestForagingEpisode& ep,
       ep.carrying[r] = 0;
       ++ep.foraged;
     }
-    if (!ep.gripper[r] || ep.carrying[r] || (positions[r] - ep.cluster.position).norm() > c.cluster_radius)
+    if (!ep.gripper[r] || ep.carrying[r] ||
+        (positions[r] - ep.cluster.position).norm() > c.cluster_radius)
       continue;
     ep.carrying[r] = 1;
     // the last unit removes the cluster; a new one appears at random
@@ -244,10 +262,12 @@ void NestForagingScenario::Sense(Episode& episode) const {
   // sense, broadcast
   for (int r = 0; r < n; ++r) {
     SenseRobot(config_, world_, ep, r, layout_.inputs);
-    ep.faults.ApplySensors(r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
+    ep.faults.ApplySensors(
+        r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
     if (sharing && !ep.memories[r].entries().empty())
-      ep.channel.Post(r, ep.poses[r], std::vector<Observation>(ep.memories[r].entries().begin(),
-                                                                 ep.memories[r].entries().end()));
+      ep.channel.Post(r, ep.poses[r],
+                      std::vector<Observation>(ep.memories[r].entries().begin(),
+                                               ep.memories[r].entries().end()));
   }
 }
 
@@ -258,9 +278,12 @@ void NestForagingScenario::Act(Episode& episode, std::span<const double> outputs
   const int n = config_.robots;
   // think, then grip and drive
   for (int r = 0; r < n; ++r) {
-    const auto out = RobotOutputs(ep.networks[r], std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs), outputs, r);
+    const auto out = RobotOutputs(
+        ep.networks[r],
+        std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs), outputs, r);
     ep.wheels[2 * r] = WheelCommand(out[0], config_.max_speed, config_.wheel_noise, ep.noise_rng);
-    ep.wheels[2 * r + 1] = WheelCommand(out[1], config_.max_speed, config_.wheel_noise, ep.noise_rng);
+    ep.wheels[2 * r + 1] =
+        WheelCommand(out[1], config_.max_speed, config_.wheel_noise, ep.noise_rng);
     ep.faults.ApplyWheels(r, ep.step, &ep.wheels[2 * r], &ep.wheels[2 * r + 1]);
     ep.gripper[r] = out[2] > 0.5;
   }
@@ -279,10 +302,12 @@ void NestForagingScenario::Act(Episode& episode, std::span<const double> outputs
     ep.nest_distance_sum += positions[r].norm();
     ep.carrying_sum += ep.carrying[r] ? 1 : 0;
     if (ep.carrying[r])
-      ep.bootstrap_nest += BootstrapTerm(positions[r].norm(), config_.area, config_.nest_weight, config_.literal_bootstrap);
+      ep.bootstrap_nest += BootstrapTerm(positions[r].norm(), config_.area, config_.nest_weight,
+                                         config_.literal_bootstrap);
     else
-      ep.bootstrap_cluster += BootstrapTerm((positions[r] - ep.cluster.position).norm(), config_.area,
-                                            config_.cluster_weight, config_.literal_bootstrap);
+      ep.bootstrap_cluster +=
+          BootstrapTerm((positions[r] - ep.cluster.position).norm(), config_.area,
+                        config_.cluster_weight, config_.literal_bootstrap);
   }
   ++ep.step;
 }
@@ -299,8 +324,11 @@ TrialResult NestForagingScenario::Result(const Episode& episode) const {
   const NestForagingEpisode& ep = Cast(episode);
   TrialResult r;
   const double robot_steps = std::max(ep.step, 1) * static_cast<double>(config_.robots);
-  r.terms = {static_cast<double>(ep.foraged), ep.bootstrap_cluster, ep.bootstrap_nest,
-             static_cast<double>(ep.clusters_depleted), ep.nest_distance_sum / robot_steps,
+  r.terms = {static_cast<double>(ep.foraged),
+             ep.bootstrap_cluster,
+             ep.bootstrap_nest,
+             static_cast<double>(ep.clusters_depleted),
+             ep.nest_distance_sum / robot_steps,
              ep.carrying_sum / robot_steps};
   r.fitness = ep.foraged + ep.bootstrap_cluster + ep.bootstrap_nest;
   return r;
@@ -345,7 +373,8 @@ void NestForagingScenario::View(const Episode& episode, SceneView* view) const {
   const NestForagingEpisode& ep = Cast(episode);
   *view = SceneView();
   // robots, their onboard sensors, what they carry and remember
-  Vec2 lo = ep.cluster.position.cwiseMin(Vec2::Zero()), hi = ep.cluster.position.cwiseMax(Vec2::Zero());
+  Vec2 lo = ep.cluster.position.cwiseMin(Vec2::Zero()),
+       hi = ep.cluster.position.cwiseMax(Vec2::Zero());
   for (int r = 0; r < config_.robots; ++r) {
     const Pose2 pose = world_.robots[r].GetPose(ep.data.get());
     view->robots.push_back(pose.position());
@@ -354,7 +383,8 @@ void NestForagingScenario::View(const Episode& episode, SceneView* view) const {
     hi = hi.cwiseMax(pose.position());
     const SensorProfile& own = config_.profiles.profiles[config_.profiles.Of(r, config_.robots)];
     for (const SensorMount& mount : world_.onboard)
-      view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction, own.range, own.opening, 0});
+      view->sectors.push_back(
+          {MountOrigin(pose, mount), pose.heading + mount.direction, own.range, own.opening, 0});
     if (r < static_cast<int>(ep.carrying.size()) && ep.carrying[r]) view->carrying.push_back(r);
     if (r < static_cast<int>(ep.memories.size()))
       for (const Observation& e : ep.memories[r].entries()) view->estimates.push_back(e.position);
@@ -368,22 +398,24 @@ void NestForagingScenario::View(const Episode& episode, SceneView* view) const {
   view->markers.push_back({1, ep.cluster.position, true});
   view->target_name = "";
   view->labels.push_back({Vec2::Zero(), "nest"});
-  view->labels.push_back({ep.cluster.position, "cluster: " + std::to_string(ep.cluster.units) + " units"});
+  view->labels.push_back(
+      {ep.cluster.position, "cluster: " + std::to_string(ep.cluster.units) + " units"});
   AddMemoryLabels(ep, ep.step * config_.control_dt, view);
   view->frame_center = 0.5 * (lo + hi);
   view->frame_half_extent = (0.5 * (hi - lo) + Vec2(5, 5)).cwiseMax(Vec2(10, 10));
   view->time = ep.step * config_.control_dt;
   view->fitness = Result(episode).fitness;
   char caption[128];
-  std::snprintf(caption, sizeof(caption), "%s  foraged %d  cluster %d units", config_.setup_name.c_str(),
-                ep.foraged, ep.cluster.units);
+  std::snprintf(caption, sizeof(caption), "%s  foraged %d  cluster %d units",
+                config_.setup_name.c_str(), ep.foraged, ep.cluster.units);
   view->caption = caption;
   view->sector_names[0] = "resource sensors " + config_.profiles.RangesText();
 }
 
 std::vector<std::string> NestForagingScenario::TraceColumns() const {
-  std::vector<std::string> columns = {"step", "time", "foraged", "fitness", "cluster_x", "cluster_y",
-                                      "cluster_units", "x0", "y0", "heading0", "carrying0", "memory0"};
+  std::vector<std::string> columns = {"step",      "time",      "foraged",       "fitness",
+                                      "cluster_x", "cluster_y", "cluster_units", "x0",
+                                      "y0",        "heading0",  "carrying0",     "memory0"};
   for (const std::string& name : InputNames()) columns.push_back(name + "_0");
   return columns;
 }
@@ -391,10 +423,18 @@ std::vector<std::string> NestForagingScenario::TraceColumns() const {
 void NestForagingScenario::TraceRow(const Episode& episode, std::vector<double>* row) const {
   const NestForagingEpisode& ep = Cast(episode);
   const Pose2 pose = world_.robots[0].GetPose(ep.data.get());
-  *row = {static_cast<double>(ep.step), ep.step * config_.control_dt, static_cast<double>(ep.foraged),
-          Result(episode).fitness, ep.cluster.position.x(), ep.cluster.position.y(),
-          static_cast<double>(ep.cluster.units), pose.x, pose.y, pose.heading,
-          static_cast<double>(ep.carrying[0]), static_cast<double>(ep.memories[0].entries().size())};
+  *row = {static_cast<double>(ep.step),
+          ep.step * config_.control_dt,
+          static_cast<double>(ep.foraged),
+          Result(episode).fitness,
+          ep.cluster.position.x(),
+          ep.cluster.position.y(),
+          static_cast<double>(ep.cluster.units),
+          pose.x,
+          pose.y,
+          pose.heading,
+          static_cast<double>(ep.carrying[0]),
+          static_cast<double>(ep.memories[0].entries().size())};
   row->insert(row->end(), ep.inputs.begin(), ep.inputs.begin() + layout_.inputs);
 }
 
@@ -407,14 +447,16 @@ TrialStateLayout NestForagingScenario::StateLayout(const Episode&) const {
   layout.memories = true;
   layout.counter_names = TermNames();
   layout.counter_names.push_back("fitness");
-  layout.constants = {{"nest_x", 0.0},
-                      {"nest_y", 0.0},
-                      {"nest_radius", config_.nest_radius},
-                      {"cluster_radius", config_.cluster_radius},
-                      {"area", config_.area},
-                      {"comm_range", config_.sensing == ResourceSensing::kCollective ? config_.comm_range : 0.0},
-                      {"seconds_per_unit", config_.seconds_per_unit}};
-  for (const SensorMount& mount : world_.onboard) layout.sector_directions.push_back(mount.direction);
+  layout.constants = {
+      {"nest_x", 0.0},
+      {"nest_y", 0.0},
+      {"nest_radius", config_.nest_radius},
+      {"cluster_radius", config_.cluster_radius},
+      {"area", config_.area},
+      {"comm_range", config_.sensing == ResourceSensing::kCollective ? config_.comm_range : 0.0},
+      {"seconds_per_unit", config_.seconds_per_unit}};
+  for (const SensorMount& mount : world_.onboard)
+    layout.sector_directions.push_back(mount.direction);
   layout.sector_range = config_.onboard_range;
   layout.sector_opening = config_.onboard_opening;
   return layout;
@@ -435,11 +477,13 @@ void NestForagingScenario::State(const Episode& episode, TrialState* state) cons
       state->sensor_range.push_back(own.range);
       state->sensor_opening.push_back(own.opening);
     }
-    AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r], state);
+    AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r],
+                    state);
     state->carrying.push_back(ep.carrying[r]);
     const std::span<const Observation> entries = ep.memories[r].entries();
     state->posted.push_back(sharing && ep.step > 0 && !entries.empty() ? 1 : 0);
-    for (const Observation& e : entries) state->memories.push_back({r, e.object, e.units, e.position, e.time});
+    for (const Observation& e : entries)
+      state->memories.push_back({r, e.object, e.units, e.position, e.time});
     for (const Received<std::vector<Observation>>& m : ep.channel.Inbox(r))
       state->messages.push_back({m.sender, r, m.distance});
   }

@@ -49,7 +49,9 @@ class NestForagingScenario : public Scenario {
 
   std::string Name() const override { return "nest_foraging"; }
   std::string Setup() const override { return config_.setup_name; }
-  int GenomeLength() const override { return config_.profiles.GenomeLength(layout_.GenomeLength()); }
+  int GenomeLength() const override {
+    return config_.profiles.GenomeLength(layout_.GenomeLength());
+  }
   std::vector<std::string> GeneRoles() const override;
   int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;

@@ -5,9 +5,9 @@
 
 #include "scenarios/common/robot_sites.h"
 #include "scenarios/common/scenario_config.h"
-#include "src/physics/pseudo_reality.h"
 #include "src/core/files.h"
 #include "src/physics/mjcf_composer.h"
+#include "src/physics/pseudo_reality.h"
 #include "src/physics/scene_xml.h"
 #include "src/sensors/cone_sensor.h"
 
@@ -25,7 +25,8 @@ std::string RobotSites(const NestForagingConfig& c, const std::string& prefix) {
     xml += SensorSitesXml(prefix, "onboard", {c.onboard_direction, -c.onboard_direction}, 0);
     xml += SensorSitesXml(prefix, "virtual", EvenDirections(4), 0);
   }
-  xml += SensorSitesXml(prefix, "robot", EvenDirections(4), 0) + SensorSitesXml(prefix, "nest", EvenDirections(4), 0);
+  xml += SensorSitesXml(prefix, "robot", EvenDirections(4), 0) +
+         SensorSitesXml(prefix, "nest", EvenDirections(4), 0);
   return xml;
 }
 
@@ -59,8 +60,10 @@ NestForagingWorld BuildNestForagingWorld(const NestForagingConfig& c) {
   // robots start in the nest, apart; contacts within the wheels' speed
   const double radius = w.robots.front().body_radius();
   w.start_spacing = 2 * radius + c.start_gap;
-  w.start = FitStartArea({StartArea::kDisc, std::max(0.0, c.nest_radius - radius)}, c.robots, w.start_spacing);
-  for (const DiffDrive& robot : w.robots) w.speed_limit.Add(robot, c.max_speed * c.faults.reality.SpeedScale());
+  w.start = FitStartArea({StartArea::kDisc, std::max(0.0, c.nest_radius - radius)}, c.robots,
+                         w.start_spacing);
+  for (const DiffDrive& robot : w.robots)
+    w.speed_limit.Add(robot, c.max_speed * c.faults.reality.SpeedScale());
   // mounts, the same on every robot, and the cones' half-angles
   if (c.sensing == ResourceSensing::kIdeal) {
     w.ideal = ReadMounts(m, "r0_", "ideal", 4, kSource);
@@ -71,7 +74,8 @@ NestForagingWorld BuildNestForagingWorld(const NestForagingConfig& c) {
   w.robot = ReadMounts(m, "r0_", "robot", 4, kSource);
   w.nest = ReadMounts(m, "r0_", "nest", 4, kSource);
   w.cos_half_onboard = std::cos(0.5 * c.onboard_opening);
-  for (const SensorProfile& p : c.profiles.profiles) w.cos_half_profile.push_back(std::cos(0.5 * p.opening));
+  for (const SensorProfile& p : c.profiles.profiles)
+    w.cos_half_profile.push_back(std::cos(0.5 * p.opening));
   w.cos_half_virtual = std::cos(0.5 * c.virtual_opening);
   w.cos_half_robot = std::cos(0.5 * c.robot_opening);
   w.cos_half_nest = std::cos(0.5 * c.nest_opening);

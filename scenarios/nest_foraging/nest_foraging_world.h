@@ -25,8 +25,8 @@ struct NestForagingWorld {
   std::string display_xml;  // the scene drawn, with nest and cluster markers
   ModelPtr model;
   std::vector<DiffDrive> robots;
-  StartArea start;        // the robots' centres start in it: the nest (its radius less a body
-                          // radius), grown where the robots do not fit (start_layout.h)
+  StartArea start;           // the robots' centres start in it: the nest (its radius less a body
+                             // radius), grown where the robots do not fit (start_layout.h)
   double start_spacing = 0;  // m, least centre distance at the start
   KinematicSpeedLimit speed_limit;  // every robot, applied after every mj_step
   // sensor mounts (robot frame), the same on every robot

@@ -1,9 +1,8 @@
 #include "scenarios/predator_prey/predator_prey_config.h"
 
-#include "scenarios/common/scenario_config.h"
-
 #include <cmath>
 
+#include "scenarios/common/scenario_config.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 

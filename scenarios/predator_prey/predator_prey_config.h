@@ -39,7 +39,7 @@ struct PredatorPreyConfig {
   CtrnnOptions ctrnn;
   // trial
   int steps = 5000;
-  double control_dt = 0.1;  // s
+  double control_dt = 0.1;                // s
   std::vector<Combination> combinations;  // robots-major order of the two lists
   // arena
   double arena_size = 10.0;  // m
@@ -47,22 +47,22 @@ struct PredatorPreyConfig {
   double wall_height = 0.1;
   // predators
   std::string predator_model;
-  double predator_speed = 0.1;    // m/s
+  double predator_speed = 0.1;  // m/s
   double wheel_noise = 0.05;
-  FaultConfig faults;           // the faults: section (src/faults/fault_config.h)
-  double capture_radius = 0.15;   // m, centre to centre
-  double start_square = 0.5;      // m, side of the start square at the centre (grows for
-                                  // swarms that do not fit: scenarios/common/start_layout.h)
-  double start_gap = 0.01;        // m, least gap between two bodies at the start
-  double prey_clearance = 1.0;    // m, preys start this far from the start square and reappear
-                                  // this far from any predator
-  std::string start_where;        // "file:line: predator.start_square", for messages
+  FaultConfig faults;            // the faults: section (src/faults/fault_config.h)
+  double capture_radius = 0.15;  // m, centre to centre
+  double start_square = 0.5;     // m, side of the start square at the centre (grows for
+                                 // swarms that do not fit: scenarios/common/start_layout.h)
+  double start_gap = 0.01;       // m, least gap between two bodies at the start
+  double prey_clearance = 1.0;   // m, preys start this far from the start square and reappear
+                                 // this far from any predator
+  std::string start_where;       // "file:line: predator.start_square", for messages
   // preys
   std::string prey_model;
-  double prey_speed = 0.15;            // m/s
-  double prey_robot_range = 0.5;       // m, its 4 robot sensors (90 deg each)
-  double prey_wall_range = 0.2;        // m, its 2 wall sensors at +-15 deg
-  int prey_spin_steps = 3;             // keeps spinning this long after the way is clear
+  double prey_speed = 0.15;       // m/s
+  double prey_robot_range = 0.5;  // m, its 4 robot sensors (90 deg each)
+  double prey_wall_range = 0.2;   // m, its 2 wall sensors at +-15 deg
+  int prey_spin_steps = 3;        // keeps spinning this long after the way is clear
   // predator sensors (angles in radians here, degrees in the file)
   double eye_range = 0.8, eye_opening = 90 * M_PI / 180, eye_direction = 15 * M_PI / 180;
   double collective_range = 3.0, collective_opening = 90 * M_PI / 180;
@@ -74,9 +74,9 @@ struct PredatorPreyConfig {
   // ideal setup); profile 0 is the sensor above
   SwarmProfiles profiles;
   // communication
-  double comm_range = 3.0;         // m
-  double assumed_distance = 0.55;  // m, a lone observer's estimate along its bearing
-  bool exact_triangulation = false;  // jbot_compat.exact_triangulation
+  double comm_range = 3.0;               // m
+  double assumed_distance = 0.55;        // m, a lone observer's estimate along its bearing
+  bool exact_triangulation = false;      // jbot_compat.exact_triangulation
   bool unlimited_communication = false;  // jbot_compat.unlimited_communication: comm_range is
                                          // then UnlimitedRange(arena_size)
   // fused estimates (collective setup): none (the thesis': each step's bearings alone) or a

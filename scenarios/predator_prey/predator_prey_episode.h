@@ -42,29 +42,29 @@ struct PredatorPreyEpisode : Episode {
   std::vector<int> profile;           // per predator: its sensor profile (config.profiles)
   Rng world_rng{0};                   // placement of robots and preys, spin directions
   Rng noise_rng{0};                   // wheel noise
-  TrialFaults faults;           // this trial's faults (none without a faults: section)
+  TrialFaults faults;                 // this trial's faults (none without a faults: section)
   // poses at the start of this step's sensing
   std::vector<Pose2> predators, preys;
   std::vector<Vec2> predator_positions, prey_positions;
-  NeighborGrid robot_grid{3.0};       // predators, for robot sensors and the preys' sensing
-  NeighborGrid prey_grid{1.0};        // preys, for the predators' prey sensors
+  NeighborGrid robot_grid{3.0};  // predators, for robot sensors and the preys' sensing
+  NeighborGrid prey_grid{1.0};   // preys, for the predators' prey sensors
   SituatedChannel<PreySighting> channel;
   // per predator: network inputs (row-major), wheel speeds, what it saw and estimated
   std::vector<double> inputs;
-  std::vector<double> wheels;                 // left, right per predator, m/s
+  std::vector<double> wheels;  // left, right per predator, m/s
   std::vector<PreySighting> sightings;
-  std::vector<std::vector<Vec2>> estimates;   // world frame, per predator
-  std::vector<std::vector<PreyTrack>> tracks; // per predator, by prey index (fusion: kalman)
-  std::vector<double> eye_max;                // max(PL, PR) (ideal: max prey sensor) this step
+  std::vector<std::vector<Vec2>> estimates;    // world frame, per predator
+  std::vector<std::vector<PreyTrack>> tracks;  // per predator, by prey index (fusion: kalman)
+  std::vector<double> eye_max;                 // max(PL, PR) (ideal: max prey sensor) this step
   // per prey
   std::vector<PreyState> prey_states;
-  std::vector<double> prey_wheels;            // left, right per prey, m/s
-  std::vector<char> captured_now;             // 1 if captured (and replaced) this step
+  std::vector<double> prey_wheels;  // left, right per prey, m/s
+  std::vector<char> captured_now;   // 1 if captured (and replaced) this step
   // positions after this step's physics (and replacements), for captures and descriptors
   std::vector<Vec2> predators_now, preys_now;
   // fitness accumulators
   int captured = 0;
-  double bootstrap_sum = 0;  // sum over steps and robots of eye_max
+  double bootstrap_sum = 0;                          // sum over steps and robots of eye_max
   double dispersion_sum = 0, prey_distance_sum = 0;  // sums over steps (behaviour descriptor)
 };
 

@@ -21,7 +21,9 @@ namespace swarmsense {
 namespace {
 
 PredatorPreyEpisode& Cast(Episode& e) { return static_cast<PredatorPreyEpisode&>(e); }
-const PredatorPreyEpisode& Cast(const Episode& e) { return static_cast<const PredatorPreyEpisode&>(e); }
+const PredatorPreyEpisode& Cast(const Episode& e) {
+  return static_cast<const PredatorPreyEpisode&>(e);
+}
 
 constexpr int kPreyAttempts = 1000;  // uniform draws for a prey's free place
 
@@ -42,7 +44,7 @@ Vec2 InArena(const PredatorPreyConfig& c, Rng& rng) {
 // Where a captured prey reappears: uniform in the arena, at least prey_clearance from every
 // predator and clear of the other preys (the last draw if none of kPreyAttempts is).
 Vec2 FreePreyPosition(const PredatorPreyConfig& c, const PredatorPreyWorld& w, Rng& rng,
-                             std::span<const Vec2> predators, std::span<const Vec2> preys) {
+                      std::span<const Vec2> predators, std::span<const Vec2> preys) {
   Vec2 p;
   for (int attempt = 0; attempt < kPreyAttempts; ++attempt) {
     p = InArena(c, rng);
@@ -55,8 +57,8 @@ Vec2 FreePreyPosition(const PredatorPreyConfig& c, const PredatorPreyWorld& w, R
 // uniform in the arena, prey_clearance from that square and clear of every other body.
 // InputError naming predator.start_square when they do not fit.
 void PlaceStarts(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
-                        const PredatorPreyVariant& v, Rng& rng, std::vector<Vec2>* predators,
-                        std::vector<Vec2>* preys) {
+                 const PredatorPreyVariant& v, Rng& rng, std::vector<Vec2>* predators,
+                 std::vector<Vec2>* preys) {
   *predators = SpreadStarts(v.start, v.combination.robots, w.predator_spacing, rng, c.start_where);
   const double predator_prey = 0.5 * (w.predator_spacing + w.prey_spacing);
   preys->clear();
@@ -66,7 +68,8 @@ void PlaceStarts(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
     do {
       if (++attempt > kPreyAttempts)
         throw InputError(c.start_where + ": no free place for prey " + std::to_string(j) + " " +
-                         ExactDouble(c.prey_clearance) + " m (predator.prey_clearance) from the start square");
+                         ExactDouble(c.prey_clearance) +
+                         " m (predator.prey_clearance) from the start square");
       p = InArena(c, rng);
     } while (v.start.DistanceTo(p) < c.prey_clearance || !Apart(p, *predators, predator_prey) ||
              !Apart(p, *preys, w.prey_spacing));
@@ -133,15 +136,17 @@ std::string PredatorPreyScenario::ConditionName(int condition) const {
 
 int PredatorPreyScenario::ShowcaseCondition() const {
   const std::vector<Combination>& all = config_.combinations;
-  const auto largest = std::max_element(all.begin(), all.end(), [](const Combination& a, const Combination& b) {
-    return std::make_pair(a.robots, a.preys) < std::make_pair(b.robots, b.preys);
-  });
+  const auto largest =
+      std::max_element(all.begin(), all.end(), [](const Combination& a, const Combination& b) {
+        return std::make_pair(a.robots, a.preys) < std::make_pair(b.robots, b.preys);
+      });
   return static_cast<int>(largest - all.begin());
 }
 
 std::unique_ptr<Episode> PredatorPreyScenario::NewEpisode() const {
   auto episode = std::make_unique<PredatorPreyEpisode>();
-  for (const PredatorPreyVariant& v : world_.variants) episode->variant_data.push_back(MakeData(v.model.get()));
+  for (const PredatorPreyVariant& v : world_.variants)
+    episode->variant_data.push_back(MakeData(v.model.get()));
   return episode;
 }
 
@@ -158,24 +163,29 @@ void PredatorPreyScenario::Begin(Episode& episode, std::span<const double> genom
   ep.world_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialWorld, {}));
   ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
   const int robots = v.combination.robots, preys = v.combination.preys;
-  ep.faults.Draw(config_.faults, trial.seed, robots, input_kinds_, config_.steps, config_.control_dt);
+  ep.faults.Draw(config_.faults, trial.seed, robots, input_kinds_, config_.steps,
+                 config_.control_dt);
   ep.profile = config_.profiles.Assign(robots);
   ep.networks.clear();
   for (int r = 0; r < robots; ++r)
-    ep.networks.emplace_back(layout_, config_.ctrnn, config_.profiles.NetworkGenes(genome, ep.profile[r]));
+    ep.networks.emplace_back(layout_, config_.ctrnn,
+                             config_.profiles.NetworkGenes(genome, ep.profile[r]));
   // predators spread in the start square, preys away from it, random headings
   std::vector<Vec2> predators, prey_starts;
   PlaceStarts(config_, world_, v, ep.world_rng, &predators, &prey_starts);
   for (int i = 0; i < robots; ++i)
-    v.predators[i].SetPose(m, ep.data, {predators[i].x(), predators[i].y(), ep.world_rng.Uniform(-M_PI, M_PI)});
+    v.predators[i].SetPose(m, ep.data,
+                           {predators[i].x(), predators[i].y(), ep.world_rng.Uniform(-M_PI, M_PI)});
   ep.prey_states.assign(preys, PreyState());
   for (int j = 0; j < preys; ++j) {
-    v.preys[j].SetPose(m, ep.data, {prey_starts[j].x(), prey_starts[j].y(), ep.world_rng.Uniform(-M_PI, M_PI)});
+    v.preys[j].SetPose(m, ep.data,
+                       {prey_starts[j].x(), prey_starts[j].y(), ep.world_rng.Uniform(-M_PI, M_PI)});
     ep.prey_states[j].spin_direction = ep.world_rng.Uniform() < 0.5 ? -1 : 1;
   }
   // per-robot buffers and accumulators
   ep.channel.Reset(robots, config_.comm_range);
-  if (config_.faults.communication.Any()) ep.channel.SetFaults(config_.faults.communication, ep.faults.ChannelSeed());
+  if (config_.faults.communication.Any())
+    ep.channel.SetFaults(config_.faults.communication, ep.faults.ChannelSeed());
   ep.robot_grid = NeighborGrid(std::max(config_.robot_range, config_.prey_robot_range));
   ep.prey_grid = NeighborGrid(std::max(world_.prey_reach, 1e-6));
   ep.inputs.assign(robots * layout_.inputs, 0.0);
@@ -224,7 +234,8 @@ static PreySighting BestSighting(const SensorProfile& eyes, const PredatorPreyWo
     if (offset.squaredNorm() >= eyes.range * eyes.range) continue;
     const double bearing = WrapAngle(std::atan2(offset.y(), offset.x()) - pose.heading);
     bool seen = false;
-    for (const SensorMount& eye : w.eyes) seen = seen || std::fabs(WrapAngle(bearing - eye.direction)) < half;
+    for (const SensorMount& eye : w.eyes)
+      seen = seen || std::fabs(WrapAngle(bearing - eye.direction)) < half;
     if (seen && std::fabs(bearing) < best_off) best_off = std::fabs(bearing), best = {j, bearing};
   }
   return best;
@@ -283,7 +294,8 @@ static void EstimatePreys(const PredatorPreyConfig& c, PredatorPreyEpisode& ep, 
     const int prey = lines[i].first;
     for (; i < lines.size() && lines[i].first == prey; ++i) group.push_back(lines[i].second);
     const bool exact = c.exact_triangulation && group.size() >= 2;
-    const Vec2 now = exact ? ep.prey_positions[prey] : EstimateFromBearings(group, c.assumed_distance);
+    const Vec2 now =
+        exact ? ep.prey_positions[prey] : EstimateFromBearings(group, c.assumed_distance);
     if (c.kalman_fusion)
       FuseIntoTrack(c, ep.step, prey, now, group, &ep.tracks[r]);
     else
@@ -294,7 +306,8 @@ static void EstimatePreys(const PredatorPreyConfig& c, PredatorPreyEpisode& ep, 
 
 // Every input of predator r (layout in the header), and its sighting for this step.
 static void SensePredator(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
-                          const PredatorPreyVariant& v, PredatorPreyEpisode& ep, int r, int inputs) {
+                          const PredatorPreyVariant& v, PredatorPreyEpisode& ep, int r,
+                          int inputs) {
   const Pose2& pose = ep.predators[r];
   const Rotation2 rotation(pose.heading);
   double* in = ep.inputs.data() + r * inputs;
@@ -312,12 +325,15 @@ static void SensePredator(const PredatorPreyConfig& c, const PredatorPreyWorld& 
   if (c.sensing == PreySensing::kIdeal) {
     ep.eye_max[r] = 0;
     for (const SensorMount& mount : w.ideal) {
-      in[k] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, own.range, cos_half), preys), own.range);
+      in[k] = ProximityReading(
+          ClosestInCone(MountedCone(pose, rotation, mount, own.range, cos_half), preys), own.range);
       ep.eye_max[r] = std::max(ep.eye_max[r], in[k++]);
     }
   } else {
     for (const SensorMount& eye : w.eyes)
-      in[k++] = BearingReading(BestAlignedInCone(MountedCone(pose, rotation, eye, own.range, cos_half), preys), own.opening);
+      in[k++] = BearingReading(
+          BestAlignedInCone(MountedCone(pose, rotation, eye, own.range, cos_half), preys),
+          own.opening);
     ep.eye_max[r] = std::max(in[0], in[1]);
     ep.sightings[r] = BestSighting(own, w, ep, pose, prey_near);
     // only a working eye that sees a prey makes a sighting (src/faults/trial_faults.h)
@@ -328,7 +344,11 @@ static void SensePredator(const PredatorPreyConfig& c, const PredatorPreyWorld& 
   if (c.sensing == PreySensing::kCollective) {
     EstimatePreys(c, ep, r);
     for (const SensorMount& mount : w.collective)
-      in[k++] = ProximityReading(ClosestInCone(MountedCone(pose, rotation, mount, c.collective_range, w.cos_half_collective), ep.estimates[r]), c.collective_range);
+      in[k++] = ProximityReading(
+          ClosestInCone(
+              MountedCone(pose, rotation, mount, c.collective_range, w.cos_half_collective),
+              ep.estimates[r]),
+          c.collective_range);
   }
   // other predators nearby (neighbour grid, not all pairs; closest distances do not depend on
   // their order), all robot sensors in one pass, then walls
@@ -339,12 +359,13 @@ static void SensePredator(const PredatorPreyConfig& c, const PredatorPreyWorld& 
   for (int j : near) others.push_back(ep.predator_positions[j]);
   ConeQuery cones[kRobotSensors];
   ConeHit hits[kRobotSensors];
-  for (int s = 0; s < kRobotSensors; ++s) cones[s] = MountedCone(pose, rotation, w.robot[s], c.robot_range, w.cos_half_robot);
+  for (int s = 0; s < kRobotSensors; ++s)
+    cones[s] = MountedCone(pose, rotation, w.robot[s], c.robot_range, w.cos_half_robot);
   ClosestInCones(cones, others, hits);
   for (int s = 0; s < kRobotSensors; ++s) in[k++] = ProximityReading(hits[s], c.robot_range);
   for (size_t s = 0; s < w.wall.size(); ++s)
-    in[k++] = ReadRaySensor(v.model.get(), ep.data, MountOrigin(pose, rotation, w.wall[s]), rotation.c,
-                            rotation.s, w.sensor_height, w.wall_rays[s], v.obstacles);
+    in[k++] = ReadRaySensor(v.model.get(), ep.data, MountOrigin(pose, rotation, w.wall[s]),
+                            rotation.c, rotation.s, w.sensor_height, w.wall_rays[s], v.obstacles);
 }
 
 // SPEC's flee rule: still when no predator is sensed; spin while blocked (and a few steps
@@ -361,7 +382,9 @@ static void PreyDecides(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
   for (int i : near) predators.push_back(ep.predator_positions[i]);
   ConeQuery cones[kRobotSensors];
   ConeHit hits[kRobotSensors];
-  for (int s = 0; s < kRobotSensors; ++s) cones[s] = MountedCone(pose, rotation, w.prey_robot[s], c.prey_robot_range, w.cos_half_prey_robot);
+  for (int s = 0; s < kRobotSensors; ++s)
+    cones[s] =
+        MountedCone(pose, rotation, w.prey_robot[s], c.prey_robot_range, w.cos_half_prey_robot);
   ClosestInCones(cones, predators, hits);
   bool any = false, ahead = false;
   for (int s = 0; s < kRobotSensors; ++s) {
@@ -371,7 +394,8 @@ static void PreyDecides(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
   }
   bool wall = false;
   for (size_t s = 0; s < w.prey_wall.size(); ++s)
-    wall = wall || ReadRaySensor(v.model.get(), ep.data, MountOrigin(pose, rotation, w.prey_wall[s]), rotation.c,
+    wall = wall || ReadRaySensor(v.model.get(), ep.data,
+                                 MountOrigin(pose, rotation, w.prey_wall[s]), rotation.c,
                                  rotation.s, w.sensor_height, w.prey_wall_rays[s], v.obstacles) > 0;
   PreyState& state = ep.prey_states[j];
   double left = 0, right = 0;
@@ -410,7 +434,8 @@ void PredatorPreyScenario::Sense(Episode& episode) const {
   // every predator senses (and broadcasts what it saw)
   for (int r = 0; r < robots; ++r) {
     SensePredator(config_, world_, v, ep, r, layout_.inputs);
-    ep.faults.ApplySensors(r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
+    ep.faults.ApplySensors(
+        r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
     if (config_.sensing == PreySensing::kCollective && ep.sightings[r].prey >= 0)
       ep.channel.Post(r, ep.predators[r], ep.sightings[r]);
   }
@@ -423,16 +448,22 @@ void PredatorPreyScenario::Act(Episode& episode, std::span<const double> outputs
   const int robots = v.combination.robots, preys = v.combination.preys;
   // every predator thinks and drives
   for (int r = 0; r < robots; ++r) {
-    const auto out = RobotOutputs(ep.networks[r], std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs), outputs, r);
-    ep.wheels[2 * r] = WheelCommand(out[0], config_.predator_speed, config_.wheel_noise, ep.noise_rng);
-    ep.wheels[2 * r + 1] = WheelCommand(out[1], config_.predator_speed, config_.wheel_noise, ep.noise_rng);
+    const auto out = RobotOutputs(
+        ep.networks[r],
+        std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs), outputs, r);
+    ep.wheels[2 * r] =
+        WheelCommand(out[0], config_.predator_speed, config_.wheel_noise, ep.noise_rng);
+    ep.wheels[2 * r + 1] =
+        WheelCommand(out[1], config_.predator_speed, config_.wheel_noise, ep.noise_rng);
     ep.faults.ApplyWheels(r, ep.step, &ep.wheels[2 * r], &ep.wheels[2 * r + 1]);
   }
   for (int j = 0; j < preys; ++j) PreyDecides(config_, world_, v, ep, j);
   // physics
   for (int i = 0; i < world_.substeps; ++i) {
-    for (int r = 0; r < robots; ++r) v.predators[r].Drive(ep.data, ep.wheels[2 * r], ep.wheels[2 * r + 1]);
-    for (int j = 0; j < preys; ++j) v.preys[j].Drive(ep.data, ep.prey_wheels[2 * j], ep.prey_wheels[2 * j + 1]);
+    for (int r = 0; r < robots; ++r)
+      v.predators[r].Drive(ep.data, ep.wheels[2 * r], ep.wheels[2 * r + 1]);
+    for (int j = 0; j < preys; ++j)
+      v.preys[j].Drive(ep.data, ep.prey_wheels[2 * j], ep.prey_wheels[2 * j + 1]);
     v.walls.Clip(m, ep.data);
     mj_step(m, ep.data);
     v.speed_limit.Apply(m, ep.data);
@@ -442,7 +473,8 @@ void PredatorPreyScenario::Act(Episode& episode, std::span<const double> outputs
   std::vector<Vec2>& preys_now = ep.preys_now;
   predators_now.clear();
   preys_now.clear();
-  for (const DiffDrive& robot : v.predators) predators_now.push_back(robot.GetPose(ep.data).position());
+  for (const DiffDrive& robot : v.predators)
+    predators_now.push_back(robot.GetPose(ep.data).position());
   for (const DiffDrive& robot : v.preys) preys_now.push_back(robot.GetPose(ep.data).position());
   for (int j = 0; j < preys; ++j) {
     const Vec2 prey = preys_now[j];
@@ -479,8 +511,11 @@ TrialResult PredatorPreyScenario::Result(const Episode& episode) const {
   const double bootstrap = ep.bootstrap_sum * config_.bootstrap_weight;
   TrialResult r;
   const double steps = std::max(ep.step, 1);
-  r.terms = {static_cast<double>(ep.captured), bootstrap, static_cast<double>(combination.robots),
-             static_cast<double>(combination.preys), ep.dispersion_sum / steps,
+  r.terms = {static_cast<double>(ep.captured),
+             bootstrap,
+             static_cast<double>(combination.robots),
+             static_cast<double>(combination.preys),
+             ep.dispersion_sum / steps,
              ep.prey_distance_sum / steps};
   r.fitness = (ep.captured + bootstrap) / combination.robots;
   return r;
@@ -507,9 +542,12 @@ void PredatorPreyScenario::View(const Episode& episode, SceneView* view) const {
     const Pose2 pose = v.predators[r].GetPose(ep.data);
     view->robots.push_back(pose.position());
     AddThrusts(v.predators[r], ep.data, view);
-    const SensorProfile& own = config_.profiles.profiles[config_.profiles.Of(r, v.combination.robots)];
-    for (const SensorMount& mount : config_.sensing == PreySensing::kIdeal ? world_.ideal : world_.eyes)
-      view->sectors.push_back({MountOrigin(pose, mount), pose.heading + mount.direction, own.range, own.opening, 0});
+    const SensorProfile& own =
+        config_.profiles.profiles[config_.profiles.Of(r, v.combination.robots)];
+    for (const SensorMount& mount :
+         config_.sensing == PreySensing::kIdeal ? world_.ideal : world_.eyes)
+      view->sectors.push_back(
+          {MountOrigin(pose, mount), pose.heading + mount.direction, own.range, own.opening, 0});
   }
   for (const DiffDrive& prey : v.preys) AddThrusts(prey, ep.data, view);
   for (int r = 0; r < v.combination.robots && r < static_cast<int>(ep.estimates.size()); ++r) {
@@ -522,8 +560,8 @@ void PredatorPreyScenario::View(const Episode& episode, SceneView* view) const {
   view->time = ep.step * config_.control_dt;
   view->fitness = Result(episode).fitness;
   char caption[128];
-  std::snprintf(caption, sizeof(caption), "%s  %d robots  %d preys  captured %d", config_.setup_name.c_str(),
-                v.combination.robots, v.combination.preys, ep.captured);
+  std::snprintf(caption, sizeof(caption), "%s  %d robots  %d preys  captured %d",
+                config_.setup_name.c_str(), v.combination.robots, v.combination.preys, ep.captured);
   view->caption = caption;
   view->sector_names[0] = (config_.sensing == PreySensing::kIdeal ? "ideal sensors " : "eyes ") +
                           config_.profiles.RangesText();
@@ -532,7 +570,8 @@ void PredatorPreyScenario::View(const Episode& episode, SceneView* view) const {
 std::vector<std::string> PredatorPreyScenario::TraceColumns() const {
   std::vector<std::string> columns = {"step", "time", "captured", "fitness"};
   // robot 0's pose, wheels and inputs
-  for (const char* name : {"x0", "y0", "heading0", "wheel_left0", "wheel_right0"}) columns.push_back(name);
+  for (const char* name : {"x0", "y0", "heading0", "wheel_left0", "wheel_right0"})
+    columns.push_back(name);
   for (const std::string& name : InputNames()) columns.push_back(name + "_0");
   return columns;
 }
@@ -540,8 +579,15 @@ std::vector<std::string> PredatorPreyScenario::TraceColumns() const {
 void PredatorPreyScenario::TraceRow(const Episode& episode, std::vector<double>* row) const {
   const PredatorPreyEpisode& ep = Cast(episode);
   const Pose2 pose = world_.variants[ep.variant].predators[0].GetPose(ep.data);
-  *row = {static_cast<double>(ep.step), ep.step * config_.control_dt, static_cast<double>(ep.captured),
-          Result(episode).fitness, pose.x, pose.y, pose.heading, ep.wheels[0], ep.wheels[1]};
+  *row = {static_cast<double>(ep.step),
+          ep.step * config_.control_dt,
+          static_cast<double>(ep.captured),
+          Result(episode).fitness,
+          pose.x,
+          pose.y,
+          pose.heading,
+          ep.wheels[0],
+          ep.wheels[1]};
   row->insert(row->end(), ep.inputs.begin(), ep.inputs.begin() + layout_.inputs);
 }
 
@@ -557,14 +603,16 @@ TrialStateLayout PredatorPreyScenario::StateLayout(const Episode&) const {
   layout.robot_kind = "predator";
   layout.prey_kind = "prey robot";
   const bool ideal = config_.sensing == PreySensing::kIdeal;
-  layout.constants = {{"arena_size", config_.arena_size},
-                      {"capture_radius", config_.capture_radius},
-                      {"comm_range", config_.sensing == PreySensing::kCollective ? config_.comm_range : 0.0},
-                      {"eye_range", config_.eye_range},
-                      {"eye_opening", config_.eye_opening},
-                      {"collective_range", config_.collective_range},
-                      {"robot_range", config_.robot_range}};
-  for (const SensorMount& mount : ideal ? world_.ideal : world_.eyes) layout.sector_directions.push_back(mount.direction);
+  layout.constants = {
+      {"arena_size", config_.arena_size},
+      {"capture_radius", config_.capture_radius},
+      {"comm_range", config_.sensing == PreySensing::kCollective ? config_.comm_range : 0.0},
+      {"eye_range", config_.eye_range},
+      {"eye_opening", config_.eye_opening},
+      {"collective_range", config_.collective_range},
+      {"robot_range", config_.robot_range}};
+  for (const SensorMount& mount : ideal ? world_.ideal : world_.eyes)
+    layout.sector_directions.push_back(mount.direction);
   layout.sector_range = ideal ? config_.ideal_range : config_.eye_range;
   layout.sector_opening = ideal ? config_.ideal_opening : config_.eye_opening;
   return layout;
@@ -586,9 +634,11 @@ void PredatorPreyScenario::State(const Episode& episode, TrialState* state) cons
       state->sensor_range.push_back(own.range);
       state->sensor_opening.push_back(own.opening);
     }
-    AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r], state);
+    AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r],
+                    state);
     state->posted.push_back(collective && ep.step > 0 && ep.sightings[r].prey >= 0 ? 1 : 0);
-    for (const Received<PreySighting>& m : ep.channel.Inbox(r)) state->messages.push_back({m.sender, r, m.distance});
+    for (const Received<PreySighting>& m : ep.channel.Inbox(r))
+      state->messages.push_back({m.sender, r, m.distance});
     for (const Vec2& estimate : ep.estimates[r]) state->estimates.push_back({r, estimate});
   }
   // prey robots, those captured this step marked

@@ -34,10 +34,10 @@ namespace swarmsense {
 
 // Terms of TrialResult, in order.
 enum PredatorPreyTerm {
-  kPpTermCaptured,   // preys consumed (NP)
-  kPpTermBootstrap,  // 1e-5 * sum of max(PL, PR), before dividing by the robots
-  kPpTermRobots,     // NR
-  kPpTermPreys,      // preys in the arena
+  kPpTermCaptured,      // preys consumed (NP)
+  kPpTermBootstrap,     // 1e-5 * sum of max(PL, PR), before dividing by the robots
+  kPpTermRobots,        // NR
+  kPpTermPreys,         // preys in the arena
   kPpTermDispersion,    // mean over steps of the predators' mean distance to their centroid, m
   kPpTermPreyDistance,  // mean over steps and predators of the distance to the closest prey, m
   kPredatorPreyTermCount
@@ -49,7 +49,9 @@ class PredatorPreyScenario : public Scenario {
 
   std::string Name() const override { return "predator_prey"; }
   std::string Setup() const override { return config_.setup_name; }
-  int GenomeLength() const override { return config_.profiles.GenomeLength(layout_.GenomeLength()); }
+  int GenomeLength() const override {
+    return config_.profiles.GenomeLength(layout_.GenomeLength());
+  }
   std::vector<std::string> GeneRoles() const override;
   int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;

@@ -25,7 +25,8 @@
 
 namespace swarmsense {
 
-inline constexpr double kPreyWallMargin = 0.1;  // m, closest a prey centre is placed to a wall's face
+inline constexpr double kPreyWallMargin =
+    0.1;  // m, closest a prey centre is placed to a wall's face
 
 // One compiled scene.
 struct PredatorPreyVariant {
@@ -35,9 +36,9 @@ struct PredatorPreyVariant {
   ModelPtr model;
   std::vector<DiffDrive> predators;
   std::vector<DiffDrive> preys;
-  RayObstacles obstacles;  // walls, for every ray sensor
-  StartArea start;         // the predators' start square: predator.start_square, or larger
-                           // where the robots do not fit in it (start_layout.h)
+  RayObstacles obstacles;           // walls, for every ray sensor
+  StartArea start;                  // the predators' start square: predator.start_square, or larger
+                                    // where the robots do not fit in it (start_layout.h)
   KinematicWalls walls;             // predators and preys, clipped before every mj_step
   KinematicSpeedLimit speed_limit;  // predators and preys, applied after every mj_step
 };
@@ -48,10 +49,10 @@ struct PredatorPreyWorld {
   std::vector<PredatorPreyVariant> variants;  // one per configured combination, same order
   // predator sensor mounts (robot frame), the same on every predator
   std::vector<SensorMount> eyes, collective, robot, wall, ideal;
-  std::vector<RaySensor> wall_rays;       // rays of each predator wall sensor
-  std::vector<SensorMount> prey_wall;     // the prey's 2 wall sensors
+  std::vector<RaySensor> wall_rays;    // rays of each predator wall sensor
+  std::vector<SensorMount> prey_wall;  // the prey's 2 wall sensors
   std::vector<RaySensor> prey_wall_rays;
-  std::vector<SensorMount> prey_robot;    // the prey's 4 robot sensors (centre, 90 deg apart)
+  std::vector<SensorMount> prey_robot;  // the prey's 4 robot sensors (centre, 90 deg apart)
   // cosines of half the openings, computed once
   double cos_half_eye = 0, cos_half_collective = 0, cos_half_robot = 0, cos_half_ideal = 0,
          cos_half_prey_robot = 0;
@@ -59,7 +60,7 @@ struct PredatorPreyWorld {
   double sensor_height = 0;  // m, z of every ray
   int substeps = 1;
   double predator_spacing = 0, prey_spacing = 0;  // m, least centre distances at the start
-  std::vector<double> cos_half_profile;  // cos(opening / 2) of each profile's prey sensor
+  std::vector<double> cos_half_profile;           // cos(opening / 2) of each profile's prey sensor
   double prey_reach = 0;  // m, farthest a prey sensor (eye or ideal) sees from the robot's centre
 };
 

@@ -30,7 +30,7 @@ namespace swarmsense {
 
 namespace {
 
-constexpr int kRounds = 5;                // interleaved rounds; each figure is the best of them
+constexpr int kRounds = 5;                 // interleaved rounds; each figure is the best of them
 constexpr int kSweepReferenceRobots = 20;  // the sweep's density: 20 robots per 10 x 10 m
 constexpr double kSweepSpareArena = 0.5;   // m, beyond the least arena that leaves preys room
 // Largest swarm of a sweep: 200 robots take 166 MB and run 1,061 steps/s packed (docs/
@@ -70,7 +70,8 @@ Genome BenchGenome(const Experiment& e) {
 // Each thread's efficiency in percent, "99/97".
 std::string PerThread(const std::vector<double>& efficiency) {
   std::string text;
-  for (double e : efficiency) text += (text.empty() ? "" : "/") + std::to_string(std::lround(100 * e));
+  for (double e : efficiency)
+    text += (text.empty() ? "" : "/") + std::to_string(std::lround(100 * e));
   return text;
 }
 
@@ -83,11 +84,14 @@ void OneGenomeTable(const std::string& config, const std::vector<std::string>& f
   for (const std::string& fidelity : fidelities) {
     std::optional<Experiment> e = LoadIfSupported(config, fidelity, fidelities.size() > 1);
     if (!e) continue;
-    const int sample = static_cast<int>(args.Integer("sample", e->scenario->Conditions() - 1, 0, 1000000));
-    const BenchFigures f = MeasureOneGenome(*e->scenario, BenchGenome(*e), sample, o.seconds, o.threads, kRounds);
-    std::printf("%-10s %-22s %13.0f %13.0f %8.1f%% %14.0f %7.2fx %5.0f%% %-12s %8.1f\n", fidelity.c_str(),
-                e->scenario->ConditionName(sample % e->scenario->Conditions()).c_str(), f.raw, f.scenario,
-                f.overhead_percent(), f.parallel, f.speedup, 100 * f.efficiency(),
+    const int sample =
+        static_cast<int>(args.Integer("sample", e->scenario->Conditions() - 1, 0, 1000000));
+    const BenchFigures f =
+        MeasureOneGenome(*e->scenario, BenchGenome(*e), sample, o.seconds, o.threads, kRounds);
+    std::printf("%-10s %-22s %13.0f %13.0f %8.1f%% %14.0f %7.2fx %5.0f%% %-12s %8.1f\n",
+                fidelity.c_str(),
+                e->scenario->ConditionName(sample % e->scenario->Conditions()).c_str(), f.raw,
+                f.scenario, f.overhead_percent(), f.parallel, f.speedup, 100 * f.efficiency(),
                 PerThread(f.thread_efficiency).c_str(), f.peak_mb);
   }
 }
@@ -95,16 +99,19 @@ void OneGenomeTable(const std::string& config, const std::vector<std::string>& f
 // The evolution-shaped table: a row per fidelity.
 void EvolutionTable(const std::string& config, const std::vector<std::string>& fidelities,
                     const BenchOptions& o) {
-  std::printf("\nevolution-shaped: %d fresh random genomes x every condition, full-length trials, "
-              "set-up included\n", o.genomes);
+  std::printf(
+      "\nevolution-shaped: %d fresh random genomes x every condition, full-length trials, "
+      "set-up included\n",
+      o.genomes);
   std::printf("%-10s %8s %16s %16s %8s %6s\n", "fidelity", "trials", "1 thread steps/s",
               "all threads/s", "speedup", "eff.");
   for (const std::string& fidelity : fidelities) {
     std::optional<Experiment> e = LoadIfSupported(config, fidelity, fidelities.size() > 1);
     if (!e) continue;
-    const EvolutionFigures f = MeasureEvolution(*e->scenario, e->evolution, e->seed, o.genomes, o.threads, 2);
-    std::printf("%-10s %8d %16.0f %16.0f %7.2fx %5.0f%%\n", fidelity.c_str(), f.trials, f.one_thread,
-                f.all_threads, f.speedup, 100 * f.speedup / o.threads);
+    const EvolutionFigures f =
+        MeasureEvolution(*e->scenario, e->evolution, e->seed, o.genomes, o.threads, 2);
+    std::printf("%-10s %8d %16.0f %16.0f %7.2fx %5.0f%%\n", fidelity.c_str(), f.trials,
+                f.one_thread, f.all_threads, f.speedup, 100 * f.speedup / o.threads);
   }
 }
 
@@ -112,7 +119,8 @@ void EvolutionTable(const std::string& config, const std::vector<std::string>& f
 std::vector<int> SweepCounts(const std::string& spec) {
   const std::string prefix = "robots=";
   if (spec.rfind(prefix, 0) != 0)
-    throw InputError("--sweep: expected robots=N1,N2,... (e.g. robots=10,20,50,100,200), got '" + spec + "'");
+    throw InputError("--sweep: expected robots=N1,N2,... (e.g. robots=10,20,50,100,200), got '" +
+                     spec + "'");
   std::vector<int> counts;
   std::stringstream list(spec.substr(prefix.size()));
   for (std::string item; std::getline(list, item, ',');) {
@@ -132,7 +140,8 @@ YAML::Node SweepableConfig(const std::string& config) {
   YAML::Node root = ParseYaml(ReadFileOrThrow(config, "config file"), config);
   const YAML::Node scenario = root.IsMap() ? root["scenario"] : YAML::Node();
   if (!scenario.IsScalar() || scenario.Scalar() != "predator_prey")
-    throw InputError(config + ": --sweep robots=... needs a predator_prey config (its robot and prey "
+    throw InputError(config +
+                     ": --sweep robots=... needs a predator_prey config (its robot and prey "
                      "counts and arena size are what it scales)");
   return root;
 }
@@ -161,8 +170,9 @@ std::string SweepConfig(const std::string& config, const Experiment& loaded, int
                         SweepStart start) {
   YAML::Node root = SweepableConfig(config);
   const double arena = loaded.effective["arena"]["size"].as<double>();
-  const double size = std::max(arena * std::sqrt(static_cast<double>(robots) / kSweepReferenceRobots),
-                               LeastSweepArena(loaded, start));
+  const double size =
+      std::max(arena * std::sqrt(static_cast<double>(robots) / kSweepReferenceRobots),
+               LeastSweepArena(loaded, start));
   root["combinations"]["robots"] = std::vector<int>{robots};
   root["combinations"]["preys"] = std::vector<int>{std::max(1, robots / 2)};
   root["arena"]["size"] = size;
@@ -212,24 +222,27 @@ double SweepRow(const std::string& config, const Experiment& original, const std
   const BenchFigures f = MeasureOneGenome(*e.scenario, BenchGenome(e), 0, o.seconds, 1, kRounds);
   const double cost = 1e6 / (f.scenario * robots);  // microseconds per robot per control step
   const double arena = e.effective["arena"]["size"].as<double>();
-  std::printf("%7d %6d %8.1f %7s %13.0f %13.0f %8.1f%% %15.2f %9.2fx %8.1f\n", robots, std::max(1, robots / 2),
-              arena, start == SweepStart::kPacked ? "packed" : "spread", f.raw, f.scenario,
-              f.overhead_percent(), cost, cost / (first_cost > 0 ? first_cost : cost), f.peak_mb);
+  std::printf("%7d %6d %8.1f %7s %13.0f %13.0f %8.1f%% %15.2f %9.2fx %8.1f\n", robots,
+              std::max(1, robots / 2), arena, start == SweepStart::kPacked ? "packed" : "spread",
+              f.raw, f.scenario, f.overhead_percent(), cost,
+              cost / (first_cost > 0 ? first_cost : cost), f.peak_mb);
   return cost;
 }
 
 // The sweep table: two rows per robot count (packed start, spread start), kinematic fidelity
 // unless --fidelity says; "vs first" compares each row with the first count's of its start.
-void SweepTable(const std::string& config, const std::string& fidelity, const std::vector<int>& counts,
-                const BenchOptions& o) {
+void SweepTable(const std::string& config, const std::string& fidelity,
+                const std::vector<int>& counts, const BenchOptions& o) {
   SweepableConfig(config);  // refused before any figure is printed
   const Experiment original = Load(config, fidelity);
   std::printf("sweep at constant density (%d robots and %d preys per 10 x 10 m), %s, one thread\n",
               kSweepReferenceRobots, kSweepReferenceRobots / 2, fidelity.c_str());
-  std::printf("(packed: the config's start square, grown to fit, so at the start every robot is within "
-              "the others' range at any size; spread: a start square half the arena's side)\n");
-  std::printf("%7s %6s %8s %7s %13s %13s %9s %15s %10s %8s\n", "robots", "preys", "arena m", "start",
-              "raw mj_step/s", "swarmsense/s", "overhead", "us/robot-step", "vs first", "peak MB");
+  std::printf(
+      "(packed: the config's start square, grown to fit, so at the start every robot is within "
+      "the others' range at any size; spread: a start square half the arena's side)\n");
+  std::printf("%7s %6s %8s %7s %13s %13s %9s %15s %10s %8s\n", "robots", "preys", "arena m",
+              "start", "raw mj_step/s", "swarmsense/s", "overhead", "us/robot-step", "vs first",
+              "peak MB");
   double first[2] = {0, 0};
   for (int robots : counts)
     for (SweepStart start : {SweepStart::kPacked, SweepStart::kSpread}) {
@@ -243,8 +256,9 @@ void SweepTable(const std::string& config, const std::string& fidelity, const st
 
 int CommandBench(const CliArgs& args) {
   args.Check({"seconds", "threads", "fidelity", "sample", "sweep", "evolution", "genomes"}, 0, 1);
-  const std::string config = args.positional.empty() ? ResolveDataPath("configs/foraging/dynamic.yaml")
-                                                     : args.positional[0];
+  const std::string config = args.positional.empty()
+                                 ? ResolveDataPath("configs/foraging/dynamic.yaml")
+                                 : args.positional[0];
   BenchOptions o;
   o.seconds = args.Number("seconds", 3, 0.1, 3600);
   o.threads = ResolveThreads(static_cast<int>(args.Integer("threads", 0, 0, 1024)));
@@ -254,7 +268,8 @@ int CommandBench(const CliArgs& args) {
     throw InputError("--evolution must be on or off, got '" + evolution + "'");
   o.evolution = evolution == "on";
   std::vector<std::string> fidelities = FidelityNames();
-  if (args.Has("fidelity")) fidelities = {FidelityName(FidelityFromName(args.Get("fidelity", ""), "--fidelity"))};
+  if (args.Has("fidelity"))
+    fidelities = {FidelityName(FidelityFromName(args.Get("fidelity", ""), "--fidelity"))};
   std::printf("swarmsense bench: %s, %g s per measurement (best of %d interleaved rounds), %s\n",
               config.c_str(), o.seconds, kRounds, Counted(o.threads, "thread").c_str());
   if (args.Has("sweep")) {
@@ -264,12 +279,13 @@ int CommandBench(const CliArgs& args) {
   }
   OneGenomeTable(config, fidelities, args, o);
   if (o.evolution) EvolutionTable(config, fidelities, o);
-  std::printf("(control step = 0.1 s simulated; raw = mj_step alone along the same trial; overhead = "
-              "sensors + network + task; speedup = all threads over one thread in the same round (not "
-              "the ratio of the two best figures), the one-thread rate being the faster of that "
-              "round's one-thread run and of each thread; "
-              "eff. = speedup per thread; per thread = each thread's rate over that one-thread rate, "
-              "percent; peak MB = the process's peak resident memory while the scene ran)\n");
+  std::printf(
+      "(control step = 0.1 s simulated; raw = mj_step alone along the same trial; overhead = "
+      "sensors + network + task; speedup = all threads over one thread in the same round (not "
+      "the ratio of the two best figures), the one-thread rate being the faster of that "
+      "round's one-thread run and of each thread; "
+      "eff. = speedup per thread; per thread = each thread's rate over that one-thread rate, "
+      "percent; peak MB = the process's peak resident memory while the scene ran)\n");
   return 0;
 }
 

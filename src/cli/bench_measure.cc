@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "src/cli/round_speedup.h"
+#include "src/core/rng.h"
 #include "src/eval/evaluator.h"
 #include "src/eval/thread_pool.h"
 #include "src/evolution/ga.h"
-#include "src/core/rng.h"
 #include "src/physics/mujoco_runtime.h"
 
 namespace swarmsense {
@@ -61,7 +61,8 @@ double ScenarioSteps(const Scenario& scenario, Episode* episode, const Genome& g
 
 // Records one trial's MuJoCo inputs (mjcb_control sees them just before actuation), in
 // `episode`.
-Recording Record(const Scenario& scenario, Episode* episode, const Genome& genome, const TrialId& trial) {
+Recording Record(const Scenario& scenario, Episode* episode, const Genome& genome,
+                 const TrialId& trial) {
   Recording recording;
   g_recording = &recording;
   mjcb_control = RecordControls;
@@ -83,11 +84,14 @@ struct StepState {
   std::vector<mjtNum> qpos, qvel, act, warmstart, qfrc, mocap_pos, mocap_quat;
   mjtNum time = 0;
   StepState(const mjModel* m, const mjData* d)
-      : qpos(d->qpos, d->qpos + m->nq), qvel(d->qvel, d->qvel + m->nv), act(d->act, d->act + m->na),
+      : qpos(d->qpos, d->qpos + m->nq),
+        qvel(d->qvel, d->qvel + m->nv),
+        act(d->act, d->act + m->na),
         warmstart(d->qacc_warmstart, d->qacc_warmstart + m->nv),
         qfrc(d->qfrc_applied, d->qfrc_applied + m->nv),
         mocap_pos(d->mocap_pos, d->mocap_pos + 3 * m->nmocap),
-        mocap_quat(d->mocap_quat, d->mocap_quat + 4 * m->nmocap), time(d->time) {}
+        mocap_quat(d->mocap_quat, d->mocap_quat + 4 * m->nmocap),
+        time(d->time) {}
   void Restore(mjData* d) const {
     std::copy(qpos.begin(), qpos.end(), d->qpos);
     std::copy(qvel.begin(), qvel.end(), d->qvel);
@@ -133,14 +137,15 @@ std::vector<double> ParallelSteps(const Scenario& scenario,
   std::vector<double> rates(threads);
   std::vector<std::thread> workers;
   for (int t = 0; t < threads; ++t)
-    workers.emplace_back([&, t] { rates[t] = ScenarioSteps(scenario, episodes[t].get(), genome, trial, seconds); });
+    workers.emplace_back(
+        [&, t] { rates[t] = ScenarioSteps(scenario, episodes[t].get(), genome, trial, seconds); });
   for (std::thread& worker : workers) worker.join();
   return rates;
 }
 
 // Control steps per second of one batch of full-length trials on `pool`.
-double EvolutionBatch(const Scenario& scenario, ThreadPool& pool, const std::vector<Genome>& genomes,
-                      const std::vector<uint64_t>& seeds) {
+double EvolutionBatch(const Scenario& scenario, ThreadPool& pool,
+                      const std::vector<Genome>& genomes, const std::vector<uint64_t>& seeds) {
   const Clock::time_point start = Clock::now();
   Evaluator evaluator(scenario, pool);  // set-up included: episodes are made here
   evaluator.Run(genomes, seeds);
@@ -180,7 +185,8 @@ BenchFigures MeasureOneGenome(const Scenario& scenario, const Genome& genome, in
     f.raw = std::max(f.raw, RawSteps(scenario, episode, genome, trial, recording, slice));
     const double one = ScenarioSteps(scenario, episode, genome, trial, slice);
     f.scenario = std::max(f.scenario, one);
-    const RoundSpeedup r = SameRoundSpeedup(one, ParallelSteps(scenario, episodes, genome, trial, slice));
+    const RoundSpeedup r =
+        SameRoundSpeedup(one, ParallelSteps(scenario, episodes, genome, trial, slice));
     if (r.all <= f.parallel) continue;
     f.parallel = r.all;
     f.speedup = r.speedup;
@@ -194,7 +200,8 @@ EvolutionFigures MeasureEvolution(const Scenario& scenario, const EvolutionConfi
                                   uint64_t seed, int genomes, int threads, int rounds) {
   // one sample per condition, as a generation of experiment B draws them
   std::vector<uint64_t> seeds;
-  for (int s = 0; s < scenario.Conditions(); ++s) seeds.push_back(DeriveSeed(seed, RngPurpose::kEvolutionSample, {0, static_cast<uint64_t>(s)}));
+  for (int s = 0; s < scenario.Conditions(); ++s)
+    seeds.push_back(DeriveSeed(seed, RngPurpose::kEvolutionSample, {0, static_cast<uint64_t>(s)}));
   EvolutionFigures f;
   f.threads = threads;
   f.trials = genomes * static_cast<int>(seeds.size());

@@ -22,11 +22,11 @@
 namespace swarmsense {
 
 struct BenchFigures {
-  double raw = 0;        // control steps per second, raw mj_step
-  double scenario = 0;   // control steps per second, full step, one thread
-  double parallel = 0;   // control steps per second, all threads together
+  double raw = 0;       // control steps per second, raw mj_step
+  double scenario = 0;  // control steps per second, full step, one thread
+  double parallel = 0;  // control steps per second, all threads together
   int threads = 1;
-  double peak_mb = 0;    // peak resident memory of the process while measuring, MB
+  double peak_mb = 0;  // peak resident memory of the process while measuring, MB
   // The round of the best `parallel`: its all-threads figure over the one-thread rate of the
   // same round, where that rate is the faster of the round's one-thread slice and of each of
   // its threads (so a machine that sped up between the slices cannot read above `threads`);
@@ -49,7 +49,7 @@ struct EvolutionFigures {
   double all_threads = 0;  // best round
   double speedup = 0;      // all threads over one thread in the round of the best all_threads
   int threads = 1;
-  int trials = 0;          // trials per measurement
+  int trials = 0;  // trials per measurement
 };
 
 // Evolution-shaped figures: batches of `genomes` fresh random genomes x every condition, each

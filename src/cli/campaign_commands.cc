@@ -19,8 +19,9 @@
 #include "renderers/video_writer.h"
 #include "src/cli/commands.h"
 #include "src/cli/mpi_job.h"
-#include "src/cli/slurm_submit.h"
 #include "src/cli/run_selection.h"
+#include "src/cli/slurm_submit.h"
+#include "src/config/config_node.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/core/interrupt.h"
@@ -28,7 +29,6 @@
 #include "src/record/hdf5_record.h"
 #include "src/record/trial_recording.h"
 #include "src/record/viewer_page.h"
-#include "src/config/config_node.h"
 #include "src/run/campaign.h"
 #include "src/run/run_dir.h"
 #include "src/run/slurm_jobs.h"
@@ -69,9 +69,9 @@ void RenderTrial(const Experiment& e, const Genome& genome, const TrialId& trial
   plan.frame = FrameOfTrial(*e.scenario, genome, trial, plan.seconds);
   // the given size, or (auto) kAutoVideoHeight px tall and as wide as the scene and its bands
   VideoSettings settings;
-  std::tie(settings.width, settings.height) =
-      video.width > 0 ? std::make_pair(video.width, video.height)
-                      : AutoFrameSize(*plan.frame, kAutoVideoHeight);
+  std::tie(settings.width, settings.height) = video.width > 0
+                                                  ? std::make_pair(video.width, video.height)
+                                                  : AutoFrameSize(*plan.frame, kAutoVideoHeight);
   settings.fps = video.fps;
   VideoWriter writer(path, settings);
   EpisodeRenderer renderer(e.scenario->SceneXml(trial.sample % e.scenario->Conditions()),
@@ -85,8 +85,9 @@ void RecordTrialFiles(const Experiment& e, const Genome& genome, const TrialId& 
                       const std::string& record, const std::string& page) {
   const TrialRecording recording = RecordTrial(*e.scenario, genome, trial);
   WriteHdf5Record(recording, record);
-  WriteFileAtomically(page, ViewerPage(recording, e.scenario->Name() + "/" + e.scenario->Setup() +
-                                                      " - best run, sample " + std::to_string(trial.sample)));
+  WriteFileAtomically(
+      page, ViewerPage(recording, e.scenario->Name() + "/" + e.scenario->Setup() +
+                                      " - best run, sample " + std::to_string(trial.sample)));
 }
 
 }  // namespace
@@ -95,8 +96,11 @@ namespace {
 
 // The flags of `campaign --slurm` and the slurm: keys they override.
 const std::vector<std::pair<std::string, std::string>> kSlurmFlags = {
-    {"partition", "partition"}, {"account", "account"}, {"time", "time"},
-    {"cpus-per-task", "cpus_per_task"}, {"ranks", "ranks"}};
+    {"partition", "partition"},
+    {"account", "account"},
+    {"time", "time"},
+    {"cpus-per-task", "cpus_per_task"},
+    {"ranks", "ranks"}};
 
 // This very binary's absolute path ("" if the system does not say).
 std::string SelfExecutable() {
@@ -114,40 +118,43 @@ std::string AbsolutePath(const std::string& path) {
 void RefuseMisplacedFlags(const CliArgs& args) {
   // the flags of --slurm go only with it, and --slurm not with what its jobs run
   if (!args.Has("slurm")) {
-    for (const std::string flag : {"dry-run", "partition", "account", "time", "cpus-per-task",
-                                   "ranks"})
+    for (const std::string flag :
+         {"dry-run", "partition", "account", "time", "cpus-per-task", "ranks"})
       if (args.Has(flag))
         throw InputError("--" + flag + " goes with --slurm (campaign FILE --slurm --" + flag +
                          (flag == "dry-run" ? "" : " ...") + "); add --slurm or drop --" + flag);
   } else {
     if (args.Has("threads"))
-      throw InputError("--threads does not go with --slurm: each task runs --cpus-per-task "
-                       "threads per rank; give --cpus-per-task N instead");
+      throw InputError(
+          "--threads does not go with --slurm: each task runs --cpus-per-task "
+          "threads per rank; give --cpus-per-task N instead");
     for (const std::string flag : {"only-run", "finish", "mpi"})
       if (args.Has(flag))
-        throw InputError("--" + flag + " does not go with --slurm (it is what --slurm's jobs "
+        throw InputError("--" + flag +
+                         " does not go with --slurm (it is what --slurm's jobs "
                          "run); drop one of them");
   }
   if (args.Has("only-run") && args.Has("finish"))
     throw InputError("--only-run and --finish are two different steps; give one of them");
   if (args.Has("mpi") && !args.Has("only-run"))
-    throw InputError("--mpi goes with --only-run SETUP:RUN (one run over MPI ranks); a whole "
-                     "campaign with MPI ranks per run: campaign FILE --slurm --ranks N");
+    throw InputError(
+        "--mpi goes with --only-run SETUP:RUN (one run over MPI ranks); a whole "
+        "campaign with MPI ranks per run: campaign FILE --slurm --ranks N");
   if (!args.Has("mpi")) RefuseMpiJobWithoutMpiFlag(args);
 }
 
 // The campaign's slurm: section with the flags on top, each checked as the section's keys are.
 SlurmOptions SlurmOptionsFromFlags(const CliArgs& args, const Campaign& campaign) {
   SlurmOptions o = campaign.slurm;
-  for (auto [flag, field] : {std::pair{"partition", &o.partition},
-                             std::pair{"account", &o.account}, std::pair{"time", &o.time}}) {
+  for (auto [flag, field] : {std::pair{"partition", &o.partition}, std::pair{"account", &o.account},
+                             std::pair{"time", &o.time}}) {
     if (!args.Has(flag)) continue;
     const std::string problem = SlurmTextProblem(flag, args.Get(flag, ""));
     if (!problem.empty()) throw InputError("--" + std::string(flag) + " " + problem);
     *field = args.Get(flag, "");
   }
-  o.cpus_per_task = static_cast<int>(
-      args.Integer("cpus-per-task", o.cpus_per_task, 1, kMaxSlurmCpusPerTask));
+  o.cpus_per_task =
+      static_cast<int>(args.Integer("cpus-per-task", o.cpus_per_task, 1, kMaxSlurmCpusPerTask));
   o.ranks = static_cast<int>(args.Integer("ranks", o.ranks, 1, kMaxSlurmRanks));
   return o;
 }
@@ -186,8 +193,10 @@ void RequireEarlierJobsGone(const std::string& squeue, const SlurmJobPaths& jobs
   std::string list;
   for (const std::string& id : queued) list += (list.empty() ? "" : " ") + id;
   throw InputError("--slurm: job(s) " + list + " of this campaign's last submission (" +
-                   jobs.jobs() + ") are still queued or running; submit again once they have "
-                   "ended (squeue), or cancel them first (scancel " + list + ")");
+                   jobs.jobs() +
+                   ") are still queued or running; submit again once they have "
+                   "ended (squeue), or cancel them first (scancel " +
+                   list + ")");
 }
 
 // --slurm [--dry-run]: the job scripts of what is unfinished, submitted unless --dry-run.
@@ -204,9 +213,10 @@ int SubmitCampaign(const CliArgs& args, const Campaign& campaign, const Campaign
   const std::string sbatch = dry ? "" : FindProgram("sbatch");
   const std::string squeue = dry ? "" : FindProgram("squeue");
   if (!dry && (sbatch.empty() || squeue.empty()))
-    throw InputError("--slurm: sbatch and squeue are not in PATH (SLURM's client commands); run "
-                     "this on the cluster's login node, or add --dry-run to only write the job "
-                     "scripts");
+    throw InputError(
+        "--slurm: sbatch and squeue are not in PATH (SLURM's client commands); run "
+        "this on the cluster's login node, or add --dry-run to only write the job "
+        "scripts");
   const SlurmJobPaths jobs(target.paths);
   if (!dry) RequireEarlierJobsGone(squeue, jobs);
   // the folder records the campaign; then which runs are left
@@ -296,8 +306,8 @@ int RunOneRunOverMpi(const CliArgs& args) {
 }  // namespace
 
 int CommandCampaign(const CliArgs& args) {
-  args.Check({"threads", "out", "slurm", "dry-run", "partition", "account", "time",
-              "cpus-per-task", "ranks", "only-run", "finish", "mpi", "mpi-timeout"},
+  args.Check({"threads", "out", "slurm", "dry-run", "partition", "account", "time", "cpus-per-task",
+              "ranks", "only-run", "finish", "mpi", "mpi-timeout"},
              1, 1);
   RefuseMisplacedFlags(args);
   if (args.Has("mpi")) return RunOneRunOverMpi(args);
@@ -353,15 +363,16 @@ int CommandReport(const CliArgs& args) {
   const std::string python = PythonInterpreter();
   if (!PathExists(script)) throw InputError("the report program " + script + " is missing");
   if (::access(python.c_str(), X_OK) != 0)
-    throw InputError(python + " is missing: `report` needs Debian's python3 with "
-                              "python3-matplotlib and python3-scipy (scripts/setup.sh)");
+    throw InputError(python +
+                     " is missing: `report` needs Debian's python3 with "
+                     "python3-matplotlib and python3-scipy (scripts/setup.sh)");
   const std::string out = FolderArgument(args.Get("out", paths.dir + "/report"));
   std::cout.flush();
   // the report replays genomes (the gap per generation) with this very binary
   const std::string self = SelfExecutable();
   if (!self.empty()) ::setenv("SWARMSENSE_EXE", self.c_str(), 1);
-  const char* argv[] = {python.c_str(), script.c_str(), paths.dir.c_str(), "--out", out.c_str(),
-                        nullptr};
+  const char* argv[] = {python.c_str(), script.c_str(), paths.dir.c_str(),
+                        "--out",        out.c_str(),    nullptr};
   ::execv(python.c_str(), const_cast<char* const*>(argv));
   throw InputError("cannot run " + python + ": " + std::string(std::strerror(errno)));
 }

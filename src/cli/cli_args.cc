@@ -23,17 +23,16 @@ struct OutputFlag {
   OutputKind kind;
 };
 const OutputFlag kOutputFlags[] = {
-    {"evolve", "out", OutputKind::kFolder},    {"campaign", "out", OutputKind::kFolder},
-    {"report", "out", OutputKind::kFolder},    {"snapshot", "out", OutputKind::kFolder},
-    {"evaluate", "out", OutputKind::kFile},    {"replay", "trace", OutputKind::kFile},
-    {"replay", "record", OutputKind::kFile},
-    {"scene", "out", OutputKind::kFile},       {"render", "out", OutputKind::kFile},
-    {"transfer-card", "out", OutputKind::kFolder}};
+    {"evolve", "out", OutputKind::kFolder},  {"campaign", "out", OutputKind::kFolder},
+    {"report", "out", OutputKind::kFolder},  {"snapshot", "out", OutputKind::kFolder},
+    {"evaluate", "out", OutputKind::kFile},  {"replay", "trace", OutputKind::kFile},
+    {"replay", "record", OutputKind::kFile}, {"scene", "out", OutputKind::kFile},
+    {"render", "out", OutputKind::kFile},    {"transfer-card", "out", OutputKind::kFolder}};
 
 // Commands whose --out may be given as -o too; render, snapshot, view and robustness read -o
 // themselves (src/cli/render_commands.h's TakeOutput), with what it names in their messages.
-const char* const kDashOCommands[] = {"evolve", "campaign", "report", "evaluate", "scene",
-                                      "transfer-card"};
+const char* const kDashOCommands[] = {"evolve",   "campaign", "report",
+                                      "evaluate", "scene",    "transfer-card"};
 
 // For those commands: a positional "-o PATH" becomes the flag --out PATH.
 void DashOAsOut(CliArgs& args) {
@@ -53,16 +52,18 @@ void DashOAsOut(CliArgs& args) {
 
 // "1st", "2nd", "3rd", "4th", ...
 std::string Ordinal(size_t n) {
-  const char* suffix = n % 100 / 10 == 1 ? "th" : n % 10 == 1 ? "st" : n % 10 == 2 ? "nd"
-                                                  : n % 10 == 3 ? "rd" : "th";
+  const char* suffix = n % 100 / 10 == 1 ? "th"
+                       : n % 10 == 1     ? "st"
+                       : n % 10 == 2     ? "nd"
+                       : n % 10 == 3     ? "rd"
+                                         : "th";
   return std::to_string(n) + suffix;
 }
 
 // Throws InputError for an output flag whose path cannot be what the command makes of it.
 void CheckOutputPaths(const CliArgs& args) {
   for (const OutputFlag& output : kOutputFlags) {
-    if (args.command != output.command || !args.Has(output.flag) ||
-        args.LacksValue(output.flag))
+    if (args.command != output.command || !args.Has(output.flag) || args.LacksValue(output.flag))
       continue;
     const std::string path = args.Get(output.flag, "");
     if (output.kind == OutputKind::kFolder)
@@ -91,12 +92,11 @@ CliArgs ParseCli(int argc, const char* const* argv) {
     }
     // each flag once, as --flag value or --flag=value; switches take no value
     const size_t equals = word.find('=');
-    const std::string flag = word.substr(2, equals == std::string::npos ? std::string::npos
-                                                                        : equals - 2);
-    if (args.Has(flag))
-      throw InputError(CappedText("--" + flag) + " is given twice; give it once");
-    const bool is_switch = flag == "mpi" || flag == "help" || flag == "slurm" ||
-                           flag == "dry-run" || flag == "finish";
+    const std::string flag =
+        word.substr(2, equals == std::string::npos ? std::string::npos : equals - 2);
+    if (args.Has(flag)) throw InputError(CappedText("--" + flag) + " is given twice; give it once");
+    const bool is_switch =
+        flag == "mpi" || flag == "help" || flag == "slurm" || flag == "dry-run" || flag == "finish";
     if (is_switch && equals != std::string::npos)
       throw InputError("--" + flag + " takes no value, got " + QuotedValue(word));
     if (is_switch) {
@@ -140,8 +140,8 @@ void CliArgs::Check(const std::vector<std::string>& allowed, size_t min_position
     std::string list;
     for (const std::string& a : allowed) list += (list.empty() ? "--" : ", --") + a;
     throw InputError("unknown flag --" + CappedText(flag) + " for '" + command + "'" +
-                     DidYouMean(flag, allowed, "--") + "; allowed: " +
-                     (list.empty() ? "(none)" : list));
+                     DidYouMean(flag, allowed, "--") +
+                     "; allowed: " + (list.empty() ? "(none)" : list));
   }
   for (const auto& [flag, got] : missing_values)
     throw InputError("flag --" + CappedText(flag) + " needs a value" + got);
@@ -150,10 +150,10 @@ void CliArgs::Check(const std::vector<std::string>& allowed, size_t min_position
     throw InputError("'" + command + "' takes no -o (it has no output path); see `swarmsense " +
                      command + " --help`");
   if (positional.size() < min_positional || positional.size() > max_positional)
-    throw InputError("'" + command + "' takes " + std::to_string(min_positional) +
-                     (max_positional == min_positional ? "" : " to " + std::to_string(max_positional)) +
-                     " argument(s), got " + std::to_string(positional.size()) +
-                     " (see `swarmsense help`)");
+    throw InputError(
+        "'" + command + "' takes " + std::to_string(min_positional) +
+        (max_positional == min_positional ? "" : " to " + std::to_string(max_positional)) +
+        " argument(s), got " + std::to_string(positional.size()) + " (see `swarmsense help`)");
 }
 
 bool CliArgs::LacksValue(const std::string& flag) const {
@@ -208,8 +208,7 @@ uint64_t CliArgs::Unsigned(const std::string& flag, uint64_t def) const {
   const std::string text = Get(flag, "");
   uint64_t value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || text[0] == '-' || error != std::errc() ||
-      end != text.data() + text.size())
+  if (text.empty() || text[0] == '-' || error != std::errc() || end != text.data() + text.size())
     throw InputError("--" + flag + " must be an integer in [0, 18446744073709551615], got " +
                      QuotedValue(text));
   return value;

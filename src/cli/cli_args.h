@@ -39,13 +39,12 @@ std::string FlagOrigin(const CliArgs& args, const std::string& flag);
 
 // Splits argv; every flag takes one value, as `--flag value` or `--flag=value`, except the
 // switches --mpi, --help, --slurm, --dry-run and --finish (stored as "on"; -h anywhere is
-// --help). `-o PATH` is --out PATH for evolve, campaign, report, evaluate, scene and transfer-card (render,
-// snapshot, view and robustness take their -o themselves). Throws InputError, before
-// any command runs, for: a flag given twice, an empty argument or value (""), and an output
-// path that cannot be one (a file or a dangling symbolic link where a folder must be, a folder
-// where a file must be, a missing or read-only folder). A flag without a value (or with
-// another flag as its value) is kept in missing_values for Check, so that an unknown flag is
-// named as unknown.
+// --help). `-o PATH` is --out PATH for evolve, campaign, report, evaluate, scene and transfer-card
+// (render, snapshot, view and robustness take their -o themselves). Throws InputError, before any
+// command runs, for: a flag given twice, an empty argument or value (""), and an output path that
+// cannot be one (a file or a dangling symbolic link where a folder must be, a folder where a file
+// must be, a missing or read-only folder). A flag without a value (or with another flag as its
+// value) is kept in missing_values for Check, so that an unknown flag is named as unknown.
 CliArgs ParseCli(int argc, const char* const* argv);
 
 }  // namespace swarmsense

@@ -1,18 +1,17 @@
 #include "src/cli/commands.h"
 
-#include "src/cli/evolve_mpi_command.h"
-#include "src/cli/evolve_target.h"
-#include "src/cli/mpi_job.h"
-#include "src/cli/run_selection.h"
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
-
 #include "scenarios/registry.h"
+#include "src/cli/evolve_mpi_command.h"
+#include "src/cli/evolve_target.h"
+#include "src/cli/mpi_job.h"
+#include "src/cli/run_selection.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/core/interrupt.h"
@@ -63,7 +62,8 @@ bool SameFile(const std::string& a, const std::string& b) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
-  return fs::weakly_canonical(fs::absolute(a, ec), ec) == fs::weakly_canonical(fs::absolute(b, ec), ec);
+  return fs::weakly_canonical(fs::absolute(a, ec), ec) ==
+         fs::weakly_canonical(fs::absolute(b, ec), ec);
 }
 
 }  // namespace
@@ -73,14 +73,16 @@ int CommandEvaluate(const CliArgs& args) {
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);
   // --samples per condition (one condition for most scenarios)
-  const int samples = static_cast<int>(args.Integer("samples", 100, 1, 10000000)) *
-                      e.scenario->Conditions();
+  const int samples =
+      static_cast<int>(args.Integer("samples", 100, 1, 10000000)) * e.scenario->Conditions();
   const GenomeFile genome = ChosenGenome(args, paths, e);
   // --config / --faults FILE: evaluation_<stem>.csv / evaluation_faults_<stem>.csv
-  const auto stem = [&args](const char* flag) { return std::filesystem::path(args.Get(flag, "")).stem().string(); };
+  const auto stem = [&args](const char* flag) {
+    return std::filesystem::path(args.Get(flag, "")).stem().string();
+  };
   const std::string default_csv =
-      args.Has("config")   ? paths.dir + "/evaluation_" + stem("config") +
-                                 (args.Has("faults") ? "_faults_" + stem("faults") : "") + ".csv"
+      args.Has("config") ? paths.dir + "/evaluation_" + stem("config") +
+                               (args.Has("faults") ? "_faults_" + stem("faults") : "") + ".csv"
       : args.Has("faults") ? paths.dir + "/evaluation_faults_" + stem("faults") + ".csv"
                            : paths.evaluation_csv();
   const std::string csv = args.Get("out", default_csv);
@@ -92,13 +94,13 @@ int CommandEvaluate(const CliArgs& args) {
   if (InsideRunDir(csv, paths)) lock.emplace(paths.dir);
   // every trial on fresh seeds, then the table and its summary
   ThreadPool pool(e.threads);
-  const std::vector<TrialResult> trials = PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
+  const std::vector<TrialResult> trials =
+      PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
   // the file keeps every digit, the terminal shows 6 significant ones
   const std::string genome_path = args.Get("genome", paths.best_genome());
   std::string summary = EvaluationSummary(*e.scenario, trials, genome_path);
   summary.insert(summary.find('\n') + 1, ConfigLines(args, e));
-  std::string shown =
-      EvaluationSummary(*e.scenario, trials, genome_path, SummaryDigits::kShort);
+  std::string shown = EvaluationSummary(*e.scenario, trials, genome_path, SummaryDigits::kShort);
   shown.insert(shown.find('\n') + 1, ConfigLines(args, e));
   WriteFileAtomically(csv, EvaluationCsv(*e.scenario, trials));
   WriteFileAtomically(summary_path, summary);
@@ -107,11 +109,12 @@ int CommandEvaluate(const CliArgs& args) {
 }
 
 int CommandReplay(const CliArgs& args) {
-  args.Check({"sample", "seed", "genome", "config", "trace", "record", "fidelity", "faults"}, 1,
-             1);
+  args.Check({"sample", "seed", "genome", "config", "trace", "record", "fidelity", "faults"}, 1, 1);
   // the record would overwrite the trace just written
-  if (args.Has("trace") && args.Has("record") && SameFile(args.Get("trace", ""), args.Get("record", "")))
-    throw InputError("--trace " + args.Get("trace", "") + " and --record " + args.Get("record", "") +
+  if (args.Has("trace") && args.Has("record") &&
+      SameFile(args.Get("trace", ""), args.Get("record", "")))
+    throw InputError("--trace " + args.Get("trace", "") + " and --record " +
+                     args.Get("record", "") +
                      " name the same file; give each its own (e.g. trace.csv and trace.h5)");
   const RunPaths paths(args.positional[0]);
   const Experiment e = LoadRun(args, paths);
@@ -149,12 +152,12 @@ int CommandTransfer(const CliArgs& args) {
   for (const std::string& f : fidelities) {
     ConfigOverrides overrides = {{"fidelity", f, "--to " + args.Get("to", "")}};
     if (args.Has("threads"))
-    overrides.push_back({"threads", args.Get("threads", ""), FlagOrigin(args, "threads")});
+      overrides.push_back({"threads", args.Get("threads", ""), FlagOrigin(args, "threads")});
     experiments.push_back(LoadConfig(paths.config(), overrides));
   }
   const GenomeFile genome = ChosenGenome(args, paths, evolved);
-  const int samples = static_cast<int>(args.Integer("samples", 100, 1, 10000000)) *
-                      evolved.scenario->Conditions();
+  const int samples =
+      static_cast<int>(args.Integer("samples", 100, 1, 10000000)) * evolved.scenario->Conditions();
   // it writes into the run: nobody else may work in it meanwhile
   const FolderLock lock(paths.dir);
   // post-evaluate in each fidelity, compare with the evolved one
@@ -163,11 +166,13 @@ int CommandTransfer(const CliArgs& args) {
   std::string written;  // "DIR/transfer_kinematic.csv, DIR/transfer_wheeled.csv"
   for (size_t i = 0; i < experiments.size(); ++i) {
     const Experiment& e = experiments[i];
-    std::vector<TrialResult> trials = PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
+    std::vector<TrialResult> trials =
+        PostEvaluate(*e.scenario, genome.genes, samples, e.seed, pool);
     const std::string csv = paths.dir + "/transfer_" + fidelities[i] + ".csv";
     WriteFileAtomically(csv, EvaluationCsv(*e.scenario, trials));
     written += ", " + csv;
-    rows.push_back(CompareTransfer(fidelities[i], std::move(trials), rows.empty() ? nullptr : &rows[0]));
+    rows.push_back(
+        CompareTransfer(fidelities[i], std::move(trials), rows.empty() ? nullptr : &rows[0]));
   }
   WriteFileAtomically(paths.dir + "/transfer.csv", TransferCsv(rows));
   std::cout << TransferTable(rows) << "wrote " << paths.dir << "/transfer.csv" << written << "\n";

@@ -89,8 +89,8 @@ int ReportUnexpected(int argc, char** argv, const std::string& summary, bool sho
     return 1;
   }
   const std::string log = WriteErrorLog(argc, argv, details);
-  std::cerr << "swarmsense: error: " << summary
-            << (log.empty() ? "" : " (details in " + log + ")") << "\n";
+  std::cerr << "swarmsense: error: " << summary << (log.empty() ? "" : " (details in " + log + ")")
+            << "\n";
   return 1;
 }
 
@@ -109,9 +109,8 @@ int main(int argc, char** argv) {
     std::cerr << "swarmsense: " << e.what() << "\n";
     return e.ExitCode();
   } catch (const LoggedError& e) {
-    std::cerr << "swarmsense: error: " << e.what()
-              << (e.advice().empty() ? "" : "; " + e.advice()) << " (details in "
-              << e.log_path() << ")\n";
+    std::cerr << "swarmsense: error: " << e.what() << (e.advice().empty() ? "" : "; " + e.advice())
+              << " (details in " << e.log_path() << ")\n";
     return 1;
   } catch (const std::exception& e) {
     return ReportUnexpected(argc, argv, UserFacingText(e), HasUserFacingText(e), LogText(e));

@@ -1,8 +1,6 @@
 // `swarmsense render`, `snapshot` and `bench-render`: the CLI side of renderers/.
 #include "src/cli/render_commands.h"
 
-#include "src/cli/run_selection.h"
-
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,8 +10,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
@@ -23,9 +21,10 @@
 #include "renderers/trial_recorder.h"
 #include "renderers/video_writer.h"
 #include "scenarios/registry.h"
+#include "src/cli/run_selection.h"
 #include "src/config/config_node.h"
-#include "src/core/files.h"
 #include "src/config/frame_size.h"
+#include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/core/interrupt.h"
 #include "src/core/quoted_value.h"
@@ -44,13 +43,13 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kMaxDefaultVideoSeconds = 60;  // a video without --speed lasts at most this
-constexpr int kAutoHeight = 720;                 // px, of a `--size auto` picture
+constexpr int kAutoHeight = 720;                // px, of a `--size auto` picture
 
 // Flags every rendering command takes: which trial, and how it looks.
 const std::vector<std::string> kTrialFlags = {"genome", "sample", "seed", "config", "fidelity"};
-const std::vector<std::string> kLookFlags = {"size",         "style",  "quality",       "sectors",
-                                             "wall-sectors", "trails", "trail-seconds", "links",
-                                             "estimates",    "thrusts",       "text"};
+const std::vector<std::string> kLookFlags = {"size",         "style",   "quality",       "sectors",
+                                             "wall-sectors", "trails",  "trail-seconds", "links",
+                                             "estimates",    "thrusts", "text"};
 
 // --- command-line values -------------------------------------------------------------------
 
@@ -79,8 +78,8 @@ double Number(const CliArgs& args, const std::string& flag, double def, double l
   return args.Number(flag, def, lo, hi);
 }
 
-// --size WxH (src/config/frame_size.h), or nullopt for `auto` (the default): kAutoHeight px tall and as wide as the
-// trial's frame in proportion plus the annotation bands (AutoFrameSize).
+// --size WxH (src/config/frame_size.h), or nullopt for `auto` (the default): kAutoHeight px tall
+// and as wide as the trial's frame in proportion plus the annotation bands (AutoFrameSize).
 std::optional<std::pair<int, int>> SizeFlag(const CliArgs& args) {
   const std::string text = args.Get("size", "auto");
   if (text == "auto") return std::nullopt;
@@ -100,16 +99,16 @@ int RobotCount(const Experiment& e, const TrialId& trial) {
 }
 
 // The frame size: --size's, or the automatic one for `frame`.
-std::pair<int, int> SizeFor(const std::optional<std::pair<int, int>>& given, const TrialFrame& frame,
-                            const RenderStyle& style) {
+std::pair<int, int> SizeFor(const std::optional<std::pair<int, int>>& given,
+                            const TrialFrame& frame, const RenderStyle& style) {
   return given ? *given : AutoFrameSize(frame, kAutoHeight, style.text);
 }
 
 // The style: --style FILE (strict), then the flags on top of it.
 RenderStyle Style(const CliArgs& args) {
   const std::string file = args.Get("style", "");
-  YAML::Node root = file.empty() ? YAML::Node(YAML::NodeType::Map)
-                                 : ReadYamlFile(file, "style file");
+  YAML::Node root =
+      file.empty() ? YAML::Node(YAML::NodeType::Map) : ReadYamlFile(file, "style file");
   if (!root.IsMap()) throw InputError(file + ": the top level must be a map with a render: key");
   const std::string where = file.empty() ? "command line" : file;
   // on/off switches map to the style's true/false keys
@@ -180,7 +179,9 @@ std::function<void(int, int)> RenderProgressPrinter(Clock::time_point start) {
 
 }  // namespace
 
-std::string TakeOutputPath(CliArgs* args, const std::string& what) { return TakeOutput(args, what); }
+std::string TakeOutputPath(CliArgs* args, const std::string& what) {
+  return TakeOutput(args, what);
+}
 
 int CommandRender(const CliArgs& given) {
   CliArgs args = given;
@@ -194,7 +195,8 @@ int CommandRender(const CliArgs& given) {
   plan.fps = static_cast<int>(args.Integer("fps", 30, 1, 240));
   const double speed = Number(args, "speed", 1, 1e-3, 1e6);
   VideoSettings settings;
-  std::tie(settings.width, settings.height) = size.value_or(std::make_pair(kAutoHeight, kAutoHeight));
+  std::tie(settings.width, settings.height) =
+      size.value_or(std::make_pair(kAutoHeight, kAutoHeight));
   settings.fps = plan.fps;
   settings.codec = args.Get("codec", settings.codec);
   CheckVideoRequest(out, settings);
@@ -280,18 +282,21 @@ int CommandSnapshot(const CliArgs& given) {
   }
   if (::access(out.c_str(), W_OK) != 0) throw InputError("cannot write into " + out);
   // one PNG per step, as the replay passes it, in the trial's frame (or the close-up's)
-  const TrialFrame frame = zoom ? TrialFrame{Vec2::Constant(-zoom->half), Vec2::Constant(zoom->half), {}}
-                                : FrameOfTrial(*e.scenario, genome, trial, 0);
+  const TrialFrame frame =
+      zoom ? TrialFrame{Vec2::Constant(-zoom->half), Vec2::Constant(zoom->half), {}}
+           : FrameOfTrial(*e.scenario, genome, trial, 0);
   const auto [width, height] = SizeFor(size, frame, style);
   EpisodeRenderer renderer(TrialScene(e, trial), width, height, style);
   std::vector<std::string> written;
-  const TrialResult result =
-      RecordStills(*e.scenario, genome, trial, steps, renderer, [&](int step, const Image& image) {
+  const TrialResult result = RecordStills(
+      *e.scenario, genome, trial, steps, renderer,
+      [&](int step, const Image& image) {
         char name[32];
         std::snprintf(name, sizeof(name), "step_%06d.png", step);
         written.push_back((fs::path(out) / name).string());
         WritePng(written.back(), image);
-      }, zoom);
+      },
+      zoom);
   PrintTrialResult(*e.scenario, result);
   for (const std::string& file : written) std::cout << "wrote " << file << "\n";
   if (written.size() < steps.size()) {

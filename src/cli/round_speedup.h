@@ -13,9 +13,9 @@
 namespace swarmsense {
 
 struct RoundSpeedup {
-  double all = 0;                   // control steps per second, the threads summed
-  double speedup = 0;               // all / the round's one-thread rate, at most rates.size()
-  std::vector<double> per_thread;   // each thread's rate / the round's one-thread rate
+  double all = 0;                  // control steps per second, the threads summed
+  double speedup = 0;              // all / the round's one-thread rate, at most rates.size()
+  std::vector<double> per_thread;  // each thread's rate / the round's one-thread rate
 };
 
 // `one`: control steps per second of the lone thread; `rates`: of each thread at once.

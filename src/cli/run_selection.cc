@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "scenarios/registry.h"
-#include "src/run/faults_file.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/run/faults_file.h"
 #include "src/run/post_evaluation.h"
 
 namespace swarmsense {
@@ -32,8 +32,8 @@ GenomeFile ChosenGenome(const CliArgs& args, const RunPaths& paths, const Experi
   const std::string path = args.Get("genome", paths.best_genome());
   GenomeFile file = LoadGenomeFile(path, e.evolution.gene_limit);
   if (static_cast<int>(file.genes.size()) != e.scenario->GenomeLength())
-    throw InputError(path + ": genome has " + std::to_string(file.genes.size()) +
-                     " genes, but " + e.scenario_name + "/" + e.scenario->Setup() + " needs " +
+    throw InputError(path + ": genome has " + std::to_string(file.genes.size()) + " genes, but " +
+                     e.scenario_name + "/" + e.scenario->Setup() + " needs " +
                      std::to_string(e.scenario->GenomeLength()));
   return file;
 }

@@ -56,8 +56,8 @@ int CardRealityIndex(const CardRecord& card, const std::string& yaml, const std:
     if (card.realities[k].name == name) return static_cast<int>(k);
     names += (names.empty() ? "" : ", ") + card.realities[k].name;
   }
-  throw InputError("--reality " + name + ": " + yaml + " has no such reality (it has: " +
-                   (names.empty() ? "none" : names) + ")");
+  throw InputError("--reality " + name + ": " + yaml +
+                   " has no such reality (it has: " + (names.empty() ? "none" : names) + ")");
 }
 
 // What a transfer-card call runs: its targets (the baseline first) and how their rows are
@@ -94,8 +94,8 @@ CardPlan PlanCard(const CliArgs& args, const RunPaths& paths, const std::string&
   const int realities =
       plan.card ? 1 : static_cast<int>(args.Integer("pseudo-realities", 8, 0, kMaxCardRealities));
   plan.seed = plan.card ? plan.card->seed : args.Unsigned("seed", 1);
-  plan.per_condition = static_cast<int>(
-      args.Integer("samples", plan.card ? plan.card->samples : 100, 1, 10000000));
+  plan.per_condition =
+      static_cast<int>(args.Integer("samples", plan.card ? plan.card->samples : 100, 1, 10000000));
   // the evolved-in fidelity first (the baseline)
   Experiment evolved = LoadConfig(paths.config(), ThreadOverride(args));
   const std::string home = evolved.effective["fidelity"].as<std::string>();
@@ -115,7 +115,8 @@ CardPlan PlanCard(const CliArgs& args, const RunPaths& paths, const std::string&
     plan.first_row_of_realities += k;
   } else {
     const Fidelity fidelity = FidelityFromName(home, paths.config());
-    for (int k = 0; k < realities; ++k) plan.drawn.push_back(DrawPseudoReality(plan.seed, k, fidelity));
+    for (int k = 0; k < realities; ++k)
+      plan.drawn.push_back(DrawPseudoReality(plan.seed, k, fidelity));
   }
   for (const DrawnReality& r : plan.drawn) plan.targets.push_back(RealityTarget(args, paths, r));
   return plan;
@@ -140,9 +141,9 @@ std::vector<CardRow> RunCard(const CardPlan& plan, const Genome& genome) {
     const size_t first_reality = plan.targets.size() - plan.drawn.size();
     const int row = reality ? plan.first_row_of_realities + static_cast<int>(i - first_reality)
                             : static_cast<int>(i);
-    rows.push_back(MakeCardRow(plan.targets[i].name, plan.targets[i].kind, row, fitness,
-                               i == 0 ? std::span<const double>() : std::span<const double>(baseline),
-                               plan.seed));
+    rows.push_back(MakeCardRow(
+        plan.targets[i].name, plan.targets[i].kind, row, fitness,
+        i == 0 ? std::span<const double>() : std::span<const double>(baseline), plan.seed));
     rows.back().seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -174,8 +175,13 @@ int CommandTransferCard(const CliArgs& args) {
   }
   // the card, its record and its figure
   const std::string stem = out_dir + "/transfer_card";
-  const CardRecord record{paths.dir, args.Get("genome", paths.best_genome()), evolved.scenario_name,
-                          plan.targets[0].name, plan.per_condition, plan.seed, plan.drawn};
+  const CardRecord record{paths.dir,
+                          args.Get("genome", paths.best_genome()),
+                          evolved.scenario_name,
+                          plan.targets[0].name,
+                          plan.per_condition,
+                          plan.seed,
+                          plan.drawn};
   WriteFileAtomically(stem + ".csv", TransferCardCsv(rows));
   WriteFileAtomically(stem + ".yaml", TransferCardYaml(record));
   std::cout << TransferCardTable(rows) << "wrote " << stem << ".csv and " << stem << ".yaml\n";

@@ -27,8 +27,8 @@ int CommandView(const CliArgs& given) {
   // the trial, every entity at every step, then the page
   TrialResult result;
   const TrialRecording recording = RecordTrial(*e.scenario, genome.genes, trial, &result);
-  const std::string title = e.scenario->Name() + "/" + e.scenario->Setup() + " - " + paths.dir + " sample " +
-                            std::to_string(trial.sample);
+  const std::string title = e.scenario->Name() + "/" + e.scenario->Setup() + " - " + paths.dir +
+                            " sample " + std::to_string(trial.sample);
   WriteFileAtomically(out, ViewerPage(recording, title));
   PrintTrialResult(*e.scenario, result);
   std::cout << "wrote " << out << " (" << Counted(recording.steps(), "step") << ", "

@@ -37,8 +37,10 @@ void NeighborGrid::Near(const Vec2& p, double radius, std::vector<int>* out, boo
   // 3 x 3 block around the point's cell
   const double pad = radius + 1e-9 * (radius + std::fabs(p.x()) + std::fabs(p.y()));
   const int64_t cx = CellOf(p.x()), cy = CellOf(p.y());
-  const int64_t x0 = std::max(cx - 1, CellOf(p.x() - pad)), x1 = std::min(cx + 1, CellOf(p.x() + pad));
-  const int64_t y0 = std::max(cy - 1, CellOf(p.y() - pad)), y1 = std::min(cy + 1, CellOf(p.y() + pad));
+  const int64_t x0 = std::max(cx - 1, CellOf(p.x() - pad)),
+                x1 = std::min(cx + 1, CellOf(p.x() + pad));
+  const int64_t y0 = std::max(cy - 1, CellOf(p.y() - pad)),
+                y1 = std::min(cy + 1, CellOf(p.y() + pad));
   for (int64_t x = x0; x <= x1; ++x) {
     // one row of cells: one range of keys
     const int64_t first = KeyOf(x, y0), last = KeyOf(x, y1);

@@ -32,7 +32,7 @@ class NeighborGrid {
 
  private:
   struct Entry {
-    int64_t key;    // cell key, then index: a total order
+    int64_t key;  // cell key, then index: a total order
     int index;
     Vec2 position;  // m, world: the scan reads it in entry order
   };

@@ -91,7 +91,8 @@ class SituatedChannel {
     slot.sender_pose[sender] = pose;
     slot.has_message[sender] = true;
     if (faults_.range_sd > 0)
-      slot.reach[sender] = std::clamp(range_ + rng_.Normal() * faults_.range_sd, 0.0, range_ + 4 * faults_.range_sd);
+      slot.reach[sender] =
+          std::clamp(range_ + rng_.Normal() * faults_.range_sd, 0.0, range_ + 4 * faults_.range_sd);
   }
 
   // Delivers the posted messages to every robot within range of its sender; `poses` are the
@@ -111,7 +112,8 @@ class SituatedChannel {
     // each receiver's rotation, once
     receiver_cos_.resize(n);
     receiver_sin_.resize(n);
-    for (int r = 0; r < n; ++r) receiver_cos_[r] = std::cos(poses[r].heading), receiver_sin_[r] = std::sin(poses[r].heading);
+    for (int r = 0; r < n; ++r)
+      receiver_cos_[r] = std::cos(poses[r].heading), receiver_sin_[r] = std::sin(poses[r].heading);
     for (int s = 0; s < n; ++s) {
       if (!slot.has_message[s]) continue;
       grid_.Neighbors(s, faults_.range_sd > 0 ? slot.reach[s] : range_, &near_);
@@ -138,7 +140,8 @@ class SituatedChannel {
     const Vec2 offset = from.position() - receiver.position();
     Received<Payload> message;
     message.sender = sender;
-    message.sender_position = Vec2(c * offset.x() + s * offset.y(), -s * offset.x() + c * offset.y());
+    message.sender_position =
+        Vec2(c * offset.x() + s * offset.y(), -s * offset.x() + c * offset.y());
     message.sender_heading = WrapAngle(from.heading - receiver.heading);
     message.distance = offset.norm();
     message.payload = slot.outbox[sender];

@@ -3,11 +3,11 @@
 #include <yaml-cpp/depthguard.h>
 
 #include <algorithm>
-#include <optional>
 #include <map>
+#include <optional>
 #include <set>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 
 #include "src/core/did_you_mean.h"
 #include "src/core/files.h"
@@ -86,9 +86,7 @@ void ConfigNode::Fail(const std::string& key, const std::string& what) const {
   throw InputError(Where(key) + ": " + what);
 }
 
-bool ConfigNode::Has(const std::string& key) const {
-  return Get(state_->node, key).has_value();
-}
+bool ConfigNode::Has(const std::string& key) const { return Get(state_->node, key).has_value(); }
 
 std::vector<std::string> ConfigNode::Keys() const {
   std::vector<std::string> keys;
@@ -170,9 +168,10 @@ std::string ConfigNode::Choice(const std::string& key, const std::string& def,
   if (std::find(allowed.begin(), allowed.end(), result) == allowed.end()) {
     std::string list;
     for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    Fail(key, (result.empty() ? std::string("is required")
-                              : "unknown value " + QuotedValue(result) + DidYouMean(result, allowed)) +
-                  "; allowed: " + list);
+    Fail(key,
+         (result.empty() ? std::string("is required")
+                         : "unknown value " + QuotedValue(result) + DidYouMean(result, allowed)) +
+             "; allowed: " + list);
   }
   state_->effective[key] = result;
   return result;
@@ -264,9 +263,11 @@ void ConfigNode::Finish() const {
       if (entry.first.Mark().line >= 0) where += ":" + std::to_string(entry.first.Mark().line + 1);
       // a YAML complex key ("? [a, b]: 1") has no name to report
       if (!entry.first.IsScalar())
-        throw InputError(where + ": a key" + (state_->path.empty() ? "" : " of " + state_->path.substr(0, state_->path.size() - 1)) +
-                         " is " + (entry.first.IsMap() ? "a map" : "a list") +
-                         " (a YAML complex key); keys are single words, e.g. 'population'");
+        throw InputError(
+            where + ": a key" +
+            (state_->path.empty() ? "" : " of " + state_->path.substr(0, state_->path.size() - 1)) +
+            " is " + (entry.first.IsMap() ? "a map" : "a list") +
+            " (a YAML complex key); keys are single words, e.g. 'population'");
       const std::string key = entry.first.Scalar();
       if (std::find(state_->known.begin(), state_->known.end(), key) != state_->known.end())
         continue;
@@ -276,8 +277,8 @@ void ConfigNode::Finish() const {
       std::string list;
       for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
       throw InputError(where + ": unknown key " + QuotedValue(state_->path + key) +
-                       DidYouMean(key, allowed) + "; allowed here: " +
-                       (list.empty() ? "(none)" : list));
+                       DidYouMean(key, allowed) +
+                       "; allowed here: " + (list.empty() ? "(none)" : list));
     }
   }
   for (const auto& child : state_->children) ConfigNode(child).Finish();
@@ -289,8 +290,9 @@ namespace {
 
 // Deepest nesting of lists and maps a swarmsense file may have (configs need three or four).
 constexpr int kMaxYamlDepth = 64;
-const char* const kTooDeep = "lists and maps nested more than 64 levels deep (a swarmsense file "
-                             "needs a few)";
+const char* const kTooDeep =
+    "lists and maps nested more than 64 levels deep (a swarmsense file "
+    "needs a few)";
 
 // ":7" for a position on line 7; "" for none.
 std::string MarkSuffix(const YAML::Mark& mark) {
@@ -339,8 +341,8 @@ void StructureCheck::VisitMap(const YAML::Node& map, const std::string& path, in
       const auto [first, inserted] = seen.emplace(key, entry.first.Mark());
       if (!inserted)
         throw InputError(file_ + MarkSuffix(entry.first.Mark()) + ": duplicate key " +
-                         QuotedValue(key_path) + " (first at " + file_ +
-                         MarkSuffix(first->second) + "); each key may appear once in a map");
+                         QuotedValue(key_path) + " (first at " + file_ + MarkSuffix(first->second) +
+                         "); each key may appear once in a map");
     }
     Visit(entry.first, key_path, depth + 1);
     Visit(entry.second, key_path, depth + 1);
@@ -360,8 +362,8 @@ void ScanFlowDepth(const std::string& text, const std::string& file) {
                             previous == '?' || previous == ',';
     if (c == '\n') {
       ++line;
-    } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' ||
-                            text[i - 1] == '\n')) {
+    } else if (c == '#' &&
+               (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) {
       while (i + 1 < text.size() && text[i + 1] != '\n') ++i;  // a comment
       continue;
     } else if ((c == '"' || c == '\'') && node_start) {
@@ -372,7 +374,8 @@ void ScanFlowDepth(const std::string& text, const std::string& file) {
         if (c == '\'' && text[i] == '\'' && i + 1 < text.size() && text[i + 1] == '\'') ++i;
       }
     } else if ((c == '[' || c == '{') && node_start) {
-      if (++depth > kMaxYamlDepth) throw InputError(file + ":" + std::to_string(line) + ": " + kTooDeep);
+      if (++depth > kMaxYamlDepth)
+        throw InputError(file + ":" + std::to_string(line) + ": " + kTooDeep);
     } else if ((c == ']' || c == '}') && depth > 0) {
       --depth;
     }
@@ -388,7 +391,8 @@ YAML::Node ReadYamlFile(const std::string& path, const std::string& what) {
 
 YAML::Node ParseYaml(const std::string& text, const std::string& file) {
   if (text.size() > kMaxYamlFileBytes)
-    throw InputError(file + ": " + std::to_string(text.size()) + " bytes of YAML, over the size limit of " +
+    throw InputError(file + ": " + std::to_string(text.size()) +
+                     " bytes of YAML, over the size limit of " +
                      std::to_string(kMaxYamlFileBytes >> 20) + " MiB");
   ScanFlowDepth(text, file);
   // every document of the text (only one is allowed)
@@ -402,7 +406,8 @@ YAML::Node ParseYaml(const std::string& text, const std::string& file) {
   }
   if (documents.empty()) return YAML::Node();
   if (documents.size() > 1)
-    throw InputError(file + MarkSuffix(documents[1].Mark()) + ": a second YAML document (after "
+    throw InputError(file + MarkSuffix(documents[1].Mark()) +
+                     ": a second YAML document (after "
                      "'---'); a swarmsense file holds one");
   // no key twice, no nesting deeper than a config needs
   StructureCheck(file).Visit(documents[0], "", 1);
@@ -426,8 +431,8 @@ void SetYamlPath(YAML::Node root, const std::string& dotted_key, const std::stri
     path += (i ? "." : "") + parts[i];
     const std::optional<YAML::Node> existing = Get(chain.back(), parts[i]);
     if (existing && !existing->IsNull() && !existing->IsMap())
-      throw InputError(file + LineSuffix(*existing) + ": " + path + ": must be a map of keys, not " +
-                       Shape(*existing) + because);
+      throw InputError(file + LineSuffix(*existing) + ": " + path +
+                       ": must be a map of keys, not " + Shape(*existing) + because);
     // absent or empty: a new map
     if (!existing || existing->IsNull()) chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
     chain.push_back(chain.back()[parts[i]]);
@@ -437,15 +442,16 @@ void SetYamlPath(YAML::Node root, const std::string& dotted_key, const std::stri
   const std::optional<YAML::Node> leaf = Get(chain.back(), parts.back());
   const bool list = value.size() >= 2 && value.front() == '[' && value.back() == ']';
   if (leaf && (leaf->IsMap() || (leaf->IsSequence() && !list)))
-    throw InputError(file + LineSuffix(*leaf) + ": " + dotted_key + ": must be a single value, not " +
-                     Shape(*leaf) + because);
+    throw InputError(file + LineSuffix(*leaf) + ": " + dotted_key +
+                     ": must be a single value, not " + Shape(*leaf) + because);
   if (list) {
     // fresh nodes (no file position) of the list's single values
     YAML::Node fresh(YAML::NodeType::Sequence);
     fresh.SetStyle(YAML::EmitterStyle::Flow);
     for (const YAML::Node& element : ParseYaml(value, file + because)) {
       if (!element.IsScalar())
-        throw InputError(file + because + ": " + dotted_key + ": a list of single values, got " + value);
+        throw InputError(file + because + ": " + dotted_key + ": a list of single values, got " +
+                         value);
       fresh.push_back(element.Scalar());
     }
     chain.back()[parts.back()] = fresh;

@@ -40,8 +40,7 @@ inline void AddColumnPair(const double* w, const double* x, int rows, int stride
 
 }  // namespace
 
-Ctrnn::Ctrnn(const CtrnnLayout& layout, const CtrnnOptions& options,
-             std::span<const double> genome)
+Ctrnn::Ctrnn(const CtrnnLayout& layout, const CtrnnOptions& options, std::span<const double> genome)
     : layout_(layout), options_(options) {
   if (static_cast<int>(genome.size()) < layout.NetworkGenes()) {
     std::fprintf(stderr, "Ctrnn: genome has %zu genes, the network needs %d\n", genome.size(),

@@ -70,7 +70,7 @@ class Ctrnn {
   // w_in_ and w_hh_ transposed, [j][i] = input or hidden j -> hidden i: Step walks two
   // neurons' sums down these columns at once, each in the genome's order (the same bits)
   std::vector<double> w_in_by_input_, w_hh_by_source_;
-  std::vector<double> state_, activation_, delta_, output_;         // per-trial state
+  std::vector<double> state_, activation_, delta_, output_;  // per-trial state
   bool activation_valid_ = false;  // activation_ = Z(state_ + bias_) already
 };
 

@@ -43,8 +43,10 @@ void CheckReadable(const struct stat& st, const std::string& path, const std::st
   if (!S_ISREG(st.st_mode))
     throw InputError(prefix + "it is " + KindOf(st.st_mode) + ", not a regular file");
   if (static_cast<uint64_t>(st.st_size) > max_bytes)
-    throw InputError(prefix + "it holds " + std::to_string(st.st_size) + " bytes, over the size "
-                     "limit of " + SizeLimitText(max_bytes));
+    throw InputError(prefix + "it holds " + std::to_string(st.st_size) +
+                     " bytes, over the size "
+                     "limit of " +
+                     SizeLimitText(max_bytes));
 }
 
 // The InputError for a failed stat() or open() of a file to read.
@@ -91,8 +93,10 @@ std::string ReadFileOrThrow(const std::string& path, const std::string& what, si
     if (n == 0) return content;
     content.append(buffer, static_cast<size_t>(n));
     if (content.size() > max_bytes)
-      throw InputError(path + ": cannot read " + what + ": it holds more than the size limit "
-                       "of " + SizeLimitText(max_bytes));
+      throw InputError(path + ": cannot read " + what +
+                       ": it holds more than the size limit "
+                       "of " +
+                       SizeLimitText(max_bytes));
   }
 }
 
@@ -107,8 +111,9 @@ void RequireFolderPath(const std::string& path, const std::string& flag) {
     prefix /= part;
     struct stat st {};
     if (::lstat(prefix.c_str(), &st) != 0) {
-      if (errno != ENOENT) throw InputError(where + "cannot use " + prefix.string() + " (" +
-                                            std::strerror(errno) + ")");
+      if (errno != ENOENT)
+        throw InputError(where + "cannot use " + prefix.string() + " (" + std::strerror(errno) +
+                         ")");
       complete = false;
       break;
     }
@@ -119,8 +124,7 @@ void RequireFolderPath(const std::string& path, const std::string& flag) {
                        std::strerror(errno) + ")");
     }
     if (!S_ISDIR(st.st_mode))
-      throw InputError(where + Part(prefix, path) + " is " + KindOf(st.st_mode) +
-                       ", not a folder");
+      throw InputError(where + Part(prefix, path) + " is " + KindOf(st.st_mode) + ", not a folder");
     nearest = prefix;
   }
   // folders will be created in the nearest existing one
@@ -143,8 +147,8 @@ void RequireOutputFilePath(const std::string& path, const std::string& flag) {
     throw InputError(where + "cannot write it: folder " + folder.string() + " does not exist (" +
                      std::strerror(errno) + ")");
   if (!S_ISDIR(st.st_mode))
-    throw InputError(where + "cannot write it: " + folder.string() + " is " +
-                     KindOf(st.st_mode) + ", not a folder");
+    throw InputError(where + "cannot write it: " + folder.string() + " is " + KindOf(st.st_mode) +
+                     ", not a folder");
   if (::access(folder.c_str(), W_OK | X_OK) != 0)
     throw InputError(where + "cannot write it: folder " + folder.string() + " is not writable (" +
                      std::strerror(errno) + ")");
@@ -189,7 +193,8 @@ void RemoveStalePartialFiles(const std::string& path) {
   std::error_code error;
   for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
     const std::string name = it->path().filename().string();
-    if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size() || name.size() > prefix.size() + 9)
+    if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size() ||
+        name.size() > prefix.size() + 9)
       continue;
     const std::string digits = name.substr(prefix.size());
     if (digits.find_first_not_of("0123456789") != std::string::npos) continue;

@@ -9,8 +9,8 @@
 #pragma once
 
 #include <exception>
-#include <utility>
 #include <string>
+#include <utility>
 
 namespace swarmsense {
 

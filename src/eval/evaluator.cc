@@ -15,16 +15,19 @@ std::vector<TrialResult> Evaluator::Run(std::span<const Genome> genomes,
 }
 
 std::vector<TrialResult> Evaluator::RunSlice(std::span<const Genome> genomes,
-                                             std::span<const uint64_t> seeds, int first,
-                                             int count, const WhileWaiting* while_waiting) {
+                                             std::span<const uint64_t> seeds, int first, int count,
+                                             const WhileWaiting* while_waiting) {
   const int samples = static_cast<int>(seeds.size());
   std::vector<TrialResult> results(count);
-  pool_.ParallelFor(count, [&](int slot, int worker) {
-    const int index = first + slot;
-    const int sample = index % samples;
-    results[slot] = RunTrial(scenario_, *episodes_[worker], genomes[index / samples],
-                             TrialId(seeds[sample], sample));
-  }, while_waiting);
+  pool_.ParallelFor(
+      count,
+      [&](int slot, int worker) {
+        const int index = first + slot;
+        const int sample = index % samples;
+        results[slot] = RunTrial(scenario_, *episodes_[worker], genomes[index / samples],
+                                 TrialId(seeds[sample], sample));
+      },
+      while_waiting);
   return results;
 }
 

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "src/eval/scene_view.h"
-#include "src/evolution/descriptor.h"
 #include "src/eval/trial_state.h"
+#include "src/evolution/descriptor.h"
 #include "src/evolution/genome.h"
 
 struct mjModel_;
@@ -29,7 +29,8 @@ namespace swarmsense {
 // Which trial to run: its seed and the index of the sample it was drawn for. A scenario with
 // several conditions (e.g. (robots, preys) combinations) runs condition sample % Conditions().
 struct TrialId {
-  explicit TrialId(uint64_t trial_seed, int sample_index = 0) : seed(trial_seed), sample(sample_index) {}
+  explicit TrialId(uint64_t trial_seed, int sample_index = 0)
+      : seed(trial_seed), sample(sample_index) {}
   uint64_t seed;
   int sample;
 };
@@ -82,7 +83,8 @@ class Scenario {
   // A fresh episode (allocates its mjData).
   virtual std::unique_ptr<Episode> NewEpisode() const = 0;
   // Starts trial `trial` of `genome` (resets everything in the episode).
-  virtual void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const = 0;
+  virtual void Begin(Episode& episode, std::span<const double> genome,
+                     const TrialId& trial) const = 0;
   // One control step: sense, think, act, simulate, score, each robot on its own network.
   void Step(Episode& episode) const {
     Sense(episode);

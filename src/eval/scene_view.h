@@ -48,13 +48,13 @@ struct SceneView {
   std::vector<Marker> markers;
   std::vector<Link> links;
   std::vector<Thrust> thrusts;
-  std::vector<Vec2> estimates;  // estimated target positions (collective sensors)
-  std::vector<Vec2> robots;     // robot centres (trails, framing)
-  std::vector<int> carrying;    // indices into `robots` of robots carrying something
-  Vec2 frame_center = Vec2::Zero();          // the region a top-down view should show
-  Vec2 frame_half_extent = Vec2(1.0, 1.0);   // m
-  double time = 0;     // s
-  double fitness = 0;  // so far
+  std::vector<Vec2> estimates;              // estimated target positions (collective sensors)
+  std::vector<Vec2> robots;                 // robot centres (trails, framing)
+  std::vector<int> carrying;                // indices into `robots` of robots carrying something
+  Vec2 frame_center = Vec2::Zero();         // the region a top-down view should show
+  Vec2 frame_half_extent = Vec2(1.0, 1.0);  // m
+  double time = 0;                          // s
+  double fitness = 0;                       // so far
   std::string caption;  // scenario-specific text, e.g. "range 1.95 m  opening 45 deg"
   std::vector<Label> labels;
   // the legend's name for the task objects (markers, or the bodies that are not robots:

@@ -24,8 +24,8 @@ struct TrialStateLayout {
   int hidden = 0;                                      // hidden neurons per robot
   double control_dt = 0.1;                             // s per control step
   std::vector<std::string> counter_names;              // TrialState::counters, in order
-  std::string robot_kind = "robot";   // what the evolved robots are: robot, predator, drone
-  std::string prey_kind = "prey";     // what TrialState::preys are: prey, prey robot
+  std::string robot_kind = "robot";  // what the evolved robots are: robot, predator, drone
+  std::string prey_kind = "prey";    // what TrialState::preys are: prey, prey robot
   std::vector<std::pair<std::string, double>> constants;  // e.g. {"comm_range", 3.0}, SI units
   bool estimates = false, memories = false;  // whether TrialState's estimates / memories are used
   // the target sensors drawn as sectors: axis (robot frame), range and full opening of each;
@@ -64,9 +64,10 @@ struct TrialState {
   std::vector<double> inputs;   // layout.input_names.size() per robot, in [0, 1]
   std::vector<double> outputs;  // layout.output_names.size() per robot, in [0, 1]
   std::vector<double> hidden;   // layout.hidden per robot, the CTRNN states H_i
-  std::vector<double> sensor_range, sensor_opening;  // per robot (experiment A, heterogeneous swarms), m, rad; else empty
-  std::vector<int> carrying;    // per robot (experiment C); else empty
-  std::vector<int> posted;      // per robot: 1 if it broadcast during this step
+  std::vector<double> sensor_range,
+      sensor_opening;         // per robot (experiment A, heterogeneous swarms), m, rad; else empty
+  std::vector<int> carrying;  // per robot (experiment C); else empty
+  std::vector<int> posted;    // per robot: 1 if it broadcast during this step
   // task objects
   std::vector<Pose2> preys;     // preys (experiment A: heading 0) or prey robots (B)
   std::vector<int> prey_state;  // per prey: 0 free, 1 eaten/captured this step (it reappeared)

@@ -61,8 +61,8 @@ class FieldReader {
     if (error != std::errc() || end != field.data() + field.size())
       Fail(what + " '" + field + "' is not an integer");
     if (value < lo || value > hi)
-      Fail(what + " " + field + " is outside [" + std::to_string(lo) + ", " +
-           std::to_string(hi) + "]");
+      Fail(what + " " + field + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
+           "]");
     return value;
   }
   uint64_t Unsigned(const std::string& what) {
@@ -83,8 +83,7 @@ class FieldReader {
   }
   // A count of items that take at least `chars_each` characters of the rest of the text.
   size_t Count(const std::string& what, size_t chars_each) {
-    const auto n = static_cast<size_t>(
-        Integer(what, 0, std::numeric_limits<int32_t>::max()));
+    const auto n = static_cast<size_t>(Integer(what, 0, std::numeric_limits<int32_t>::max()));
     if (n > (text_.size() - pos_) / chars_each)
       Fail(what + " " + std::to_string(n) + " is more than the file holds");
     return n;
@@ -93,7 +92,8 @@ class FieldReader {
   std::string Lines(size_t n, const std::string& what) {
     if (n == 0) Fail("an empty " + what);
     while (pos_ < text_.size() && text_[pos_] != '\n') {
-      if (!std::isspace(static_cast<unsigned char>(text_[pos_]))) Fail("text after the " + what + " count");
+      if (!std::isspace(static_cast<unsigned char>(text_[pos_])))
+        Fail("text after the " + what + " count");
       ++pos_;
     }
     if (pos_ == text_.size()) Fail("ends before the " + what);
@@ -132,17 +132,16 @@ Genome ReadGenome(FieldReader& r, const CheckpointExpected& expected, bool may_b
   const size_t n = r.Count("gene count", 2);
   const int length = expected.genome_length;
   if (length > 0 && static_cast<int>(n) != length && !(may_be_empty && n == 0))
-    r.Misfit("genome of " + std::to_string(n) + " genes, the config needs " +
-                 std::to_string(length),
-             r.line());
+    r.Misfit(
+        "genome of " + std::to_string(n) + " genes, the config needs " + std::to_string(length),
+        r.line());
   Genome genome(n);
   for (double& gene : genome) {
     gene = r.Double("gene");
     if (!std::isfinite(gene)) r.Fail("gene " + ExactDouble(gene) + " is not a finite number");
     if (expected.gene_limit > 0 && std::fabs(gene) > expected.gene_limit)
       r.Misfit("gene " + ExactDouble(gene) + " is outside the config's gene_limit [-" +
-                   ExactDouble(expected.gene_limit) + ", " + ExactDouble(expected.gene_limit) +
-                   "]",
+                   ExactDouble(expected.gene_limit) + ", " + ExactDouble(expected.gene_limit) + "]",
                r.line());
   }
   return genome;
@@ -221,9 +220,9 @@ Checkpoint ParseBody(FieldReader& r, const CheckpointExpected& expected) {
                  ": it is not this run's checkpoint",
              seed_line);
   if (c.config_id != expected.config_id)
-    r.Misfit("checkpoint of a run with another config than " + expected.config +
-                 " (fingerprint " + (c.config_id.empty() ? "none" : c.config_id) +
-                 ", the config's " + expected.config_id + "): it is not this run's checkpoint",
+    r.Misfit("checkpoint of a run with another config than " + expected.config + " (fingerprint " +
+                 (c.config_id.empty() ? "none" : c.config_id) + ", the config's " +
+                 expected.config_id + "): it is not this run's checkpoint",
              config_line);
   return c;
 }

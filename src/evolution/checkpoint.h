@@ -27,12 +27,12 @@ struct GenerationStats {
 };
 
 struct Checkpoint {
-  uint64_t seed = 0;                    // master seed of the run it belongs to
-  std::string config_id;                // TextFingerprint of the run's config ("" in version 1)
-  int generations_done = 0;             // generations 0 .. generations_done-1 are complete
-  int64_t evaluations = 0;              // trials run so far
+  uint64_t seed = 0;                     // master seed of the run it belongs to
+  std::string config_id;                 // TextFingerprint of the run's config ("" in version 1)
+  int generations_done = 0;              // generations 0 .. generations_done-1 are complete
+  int64_t evaluations = 0;               // trials run so far
   std::vector<GenerationStats> history;  // one per completed generation
-  Genome best;                          // highest mean fitness seen in any generation
+  Genome best;                           // highest mean fitness seen in any generation
   double best_fitness = 0;
   int best_generation = -1;
   std::vector<Genome> population;  // the genomes of generation `generations_done`

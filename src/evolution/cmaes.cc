@@ -72,7 +72,10 @@ CmaesParameters CmaesDefaults(int n, int lambda, bool separable) {
 }
 
 Cmaes::Cmaes(const EvolutionConfig& config, int length, uint64_t seed, bool separable)
-    : config_(config), n_(length), seed_(seed), separable_(separable),
+    : config_(config),
+      n_(length),
+      seed_(seed),
+      separable_(separable),
       p_(CmaesDefaults(length, config.population, separable)) {
   // m_0 = 0, sigma_0 = initial_sd, C_0 = I, paths 0
   mean_ = Eigen::VectorXd::Zero(n_);
@@ -112,12 +115,12 @@ void Cmaes::Sample(int generation) {
                        {static_cast<uint64_t>(generation), static_cast<uint64_t>(k)}));
     Eigen::VectorXd z(n_);
     for (int j = 0; j < n_; ++j) z(j) = rng.Normal();
-    y_.col(k) = separable_ ? Eigen::VectorXd(d_.cwiseProduct(z))
-                           : Eigen::VectorXd(b_ * d_.cwiseProduct(z));
+    y_.col(k) =
+        separable_ ? Eigen::VectorXd(d_.cwiseProduct(z)) : Eigen::VectorXd(b_ * d_.cwiseProduct(z));
     // the evaluated genome: x_k = m + sigma y_k, clamped
     for (int j = 0; j < n_; ++j)
-      population_[k][j] = std::clamp(mean_(j) + sigma_ * y_(j, k), -config_.gene_limit,
-                                     config_.gene_limit);
+      population_[k][j] =
+          std::clamp(mean_(j) + sigma_ * y_(j, k), -config_.gene_limit, config_.gene_limit);
   }
 }
 
@@ -133,10 +136,10 @@ void Cmaes::Tell(int generation, std::span<const double> fitness,
   p_sigma_ = (1 - p_.c_sigma) * p_sigma_ +
              std::sqrt(p_.c_sigma * (2 - p_.c_sigma) * p_.mu_eff) * InvSqrtC(y_w);
   const double p_sigma_norm = p_sigma_.norm();
-  const bool h_sigma = p_sigma_norm / std::sqrt(1 - std::pow(1 - p_.c_sigma, 2.0 * (generation + 1))) <
-                       (1.4 + 2 / (N + 1)) * p_.chi_n;
-  p_c_ = (1 - p_.c_c) * p_c_ +
-         (h_sigma ? std::sqrt(p_.c_c * (2 - p_.c_c) * p_.mu_eff) : 0.0) * y_w;
+  const bool h_sigma =
+      p_sigma_norm / std::sqrt(1 - std::pow(1 - p_.c_sigma, 2.0 * (generation + 1))) <
+      (1.4 + 2 / (N + 1)) * p_.chi_n;
+  p_c_ = (1 - p_.c_c) * p_c_ + (h_sigma ? std::sqrt(p_.c_c * (2 - p_.c_c) * p_.mu_eff) : 0.0) * y_w;
   // covariance: rank-one and rank-mu updates; negative weights scaled by n / |C^-1/2 y|^2
   const double delta = (h_sigma ? 0.0 : 1.0) * p_.c_c * (2 - p_.c_c);
   double weight_sum = 0;
@@ -189,16 +192,18 @@ void Cmaes::Restore(int generation, std::vector<Genome> population, const std::s
   read("mean", mean_);
   read("p_sigma", p_sigma_);
   read("p_c", p_c_);
-  const std::vector<double> c = r.Values(separable_ ? "covariance_diagonal" : "covariance",
-                                         static_cast<size_t>(c_.size()));
+  const std::vector<double> c =
+      r.Values(separable_ ? "covariance_diagonal" : "covariance", static_cast<size_t>(c_.size()));
   c_ = Eigen::Map<const Eigen::MatrixXd>(c.data(), c_.rows(), c_.cols());
   r.Finish();
   // the samples follow from it and the seed; they must be the population the checkpoint holds
   Decompose();
   Sample(generation);
   if (population != population_)
-    throw InputError(where + ": corrupt checkpoint: its population is not the one its CMA-ES "
-                             "state samples in generation " + std::to_string(generation));
+    throw InputError(where +
+                     ": corrupt checkpoint: its population is not the one its CMA-ES "
+                     "state samples in generation " +
+                     std::to_string(generation));
 }
 
 }  // namespace swarmsense

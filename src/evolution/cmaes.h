@@ -15,7 +15,6 @@
 #pragma once
 
 #include <Eigen/Dense>
-
 #include <cstdint>
 #include <vector>
 
@@ -33,7 +32,7 @@ struct CmaesParameters {
   std::vector<double> weights;  // lambda weights: mu positive (sum 1), then negative or zero
   double mu_eff = 0;            // variance effective selection mass of the positive weights
   double c_sigma = 0, d_sigma = 0, c_c = 0, c_1 = 0, c_mu = 0;
-  double chi_n = 0;             // E||N(0, I)|| ~ sqrt(n) (1 - 1/(4n) + 1/(21 n^2))
+  double chi_n = 0;  // E||N(0, I)|| ~ sqrt(n) (1 - 1/(4n) + 1/(21 n^2))
 };
 
 // Hansen's defaults; lambda <= 0 means 4 + floor(3 ln n). `separable`: Ros & Hansen's rates.
@@ -60,9 +59,9 @@ class Cmaes : public Optimizer {
   const CmaesParameters& parameters() const { return p_; }
 
  private:
-  void Decompose();                                  // B and D from C
+  void Decompose();                                          // B and D from C
   Eigen::VectorXd InvSqrtC(const Eigen::VectorXd& y) const;  // C^-1/2 y = B D^-1 B^T y
-  void Sample(int generation);                       // y_k and the population of `generation`
+  void Sample(int generation);  // y_k and the population of `generation`
 
   EvolutionConfig config_;
   int n_;
@@ -71,10 +70,10 @@ class Cmaes : public Optimizer {
   CmaesParameters p_;
   Eigen::VectorXd mean_, p_sigma_, p_c_;
   double sigma_;
-  Eigen::MatrixXd c_;        // covariance, n x n (full) or n x 1, its diagonal (separable)
-  Eigen::MatrixXd b_;        // eigenvectors of C (full only)
-  Eigen::VectorXd d_;        // square roots of its eigenvalues (separable: of its diagonal)
-  Eigen::MatrixXd y_;        // column k: y_k of the current generation
+  Eigen::MatrixXd c_;  // covariance, n x n (full) or n x 1, its diagonal (separable)
+  Eigen::MatrixXd b_;  // eigenvectors of C (full only)
+  Eigen::VectorXd d_;  // square roots of its eigenvalues (separable: of its diagonal)
+  Eigen::MatrixXd y_;  // column k: y_k of the current generation
   std::vector<Genome> population_;
 };
 

@@ -14,11 +14,11 @@ namespace swarmsense {
 
 // OpenAI-ES (Salimans et al. 2017) hyper-parameters; defaults from their paper and code.
 struct OpenAiEsConfig {
-  double noise_sd = 0.02;        // sigma of the perturbations
-  double learning_rate = 0.01;   // Adam's (or SGD's) step size
-  bool adam = true;              // Adam (beta 0.9, 0.999) or SGD with momentum
-  double momentum = 0.9;         // SGD only
-  double weight_decay = 0.005;   // L2 coefficient added to the gradient
+  double noise_sd = 0.02;       // sigma of the perturbations
+  double learning_rate = 0.01;  // Adam's (or SGD's) step size
+  bool adam = true;             // Adam (beta 0.9, 0.999) or SGD with momentum
+  double momentum = 0.9;        // SGD only
+  double weight_decay = 0.005;  // L2 coefficient added to the gradient
 };
 
 // MAP-Elites (Mouret & Clune 2015): cells per descriptor axis.
@@ -28,9 +28,9 @@ struct MapElitesConfig {
 
 // Novelty search (Lehman & Stanley 2011) on the GA's breeding.
 struct NoveltyConfig {
-  int k = 15;                     // nearest neighbours of the novelty score
-  int archive_per_generation = 6; // genomes added to the archive at random each generation
-  double fitness_weight = 0;      // score = (1 - w) novelty + w fitness, both min-max scaled
+  int k = 15;                      // nearest neighbours of the novelty score
+  int archive_per_generation = 6;  // genomes added to the archive at random each generation
+  double fitness_weight = 0;       // score = (1 - w) novelty + w fitness, both min-max scaled
 };
 
 struct EvolutionConfig {

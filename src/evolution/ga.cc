@@ -15,7 +15,8 @@ std::vector<Genome> InitialPopulation(const EvolutionConfig& config, int length,
   for (int g = 0; g < config.population; ++g) {
     // one stream per genome, so the population does not depend on evaluation order
     Rng rng(DeriveSeed(seed, RngPurpose::kInitialGenome, {static_cast<uint64_t>(g)}));
-    for (double& gene : population[g]) gene = Clamp(rng.Normal() * config.initial_sd, config.gene_limit);
+    for (double& gene : population[g])
+      gene = Clamp(rng.Normal() * config.initial_sd, config.gene_limit);
   }
   return population;
 }

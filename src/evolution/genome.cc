@@ -44,7 +44,8 @@ GenomeFile ParseGenomeFile(const std::string& text, const std::string& path, dou
     if (expected < 0) {
       // header: "key: value" up to "genes: N"
       const size_t colon = line.find(':');
-      if (colon == std::string::npos) fail("expected 'key: value' or 'genes: N', got " + QuotedValue(line));
+      if (colon == std::string::npos)
+        fail("expected 'key: value' or 'genes: N', got " + QuotedValue(line));
       const std::string key = Trim(line.substr(0, colon)), value = Trim(line.substr(colon + 1));
       if (key != "genes") {
         file.header[key] = value;
@@ -52,7 +53,8 @@ GenomeFile ParseGenomeFile(const std::string& text, const std::string& path, dou
       }
       char* end = nullptr;
       expected = std::strtol(value.c_str(), &end, 10);
-      if (value.empty() || *end != '\0' || expected <= 0) fail("bad gene count " + QuotedValue(value));
+      if (value.empty() || *end != '\0' || expected <= 0)
+        fail("bad gene count " + QuotedValue(value));
       continue;
     }
     // gene lines: "index value"
@@ -66,7 +68,8 @@ GenomeFile ParseGenomeFile(const std::string& text, const std::string& path, dou
            " was expected");
     char* end = nullptr;
     const double value = std::strtod(value_text.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(value)) fail("gene value " + QuotedValue(value_text) + " is not a number");
+    if (*end != '\0' || !std::isfinite(value))
+      fail("gene value " + QuotedValue(value_text) + " is not a number");
     if (std::fabs(value) > limit)
       fail("gene " + std::to_string(index) + " = " + value_text + " is outside [-" +
            ExactDouble(limit) + ", " + ExactDouble(limit) + "]");

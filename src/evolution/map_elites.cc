@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
@@ -19,9 +19,9 @@ int GridCell(const Descriptor& descriptor, const std::vector<DescriptorAxis>& ax
   for (size_t a = 0; a < axes.size(); ++a) {
     // the bin of this axis, the interval's ends in the edge bins
     const double x = (descriptor[a] - axes[a].lo) / (axes[a].hi - axes[a].lo);
-    const int bin = std::isfinite(x) ? std::clamp(static_cast<int>(std::floor(x * grid[a])), 0,
-                                                  grid[a] - 1)
-                                     : 0;
+    const int bin = std::isfinite(x)
+                        ? std::clamp(static_cast<int>(std::floor(x * grid[a])), 0, grid[a] - 1)
+                        : 0;
     cell = cell * grid[a] + bin;
   }
   return cell;
@@ -29,7 +29,10 @@ int GridCell(const Descriptor& descriptor, const std::vector<DescriptorAxis>& ax
 
 MapElites::MapElites(const EvolutionConfig& config, int length, uint64_t seed,
                      const std::vector<DescriptorAxis>& axes)
-    : config_(config), n_(length), seed_(seed), axes_(axes),
+    : config_(config),
+      n_(length),
+      seed_(seed),
+      axes_(axes),
       population_(InitialPopulation(config, length, seed)) {}
 
 void MapElites::Breed(int generation) {
@@ -131,8 +134,9 @@ void MapElites::Restore(int generation, std::vector<Genome> population, const st
   else
     population_ = InitialPopulation(config_, n_, seed_);
   if (population != population_)
-    throw InputError(where + ": corrupt checkpoint: its population is not the one its "
-                             "MAP-Elites archive breeds in generation " +
+    throw InputError(where +
+                     ": corrupt checkpoint: its population is not the one its "
+                     "MAP-Elites archive breeds in generation " +
                      std::to_string(generation));
 }
 

@@ -45,7 +45,9 @@ double NoveltyScore(size_t i, const std::vector<Descriptor>& points,
 
 NoveltySearch::NoveltySearch(const EvolutionConfig& config, int length, uint64_t seed,
                              const std::vector<DescriptorAxis>& axes)
-    : config_(config), seed_(seed), axes_(axes),
+    : config_(config),
+      seed_(seed),
+      axes_(axes),
       population_(InitialPopulation(config, length, seed)) {}
 
 Descriptor NoveltySearch::Scaled(const Descriptor& d) const {

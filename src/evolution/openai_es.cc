@@ -41,7 +41,8 @@ OpenAiEs::OpenAiEs(const EvolutionConfig& config, int length, uint64_t seed)
 std::vector<double> OpenAiEs::Perturbed(int i) const {
   const double sign = i % 2 == 0 ? 1.0 : -1.0;
   std::vector<double> x(n_);
-  for (int j = 0; j < n_; ++j) x[j] = theta_[j] + sign * config_.openai_es.noise_sd * eps_[i / 2][j];
+  for (int j = 0; j < n_; ++j)
+    x[j] = theta_[j] + sign * config_.openai_es.noise_sd * eps_[i / 2][j];
   return x;
 }
 
@@ -120,8 +121,10 @@ void OpenAiEs::Restore(int generation, std::vector<Genome> population, const std
   // the pairs follow from theta and the seed; they must be the checkpoint's population
   Sample(generation);
   if (population != population_)
-    throw InputError(where + ": corrupt checkpoint: its population is not the one its OpenAI-ES "
-                             "state samples in generation " + std::to_string(generation));
+    throw InputError(where +
+                     ": corrupt checkpoint: its population is not the one its OpenAI-ES "
+                     "state samples in generation " +
+                     std::to_string(generation));
 }
 
 }  // namespace swarmsense

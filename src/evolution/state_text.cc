@@ -33,7 +33,8 @@ std::vector<double> StateReader::Values(const std::string& name, size_t count) {
   std::vector<double> values(count);
   for (double& v : values) {
     std::string field;
-    if (!(line >> field)) Fail("'" + name + "' holds fewer than " + std::to_string(count) + " values");
+    if (!(line >> field))
+      Fail("'" + name + "' holds fewer than " + std::to_string(count) + " values");
     char* end = nullptr;
     v = std::strtod(field.c_str(), &end);
     if (*end != '\0' || !std::isfinite(v)) Fail("'" + name + "' holds '" + field + "'");
@@ -48,8 +49,8 @@ void StateReader::Finish() const {
 }
 
 void StateReader::Fail(const std::string& what) const {
-  throw InputError(where_ + ": corrupt checkpoint: optimizer state line " +
-                   std::to_string(next_) + ": " + what);
+  throw InputError(where_ + ": corrupt checkpoint: optimizer state line " + std::to_string(next_) +
+                   ": " + what);
 }
 
 }  // namespace swarmsense

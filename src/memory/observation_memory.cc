@@ -20,9 +20,8 @@ void ObservationMemory::Merge(std::span<const Observation> received) {
 }
 
 void ObservationMemory::Expire(double now, double seconds_per_unit) {
-  std::erase_if(entries_, [&](const Observation& e) {
-    return now >= e.time + e.units * seconds_per_unit;
-  });
+  std::erase_if(entries_,
+                [&](const Observation& e) { return now >= e.time + e.units * seconds_per_unit; });
 }
 
 }  // namespace swarmsense

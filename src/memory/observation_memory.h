@@ -15,9 +15,9 @@
 namespace swarmsense {
 
 struct Observation {
-  int object = -1;              // which object (simulator identity; data association)
-  double time = 0;              // s, when it was observed
-  int units = 0;                // what was left of it then
+  int object = -1;               // which object (simulator identity; data association)
+  double time = 0;               // s, when it was observed
+  int units = 0;                 // what was left of it then
   Vec2 position = Vec2::Zero();  // m, world frame (robots know their global pose)
 };
 

@@ -33,7 +33,8 @@ int RowsPerContact(const mjModel* m, int a, int b) {
 }
 
 bool Collide(const mjModel* m, int a, int b) {
-  return (m->geom_contype[a] & m->geom_conaffinity[b]) || (m->geom_contype[b] & m->geom_conaffinity[a]);
+  return (m->geom_contype[a] & m->geom_conaffinity[b]) ||
+         (m->geom_contype[b] & m->geom_conaffinity[a]);
 }
 
 bool IsStatic(const mjModel* m, int geom) { return m->body_weldid[m->geom_bodyid[geom]] == 0; }
@@ -50,7 +51,8 @@ std::pair<int, int> WorstPartner(const mjModel* m, int g, const std::vector<int>
   std::pair<int, int> worst{0, 0};
   for (int h : partners) {
     if (!Collide(m, g, h)) continue;
-    const int points = PointsPerPair(m->geom_type[g], m->geom_type[h]), rows = RowsPerContact(m, g, h);
+    const int points = PointsPerPair(m->geom_type[g], m->geom_type[h]),
+              rows = RowsPerContact(m, g, h);
     if (points * rows > worst.first * worst.second) worst = {points, rows};
   }
   return worst;
@@ -63,7 +65,8 @@ Room BodyRoom(const mjModel* m, const std::vector<int>& own, const std::vector<i
   for (int g : own) {
     // every plane it collides with, once per contact point
     for (int p : planes)
-      if (Collide(m, g, p)) room.Add(PointsPerPair(m->geom_type[g], mjGEOM_PLANE), RowsPerContact(m, g, p));
+      if (Collide(m, g, p))
+        room.Add(PointsPerPair(m->geom_type[g], mjGEOM_PLANE), RowsPerContact(m, g, p));
     // a corner's walls, then its share of the neighbours' pairs
     const auto wall = WorstPartner(m, g, walls);
     room.Add(kStaticGeomsAtOnce * wall.first, wall.second);
@@ -79,8 +82,8 @@ std::vector<int> PartnerKinds(const mjModel* m, const std::vector<std::vector<in
   std::vector<int> kinds;
   auto same = [m](int a, int b) {
     return m->geom_type[a] == m->geom_type[b] && m->geom_contype[a] == m->geom_contype[b] &&
-           m->geom_conaffinity[a] == m->geom_conaffinity[b] && m->geom_condim[a] == m->geom_condim[b] &&
-           m->geom_priority[a] == m->geom_priority[b];
+           m->geom_conaffinity[a] == m->geom_conaffinity[b] &&
+           m->geom_condim[a] == m->geom_condim[b] && m->geom_priority[a] == m->geom_priority[b];
   };
   for (const std::vector<int>& geoms : own)
     for (int g : geoms) {

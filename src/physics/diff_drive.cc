@@ -109,14 +109,16 @@ DiffDrive::DiffDrive(const mjModel* m, const std::string& prefix, Fidelity fidel
     wheel_base_ = Spacing(m, mjOBJ_GEOM, left, right, base_body_);
     wheel_radius_ = m->geom_size[3 * left];
   } else {
-    const char* what = fidelity == Fidelity::kAquatic ? "site" : "geom left_wheel/right_wheel or site";
+    const char* what =
+        fidelity == Fidelity::kAquatic ? "site" : "geom left_wheel/right_wheel or site";
     const int ls = Require(m, mjOBJ_SITE, prefix + "left_thruster", source, what);
     const int rs = Require(m, mjOBJ_SITE, prefix + "right_thruster", source, what);
     wheel_base_ = Spacing(m, mjOBJ_SITE, ls, rs, base_body_);
     if (fidelity == Fidelity::kAquatic) left_site_ = ls, right_site_ = rs;
     const int numeric = mj_name2id(m, mjOBJ_NUMERIC, (prefix + "wheel_base").c_str());
     if (numeric >= 0) {
-      const double declared = m->numeric_size[numeric] >= 1 ? m->numeric_data[m->numeric_adr[numeric]] : 0;
+      const double declared =
+          m->numeric_size[numeric] >= 1 ? m->numeric_data[m->numeric_adr[numeric]] : 0;
       if (!(declared > 0))
         throw InputError(source + ": the numeric 'wheel_base' must hold one positive number (m)");
       wheel_base_ = declared;
@@ -146,9 +148,11 @@ static double HingeInertia(const mjModel* m, int joint) {
   return about_axis + m->dof_armature[m->jnt_dofadr[joint]];
 }
 
-void DiffDrive::SetUpImplicitServos(const mjModel* m, const std::string& prefix, const std::string& source) {
+void DiffDrive::SetUpImplicitServos(const mjModel* m, const std::string& prefix,
+                                    const std::string& source) {
   const int numeric = mj_name2id(m, mjOBJ_NUMERIC, (prefix + "implicit_servo").c_str());
-  if (numeric < 0 || m->numeric_size[numeric] < 1 || m->numeric_data[m->numeric_adr[numeric]] != 1) return;
+  if (numeric < 0 || m->numeric_size[numeric] < 1 || m->numeric_data[m->numeric_adr[numeric]] != 1)
+    return;
   int* dofs[2] = {&left_wheel_dof_, &right_wheel_dof_};
   const int motors[2] = {left_motor_, right_motor_};
   for (int side = 0; side < 2; ++side) {
@@ -177,14 +181,15 @@ void DiffDrive::SetUpThrusters(const mjModel* m, const std::string& prefix, cons
                                const std::string& source, const DiffDrive* same_model) {
   // the water is the scene's medium (WaterOptionAttributes)
   if (m->opt.density <= 0)
-    throw InputError(source + ": the aquatic fidelity needs a scene with water (option density > 0)");
+    throw InputError(source +
+                     ": the aquatic fidelity needs a scene with water (option density > 0)");
   // MuJoCo's equivalent inertia box of the base: s_x = sqrt(6 (I_y + I_z - I_x) / m), ...
   const mjtNum* inertia = m->body_inertia + 3 * base_body_;
   const double mass = m->body_mass[base_body_];
   double box[3];
   for (int i = 0; i < 3; ++i)
-    box[i] = std::sqrt(std::max(mjMINVAL, inertia[(i + 1) % 3] + inertia[(i + 2) % 3] - inertia[i]) /
-                       mass * 6.0);
+    box[i] = std::sqrt(
+        std::max(mjMINVAL, inertia[(i + 1) % 3] + inertia[(i + 2) % 3] - inertia[i]) / mass * 6.0);
   // surge drag: rho s_y s_z / 2 v|v| + 3 pi mu s v; yaw drag: rho s_z (s_x^4 + s_y^4) / 64 w|w|
   // + pi mu s^3 w; s the box's mean side
   const double side = (box[0] + box[1] + box[2]) / 3;
@@ -207,7 +212,8 @@ Pose2 DiffDrive::GetPose(const mjData* d) const {
   const mjtNum* q = d->qpos + qpos_;
   if (fidelity_ == Fidelity::kKinematic) return {q[0], q[1], q[2]};
   // yaw of the free body's quaternion (w, x, y, z)
-  const double yaw = std::atan2(2 * (q[3] * q[6] + q[4] * q[5]), 1 - 2 * (q[5] * q[5] + q[6] * q[6]));
+  const double yaw =
+      std::atan2(2 * (q[3] * q[6] + q[4] * q[5]), 1 - 2 * (q[5] * q[5] + q[6] * q[6]));
   return {q[0], q[1], yaw};
 }
 
@@ -220,7 +226,8 @@ void DiffDrive::SetPose(const mjModel* m, mjData* d, const Pose2& pose) const {
     for (int i = 0; i < 3; ++i) d->qvel[dof_ + i] = 0;
     return;
   }
-  // free joint: position at the model's height (the aquatic hull at its waterline), yaw-only orientation, all of it at rest
+  // free joint: position at the model's height (the aquatic hull at its waterline), yaw-only
+  // orientation, all of it at rest
   q[0] = pose.x;
   q[1] = pose.y;
   q[2] = base_z_;

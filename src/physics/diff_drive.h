@@ -25,9 +25,9 @@
 //   aquatic:   thrust allocation from the hull's own drag: the thrusters push the surge force
 //              that holds v = (vl + vr) / 2 and the yaw moment that holds omega = (vr - vl) / d,
 //              in steady state on calm water, as a boat's controller would:
-//                F(v) = k2 v|v| + k1 v,       k2 = rho s_y s_z / 2, k1 = 3 pi mu (s_x + s_y + s_z) / 3,
-//                M(w) = c2 w|w| + c1 w,       c2 = rho s_z (s_x^4 + s_y^4) / 64, c1 = pi mu s^3,
-//                T_left = F / 2 - M / (2 a),  T_right = F / 2 + M / (2 a),
+//                F(v) = k2 v|v| + k1 v,       k2 = rho s_y s_z / 2, k1 = 3 pi mu (s_x + s_y + s_z)
+//                / 3, M(w) = c2 w|w| + c1 w,       c2 = rho s_z (s_x^4 + s_y^4) / 64, c1 = pi mu
+//                s^3, T_left = F / 2 - M / (2 a),  T_right = F / 2 + M / (2 a),
 //              MuJoCo's inertia-box drag coefficients of the base body (box s_x, s_y, s_z, mean
 //              side s), a the thrusters' lateral arm (half their spacing), each thrust clamped
 //              to the actuator's range. Equal set-points v settle at speed v (T = F(v) / 2, as
@@ -41,7 +41,6 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
-
 #include <string>
 #include <vector>
 
@@ -89,19 +88,23 @@ class DiffDrive {
   // Steady surge drag F(v) (N) at forward speed v, and yaw drag M(w) (N m) at yaw rate w
   // (aquatic; MuJoCo's inertia-box coefficients, above).
   double SurgeDrag(double v) const { return drag_quadratic_ * v * std::fabs(v) + drag_linear_ * v; }
-  double YawDrag(double w) const { return yaw_drag_quadratic_ * w * std::fabs(w) + yaw_drag_linear_ * w; }
+  double YawDrag(double w) const {
+    return yaw_drag_quadratic_ * w * std::fabs(w) + yaw_drag_linear_ * w;
+  }
   // Thrusts (N, unclamped) that hold the set-points (vl, vr) in steady state (aquatic).
   void Thrusts(double v_left, double v_right, double* left, double* right) const;
 
   int base_body() const { return base_body_; }
-  int qpos_address() const { return qpos_; }  // first qpos of the base's joints
-  int dof_address() const { return dof_; }    // first dof of the base's joints
+  int qpos_address() const { return qpos_; }             // first qpos of the base's joints
+  int dof_address() const { return dof_; }               // first dof of the base's joints
   double wheel_base() const { return wheel_base_; }      // m, distance between the wheels
   double wheel_radius() const { return wheel_radius_; }  // m (0 for the aquatic drone)
   // m, radius of the base's first geom (a capsule's: its radius plus half its length)
   double body_radius() const { return body_radius_; }
   double max_thrust() const { return max_thrust_; }  // N per thruster (aquatic)
-  double thruster_arm() const { return thruster_arm_; }  // m, lateral arm of each thruster (aquatic)
+  double thruster_arm() const {
+    return thruster_arm_;
+  }                                                  // m, lateral arm of each thruster (aquatic)
   int left_actuator() const { return left_motor_; }  // motor or thruster actuator, or -1
   int right_actuator() const { return right_motor_; }
   int left_thruster_site() const { return left_site_; }  // aquatic, else -1
@@ -117,22 +120,23 @@ class DiffDrive {
                       const std::string& source, const DiffDrive* same_model);
   // The implicit servos' wheel dofs and scales, when the model asks for them (wheeled).
   void SetUpImplicitServos(const mjModel* m, const std::string& prefix, const std::string& source);
-  // The set-point `w_cmd` (rad/s) of motor `side` (0 left, 1 right) as ctrl, implicit when the model asks for it.
+  // The set-point `w_cmd` (rad/s) of motor `side` (0 left, 1 right) as ctrl, implicit when the
+  // model asks for it.
   double ServoControl(const mjData* d, int side, double w_cmd) const;
 
   Fidelity fidelity_ = Fidelity::kKinematic;
   int base_body_ = -1;
-  int qpos_ = -1, dof_ = -1;           // first qpos / dof address of the base's joints
+  int qpos_ = -1, dof_ = -1;  // first qpos / dof address of the base's joints
   int left_motor_ = -1, right_motor_ = -1;
   int left_wheel_dof_ = -1, right_wheel_dof_ = -1;  // wheeled, with an implicit servo, else -1
-  double servo_scale_[2] = {1, 1};                    // 1 / (1 + kv dt / I) per motor (wheeled)
-  double servo_gear_[2] = {1, 1};                     // the motors' gears
+  double servo_scale_[2] = {1, 1};                  // 1 / (1 + kv dt / I) per motor (wheeled)
+  double servo_gear_[2] = {1, 1};                   // the motors' gears
   int left_site_ = -1, right_site_ = -1;
-  double base_z_ = 0;                  // initial height of the base (wheeled)
+  double base_z_ = 0;  // initial height of the base (wheeled)
   double wheel_base_ = 0, wheel_radius_ = 0, body_radius_ = 0;
   double drag_quadratic_ = 0, drag_linear_ = 0, max_thrust_ = 0;  // aquatic
   double yaw_drag_quadratic_ = 0, yaw_drag_linear_ = 0, thruster_arm_ = 0;
-  HullHydrostatics hydrostatics_;                                 // aquatic
+  HullHydrostatics hydrostatics_;  // aquatic
 };
 
 }  // namespace swarmsense

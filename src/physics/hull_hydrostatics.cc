@@ -60,9 +60,10 @@ void HullHydrostatics::Apply(mjData* d, int qpos_address, int dof_address) const
     const double surface = WaterSurfaceHeight(water_, bottom[0], bottom[1], d->time);
     const double depth = std::clamp(surface - bottom[2], 0.0, height_);
     const double lift = water_.density * gravity_ * column_area * depth;
-    const mjtNum arm[3] = {bottom[0] - com[0], bottom[1] - com[1], bottom[2] + 0.5 * depth - com[2]};
+    const mjtNum arm[3] = {bottom[0] - com[0], bottom[1] - com[1],
+                           bottom[2] + 0.5 * depth - com[2]};
     wrench[2] += lift;
-    wrench[3] += arm[1] * lift;   // (arm x (0, 0, lift))
+    wrench[3] += arm[1] * lift;  // (arm x (0, 0, lift))
     wrench[4] -= arm[0] * lift;
   }
   // heave damping, and roll and pitch damping about the hull's own axes (a free joint's

@@ -52,8 +52,8 @@ class HullHydrostatics {
   double mass_ = 0, gravity_ = 9.81;
   double area_ = 0, height_ = 0, bottom_z_ = 0;
   double column_x_ = 0, column_y_ = 0, column_centre_x_ = 0, column_centre_y_ = 0;
-  double com_[3] = {0, 0, 0};        // centre of mass in the body frame
-  double heave_damping_ = 0;         // N s/m
+  double com_[3] = {0, 0, 0};                    // centre of mass in the body frame
+  double heave_damping_ = 0;                     // N s/m
   double roll_damping_ = 0, pitch_damping_ = 0;  // N m s/rad
 };
 

@@ -14,8 +14,8 @@ constexpr double kSlack = 1e-9;
 
 void KinematicSpeedLimit::Add(const DiffDrive& robot, double max_speed) {
   if (robot.fidelity() != Fidelity::kKinematic) return;
-  limits_.push_back({robot.qpos_address(), robot.dof_address(), max_speed,
-                     2 * max_speed / robot.wheel_base()});
+  limits_.push_back(
+      {robot.qpos_address(), robot.dof_address(), max_speed, 2 * max_speed / robot.wheel_base()});
 }
 
 void KinematicSpeedLimit::Apply(const mjModel* m, mjData* d) const {

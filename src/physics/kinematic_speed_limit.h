@@ -13,8 +13,8 @@
 // the step's displacement (qpos += timestep * qvel) is taken back by the same amount, so qpos
 // and qvel stay consistent. Walls stop and slide robots before the step (kinematic_walls.h), so
 // what is left here are robot-robot contacts; whatever penetration the cap leaves is resolved
-// by the contacts of the next steps, no faster than the wheels allow. Robots of the wheeled and aquatic
-// fidelities are real dynamics and are not limited.
+// by the contacts of the next steps, no faster than the wheels allow. Robots of the wheeled and
+// aquatic fidelities are real dynamics and are not limited.
 #pragma once
 
 #include <mujoco/mujoco.h>

@@ -39,7 +39,8 @@ bool KinematicWalls::PushOut(const Wall& wall, double radius, Vec2* end) {
   const double out_x = std::fabs(x) - wall.half_x, out_y = std::fabs(y) - wall.half_y;
   // outside: push along the line from the box's closest point, to `radius` from it
   if (out_x > 0 || out_y > 0) {
-    const double cx = std::clamp(x, -wall.half_x, wall.half_x), cy = std::clamp(y, -wall.half_y, wall.half_y);
+    const double cx = std::clamp(x, -wall.half_x, wall.half_x),
+                 cy = std::clamp(y, -wall.half_y, wall.half_y);
     const Vec2 away(x - cx, y - cy);
     const double distance = away.norm();
     if (distance >= radius) return false;
@@ -49,8 +50,10 @@ bool KinematicWalls::PushOut(const Wall& wall, double radius, Vec2* end) {
   }
   // inside the box: out through the nearest face
   Vec2 local(x, y);
-  if (out_x > out_y) local.x() = std::copysign(wall.half_x + radius, x);
-  else local.y() = std::copysign(wall.half_y + radius, y);
+  if (out_x > out_y)
+    local.x() = std::copysign(wall.half_x + radius, x);
+  else
+    local.y() = std::copysign(wall.half_y + radius, y);
   *end = wall.centre + local.x() * wall.axis + local.y() * normal_axis;
   return true;
 }

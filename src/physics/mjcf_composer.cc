@@ -18,13 +18,13 @@ using tinyxml2::XMLNode;
 
 // Attributes that hold an element's own name or a reference to a named element.
 static const char* const kNameAttributes[] = {
-    "name",   "joint",  "joint1", "joint2", "jointinparent", "body",      "body1",
-    "body2",  "site",   "geom",   "geom1",  "geom2",         "tendon",    "tendon1",
-    "tendon2", "objname", "target", "actuator", "cranksite", "slidersite"};
+    "name",    "joint",   "joint1", "joint2",   "jointinparent", "body",      "body1",
+    "body2",   "site",    "geom",   "geom1",    "geom2",         "tendon",    "tendon1",
+    "tendon2", "objname", "target", "actuator", "cranksite",     "slidersite"};
 
 // Sections copied once per instance (they name the instance's elements).
-static const char* const kInstanceSections[] = {"actuator", "sensor", "contact", "tendon",
-                                                "equality", "custom"};
+static const char* const kInstanceSections[] = {"actuator", "sensor",   "contact",
+                                                "tendon",   "equality", "custom"};
 // Sections copied once per model file (shared classes and assets).
 static const char* const kSharedSections[] = {"default", "asset"};
 
@@ -32,8 +32,7 @@ static void PrefixNames(XMLElement* element, const std::string& prefix) {
   for (const char* attribute : kNameAttributes)
     if (const char* value = element->Attribute(attribute))
       element->SetAttribute(attribute, (prefix + value).c_str());
-  for (XMLElement* child = element->FirstChildElement(); child;
-       child = child->NextSiblingElement())
+  for (XMLElement* child = element->FirstChildElement(); child; child = child->NextSiblingElement())
     PrefixNames(child, prefix);
 }
 
@@ -45,10 +44,12 @@ static void CheckModelFile(const XMLDocument& model, const std::string& path) {
   std::function<void(const XMLElement*)> visit = [&](const XMLElement* e) {
     const std::string where = path + ":" + std::to_string(e->GetLineNum());
     if (std::strcmp(e->Name(), "include") == 0)
-      throw InputError(where + ": <include> is not supported in a model file (only the file's "
-                               "own elements are copied into a scene); put them in the file");
+      throw InputError(where +
+                       ": <include> is not supported in a model file (only the file's "
+                       "own elements are copied into a scene); put them in the file");
     if (const char* file = e->Attribute("file")) {
-      const std::filesystem::path named = file[0] == '/' ? std::filesystem::path(file) : folder / file;
+      const std::filesystem::path named =
+          file[0] == '/' ? std::filesystem::path(file) : folder / file;
       if (PathExists(named.string())) {
         try {
           RequireRegularFile(named.string(), "file of <" + std::string(e->Name()) + ">",
@@ -68,8 +69,8 @@ MjcfComposer::MjcfComposer(const std::string& scene_xml, const std::string& sour
     : scene_(std::make_unique<XMLDocument>()), source_(source) {
   if (scene_->Parse(scene_xml.c_str(), scene_xml.size()) != tinyxml2::XML_SUCCESS ||
       !scene_->FirstChildElement("mujoco"))
-    throw InputError(source + ": scene is not an MJCF document: " +
-                     std::string(scene_->ErrorStr()));
+    throw InputError(source +
+                     ": scene is not an MJCF document: " + std::string(scene_->ErrorStr()));
 }
 
 MjcfComposer::~MjcfComposer() = default;

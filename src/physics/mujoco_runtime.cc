@@ -77,8 +77,7 @@ static ModelPtr LoadXmlOrThrow(const char* name, const mjVFS* vfs, const std::st
   // the compiler catches its own warnings and leaves the last one in the buffer
   if (warnings.empty() && !IsSimulationWarning(error)) warnings = error;
   if (!warnings.empty())
-    throw InputError(source + ": MuJoCo warning, model refused: " +
-                     CappedError(warnings));
+    throw InputError(source + ": MuJoCo warning, model refused: " + CappedError(warnings));
   return owned;
 }
 
@@ -119,10 +118,10 @@ DataPtr MakeData(const mjModel* m) {
 
 std::string SimulationProblem(const mjModel* m, const mjData* d) {
   // MuJoCo's own warning counters
-  static const char* kNames[mjNWARNING] = {
-      "near-singular inertia", "contact buffer full", "constraint buffer full",
-      "visual geom buffer full", "bad number in qpos", "bad number in qvel",
-      "bad number in qacc", "bad number in ctrl"};
+  static const char* kNames[mjNWARNING] = {"near-singular inertia",  "contact buffer full",
+                                           "constraint buffer full", "visual geom buffer full",
+                                           "bad number in qpos",     "bad number in qvel",
+                                           "bad number in qacc",     "bad number in ctrl"};
   for (int i = 0; i < mjNWARNING; ++i)
     if (d->warning[i].number > 0) return std::string("MuJoCo warning: ") + kNames[i];
   // and a final look at the state itself

@@ -15,16 +15,19 @@ std::string ContactAttributes(const mjModel* m, int g) {
   std::string text = " condim=\"" + std::to_string(m->geom_condim[g]) + "\" friction=\"" +
                      ExactDouble(f[0]) + " " + ExactDouble(f[0]) + " " + ExactDouble(f[1]) + " " +
                      ExactDouble(f[2]) + " " + ExactDouble(f[2]) + "\" solref=\"";
-  for (int i = 0; i < mjNREF; ++i) text += (i ? " " : "") + ExactDouble(m->geom_solref[mjNREF * g + i]);
+  for (int i = 0; i < mjNREF; ++i)
+    text += (i ? " " : "") + ExactDouble(m->geom_solref[mjNREF * g + i]);
   text += "\" solimp=\"";
-  for (int i = 0; i < mjNIMP; ++i) text += (i ? " " : "") + ExactDouble(m->geom_solimp[mjNIMP * g + i]);
+  for (int i = 0; i < mjNIMP; ++i)
+    text += (i ? " " : "") + ExactDouble(m->geom_solimp[mjNIMP * g + i]);
   return text + "\"";
 }
 
 }  // namespace
 
 std::string PredefinedPairsXml(const mjModel* m) {
-  if (m->npair || m->nexclude || mjENABLED(mjENBL_OVERRIDE) || m->opt.collision != mjCOL_ALL) return "";
+  if (m->npair || m->nexclude || mjENABLED(mjENBL_OVERRIDE) || m->opt.collision != mjCOL_ALL)
+    return "";
   // the one moving body whose geoms can collide
   int body = -1;
   for (int g = 0; g < m->ngeom; ++g) {
@@ -40,10 +43,11 @@ std::string PredefinedPairsXml(const mjModel* m) {
     if (m->geom_bodyid[g1] != 0) continue;
     for (int g2 = 0; g2 < m->ngeom; ++g2) {
       if (m->geom_bodyid[g2] != body) continue;
-      if (!(m->geom_contype[g1] & m->geom_conaffinity[g2]) && !(m->geom_contype[g2] & m->geom_conaffinity[g1]))
+      if (!(m->geom_contype[g1] & m->geom_conaffinity[g2]) &&
+          !(m->geom_contype[g2] & m->geom_conaffinity[g1]))
         continue;
-      if (m->geom_priority[g1] == m->geom_priority[g2] || m->geom_margin[g1] || m->geom_margin[g2] ||
-          m->geom_gap[g1] || m->geom_gap[g2])
+      if (m->geom_priority[g1] == m->geom_priority[g2] || m->geom_margin[g1] ||
+          m->geom_margin[g2] || m->geom_gap[g1] || m->geom_gap[g2])
         return "";
       const char* name1 = mj_id2name(m, mjOBJ_GEOM, g1);
       const char* name2 = mj_id2name(m, mjOBJ_GEOM, g2);

@@ -13,7 +13,8 @@
 //       drag_scale: 0.8       # x the water's density and viscosity in MuJoCo's drag (aquatic only)
 //       latency_steps: 1      # control steps between a set-point and the wheels (0 or 1 drawn)
 //     sensors:
-//       noise_sd: 0.02        # the reality's sensor noise is the faults' (src/faults/fault_config.h)
+//       noise_sd: 0.02        # the reality's sensor noise is the faults'
+//       (src/faults/fault_config.h)
 //
 // Absent, nothing changes: no parameter is applied and no trial differs by a bit.
 #pragma once
@@ -61,8 +62,8 @@ inline constexpr double kRealityNoiseMax = 0.05;
 
 // A named, drawn pseudo-reality and its sensor noise (faults.sensors.noise_sd).
 struct DrawnReality {
-  std::string name;    // "reality_01", ...
-  uint64_t seed = 0;   // the seed it was drawn from
+  std::string name;   // "reality_01", ...
+  uint64_t seed = 0;  // the seed it was drawn from
   PseudoReality physics;
   double sensor_noise = 0;
 };

@@ -11,8 +11,8 @@
 namespace swarmsense {
 
 struct Water {
-  double density = 1000;     // kg/m^3, fresh water
-  double viscosity = 0.0009;  // Pa s, fresh water at 25 C
+  double density = 1000;                // kg/m^3, fresh water
+  double viscosity = 0.0009;            // Pa s, fresh water at 25 C
   double current_x = 0, current_y = 0;  // m/s, the medium's velocity (MuJoCo's `wind`)
   // A deep-water sine wave: elevation amplitude (0 = flat water), period, and the direction
   // it travels (rad from the x axis); its length follows from the period, L = g T^2 / (2 pi).

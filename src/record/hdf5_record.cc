@@ -38,47 +38,58 @@ class Handle {
 
 // Makes every group along `path` ("a/b/c": a and a/b) in `file`, without timestamps.
 void MakeGroups(hid_t file, const std::string& path, const std::string& where) {
-  for (size_t slash = path.find('/'); slash != std::string::npos; slash = path.find('/', slash + 1)) {
+  for (size_t slash = path.find('/'); slash != std::string::npos;
+       slash = path.find('/', slash + 1)) {
     const std::string group = path.substr(0, slash);
     if (H5Lexists(file, group.c_str(), H5P_DEFAULT) > 0) continue;
     Handle plist(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
     H5Pset_obj_track_times(plist.get(), false);
-    Handle g(Check(H5Gcreate2(file, group.c_str(), H5P_DEFAULT, plist.get(), H5P_DEFAULT), "create " + group, where),
+    Handle g(Check(H5Gcreate2(file, group.c_str(), H5P_DEFAULT, plist.get(), H5P_DEFAULT),
+                   "create " + group, where),
              H5Gclose);
   }
 }
 
 // A scalar text attribute, variable-length UTF-8 (h5py reads it as str).
-void TextAttribute(hid_t object, const std::string& name, const std::string& value, const std::string& where) {
+void TextAttribute(hid_t object, const std::string& name, const std::string& value,
+                   const std::string& where) {
   Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(type.get(), H5T_VARIABLE);
   H5Tset_cset(type.get(), H5T_CSET_UTF8);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(Check(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                 "create attribute " + name, where), H5Aclose);
+  Handle a(
+      Check(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+            "create attribute " + name, where),
+      H5Aclose);
   const char* text = value.c_str();
   Check(H5Awrite(a.get(), type.get(), &text), "write attribute " + name, where);
 }
 
 // A scalar integer attribute (int64).
-void IntegerAttribute(hid_t object, const std::string& name, int64_t value, const std::string& where) {
+void IntegerAttribute(hid_t object, const std::string& name, int64_t value,
+                      const std::string& where) {
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(Check(H5Acreate2(object, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                 "create attribute " + name, where), H5Aclose);
+  Handle a(
+      Check(H5Acreate2(object, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+            "create attribute " + name, where),
+      H5Aclose);
   Check(H5Awrite(a.get(), H5T_NATIVE_INT64, &value), "write attribute " + name, where);
 }
 
 // A scalar number attribute.
-void NumberAttribute(hid_t object, const std::string& name, double value, const std::string& where) {
+void NumberAttribute(hid_t object, const std::string& name, double value,
+                     const std::string& where) {
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(Check(H5Acreate2(object, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                 "create attribute " + name, where), H5Aclose);
+  Handle a(
+      Check(H5Acreate2(object, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+            "create attribute " + name, where),
+      H5Aclose);
   Check(H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &value), "write attribute " + name, where);
 }
 
 // A 1-D attribute of variable-length texts (h5py reads it as an array of str).
-void TextListAttribute(hid_t object, const std::string& name, const std::vector<std::string>& values,
-                       const std::string& where) {
+void TextListAttribute(hid_t object, const std::string& name,
+                       const std::vector<std::string>& values, const std::string& where) {
   Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(type.get(), H5T_VARIABLE);
   H5Tset_cset(type.get(), H5T_CSET_UTF8);
@@ -86,13 +97,16 @@ void TextListAttribute(hid_t object, const std::string& name, const std::vector<
   Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
   std::vector<const char*> pointers;
   for (const std::string& v : values) pointers.push_back(v.c_str());
-  Handle a(Check(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                 "create attribute " + name, where), H5Aclose);
+  Handle a(
+      Check(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+            "create attribute " + name, where),
+      H5Aclose);
   Check(H5Awrite(a.get(), type.get(), pointers.data()), "write attribute " + name, where);
 }
 
 // One array as a dataset: chunked, shuffled and deflated; int32 or float64.
-void WriteArray(hid_t file, const std::string& path, const RecordedArray& array, const std::string& where) {
+void WriteArray(hid_t file, const std::string& path, const RecordedArray& array,
+                const std::string& where) {
   MakeGroups(file, path, where);
   std::vector<hsize_t> dims = {static_cast<hsize_t>(array.Rows())};
   for (int d : array.shape) dims.push_back(static_cast<hsize_t>(d));
@@ -110,14 +124,18 @@ void WriteArray(hid_t file, const std::string& path, const RecordedArray& array,
     H5Pset_deflate(plist.get(), 4);
   }
   const hid_t stored = array.integer ? H5T_STD_I32LE : H5T_IEEE_F64LE;
-  Handle set(Check(H5Dcreate2(file, path.c_str(), stored, space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT),
-                   "create " + path, where), H5Dclose);
+  Handle set(Check(H5Dcreate2(file, path.c_str(), stored, space.get(), H5P_DEFAULT, plist.get(),
+                              H5P_DEFAULT),
+                   "create " + path, where),
+             H5Dclose);
   if (!array.values.empty()) {
     if (array.integer) {
       std::vector<int> ints(array.values.begin(), array.values.end());
-      Check(H5Dwrite(set.get(), H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, ints.data()), "write " + path, where);
+      Check(H5Dwrite(set.get(), H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, ints.data()),
+            "write " + path, where);
     } else {
-      Check(H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, array.values.data()),
+      Check(H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                     array.values.data()),
             "write " + path, where);
     }
   }
@@ -128,23 +146,31 @@ void WriteArray(hid_t file, const std::string& path, const RecordedArray& array,
 // The file's attributes: the trial's texts, numbers and integers, its seed, the layout's names
 // and its drawn sensors.
 void FileAttributes(hid_t file, const TrialRecording& recording, const std::string& path) {
-  for (const auto& [name, value] : recording.text_attributes()) TextAttribute(file, name, value, path);
-  for (const auto& [name, value] : recording.number_attributes()) NumberAttribute(file, name, value, path);
-  for (const auto& [name, value] : recording.integer_attributes()) IntegerAttribute(file, name, value, path);
+  for (const auto& [name, value] : recording.text_attributes())
+    TextAttribute(file, name, value, path);
+  for (const auto& [name, value] : recording.number_attributes())
+    NumberAttribute(file, name, value, path);
+  for (const auto& [name, value] : recording.integer_attributes())
+    IntegerAttribute(file, name, value, path);
   const uint64_t seed = recording.seed();
   Handle seed_space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle seed_attribute(H5Acreate2(file, "seed", H5T_STD_U64LE, seed_space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                        H5Aclose);
-  Check(H5Awrite(Check(seed_attribute.get(), "create attribute seed", path), H5T_NATIVE_UINT64, &seed),
+  Handle seed_attribute(
+      H5Acreate2(file, "seed", H5T_STD_U64LE, seed_space.get(), H5P_DEFAULT, H5P_DEFAULT),
+      H5Aclose);
+  Check(H5Awrite(Check(seed_attribute.get(), "create attribute seed", path), H5T_NATIVE_UINT64,
+                 &seed),
         "write attribute seed", path);
   const TrialStateLayout& layout = recording.layout();
   TextListAttribute(file, "input_names", layout.input_names, path);
   TextListAttribute(file, "output_names", layout.output_names, path);
   TextListAttribute(file, "counter_names", layout.counter_names, path);
   // the drawn target sensors: axes in the robot frame
-  Handle space(H5Screate_simple(1, std::vector<hsize_t>{layout.sector_directions.size()}.data(), nullptr), H5Sclose);
-  Handle sectors(H5Acreate2(file, "sector_directions", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                 H5Aclose);
+  Handle space(
+      H5Screate_simple(1, std::vector<hsize_t>{layout.sector_directions.size()}.data(), nullptr),
+      H5Sclose);
+  Handle sectors(
+      H5Acreate2(file, "sector_directions", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+      H5Aclose);
   if (!layout.sector_directions.empty())
     H5Awrite(sectors.get(), H5T_NATIVE_DOUBLE, layout.sector_directions.data());
   NumberAttribute(file, "sector_range", layout.sector_range, path);
@@ -157,7 +183,8 @@ void FileAttributes(hid_t file, const TrialRecording& recording, const std::stri
 std::string Hdf5Image(const TrialRecording& recording, const std::string& path) {
   Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   Check(H5Pset_fapl_core(access.get(), 1 << 20, false), "keep the file in memory", path);
-  Handle file(Check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), "create the file", path),
+  Handle file(Check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()),
+                    "create the file", path),
               H5Fclose);
   FileAttributes(file.get(), recording, path);
   for (const auto& [name, array] : recording.arrays()) WriteArray(file.get(), name, array, path);
@@ -166,7 +193,8 @@ std::string Hdf5Image(const TrialRecording& recording, const std::string& path) 
   const ssize_t size = H5Fget_file_image(file.get(), nullptr, 0);
   if (size < 0) Check(-1, "build the file", path);
   std::string image(static_cast<size_t>(size), '\0');
-  if (H5Fget_file_image(file.get(), image.data(), image.size()) != size) Check(-1, "build the file", path);
+  if (H5Fget_file_image(file.get(), image.data(), image.size()) != size)
+    Check(-1, "build the file", path);
   return image;
 }
 

@@ -14,7 +14,8 @@ int64_t RecordedArray::Rows() const {
   return width == 0 ? 0 : static_cast<int64_t>(values.size()) / width;
 }
 
-TrialRecording::TrialRecording(const Scenario& scenario, const TrialId& trial, TrialStateLayout layout)
+TrialRecording::TrialRecording(const Scenario& scenario, const TrialId& trial,
+                               TrialStateLayout layout)
     : layout_(std::move(layout)), seed_(trial.seed) {
   text_ = {{"format", "swarmsense-record 1"},
            {"scenario", scenario.Name()},
@@ -23,7 +24,8 @@ TrialRecording::TrialRecording(const Scenario& scenario, const TrialId& trial, T
            {"robot_kind", layout_.robot_kind},
            {"prey_kind", layout_.prey_kind}};
   numbers_ = {{"dt", layout_.control_dt}};
-  integers_ = {{"sample", trial.sample}, {"trial_steps", scenario.TrialSteps()}, {"hidden", layout_.hidden}};
+  integers_ = {
+      {"sample", trial.sample}, {"trial_steps", scenario.TrialSteps()}, {"hidden", layout_.hidden}};
   numbers_.insert(numbers_.end(), layout_.constants.begin(), layout_.constants.end());
 }
 
@@ -44,8 +46,8 @@ const RecordedArray* TrialRecording::Find(const std::string& path) const {
 }
 
 template <typename T>
-void TrialRecording::Row(const std::string& path, std::vector<int> shape, const std::vector<T>& values,
-                         const std::string& description) {
+void TrialRecording::Row(const std::string& path, std::vector<int> shape,
+                         const std::vector<T>& values, const std::string& description) {
   RecordedArray& a = Array(path, std::move(shape), std::is_integral_v<T>, description);
   a.values.insert(a.values.end(), values.begin(), values.end());
 }
@@ -78,7 +80,8 @@ void TrialRecording::Add(const TrialState& given, const SceneView& view) {
     for (const SceneView::Sector& sector : view.sectors) wall_sensors_ |= sector.kind == 1;
     detections_ = !view.markers.empty();
   }
-  Row("time", {}, std::vector<double>{s.step * layout_.control_dt}, "s, time at the end of the step");
+  Row("time", {}, std::vector<double>{s.step * layout_.control_dt},
+      "s, time at the end of the step");
   AddRobots(s);
   AddTaskObjects(s);
   AddTables(s);
@@ -89,16 +92,20 @@ void TrialRecording::Add(const TrialState& given, const SceneView& view) {
 void TrialRecording::AddRobots(const TrialState& s) {
   // (steps, robots[, width]) arrays of the evolved robots
   const int n = static_cast<int>(s.robots.size());
-  const int in = static_cast<int>(layout_.input_names.size()), out = static_cast<int>(layout_.output_names.size());
-  Row("robots/x", {n}, Column(s.robots, [](const Pose2& q) { return q.x; }), "m, world frame, end of the step");
-  Row("robots/y", {n}, Column(s.robots, [](const Pose2& q) { return q.y; }), "m, world frame, end of the step");
+  const int in = static_cast<int>(layout_.input_names.size()),
+            out = static_cast<int>(layout_.output_names.size());
+  Row("robots/x", {n}, Column(s.robots, [](const Pose2& q) { return q.x; }),
+      "m, world frame, end of the step");
+  Row("robots/y", {n}, Column(s.robots, [](const Pose2& q) { return q.y; }),
+      "m, world frame, end of the step");
   Row("robots/heading", {n}, Column(s.robots, [](const Pose2& q) { return q.heading; }),
       "rad, counter-clockwise from the x axis, end of the step");
   std::vector<double> left, right;
   for (int r = 0; r < n; ++r) left.push_back(s.wheels[2 * r]), right.push_back(s.wheels[2 * r + 1]);
   Row("robots/wheel_left", {n}, left, "m/s, the step's left set-point after noise");
   Row("robots/wheel_right", {n}, right, "m/s, the step's right set-point after noise");
-  Row("robots/inputs", {n, in}, s.inputs, "network inputs in [0, 1], sensed from the previous step's poses");
+  Row("robots/inputs", {n, in}, s.inputs,
+      "network inputs in [0, 1], sensed from the previous step's poses");
   Row("robots/outputs", {n, out}, s.outputs, "network outputs in [0, 1] of the step");
   Row("robots/hidden", {n, layout_.hidden}, s.hidden, "CTRNN hidden states H_i after the step");
   if (s.step == 0) {
@@ -107,10 +114,12 @@ void TrialRecording::AddRobots(const TrialState& s) {
   }
   if (!s.sensor_range.empty()) {
     Row("robots/sensor_range", {n}, s.sensor_range, "m, prey-sensor range the step sensed with");
-    Row("robots/sensor_opening", {n}, s.sensor_opening, "rad, prey-sensor full opening the step sensed with");
+    Row("robots/sensor_opening", {n}, s.sensor_opening,
+        "rad, prey-sensor full opening the step sensed with");
   }
   if (!s.carrying.empty()) Row("robots/carrying", {n}, s.carrying, "1 if carrying a resource unit");
-  if (!s.posted.empty()) Row("robots/posted", {n}, s.posted, "1 if it broadcast a message during the step");
+  if (!s.posted.empty())
+    Row("robots/posted", {n}, s.posted, "1 if it broadcast a message during the step");
 }
 
 void TrialRecording::AddTaskObjects(const TrialState& s) {
@@ -119,8 +128,10 @@ void TrialRecording::AddTaskObjects(const TrialState& s) {
   if (preys_ > 0) {
     Row("preys/x", {p}, Column(s.preys, [](const Pose2& q) { return q.x; }), "m, end of the step");
     Row("preys/y", {p}, Column(s.preys, [](const Pose2& q) { return q.y; }), "m, end of the step");
-    Row("preys/heading", {p}, Column(s.preys, [](const Pose2& q) { return q.heading; }), "rad (0 for point preys)");
-    Row("preys/state", {p}, s.prey_state, "0 free, 1 eaten or captured during the step (x, y: where it reappeared)");
+    Row("preys/heading", {p}, Column(s.preys, [](const Pose2& q) { return q.heading; }),
+        "rad (0 for point preys)");
+    Row("preys/state", {p}, s.prey_state,
+        "0 free, 1 eaten or captured during the step (x, y: where it reappeared)");
   }
   // the intruder, (steps,)
   if (s.has_intruder) {
@@ -132,36 +143,46 @@ void TrialRecording::AddTaskObjects(const TrialState& s) {
   }
   // the task's counters, one (steps,) array each
   for (size_t i = 0; i < layout_.counter_names.size() && i < s.counters.size(); ++i)
-    Row("counters/" + layout_.counter_names[i], {}, std::vector<double>{s.counters[i]}, "so far, end of the step");
+    Row("counters/" + layout_.counter_names[i], {}, std::vector<double>{s.counters[i]},
+        "so far, end of the step");
 }
 
 void TrialRecording::AddTables(const TrialState& s) {
   // variable-length tables, one row per entry, its step in "<table>/step"
   const auto steps = [&s](size_t rows) { return std::vector<int>(rows, s.step); };
   if (!s.posted.empty()) {
-    Row("messages/step", {}, steps(s.messages.size()), "step it was delivered at (posted the step before)");
-    Row("messages/sender", {}, Column(s.messages, [](const auto& m) { return m.sender; }), "robot index");
-    Row("messages/receiver", {}, Column(s.messages, [](const auto& m) { return m.receiver; }), "robot index");
+    Row("messages/step", {}, steps(s.messages.size()),
+        "step it was delivered at (posted the step before)");
+    Row("messages/sender", {}, Column(s.messages, [](const auto& m) { return m.sender; }),
+        "robot index");
+    Row("messages/receiver", {}, Column(s.messages, [](const auto& m) { return m.receiver; }),
+        "robot index");
     Row("messages/distance", {}, Column(s.messages, [](const auto& m) { return m.distance; }),
         "m, sender when it posted to receiver now");
   }
   if (layout_.estimates) {
     Row("estimates/step", {}, steps(s.estimates.size()), "step");
-    Row("estimates/robot", {}, Column(s.estimates, [](const auto& e) { return e.robot; }), "robot index");
+    Row("estimates/robot", {}, Column(s.estimates, [](const auto& e) { return e.robot; }),
+        "robot index");
     Row("estimates/x", {}, Column(s.estimates, [](const auto& e) { return e.position.x(); }), "m");
     Row("estimates/y", {}, Column(s.estimates, [](const auto& e) { return e.position.y(); }), "m");
   }
   if (layout_.memories) {
     Row("memories/step", {}, steps(s.memories.size()), "step");
-    Row("memories/robot", {}, Column(s.memories, [](const auto& e) { return e.robot; }), "robot index");
-    Row("memories/cluster", {}, Column(s.memories, [](const auto& e) { return e.cluster; }), "cluster id");
-    Row("memories/units", {}, Column(s.memories, [](const auto& e) { return e.units; }), "units seen");
+    Row("memories/robot", {}, Column(s.memories, [](const auto& e) { return e.robot; }),
+        "robot index");
+    Row("memories/cluster", {}, Column(s.memories, [](const auto& e) { return e.cluster; }),
+        "cluster id");
+    Row("memories/units", {}, Column(s.memories, [](const auto& e) { return e.units; }),
+        "units seen");
     Row("memories/x", {}, Column(s.memories, [](const auto& e) { return e.position.x(); }), "m");
     Row("memories/y", {}, Column(s.memories, [](const auto& e) { return e.position.y(); }), "m");
-    Row("memories/time", {}, Column(s.memories, [](const auto& e) { return e.time; }), "s, when observed");
+    Row("memories/time", {}, Column(s.memories, [](const auto& e) { return e.time; }),
+        "s, when observed");
     Row("clusters/step", {}, steps(s.clusters.size()), "step");
     Row("clusters/id", {}, Column(s.clusters, [](const auto& c) { return c.id; }), "cluster id");
-    Row("clusters/units", {}, Column(s.clusters, [](const auto& c) { return c.units; }), "units left");
+    Row("clusters/units", {}, Column(s.clusters, [](const auto& c) { return c.units; }),
+        "units left");
     Row("clusters/x", {}, Column(s.clusters, [](const auto& c) { return c.position.x(); }), "m");
     Row("clusters/y", {}, Column(s.clusters, [](const auto& c) { return c.position.y(); }), "m");
   }
@@ -174,12 +195,15 @@ void TrialRecording::AddDrawn(int step, const SceneView& view) {
     for (const SceneView::Sector& sector : view.sectors)
       if (sector.kind == 1) walls.push_back(sector);
     Row("wall_sensors/step", {}, std::vector<int>(walls.size(), step), "step");
-    Row("wall_sensors/x", {}, Column(walls, [](const auto& w) { return w.origin.x(); }), "m, the sensor's origin");
-    Row("wall_sensors/y", {}, Column(walls, [](const auto& w) { return w.origin.y(); }), "m, the sensor's origin");
+    Row("wall_sensors/x", {}, Column(walls, [](const auto& w) { return w.origin.x(); }),
+        "m, the sensor's origin");
+    Row("wall_sensors/y", {}, Column(walls, [](const auto& w) { return w.origin.y(); }),
+        "m, the sensor's origin");
     Row("wall_sensors/direction", {}, Column(walls, [](const auto& w) { return w.direction; }),
         "rad, the sector's axis, world frame");
     Row("wall_sensors/range", {}, Column(walls, [](const auto& w) { return w.range; }), "m");
-    Row("wall_sensors/opening", {}, Column(walls, [](const auto& w) { return w.opening; }), "rad, full opening");
+    Row("wall_sensors/opening", {}, Column(walls, [](const auto& w) { return w.opening; }),
+        "rad, full opening");
   }
   // the task objects a sensor picked this step (1) and the closest of those, the target (2)
   if (detections_) {

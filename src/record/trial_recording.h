@@ -43,10 +43,12 @@ class TrialRecording {
   // Attributes of the file's root: scenario, setup, seed, sample, dt, ... (text and numbers).
   const std::vector<std::pair<std::string, std::string>>& text_attributes() const { return text_; }
   const std::vector<std::pair<std::string, double>>& number_attributes() const { return numbers_; }
-  const std::vector<std::pair<std::string, int64_t>>& integer_attributes() const { return integers_; }
+  const std::vector<std::pair<std::string, int64_t>>& integer_attributes() const {
+    return integers_;
+  }
   const TrialStateLayout& layout() const { return layout_; }
   uint64_t seed() const { return seed_; }  // the trial's seed (exact; not among the numbers)
-  int steps() const { return steps_; }  // rows of per-step arrays: steps run + 1
+  int steps() const { return steps_; }     // rows of per-step arrays: steps run + 1
   int robots() const { return robots_; }
   int preys() const { return preys_; }
 

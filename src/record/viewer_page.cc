@@ -21,7 +21,8 @@ const char kNetworksMarker[] = "<!--SWARMSENSE-NETWORKS-->";  // after it
 
 // Standard base64 (RFC 4648) of `bytes`.
 std::string Base64(const std::string& bytes) {
-  static const char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  static const char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   for (size_t i = 0; i < bytes.size(); i += 3) {
@@ -41,8 +42,8 @@ std::string Base64(const std::string& bytes) {
 std::string Deflate(const std::string& bytes) {
   uLongf size = compressBound(bytes.size());
   std::string out(size, '\0');
-  if (compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(bytes.data()),
-                bytes.size(), 6) != Z_OK)
+  if (compress2(reinterpret_cast<Bytef*>(out.data()), &size,
+                reinterpret_cast<const Bytef*>(bytes.data()), bytes.size(), 6) != Z_OK)
     throw std::runtime_error("view: zlib could not compress the page's data");
   out.resize(size);
   return out;
@@ -77,10 +78,14 @@ std::vector<double> Transposed(const std::vector<double>& values, size_t rows, s
 std::string Json(const std::string& text) {
   std::string out = "\"";
   for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\', out += c;
-    else if (c == '/') out += "\\/";
-    else if (static_cast<unsigned char>(c) < 0x20) out += ' ';
-    else out += c;
+    if (c == '"' || c == '\\')
+      out += '\\', out += c;
+    else if (c == '/')
+      out += "\\/";
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += ' ';
+    else
+      out += c;
   }
   return out + "\"";
 }
@@ -99,12 +104,16 @@ class DataBlocks {
  public:
   // Adds `values` as `id` (element id "d-<id>"), stored as T, of shape (rows, columns) when given.
   template <typename T>
-  void Add(const std::string& id, const std::vector<double>& values, const char* type, size_t columns = 1) {
+  void Add(const std::string& id, const std::vector<double>& values, const char* type,
+           size_t columns = 1) {
     const bool transpose = columns > 1 && values.size() % columns == 0;
     const size_t rows = transpose ? values.size() / columns : values.size();
-    html_ << "<script type=\"application/octet-stream\" id=\"d-" << id << "\" data-type=\"" << type << "\"";
+    html_ << "<script type=\"application/octet-stream\" id=\"d-" << id << "\" data-type=\"" << type
+          << "\"";
     if (transpose) html_ << " data-rows=\"" << rows << "\" data-columns=\"" << columns << "\"";
-    html_ << ">" << Base64(Deflate(ShuffledBytes<T>(transpose ? Transposed(values, rows, columns) : values)))
+    html_ << ">"
+          << Base64(
+                 Deflate(ShuffledBytes<T>(transpose ? Transposed(values, rows, columns) : values)))
           << "</script>\n";
   }
   // Adds the array at `path` of `recording` when it exists, as float32 (or int32 if integer).
@@ -112,8 +121,10 @@ class DataBlocks {
     const RecordedArray* a = recording.Find(path);
     if (!a) return;
     const size_t columns = a->shape.empty() ? 1 : static_cast<size_t>(a->shape[0]);
-    if (a->integer) Add<int32_t>(id, a->values, "i32", columns);
-    else Add<float>(id, a->values, "f32", columns);
+    if (a->integer)
+      Add<int32_t>(id, a->values, "i32", columns);
+    else
+      Add<float>(id, a->values, "f32", columns);
   }
   std::string html() const { return html_.str(); }
 
@@ -162,17 +173,22 @@ std::string PaletteJson() {
 }  // namespace
 
 std::string ViewerPage(const TrialRecording& recording, const std::string& title) {
-  const std::string page = ReadFileOrThrow(ResolveDataPath(kTemplate), "the viewer's page template", 1 << 20);
+  const std::string page =
+      ReadFileOrThrow(ResolveDataPath(kTemplate), "the viewer's page template", 1 << 20);
   const size_t marker = page.find(kDataMarker), networks_marker = page.find(kNetworksMarker);
-  if (marker == std::string::npos || networks_marker == std::string::npos || networks_marker < marker)
-    throw std::runtime_error(std::string(kTemplate) + " lacks " + kDataMarker + " or " + kNetworksMarker + " after it");
+  if (marker == std::string::npos || networks_marker == std::string::npos ||
+      networks_marker < marker)
+    throw std::runtime_error(std::string(kTemplate) + " lacks " + kDataMarker + " or " +
+                             kNetworksMarker + " after it");
   const TrialStateLayout& layout = recording.layout();
   const int steps = recording.steps();
   // binary arrays: per-step entities, then the tables with their per-step offsets
   DataBlocks data;
-  for (const char* name : {"x", "y", "heading", "sensor_range", "sensor_opening", "carrying", "posted"})
+  for (const char* name :
+       {"x", "y", "heading", "sensor_range", "sensor_opening", "carrying", "posted"})
     data.Add(recording, std::string("robots/") + name, std::string("robots-") + name);
-  for (const char* name : {"x", "y", "state"}) data.Add(recording, std::string("preys/") + name, std::string("preys-") + name);
+  for (const char* name : {"x", "y", "state"})
+    data.Add(recording, std::string("preys/") + name, std::string("preys-") + name);
   for (const char* name : {"x", "y", "heading", "waypoint_x", "waypoint_y"})
     data.Add(recording, std::string("intruder/") + name, std::string("intruder-") + name);
   const std::vector<std::pair<std::string, std::vector<std::string>>> tables = {
@@ -191,7 +207,8 @@ std::string ViewerPage(const TrialRecording& recording, const std::string& title
   // counters as float64, (steps, counters)
   std::vector<double> counters;
   for (int s = 0; s < steps; ++s)
-    for (const std::string& name : layout.counter_names) counters.push_back(recording.Find("counters/" + name)->values[s]);
+    for (const std::string& name : layout.counter_names)
+      counters.push_back(recording.Find("counters/" + name)->values[s]);
   data.Add<double>("counters", counters, "f64", layout.counter_names.size());
   const size_t width = layout.input_names.size() + layout.output_names.size() + layout.hidden;
   DataBlocks networks;
@@ -199,20 +216,26 @@ std::string ViewerPage(const TrialRecording& recording, const std::string& title
     networks.Add<float>("net-" + std::to_string(r), NetworkBlock(recording, r), "f32", width);
   // names, sizes and constants as JSON
   std::ostringstream meta;
-  meta << "{\"title\":" << Json(title) << ",\"steps\":" << steps << ",\"robots\":" << recording.robots()
-       << ",\"preys\":" << recording.preys() << ",\"inputNames\":" << Json(layout.input_names)
+  meta << "{\"title\":" << Json(title) << ",\"steps\":" << steps
+       << ",\"robots\":" << recording.robots() << ",\"preys\":" << recording.preys()
+       << ",\"inputNames\":" << Json(layout.input_names)
        << ",\"outputNames\":" << Json(layout.output_names) << ",\"hidden\":" << layout.hidden
-       << ",\"counterNames\":" << Json(layout.counter_names) << ",\"sectorDirections\":" << Json(layout.sector_directions)
-       << ",\"sectorRange\":" << Json(layout.sector_range) << ",\"sectorOpening\":" << Json(layout.sector_opening)
-       << ",\"palette\":" << PaletteJson() << ",\"attributes\":{\"seed\":" << Json(std::to_string(recording.seed()));
-  for (const auto& [name, value] : recording.text_attributes()) meta << "," << Json(name) << ":" << Json(value);
-  for (const auto& [name, value] : recording.number_attributes()) meta << "," << Json(name) << ":" << Json(value);
-  for (const auto& [name, value] : recording.integer_attributes()) meta << "," << Json(name) << ":" << value;
+       << ",\"counterNames\":" << Json(layout.counter_names)
+       << ",\"sectorDirections\":" << Json(layout.sector_directions)
+       << ",\"sectorRange\":" << Json(layout.sector_range)
+       << ",\"sectorOpening\":" << Json(layout.sector_opening) << ",\"palette\":" << PaletteJson()
+       << ",\"attributes\":{\"seed\":" << Json(std::to_string(recording.seed()));
+  for (const auto& [name, value] : recording.text_attributes())
+    meta << "," << Json(name) << ":" << Json(value);
+  for (const auto& [name, value] : recording.number_attributes())
+    meta << "," << Json(name) << ":" << Json(value);
+  for (const auto& [name, value] : recording.integer_attributes())
+    meta << "," << Json(name) << ":" << value;
   meta << "}}";
   const size_t after = marker + std::strlen(kDataMarker);
-  return page.substr(0, marker) + "<script type=\"application/json\" id=\"meta\">" + meta.str() + "</script>\n" +
-         data.html() + page.substr(after, networks_marker - after) + networks.html() +
-         page.substr(networks_marker + std::strlen(kNetworksMarker));
+  return page.substr(0, marker) + "<script type=\"application/json\" id=\"meta\">" + meta.str() +
+         "</script>\n" + data.html() + page.substr(after, networks_marker - after) +
+         networks.html() + page.substr(networks_marker + std::strlen(kNetworksMarker));
 }
 
 }  // namespace swarmsense

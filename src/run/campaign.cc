@@ -10,11 +10,11 @@
 #include <sstream>
 
 #include "src/config/config_node.h"
+#include "src/core/did_you_mean.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/core/interrupt.h"
 #include "src/core/logged_error.h"
-#include "src/core/did_you_mean.h"
 #include "src/core/quoted_value.h"
 #include "src/core/shell_quote.h"
 #include "src/eval/trial.h"
@@ -42,7 +42,7 @@ struct RunRecord {
   std::vector<double> fitness;  // post-evaluation fitness per sample
   int failed = 0;               // failed post-evaluation trials
   Statistics stats;
-  double seconds = 0;           // evolution wall time
+  double seconds = 0;  // evolution wall time
 };
 
 // What every run of a setup shares.
@@ -97,8 +97,9 @@ Checkpoint ReadCheckpoint(const RunPaths& paths, const CheckpointExpected& expec
 }
 
 std::string NotACampaignFolder(const CampaignPaths& paths) {
-  return paths.dir + ": output folder already exists and is not a campaign folder; choose "
-                     "another --out";
+  return paths.dir +
+         ": output folder already exists and is not a campaign folder; choose "
+         "another --out";
 }
 
 // Before the lock: the folder is made, or is empty, or was a campaign's (or is locked).
@@ -150,7 +151,8 @@ void RequireSameRuns(const Campaign& campaign, const CampaignPaths& paths) {
   std::string list;
   for (const std::string& key : keys) list += (list.empty() ? "" : ", ") + key;
   throw InputError(paths.dir + ": holds another campaign (its campaign.yaml differs from " +
-                   campaign.source + " in " + list + "; only video: may change in a campaign's "
+                   campaign.source + " in " + list +
+                   "; only video: may change in a campaign's "
                    "folder); choose another --out");
 }
 
@@ -167,8 +169,9 @@ void RecordCampaign(const Campaign& campaign, const CampaignPaths& paths) {
       fs::remove(paths.video(setup.name), ignored);
     }
     WriteFileAtomically(paths.config(), yaml);
-    RunLog(paths.log()).Line("video: changed in " + campaign.source +
-                             "; the videos are made again, every run is kept");
+    RunLog(paths.log())
+        .Line("video: changed in " + campaign.source +
+              "; the videos are made again, every run is kept");
     return;
   }
   for (const auto& entry : fs::directory_iterator(paths.dir))
@@ -216,8 +219,8 @@ void PostEvaluateRun(const Campaign& campaign, const RunPaths& paths, const Chec
   const FolderLock lock(paths.dir);
   const Experiment e = RunExperiment(paths, services);
   const int samples = campaign.samples * e.scenario->Conditions();
-  Say(services, paths.dir + ": post-evaluating the best genome on " + std::to_string(samples) +
-                    " samples");
+  Say(services,
+      paths.dir + ": post-evaluating the best genome on " + std::to_string(samples) + " samples");
   ThreadPool pool(e.threads);
   const std::vector<TrialResult> trials = PostEvaluate(*e.scenario, c.best, samples, e.seed, pool);
   WriteFileAtomically(paths.evaluation_csv(), EvaluationCsv(*e.scenario, trials));
@@ -250,8 +253,9 @@ void ReadEvaluation(const std::string& path, RunRecord* record) {
   std::istringstream in(ReadFileOrThrow(path, "evaluation table"));
   std::string line;
   if (!std::getline(in, line) || line.rfind("sample,seed,fitness,", 0) != 0)
-    throw InputError(path + ":1: not an evaluation table (its header must start with "
-                            "'sample,seed,fitness,')");
+    throw InputError(path +
+                     ":1: not an evaluation table (its header must start with "
+                     "'sample,seed,fitness,')");
   const size_t columns = CsvFields(line).size();
   int number = 1;
   while (std::getline(in, line)) {
@@ -266,16 +270,14 @@ void ReadEvaluation(const std::string& path, RunRecord* record) {
                        std::to_string(record->fitness.size()));
     record->fitness.push_back(CsvNumber(fields[2], "fitness", where));
     if (fields.back() != "0" && fields.back() != "1")
-      throw InputError(where + ": failed '" + fields.back().substr(0, 40) +
-                       "' is neither 0 nor 1");
+      throw InputError(where + ": failed '" + fields.back().substr(0, 40) + "' is neither 0 nor 1");
     record->failed += fields.back() == "1";
   }
   if (record->fitness.empty()) throw InputError(path + ": holds no samples");
 }
 
 // Everything the index files need about one finished run.
-RunRecord RecordRun(const Campaign& campaign, int run, const RunPaths& paths,
-                    const Checkpoint& c) {
+RunRecord RecordRun(const Campaign& campaign, int run, const RunPaths& paths, const Checkpoint& c) {
   RunRecord r;
   r.run = run;
   r.seed = CampaignRunSeed(campaign, run);
@@ -346,11 +348,11 @@ std::string RunsCsvRow(const CampaignPaths& paths, const CampaignSetup& setup,
   row << setup.name << "," << r.run << "," << r.seed << "," << facts.scenario << ","
       << facts.variant << "," << facts.hidden << "," << facts.genes << ","
       << r.checkpoint.generations_done << "," << r.checkpoint.best_generation << ","
-      << ExactDouble(r.checkpoint.best_fitness) << "," << r.fitness.size() << "," << r.failed
-      << "," << ExactDouble(r.stats.mean) << "," << ExactDouble(r.stats.sd) << ","
+      << ExactDouble(r.checkpoint.best_fitness) << "," << r.fitness.size() << "," << r.failed << ","
+      << ExactDouble(r.stats.mean) << "," << ExactDouble(r.stats.sd) << ","
       << ExactDouble(r.stats.median) << "," << ExactDouble(r.stats.min) << ","
-      << ExactDouble(r.stats.max) << "," << Relative(paths, paths.run_dir(setup.name, r.run))
-      << "," << ExactDouble(r.seconds) << "\n";
+      << ExactDouble(r.stats.max) << "," << Relative(paths, paths.run_dir(setup.name, r.run)) << ","
+      << ExactDouble(r.seconds) << "\n";
   return row.str();
 }
 
@@ -360,13 +362,11 @@ std::string SetupsCsvHeader() {
 
 // One setups.csv row; `rendered`: whether the setup has a video.
 std::string SetupsCsvRow(const CampaignPaths& paths, const CampaignSetup& setup,
-                         const SetupFacts& facts, int runs, const RunRecord& best,
-                         bool rendered) {
+                         const SetupFacts& facts, int runs, const RunRecord& best, bool rendered) {
   std::ostringstream row;
-  row << setup.name << "," << setup.config_given << "," << facts.scenario << ","
-      << facts.variant << "," << facts.hidden << "," << facts.genes << "," << runs << ","
-      << best.run << "," << ExactDouble(best.stats.mean) << ","
-      << Relative(paths, paths.trace(setup.name)) << ","
+  row << setup.name << "," << setup.config_given << "," << facts.scenario << "," << facts.variant
+      << "," << facts.hidden << "," << facts.genes << "," << runs << "," << best.run << ","
+      << ExactDouble(best.stats.mean) << "," << Relative(paths, paths.trace(setup.name)) << ","
       << (rendered ? Relative(paths, paths.video(setup.name)) : "") << "\n";
   return row.str();
 }
@@ -403,8 +403,8 @@ void CheckExistingRuns(const Campaign& campaign, const CampaignPaths& paths) {
 }
 
 // Evolves (or resumes, or skips) and post-evaluates one run; its record.
-RunRecord WorkOnRun(const Campaign& campaign, const CampaignPaths& paths,
-                    const CampaignRunId& id, const CampaignServices& services) {
+RunRecord WorkOnRun(const Campaign& campaign, const CampaignPaths& paths, const CampaignRunId& id,
+                    const CampaignServices& services) {
   const CampaignSetup& setup = campaign.setups[id.setup];
   const RunPaths run_paths(paths.run_dir(setup.name, id.run));
   const Checkpoint c = EvolveRun(campaign, setup, id.run, run_paths, services);
@@ -426,11 +426,12 @@ void WriteBestRunsAndIndex(const Campaign& campaign, const CampaignPaths& paths,
     const RunPaths best_paths(paths.run_dir(setup.name, best.run));
     TraceBestRun(best_paths, best.checkpoint.best, paths.trace(setup.name), services);
     RenderBestRun(campaign, best_paths, best.checkpoint.best, paths.video(setup.name), services);
-    RecordBestRun(best_paths, best.checkpoint.best, paths.record(setup.name), paths.page(setup.name), services);
+    RecordBestRun(best_paths, best.checkpoint.best, paths.record(setup.name),
+                  paths.page(setup.name), services);
     const SetupFacts facts = Facts(RunPaths(paths.run_dir(setup.name, 1)), services);
     for (const RunRecord& r : records[s]) runs_csv += RunsCsvRow(paths, setup, facts, r);
-    setups_csv += SetupsCsvRow(paths, setup, facts, campaign.runs, best,
-                               services.render != nullptr);
+    setups_csv +=
+        SetupsCsvRow(paths, setup, facts, campaign.runs, best, services.render != nullptr);
   }
   WriteFileAtomically(paths.runs_csv(), runs_csv);
   WriteFileAtomically(paths.setups_csv(), setups_csv);
@@ -467,10 +468,9 @@ void RunEverything(const Campaign& campaign, const CampaignPaths& paths,
 // The command that resumes the campaign: the caller's, or `swarmsense campaign FILE --out DIR`.
 std::string ResumeText(const Campaign& campaign, const CampaignPaths& paths,
                        const CampaignServices& services) {
-  return !services.resume_command.empty()
-             ? services.resume_command
-             : "swarmsense campaign " + ShellQuote(campaign.source) + " --out " +
-                   ShellQuote(paths.dir);
+  return !services.resume_command.empty() ? services.resume_command
+                                          : "swarmsense campaign " + ShellQuote(campaign.source) +
+                                                " --out " + ShellQuote(paths.dir);
 }
 
 // Runs `work`, logging in the campaign's log.txt a signal or a failure, with how to resume.
@@ -483,8 +483,8 @@ void WithCampaignLog(const CampaignPaths& paths, const std::string& resume,
     work();
   } catch (Interrupted& interrupted) {
     interrupted.set_message("interrupted by " + SignalName(interrupted.signal()) +
-                            "; the campaign keeps everything finished: resume it with `" +
-                            resume + "`");
+                            "; the campaign keeps everything finished: resume it with `" + resume +
+                            "`");
     log.Line(interrupted.what());
     throw;
   } catch (const InputError& error) {
@@ -492,8 +492,7 @@ void WithCampaignLog(const CampaignPaths& paths, const std::string& resume,
     throw;
   } catch (const LoggedError& error) {
     log.Line(std::string("stopped: ") + error.what() + " (details in " + error.log_path() + ")");
-    throw LoggedError(error.what(), "resume the campaign with `" + resume + "`",
-                      error.log_path());
+    throw LoggedError(error.what(), "resume the campaign with `" + resume + "`", error.log_path());
   } catch (const std::exception& error) {
     log.Line("stopped by an error: " + LogText(error));
     throw LoggedError(UserFacingText(error), "resume the campaign with `" + resume + "`",
@@ -504,8 +503,10 @@ void WithCampaignLog(const CampaignPaths& paths, const std::string& resume,
 // Without the lock: the folder holds this campaign's campaign.yaml (PrepareCampaign wrote it).
 void RequireRecordedCampaign(const Campaign& campaign, const CampaignPaths& paths) {
   if (!PathExists(paths.config()))
-    throw InputError(paths.dir + ": holds no campaign.yaml; prepare the folder first (`swarmsense "
-                     "campaign " + ShellQuote(campaign.source) + " --slurm --dry-run --out " +
+    throw InputError(paths.dir +
+                     ": holds no campaign.yaml; prepare the folder first (`swarmsense "
+                     "campaign " +
+                     ShellQuote(campaign.source) + " --slurm --dry-run --out " +
                      ShellQuote(paths.dir) + "`, or run the whole campaign)");
   RequireSameRuns(campaign, paths);  // video: may differ: no run uses it
 }
@@ -605,8 +606,8 @@ Experiment CampaignRunExperiment(const Campaign& campaign, const CampaignPaths& 
                                   : SetupExperiment(campaign, setup, id.run, services);
 }
 
-void RunCampaignRun(const Campaign& campaign, const CampaignPaths& paths,
-                    const CampaignRunId& id, const CampaignServices& services) {
+void RunCampaignRun(const Campaign& campaign, const CampaignPaths& paths, const CampaignRunId& id,
+                    const CampaignServices& services) {
   // the folder must hold this campaign; the run's own data is checked before any work
   RequireRecordedCampaign(campaign, paths);
   CheckExistingRun(campaign, paths, campaign.setups[id.setup], id.run);

@@ -74,11 +74,11 @@ struct CampaignServices {
   std::function<void(const Experiment& e, const Genome& genome, const TrialId& trial,
                      const std::string& record, const std::string& page)>
       record;
-  int threads = 0;                   // worker threads (0 = all); results do not depend on it
+  int threads = 0;                     // worker threads (0 = all); results do not depend on it
   TrialBatchRunner* runner = nullptr;  // runs evolution trials (e.g. on MPI ranks); null: a
                                        // local pool of `threads`
-  std::ostream* progress = nullptr;  // a line per step of the campaign
-  std::string resume_command;        // the command that resumes it (default: campaign FILE --out DIR)
+  std::ostream* progress = nullptr;    // a line per step of the campaign
+  std::string resume_command;  // the command that resumes it (default: campaign FILE --out DIR)
 };
 
 // One run of a campaign: a setup (index in campaign.setups) and a run number (1-based).
@@ -123,8 +123,8 @@ Experiment CampaignRunExperiment(const Campaign& campaign, const CampaignPaths& 
 // Evolves (or resumes, or skips when finished) and post-evaluates one run, in a folder
 // PrepareCampaign prepared (InputError otherwise, or if it holds another campaign). Holds the
 // run's lock, not the campaign's. Failures are logged in DIR/log.txt, as RunCampaign's.
-void RunCampaignRun(const Campaign& campaign, const CampaignPaths& paths,
-                    const CampaignRunId& id, const CampaignServices& services);
+void RunCampaignRun(const Campaign& campaign, const CampaignPaths& paths, const CampaignRunId& id,
+                    const CampaignServices& services);
 
 // The rest of RunCampaign once every run is finished: each setup's best run traced, rendered
 // and recorded, then runs.csv and setups.csv. Throws InputError naming the unfinished runs (and

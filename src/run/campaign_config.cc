@@ -36,8 +36,9 @@ void ReadOverrides(ConfigNode& parent, const YAML::Node& raw_parent, ConfigOverr
     const std::string key = entry.first.Scalar();
     const std::string value = node.ValueText(key);
     if (CampaignOwnsKey(key))
-      throw InputError(node.Where(key) + ": is set by the campaign (seed: and --threads), "
-                                         "not by overrides");
+      throw InputError(node.Where(key) +
+                       ": is set by the campaign (seed: and --threads), "
+                       "not by overrides");
     const std::string where = node.Where(key);
     out->push_back({key, value, where.substr(0, where.find(": "))});
   }
@@ -64,11 +65,12 @@ CampaignVideo ReadVideo(ConfigNode video) {
 }
 
 // One entry of `setups:`.
-CampaignSetup ReadSetup(ConfigNode& setups, const YAML::Node& raw_setups,
-                        const std::string& name, const ConfigOverrides& shared) {
+CampaignSetup ReadSetup(ConfigNode& setups, const YAML::Node& raw_setups, const std::string& name,
+                        const ConfigOverrides& shared) {
   if (!IsFolderName(name))
-    throw InputError(setups.Where(name) + ": a setup name may hold only letters, digits, '_' "
-                                          "and '-' (it names a folder)");
+    throw InputError(setups.Where(name) +
+                     ": a setup name may hold only letters, digits, '_' "
+                     "and '-' (it names a folder)");
   ConfigNode node = setups.Child(name);
   CampaignSetup setup;
   setup.name = name;
@@ -108,8 +110,9 @@ Campaign LoadCampaign(const std::string& path) {
   ConfigNode setups = root.Child("setups");
   const YAML::Node raw_setups = raw["setups"];
   if (!raw_setups || !raw_setups.IsMap() || raw_setups.size() == 0)
-    throw InputError(root.Where("setups") + ": is required: a map of setup name -> {config, "
-                                            "overrides}");
+    throw InputError(root.Where("setups") +
+                     ": is required: a map of setup name -> {config, "
+                     "overrides}");
   for (const auto& entry : raw_setups)
     c.setups.push_back(ReadSetup(setups, raw_setups, entry.first.Scalar(), shared));
   c.video = ReadVideo(root.Child("video"));

@@ -17,11 +17,11 @@
 // loaded with its overrides before any work, so a wrong key anywhere stops the campaign first.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "src/run/experiment_config.h"
 #include "src/run/slurm_options.h"
@@ -29,29 +29,29 @@
 namespace swarmsense {
 
 struct CampaignSetup {
-  std::string name;            // folder name under the campaign folder
-  std::string config_given;    // experiment config as the campaign file names it
-  std::string config;          // the same, resolved (absolute)
-  ConfigOverrides overrides;   // campaign-wide overrides, then the setup's own
+  std::string name;           // folder name under the campaign folder
+  std::string config_given;   // experiment config as the campaign file names it
+  std::string config;         // the same, resolved (absolute)
+  ConfigOverrides overrides;  // campaign-wide overrides, then the setup's own
 };
 
 struct CampaignVideo {
-  double seconds = 30;         // simulated seconds shown (0 = the whole trial)
-  double speed = 10;           // simulated seconds per video second
-  int width = 0, height = 0;   // pixels, even; 0 x 0 = auto: 480 px tall, as wide as the scene
-  int fps = 30;                // video frames per second
+  double seconds = 30;        // simulated seconds shown (0 = the whole trial)
+  double speed = 10;          // simulated seconds per video second
+  int width = 0, height = 0;  // pixels, even; 0 x 0 = auto: 480 px tall, as wide as the scene
+  int fps = 30;               // video frames per second
 };
 
 struct Campaign {
-  std::string source;          // the campaign file
-  uint64_t seed = 1;           // seed of run 1; run k uses seed + k - 1
-  int runs = 1;                // evolutionary runs per setup
-  int samples = 100;           // post-evaluation samples per condition
+  std::string source;  // the campaign file
+  uint64_t seed = 1;   // seed of run 1; run k uses seed + k - 1
+  int runs = 1;        // evolutionary runs per setup
+  int samples = 100;   // post-evaluation samples per condition
   std::vector<CampaignSetup> setups;
   CampaignVideo video;
-  SlurmOptions slurm;          // how `campaign --slurm` submits it
-  YAML::Node effective;        // every key with defaults filled in, `slurm:` aside
-                               // (campaign.yaml)
+  SlurmOptions slurm;    // how `campaign --slurm` submits it
+  YAML::Node effective;  // every key with defaults filled in, `slurm:` aside
+                         // (campaign.yaml)
 };
 
 // Master seed of run `run` (1-based) of every setup.

@@ -1,5 +1,7 @@
 #include "src/run/evolution_run.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -7,8 +9,6 @@
 #include <ctime>
 #include <memory>
 #include <stdexcept>
-
-#include <yaml-cpp/yaml.h>
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
@@ -88,8 +88,7 @@ static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoin
   }
   log.Line(runner->Describe());
   // the run's size now, its estimated length after a few seconds of trials
-  RunProgress progress(evo, e.scenario->TrialSteps(), options.progress, log,
-                       ResumeCommand(paths));
+  RunProgress progress(evo, e.scenario->TrialSteps(), options.progress, log, ResumeCommand(paths));
   progress.Start(c.generations_done);
   runner->OnProgress(
       [&](int done, int total) { progress.Trials(c.generations_done, done, total); });
@@ -112,9 +111,9 @@ static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoin
     for (size_t i = 0; i < results.size(); ++i) {
       if (!results[i].failed) continue;
       if (++stats.failed <= 10)
-        log.Line("generation " + std::to_string(g) + " genome " +
-                 std::to_string(i / evo.samples) + " sample " + std::to_string(i % evo.samples) +
-                 " seed " + std::to_string(results[i].seed) + " failed: " + results[i].failure);
+        log.Line("generation " + std::to_string(g) + " genome " + std::to_string(i / evo.samples) +
+                 " sample " + std::to_string(i % evo.samples) + " seed " +
+                 std::to_string(results[i].seed) + " failed: " + results[i].failure);
     }
     const std::vector<int> ranking = RankByFitness(fitness);
     // the generation's best genome, and the run's best so far
@@ -127,9 +126,9 @@ static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoin
       WriteGenome(e, paths.best_genome(), best, c.best_fitness, g);
     }
     // breed, then record the generation atomically
-    optimizer.Tell(g, fitness, optimizer.WantsDescriptors()
-                                   ? MeanDescriptors(*e.scenario, results, evo.samples)
-                                   : std::vector<Descriptor>{});
+    optimizer.Tell(g, fitness,
+                   optimizer.WantsDescriptors() ? MeanDescriptors(*e.scenario, results, evo.samples)
+                                                : std::vector<Descriptor>{});
     c.population = optimizer.Population();
     c.optimizer_state = optimizer.State();
     c.evaluations += static_cast<int64_t>(results.size());
@@ -157,8 +156,8 @@ template <typename Work>
 static Checkpoint LogStop(const Experiment& e, const RunPaths& paths, RunLog& log, Checkpoint& c,
                           Work work) {
   const auto progress = [&] {
-    return std::to_string(c.generations_done) + " of " +
-           std::to_string(e.evolution.generations) + " generations done";
+    return std::to_string(c.generations_done) + " of " + std::to_string(e.evolution.generations) +
+           " generations done";
   };
   try {
     work();
@@ -250,8 +249,8 @@ static std::string WithGenerations(const std::string& config_yaml, int generatio
                                    const std::string& note) {
   const size_t line = config_yaml.find("\n  generations: ", config_yaml.find("\nevolution:\n"));
   const size_t end = config_yaml.find('\n', line + 1);
-  std::string text = config_yaml.substr(0, line) + "\n  generations: " +
-                     std::to_string(generations) + config_yaml.substr(end);
+  std::string text = config_yaml.substr(0, line) +
+                     "\n  generations: " + std::to_string(generations) + config_yaml.substr(end);
   if (!note.empty()) text += kExtensionNote + note + "\n";
   if (note.empty()) text.erase(text.rfind('\n', text.size() - 2) + 1);
   if (ConfiguredGenerations(text) != generations)

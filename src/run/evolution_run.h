@@ -25,8 +25,8 @@
 namespace swarmsense {
 
 struct EvolveOptions {
-  int stop_after = -1;               // stop after this many generations (tests: interruption)
-  std::ostream* progress = nullptr;  // a progress line per generation
+  int stop_after = -1;                 // stop after this many generations (tests: interruption)
+  std::ostream* progress = nullptr;    // a progress line per generation
   TrialBatchRunner* runner = nullptr;  // runs each generation's trials; null: a local thread
                                        // pool of the experiment's threads
 };

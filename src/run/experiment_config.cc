@@ -13,9 +13,9 @@ namespace swarmsense {
 static void ReadElites(ConfigNode& node, EvolutionConfig& c) {
   c.elites = static_cast<int>(node.Integer("elites", c.elites, 1, 100000));
   if (c.elites >= c.population)
-    node.Fail("elites", "must be less than evolution.population (" +
-                            std::to_string(c.population) + ", " + node.Origin("population") +
-                            "), got " + std::to_string(c.elites) +
+    node.Fail("elites", "must be less than evolution.population (" + std::to_string(c.population) +
+                            ", " + node.Origin("population") + "), got " +
+                            std::to_string(c.elites) +
                             (node.Has("elites") ? "" : " (the default)"));
 }
 
@@ -46,7 +46,8 @@ static void ReadShared(ConfigNode& node, EvolutionConfig& c, int default_populat
 static void ReadOpenAiEs(ConfigNode& node, EvolutionConfig& c) {
   ReadShared(node, c, 100);
   if (c.population % 2 != 0)
-    throw InputError(node.Where("population") + ": must be even for openai_es (mirrored pairs), got " +
+    throw InputError(node.Where("population") +
+                     ": must be even for openai_es (mirrored pairs), got " +
                      std::to_string(c.population));
   OpenAiEsConfig& o = c.openai_es;
   o.noise_sd = node.Number("noise_sd", o.noise_sd, 1e-9, 100);
@@ -102,9 +103,11 @@ static void FinishSayingTheAlgorithm(ConfigNode& root, const EvolutionConfig& c)
   } catch (const InputError& error) {
     const std::string what = error.what();
     const std::string origin = root.Child("evolution").Origin("algorithm");
-    if (what.find(": unknown key 'evolution.") == std::string::npos || origin.rfind("set by", 0) != 0)
+    if (what.find(": unknown key 'evolution.") == std::string::npos ||
+        origin.rfind("set by", 0) != 0)
       throw;
-    throw InputError(what + " (the keys of evolution.algorithm " + c.algorithm + ", " + origin + ")");
+    throw InputError(what + " (the keys of evolution.algorithm " + c.algorithm + ", " + origin +
+                     ")");
   }
 }
 
@@ -131,9 +134,11 @@ static void RequireFeasibleRun(const Experiment& e) {
                      std::to_string(genes) + " x " + std::to_string(genes) +
                      " covariance and decomposes it every generation; it takes at most " +
                      std::to_string(kMaxFullCmaesGenes) + " genes, the genome has " +
-                     std::to_string(genes) + "; use sep_cmaes (a diagonal covariance) or fewer "
+                     std::to_string(genes) +
+                     "; use sep_cmaes (a diagonal covariance) or fewer "
                      "genes (controller.hidden)");
-  const size_t bytes = CheckpointBytesBound(e.evolution, genes, e.scenario->DescriptorAxes().size());
+  const size_t bytes =
+      CheckpointBytesBound(e.evolution, genes, e.scenario->DescriptorAxes().size());
   if (bytes > kMaxInputFileBytes)
     throw InputError(e.source + ": a run of " + std::to_string(e.evolution.population) +
                      " genomes of " + std::to_string(genes) + " genes over " +

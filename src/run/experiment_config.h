@@ -31,8 +31,8 @@ using ScenarioFactory =
 
 // A "key.path" = value applied on top of the file (a command-line flag, a campaign setup).
 struct ConfigOverride {
-  std::string key;     // "evolution.population"
-  std::string value;   // "4"
+  std::string key;          // "evolution.population"
+  std::string value;        // "4"
   std::string origin = "";  // what set it, for messages ("--population 4"); "": the command line
   // the same key set to the same value, whatever set it
   bool operator==(const ConfigOverride& o) const { return key == o.key && value == o.value; }

@@ -70,8 +70,7 @@ static void SummaryBlock(std::ostringstream& out, const Scenario& scenario,
     const Statistics s = Describe(std::move(values));
     const auto n = [digits](double v) { return SummaryNumber(v, digits); };
     out << indent << name << ": {mean: " << n(s.mean) << ", sd: " << n(s.sd)
-        << ", median: " << n(s.median) << ", min: " << n(s.min) << ", max: " << n(s.max)
-        << "}\n";
+        << ", median: " << n(s.median) << ", min: " << n(s.min) << ", max: " << n(s.max) << "}\n";
   };
   std::vector<double> fitness;
   for (const TrialResult* t : trials) fitness.push_back(t->fitness);
@@ -89,9 +88,9 @@ std::string EvaluationSummary(const Scenario& scenario, const std::vector<TrialR
   std::ostringstream out;
   out << "# post-evaluation of " << genome_path << "\n";
   out << "samples: " << trials.size() << "\n";
-  out << "failed: "
-      << std::count_if(trials.begin(), trials.end(), [](const TrialResult& t) { return t.failed; })
-      << "\n";
+  out << "failed: " << std::count_if(trials.begin(), trials.end(), [](const TrialResult& t) {
+    return t.failed;
+  }) << "\n";
   std::vector<const TrialResult*> all;
   for (const TrialResult& t : trials) all.push_back(&t);
   SummaryBlock(out, scenario, all, "", digits);

@@ -43,7 +43,8 @@ std::string RunPaths::generation_genome(int generation) const {
 void CreateRunDir(const RunPaths& paths) {
   // a file, a dangling link, or a folder of something else: refused before anything is made
   if (fs::is_symlink(paths.dir) && !fs::exists(paths.dir))
-    throw InputError(paths.dir + ": is a symbolic link to something that does not exist; "
+    throw InputError(paths.dir +
+                     ": is a symbolic link to something that does not exist; "
                      "choose another --out");
   if (fs::exists(paths.dir) && !fs::is_directory(paths.dir))
     throw InputError(paths.dir + ": exists and is not a folder; choose another --out");
@@ -87,8 +88,8 @@ void RequireRunDir(const RunPaths& paths) {
                      " is missing)");
   // a published run (results/) keeps its best genome without the checkpoint
   if (!PathExists(paths.checkpoint()) && !PathExists(paths.best_genome()))
-    throw InputError(paths.dir + ": not a swarmsense run folder (" + paths.best_genome() +
-                     " and " + paths.checkpoint() + " are missing)");
+    throw InputError(paths.dir + ": not a swarmsense run folder (" + paths.best_genome() + " and " +
+                     paths.checkpoint() + " are missing)");
 }
 
 void RequireResumableRunDir(const RunPaths& paths) {
@@ -104,8 +105,7 @@ void RequireResumableRunDir(const RunPaths& paths) {
                      " is missing), so there is nothing to resume; start it again with "
                      "`swarmsense evolve CONFIG --out " +
                      paths.dir + "`");
-  throw InputError(paths.dir + ": not a swarmsense run folder (" + paths.config() +
-                   " is missing)");
+  throw InputError(paths.dir + ": not a swarmsense run folder (" + paths.config() + " is missing)");
 }
 
 RunLog::RunLog(const std::string& path) : out_(path, std::ios::app) {}

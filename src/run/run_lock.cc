@@ -23,9 +23,8 @@ std::string CommandLine() {
   std::string command;
   for (std::string arg; std::getline(in, arg, '\0');) {
     if (!command.empty()) command += ' ';
-    command += arg.find_first_of(" \t'\"") == std::string::npos || arg.empty()
-                   ? arg
-                   : "'" + arg + "'";
+    command +=
+        arg.find_first_of(" \t'\"") == std::string::npos || arg.empty() ? arg : "'" + arg + "'";
   }
   return command.empty() ? "swarmsense" : command;
 }
@@ -64,8 +63,8 @@ FolderLock::FolderLock(const std::string& dir) {
   const std::string path = PathIn(dir);
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0)
-    throw InputError(dir + ": cannot create the lock file " + path + " (" +
-                     std::strerror(errno) + ")");
+    throw InputError(dir + ": cannot create the lock file " + path + " (" + std::strerror(errno) +
+                     ")");
   // exclusive and non-blocking: a second process learns at once who works here
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;

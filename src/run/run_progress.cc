@@ -16,7 +16,10 @@ std::string FormatDuration(double seconds) {
 
 RunProgress::RunProgress(const EvolutionConfig& evolution, int trial_steps, std::ostream* out,
                          RunLog& log, std::string resume)
-    : evolution_(evolution), trial_steps_(trial_steps), out_(out), log_(log),
+    : evolution_(evolution),
+      trial_steps_(trial_steps),
+      out_(out),
+      log_(log),
       resume_(std::move(resume)) {}
 
 double RunProgress::Since(Clock::time_point t) const {
@@ -32,9 +35,9 @@ void RunProgress::Start(int generations_done) {
   session_start_ = last_line_ = Clock::now();
   // a finished run: nothing to do, and how to get more
   if (generations_done >= evolution_.generations) {
-    Say("run finished: all " + std::to_string(evolution_.generations) +
-            " generations are done; `" + resume_ + " --generations N` with N > " +
-            std::to_string(evolution_.generations) + " extends it",
+    Say("run finished: all " + std::to_string(evolution_.generations) + " generations are done; `" +
+            resume_ + " --generations N` with N > " + std::to_string(evolution_.generations) +
+            " extends it",
         false);
     return;
   }
@@ -68,16 +71,18 @@ void RunProgress::Trials(int generation, int done, int total) {
                        std::to_string(std::lround(rate)) + " trials/s (measured on the first " +
                        std::to_string(trials_done) + " trials)";
     if (seconds > 3600)
-      line += "; warning: more than an hour. Ctrl-C stops it with the last complete generation "
-              "kept; `" + resume_ + "` continues it";
+      line +=
+          "; warning: more than an hour. Ctrl-C stops it with the last complete generation "
+          "kept; `" +
+          resume_ + "` continues it";
     Say(line, true);
     last_line_ = Clock::now();
   }
   // a long generation shows where it is
   if (done < total && Since(last_line_) >= kLineSeconds) {
     char line[160];
-    std::snprintf(line, sizeof(line), "gen %d of 0-%d: %d of %d trials, %.0f trials/s",
-                  generation, evolution_.generations - 1, done, total, trials_done / elapsed);
+    std::snprintf(line, sizeof(line), "gen %d of 0-%d: %d of %d trials, %.0f trials/s", generation,
+                  evolution_.generations - 1, done, total, trials_done / elapsed);
     Say(line, false);
     last_line_ = Clock::now();
   }

@@ -79,7 +79,10 @@ std::string SlurmRunsScript(const Campaign& campaign, const SlurmJobTarget& targ
   // the table of every run, so that task K is run K whatever was submitted
   out << "RUNS=(";
   for (size_t k = 0; k < runs.size(); ++k)
-    out << (k == 0 ? "" : k % 8 == 0 ? "\n      " : " ") << ShellQuote(CampaignRunName(campaign, runs[k]));
+    out << (k == 0       ? ""
+            : k % 8 == 0 ? "\n      "
+                         : " ")
+        << ShellQuote(CampaignRunName(campaign, runs[k]));
   out << ")\n";
   out << "RUN=${RUNS[$SLURM_ARRAY_TASK_ID]}\n";
   out << "echo \"swarmsense: task $SLURM_ARRAY_TASK_ID (job ${SLURM_ARRAY_JOB_ID}_"

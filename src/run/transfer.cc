@@ -25,7 +25,8 @@ TransferRow CompareTransfer(const std::string& fidelity, std::vector<TrialResult
   // against the evolved fidelity (itself for the first row)
   const std::vector<double> base = evolved ? Fitnesses(evolved->trials) : mine;
   const double base_mean = evolved ? evolved->fitness.mean : row.fitness.mean;
-  row.drop_percent = base_mean == 0 ? 0.0 : 100.0 * (base_mean - row.fitness.mean) / std::fabs(base_mean);
+  row.drop_percent =
+      base_mean == 0 ? 0.0 : 100.0 * (base_mean - row.fitness.mean) / std::fabs(base_mean);
   row.test = MannWhitneyU(mine, base);
   return row;
 }
@@ -34,10 +35,11 @@ std::string TransferCsv(const std::vector<TransferRow>& rows) {
   std::ostringstream out;
   out << "fidelity,samples,failed,mean,sd,median,drop_percent,u,p,effect\n";
   for (const TransferRow& r : rows)
-    out << r.fidelity << "," << r.trials.size() << "," << r.failed << "," << ExactDouble(r.fitness.mean)
-        << "," << ExactDouble(r.fitness.sd) << "," << ExactDouble(r.fitness.median) << ","
-        << ExactDouble(r.drop_percent) << "," << ExactDouble(r.test.u) << "," << ExactDouble(r.test.p)
-        << "," << ExactDouble(r.test.effect) << "\n";
+    out << r.fidelity << "," << r.trials.size() << "," << r.failed << ","
+        << ExactDouble(r.fitness.mean) << "," << ExactDouble(r.fitness.sd) << ","
+        << ExactDouble(r.fitness.median) << "," << ExactDouble(r.drop_percent) << ","
+        << ExactDouble(r.test.u) << "," << ExactDouble(r.test.p) << ","
+        << ExactDouble(r.test.effect) << "\n";
   return out.str();
 }
 

@@ -67,8 +67,8 @@ CardRow MakeCardRow(const std::string& target, const std::string& kind, int row,
   const double base_mean = Describe(std::vector<double>(baseline.begin(), baseline.end())).mean;
   r.drop = base_mean == 0 ? std::numeric_limits<double>::quiet_NaN()
                           : (base_mean - r.fitness.mean) / std::fabs(base_mean);
-  const uint64_t stream =
-      DeriveSeed(seed, RngPurpose::kPseudoReality, {kCardBootstrapStream, static_cast<uint64_t>(row)});
+  const uint64_t stream = DeriveSeed(seed, RngPurpose::kPseudoReality,
+                                     {kCardBootstrapStream, static_cast<uint64_t>(row)});
   const A12Interval a12 = PairedA12Interval(fitness, baseline, kCardResamples, stream);
   r.a12 = a12.a12, r.a12_low = a12.low, r.a12_high = a12.high;
   r.p = MannWhitneyU(fitness, baseline).p;
@@ -140,7 +140,9 @@ CardRecord ReadTransferCardYaml(const std::string& path) {
   // every key a card writes, each of its type
   const auto need = [&path](const YAML::Node& node, const std::string& key) {
     if (!node.IsMap() || !node[key])
-      throw InputError(path + ": " + key + " is missing; not a transfer card's YAML (swarmsense transfer-card RUN_DIR writes one)");
+      throw InputError(
+          path + ": " + key +
+          " is missing; not a transfer card's YAML (swarmsense transfer-card RUN_DIR writes one)");
     return node[key];
   };
   CardRecord record;
@@ -165,7 +167,8 @@ CardRecord ReadTransferCardYaml(const std::string& path) {
       record.realities.push_back(r);
     }
   } catch (const YAML::Exception& error) {
-    throw InputError(path + ": a value of the wrong type (" + error.msg + "); not a transfer card's YAML");
+    throw InputError(path + ": a value of the wrong type (" + error.msg +
+                     "); not a transfer card's YAML");
   }
   return record;
 }

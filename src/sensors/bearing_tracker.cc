@@ -6,10 +6,10 @@
 
 namespace swarmsense {
 
-BearingTrack::BearingTrack(const TrackerOptions& options, const Vec2& start)
-    : options_(options) {
+BearingTrack::BearingTrack(const TrackerOptions& options, const Vec2& start) : options_(options) {
   x_.head<2>() = start;
-  const double ps = options.position_sd * options.position_sd, vs = options.speed_sd * options.speed_sd;
+  const double ps = options.position_sd * options.position_sd,
+               vs = options.speed_sd * options.speed_sd;
   p_.diagonal() << ps, ps, options.velocity ? vs : 0, options.velocity ? vs : 0;
 }
 

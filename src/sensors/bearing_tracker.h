@@ -21,11 +21,11 @@
 namespace swarmsense {
 
 struct TrackerOptions {
-  bool velocity = true;     // track velocity (constant-velocity model), else position only
+  bool velocity = true;  // track velocity (constant-velocity model), else position only
   double bearing_sd = 5 * M_PI / 180;  // rad
-  double accel_sd = 0.1;    // m/s^2 (position only: m/s of random walk)
-  double position_sd = 0.5; // m, a new track's
-  double speed_sd = 0.15;   // m/s, a new track's, per component
+  double accel_sd = 0.1;               // m/s^2 (position only: m/s of random walk)
+  double position_sd = 0.5;            // m, a new track's
+  double speed_sd = 0.15;              // m/s, a new track's, per component
 };
 
 // One target's filter.

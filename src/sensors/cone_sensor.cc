@@ -51,7 +51,8 @@ static ConeHit SearchCone(const ConeQuery& cone, std::span<const Vec2> targets,
     const double d2 = offset.squaredNorm();
     if (d2 >= range2 || (nearest && d2 > best_d2)) continue;
     if (cos_half >= 0 ? !InsideCone(offset, d2, axis, cos_half)
-                      : !(offset.dot(axis) > std::sqrt(d2) * cos_half)) continue;
+                      : !(offset.dot(axis) > std::sqrt(d2) * cos_half))
+      continue;
     const double d = std::sqrt(d2);
     const double cos_off = offset.dot(axis) / d;
     if (best.target >= 0 && !better(d, cos_off, best.distance, best_cos)) continue;
@@ -88,7 +89,8 @@ void ClosestInCones(std::span<const ConeQuery> cones, std::span<const Vec2> targ
   // one pass needs cones of one origin and openings up to 180 deg; else one cone at a time
   bool shared = !cones.empty() && cones.size() <= kMaxCones;
   for (const ConeQuery& cone : cones)
-    shared = shared && cone.origin == cones[0].origin && cone.cos_half >= 0 && cone.cos_half < 1 && cone.range > 0;
+    shared = shared && cone.origin == cones[0].origin && cone.cos_half >= 0 && cone.cos_half < 1 &&
+             cone.range > 0;
   if (!shared) {
     for (size_t k = 0; k < cones.size(); ++k) hits[k] = ClosestInCone(cones[k], targets);
     return;
@@ -121,12 +123,14 @@ void ClosestInCones(std::span<const ConeQuery> cones, std::span<const Vec2> targ
     // improve none: a tie does not replace a hit
     if (improved) {
       reach2 = 0;
-      for (size_t k = 0; k < cones.size(); ++k) reach2 = std::max(reach2, std::min(best_d2[k], range2[k]));
+      for (size_t k = 0; k < cones.size(); ++k)
+        reach2 = std::max(reach2, std::min(best_d2[k], range2[k]));
     }
   }
   // the exact angle off the axis, for the chosen targets only
   for (size_t k = 0; k < cones.size(); ++k)
-    if (hits[k].target >= 0) hits[k].off_axis = OffAxis(targets[hits[k].target] - origin, cones[k].axis);
+    if (hits[k].target >= 0)
+      hits[k].off_axis = OffAxis(targets[hits[k].target] - origin, cones[k].axis);
 }
 
 ConeHit BestAlignedInCone(const ConeQuery& cone, std::span<const Vec2> targets,

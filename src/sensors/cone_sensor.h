@@ -41,10 +41,10 @@ struct Occlusion {
 
 // A cone in the world frame, ready for many targets (no trigonometry per target).
 struct ConeQuery {
-  Vec2 origin = Vec2::Zero();   // m, world
-  Vec2 axis = Vec2::UnitX();    // unit vector, world
-  double range = 0;             // m
-  double cos_half = 1;          // cosine of half the opening
+  Vec2 origin = Vec2::Zero();  // m, world
+  Vec2 axis = Vec2::UnitX();   // unit vector, world
+  double range = 0;            // m
+  double cos_half = 1;         // cosine of half the opening
   // The cone of `sensor` on a robot at `pose` (sensor at the robot's centre).
   static ConeQuery Of(const Pose2& pose, const ConeSensor& sensor);
 };

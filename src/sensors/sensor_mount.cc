@@ -15,7 +15,8 @@ SensorMount MountFromSite(const mjModel* m, const std::string& name, const std::
   const mjtNum* q = m->site_quat + 4 * site;
   SensorMount mount;
   mount.offset = Vec2(m->site_pos[3 * site], m->site_pos[3 * site + 1]);
-  mount.direction = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+  mount.direction =
+      std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
   mount.axis = Vec2(std::cos(mount.direction), std::sin(mount.direction));
   return mount;
 }
@@ -24,8 +25,7 @@ Vec2 MountOrigin(const Pose2& pose, const SensorMount& mount) {
   return MountOrigin(pose, Rotation2(pose.heading), mount);
 }
 
-std::string SensorSiteXml(const std::string& name, const Vec2& offset, double direction,
-                          double z) {
+std::string SensorSiteXml(const std::string& name, const Vec2& offset, double direction, double z) {
   return "<site name=\"" + name + "\" pos=\"" + ExactDouble(offset.x()) + " " +
          ExactDouble(offset.y()) + " " + ExactDouble(z) + "\" euler=\"0 0 " +
          ExactDouble(direction) + "\" size=\"0.004\" group=\"5\" rgba=\"1 0.8 0 1\"/>";

@@ -38,7 +38,6 @@ inline Vec2 MountOrigin(const Pose2& pose, const Rotation2& rotation, const Sens
 }
 
 // MJCF text of a sensor site at `offset`, axis `direction`, in group 5 (hidden by default).
-std::string SensorSiteXml(const std::string& name, const Vec2& offset, double direction,
-                          double z);
+std::string SensorSiteXml(const std::string& name, const Vec2& offset, double direction, double z);
 
 }  // namespace swarmsense

@@ -21,7 +21,8 @@ Vec2 EstimateFromBearings(std::span<const Bearing> bearings, double assumed_dist
     b += p * bearing.origin;
   }
   // parallel bearings leave the system singular: fall back to the single-observer points
-  if (std::fabs(a.determinant()) > 1e-6 * bearings.size() * bearings.size()) return a.ldlt().solve(b);
+  if (std::fabs(a.determinant()) > 1e-6 * bearings.size() * bearings.size())
+    return a.ldlt().solve(b);
   Vec2 mean = Vec2::Zero();
   for (const Bearing& bearing : bearings) mean += SingleObserverEstimate(bearing, assumed_distance);
   return mean / static_cast<double>(bearings.size());

@@ -14,7 +14,7 @@
 namespace swarmsense {
 
 struct Bearing {
-  Vec2 origin = Vec2::Zero();     // m, observer's position (world)
+  Vec2 origin = Vec2::Zero();      // m, observer's position (world)
   Vec2 direction = Vec2::UnitX();  // unit vector towards the target (world)
 };
 

@@ -47,7 +47,8 @@ bool RayObstacles::Near(const Vec2& point, double distance, std::vector<int>* ca
   for (size_t i = 0; i < boxes_.size(); ++i) {
     // distance from the point to the box, 0 inside
     const Vec2 nearest = point.cwiseMax(boxes_[i].lo).cwiseMin(boxes_[i].hi);
-    if ((nearest - point).squaredNorm() <= distance * distance) candidates->push_back(static_cast<int>(i));
+    if ((nearest - point).squaredNorm() <= distance * distance)
+      candidates->push_back(static_cast<int>(i));
   }
   return !candidates->empty();
 }
@@ -74,7 +75,8 @@ double ReadRaySensor(const mjModel* m, const mjData* d, const Vec2& origin, doub
 }
 
 double ReadRaySensor(const mjModel* m, const mjData* d, const Vec2& origin, double c, double s,
-                     double z, const RaySensor& sensor, const RayObstacles& obstacles, double range) {
+                     double z, const RaySensor& sensor, const RayObstacles& obstacles,
+                     double range) {
   thread_local std::vector<int> candidates;
   if (range <= 0 || !obstacles.Near(origin, range, &candidates)) return 0.0;
   // rotate the robot-frame rays by the heading and cast them

@@ -46,7 +46,7 @@ class RayObstacles {
 
  private:
   struct Box {
-    Vec2 lo, hi;   // 2D bounds
+    Vec2 lo, hi;  // 2D bounds
     mjtNum pos[3], mat[9], size[3];
   };
   std::vector<Box> boxes_;
@@ -61,6 +61,7 @@ double ReadRaySensor(const mjModel* m, const mjData* d, const Vec2& origin, doub
 // The same with the rays cut at `range` (m) in place of the sensor's own: a sensor whose range
 // the network sets. A range of 0 reads 0.
 double ReadRaySensor(const mjModel* m, const mjData* d, const Vec2& origin, double c, double s,
-                     double z, const RaySensor& sensor, const RayObstacles& obstacles, double range);
+                     double z, const RaySensor& sensor, const RayObstacles& obstacles,
+                     double range);
 
 }  // namespace swarmsense

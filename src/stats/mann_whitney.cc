@@ -14,7 +14,8 @@ MannWhitney MannWhitneyU(std::span<const double> a, std::span<const double> b) {
   pooled.insert(pooled.end(), b.begin(), b.end());
   std::vector<size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](size_t i, size_t j) { return pooled[i] < pooled[j]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t i, size_t j) { return pooled[i] < pooled[j]; });
   std::vector<double> rank(n);
   double tie_term = 0;
   for (size_t i = 0; i < n;) {

@@ -14,8 +14,8 @@
 namespace swarmsense {
 
 struct MannWhitney {
-  double u = 0;       // U of the first sample
-  double p = 1;       // two-sided p-value
+  double u = 0;         // U of the first sample
+  double p = 1;         // two-sided p-value
   double effect = 0.5;  // U / (n_a n_b)
 };
 

@@ -21,14 +21,13 @@ namespace swarmsense {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::SourcePath;
-using testing::TempDir;
 using testing::Outcome;
 using testing::ReadText;
 using testing::RunSwarmsense;
 using testing::ShellWord;
+using testing::SourcePath;
+using testing::TempDir;
 using testing::WriteText;
-
 
 // Every file below `dir` with its bytes.
 std::map<std::string, std::string> Snapshot(const std::string& dir) {
@@ -61,7 +60,7 @@ int LineOf(const std::string& text, const std::string& line_start) {
 
 // Scale flags of a tiny run; the population only when asked (a --population flag would hide
 // a bad population in the file).
-const std::vector<std::string> kSmall = {"--generations", "1", "--samples", "1",
+const std::vector<std::string> kSmall = {"--generations", "1",  "--samples", "1",
                                          "--steps",       "20", "--threads", "1"};
 
 std::vector<std::string> Evolve(const std::string& config, const std::string& out,
@@ -92,8 +91,8 @@ class BadInput : public ::testing::Test {
       fs::remove_all(*root_);
       fs::create_directories(*root_);
       const std::string run = *root_ + "/run";
-      const Outcome o =
-          RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), run), *root_ + "/setup");
+      const Outcome o = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), run),
+                                      *root_ + "/setup");
       EXPECT_EQ(o.code, 0) << o.err;
       EXPECT_TRUE(PathExists(run + "/best.txt"));
       run_files_ = new std::map<std::string, std::string>(Snapshot(run));
@@ -137,9 +136,8 @@ std::map<std::string, std::string>* BadInput::run_files_ = nullptr;
 
 TEST_F(BadInput, SharedRunIsValid) {
   // the good case, so that the failures below are the bad input's doing
-  const Outcome o = RunSwarmsense({"evaluate", Run(), "--samples", "2", "--out",
-                                tmp_.path("eval.csv")},
-                               tmp_.path("cli"));
+  const Outcome o = RunSwarmsense(
+      {"evaluate", Run(), "--samples", "2", "--out", tmp_.path("eval.csv")}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_TRUE(PathExists(tmp_.path("eval.csv")));
   EXPECT_TRUE(PathExists(tmp_.path("eval_summary.yaml")));
@@ -184,8 +182,8 @@ TEST_F(BadInput, WrongTypeOnTheCommandLine) {
   const std::string out = tmp_.path("out");
   // a key the file lacks
   const std::string lacking = BadConfig("  population: 100\n", "");
-  const Outcome n = RunSwarmsense({"evolve", lacking, "--population", "many", "--out", out},
-                               tmp_.path("cli"));
+  const Outcome n =
+      RunSwarmsense({"evolve", lacking, "--population", "many", "--out", out}, tmp_.path("cli"));
   EXPECT_EQ(n.code, 2);
   EXPECT_EQ(n.err, "swarmsense: " + lacking +
                        " (--population many): evolution.population: must be an integer in [2, "
@@ -193,8 +191,8 @@ TEST_F(BadInput, WrongTypeOnTheCommandLine) {
   EXPECT_FALSE(PathExists(out));
   // a key the file has (population: 100 on line 11)
   const std::string config = SourcePath("configs/foraging/dynamic.yaml");
-  const Outcome o = RunSwarmsense({"evolve", config, "--population", "many", "--out", out},
-                               tmp_.path("cli"));
+  const Outcome o =
+      RunSwarmsense({"evolve", config, "--population", "many", "--out", out}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + config +
                        " (--population many): evolution.population: must be an integer in [2, "
@@ -214,31 +212,34 @@ TEST_F(BadInput, ElitesNotBelowPopulation) {
   const int line = LineOf(config_text_, "  elites:");
   ExpectEvolveFails(path, path + ":" + std::to_string(line) +
                               ": evolution.elites: must be less than evolution.population "
-                              "(100, line " + std::to_string(LineOf(config_text_, "  population:")) +
-                              "), got 100");
+                              "(100, line " +
+                              std::to_string(LineOf(config_text_, "  population:")) + "), got 100");
 }
 
 TEST_F(BadInput, UnknownSetup) {
   const std::string path = BadConfig("setup: dynamic", "setup: dynamc");
   const int line = LineOf(config_text_, "setup:");
-  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": setup: unknown value 'dynamc' (did you mean 'dynamic'?); allowed: fixed, "
-                              "genome, dynamic");
+  ExpectEvolveFails(
+      path, path + ":" + std::to_string(line) +
+                ": setup: unknown value 'dynamc' (did you mean 'dynamic'?); allowed: fixed, "
+                "genome, dynamic");
 }
 
 TEST_F(BadInput, UnknownFidelity) {
   const std::string path = BadConfig("fidelity: kinematic ", "fidelity: wheely ");
   const int line = LineOf(config_text_, "fidelity:");
-  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": fidelity: unknown value 'wheely' (did you mean 'wheeled'?); allowed: "
-                              "kinematic, wheeled, aquatic");
+  ExpectEvolveFails(path,
+                    path + ":" + std::to_string(line) +
+                        ": fidelity: unknown value 'wheely' (did you mean 'wheeled'?); allowed: "
+                        "kinematic, wheeled, aquatic");
 }
 
 TEST_F(BadInput, UnknownFidelityFlag) {
   const std::string config = SourcePath("configs/foraging/dynamic.yaml");
-  ExpectEvolveFails(config, config +
-                                " (--fidelity wheely): fidelity: unknown value 'wheely' (did "
-                                "you mean 'wheeled'?); allowed: kinematic, wheeled, aquatic",
+  ExpectEvolveFails(config,
+                    config +
+                        " (--fidelity wheely): fidelity: unknown value 'wheely' (did "
+                        "you mean 'wheeled'?); allowed: kinematic, wheeled, aquatic",
                     {"--fidelity", "wheely"});
 }
 
@@ -246,12 +247,15 @@ TEST_F(BadInput, UnknownScenario) {
   const std::string path = BadConfig("scenario: foraging", "scenario: forage");
   const int line = LineOf(config_text_, "scenario:");
   ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": scenario: unknown value 'forage'; allowed: foraging, predator_prey, nest_foraging, intruder");
+                              ": scenario: unknown value 'forage'; allowed: foraging, "
+                              "predator_prey, nest_foraging, intruder");
 }
 
 TEST_F(BadInput, MissingScenarioKey) {
   const std::string path = BadConfig("scenario: foraging\n", "");
-  ExpectEvolveFails(path, path + ": scenario: is required; allowed: foraging, predator_prey, nest_foraging, intruder");
+  ExpectEvolveFails(
+      path,
+      path + ": scenario: is required; allowed: foraging, predator_prey, nest_foraging, intruder");
 }
 
 TEST_F(BadInput, MissingConfigFile) {
@@ -269,8 +273,7 @@ TEST_F(BadInput, YamlSyntaxError) {
 }
 
 TEST_F(BadInput, MissingMjcfModel) {
-  const std::string path =
-      BadConfig("robot:\n", "robot:\n  kinematic_model: models/nope.xml\n");
+  const std::string path = BadConfig("robot:\n", "robot:\n  kinematic_model: models/nope.xml\n");
   const int line = LineOf(config_text_, "  kinematic_model:");
   ExpectEvolveFails(path, path + ":" + std::to_string(line) +
                               ": robot.kinematic_model: MJCF model file not found: " +
@@ -327,7 +330,8 @@ TEST_F(BadInput, CorruptCheckpointOnResume) {
   const std::map<std::string, std::string> truncated = Snapshot(dir);
   const Outcome p = RunSwarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
-  EXPECT_EQ(p.err, "swarmsense: " + dir + "/checkpoint.txt: corrupt checkpoint: no checksum line\n");
+  EXPECT_EQ(p.err,
+            "swarmsense: " + dir + "/checkpoint.txt: corrupt checkpoint: no checksum line\n");
   EXPECT_EQ(Snapshot(dir), truncated);
 }
 
@@ -336,8 +340,9 @@ TEST_F(BadInput, ResumeTakesNoScaleFlags) {
   const Outcome o =
       RunSwarmsense({"evolve", "--resume", Run(), "--population", "20"}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
-  EXPECT_EQ(o.err, "swarmsense: unknown flag --population for 'evolve'; allowed: --resume, "
-                   "--threads, --generations, --mpi, --mpi-timeout\n");
+  EXPECT_EQ(o.err,
+            "swarmsense: unknown flag --population for 'evolve'; allowed: --resume, "
+            "--threads, --generations, --mpi, --mpi-timeout\n");
 }
 
 // FNV-1a 64 of `body` as the checkpoint's checksum line writes it.
@@ -366,7 +371,8 @@ TEST_F(BadInput, ForgedCheckpointWithAHugePopulation) {
   const int line = LineOf(checkpoint, "population ");
   for (const std::string count : {"4000000000000", "2000000000", "11"}) {
     SCOPED_TRACE(count);
-    WriteText(dir + "/checkpoint.txt", Forge(checkpoint, "population 10\n", "population " + count + "\n"));
+    WriteText(dir + "/checkpoint.txt",
+              Forge(checkpoint, "population 10\n", "population " + count + "\n"));
     const std::map<std::string, std::string> before = Snapshot(dir);
     const Outcome o = RunSwarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
     EXPECT_EQ(o.code, 2);
@@ -385,17 +391,19 @@ TEST_F(BadInput, CheckpointOfAnotherRun) {
   // a run of the same config with seed 2: its checkpoint copied into the shared run's copy
   const std::string dir = tmp_.path("run"), other = tmp_.path("seed2");
   fs::copy(Run(), dir, fs::copy_options::recursive);
-  const Outcome made = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), other,
-                                         {"--seed", "2"}),
-                                  tmp_.path("cli"));
+  const Outcome made =
+      RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), other, {"--seed", "2"}),
+                    tmp_.path("cli"));
   ASSERT_EQ(made.code, 0) << made.err;
   fs::copy_file(other + "/checkpoint.txt", dir + "/checkpoint.txt",
                 fs::copy_options::overwrite_existing);
   const std::map<std::string, std::string> before = Snapshot(dir);
   const Outcome o = RunSwarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
-  EXPECT_EQ(o.err, "swarmsense: " + dir + "/checkpoint.txt:2: checkpoint of a run with seed 2, "
-                   "but " + dir + "/config.yaml has seed 1: it is not this run's checkpoint\n");
+  EXPECT_EQ(o.err, "swarmsense: " + dir +
+                       "/checkpoint.txt:2: checkpoint of a run with seed 2, "
+                       "but " +
+                       dir + "/config.yaml has seed 1: it is not this run's checkpoint\n");
   EXPECT_EQ(Snapshot(dir), before);
 }
 
@@ -406,8 +414,8 @@ TEST_F(BadInput, RunStoppedBeforeItsFirstCheckpointIsResumed) {
   fs::copy_file(Run() + "/config.yaml", dir + "/config.yaml");
   fs::copy_file(Run() + "/.lock", dir + "/.lock");
   // starting it again is refused (it holds a run) and says how to resume ...
-  const Outcome again = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
-                                   tmp_.path("cli"));
+  const Outcome again =
+      RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir), tmp_.path("cli"));
   EXPECT_EQ(again.code, 2);
   EXPECT_EQ(again.err, "swarmsense: " + dir +
                            ": output folder already exists and is not empty; choose another "
@@ -431,12 +439,14 @@ TEST_F(BadInput, RunStoppedBeforeItsConfig) {
   const Outcome o = RunSwarmsense({"evolve", "--resume", dir}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + dir + ": this run stopped before it recorded its config (" +
-                       dir + "/config.yaml is missing), so there is nothing to resume; start it "
-                       "again with `swarmsense evolve CONFIG --out " + dir + "`\n");
+                       dir +
+                       "/config.yaml is missing), so there is nothing to resume; start it "
+                       "again with `swarmsense evolve CONFIG --out " +
+                       dir + "`\n");
   EXPECT_EQ(Snapshot(dir), before);
   // which works
-  const Outcome p = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
-                               tmp_.path("cli"));
+  const Outcome p =
+      RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir), tmp_.path("cli"));
   EXPECT_EQ(p.code, 0) << p.err;
   EXPECT_EQ(ReadText(dir + "/best.txt"), ReadText(Run() + "/best.txt"));
   EXPECT_FALSE(PathExists(dir + "/config.yaml.tmp"));
@@ -447,8 +457,11 @@ TEST_F(BadInput, RunStoppedBeforeItsConfig) {
   const Outcome q = RunSwarmsense({"evolve", "--resume", partial}, tmp_.path("cli"));
   EXPECT_EQ(q.code, 2);
   EXPECT_NE(q.err.find("; this run stopped before its first checkpoint, so nothing is lost: "
-                       "delete " + partial + " and start it again with `swarmsense evolve "
-                       "CONFIG --out " + partial + "`\n"),
+                       "delete " +
+                       partial +
+                       " and start it again with `swarmsense evolve "
+                       "CONFIG --out " +
+                       partial + "`\n"),
             std::string::npos)
       << q.err;
   EXPECT_EQ(q.err.rfind("swarmsense: " + partial + "/config.yaml:", 0), 0u) << q.err;
@@ -503,7 +516,9 @@ TEST_F(BadInput, GenomeThatAnnouncesMoreGenesThanItHolds) {
 
 TEST_F(BadInput, GenomeWithTheWrongNumberOfGenes) {
   const std::string genome = tmp_.path("three_genes.txt");
-  WriteText(genome, "# swarmsense genome\nscenario: foraging\nsetup: dynamic\ngenes: 3\n0 0.5\n1 -1\n2 2\n");
+  WriteText(
+      genome,
+      "# swarmsense genome\nscenario: foraging\nsetup: dynamic\ngenes: 3\n0 0.5\n1 -1\n2 2\n");
   const std::string trace = tmp_.path("trace.csv");
   for (const std::string command : {"evaluate", "replay"}) {
     SCOPED_TRACE(command);
@@ -511,8 +526,8 @@ TEST_F(BadInput, GenomeWithTheWrongNumberOfGenes) {
     if (command == "replay") args.insert(args.end(), {"--trace", trace});
     const Outcome o = RunSwarmsense(args, tmp_.path("cli"));
     EXPECT_EQ(o.code, 2);
-    EXPECT_EQ(o.err, "swarmsense: " + genome +
-                         ": genome has 3 genes, but foraging/dynamic needs 59\n");
+    EXPECT_EQ(o.err,
+              "swarmsense: " + genome + ": genome has 3 genes, but foraging/dynamic needs 59\n");
   }
   EXPECT_FALSE(PathExists(Run() + "/evaluation.csv"));
   EXPECT_FALSE(PathExists(trace));
@@ -542,8 +557,8 @@ TEST_F(BadInput, OutIntoANonEmptyFolder) {
   WriteText(dir + "/keep.txt", "precious\n");
   WriteText(dir + "/sub/also.txt", "also precious\n");
   const std::map<std::string, std::string> before = Snapshot(dir);
-  const Outcome o = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
-                               tmp_.path("cli"));
+  const Outcome o =
+      RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir), tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + dir +
                        ": output folder already exists and is not empty; choose another --out, "
@@ -552,8 +567,8 @@ TEST_F(BadInput, OutIntoANonEmptyFolder) {
   EXPECT_EQ(Snapshot(dir), before) << "files in the --out folder were touched";
   EXPECT_EQ(o.out, "") << "the run was announced before it was refused";
   // an existing run is refused the same way (TearDown checks it is untouched)
-  const Outcome p = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), Run()),
-                               tmp_.path("cli"));
+  const Outcome p =
+      RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), Run()), tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
   EXPECT_NE(p.err.find("output folder already exists and is not empty"), std::string::npos)
       << p.err;
@@ -562,31 +577,33 @@ TEST_F(BadInput, OutIntoANonEmptyFolder) {
 TEST_F(BadInput, OutIntoAnEmptyFolderIsFine) {
   const std::string dir = tmp_.path("empty");
   fs::create_directories(dir);
-  const Outcome o = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir),
-                               tmp_.path("cli"));
+  const Outcome o =
+      RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), dir), tmp_.path("cli"));
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_TRUE(PathExists(dir + "/checkpoint.txt"));
 }
 
 TEST_F(BadInput, UnknownFlag) {
   const std::string out = tmp_.path("out");
-  const Outcome o = RunSwarmsense({"evolve", SourcePath("configs/foraging/dynamic.yaml"),
-                                "--popsize", "10", "--out", out},
-                               tmp_.path("cli"));
+  const Outcome o = RunSwarmsense(
+      {"evolve", SourcePath("configs/foraging/dynamic.yaml"), "--popsize", "10", "--out", out},
+      tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
-  EXPECT_EQ(o.err, "swarmsense: unknown flag --popsize for 'evolve'; allowed: --out, "
-                   "--generations, --population, --samples, --steps, --threads, --seed, "
-                   "--hidden, --fidelity, --algorithm, --mpi, --mpi-timeout\n");
+  EXPECT_EQ(o.err,
+            "swarmsense: unknown flag --popsize for 'evolve'; allowed: --out, "
+            "--generations, --population, --samples, --steps, --threads, --seed, "
+            "--hidden, --fidelity, --algorithm, --mpi, --mpi-timeout\n");
   EXPECT_FALSE(PathExists(out));
   const Outcome p = RunSwarmsense({"evaluate", Run(), "--sample", "3"}, tmp_.path("cli"));
   EXPECT_EQ(p.code, 2);
-  EXPECT_EQ(p.err, "swarmsense: unknown flag --sample for 'evaluate' (did you mean '--samples'?); "
-                   "allowed: --samples, --genome, --config, --threads, --fidelity, --faults, --out\n");
+  EXPECT_EQ(p.err,
+            "swarmsense: unknown flag --sample for 'evaluate' (did you mean '--samples'?); "
+            "allowed: --samples, --genome, --config, --threads, --fidelity, --faults, --out\n");
 }
 
 TEST_F(BadInput, FlagWithoutValueAndBadInteger) {
   const Outcome o = RunSwarmsense({"evolve", SourcePath("configs/foraging/dynamic.yaml"), "--out"},
-                               tmp_.path("cli"));
+                                  tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: flag --out needs a value\n");
   const Outcome p = RunSwarmsense({"evaluate", Run(), "--samples", "0"}, tmp_.path("cli"));
@@ -604,14 +621,15 @@ TEST_F(BadInput, WrongNumberOfArguments) {
 }
 
 TEST_F(BadInput, UnknownCommand) {
-  const Outcome o = RunSwarmsense({"evolv", SourcePath("configs/foraging/dynamic.yaml")},
-                               tmp_.path("cli"));
+  const Outcome o =
+      RunSwarmsense({"evolv", SourcePath("configs/foraging/dynamic.yaml")}, tmp_.path("cli"));
   EXPECT_EQ(o.code, 2);
-  EXPECT_EQ(o.err, "swarmsense: unknown command 'evolv' (did you mean 'evolve'?); allowed: "
-                   "evolve, evaluate, replay, view, transfer, transfer-card, robustness, scene, "
-                   "bench, render, snapshot, bench-render, campaign, report, help (`swarmsense "
-                   "help` lists what "
-                   "each does)\n");
+  EXPECT_EQ(o.err,
+            "swarmsense: unknown command 'evolv' (did you mean 'evolve'?); allowed: "
+            "evolve, evaluate, replay, view, transfer, transfer-card, robustness, scene, "
+            "bench, render, snapshot, bench-render, campaign, report, help (`swarmsense "
+            "help` lists what "
+            "each does)\n");
   EXPECT_EQ(o.out, "");
   // help is no error
   const Outcome h = RunSwarmsense({"help"}, tmp_.path("cli"));

@@ -31,14 +31,13 @@ namespace swarmsense {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::SourcePath;
-using testing::TempDir;
 using testing::Outcome;
 using testing::ReadText;
 using testing::RunSwarmsense;
 using testing::ShellWord;
+using testing::SourcePath;
+using testing::TempDir;
 using testing::WriteText;
-
 
 // Every entry below `dir` (names only).
 std::vector<std::string> Listing(const std::string& dir) {
@@ -61,9 +60,8 @@ int LineOf(const std::string& text, const std::string& line_start) {
   return -1;
 }
 
-const std::vector<std::string> kTiny = {"--generations", "1", "--samples", "1",
-                                        "--steps",       "20", "--threads", "1",
-                                        "--population",  "10"};
+const std::vector<std::string> kTiny = {"--generations", "1", "--samples",    "1", "--steps", "20",
+                                        "--threads",     "1", "--population", "10"};
 
 // A tiny finished run shared by the tests, made on first use; tests never change it.
 class InputHardening : public ::testing::Test {
@@ -148,48 +146,49 @@ TEST_F(InputHardening, EmptyPathArgumentsAreRefused) {
   ExpectRefused(RunSwarmsense({"render", Run(), "-o", ""}, scratch_.path("cli"), work_.path()),
                 "-o is empty (\"\"); give a path");
   ExpectRefused(RunSwarmsense({"render", Run(), "--style", "", "-o", "a.mp4"}, scratch_.path("cli"),
-                           work_.path()),
+                              work_.path()),
                 "--style is empty (\"\"); give a path or value");
-  ExpectRefused(RunSwarmsense({"campaign", SourcePath("configs/campaigns/ci_tiny.yaml"), "--out", ""},
-                           scratch_.path("cli"), work_.path()),
-                "--out is empty (\"\"); give a path or value");
+  ExpectRefused(
+      RunSwarmsense({"campaign", SourcePath("configs/campaigns/ci_tiny.yaml"), "--out", ""},
+                    scratch_.path("cli"), work_.path()),
+      "--out is empty (\"\"); give a path or value");
 }
 
 TEST_F(InputHardening, FlagGivenTwiceIsRefused) {
   ExpectRefused(Evolve(Config(), {"--seed", "3", "--seed", "4", "--out", "a"}),
                 "--seed is given twice; give it once");
   ExpectRefused(RunSwarmsense({"render", Run(), "--fps", "30", "--fps", "31", "-o", "a.mp4"},
-                           scratch_.path("cli"), work_.path()),
+                              scratch_.path("cli"), work_.path()),
                 "--fps is given twice; give it once");
   ExpectRefused(RunSwarmsense({"render", Run(), "-o", "a.mp4", "-o", "b.mp4"}, scratch_.path("cli"),
-                           work_.path()),
+                              work_.path()),
                 "-o is given twice; give it once");
-  ExpectRefused(RunSwarmsense({"replay", Run(), "--trace", "--sample"}, scratch_.path("cli"),
-                           work_.path()),
-                "flag --trace needs a value, got the flag --sample");
+  ExpectRefused(
+      RunSwarmsense({"replay", Run(), "--trace", "--sample"}, scratch_.path("cli"), work_.path()),
+      "flag --trace needs a value, got the flag --sample");
 }
 
 TEST_F(InputHardening, NumbersThatWouldWrapAreRefused) {
   // strtoull read " -1" as 18446744073709551615
   for (const char* seed : {" -1", "-1", "+1", "18446744073709551616", "1e3", "0x10"})
-    ExpectRefused(RunSwarmsense({"replay", Run(), "--seed", seed}, scratch_.path("cli"),
-                             work_.path()),
-                  std::string("--seed must be an integer in [0, 18446744073709551615], got '") +
-                      seed + "'");
+    ExpectRefused(
+        RunSwarmsense({"replay", Run(), "--seed", seed}, scratch_.path("cli"), work_.path()),
+        std::string("--seed must be an integer in [0, 18446744073709551615], got '") + seed + "'");
   ExpectRefused(RunSwarmsense({"replay", Run(), "--sample", "4294967296"}, scratch_.path("cli"),
-                           work_.path()),
+                              work_.path()),
                 "--sample must be an integer in [0, 100000000], got '4294967296'");
   ExpectRefused(RunSwarmsense({"render", Run(), "--fps", "4294967326", "-o", "a.mp4"},
-                           scratch_.path("cli"), work_.path()),
+                              scratch_.path("cli"), work_.path()),
                 "--fps must be an integer in [1, 240], got '4294967326'");
-  ExpectRefused(RunSwarmsense({"render", Run(), "--fps", " 30", "-o", "a.mp4"}, scratch_.path("cli"),
-                           work_.path()),
+  ExpectRefused(RunSwarmsense({"render", Run(), "--fps", " 30", "-o", "a.mp4"},
+                              scratch_.path("cli"), work_.path()),
                 "--fps must be an integer in [1, 240], got ' 30'");
   ExpectRefused(Evolve(Config(), {"--hidden", "99999999999999999999", "--out", "a"}),
-                Config() + " (--hidden 99999999999999999999): controller.hidden: must be an "
-                           "integer in [1, 100], got '99999999999999999999'");
+                Config() +
+                    " (--hidden 99999999999999999999): controller.hidden: must be an "
+                    "integer in [1, 100], got '99999999999999999999'");
   ExpectRefused(RunSwarmsense({"evaluate", Run(), "--samples", "-4294967295"}, scratch_.path("cli"),
-                           work_.path()),
+                              work_.path()),
                 "--samples must be an integer in [1, 10000000], got '-4294967295'");
 }
 
@@ -207,23 +206,27 @@ TEST_F(InputHardening, OutThroughAFileOrADanglingLink) {
   o = Evolve(Config(), {"--out", "dangling/run"});
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: --out dangling/run: dangling is a symbolic link to '" +
-                       work_.path("gone") + "', which does not exist (No such file or directory)\n");
+                       work_.path("gone") +
+                       "', which does not exist (No such file or directory)\n");
   // the default folder runs/<config>-seed<seed> through a file named runs
   WriteText(work_.path("runs"), "x");
   o = Evolve(Config(), {});
   EXPECT_EQ(o.code, 2);
-  EXPECT_EQ(o.err, "swarmsense: output folder runs/dynamic-seed1: runs is a regular file, not a "
-                   "folder\n");
+  EXPECT_EQ(o.err,
+            "swarmsense: output folder runs/dynamic-seed1: runs is a regular file, not a "
+            "folder\n");
   fs::remove(work_.path("runs"));
   o = RunSwarmsense({"replay", Run(), "--trace", "somefile/t.csv"}, scratch_.path("cli"),
-                 work_.path());
+                    work_.path());
   EXPECT_EQ(o.code, 2);
-  EXPECT_EQ(o.err, "swarmsense: --trace somefile/t.csv: cannot write it: somefile is a regular "
-                   "file, not a folder\n");
+  EXPECT_EQ(o.err,
+            "swarmsense: --trace somefile/t.csv: cannot write it: somefile is a regular "
+            "file, not a folder\n");
   EXPECT_EQ(Listing(work_.path()), before) << "something was written";
 }
 
-// --- special and oversized files ------------------------------------------------------------------
+// --- special and oversized files
+// ------------------------------------------------------------------
 
 TEST_F(InputHardening, ConfigThatIsNoRegularFile) {
   // a folder read as an empty file ("scenario: is required"); a FIFO hung; /dev/zero read
@@ -240,19 +243,20 @@ TEST_F(InputHardening, ConfigThatIsNoRegularFile) {
                 "/dev/zero: cannot read config file: it is a character device, not a regular "
                 "file");
   ExpectRefused(RunSwarmsense({"evaluate", Run(), "--genome", "/dev/zero"}, scratch_.path("cli"),
-                           work_.path()),
+                              work_.path()),
                 "/dev/zero: cannot read genome file: it is a character device, not a regular "
                 "file");
   // over 16 MiB of YAML
-  WriteText(scratch_.path("big.yaml"), "scenario: foraging\n# " + std::string(17 << 20, 'x') + "\n");
+  WriteText(scratch_.path("big.yaml"),
+            "scenario: foraging\n# " + std::string(17 << 20, 'x') + "\n");
   ExpectRefused(Evolve(scratch_.path("big.yaml"), {"--out", "a"}),
-                scratch_.path("big.yaml") + ": cannot read config file: it holds 17825814 bytes, "
-                                            "over the size limit of 16 MiB (16777216 bytes)");
+                scratch_.path("big.yaml") +
+                    ": cannot read config file: it holds 17825814 bytes, "
+                    "over the size limit of 16 MiB (16777216 bytes)");
 }
 
 TEST_F(InputHardening, ModelThatIsNoRegularFile) {
-  const std::string config =
-      EditedConfig("robot:\n", "robot:\n  kinematic_model: /dev/zero\n");
+  const std::string config = EditedConfig("robot:\n", "robot:\n  kinematic_model: /dev/zero\n");
   const int line = LineOf(config_text_, "  kinematic_model:");
   ExpectRefused(Evolve(config, {"--out", "a"}),
                 config + ":" + std::to_string(line) +
@@ -286,7 +290,8 @@ TEST_F(InputHardening, ModelThatDoesNotLoadOnItsOwn) {
                     ": <include> is not supported in a model file (only the file's own elements "
                     "are copied into a scene); put them in the file");
   // a mesh that is a device is refused before MuJoCo reads it
-  const int mesh = with("<worldbody>", "<asset><mesh name=\"m\" file=\"/dev/zero\"/></asset><worldbody>");
+  const int mesh =
+      with("<worldbody>", "<asset><mesh name=\"m\" file=\"/dev/zero\"/></asset><worldbody>");
   ExpectRefused(Evolve(config, {"--out", "a"}),
                 model + ":" + std::to_string(mesh) +
                     ": /dev/zero: cannot read file of <mesh>: it is a character device, not a "
@@ -294,20 +299,22 @@ TEST_F(InputHardening, ModelThatDoesNotLoadOnItsOwn) {
   EXPECT_EQ(Listing(work_.path()), std::vector<std::string>{});
 }
 
-// --- YAML ------------------------------------------------------------------------------------------
+// --- YAML
+// ------------------------------------------------------------------------------------------
 
 TEST_F(InputHardening, DuplicateKeysInAConfigAndACampaign) {
-  const std::string config =
-      EditedConfig("  samples: 10\n", "  samples: 10\n  population: 20\n");
+  const std::string config = EditedConfig("  samples: 10\n", "  samples: 10\n  population: 20\n");
   const int first = LineOf(config_text_, "  population:");
   const int second = LineOf(config_text_, "  samples:") + 1;
-  ExpectRefused(Evolve(config, {"--out", "a"}),
-                config + ":" + std::to_string(second) + ": duplicate key 'evolution.population' "
-                "(first at " + config + ":" + std::to_string(first) +
-                "); each key may appear once in a map");
+  ExpectRefused(Evolve(config, {"--out", "a"}), config + ":" + std::to_string(second) +
+                                                    ": duplicate key 'evolution.population' "
+                                                    "(first at " +
+                                                    config + ":" + std::to_string(first) +
+                                                    "); each key may appear once in a map");
   // a duplicated runs: ran 2 runs instead of 1
   const std::string campaign = scratch_.path("campaign.yaml");
-  WriteText(campaign, "runs: 1\nsetups:\n  a:\n    config: configs/foraging/dynamic.yaml\nruns: 2\n");
+  WriteText(campaign,
+            "runs: 1\nsetups:\n  a:\n    config: configs/foraging/dynamic.yaml\nruns: 2\n");
   ExpectRefused(RunSwarmsense({"campaign", campaign}, scratch_.path("cli"), work_.path()),
                 campaign + ":5: duplicate key 'runs' (first at " + campaign +
                     ":1); each key may appear once in a map");
@@ -318,15 +325,15 @@ TEST_F(InputHardening, DeepAndHugeYaml) {
   const std::string deep = scratch_.path("deep.yaml");
   WriteText(deep, "scenario: foraging\nseed: " + std::string(10000, '[') + "\n");
   ExpectRefused(Evolve(deep, {"--out", "a"}),
-                deep + ":2: lists and maps nested more than 64 levels deep (a swarmsense file "
-                       "needs a few)");
+                deep +
+                    ":2: lists and maps nested more than 64 levels deep (a swarmsense file "
+                    "needs a few)");
   // a 10 MB scalar made a 10 MB message
   const std::string huge = scratch_.path("huge.yaml");
   WriteText(huge, "scenario: " + std::string(10 << 20, 'f') + "\n");
   const Outcome o = Evolve(huge, {"--out", "a"});
   EXPECT_EQ(o.code, 2);
-  EXPECT_EQ(o.err, "swarmsense: " + huge + ":1: scenario: unknown value '" +
-                       std::string(80, 'f') +
+  EXPECT_EQ(o.err, "swarmsense: " + huge + ":1: scenario: unknown value '" + std::string(80, 'f') +
                        "...'; allowed: foraging, predator_prey, nest_foraging, intruder\n");
 }
 
@@ -335,14 +342,16 @@ TEST_F(InputHardening, FlagOverAMalformedConfig) {
   const std::string scalar = scratch_.path("scalar.yaml");
   WriteText(scalar, "# not a map\nhello\n");
   ExpectRefused(Evolve(scalar, {"--out", "a"}),
-                scalar + ":2: the top level must be a map of keys, not a single value (the "
-                         "command line sets evolution.generations)");
+                scalar +
+                    ":2: the top level must be a map of keys, not a single value (the "
+                    "command line sets evolution.generations)");
   // a list-valued evolution: section was silently replaced by the flag's map
   const std::string list = scratch_.path("list.yaml");
   WriteText(list, "scenario: foraging\nsetup: dynamic\nevolution:\n  - population: 100\n");
   ExpectRefused(Evolve(list, {"--out", "a"}),
-                list + ":4: evolution: must be a map of keys, not a list (the command line sets "
-                       "evolution.generations)");
+                list +
+                    ":4: evolution: must be a map of keys, not a list (the command line sets "
+                    "evolution.generations)");
 }
 
 TEST_F(InputHardening, CampaignVideoSizeIsRangeChecked) {
@@ -351,14 +360,16 @@ TEST_F(InputHardening, CampaignVideoSizeIsRangeChecked) {
        {"4294967312x16", "16x4294967312", "8000x720", "7680x4320", "641x360", "-640x360"}) {
     const std::string campaign = scratch_.path("campaign.yaml");
     WriteText(campaign, std::string("setups:\n  a:\n    config: configs/foraging/dynamic.yaml\n") +
-                        "video: {size: " + size + "}\n");
+                            "video: {size: " + size + "}\n");
     try {
       LoadCampaign(campaign);
       ADD_FAILURE() << size << " was accepted";
     } catch (const InputError& e) {
       EXPECT_EQ(std::string(e.what()),
-                campaign + ":4: video.size: must be WIDTHxHEIGHT, both even and in 16..4096 "
-                           "(e.g. 1280x720) or auto, got '" + size + "'");
+                campaign +
+                    ":4: video.size: must be WIDTHxHEIGHT, both even and in 16..4096 "
+                    "(e.g. 1280x720) or auto, got '" +
+                    size + "'");
     }
   }
 }
@@ -373,7 +384,8 @@ TEST_F(InputHardening, HugeGenomeLineIsCutInTheMessage) {
   }
 }
 
-// --- MJCF ------------------------------------------------------------------------------------------
+// --- MJCF
+// ------------------------------------------------------------------------------------------
 
 TEST_F(InputHardening, MujocoWarningsAboutAModelAreErrors) {
   // a NaN mass was replaced by a computed one, MuJoCo's warning swallowed
@@ -385,8 +397,9 @@ TEST_F(InputHardening, MujocoWarningsAboutAModelAreErrors) {
   WriteText(model, xml);
   const std::string config = EditedConfig("robot:\n", "robot:\n  kinematic_model: " + model + "\n");
   ExpectRefused(Evolve(config, {"--out", "a"}),
-                model + ": MuJoCo warning, model refused: XML contains a 'NaN'. Please check it "
-                        "carefully.");
+                model +
+                    ": MuJoCo warning, model refused: XML contains a 'NaN'. Please check it "
+                    "carefully.");
   EXPECT_THROW(LoadMjcfFile(model), InputError);
   // a good model still compiles, and warnings while simulating are still only counted
   const char* kFalling =
@@ -401,7 +414,8 @@ TEST_F(InputHardening, MujocoWarningsAboutAModelAreErrors) {
   EXPECT_EQ(SimulationProblem(m.get(), d.get()), "MuJoCo warning: contact buffer full");
 }
 
-// --- render -----------------------------------------------------------------------------------------
+// --- render
+// -----------------------------------------------------------------------------------------
 
 TEST_F(InputHardening, RenderOutputChecksComeFirst) {
   const auto render = [&](std::vector<std::string> extra) {
@@ -454,8 +468,8 @@ bool PartialAppears(const std::string& dir, pid_t pid) {
 
 TEST_F(InputHardening, InterruptedRenderLeavesNoPartialFile) {
   // a long video of the shared run's 2 s trial (0.001x: 2,000 s of video at 8 fps)
-  const std::vector<std::string> args = {"render", Run(), "--speed", "0.001", "--fps", "8",
-                                         "--size", "64x64", "-o", "v.mp4"};
+  const std::vector<std::string> args = {"render", Run(),    "--speed", "0.001", "--fps",
+                                         "8",      "--size", "64x64",   "-o",    "v.mp4"};
   for (const int signal : {SIGINT, SIGTERM}) {
     const pid_t pid = Start(args, work_.path(), scratch_.path("render.log"));
     ASSERT_TRUE(PartialAppears(work_.path(), pid));
@@ -463,9 +477,9 @@ TEST_F(InputHardening, InterruptedRenderLeavesNoPartialFile) {
     int status = 0;
     ::waitpid(pid, &status, 0);
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + signal) << status;
-    EXPECT_EQ(ReadText(scratch_.path("render.log")),
-              std::string("swarmsense: interrupted by ") +
-                  (signal == SIGINT ? "SIGINT" : "SIGTERM") + "; v.mp4 was not written\n");
+    EXPECT_EQ(ReadText(scratch_.path("render.log")), std::string("swarmsense: interrupted by ") +
+                                                         (signal == SIGINT ? "SIGINT" : "SIGTERM") +
+                                                         "; v.mp4 was not written\n");
     EXPECT_EQ(Listing(work_.path()), std::vector<std::string>{});
   }
   // kill -9 leaves the part; the next render of the same file removes it
@@ -476,7 +490,7 @@ TEST_F(InputHardening, InterruptedRenderLeavesNoPartialFile) {
   EXPECT_EQ(Listing(work_.path()),
             std::vector<std::string>{"v.mp4.part-" + std::to_string(killed)});
   const Outcome o = RunSwarmsense({"render", Run(), "--size", "64x64", "--fps", "5", "-o", "v.mp4"},
-                               scratch_.path("cli"), work_.path());
+                                  scratch_.path("cli"), work_.path());
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_EQ(Listing(work_.path()), std::vector<std::string>{"v.mp4"});
 }

@@ -31,13 +31,13 @@ ConfigNode Parse(const std::string& text, const std::string& file = "exp.yaml") 
 
 // line 1..7 of a small config
 const char* const kConfig =
-    "name: first run\n"           // 1
-    "evolution:\n"                // 2
-    "  population: 50\n"          // 3
-    "  mutation_rate: 0.25\n"     // 4
-    "  mode: fast\n"              // 5
-    "  elitism: true\n"           // 6
-    "seed: 7\n";                  // 7
+    "name: first run\n"        // 1
+    "evolution:\n"             // 2
+    "  population: 50\n"       // 3
+    "  mutation_rate: 0.25\n"  // 4
+    "  mode: fast\n"           // 5
+    "  elitism: true\n"        // 6
+    "seed: 7\n";               // 7
 
 TEST(ConfigNode, ValuesAndDefaults) {
   ConfigNode root = Parse(kConfig);
@@ -189,15 +189,18 @@ TEST(ConfigNode, UnknownChoiceListsAllowedValues) {
   ConfigNode root = Parse("physics:\n  dynamics: wheeled\n  engine: magic\n");
   ConfigNode physics = root.Child("physics");
   EXPECT_EQ(physics.Choice("dynamics", "", {"kinematic", "wheeled", "aquatic"}), "wheeled");
-  EXPECT_THAT(ErrorOf([&] { physics.Choice("engine", "euler", {"euler", "rk4"}); }),
+  EXPECT_THAT(ErrorOf([&] {
+                physics.Choice("engine", "euler", {"euler", "rk4"});
+              }),
               HasSubstr("exp.yaml:3: physics.engine: unknown value 'magic'; allowed: euler, rk4"));
 }
 
 TEST(ConfigNode, MissingRequiredChoice) {
   ConfigNode root = Parse("physics:\n  other: 1\n");
   ConfigNode physics = root.Child("physics");
-  const std::string message =
-      ErrorOf([&] { physics.Choice("dynamics", "", {"kinematic", "wheeled", "aquatic"}); });
+  const std::string message = ErrorOf([&] {
+    physics.Choice("dynamics", "", {"kinematic", "wheeled", "aquatic"});
+  });
   EXPECT_THAT(message, HasSubstr("exp.yaml"));
   EXPECT_THAT(message, HasSubstr("physics.dynamics: is required"));
   EXPECT_THAT(message, HasSubstr("allowed: kinematic, wheeled, aquatic"));
@@ -371,8 +374,7 @@ TEST(ConfigNode, DuplicateKeyNamesBothLines) {
             "c.yaml:3: duplicate key 'runs' (first at c.yaml:1); each key may appear once in a "
             "map");
   EXPECT_EQ(ErrorOf([] {
-              ParseYaml("evolution:\n  population: 10\n  samples: 2\n  population: 20\n",
-                        "c.yaml");
+              ParseYaml("evolution:\n  population: 10\n  samples: 2\n  population: 20\n", "c.yaml");
             }),
             "c.yaml:4: duplicate key 'evolution.population' (first at c.yaml:2); each key may "
             "appear once in a map");
@@ -385,11 +387,11 @@ TEST(ConfigNode, DuplicateKeyNamesBothLines) {
 
 TEST(ConfigNode, DeepNestingIsRefusedWithFileAndLine) {
   // flow lists past yaml-cpp's own guard (500 levels) and past ours (64)
-  const std::string message = ErrorOf([] {
-    ParseYaml("seed: 1\nscenario: " + std::string(100000, '['), "deep.yaml");
-  });
-  EXPECT_EQ(message, "deep.yaml:2: lists and maps nested more than 64 levels deep (a swarmsense "
-                     "file needs a few)");
+  const std::string message =
+      ErrorOf([] { ParseYaml("seed: 1\nscenario: " + std::string(100000, '['), "deep.yaml"); });
+  EXPECT_EQ(message,
+            "deep.yaml:2: lists and maps nested more than 64 levels deep (a swarmsense "
+            "file needs a few)");
   // the line where the 65th level opens, over several lines
   EXPECT_EQ(ErrorOf([] {
               ParseYaml("a: [\n" + std::string(70, '[') + std::string(71, ']') + "\n", "d.yaml");

@@ -17,16 +17,18 @@ TEST(FrameSize, ReadsEvenSizesWithinTheLimits) {
 
 TEST(FrameSize, RefusesWrapAroundSignsAndOddSizes) {
   // 4294967312 = 2^32 + 16 was read as 16 by sscanf("%d")
-  for (const char* bad : {"4294967312x16", "16x4294967312", "99999999999999999999x16", "-16x16",
-                          "+16x16", " 16x16", "16x16 ", "16 x16", "16X16", "16x", "x16", "",
-                          "15x16", "16x15", "14x16", "4098x16", "16x4098", "7680x4320", "1280x720x3",
-                          "0x10x16", "1e3x16"})
+  for (const char* bad : {"4294967312x16", "16x4294967312", "99999999999999999999x16",
+                          "-16x16",        "+16x16",        " 16x16",
+                          "16x16 ",        "16 x16",        "16X16",
+                          "16x",           "x16",           "",
+                          "15x16",         "16x15",         "14x16",
+                          "4098x16",       "16x4098",       "7680x4320",
+                          "1280x720x3",    "0x10x16",       "1e3x16"})
     EXPECT_FALSE(ParseFrameSize(bad)) << "'" << bad << "'";
 }
 
 TEST(FrameSize, RuleNamesTheLimits) {
-  EXPECT_EQ(FrameSizeRule(),
-            "WIDTHxHEIGHT, both even and in 16..4096 (e.g. 1280x720)");
+  EXPECT_EQ(FrameSizeRule(), "WIDTHxHEIGHT, both even and in 16..4096 (e.g. 1280x720)");
 }
 
 }  // namespace

@@ -35,9 +35,9 @@ TEST(CtrnnLayout, GenomeLengthsOfTheThesisNetworks) {
 
 TEST(CtrnnTau, GeneToTimeConstant) {
   // tau = 10^(-1 + 2.5 (g + 10) / 20)
-  EXPECT_NEAR(TauFromGene(-10.0), 0.1, kTol);                  // 10^-1
-  EXPECT_NEAR(TauFromGene(0.0), 1.7782794100389228, kTol);     // 10^0.25
-  EXPECT_NEAR(TauFromGene(10.0), 31.622776601683793, 1e-11);   // 10^1.5
+  EXPECT_NEAR(TauFromGene(-10.0), 0.1, kTol);                 // 10^-1
+  EXPECT_NEAR(TauFromGene(0.0), 1.7782794100389228, kTol);    // 10^0.25
+  EXPECT_NEAR(TauFromGene(10.0), 31.622776601683793, 1e-11);  // 10^1.5
   EXPECT_NEAR(TauFromGene(kTauOne), 1.0, kTol);
   EXPECT_NEAR(TauFromGene(kTauTen), 10.0, kTol);
   // monotonic
@@ -334,11 +334,10 @@ TEST(CtrnnGeneRoles, OneRolePerGeneInLayoutOrder) {
   const std::vector<std::string> roles =
       CtrnnGeneRoles(layout, {"prey0", "prey1"}, {"left"}, {"sensor:range", "sensor:angle"});
   const std::vector<std::string> expected = {
-      "w_in h0<-prey0", "w_in h0<-prey1", "w_in h1<-prey0", "w_in h1<-prey1",
-      "w_hh h0<-h0",    "w_hh h0<-h1",    "w_hh h1<-h0",    "w_hh h1<-h1",
-      "bias h0",        "bias h1",        "tau h0",         "tau h1",
-      "w_out left<-h0", "w_out left<-h1", "bias out:left",  "sensor:range",
-      "sensor:angle",
+      "w_in h0<-prey0", "w_in h0<-prey1", "w_in h1<-prey0", "w_in h1<-prey1", "w_hh h0<-h0",
+      "w_hh h0<-h1",    "w_hh h1<-h0",    "w_hh h1<-h1",    "bias h0",        "bias h1",
+      "tau h0",         "tau h1",         "w_out left<-h0", "w_out left<-h1", "bias out:left",
+      "sensor:range",   "sensor:angle",
   };
   EXPECT_EQ(roles, expected);
   EXPECT_EQ(static_cast<int>(roles.size()), layout.GenomeLength());
@@ -351,8 +350,8 @@ TEST(CtrnnGeneRoles, CountMatchesThesisLayouts) {
   const std::vector<std::string> three = {"o0", "o1", "o2"};
   EXPECT_EQ(CtrnnGeneRoles(CtrnnLayout{8, 6, 3, 2}, inputs, three, {"x", "y"}).size(), 119u);
   const auto roles = CtrnnGeneRoles(CtrnnLayout{8, 3, 5, 0}, inputs, five, {});
-  EXPECT_EQ(roles[8 * 1 + 2], "w_in h1<-c");          // i*in + j
-  EXPECT_EQ(roles[24 + 2 * 3 + 0], "w_hh h2<-h0");    // after 24 w_in: i*hid + k
+  EXPECT_EQ(roles[8 * 1 + 2], "w_in h1<-c");        // i*in + j
+  EXPECT_EQ(roles[24 + 2 * 3 + 0], "w_hh h2<-h0");  // after 24 w_in: i*hid + k
   EXPECT_EQ(roles[24 + 9 + 1], "bias h1");
   EXPECT_EQ(roles[24 + 9 + 3 + 2], "tau h2");
   EXPECT_EQ(roles[24 + 9 + 6 + 4 * 3 + 1], "w_out o4<-h1");  // m*hid + k

@@ -77,8 +77,9 @@ TEST(ReadFileOrThrow, RefusesAFileOverTheLimit) {
   TempDir dir;
   Write(dir.path("big.txt"), std::string((1 << 20) + 1, 'x'));
   EXPECT_EQ(ErrorOf([&] { ReadFileOrThrow(dir.path("big.txt"), "genome file", 1 << 20); }),
-            dir.path("big.txt") + ": cannot read genome file: it holds 1048577 bytes, over the "
-                                  "size limit of 1 MiB (1048576 bytes)");
+            dir.path("big.txt") +
+                ": cannot read genome file: it holds 1048577 bytes, over the "
+                "size limit of 1 MiB (1048576 bytes)");
   EXPECT_EQ(ReadFileOrThrow(dir.path("big.txt"), "genome file", 2 << 20).size(), (1u << 20) + 1);
   EXPECT_EQ(kMaxYamlFileBytes, 16u << 20);
 }
@@ -114,7 +115,8 @@ TEST(RequireFolderPath, RefusesADanglingLink) {
             "--out " + dir.path("dangling/run") + ": " + dir.path("dangling") +
                 " is a symbolic link to '" + expected_link +
                 "', which does not exist (No such file or directory)");
-  EXPECT_EQ(ErrorOf([] { RequireFolderPath("", "--out"); }), "--out: the path is empty; give a folder");
+  EXPECT_EQ(ErrorOf([] { RequireFolderPath("", "--out"); }),
+            "--out: the path is empty; give a folder");
 }
 
 TEST(RequireOutputFilePath, RefusesAFolderOrAMissingFolder) {
@@ -123,8 +125,8 @@ TEST(RequireOutputFilePath, RefusesAFolderOrAMissingFolder) {
   EXPECT_EQ(ErrorOf([&] { RequireOutputFilePath(dir.path(), "-o"); }),
             "-o " + dir.path() + ": it is a folder, not a regular file");
   EXPECT_EQ(ErrorOf([&] { RequireOutputFilePath(dir.path("no/such/a.mp4"), "-o"); }),
-            "-o " + dir.path("no/such/a.mp4") + ": cannot write it: folder " +
-                dir.path("no/such") + " does not exist (No such file or directory)");
+            "-o " + dir.path("no/such/a.mp4") + ": cannot write it: folder " + dir.path("no/such") +
+                " does not exist (No such file or directory)");
   Write(dir.path("file"), "x");
   EXPECT_EQ(ErrorOf([&] { RequireOutputFilePath(dir.path("file/a.csv"), "--out"); }),
             "--out " + dir.path("file/a.csv") + ": cannot write it: " + dir.path("file") +

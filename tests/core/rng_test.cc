@@ -54,9 +54,7 @@ std::vector<uint64_t> Bits(const std::vector<double>& values) {
   return bits;
 }
 
-TEST(RngKnownAnswer, MixBitsIsSplitMix64) {
-  EXPECT_EQ(MixBits(0), 0xe220a8397b1dcdafULL);
-}
+TEST(RngKnownAnswer, MixBitsIsSplitMix64) { EXPECT_EQ(MixBits(0), 0xe220a8397b1dcdafULL); }
 
 TEST(RngKnownAnswer, DeriveSeed) {
   EXPECT_EQ(DeriveSeed(1, RngPurpose::kEvolutionSample, {3, 4}), 0xa9e33318a6e7ed42ULL);

@@ -51,13 +51,34 @@ TEST(ShellQuote, EverythingElseIsOneSingleQuotedWord) {
 }
 
 TEST(ShellQuote, BashReadsHostileWordsBackUnchanged) {
-  const std::vector<std::string> hostile = {
-      "/scratch/a;id",     "a&b",          "a|b",       "a<b",        "a>b",
-      "a(b)",              "*",            "a?b",       "{a,b}",      "$(id)",
-      "`id`",              "$HOME",        "${x:-y}",   "a'b",        "'",
-      "''",                "a\"b",         "a\\b",      "a b\tc",     "line\nbreak",
-      "!!",                "-n",           "~root",     "#comment",   "a=b c",
-      "\xc3\xa9t\xc3\xa9", "; & | < > ( ) * ? { }",     "x;rm -rf /;'\"$(id)\"'"};
+  const std::vector<std::string> hostile = {"/scratch/a;id",
+                                            "a&b",
+                                            "a|b",
+                                            "a<b",
+                                            "a>b",
+                                            "a(b)",
+                                            "*",
+                                            "a?b",
+                                            "{a,b}",
+                                            "$(id)",
+                                            "`id`",
+                                            "$HOME",
+                                            "${x:-y}",
+                                            "a'b",
+                                            "'",
+                                            "''",
+                                            "a\"b",
+                                            "a\\b",
+                                            "a b\tc",
+                                            "line\nbreak",
+                                            "!!",
+                                            "-n",
+                                            "~root",
+                                            "#comment",
+                                            "a=b c",
+                                            "\xc3\xa9t\xc3\xa9",
+                                            "; & | < > ( ) * ? { }",
+                                            "x;rm -rf /;'\"$(id)\"'"};
   for (const std::string& word : hostile)
     EXPECT_EQ(ThroughBash(ShellQuote(word)), word) << "quoted as " << ShellQuote(word);
 }

@@ -95,7 +95,9 @@ INSTANTIATE_TEST_SUITE_P(
     EveryScenario, ExternalTrialTest,
     ::testing::Values(Case{"configs/foraging/dynamic.yaml", {}, 0},
                       Case{"configs/foraging/genome.yaml", {}, 0},
-                      Case{"configs/predator_prey/collective.yaml", {{"arena.size", "4"}, {"sensors.eyes.range", "2"}}, 1},
+                      Case{"configs/predator_prey/collective.yaml",
+                           {{"arena.size", "4"}, {"sensors.eyes.range", "2"}},
+                           1},
                       Case{"configs/nest_foraging/collective.yaml", {{"world.area", "12"}}, 0},
                       Case{"configs/intruder/collective.yaml", {}, 0}),
     [](const ::testing::TestParamInfo<Case>& info) {
@@ -106,7 +108,8 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(ExternalTrial, SizesFollowTheCondition) {
-  // experiment B's condition 1 is "5 robots, 5 preys" (the robots its predators), 2 wheel outputs each
+  // experiment B's condition 1 is "5 robots, 5 preys" (the robots its predators), 2 wheel outputs
+  // each
   const Experiment e = Load({"configs/predator_prey/collective.yaml", {}, 1});
   ExternalTrial trial(*e.scenario, Genome(e.scenario->GenomeLength(), 0.0));
   trial.Begin(TrialId(7, 1));
@@ -152,7 +155,9 @@ TEST(ExternalTrial, RefusesAWrongOutputCountAndAStepAfterTheEnd) {
     trial.Step(std::vector<double>(4, 0.5));
     FAIL() << "4 outputs were taken";
   } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("needs 5 outputs (1 robots x 5), got 4"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("needs 5 outputs (1 robots x 5), got 4"),
+              std::string::npos)
+        << error.what();
   }
   EXPECT_EQ(trial.step(), 0);
   trial.Step(std::vector<double>(5, 0.5));

@@ -175,13 +175,16 @@ TEST(ThreadPool, WhileWaitingCallsTheCallerEveryPeriodUntilDone) {
                                last_end = Clock::now();
                              }};
   bool gave_up = false;
-  pool.ParallelFor(1, [&](int, int) {
-    const Clock::time_point deadline = Clock::now() + std::chrono::seconds(60);
-    while (calls.load() < 3 && !gave_up) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      gave_up = Clock::now() > deadline;
-    }
-  }, &while_waiting);
+  pool.ParallelFor(
+      1,
+      [&](int, int) {
+        const Clock::time_point deadline = Clock::now() + std::chrono::seconds(60);
+        while (calls.load() < 3 && !gave_up) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+          gave_up = Clock::now() > deadline;
+        }
+      },
+      &while_waiting);
   ASSERT_FALSE(gave_up) << "the caller was called " << calls.load() << " times in 60 s";
   EXPECT_GE(calls.load(), 3);
   EXPECT_EQ(calls_on_caller, calls.load()) << "a call ran on another thread than the caller's";
@@ -190,7 +193,8 @@ TEST(ThreadPool, WhileWaitingCallsTheCallerEveryPeriodUntilDone) {
   const int at_return = calls.load();
   // a batch done before its first period ends (an hour) gets no call at all
   const WhileWaiting hourly{std::chrono::hours(1), [&] { calls.fetch_add(1); }};
-  pool.ParallelFor(3, [](int, int) {}, &hourly);
+  pool.ParallelFor(
+      3, [](int, int) {}, &hourly);
   EXPECT_EQ(calls.load(), at_return);
 }
 

@@ -33,10 +33,11 @@ std::string ParseError(const std::string& text) {
 
 GenomeFile Sample() {
   GenomeFile file;
-  file.header = {{"scenario", "foraging"}, {"setup", "dynamic"}, {"fitness", "3.14159"},
-                 {"generation", "12"}};
-  file.genes = {0.1, -9.999999999999998, 1e-300, 10.0, -10.0, 0.30000000000000004, -0.0,
-                std::numeric_limits<double>::denorm_min(), 1.0 / 3.0};
+  file.header = {
+      {"scenario", "foraging"}, {"setup", "dynamic"}, {"fitness", "3.14159"}, {"generation", "12"}};
+  file.genes = {0.1,      -9.999999999999998,  1e-300, 10.0,
+                -10.0,    0.30000000000000004, -0.0,   std::numeric_limits<double>::denorm_min(),
+                1.0 / 3.0};
   return file;
 }
 
@@ -152,8 +153,7 @@ TEST(GenomeFile, GeneOutsideTheLimit) {
   EXPECT_THAT(message, HasSubstr("gene 1 = 10.5 is outside [-10, 10]"));
   EXPECT_THAT(ParseError("genes: 1\n0 -10.000000000000002\n"), HasSubstr("is outside"));
   // exactly at the limit is fine
-  EXPECT_EQ(ParseGenomeFile("genes: 2\n0 10\n1 -10\n", "g.txt", 10.0).genes,
-            (Genome{10.0, -10.0}));
+  EXPECT_EQ(ParseGenomeFile("genes: 2\n0 10\n1 -10\n", "g.txt", 10.0).genes, (Genome{10.0, -10.0}));
 }
 
 TEST(GenomeFile, LoadFromDisk) {

@@ -1,6 +1,8 @@
 // The optimizers without a simulator: CMA-ES's default parameters against hand values, both
 // CMA-ES variants and OpenAI-ES on a shifted sphere, mirrored sampling, centred ranks, and
 // state that restores the exact continuation.
+#include "src/evolution/optimizer.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -15,7 +17,6 @@
 #include "src/evolution/map_elites.h"
 #include "src/evolution/novelty_search.h"
 #include "src/evolution/openai_es.h"
-#include "src/evolution/optimizer.h"
 
 namespace swarmsense {
 namespace {
@@ -321,8 +322,8 @@ TEST(Novelty, MeanDistanceToTheKNearest) {
   const std::vector<Descriptor> points = {{0}, {1}, {3}};
   const std::vector<Descriptor> archive = {{10}};
   EXPECT_DOUBLE_EQ(NoveltyScore(0, points, archive, 1), 1.0);
-  EXPECT_DOUBLE_EQ(NoveltyScore(0, points, archive, 2), 2.0);          // (1 + 3) / 2
-  EXPECT_DOUBLE_EQ(NoveltyScore(0, points, archive, 15), 14.0 / 3);   // all three
+  EXPECT_DOUBLE_EQ(NoveltyScore(0, points, archive, 2), 2.0);        // (1 + 3) / 2
+  EXPECT_DOUBLE_EQ(NoveltyScore(0, points, archive, 15), 14.0 / 3);  // all three
   // from 3: distances 3, 2, 7 -> k = 2: 2.5; 2-D: (0,0) to (3,4) is 5
   EXPECT_DOUBLE_EQ(NoveltyScore(2, points, archive, 2), 2.5);
   EXPECT_DOUBLE_EQ(NoveltyScore(0, {{0, 0}, {3, 4}}, {}, 15), 5.0);

@@ -127,7 +127,8 @@ std::string LeadingFields(const std::string& now, const std::string& before) {
                               ? std::count(reference.begin(), reference.end(), ' ') + 1
                               : 0;
     size_t cut = 0;
-    for (size_t f = 0; f < fields && cut != std::string::npos; ++f) cut = line.find(' ', cut + (f > 0));
+    for (size_t f = 0; f < fields && cut != std::string::npos; ++f)
+      cut = line.find(' ', cut + (f > 0));
     out += line.substr(0, cut) + "\n";
   }
   return out;

@@ -28,9 +28,9 @@ constexpr double kTimestep = 0.01;
 struct Pond {
   explicit Pond(const Water& water_ = Water(), const char* model = "models/drone_aquatic.xml")
       : water(water_) {
-    MjcfComposer scene(SceneSkeletonXml("pond", kTimestep, 1, GroundXml(50, true),
-                                        WaterOptionAttributes(water)),
-                       "pond");
+    MjcfComposer scene(
+        SceneSkeletonXml("pond", kTimestep, 1, GroundXml(50, true), WaterOptionAttributes(water)),
+        "pond");
     scene.AddInstance(SourcePath("models/arena.xml"), "");
     scene.AddInstance(SourcePath(model), "r0_");
     this->model = CompileMjcf(scene.Xml(), "pond.xml", "pond");
@@ -156,7 +156,8 @@ TEST(AquaticDrone, NeedsASceneWithWater) {
     DiffDrive(m.get(), "", Fidelity::kAquatic, "drone.xml");
     FAIL() << "no InputError";
   } catch (const std::exception& e) {
-    EXPECT_EQ(std::string(e.what()), "drone.xml: the aquatic fidelity needs a scene with water (option density > 0)");
+    EXPECT_EQ(std::string(e.what()),
+              "drone.xml: the aquatic fidelity needs a scene with water (option density > 0)");
   }
 }
 
@@ -165,8 +166,10 @@ TEST(AquaticDrone, EveryAquaticModelFloatsAtItsDraft) {
   const struct {
     const char* file;
     double draft;
-  } models[] = {{"models/foraging_robot_aquatic.xml", 0.012}, {"models/epuck_aquatic.xml", 0.015},
-                {"models/prey_robot_aquatic.xml", 0.015},     {"models/forager_aquatic.xml", 0.02},
+  } models[] = {{"models/foraging_robot_aquatic.xml", 0.012},
+                {"models/epuck_aquatic.xml", 0.015},
+                {"models/prey_robot_aquatic.xml", 0.015},
+                {"models/forager_aquatic.xml", 0.02},
                 {"models/intruder_aquatic.xml", 0.06}};
   for (const auto& model : models) {
     SCOPED_TRACE(model.file);

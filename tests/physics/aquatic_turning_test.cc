@@ -53,8 +53,9 @@ struct Motion {
 Motion SteadyMotion(const std::string& stem, double v_left, double v_right) {
   // one robot on open water
   const std::string path = SourcePath("models/" + stem + "_aquatic.xml");
-  MjcfComposer scene(SceneSkeletonXml("pond", kTimestep, 1, GroundXml(50, true), WaterOptionAttributes(Water())),
-                     "pond");
+  MjcfComposer scene(
+      SceneSkeletonXml("pond", kTimestep, 1, GroundXml(50, true), WaterOptionAttributes(Water())),
+      "pond");
   scene.AddInstance(SourcePath("models/arena.xml"), "");
   scene.AddInstance(path, "r0_");
   ModelPtr model = CompileMjcf(scene.Xml(), "pond.xml", "pond");
@@ -71,7 +72,8 @@ Motion SteadyMotion(const std::string& stem, double v_left, double v_right) {
     mj_step(model.get(), data.get());
     if (i < settle) continue;
     const Pose2 pose = robot.GetPose(data.get());
-    const mjtNum* qvel = data->qvel + model->jnt_dofadr[0];  // free joint: world linear, body angular
+    const mjtNum* qvel =
+        data->qvel + model->jnt_dofadr[0];  // free joint: world linear, body angular
     mean.forward += (qvel[0] * std::cos(pose.heading) + qvel[1] * std::sin(pose.heading)) / measure;
     mean.yaw_rate += qvel[5] / measure;
     mean.ground_speed += std::hypot(qvel[0], qvel[1]) / measure;
@@ -91,14 +93,18 @@ TEST_P(AquaticTurning, SteadyMotionMatchesTheKinematicTwin) {
   const struct {
     double left, right;
     Speed speed;
-  } commands[] = {{-v, v, kAlongHeading}, {0.5 * v, v, kOverGround}, {v, 0.5 * v, kOverGround},
-                  {0, v, kUnchecked},     {v, v, kAlongHeading}};
+  } commands[] = {{-v, v, kAlongHeading},
+                  {0.5 * v, v, kOverGround},
+                  {v, 0.5 * v, kOverGround},
+                  {0, v, kUnchecked},
+                  {v, v, kAlongHeading}};
   for (const auto& c : commands) {
     SCOPED_TRACE("set-points " + std::to_string(c.left) + ", " + std::to_string(c.right));
     const Motion motion = SteadyMotion(r.stem, c.left, c.right);
     const double forward = 0.5 * (c.left + c.right), yaw_rate = (c.right - c.left) / d;
     std::printf("%s (%.3f, %.3f): yaw %.4f / %.4f, forward %.4f, over ground %.4f / %.4f\n", r.stem,
-                c.left, c.right, motion.yaw_rate, yaw_rate, motion.forward, motion.ground_speed, forward);
+                c.left, c.right, motion.yaw_rate, yaw_rate, motion.forward, motion.ground_speed,
+                forward);
     EXPECT_NEAR(motion.yaw_rate, yaw_rate, 0.1 * std::fabs(yaw_rate) + 1e-3 * v / d);
     if (c.speed == kAlongHeading) {
       EXPECT_NEAR(motion.forward, forward, 0.1 * std::fabs(forward) + 1e-3 * v);
@@ -112,7 +118,8 @@ TEST_P(AquaticTurning, SteadyMotionMatchesTheKinematicTwin) {
 TEST_P(AquaticTurning, DeclaresItsKinematicTwinsWheelBase) {
   const std::string path = SourcePath(std::string("models/") + GetParam().stem + "_aquatic.xml");
   ModelPtr m = LoadMjcfFile(path);
-  EXPECT_DOUBLE_EQ(DiffDrive(m.get(), "", Fidelity::kAquatic, path).wheel_base(), TwinWheelBase(GetParam().stem));
+  EXPECT_DOUBLE_EQ(DiffDrive(m.get(), "", Fidelity::kAquatic, path).wheel_base(),
+                   TwinWheelBase(GetParam().stem));
 }
 
 TEST(AquaticThrusts, AllocationByHand) {
@@ -123,8 +130,11 @@ TEST(AquaticThrusts, AllocationByHand) {
   //        = 2.37305e-5 w|w| + 5.5166e-7 w                                 (N m)
   // a pure turn at +-0.1 m/s: w = 2.6667 rad/s, M = 1.70221e-4 N m, thrusts -+M / 0.0525 =
   // -+3.2423e-3 N; straight at 0.1 m/s: F / 2 = 4.5246e-3 N each
-  const double s3 = std::pow(0.058, 3), c2 = 1000 * 0.024 * 2 * std::pow(0.075, 4) / 64, c1 = M_PI * 0.0009 * s3;
-  const auto surge = [](double v) { return 0.9 * v * std::fabs(v) + 3 * M_PI * 0.0009 * 0.058 * v; };
+  const double s3 = std::pow(0.058, 3), c2 = 1000 * 0.024 * 2 * std::pow(0.075, 4) / 64,
+               c1 = M_PI * 0.0009 * s3;
+  const auto surge = [](double v) {
+    return 0.9 * v * std::fabs(v) + 3 * M_PI * 0.0009 * 0.058 * v;
+  };
   const auto yaw = [&](double w) { return c2 * w * std::fabs(w) + c1 * w; };
   const std::string path = SourcePath("models/foraging_robot_aquatic.xml");
   ModelPtr m = LoadMjcfFile(path);
@@ -155,7 +165,8 @@ TEST(AquaticThrusts, AWheelBaseThatIsNotAPositiveNumberIsAnInputError) {
     DiffDrive(m.get(), "", Fidelity::kAquatic, "boat.xml");
     FAIL() << "no InputError";
   } catch (const std::exception& e) {
-    EXPECT_EQ(std::string(e.what()), "boat.xml: the numeric 'wheel_base' must hold one positive number (m)");
+    EXPECT_EQ(std::string(e.what()),
+              "boat.xml: the numeric 'wheel_base' must hold one positive number (m)");
   }
 }
 
@@ -163,7 +174,9 @@ INSTANTIATE_TEST_SUITE_P(EveryAquaticModel, AquaticTurning,
                          ::testing::Values(Robot{"foraging_robot", 0.1}, Robot{"epuck", 0.1},
                                            Robot{"prey_robot", 0.15}, Robot{"forager", 1.0},
                                            Robot{"drone", 1.5}, Robot{"intruder", 0.9}),
-                         [](const ::testing::TestParamInfo<Robot>& info) { return std::string(info.param.stem); });
+                         [](const ::testing::TestParamInfo<Robot>& info) {
+                           return std::string(info.param.stem);
+                         });
 
 }  // namespace
 }  // namespace swarmsense

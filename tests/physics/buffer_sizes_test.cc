@@ -24,21 +24,28 @@ std::string RowScene(int bodies, const std::string& body_xml) {
   std::string xml =
       "<mujoco><worldbody>"
       "<geom type=\"plane\" size=\"5 5 0.1\" contype=\"1\" conaffinity=\"1\" condim=\"3\"/>"
-      "<geom type=\"box\" pos=\"3 0 0.1\" size=\"0.1 3 0.1\" contype=\"2\" conaffinity=\"2\" condim=\"1\"/>";
+      "<geom type=\"box\" pos=\"3 0 0.1\" size=\"0.1 3 0.1\" contype=\"2\" conaffinity=\"2\" "
+      "condim=\"1\"/>";
   for (int i = 0; i < bodies; ++i)
-    xml += "<body pos=\"" + std::to_string(0.3 * i) + " 0 0.05\"><freejoint/>" + body_xml + "</body>";
+    xml +=
+        "<body pos=\"" + std::to_string(0.3 * i) + " 0 0.05\"><freejoint/>" + body_xml + "</body>";
   return xml + "</worldbody></mujoco>";
 }
 
 // Experiment B's kinematic chassis: one frictionless sphere that touches no floor.
 const char* kChassis =
-    "<geom type=\"sphere\" size=\"0.05\" contype=\"2\" conaffinity=\"2\" condim=\"1\" priority=\"1\"/>";
+    "<geom type=\"sphere\" size=\"0.05\" contype=\"2\" conaffinity=\"2\" condim=\"1\" "
+    "priority=\"1\"/>";
 // Its wheeled twin's ground geoms: two wheels with friction and two frictionless casters.
 const char* kWheelsAndCasters =
-    "<geom type=\"sphere\" size=\"0.02\" pos=\"0 0.05 -0.03\" contype=\"1\" conaffinity=\"1\" condim=\"3\"/>"
-    "<geom type=\"sphere\" size=\"0.02\" pos=\"0 -0.05 -0.03\" contype=\"1\" conaffinity=\"1\" condim=\"3\"/>"
-    "<geom type=\"sphere\" size=\"0.01\" pos=\"0.035 0 -0.04\" contype=\"1\" conaffinity=\"1\" condim=\"1\" priority=\"1\"/>"
-    "<geom type=\"sphere\" size=\"0.01\" pos=\"-0.035 0 -0.04\" contype=\"1\" conaffinity=\"1\" condim=\"1\" priority=\"1\"/>";
+    "<geom type=\"sphere\" size=\"0.02\" pos=\"0 0.05 -0.03\" contype=\"1\" conaffinity=\"1\" "
+    "condim=\"3\"/>"
+    "<geom type=\"sphere\" size=\"0.02\" pos=\"0 -0.05 -0.03\" contype=\"1\" conaffinity=\"1\" "
+    "condim=\"3\"/>"
+    "<geom type=\"sphere\" size=\"0.01\" pos=\"0.035 0 -0.04\" contype=\"1\" conaffinity=\"1\" "
+    "condim=\"1\" priority=\"1\"/>"
+    "<geom type=\"sphere\" size=\"0.01\" pos=\"-0.035 0 -0.04\" contype=\"1\" conaffinity=\"1\" "
+    "condim=\"1\" priority=\"1\"/>";
 
 TEST(BufferSizes, KinematicSpheresNeedOneRowPerContactWithTwoWallsAndEightNeighbours) {
   // per body: 2 wall contacts + 4 neighbour pairs, one point and one row each = 6; three bodies
@@ -55,7 +62,8 @@ TEST(BufferSizes, WheeledRobotsCountFrictionRowsOfWheelsAndCastersOnTheFloor) {
   // chassis: 2 walls + 4 neighbours = 6 contacts, 6 rows; each wheel: the floor (condim 3: 4
   // rows) + 4 neighbour wheels (4 rows each) = 5 contacts, 20 rows; each caster (priority 1,
   // condim 1): floor + 4 neighbours = 5 contacts, 5 rows. A robot: 26 contacts, 56 rows.
-  ModelPtr m = CompileMjcf(RowScene(2, std::string(kChassis) + kWheelsAndCasters), "row.xml", "test");
+  ModelPtr m =
+      CompileMjcf(RowScene(2, std::string(kChassis) + kWheelsAndCasters), "row.xml", "test");
   const BufferSizes sizes = NeededBuffers(m.get());
   EXPECT_EQ(sizes.contacts, 2 * 26 + 20);
   EXPECT_EQ(sizes.rows, 2 * 56 + 20);
@@ -84,8 +92,8 @@ void PrintTo(const Jam& jam, std::ostream* os) { *os << jam.name; }
 class JammedScene : public ::testing::TestWithParam<Jam> {};
 
 TEST_P(JammedScene, FitsInItsBuffersWithHalfTheStackSpare) {
-  Experiment e = LoadExperiment(SourcePath("configs/" + GetParam().config), {{"fidelity", GetParam().fidelity}},
-                                ScenarioNames(), MakeScenario);
+  Experiment e = LoadExperiment(SourcePath("configs/" + GetParam().config),
+                                {{"fidelity", GetParam().fidelity}}, ScenarioNames(), MakeScenario);
   ModelPtr m = CompileMjcf(e.scenario->SceneXml(GetParam().condition), "jam.xml", "test");
   DataPtr d = MakeData(m.get());
   const double spacing = 0.9 * GetParam().diameter;
@@ -108,14 +116,16 @@ TEST_P(JammedScene, FitsInItsBuffersWithHalfTheStackSpare) {
   EXPECT_LE(d->maxuse_con, m->nconmax);
   EXPECT_LE(d->maxuse_efc, m->njmax);
   EXPECT_LE(2 * d->maxuse_stack, m->nstack) << "stack used " << d->maxuse_stack;
-  RecordProperty("maxuse", std::to_string(d->maxuse_con) + " contacts, " + std::to_string(d->maxuse_efc) +
-                               " rows, " + std::to_string(d->maxuse_stack) + " stack");
+  RecordProperty("maxuse", std::to_string(d->maxuse_con) + " contacts, " +
+                               std::to_string(d->maxuse_efc) + " rows, " +
+                               std::to_string(d->maxuse_stack) + " stack");
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, JammedScene,
     ::testing::Values(Jam{"predator_prey/scaled.yaml", "kinematic", 0, 0.1, "B_scaled_kinematic"},
-                      Jam{"predator_prey/collective.yaml", "kinematic", 8, 0.1, "B_20robots_kinematic"},
+                      Jam{"predator_prey/collective.yaml", "kinematic", 8, 0.1,
+                          "B_20robots_kinematic"},
                       Jam{"predator_prey/collective.yaml", "wheeled", 8, 0.1, "B_20robots_wheeled"},
                       Jam{"predator_prey/collective.yaml", "aquatic", 8, 0.1, "B_20robots_aquatic"},
                       Jam{"nest_foraging/collective.yaml", "kinematic", 0, 1.0, "C_kinematic"},

@@ -23,9 +23,8 @@ ForagingConfig ConfigFor(Fidelity fidelity) {
   ForagingConfig c;
   c.fidelity = fidelity;
   c.timestep = fidelity == Fidelity::kKinematic ? 0.1 : 0.01;  // the scenario's defaults
-  c.model_path = SourcePath(fidelity == Fidelity::kKinematic
-                                ? "models/foraging_robot_kinematic.xml"
-                                : "models/foraging_robot_wheeled.xml");
+  c.model_path = SourcePath(fidelity == Fidelity::kKinematic ? "models/foraging_robot_kinematic.xml"
+                                                             : "models/foraging_robot_wheeled.xml");
   return c;
 }
 
@@ -78,11 +77,11 @@ TEST_P(DiffDriveFidelity, EqualSpeedsDriveStraight1MetreIn10Seconds) {
   Run(10.0, 0.1, 0.1);
   const Pose2 pose = world_.robot.GetPose(d_);
   const double travelled = std::hypot(pose.x + 0.5, pose.y - 0.2);
-  EXPECT_NEAR(travelled, 1.0, 0.02);          // within 2 %
-  EXPECT_NEAR(pose.x, 0.5, 0.02);             // straight ahead = +x
-  EXPECT_NEAR(pose.y, 0.2, 0.005);            // no sideways drift
-  EXPECT_NEAR(pose.heading, 0.0, 0.01);       // heading change ~0
-  if (GetParam() == Fidelity::kKinematic) {   // exact integration
+  EXPECT_NEAR(travelled, 1.0, 0.02);         // within 2 %
+  EXPECT_NEAR(pose.x, 0.5, 0.02);            // straight ahead = +x
+  EXPECT_NEAR(pose.y, 0.2, 0.005);           // no sideways drift
+  EXPECT_NEAR(pose.heading, 0.0, 0.01);      // heading change ~0
+  if (GetParam() == Fidelity::kKinematic) {  // exact integration
     EXPECT_NEAR(travelled, 1.0, 1e-9);
     EXPECT_NEAR(pose.heading, 0.0, 1e-12);
   }

@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "scenarios/foraging/foraging_world.h"
 #include "src/physics/mjcf_composer.h"
@@ -92,11 +92,13 @@ struct Swarm {
   explicit Swarm(int count) {
     MjcfComposer scene(SceneSkeletonXml("swarm", 0.1, count, GroundXml(5, false)), "swarm");
     scene.AddInstance(SourcePath("models/arena.xml"), "");
-    for (int i = 0; i < count; ++i) scene.AddInstance(SourcePath("models/epuck_kinematic.xml"), "r" + std::to_string(i) + "_");
+    for (int i = 0; i < count; ++i)
+      scene.AddInstance(SourcePath("models/epuck_kinematic.xml"), "r" + std::to_string(i) + "_");
     model = CompileMjcf(scene.Xml(), "swarm.xml", "swarm");
     data = MakeData(model.get());
     for (int i = 0; i < count; ++i) {
-      robots.emplace_back(model.get(), "r" + std::to_string(i) + "_", Fidelity::kKinematic, "epuck");
+      robots.emplace_back(model.get(), "r" + std::to_string(i) + "_", Fidelity::kKinematic,
+                          "epuck");
       limit.Add(robots.back(), kSpeed);
     }
   }
@@ -121,7 +123,9 @@ struct Swarm {
     double closest = INFINITY;
     for (size_t i = 0; i < robots.size(); ++i)
       for (size_t j = i + 1; j < robots.size(); ++j)
-        closest = std::min(closest, (robots[i].GetPose(data.get()).position() - robots[j].GetPose(data.get()).position()).norm());
+        closest = std::min(closest, (robots[i].GetPose(data.get()).position() -
+                                     robots[j].GetPose(data.get()).position())
+                                        .norm());
     return closest;
   }
   ModelPtr model;
@@ -138,7 +142,8 @@ TEST(KinematicSpeedLimit, OverlappingRobotsSeparateNoFasterThanTheirWheels) {
     SCOPED_TRACE(limited ? "limited" : "unlimited");
     Swarm t(7);
     t.Place(0, 0, 0, 0);
-    for (int k = 0; k < 6; ++k) t.Place(k + 1, 0.04 * std::cos(k * M_PI / 3), 0.04 * std::sin(k * M_PI / 3), 0);
+    for (int k = 0; k < 6; ++k)
+      t.Place(k + 1, 0.04 * std::cos(k * M_PI / 3), 0.04 * std::sin(k * M_PI / 3), 0);
     double most = 0;
     for (int step = 0; step < 100; ++step) most = std::max(most, t.Step(limited));
     if (limited) {
@@ -157,7 +162,8 @@ TEST(KinematicSpeedLimit, ARobotPushingAnotherPushesItNoFasterThanItDrives) {
   Swarm t(2);
   t.Place(0, 0, 0, 0);
   t.Place(1, 0.105, 0, 0);
-  for (int step = 0; step < 200; ++step) EXPECT_LE(t.Step(true, kSpeed), kSpeed * 0.1 * (1 + 1e-9)) << step;
+  for (int step = 0; step < 200; ++step)
+    EXPECT_LE(t.Step(true, kSpeed), kSpeed * 0.1 * (1 + 1e-9)) << step;
   // they stay in contact, robot 1 shoved ahead (20 s at most 0.1 m/s: at most 2 m)
   EXPECT_LT(t.Closest(), 0.1 + 0.005);
   EXPECT_GT(t.robots[1].GetPose(t.data.get()).x, 0.105 + 0.5);

@@ -26,7 +26,8 @@ class KinematicWallsTest : public ::testing::Test {
     world_ = BuildForagingWorld(c);
     data_ = MakeData(world_.model.get());
   }
-  // Places the robot at (x, y) heading `heading` with both wheels at `speed`; returns Clip's answer.
+  // Places the robot at (x, y) heading `heading` with both wheels at `speed`; returns Clip's
+  // answer.
   bool ClipAt(double x, double y, double heading, double speed) {
     world_.robot.SetPose(world_.model.get(), data_.get(), {x, y, heading});
     world_.robot.Drive(data_.get(), speed, speed);

@@ -97,8 +97,10 @@ TEST(MjcfComposer, TwoInstancesGetPrefixedNamesAndCompile) {
     const int elbow = mj_name2id(m.get(), mjOBJ_ACTUATOR, (p + "elbow_motor").c_str());
     ASSERT_GE(motor, 0) << p;
     ASSERT_GE(elbow, 0) << p;
-    EXPECT_EQ(m->actuator_trnid[2 * motor], mj_name2id(m.get(), mjOBJ_JOINT, (p + "hinge").c_str()));
-    EXPECT_EQ(m->actuator_trnid[2 * elbow], mj_name2id(m.get(), mjOBJ_JOINT, (p + "elbow").c_str()));
+    EXPECT_EQ(m->actuator_trnid[2 * motor],
+              mj_name2id(m.get(), mjOBJ_JOINT, (p + "hinge").c_str()));
+    EXPECT_EQ(m->actuator_trnid[2 * elbow],
+              mj_name2id(m.get(), mjOBJ_JOINT, (p + "elbow").c_str()));
     EXPECT_EQ(m->actuator_gear[6 * motor], 2.0);
     // the sensor watches the instance's own site
     const int sensor = mj_name2id(m.get(), mjOBJ_SENSOR, (p + "tip_pos").c_str());
@@ -161,7 +163,8 @@ TEST(MjcfComposer, PhysicsOnlyInstancesLoseExactlyTheirUnnamedDecorativeGeoms) {
   ModelPtr m = CompileMjcf(scene.Xml(), "composed.xml", "composed");
   // a_ whole (7 geoms), b_ without badge and arm_stripe (5), and the floor
   EXPECT_EQ(m->ngeom, 1 + 7 + 5);
-  for (const char* name : {"a_badge", "a_arm_stripe", "b_shell", "b_paired", "b_ballast", "b_bumper", "b_arm_geom"})
+  for (const char* name :
+       {"a_badge", "a_arm_stripe", "b_shell", "b_paired", "b_ballast", "b_bumper", "b_arm_geom"})
     EXPECT_GE(mj_name2id(m.get(), mjOBJ_GEOM, name), 0) << name;
   for (const char* name : {"b_badge", "b_arm_stripe"})
     EXPECT_EQ(mj_name2id(m.get(), mjOBJ_GEOM, name), -1) << name;
@@ -173,9 +176,11 @@ TEST(MjcfComposer, PhysicsOnlyInstancesLoseExactlyTheirUnnamedDecorativeGeoms) {
     const int a = mj_name2id(m.get(), mjOBJ_BODY, (std::string("a_") + body).c_str());
     const int b = mj_name2id(m.get(), mjOBJ_BODY, (std::string("b_") + body).c_str());
     EXPECT_EQ(m->body_mass[a], m->body_mass[b]) << body;
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(m->body_inertia[3 * a + k], m->body_inertia[3 * b + k]) << body;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(m->body_inertia[3 * a + k], m->body_inertia[3 * b + k]) << body;
   }
-  EXPECT_DOUBLE_EQ(m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, "b_base")], 1.5);  // shell + ballast
+  EXPECT_DOUBLE_EQ(m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, "b_base")],
+                   1.5);  // shell + ballast
 }
 
 TEST(MjcfComposer, EmptyPrefixKeepsNames) {
@@ -194,8 +199,9 @@ TEST(MjcfComposer, AppendToBodyAddsASite) {
   MjcfComposer scene(kScene, "test scene");
   scene.AddInstance(robot, "a_");
   scene.AddInstance(robot, "b_");
-  scene.AppendToBody("b_base", "<site name=\"b_eye\" pos=\"0.02 0.03 0.04\"/>"
-                               "<site name=\"b_ear\" pos=\"0 0 0.05\"/>");
+  scene.AppendToBody("b_base",
+                     "<site name=\"b_eye\" pos=\"0.02 0.03 0.04\"/>"
+                     "<site name=\"b_ear\" pos=\"0 0 0.05\"/>");
   scene.AppendToBody("a_arm", "<site name=\"a_hand\" pos=\"0.01 0 0\"/>");  // nested body
   ModelPtr m = CompileMjcf(scene.Xml(), "composed.xml", "composed");
   const int eye = mj_name2id(m.get(), mjOBJ_SITE, "b_eye");

@@ -41,8 +41,8 @@ TEST(Models, EveryModelFileLoadsAloneAndSteps100TimesWithoutWarnings) {
   const std::vector<std::string> models = FilesEndingWith(SourcePath("models"), ".xml", false);
   // the four files of experiment A at least
   ASSERT_GE(models.size(), 4u);
-  for (const char* name : {"arena.xml", "foraging_robot_kinematic.xml",
-                           "foraging_robot_wheeled.xml", "prey.xml"})
+  for (const char* name :
+       {"arena.xml", "foraging_robot_kinematic.xml", "foraging_robot_wheeled.xml", "prey.xml"})
     EXPECT_NE(std::find(models.begin(), models.end(), SourcePath("models/") + name), models.end())
         << name;
   for (const std::string& path : models) {

@@ -16,13 +16,19 @@ namespace {
 std::string Scene(const std::string& more = "") {
   return "<mujoco><option timestep=\"0.1\" integrator=\"Euler\" gravity=\"0 0 0\"/><worldbody>"
          "<geom name=\"floor\" type=\"plane\" size=\"1 1 0.1\" contype=\"1\" conaffinity=\"1\"/>"
-         "<geom name=\"east\" type=\"box\" pos=\"0.525 0 0.05\" size=\"0.025 1 0.05\" contype=\"2\" conaffinity=\"2\" condim=\"1\"/>"
-         "<geom name=\"west\" type=\"box\" pos=\"-0.525 0 0.05\" size=\"0.025 1 0.05\" contype=\"2\" conaffinity=\"2\" condim=\"1\"/>"
+         "<geom name=\"east\" type=\"box\" pos=\"0.525 0 0.05\" size=\"0.025 1 0.05\" "
+         "contype=\"2\" conaffinity=\"2\" condim=\"1\"/>"
+         "<geom name=\"west\" type=\"box\" pos=\"-0.525 0 0.05\" size=\"0.025 1 0.05\" "
+         "contype=\"2\" conaffinity=\"2\" condim=\"1\"/>"
          "<body name=\"robot\" pos=\"0 0 0.05\"><joint name=\"x\" type=\"slide\" axis=\"1 0 0\"/>"
-         "<joint name=\"y\" type=\"slide\" axis=\"0 1 0\"/><joint name=\"yaw\" type=\"hinge\" axis=\"0 0 1\"/>"
-         "<geom name=\"chassis\" type=\"sphere\" size=\"0.05\" mass=\"0.15\" contype=\"2\" conaffinity=\"2\" condim=\"1\" priority=\"1\"/>"
-         "<geom name=\"nose\" type=\"box\" size=\"0.01 0.01 0.01\" pos=\"0.03 0 0\" contype=\"0\" conaffinity=\"0\" mass=\"0\"/>"
-         "</body>" + more + "</worldbody></mujoco>";
+         "<joint name=\"y\" type=\"slide\" axis=\"0 1 0\"/><joint name=\"yaw\" type=\"hinge\" "
+         "axis=\"0 0 1\"/>"
+         "<geom name=\"chassis\" type=\"sphere\" size=\"0.05\" mass=\"0.15\" contype=\"2\" "
+         "conaffinity=\"2\" condim=\"1\" priority=\"1\"/>"
+         "<geom name=\"nose\" type=\"box\" size=\"0.01 0.01 0.01\" pos=\"0.03 0 0\" contype=\"0\" "
+         "conaffinity=\"0\" mass=\"0\"/>"
+         "</body>" +
+         more + "</worldbody></mujoco>";
 }
 
 TEST(PredefinedPairs, TheWallsAgainstTheRobotOnlyWithTheRobotsParameters) {
@@ -30,10 +36,13 @@ TEST(PredefinedPairs, TheWallsAgainstTheRobotOnlyWithTheRobotsParameters) {
   const std::string pairs = PredefinedPairsXml(m.get());
   // the floor cannot touch the chassis (contype 1 vs 2) and the nose touches nothing; the
   // parameters are the chassis's (priority 1), here MuJoCo's defaults
-  EXPECT_EQ(pairs,
-            "<contact><pair geom1=\"east\" geom2=\"chassis\" condim=\"1\" friction=\"1 1 0.005 1e-04 1e-04\" "
-            "solref=\"0.02 1\" solimp=\"0.9 0.95 0.001 0.5 2\"/><pair geom1=\"west\" geom2=\"chassis\" "
-            "condim=\"1\" friction=\"1 1 0.005 1e-04 1e-04\" solref=\"0.02 1\" solimp=\"0.9 0.95 0.001 0.5 2\"/></contact>");
+  EXPECT_EQ(
+      pairs,
+      "<contact><pair geom1=\"east\" geom2=\"chassis\" condim=\"1\" friction=\"1 1 0.005 1e-04 "
+      "1e-04\" "
+      "solref=\"0.02 1\" solimp=\"0.9 0.95 0.001 0.5 2\"/><pair geom1=\"west\" geom2=\"chassis\" "
+      "condim=\"1\" friction=\"1 1 0.005 1e-04 1e-04\" solref=\"0.02 1\" solimp=\"0.9 0.95 0.001 "
+      "0.5 2\"/></contact>");
 }
 
 TEST(PredefinedPairs, NoneWithASecondMovingBodyOrEqualPriorities) {
@@ -50,7 +59,8 @@ TEST(PredefinedPairs, TheSameStepsBitForBitIntoBothWalls) {
   // the robot driven into the east wall, then the west one, 60 steps each way at 0.3 m/s
   const std::string xml = Scene();
   ModelPtr dynamic = CompileMjcf(xml, "dynamic.xml", "test");
-  ModelPtr predefined = CompileMjcf(WithPredefinedPairs(xml, PredefinedPairsXml(dynamic.get())), "pairs.xml", "test");
+  ModelPtr predefined =
+      CompileMjcf(WithPredefinedPairs(xml, PredefinedPairsXml(dynamic.get())), "pairs.xml", "test");
   ASSERT_EQ(predefined->opt.collision, mjCOL_PAIR);
   ASSERT_EQ(predefined->npair, 2);
   DataPtr a = MakeData(dynamic.get()), b = MakeData(predefined.get());

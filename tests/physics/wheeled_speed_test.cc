@@ -1,10 +1,10 @@
 // The wheeled fidelity's physics at the scenarios' own physics settings (their default time
-// step and the wheeled <option> attributes of FidelityOptionAttributes), which docs/wheeled-speed.md
-// chose for speed: the same checks as tests/physics/wheeled_limits_test.cc and the wheeled cases
-// of tests/physics/diff_drive_test.cc (which run at dt 0.01 with MuJoCo's default options),
-// with the same tolerances: straight driving within 2 %, the diff-drive turn rate within 2 %,
-// the torque-limited acceleration within 2 %, the grip distance within 2 % and slip on a floor
-// of friction 0.05; no MuJoCo warning.
+// step and the wheeled <option> attributes of FidelityOptionAttributes), which
+// docs/wheeled-speed.md chose for speed: the same checks as tests/physics/wheeled_limits_test.cc
+// and the wheeled cases of tests/physics/diff_drive_test.cc (which run at dt 0.01 with MuJoCo's
+// default options), with the same tolerances: straight driving within 2 %, the diff-drive turn rate
+// within 2 %, the torque-limited acceleration within 2 %, the grip distance within 2 % and slip on
+// a floor of friction 0.05; no MuJoCo warning.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -85,7 +85,8 @@ struct Scene {
 // The scene XML: floor, arena classes, the robot, optional wheel-floor pairs.
 std::string SceneXml(const Robot& r, double dt, double wheel_floor_friction) {
   const std::string floor = "<geom name=\"floor\" class=\"floor\" size=\"30 30 0.1\"/>";
-  MjcfComposer composer(SceneSkeletonXml("wheeled_speed", dt, 1, floor, Options()), "wheeled speed scene");
+  MjcfComposer composer(SceneSkeletonXml("wheeled_speed", dt, 1, floor, Options()),
+                        "wheeled speed scene");
   composer.AddInstance(SourcePath("models/arena.xml"), "");
   composer.AddInstance(SourcePath(r.file), "r0_");
   std::string xml = composer.Xml();
@@ -93,8 +94,8 @@ std::string SceneXml(const Robot& r, double dt, double wheel_floor_friction) {
   const std::string mu = ExactDouble(wheel_floor_friction);
   std::string pairs = "<contact>";
   for (const char* wheel : {"r0_left_wheel", "r0_right_wheel"})
-    pairs += "<pair geom1=\"" + std::string(wheel) + "\" geom2=\"floor\" condim=\"3\" friction=\"" + mu +
-             " " + mu + " 0.005 0.0001 0.0001\"/>";
+    pairs += "<pair geom1=\"" + std::string(wheel) + "\" geom2=\"floor\" condim=\"3\" friction=\"" +
+             mu + " " + mu + " 0.005 0.0001 0.0001\"/>";
   xml.insert(xml.rfind("</mujoco>"), pairs + "</contact>");
   return xml;
 }
@@ -145,7 +146,7 @@ TEST_P(WheeledSpeed, DrivePutsTheImplicitServosSetPointInCtrl) {
   const Robot& r = GetParam();
   Scene s = BuildScene(r, -1);
   s.d()->qvel[s.left_dof] = 1.0, s.d()->qvel[s.right_dof] = -0.5;  // rad/s
-  s.robot.Drive(s.d(), 3.0 * 0.02, 2.0 * 0.02);                     // 3 and 2 rad/s
+  s.robot.Drive(s.d(), 3.0 * 0.02, 2.0 * 0.02);                    // 3 and 2 rad/s
   const double scale = 1 / (1 + 0.01 * s.dt / (1e-4 + 0.4 * 0.015 * 0.02 * 0.02));
   EXPECT_NEAR(s.d()->ctrl[s.left_motor], 1.0 + scale * 2.0, 1e-12);
   EXPECT_NEAR(s.d()->ctrl[s.right_motor], -0.5 + scale * 2.5, 1e-12);
@@ -158,8 +159,8 @@ TEST_P(WheeledSpeed, EqualSpeedsDriveStraightWithin2Percent) {
   s.Run(10.0, r.max_speed, r.max_speed);
   const Pose2 pose = s.robot.GetPose(s.d());
   const double want = 10 * r.max_speed, travelled = std::hypot(pose.x + 0.5, pose.y - 0.2);
-  std::printf("[ %s ] straight %.5f m of %.3f, y %.5f, heading %.5f\n", r.name, travelled, want, pose.y,
-              pose.heading);
+  std::printf("[ %s ] straight %.5f m of %.3f, y %.5f, heading %.5f\n", r.name, travelled, want,
+              pose.y, pose.heading);
   EXPECT_NEAR(travelled, want, 0.02 * want);
   EXPECT_NEAR(pose.y, 0.2, 0.005);
   EXPECT_NEAR(pose.heading, 0.0, 0.01);
@@ -195,7 +196,8 @@ TEST_P(WheeledSpeed, TorqueLimitCapsTheAcceleration) {
   const Robot& r = GetParam();
   Scene s = BuildScene(r, -1);
   const double command = 10 * r.max_speed, limit = s.m()->actuator_forcerange[2 * s.left_motor + 1];
-  const int steps = static_cast<int>(std::lround(0.2 / s.dt)), early = static_cast<int>(std::ceil(0.05 / s.dt - 1e-9));
+  const int steps = static_cast<int>(std::lround(0.2 / s.dt)),
+            early = static_cast<int>(std::ceil(0.05 / s.dt - 1e-9));
   double v_early = 0;
   int saturated = 0;
   for (int i = 1; i <= steps; ++i) {
@@ -226,9 +228,11 @@ TEST_P(WheeledSpeed, LowFrictionMakesTheWheelsSlip) {
   const double slip_v1 = slip.forward_speed(), slip_rim1 = slip.mean_rim_speed();
   grip.Run(1, command, command);
   slip.Run(1, command, command);
-  const double d_grip = grip.robot.GetPose(grip.d()).x - gx, d_slip = slip.robot.GetPose(slip.d()).x - sx;
-  std::printf("[ %s ] grip %.4f m (hand %.4f), slip %.4f m (bound %.4f); slip at 1 s rim %.4f robot %.4f\n",
-              r.name, d_grip, r.hand_grip_distance, d_slip, bound, slip_rim1, slip_v1);
+  const double d_grip = grip.robot.GetPose(grip.d()).x - gx,
+               d_slip = slip.robot.GetPose(slip.d()).x - sx;
+  std::printf(
+      "[ %s ] grip %.4f m (hand %.4f), slip %.4f m (bound %.4f); slip at 1 s rim %.4f robot %.4f\n",
+      r.name, d_grip, r.hand_grip_distance, d_slip, bound, slip_rim1, slip_v1);
   EXPECT_NEAR(d_grip, r.hand_grip_distance, 0.02 * r.hand_grip_distance);
   EXPECT_NEAR(grip.mean_rim_speed(), grip.forward_speed(), 0.02 * grip.forward_speed());
   EXPECT_LE(slip_v1, 1.02 * mu * kG);
@@ -253,7 +257,9 @@ TEST_P(WheeledSpeed, ZeroSpeedsStayPut) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, WheeledSpeed, ::testing::ValuesIn(kRobots),
-                         [](const ::testing::TestParamInfo<Robot>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<Robot>& info) {
+                           return std::string(info.param.name);
+                         });
 
 }  // namespace
 }  // namespace swarmsense

@@ -20,8 +20,8 @@ namespace swarmsense {
 namespace {
 
 Experiment Load(const std::string& config, int steps) {
-  return LoadExperiment(testing::SourcePath("configs/" + config), {{"trial.steps", std::to_string(steps)}},
-                        ScenarioNames(), MakeScenario);
+  return LoadExperiment(testing::SourcePath("configs/" + config),
+                        {{"trial.steps", std::to_string(steps)}}, ScenarioNames(), MakeScenario);
 }
 
 // Every gene 0 but the output biases named in `biases` ("bias out:left" -> 2.7, ...).
@@ -35,15 +35,20 @@ Genome BiasGenome(const Scenario& s, const std::vector<std::pair<std::string, do
 }
 
 // The last row of a per-step array of one column.
-double Last(const TrialRecording& r, const std::string& path) { return r.Find(path)->values.back(); }
+double Last(const TrialRecording& r, const std::string& path) {
+  return r.Find(path)->values.back();
+}
 
 // Experiment A, a robot curving with its actuator always on (output biases: left 2.7, right 3,
 // actuator, range, opening 10): 8 preys in 3,000 steps. The numbers are those printed by
 // `swarmsense replay` built from main before recording existed (commit b0dc4a3).
 TEST(TrialRecording, ForagingTrialIsUnchangedAndItsConsumptionsAreRecorded) {
   const Experiment e = Load("foraging/dynamic.yaml", 3000);
-  const Genome genome = BiasGenome(*e.scenario, {{"bias out:left", 2.7}, {"bias out:right", 3}, {"bias out:actuator", 10},
-                                                 {"bias out:range", 10}, {"bias out:opening", 10}});
+  const Genome genome = BiasGenome(*e.scenario, {{"bias out:left", 2.7},
+                                                 {"bias out:right", 3},
+                                                 {"bias out:actuator", 10},
+                                                 {"bias out:range", 10},
+                                                 {"bias out:opening", 10}});
   const TrialId trial(7133073982253611287ull, 0);
   TrialResult result;
   const TrialRecording r = RecordTrial(*e.scenario, genome, trial, &result);
@@ -71,12 +76,17 @@ TEST(TrialRecording, ForagingTrialIsUnchangedAndItsConsumptionsAreRecorded) {
 // deg from its heading; a detected prey is a prey of that step within the prey sensors' range.
 TEST(TrialRecording, ForagingWallSensorsAndDetectionsAreAsDrawn) {
   const Experiment e = Load("foraging/dynamic.yaml", 300);
-  const Genome genome = BiasGenome(*e.scenario, {{"bias out:left", 2.7}, {"bias out:right", 3}, {"bias out:actuator", 10},
-                                                 {"bias out:range", 10}, {"bias out:opening", 10}});
+  const Genome genome = BiasGenome(*e.scenario, {{"bias out:left", 2.7},
+                                                 {"bias out:right", 3},
+                                                 {"bias out:actuator", 10},
+                                                 {"bias out:range", 10},
+                                                 {"bias out:opening", 10}});
   const TrialRecording r = RecordTrial(*e.scenario, genome, TrialId(7133073982253611287ull, 0));
-  const auto column = [&r](const std::string& path) -> const std::vector<double>& { return r.Find(path)->values; };
+  const auto column = [&r](const std::string& path) -> const std::vector<double>& {
+    return r.Find(path)->values;
+  };
   const std::vector<double>&step = column("wall_sensors/step"), &x = column("wall_sensors/x"),
-                            &y = column("wall_sensors/y"), &axis = column("wall_sensors/direction");
+        &y = column("wall_sensors/y"), &axis = column("wall_sensors/direction");
   ASSERT_EQ(step.size(), 301u * 4);  // 4 rows a step, steps 0..300
   for (size_t i = 0; i < step.size(); ++i) {
     const int s = static_cast<int>(step[i]), k = static_cast<int>(i % 4);
@@ -98,8 +108,9 @@ TEST(TrialRecording, ForagingWallSensorsAndDetectionsAreAsDrawn) {
     targets[s] += level[i] == 2;
     double closest = 1e9;
     for (int j = 0; j < 35; ++j)
-      closest = std::min(closest, std::hypot(column("detections/x")[i] - r.Find("preys/x")->values[s * 35 + j],
-                                             column("detections/y")[i] - r.Find("preys/y")->values[s * 35 + j]));
+      closest = std::min(
+          closest, std::hypot(column("detections/x")[i] - r.Find("preys/x")->values[s * 35 + j],
+                              column("detections/y")[i] - r.Find("preys/y")->values[s * 35 + j]));
     EXPECT_EQ(closest, 0) << "row " << i << " is no prey of step " << s;
     const double d = std::hypot(column("detections/x")[i] - r.Find("robots/x")->values[s],
                                 column("detections/y")[i] - r.Find("robots/y")->values[s]);

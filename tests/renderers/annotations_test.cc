@@ -55,7 +55,8 @@ double ScaleWithBands(int w, int h, int band) {
 
 // "(r, g, b)" of a pixel, for messages.
 std::string Rgb(const uint8_t* p) {
-  return "(" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) + ")";
+  return "(" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) +
+         ")";
 }
 
 bool Near(const uint8_t* p, double r, double g, double b, double tolerance = 10) {
@@ -224,8 +225,9 @@ TEST_F(AnnotationsTest, SwatchesHaveTheShapesOfWhatTheyStandFor) {
   EXPECT_TRUE(Near(at(0, 0, 0), 0.85, 0.2, 0.15)) << Rgb(at(0, 0, 0));
   EXPECT_TRUE(Near(at(0, -0.95, -0.95), white, white, white)) << Rgb(at(0, -0.95, -0.95));
   // sensor: a sector opening to the right from the left edge's middle (40 % blue over the floor)
-  EXPECT_TRUE(Near(at(2, 0.5, 0), 0.4 * 0.1 + 0.6 * 0.93, 0.4 * 0.35 + 0.6 * 0.93,
-                   0.4 * 0.95 + 0.6 * 0.93)) << Rgb(at(2, 0.5, 0));
+  EXPECT_TRUE(
+      Near(at(2, 0.5, 0), 0.4 * 0.1 + 0.6 * 0.93, 0.4 * 0.35 + 0.6 * 0.93, 0.4 * 0.95 + 0.6 * 0.93))
+      << Rgb(at(2, 0.5, 0));
   EXPECT_TRUE(Near(at(2, -0.8, -0.8), white, white, white)) << Rgb(at(2, -0.8, -0.8));
   // detected: a thin ring (white inside, ink on it); target: a thicker ring
   EXPECT_TRUE(Near(at(3, 0, 0), white, white, white)) << Rgb(at(3, 0, 0));
@@ -264,8 +266,10 @@ TEST_F(AnnotationsTest, TinyBodiesGrowToTheMinimumWithAHeadingMark) {
   const Image& image = renderer.Render(data_.get(), view_, 0);
   // 1 cm is 0.58 px; at 240 px the minimum radii are 3 px (robots) and 2 px (preys)
   const auto [u, v] = PixelOf(-1, 0.5);
-  EXPECT_TRUE(Near(image.Pixel(u, v - 2), 0.85, 0.2, 0.15)) << "robot disc, 2 px above: " << Rgb(image.Pixel(u, v - 2));
-  EXPECT_TRUE(Near(image.Pixel(u, v + 2), 0.85, 0.2, 0.15)) << "robot disc, 2 px below: " << Rgb(image.Pixel(u, v + 2));
+  EXPECT_TRUE(Near(image.Pixel(u, v - 2), 0.85, 0.2, 0.15))
+      << "robot disc, 2 px above: " << Rgb(image.Pixel(u, v - 2));
+  EXPECT_TRUE(Near(image.Pixel(u, v + 2), 0.85, 0.2, 0.15))
+      << "robot disc, 2 px below: " << Rgb(image.Pixel(u, v + 2));
   EXPECT_TRUE(Near(image.Pixel(u, v + 5), 0.8, 0.8, 0.8)) << "floor 5 px below";
   // the heading mark along +x from 1.5 to 5.1 px (0.5 and 1.7 x 3 px), 1 px wide
   bool mark = false;
@@ -310,7 +314,8 @@ TEST_F(AnnotationsTest, ALabelIsWrittenBelowRightOfItsPlace) {
       outside += column < u || row < v || column > u + 100 || row > v + 100;
     }
   EXPECT_GT(changed, 20);
-  EXPECT_EQ(outside, 0) << "band " << renderer.layout().band << ", place (" << u << ", " << v << ")";
+  EXPECT_EQ(outside, 0) << "band " << renderer.layout().band << ", place (" << u << ", " << v
+                        << ")";
 }
 
 TEST_F(AnnotationsTest, LabelsSharingAPlaceAreStacked) {
@@ -338,14 +343,15 @@ TEST_F(AnnotationsTest, LabelsSharingAPlaceAreStacked) {
   const auto [second_top, second_bottom] = rows(one, two);
   ASSERT_GE(first_top, 0);
   ASSERT_GE(second_top, 0);
-  EXPECT_GE(second_top, first_bottom - 1) << "first label rows " << first_top << "-" << first_bottom;
+  EXPECT_GE(second_top, first_bottom - 1)
+      << "first label rows " << first_top << "-" << first_bottom;
   EXPECT_GT(second_bottom, first_bottom + 5);
 }
 
 TEST_F(AnnotationsTest, AnnotationsStayInTheirBandsAtAnySize) {
   view_.caption = "preys 3  range 1.95 m  opening 45 deg";
-  for (const auto& [w, h] : {std::make_pair(320, 240), std::make_pair(640, 360),
-                             std::make_pair(1280, 720)}) {
+  for (const auto& [w, h] :
+       {std::make_pair(320, 240), std::make_pair(640, 360), std::make_pair(1280, 720)}) {
     RenderStyle style = Only(true);
     style.links = style.estimates = true;
     view_.links = {{Vec2(-1.5, 1.5), Vec2(1.5, -1.5)}};
@@ -358,7 +364,8 @@ TEST_F(AnnotationsTest, AnnotationsStayInTheirBandsAtAnySize) {
     int in_world = 0, left = 0, right = 0;
     for (int v = 0; v < h; ++v)
       for (int u = 0; u < w; ++u) {
-        if (std::memcmp(bare.data() + 3 * (static_cast<size_t>(v) * w + u), annotated.Pixel(u, v), 3) == 0)
+        if (std::memcmp(bare.data() + 3 * (static_cast<size_t>(v) * w + u), annotated.Pixel(u, v),
+                        3) == 0)
           continue;
         in_world += u >= band && u < w - band;
         left += u < band;

@@ -105,10 +105,11 @@ TEST_F(ThrustOverlayTest, WaterHullAndArrowsWhereTheCameraPutsThem) {
   // forward jet: yellow along its shaft's axis (y 0.14), e.g. x -0.6 at pixel (124, 111)
   EXPECT_EQ(PixelOf(-0.6, 0.14, kArrowZ), std::make_pair(124, 111));
   for (double x : {-0.45, -0.55, -0.65, -0.72})
-    ExpectColour(image, PixelOf(x, 0.14, kArrowZ), kForward, "forward jet at x " + std::to_string(x));
+    ExpectColour(image, PixelOf(x, 0.14, kArrowZ), kForward,
+                 "forward jet at x " + std::to_string(x));
   // ... into its head (a cone: shaded, so only "yellow, not water" there)
-  const uint8_t* head = image.Pixel(PixelOf(-0.82, 0.14, kArrowZ).first,
-                                    PixelOf(-0.82, 0.14, kArrowZ).second);
+  const uint8_t* head =
+      image.Pixel(PixelOf(-0.82, 0.14, kArrowZ).first, PixelOf(-0.82, 0.14, kArrowZ).second);
   EXPECT_GT(head[0], 200);
   EXPECT_GT(head[1], 170);
   EXPECT_LT(head[2], 40);
@@ -121,7 +122,8 @@ TEST_F(ThrustOverlayTest, WaterHullAndArrowsWhereTheCameraPutsThem) {
   // reverse jet: purple along its axis over the hull, hull again beyond its tip (x 0.04) and
   // beside it
   for (double x : {-0.3, -0.2, -0.12})
-    ExpectColour(image, PixelOf(x, -0.14, kArrowZ), kReverse, "reverse jet at x " + std::to_string(x));
+    ExpectColour(image, PixelOf(x, -0.14, kArrowZ), kReverse,
+                 "reverse jet at x " + std::to_string(x));
   ExpectColour(image, PixelOf(0.1, -0.14, 0.15), kHull, "beyond the reverse jet's tip");
   ExpectColour(image, PixelOf(-0.2, -0.02, 0.15), kHull, "beside the reverse jet");
   // idle thruster: water where an arrow would be

@@ -143,7 +143,6 @@ TEST_F(TrialRecorderTest, StillsAtTheAskedStepsAreTheSameEveryReplay) {
   EXPECT_NE(a[0].second, a[2].second) << "the robot moved and the text changed";
 }
 
-
 // Nest foraging frames its swarm, nest and cluster at each step (5 m around them, at least
 // 10 m each way): a video is framed once, by the union of every step's frame.
 TEST(FrameOfTrial, TheUnionOfEveryFrameOverTheShownSeconds) {

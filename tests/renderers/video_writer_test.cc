@@ -169,11 +169,13 @@ TEST(VideoWriter, OnlyMp4AndTheListedEncoders) {
   TempDir dir;
   // -o x.avi silently wrote MP4; --codec mjpeg said "Invalid argument"
   EXPECT_EQ(ErrorOf([&] { VideoWriter(dir.path("x.avi"), Small()); }),
-            dir.path("x.avi") + ": videos are written as MP4 only; name the file *.mp4 (got "
-                                "'.avi')");
+            dir.path("x.avi") +
+                ": videos are written as MP4 only; name the file *.mp4 (got "
+                "'.avi')");
   EXPECT_EQ(ErrorOf([&] { CheckVideoRequest(dir.path("x"), Small()); }),
-            dir.path("x") + ": videos are written as MP4 only; name the file *.mp4 (got no "
-                            "extension)");
+            dir.path("x") +
+                ": videos are written as MP4 only; name the file *.mp4 (got no "
+                "extension)");
   VideoSettings mjpeg = Small();
   mjpeg.codec = "mjpeg";
   EXPECT_EQ(ErrorOf([&] { VideoWriter(dir.path("x.mp4"), mjpeg); }),

@@ -70,11 +70,13 @@ TEST(CampaignConfig, UnknownKeyNamesFileLineKeyAndAllowedKeys) {
   TempDir tmp;
   const std::string file = tmp.path("campaign.yaml");
   EXPECT_EQ(LoadError(tmp, "runs: 2\nsetups:\n  a:\n    config: x.yaml\n    overides: {}\n"),
-            file + ":5: unknown key 'setups.a.overides' (did you mean 'overrides'?); allowed "
-                   "here: config, faults, overrides");
+            file +
+                ":5: unknown key 'setups.a.overides' (did you mean 'overrides'?); allowed "
+                "here: config, faults, overrides");
   EXPECT_EQ(LoadError(tmp, "run: 2\nsetups:\n  a: {config: x.yaml}\n"),
-            file + ":1: unknown key 'run' (did you mean 'runs'?); allowed here: overrides, runs, "
-                   "samples, seed, setups, slurm, video");
+            file +
+                ":1: unknown key 'run' (did you mean 'runs'?); allowed here: overrides, runs, "
+                "samples, seed, setups, slurm, video");
 }
 
 TEST(CampaignConfig, BadValuesAreInputErrors) {
@@ -83,8 +85,9 @@ TEST(CampaignConfig, BadValuesAreInputErrors) {
   EXPECT_EQ(LoadError(tmp, "runs: 0\nsetups:\n  a: {config: x.yaml}\n"),
             file + ":1: runs: must be an integer in [1, 100000], got 0");
   EXPECT_EQ(LoadError(tmp, "overrides: {seed: 3}\nsetups:\n  a: {config: x.yaml}\n"),
-            file + ":1: overrides.seed: is set by the campaign (seed: and --threads), not by "
-                   "overrides");
+            file +
+                ":1: overrides.seed: is set by the campaign (seed: and --threads), not by "
+                "overrides");
   EXPECT_EQ(LoadError(tmp, "setups:\n  a: {overrides: {}}\n"),
             file + ": setups.a.config: is required (a config file)");
   EXPECT_EQ(LoadError(tmp, "runs: 2\n"),

@@ -19,7 +19,8 @@ namespace {
 using ::testing::HasSubstr;
 
 std::string UnstableRobot(const testing::TempDir& dir) {
-  std::string xml = ReadFileOrThrow(testing::SourcePath("models/foraging_robot_wheeled.xml"), "model");
+  std::string xml =
+      ReadFileOrThrow(testing::SourcePath("models/foraging_robot_wheeled.xml"), "model");
   xml = std::regex_replace(xml, std::regex("forcelimited=\"true\""), "forcelimited=\"false\"");
   xml = std::regex_replace(xml, std::regex("kv=\"0.01\""), "kv=\"5\"");
   xml = std::regex_replace(xml, std::regex("armature=\"0.0001\""), "armature=\"0\"");
@@ -52,7 +53,8 @@ TEST(FailedTrial, GetsWorstFitnessAndReason) {
   EXPECT_THAT(r.failure, HasSubstr("MuJoCo warning"));
   EXPECT_EQ(r.seed, 77u);
   // worst = -(steps * (penalty + weight * (diagonal - 1.5) / 1.5)) - 1, 50 steps, 8 m arena
-  EXPECT_NEAR(e.scenario->WorstFitness(), -(50 * (1e-6 + 5e-6 * (8 * std::sqrt(2.0) - 1.5) / 1.5)) - 1, 1e-15);
+  EXPECT_NEAR(e.scenario->WorstFitness(),
+              -(50 * (1e-6 + 5e-6 * (8 * std::sqrt(2.0) - 1.5) / 1.5)) - 1, 1e-15);
 }
 
 TEST(FailedTrial, RunGoesOnAndCountsThem) {

@@ -127,9 +127,9 @@ std::vector<GoldenCase> GoldenCases() {
   };
   // configs/campaigns/dynamic_sensors_a.yaml
   variant("foraging", "dynamic_walls", "dynamic", {{"sensors.wall.dynamic", "true"}});
-  variant("foraging", "scanner", "fixed",
-          {{"sensors.prey.count", "0"}, {"sensors.scanner.rays", "16"},
-           {"sensors.scanner.bins", "4"}});
+  variant(
+      "foraging", "scanner", "fixed",
+      {{"sensors.prey.count", "0"}, {"sensors.scanner.rays", "16"}, {"sensors.scanner.bins", "4"}});
   // configs/campaigns/fused_estimates_b.yaml
   variant("predator_prey", "fused_velocity", "collective",
           {{"communication.fusion", "kalman"}, {"communication.kalman.velocity", "true"}});
@@ -145,16 +145,12 @@ std::vector<GoldenCase> GoldenCases() {
     variant("nest_foraging", std::string("heterogeneous_") + setup, setup, long_onboard);
   }
   // configs/faults/example.yaml's sensor, robot, message and actuator faults
-  const ConfigOverrides faults = {{"faults.sensors.noise_sd", "0.05"},
-                                  {"faults.sensors.bias_sd", "0.02"},
-                                  {"faults.sensors.range_sd", "0.1"},
-                                  {"faults.sensors.failure_probability", "0.1"},
-                                  {"faults.robots.stop_fraction", "0.25"},
-                                  {"faults.robots.mute_fraction", "0.25"},
-                                  {"faults.communication.loss", "0.1"},
-                                  {"faults.communication.range_sd", "0.5"},
-                                  {"faults.communication.delay", "1"},
-                                  {"faults.actuators.dead_wheel_probability", "0.05"}};
+  const ConfigOverrides faults = {
+      {"faults.sensors.noise_sd", "0.05"},     {"faults.sensors.bias_sd", "0.02"},
+      {"faults.sensors.range_sd", "0.1"},      {"faults.sensors.failure_probability", "0.1"},
+      {"faults.robots.stop_fraction", "0.25"}, {"faults.robots.mute_fraction", "0.25"},
+      {"faults.communication.loss", "0.1"},    {"faults.communication.range_sd", "0.5"},
+      {"faults.communication.delay", "1"},     {"faults.actuators.dead_wheel_probability", "0.05"}};
   variant("foraging", "faults", "dynamic", faults);
   variant("predator_prey", "faults", "collective", faults);
   variant("nest_foraging", "faults", "collective", faults);
@@ -268,8 +264,8 @@ std::map<std::string, Golden> ReadGoldenFile() {
 // The rule and the new line, for a case whose bits changed.
 std::string ChangedMessage(const GoldenCase& c, const std::string& what, uint64_t expected,
                            uint64_t got, const std::string& new_line) {
-  return "golden hash changed: (" + c.scenario + ", " + c.fidelity + ", " + c.setup + "): " +
-         what + " hashed " + Hex(got) + ", " + kGoldenFile + " has " + Hex(expected) +
+  return "golden hash changed: (" + c.scenario + ", " + c.fidelity + ", " + c.setup + "): " + what +
+         " hashed " + Hex(got) + ", " + kGoldenFile + " has " + Hex(expected) +
          ".\nA change that alters any trial's bits must update this hash in the same commit, "
          "with the reason in the commit message (tests/README.md); its new line is:\n" +
          new_line;
@@ -329,7 +325,8 @@ TEST_P(GoldenHash, SameBitsAsCommittedAtOneAndTwoThreads) {
   const std::map<std::string, Golden> golden = ReadGoldenFile();
   const auto it = golden.find(c.Name());
   ASSERT_TRUE(it != golden.end()) << kGoldenFile << " has no line for " << c.Name()
-                              << "; once its trials are right, add:\n" << new_line;
+                                  << "; once its trials are right, add:\n"
+                                  << new_line;
   EXPECT_EQ(Hex(results), Hex(it->second.results))
       << ChangedMessage(c, "the fitness terms", it->second.results, results, new_line) << "\n"
       << Fitnesses(run.results);
@@ -342,10 +339,12 @@ TEST_P(GoldenHash, SameBitsAsCommittedAtOneAndTwoThreads) {
     Evaluator evaluator(*e.scenario, pool);
     const std::vector<TrialResult> got = evaluator.Run(t.genomes, t.seeds);
     EXPECT_EQ(Hex(ResultsHash(got)), Hex(it->second.results))
-        << ChangedMessage(c, "the fitness terms through the evaluator at " +
-                                 std::to_string(threads) + " thread(s)",
+        << ChangedMessage(c,
+                          "the fitness terms through the evaluator at " + std::to_string(threads) +
+                              " thread(s)",
                           it->second.results, ResultsHash(got), new_line)
-        << "\n" << Fitnesses(got);
+        << "\n"
+        << Fitnesses(got);
   }
 }
 

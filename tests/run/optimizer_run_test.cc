@@ -37,7 +37,8 @@ std::string WithoutSecondsColumn(const std::string& csv) {
   return out;
 }
 
-Experiment Load(const ConfigOverrides& overrides, const std::string& config = "configs/foraging/dynamic.yaml") {
+Experiment Load(const ConfigOverrides& overrides,
+                const std::string& config = "configs/foraging/dynamic.yaml") {
   return LoadExperiment(SourcePath(config), overrides, ScenarioNames(), MakeScenario);
 }
 
@@ -97,12 +98,13 @@ TEST(GaUnchanged, MatchesTheBinaryBeforeOptimizers) {
                        {"seed", "7"},
                        {"threads", "2"}}),
                  paths, EvolveOptions{});
-  EXPECT_EQ(WithoutSecondsColumn(Read(paths.generations_csv())),
-            "generation,best,mean,worst,sd,evaluations,failed\n"
-            "0,1.0022568584982532,0.15274283216597695,0.0025923454099161893,0.33739883346063926,20,0\n"
-            "1,0.5022192921501659,0.10233882727004531,0.002249188552476489,0.21048054930342622,40,0\n"
-            "2,1.0031177379058227,0.2016082555391984,0.0009030811025222575,0.35028614650251,60,0\n"
-            "3,1.0025911312083857,0.5022969159889312,0.0017129541094482521,0.4715894810988742,80,0\n");
+  EXPECT_EQ(
+      WithoutSecondsColumn(Read(paths.generations_csv())),
+      "generation,best,mean,worst,sd,evaluations,failed\n"
+      "0,1.0022568584982532,0.15274283216597695,0.0025923454099161893,0.33739883346063926,20,0\n"
+      "1,0.5022192921501659,0.10233882727004531,0.002249188552476489,0.21048054930342622,40,0\n"
+      "2,1.0031177379058227,0.2016082555391984,0.0009030811025222575,0.35028614650251,60,0\n"
+      "3,1.0025911312083857,0.5022969159889312,0.0017129541094482521,0.4715894810988742,80,0\n");
   EXPECT_EQ(TextFingerprint(Read(paths.generation_genome(0))), "24766a01f1b7ea2e");
   EXPECT_EQ(TextFingerprint(Read(paths.generation_genome(1))), "b82334369b500493");
   EXPECT_EQ(TextFingerprint(Read(paths.generation_genome(2))), "2acbbbcd1d844b7e");
@@ -153,8 +155,8 @@ TEST_P(EveryAlgorithm, StopAndResumeGivesTheUninterruptedRun) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Optimizers, EveryAlgorithm,
-                         ::testing::Values("ga", "cmaes", "sep_cmaes", "openai_es",
-                                           "map_elites", "novelty"));
+                         ::testing::Values("ga", "cmaes", "sep_cmaes", "openai_es", "map_elites",
+                                           "novelty"));
 
 // The InputError LoadExperiment throws for `overrides` on the tiny config.
 std::string LoadError(const ConfigOverrides& overrides) {
@@ -172,7 +174,8 @@ TEST(AlgorithmConfig, UnknownNamesAndForeignKeysAreRefused) {
               HasSubstr("evolution.algorithm: unknown value 'neat'; allowed: ga, cmaes, "
                         "sep_cmaes, openai_es"));
   // the GA's keys do not belong to CMA-ES; the message lists the ones that do
-  const std::string elites = LoadError({{"evolution.algorithm", "cmaes"}, {"evolution.elites", "3"}});
+  const std::string elites =
+      LoadError({{"evolution.algorithm", "cmaes"}, {"evolution.elites", "3"}});
   EXPECT_THAT(elites, HasSubstr(config + ":"));
   EXPECT_THAT(elites, HasSubstr("unknown key 'evolution.elites'; allowed here: algorithm, "
                                 "gene_limit, generations, initial_sd, population, samples"));
@@ -189,8 +192,9 @@ TEST(AlgorithmConfig, UnknownNamesAndForeignKeysAreRefused) {
 TEST(AlgorithmConfig, DescriptorAlgorithmsNeedAGridOfTheDescriptorsDimension) {
   // every scenario has a 2-D descriptor: experiment B's swarm too
   TempDir tmp;
-  WriteFileAtomically(tmp.path("b.yaml"), "scenario: predator_prey\nsetup: collective\nevolution:\n"
-                                          "  algorithm: map_elites\n  grid: [10, 10, 10]\n");
+  WriteFileAtomically(tmp.path("b.yaml"),
+                      "scenario: predator_prey\nsetup: collective\nevolution:\n"
+                      "  algorithm: map_elites\n  grid: [10, 10, 10]\n");
   try {
     LoadExperiment(tmp.path("b.yaml"), {}, ScenarioNames(), MakeScenario);
     FAIL() << "a 3-D grid accepted for experiment B's 2-D descriptor";
@@ -220,7 +224,8 @@ TEST(AlgorithmConfig, CampaignSetupsChooseTheirAlgorithm) {
   ASSERT_EQ(c.setups.size(), 6u);
   for (const CampaignSetup& setup : c.setups) {
     SCOPED_TRACE(setup.name);
-    const Experiment e = LoadExperiment(setup.config, setup.overrides, ScenarioNames(), MakeScenario);
+    const Experiment e =
+        LoadExperiment(setup.config, setup.overrides, ScenarioNames(), MakeScenario);
     EXPECT_EQ(e.evolution.algorithm, setup.name);
     EXPECT_EQ(e.evolution.population, 20);
   }
@@ -234,17 +239,17 @@ TEST(AlgorithmConfig, CmaesDefaultPopulationIsRecorded) {
   text.erase(text.find("  population: 100\n"), 18);
   WriteFileAtomically(tmp.path("no_population.yaml"), text);
   // its dynamic genome has 59 genes: 4 + floor(3 ln 59 = 12.23) = 16
-  const Experiment e = LoadExperiment(tmp.path("no_population.yaml"),
-                                      {{"evolution.algorithm", "sep_cmaes"}}, ScenarioNames(),
-                                      MakeScenario);
+  const Experiment e =
+      LoadExperiment(tmp.path("no_population.yaml"), {{"evolution.algorithm", "sep_cmaes"}},
+                     ScenarioNames(), MakeScenario);
   EXPECT_EQ(e.scenario->GenomeLength(), 59);
   EXPECT_EQ(e.evolution.population, 16);
   EXPECT_EQ(e.effective["evolution"]["population"].as<std::string>(), "16");
   // a population given is kept
   EXPECT_EQ(Load({{"evolution.algorithm", "cmaes"}}).evolution.population, 100);
   // the GA's default is unchanged, and its config records the algorithm
-  const Experiment ga = LoadExperiment(tmp.path("no_population.yaml"), {}, ScenarioNames(),
-                                       MakeScenario);
+  const Experiment ga =
+      LoadExperiment(tmp.path("no_population.yaml"), {}, ScenarioNames(), MakeScenario);
   EXPECT_EQ(ga.evolution.algorithm, "ga");
   EXPECT_EQ(ga.evolution.population, 100);
   EXPECT_EQ(ga.effective["evolution"]["algorithm"].as<std::string>(), "ga");

@@ -1,11 +1,10 @@
 // Interrupting a run and resuming it ends with the files an uninterrupted run writes.
 #include <gtest/gtest.h>
-
-#include <csignal>
 #include <unistd.h>
 
 #include <algorithm>
 #include <bit>
+#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -125,8 +124,8 @@ class Resume : public ::testing::Test {
   }
   static RunPaths Reference() {
     if (!reference_dir_) {
-      reference_dir_ = new std::string(
-          fs::temp_directory_path() / ("swarmsense_resume_reference_" + std::to_string(::getpid())));
+      reference_dir_ = new std::string(fs::temp_directory_path() / ("swarmsense_resume_reference_" +
+                                                                    std::to_string(::getpid())));
       fs::remove_all(*reference_dir_);
       const Checkpoint c = StartEvolution(FiveGenerations(1), RunPaths(*reference_dir_), {});
       EXPECT_EQ(c.generations_done, kGenerations);
@@ -283,8 +282,8 @@ TEST_F(Resume, CorruptCheckpointIsRejected) {
   const size_t at = edited.find("generations_done 1");
   ASSERT_NE(at, std::string::npos);
   edited[at + 17] = '4';
-  for (const std::string& bad : {edited, good.substr(0, good.size() / 2),
-                                 good.substr(0, good.rfind("checksum "))}) {
+  for (const std::string& bad :
+       {edited, good.substr(0, good.size() / 2), good.substr(0, good.rfind("checksum "))}) {
     WriteFileAtomically(paths.checkpoint(), bad);
     try {
       ResumeEvolution(e, paths, {});
@@ -337,8 +336,9 @@ TEST_F(Resume, KilledBeforeItsFirstCheckpointResumesFromGenerationZero) {
   const Checkpoint c = ResumeEvolution(FromRunDir(paths), paths, {});
   EXPECT_EQ(c.generations_done, kGenerations);
   ExpectSameRun(paths, Reference());
-  EXPECT_NE(Read(paths.log()).find("resumed a run stopped before its first checkpoint: from "
-                                   "generation 0"),
+  EXPECT_NE(Read(paths.log())
+                .find("resumed a run stopped before its first checkpoint: from "
+                      "generation 0"),
             std::string::npos);
 }
 
@@ -352,7 +352,8 @@ TEST_F(Resume, KilledBeforeItsConfigCanBeStartedAgain) {
   EXPECT_EQ(InputErrorOf([&] { RequireResumableRunDir(paths); }),
             paths.dir + ": this run stopped before it recorded its config (" + paths.config() +
                 " is missing), so there is nothing to resume; start it again with `swarmsense "
-                "evolve CONFIG --out " + paths.dir + "`");
+                "evolve CONFIG --out " +
+                paths.dir + "`");
   EXPECT_EQ(StartEvolution(FiveGenerations(1), paths, {}).generations_done, kGenerations);
   ExpectSameRun(paths, Reference());
 }
@@ -447,7 +448,8 @@ TEST_F(Resume, SignalStopsTheRunWithItsLastGenerationKept) {
       EXPECT_EQ(interrupted.ExitCode(), 143);
       EXPECT_EQ(std::string(interrupted.what()),
                 "interrupted by SIGTERM with 2 of 5 generations done; resume with `swarmsense "
-                "evolve --resume " + paths.dir + "`");
+                "evolve --resume " +
+                    paths.dir + "`");
       const std::string log = Read(paths.log());
       EXPECT_NE(log.find(interrupted.what()), std::string::npos) << log;
     }

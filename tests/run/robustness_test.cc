@@ -15,8 +15,7 @@ TEST(FaultSweep, ParsesKeyAndLevelsWithOrWithoutThePrefix) {
   const FaultSweep a = ParseFaultSweep("communication.loss=0,0.1,0.25,0.5");
   EXPECT_EQ(a.key, "communication.loss");
   EXPECT_EQ(a.levels, (std::vector<std::string>{"0", "0.1", "0.25", "0.5"}));
-  EXPECT_EQ(a.Override(2),
-            (ConfigOverride{"faults.communication.loss", "0.25"}));
+  EXPECT_EQ(a.Override(2), (ConfigOverride{"faults.communication.loss", "0.25"}));
   const FaultSweep b = ParseFaultSweep("faults.robots.stop_fraction=0,0.5");
   EXPECT_EQ(b.key, "robots.stop_fraction");
   EXPECT_EQ(b.levels.size(), 2u);

@@ -74,8 +74,10 @@ TEST(TransferCard, CsvColumns) {
   const std::string header = "target,kind,mean,sd,drop,a12,a12_low,a12_high,p\n";
   ASSERT_EQ(csv.substr(0, header.size()), header);
   // the baseline: mean 3.5, sd of 2,3,4,5 = sqrt(5/3)
-  const std::string first = csv.substr(header.size(), csv.find('\n', header.size()) - header.size() + 1);
-  EXPECT_EQ(first, "kinematic,fidelity,3.5," + ExactDouble(std::sqrt(5.0 / 3.0)) + ",0,0.5,0.5,0.5,1\n");
+  const std::string first =
+      csv.substr(header.size(), csv.find('\n', header.size()) - header.size() + 1);
+  EXPECT_EQ(first,
+            "kinematic,fidelity,3.5," + ExactDouble(std::sqrt(5.0 / 3.0)) + ",0,0.5,0.5,0.5,1\n");
   EXPECT_NE(csv.find("\nreality_01,pseudo_reality,2.5,"), std::string::npos) << csv;
 }
 
@@ -87,7 +89,8 @@ TEST(TransferCard, YamlReadsBackBitForBit) {
   record.evolved_fidelity = "wheeled";
   record.samples = 7;
   record.seed = 18446744073709551615ull;
-  record.realities = {DrawPseudoReality(2, 0, Fidelity::kWheeled), DrawPseudoReality(2, 1, Fidelity::kWheeled)};
+  record.realities = {DrawPseudoReality(2, 0, Fidelity::kWheeled),
+                      DrawPseudoReality(2, 1, Fidelity::kWheeled)};
   const testing::TempDir dir;
   const std::string path = dir.path("transfer_card.yaml");
   WriteFileAtomically(path, TransferCardYaml(record));
@@ -115,7 +118,8 @@ TEST(TransferCard, YamlReadsBackBitForBit) {
     ReadTransferCardYaml(path);
     FAIL() << "a card without genome was read";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ": genome is missing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path + ": genome is missing"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -22,9 +22,12 @@ TEST(Transfer, ToTheEvolvedFidelityItselfIsNoDrop) {
   const Experiment a = Foraging("kinematic"), b = Foraging("kinematic");
   const Genome genome = InitialPopulation(a.evolution, a.scenario->GenomeLength(), 9)[0];
   ThreadPool pool(2);
-  const TransferRow home = CompareTransfer("kinematic", PostEvaluate(*a.scenario, genome, 12, a.seed, pool), nullptr);
-  const TransferRow again = CompareTransfer("kinematic", PostEvaluate(*b.scenario, genome, 12, b.seed, pool), &home);
-  for (size_t i = 0; i < home.trials.size(); ++i) EXPECT_EQ(home.trials[i].fitness, again.trials[i].fitness);
+  const TransferRow home =
+      CompareTransfer("kinematic", PostEvaluate(*a.scenario, genome, 12, a.seed, pool), nullptr);
+  const TransferRow again =
+      CompareTransfer("kinematic", PostEvaluate(*b.scenario, genome, 12, b.seed, pool), &home);
+  for (size_t i = 0; i < home.trials.size(); ++i)
+    EXPECT_EQ(home.trials[i].fitness, again.trials[i].fitness);
   EXPECT_EQ(again.drop_percent, 0.0);
   EXPECT_EQ(again.test.u, 12.0 * 12 / 2);
   EXPECT_EQ(again.test.p, 1.0);
@@ -38,13 +41,15 @@ TEST(Transfer, EveryFidelityStartsTheSameTrialFromTheSamePlaces) {
     const Experiment e = LoadExperiment(testing::SourcePath("configs/intruder/collective.yaml"),
                                         {{"fidelity", fidelity}}, ScenarioNames(), MakeScenario);
     auto episode = e.scenario->NewEpisode();
-    e.scenario->Begin(*episode, Genome(e.scenario->GenomeLength(), 0.0), TrialId(PostEvaluationSeed(1, 4), 4));
+    e.scenario->Begin(*episode, Genome(e.scenario->GenomeLength(), 0.0),
+                      TrialId(PostEvaluationSeed(1, 4), 4));
     SceneView view;
     e.scenario->View(*episode, &view);
     starts.push_back(view.robots);
   }
   ASSERT_EQ(starts[0].size(), 8u);
-  for (size_t i = 0; i < starts[0].size(); ++i) EXPECT_LT((starts[0][i] - starts[1][i]).norm(), 1e-12) << i;
+  for (size_t i = 0; i < starts[0].size(); ++i)
+    EXPECT_LT((starts[0][i] - starts[1][i]).norm(), 1e-12) << i;
 }
 
 TEST(Transfer, AquaticTrialsRepeatExactly) {
@@ -52,8 +57,10 @@ TEST(Transfer, AquaticTrialsRepeatExactly) {
   const Experiment a = Foraging("aquatic"), b = Foraging("aquatic");
   const Genome genome = InitialPopulation(a.evolution, a.scenario->GenomeLength(), 9)[0];
   ThreadPool one(1), two(2);
-  const TransferRow home = CompareTransfer("aquatic", PostEvaluate(*a.scenario, genome, 4, a.seed, one), nullptr);
-  const TransferRow again = CompareTransfer("aquatic", PostEvaluate(*b.scenario, genome, 4, b.seed, two), &home);
+  const TransferRow home =
+      CompareTransfer("aquatic", PostEvaluate(*a.scenario, genome, 4, a.seed, one), nullptr);
+  const TransferRow again =
+      CompareTransfer("aquatic", PostEvaluate(*b.scenario, genome, 4, b.seed, two), &home);
   for (size_t i = 0; i < home.trials.size(); ++i) {
     EXPECT_EQ(home.trials[i].fitness, again.trials[i].fitness);
     EXPECT_FALSE(home.trials[i].failed) << home.trials[i].failure;
@@ -78,7 +85,8 @@ TEST(Transfer, DropAndTestAgainstTheEvolvedRow) {
   EXPECT_EQ(moved.test.u, 0.0);
   EXPECT_EQ(moved.fitness.mean, 1.0);
   const std::string csv = TransferCsv({home, moved});
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "fidelity,samples,failed,mean,sd,median,drop_percent,u,p,effect");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "fidelity,samples,failed,mean,sd,median,drop_percent,u,p,effect");
 }
 
 }  // namespace

@@ -26,7 +26,8 @@
 namespace swarmsense {
 namespace {
 
-constexpr int kSteps = 300;  // 30 s: the start, walls and robot-robot contacts (10 s for 100 robots)
+constexpr int kSteps =
+    300;  // 30 s: the start, walls and robot-robot contacts (10 s for 100 robots)
 constexpr double kSpeedTolerance = 1.01;
 constexpr double kControlDt = 0.1;  // s, every config's
 
@@ -56,15 +57,18 @@ std::vector<Body> Bodies(const Scenario& s, const Episode& episode) {
     const auto& ep = static_cast<const PredatorPreyEpisode&>(episode);
     const PredatorPreyVariant& v = p->world().variants[ep.variant];
     for (size_t i = 0; i < v.predators.size(); ++i)
-      bodies.push_back({&v.predators[i], p->config().predator_speed, "predator " + std::to_string(i)});
+      bodies.push_back(
+          {&v.predators[i], p->config().predator_speed, "predator " + std::to_string(i)});
     for (size_t j = 0; j < v.preys.size(); ++j)
       bodies.push_back({&v.preys[j], p->config().prey_speed, "prey " + std::to_string(j)});
   } else if (const auto* n = dynamic_cast<const NestForagingScenario*>(&s)) {
     for (size_t i = 0; i < n->world().robots.size(); ++i)
-      bodies.push_back({&n->world().robots[i], n->config().max_speed, "robot " + std::to_string(i)});
+      bodies.push_back(
+          {&n->world().robots[i], n->config().max_speed, "robot " + std::to_string(i)});
   } else if (const auto* t = dynamic_cast<const IntruderScenario*>(&s)) {
     for (size_t i = 0; i < t->world().drones.size(); ++i)
-      bodies.push_back({&t->world().drones[i], t->config().drone_speed, "drone " + std::to_string(i)});
+      bodies.push_back(
+          {&t->world().drones[i], t->config().drone_speed, "drone " + std::to_string(i)});
     // the intruder steers with set-points cruise * (1 -+ turn / 2): at most 1.5 x its cruise
     bodies.push_back({&t->world().intruder, 1.5 * t->config().intruder_speed, "intruder"});
   }
@@ -92,8 +96,8 @@ class StartAndSpeed : public ::testing::TestWithParam<Case> {
  protected:
   void SetUp() override {
     experiment_ = LoadExperiment(testing::SourcePath("configs/" + GetParam().config),
-                                 {{"trial.steps", std::to_string(GetParam().steps)}}, ScenarioNames(),
-                                 MakeScenario);
+                                 {{"trial.steps", std::to_string(GetParam().steps)}},
+                                 ScenarioNames(), MakeScenario);
   }
   const Scenario& scenario() const { return *experiment_.scenario; }
 
@@ -111,8 +115,10 @@ class StartAndSpeed : public ::testing::TestWithParam<Case> {
     for (const Body& b : bodies) at.push_back(b.drive->GetPose(d).position());
     for (size_t i = 0; i < bodies.size(); ++i)
       for (size_t j = i + 1; j < bodies.size(); ++j)
-        EXPECT_GE((at[i] - at[j]).norm(), bodies[i].drive->body_radius() + bodies[j].drive->body_radius())
-            << bodies[i].name << " and " << bodies[j].name << " overlap at the start (seed " << seed << ")";
+        EXPECT_GE((at[i] - at[j]).norm(),
+                  bodies[i].drive->body_radius() + bodies[j].drive->body_radius())
+            << bodies[i].name << " and " << bodies[j].name << " overlap at the start (seed " << seed
+            << ")";
     // (b) every control step's displacement within the wheels' reach
     double worst = 0;
     std::string where = "nowhere";
@@ -122,7 +128,8 @@ class StartAndSpeed : public ::testing::TestWithParam<Case> {
       for (size_t i = 0; i < bodies.size(); ++i) {
         const Vec2 now = bodies[i].drive->GetPose(d).position();
         const double ratio = (now - at[i]).norm() / (bodies[i].max_speed * kControlDt);
-        if (ratio > worst) worst = ratio, where = bodies[i].name + " at step " + std::to_string(step);
+        if (ratio > worst)
+          worst = ratio, where = bodies[i].name + " at step " + std::to_string(step);
         at[i] = now;
       }
     }
@@ -156,14 +163,18 @@ std::vector<Case> Cases() {
                            std::to_string(preys[k % 3]) + "preys"});
   cases.push_back({"predator_prey/scaled.yaml", 0, "B_scaled_100robots_50preys", 100});
   for (const char* setup : {"collective", "onboard", "ideal"})
-    cases.push_back({std::string("nest_foraging/") + setup + ".yaml", 0, std::string("C_") + setup});
+    cases.push_back(
+        {std::string("nest_foraging/") + setup + ".yaml", 0, std::string("C_") + setup});
   for (const char* setup : {"collective", "onboard"})
-    cases.push_back({std::string("intruder/") + setup + ".yaml", 0, std::string("intruder_") + setup});
+    cases.push_back(
+        {std::string("intruder/") + setup + ".yaml", 0, std::string("intruder_") + setup});
   return cases;
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryScene, StartAndSpeed, ::testing::ValuesIn(Cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return info.param.name;
+                         });
 
 }  // namespace
 }  // namespace swarmsense

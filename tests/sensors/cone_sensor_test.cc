@@ -58,15 +58,15 @@ TEST(ConeSensor, TargetInsideReadsRangeMinusDistanceOverRange) {
 }
 
 TEST(ConeSensor, RangeLimit) {
-  EXPECT_EQ(Reading(AheadCone(), {{10.001, 0}}), 0.0);  // just beyond
-  EXPECT_EQ(Reading(AheadCone(), {{10.0, 0}}), 0.0);    // d < range is required
+  EXPECT_EQ(Reading(AheadCone(), {{10.001, 0}}), 0.0);             // just beyond
+  EXPECT_EQ(Reading(AheadCone(), {{10.0, 0}}), 0.0);               // d < range is required
   EXPECT_NEAR(Reading(AheadCone(), {{9.999, 0}}), 0.0001, 1e-12);  // just inside
   EXPECT_NEAR(Reading(AheadCone(), {{1, 0}}), 0.9, 1e-12);
   EXPECT_NEAR(Reading(AheadCone(90, 3), {{1.5, 0}}), 0.5, 1e-12);  // another range
 }
 
 TEST(ConeSensor, OpeningLimit) {
-  EXPECT_EQ(Reading(AheadCone(), {Polar(5, 45.1)}), 0.0);   // just outside
+  EXPECT_EQ(Reading(AheadCone(), {Polar(5, 45.1)}), 0.0);  // just outside
   EXPECT_EQ(Reading(AheadCone(), {Polar(5, -45.1)}), 0.0);
   const ConeHit in = ClosestInCone(AheadCone(), std::vector<Vec2>{Polar(5, 44.9)});
   ASSERT_EQ(in.target, 0);  // just inside counts
@@ -107,9 +107,10 @@ TEST(ConeSensor, RotatedRobotAndSensorDirections) {
   EXPECT_NEAR(Reading(north, {{0, 5}}), 0.5, 1e-12);
   EXPECT_EQ(Reading(north, {{5, 0}}), 0.0);
   EXPECT_NEAR(Reading(north, {{3, 4}}), 0.5, 1e-12);  // 36.87 deg off +y
-  EXPECT_EQ(Reading(north, {{4, 3}}), 0.0);            // 53.13 deg off +y
+  EXPECT_EQ(Reading(north, {{4, 3}}), 0.0);           // 53.13 deg off +y
   // heading 90 deg, sensor at 180 deg: the cone looks along 270 deg = -y, from (1, 2)
-  const ConeQuery back = ConeQuery::Of(Pose2{1, 2, 90 * kDeg}, ConeSensor{180 * kDeg, 10, 90 * kDeg});
+  const ConeQuery back =
+      ConeQuery::Of(Pose2{1, 2, 90 * kDeg}, ConeSensor{180 * kDeg, 10, 90 * kDeg});
   EXPECT_NEAR(Reading(back, {{1, -2}}), 0.6, 1e-12);  // 4 m straight below
   EXPECT_EQ(Reading(back, {{1, 6}}), 0.0);            // 4 m ahead of the robot
   EXPECT_EQ(Reading(back, {{-3, 2}}), 0.0);           // 4 m to the robot's left
@@ -130,18 +131,21 @@ TEST(ConeSensor, BearingReadingOfTheBestAligned) {
   ASSERT_EQ(hit.target, 0);
   EXPECT_NEAR(hit.off_axis, 15 * kDeg, 1e-12);
   EXPECT_NEAR(BearingReading(hit, 90 * kDeg), 2.0 / 3.0, 1e-12);
-  EXPECT_NEAR(BearingReading(ClosestInCone(AheadCone(), std::vector<Vec2>{Polar(5, -15)}), 90 * kDeg),
-              2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(
+      BearingReading(ClosestInCone(AheadCone(), std::vector<Vec2>{Polar(5, -15)}), 90 * kDeg),
+      2.0 / 3.0, 1e-12);
   // on the axis 1, none 0
   EXPECT_NEAR(BearingReading(BestAlignedInCone(AheadCone(), std::vector<Vec2>{{3, 0}}), 90 * kDeg),
               1.0, 1e-12);
-  EXPECT_EQ(BearingReading(BestAlignedInCone(AheadCone(), std::vector<Vec2>{Polar(3, 50)}), 90 * kDeg),
-            0.0);
+  EXPECT_EQ(
+      BearingReading(BestAlignedInCone(AheadCone(), std::vector<Vec2>{Polar(3, 50)}), 90 * kDeg),
+      0.0);
   // best aligned beats closest: 30 deg at 2 m vs 10 deg at 8 m
   const std::vector<Vec2> targets = {Polar(2, 30), Polar(8, -10)};
   EXPECT_EQ(BestAlignedInCone(AheadCone(), targets).target, 1);
   EXPECT_EQ(ClosestInCone(AheadCone(), targets).target, 0);
-  EXPECT_NEAR(BearingReading(BestAlignedInCone(AheadCone(), targets), 90 * kDeg), 35.0 / 45.0, 1e-12);
+  EXPECT_NEAR(BearingReading(BestAlignedInCone(AheadCone(), targets), 90 * kDeg), 35.0 / 45.0,
+              1e-12);
   // equally aligned: the closer one
   const std::vector<Vec2> tied = {{6, 0}, {3, 0}, {9, 0}};
   const ConeHit tie = BestAlignedInCone(AheadCone(), tied);
@@ -169,8 +173,9 @@ TEST(ConeSensor, WallsOccludeOnlyWhenAsked) {
   EXPECT_EQ(ClosestInCone(AheadCone(), hidden, occlusion).target, -1);
   EXPECT_EQ(BestAlignedInCone(AheadCone(), hidden, occlusion).target, -1);
   // in front of the wall: seen either way
-  EXPECT_NEAR(ProximityReading(ClosestInCone(AheadCone(), std::vector<Vec2>{{1.5, 0}}, occlusion), 10),
-              0.85, 1e-12);
+  EXPECT_NEAR(
+      ProximityReading(ClosestInCone(AheadCone(), std::vector<Vec2>{{1.5, 0}}, occlusion), 10),
+      0.85, 1e-12);
   // a hidden closer target gives way to a visible farther one: (3, 0) is behind the wall,
   // the sight line to (4, 3) crosses x = 2 at y = 1.5, past the wall's end
   const std::vector<Vec2> both = {{3, 0}, {4, 3}};
@@ -181,11 +186,11 @@ TEST(ConeSensor, WallsOccludeOnlyWhenAsked) {
   EXPECT_NEAR(ProximityReading(visible, 10), 0.5, 1e-12);
   // geoms outside the occluding groups do not hide: (0, -5) behind the group-2 post
   const ConeQuery south = ConeQuery::Of(Pose2{0, 0, 0}, ConeSensor{-M_PI / 2, 10, 90 * kDeg});
-  EXPECT_NEAR(ProximityReading(ClosestInCone(south, std::vector<Vec2>{{0, -5}}, occlusion), 10), 0.5,
-              1e-12);
+  EXPECT_NEAR(ProximityReading(ClosestInCone(south, std::vector<Vec2>{{0, -5}}, occlusion), 10),
+              0.5, 1e-12);
   const mjtByte posts[mjNGROUP] = {0, 0, 1, 0, 0, 0};
-  EXPECT_EQ(ClosestInCone(south, std::vector<Vec2>{{0, -5}}, {m.get(), d.get(), posts, 0.05}).target,
-            -1);
+  EXPECT_EQ(
+      ClosestInCone(south, std::vector<Vec2>{{0, -5}}, {m.get(), d.get(), posts, 0.05}).target, -1);
   // sight lines above the wall's top (z 0.2) are not blocked
   EXPECT_EQ(ClosestInCone(AheadCone(), hidden, {m.get(), d.get(), walls, 0.3}).target, 0);
 }
@@ -205,7 +210,8 @@ TEST(ConeSensor, FourConesInOnePassReadAsFourSearches) {
   // behind; (3.5, 1) 2.5 m right; (1, 4.5) beyond the range.
   const Pose2 pose{1, 1, M_PI / 2};
   std::vector<ConeQuery> cones;
-  for (int k = 0; k < 4; ++k) cones.push_back(ConeQuery::Of(pose, ConeSensor{EvenDirection(k, 4), 3, 90 * kDeg}));
+  for (int k = 0; k < 4; ++k)
+    cones.push_back(ConeQuery::Of(pose, ConeSensor{EvenDirection(k, 4), 3, 90 * kDeg}));
   const std::vector<Vec2> targets = {{1, 2}, {1, 1.5}, {0, 1}, {1, 0.2}, {3.5, 1}, {1, 4.5}};
   std::vector<ConeHit> hits(4);
   ClosestInCones(cones, targets, hits);
@@ -230,7 +236,8 @@ TEST(ConeSensor, ConesInOnePassMatchSearchesOnRandomSwarms) {
   for (int scene = 0; scene < 200; ++scene) {
     const Pose2 pose{rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-M_PI, M_PI)};
     std::vector<ConeQuery> cones;
-    for (int k = 0; k < 4; ++k) cones.push_back(ConeQuery::Of(pose, ConeSensor{EvenDirection(k, 4), 3, 90 * kDeg}));
+    for (int k = 0; k < 4; ++k)
+      cones.push_back(ConeQuery::Of(pose, ConeSensor{EvenDirection(k, 4), 3, 90 * kDeg}));
     std::vector<Vec2> targets;
     for (int i = 0; i < 60; ++i) targets.push_back({rng.Uniform(-4, 4), rng.Uniform(-4, 4)});
     std::vector<ConeHit> hits(4);

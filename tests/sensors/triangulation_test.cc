@@ -32,7 +32,8 @@ TEST(Triangulation, SingleObserverAssumesTheDistance) {
 TEST(Triangulation, NoisyBearingsGiveTheLeastSquaresPoint) {
   // three lines: y = 0 (from (-1, 0) along +x), x = 0 (from (0, -1) along +y) and x = 1 (from
   // (1, -1) along +y). Minimising y^2 + x^2 + (x - 1)^2 gives x = 1/2, y = 0.
-  const Bearing b[] = {{Vec2(-1, 0), Vec2(1, 0)}, {Vec2(0, -1), Vec2(0, 1)}, {Vec2(1, -1), Vec2(0, 1)}};
+  const Bearing b[] = {
+      {Vec2(-1, 0), Vec2(1, 0)}, {Vec2(0, -1), Vec2(0, 1)}, {Vec2(1, -1), Vec2(0, 1)}};
   const Vec2 estimate = EstimateFromBearings(b, 0.55);
   EXPECT_NEAR(estimate.x(), 0.5, 1e-12);
   EXPECT_NEAR(estimate.y(), 0.0, 1e-12);

@@ -112,8 +112,8 @@ TEST_F(WallSensorOneWall, TheRobotsHeadingAndTheSensorsDirectionRotateTheRays) {
   EXPECT_NEAR(Read({0.7, 0}, -90 * kDeg, left), HandReading(0.3), 1e-9);
   // heading 0 it faces +y, along the wall, 0.2 m from it: its rays at 45 and 60 deg hit the
   // face at 0.2 / cos 45 = 0.2828 m and 0.2 / cos 60 = 0.4 m; the one at 75 deg needs 0.773 m
-  EXPECT_NEAR(Read({0.8, 0}, 0, left),
-              ((0.5 - 0.2 * std::sqrt(2.0)) / 0.5 + (0.5 - 0.4) / 0.5) / 7, 1e-9);
+  EXPECT_NEAR(Read({0.8, 0}, 0, left), ((0.5 - 0.2 * std::sqrt(2.0)) / 0.5 + (0.5 - 0.4) / 0.5) / 7,
+              1e-9);
   // a robot heading 30 deg with a sensor at -30 deg faces +x too
   const RaySensor right(-30 * kDeg, 0.5, 90 * kDeg, 7);
   EXPECT_NEAR(Read({0.7, -0.5}, 30 * kDeg, right), HandReading(0.3), 1e-9);
@@ -169,21 +169,30 @@ TEST(WallSensor, FastBoxPathEqualsMjRayInTheForagingArena) {
     const double along = rng.Uniform(-3.96, 3.96), across = 3.9625 - rng.Uniform(0.0, 0.6);
     Vec2 p;
     switch (trial % 5) {
-      case 0: p = {across, along}; break;
-      case 1: p = {-across, along}; break;
-      case 2: p = {along, across}; break;
-      case 3: p = {along, -across}; break;
-      default: p = {across * (rng.Uniform() < 0.5 ? 1 : -1), (3.9625 - rng.Uniform(0.0, 0.6)) *
-                                                                 (rng.Uniform() < 0.5 ? 1 : -1)};
+      case 0:
+        p = {across, along};
+        break;
+      case 1:
+        p = {-across, along};
+        break;
+      case 2:
+        p = {along, across};
+        break;
+      case 3:
+        p = {along, -across};
+        break;
+      default:
+        p = {across * (rng.Uniform() < 0.5 ? 1 : -1),
+             (3.9625 - rng.Uniform(0.0, 0.6)) * (rng.Uniform() < 0.5 ? 1 : -1)};
     }
     const Pose2 pose{p.x(), p.y(), rng.Uniform(-M_PI, M_PI)};
     const double c = std::cos(pose.heading), s = std::sin(pose.heading);
     for (size_t k = 0; k < world.wall_sensors.size(); ++k) {
       const RaySensor& sensor = world.wall_sensors[k];
-      const Vec2 origin = pose.position() + Vec2(c * world.wall_mounts[k].offset.x() -
-                                                     s * world.wall_mounts[k].offset.y(),
-                                                 s * world.wall_mounts[k].offset.x() +
-                                                     c * world.wall_mounts[k].offset.y());
+      const Vec2 origin =
+          pose.position() +
+          Vec2(c * world.wall_mounts[k].offset.x() - s * world.wall_mounts[k].offset.y(),
+               s * world.wall_mounts[k].offset.x() + c * world.wall_mounts[k].offset.y());
       const double fast =
           ReadRaySensor(m, d, origin, c, s, world.sensor_height, sensor, world.obstacles);
       // the same rays through plain mj_ray over the same geom groups

@@ -44,7 +44,8 @@ TEST(SensorProfiles, ProfilesTakeTheLowestIndicesInFileOrderRoundedToTheNearestR
   // long: 0.25 of 5 = 1.25 -> 1 robot, of 10 = 2.5 -> 3 (half rounds up), of 20 = 5;
   // blind: 0.1 more, so up to round(0.35 n): 5 -> 2 (robot 1), 10 -> 4 (robot 3), 20 -> 7
   const SwarmProfiles p = Read(
-      "sensors:\n  profiles:\n    long: {fraction: 0.25, range: 3}\n    blind: {fraction: 0.1, range: 0}\n");
+      "sensors:\n  profiles:\n    long: {fraction: 0.25, range: 3}\n    blind: {fraction: 0.1, "
+      "range: 0}\n");
   ASSERT_EQ(p.Count(), 3);
   EXPECT_EQ(p.profiles[1].name, "long");
   EXPECT_EQ(p.profiles[1].range, 3.0);
@@ -63,7 +64,8 @@ TEST(SensorProfiles, ProfilesTakeTheLowestIndicesInFileOrderRoundedToTheNearestR
 
 TEST(SensorProfiles, PerProfileGenomesAreOneNetworkPerProfileInProfileOrder) {
   const SwarmProfiles p = Read(
-      "sensors:\n  profiles:\n    long: {fraction: 0.5, range: 3, opening_deg: 45}\n  profile_genomes: per_profile\n");
+      "sensors:\n  profiles:\n    long: {fraction: 0.5, range: 3, opening_deg: 45}\n  "
+      "profile_genomes: per_profile\n");
   EXPECT_DOUBLE_EQ(p.profiles[1].opening, M_PI / 4);
   EXPECT_EQ(p.GenomeLength(3), 6);
   const std::vector<double> genome = {1, 2, 3, 4, 5, 6};
@@ -85,7 +87,8 @@ TEST(SensorProfiles, BadProfilesAreInputErrorsNamingTheKey) {
               HasSubstr("unknown key 'sensors.profiles.long.rnage'"));
   EXPECT_THAT(Error("sensors:\n  profiles:\n    long: {fraction: 0.5, range: 300}\n"),
               HasSubstr("sensors.profiles.long.range"));
-  EXPECT_THAT(Error("sensors:\n  profile_genomes: each\n"), HasSubstr("allowed: shared, per_profile"));
+  EXPECT_THAT(Error("sensors:\n  profile_genomes: each\n"),
+              HasSubstr("allowed: shared, per_profile"));
 }
 
 }  // namespace

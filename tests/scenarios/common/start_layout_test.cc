@@ -66,7 +66,8 @@ TEST(StartLayout, SpreadRobotsAreApartAndInsideTheArea) {
 TEST(StartLayout, SameSeedSameStartsAndNothingMovesWhereNothingOverlaps) {
   const StartArea square{StartArea::kSquare, 0.5};
   Rng a(7), b(7);
-  EXPECT_EQ(SpreadStarts(square, 20, kEpuckSpacing, a, "test"), SpreadStarts(square, 20, kEpuckSpacing, b, "test"));
+  EXPECT_EQ(SpreadStarts(square, 20, kEpuckSpacing, a, "test"),
+            SpreadStarts(square, 20, kEpuckSpacing, b, "test"));
   // two robots 1 mm apart at most overlap rarely: where they do not, the starts are the draws
   const StartArea wide{StartArea::kSquare, 100};
   Rng spread(3), plain(3);
@@ -79,10 +80,15 @@ TEST(StartLayout, RobotsThatCannotFitAreAnInputErrorNamingTheKey) {
   // 100 e-pucks cannot share a 0.5 m square (their discs alone cover 3x its area)
   Rng rng(1);
   try {
-    SpreadStarts({StartArea::kSquare, 0.5}, 100, kEpuckSpacing, rng, "b.yaml:24: predator.start_square");
+    SpreadStarts({StartArea::kSquare, 0.5}, 100, kEpuckSpacing, rng,
+                 "b.yaml:24: predator.start_square");
     FAIL() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("b.yaml:24: predator.start_square: cannot place 100 robots 0.11 m apart in a square of side 0.5 m", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("b.yaml:24: predator.start_square: cannot place 100 "
+                                          "robots 0.11 m apart in a square of side 0.5 m",
+                                          0),
+              0u)
+        << e.what();
   }
 }
 

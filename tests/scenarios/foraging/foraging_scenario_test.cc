@@ -16,8 +16,8 @@
 
 #include "scenarios/foraging/foraging_episode.h"
 #include "src/core/rng.h"
-#include "src/physics/mujoco_runtime.h"
 #include "src/eval/trial.h"
+#include "src/physics/mujoco_runtime.h"
 #include "tests/test_util.h"
 
 namespace swarmsense {
@@ -32,7 +32,9 @@ const Vec2 kParked(-3.9, -3.9);  // 5.52 m from the centre: out of every sensor'
 ForagingConfig Config(SensorSetup setup) {
   ForagingConfig c;
   c.setup = setup;
-  c.setup_name = setup == SensorSetup::kFixed ? "fixed" : setup == SensorSetup::kGenome ? "genome" : "dynamic";
+  c.setup_name = setup == SensorSetup::kFixed    ? "fixed"
+                 : setup == SensorSetup::kGenome ? "genome"
+                                                 : "dynamic";
   c.hidden = setup == SensorSetup::kDynamic ? 3 : 6;
   c.model_path = SourcePath("models/foraging_robot_kinematic.xml");
   c.fidelity = Fidelity::kKinematic;
@@ -44,7 +46,8 @@ ForagingConfig Config(SensorSetup setup) {
 // range]; kWallRange is the dynamic setup's with dynamic walls).
 enum Output { kLeft, kRight, kActuator, kRange, kOpening, kWallRange };
 
-std::vector<double> BiasGenome(const ForagingScenario& s, std::initializer_list<std::pair<Output, double>> biases) {
+std::vector<double> BiasGenome(const ForagingScenario& s,
+                               std::initializer_list<std::pair<Output, double>> biases) {
   std::vector<double> genome(s.GenomeLength(), 0.0);
   const CtrnnLayout& layout = s.layout();
   for (const auto& [output, bias] : biases)
@@ -104,9 +107,9 @@ TEST(ForagingScenario, DynamicLimitsIgnoreFarPreysAndRenormaliseToTheCurrentRang
   // range output Z(ln 2) = 2/3 -> 2 m; opening output Z(0) = 1/2 -> 45 deg (half 22.5)
   const ForagingScenario s(Config(SensorSetup::kDynamic));
   Trial t(s, BiasGenome(s, {{kRange, std::log(2.0)}, {kOpening, 0.0}}));
-  t.ep.preys[0] = {1.5, 0};          // sensor 0 (ahead), on its axis
-  t.ep.preys[1] = Polar(1, 120);     // sensor 1 (left, 90 deg), 30 deg off its axis
-  t.ep.preys[2] = {0, -2.5};         // sensor 3 (right, 270 deg), on its axis
+  t.ep.preys[0] = {1.5, 0};       // sensor 0 (ahead), on its axis
+  t.ep.preys[1] = Polar(1, 120);  // sensor 1 (left, 90 deg), 30 deg off its axis
+  t.ep.preys[2] = {0, -2.5};      // sensor 3 (right, 270 deg), on its axis
   // step 1 senses with the initial 3 m / 90 deg
   t.Steps(1);
   EXPECT_NEAR(t.ep.inputs[0], (3 - 1.5) / 3, 1e-12);  // 0.5
@@ -159,8 +162,8 @@ TEST(ForagingScenario, GenomeEncodedLimitsAreDecodedFromTheLastTwoGenes) {
   Trial t(s, genome);
   EXPECT_DOUBLE_EQ(t.ep.range, 1.5);
   EXPECT_DOUBLE_EQ(t.ep.opening, 90 * kDeg);
-  t.ep.preys[0] = {1.0, 0};            // sensor 0: (1.5 - 1) / 1.5 = 1/3
-  t.ep.preys[1] = {0, 1.6};            // sensor 1: beyond 1.5 m
+  t.ep.preys[0] = {1.0, 0};              // sensor 0: (1.5 - 1) / 1.5 = 1/3
+  t.ep.preys[1] = {0, 1.6};              // sensor 1: beyond 1.5 m
   t.ep.preys[2] = Polar(1.2, 270 + 40);  // sensor 3: 40 deg off, inside 45: (1.5 - 1.2) / 1.5
   t.Steps(2);
   EXPECT_NEAR(t.ep.inputs[0], 1.0 / 3.0, 1e-12);
@@ -328,7 +331,8 @@ TEST(ForagingScenario, ScannerReadingsEqualMujocosOwnRaysOverThePreyGeoms) {
   const mjtByte groups[mjNGROUP] = {0, 1, 0, 1, 0, 0};
   int seen = 0;  // bins that see a prey, over all poses
   for (int pose = 0; pose < 20; ++pose) {
-    Trial t(s, BiasGenome(s, {}), 1, {rng.Uniform(-3.9, 3.9), rng.Uniform(-3.9, 3.9), rng.Uniform(-M_PI, M_PI)});
+    Trial t(s, BiasGenome(s, {}), 1,
+            {rng.Uniform(-3.9, 3.9), rng.Uniform(-3.9, 3.9), rng.Uniform(-M_PI, M_PI)});
     for (Vec2& prey : t.ep.preys) prey = Vec2(rng.Uniform(-3.95, 3.95), rng.Uniform(-3.95, 3.95));
     const Pose2 at = t.pose();
     t.Steps(1);
@@ -395,14 +399,14 @@ TEST(ForagingScenario, WheelNoiseIsMultiplicativeAndClamped) {
 TEST(ForagingScenario, ActiveActuatorConsumesThePreyUnderTheRobotAndReplacesIt) {
   const ForagingScenario s(Config(SensorSetup::kFixed));
   Trial t(s, BiasGenome(s, {{kActuator, 10}}));
-  t.ep.preys[0] = {0, 0};         // exactly under the robot
-  t.ep.preys[1] = {0.1, 0.05};    // 0.112 m: in reach, but not the closest
-  t.ep.preys[2] = {0, 0.16};      // 0.16 m: out of reach
+  t.ep.preys[0] = {0, 0};       // exactly under the robot
+  t.ep.preys[1] = {0.1, 0.05};  // 0.112 m: in reach, but not the closest
+  t.ep.preys[2] = {0, 0.16};    // 0.16 m: out of reach
   t.Steps(1);
   EXPECT_TRUE(t.ep.actuator_active);
   EXPECT_EQ(t.ep.preys_consumed, 1);  // one prey per step, the closest
   const double away = t.ep.preys[0].norm();
-  EXPECT_GT(away, 0.15);                 // replaced elsewhere
+  EXPECT_GT(away, 0.15);                          // replaced elsewhere
   EXPECT_LE(std::fabs(t.ep.preys[0].x()), 3.95);  // inside the arena
   EXPECT_LE(std::fabs(t.ep.preys[0].y()), 3.95);
   EXPECT_EQ(t.ep.preys[1], Vec2(0.1, 0.05));
@@ -508,8 +512,7 @@ TEST(ForagingScenario, WorstFitnessIsBelowAnyReachableFitness) {
   const ForagingScenario short_trial(c);
   EXPECT_LT(short_trial.WorstFitness(), -100 * (1e-6 + 5e-6 * (8 * std::sqrt(2.0) - 1.5) / 1.5));
   // and below a real trial that collides all the time with no prey nearby
-  Trial t(short_trial, BiasGenome(short_trial, {{kLeft, 10}, {kRight, 10}}), 1,
-          {3.96, 0, 0});
+  Trial t(short_trial, BiasGenome(short_trial, {{kLeft, 10}, {kRight, 10}}), 1, {3.96, 0, 0});
   t.Steps(100);
   EXPECT_LT(short_trial.WorstFitness(), short_trial.Result(t.ep).fitness);
 }

@@ -37,11 +37,14 @@ struct Placed {
     const Genome zeros(task.GenomeLength(), 0.0);
     task.Begin(ep, zeros, TrialId(7));
     const mjModel* m = task.world().model.get();
-    for (size_t i = 0; i < drones.size(); ++i) task.world().drones[i].SetPose(m, ep.data.get(), drones[i]);
+    for (size_t i = 0; i < drones.size(); ++i)
+      task.world().drones[i].SetPose(m, ep.data.get(), drones[i]);
     task.world().intruder.SetPose(m, ep.data.get(), intruder);
     mj_forward(m, ep.data.get());
   }
-  const double* Inputs(int drone) const { return ep.inputs.data() + drone * task.InputNames().size(); }
+  const double* Inputs(int drone) const {
+    return ep.inputs.data() + drone * task.InputNames().size();
+  }
 
   const IntruderScenario& task;
   std::unique_ptr<Episode> episode;
@@ -68,9 +71,10 @@ TEST(Intruder, NeighboursTellWhereTheIntruderIs) {
   EXPECT_NEAR(p.Inputs(0)[0], 0.0, 1e-12);              // 20 m: beyond A's own sensors
   EXPECT_NEAR(p.Inputs(0)[4], (40.0 - 20) / 40, 1e-9);  // A, from B's message
   EXPECT_EQ(p.Inputs(0)[8], 0.0);  // B is 12 m away: beyond A's 10 m robot sensors
-  for (int k = 0; k < 8; ++k) EXPECT_EQ(p.Inputs(2)[k], 0.0) << k;      // C hears nothing
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(p.Inputs(2)[k], 0.0) << k;  // C hears nothing
   // the onboard setup shares nothing: A senses nothing at all
-  const Experiment onboard = Load("onboard", {{"drones.count", "3"}, {"intruder.cruise_speed", "0"}});
+  const Experiment onboard =
+      Load("onboard", {{"drones.count", "3"}, {"intruder.cruise_speed", "0"}});
   Placed q(onboard, {{0, 0, 0}, {12, 0, M_PI / 2}, {12, 25, 0}}, {20, 0, 0});
   q.task.Step(q.ep);
   q.task.Step(q.ep);
@@ -139,7 +143,8 @@ TEST(Intruder, OnWaterTheIntruderCruisesAndTheDronesFloat) {
 
 TEST(Intruder, SameResultsWithOneOrTwoThreads) {
   const Experiment e = Load("collective", {{"trial.steps", "100"}});
-  const std::vector<Genome> genomes = InitialPopulation(e.evolution, e.scenario->GenomeLength(), e.seed);
+  const std::vector<Genome> genomes =
+      InitialPopulation(e.evolution, e.scenario->GenomeLength(), e.seed);
   const std::vector<Genome> two(genomes.begin(), genomes.begin() + 2);
   const std::vector<uint64_t> seeds = {11, 12};
   ThreadPool one_thread(1), two_threads(2);

@@ -41,13 +41,17 @@ struct Trial {
     e.scenario->Begin(*episode, genome, TrialId(11));
   }
   NestForagingEpisode& ep() { return static_cast<NestForagingEpisode&>(*episode); }
-  const NestForagingScenario& s() const { return dynamic_cast<const NestForagingScenario&>(*e.scenario); }
+  const NestForagingScenario& s() const {
+    return dynamic_cast<const NestForagingScenario&>(*e.scenario);
+  }
   void Place(int r, double x, double y, double heading) {
     s().world().robots[r].SetPose(s().world().model.get(), ep().data.get(), {x, y, heading});
     mj_forward(s().world().model.get(), ep().data.get());
   }
   void Step() { e.scenario->Step(*episode); }
-  const double* Inputs(int r) { return ep().inputs.data() + r * static_cast<int>(s().InputNames().size()); }
+  const double* Inputs(int r) {
+    return ep().inputs.data() + r * static_cast<int>(s().InputNames().size());
+  }
   Experiment e;
   std::unique_ptr<Episode> episode;
 };
@@ -101,7 +105,7 @@ TEST(NestForaging, VirtualSensorReadsTheMemoryLikeAnOnboardSensorAt120Metres) {
   t.Place(0, -50, 0, 0);
   t.Step();
   const double* in = t.Inputs(0);
-  EXPECT_EQ(in[0], 0.0);  // the onboard sensors see nothing now
+  EXPECT_EQ(in[0], 0.0);                              // the onboard sensors see nothing now
   EXPECT_NEAR(in[4], (120.0 - 53.0) / 120.0, 1e-12);  // front virtual sensor
   EXPECT_NEAR(in[5], 10.0 / 15.0, 1e-12);
   const ConeQuery front{Vec2(-50, 0), Vec2(1, 0), 120.0, std::cos(M_PI / 4)};
@@ -113,8 +117,8 @@ TEST(NestForaging, VirtualSensorReadsTheMemoryLikeAnOnboardSensorAt120Metres) {
 TEST(NestForaging, ALongRangeProfileSeesTheClusterFromFartherThanTheRest) {
   // robot 0 of 2 (fraction 0.5) has 20 m onboard sensors, robot 1 the thesis' 5 m; the cluster
   // is 10 m dead ahead of both
-  Trial t("onboard", false, {{"sensors.profiles.long.fraction", "0.5"},
-                             {"sensors.profiles.long.range", "20"}});
+  Trial t("onboard", false,
+          {{"sensors.profiles.long.fraction", "0.5"}, {"sensors.profiles.long.range", "20"}});
   EXPECT_EQ(t.ep().profile, (std::vector<int>{1, 0}));
   t.ep().cluster = {4, Vec2(10, 0), 10};
   t.Place(0, 0, 0, 0);
@@ -276,7 +280,8 @@ TEST(NestForaging, StraightDrivingSwarmScoresAtLeastZeroAndAboveTheWorstFitness)
     EXPECT_GT(r.fitness, e.scenario->WorstFitness());
     if (literal) {
       EXPECT_LT(r.fitness, 0.0);
-      EXPECT_NEAR(e.scenario->WorstFitness(), -5000 * 10 * 1e-5 * (120 / std::sqrt(2.0) + 3 + 500) / 120 - 1, 1e-9);
+      EXPECT_NEAR(e.scenario->WorstFitness(),
+                  -5000 * 10 * 1e-5 * (120 / std::sqrt(2.0) + 3 + 500) / 120 - 1, 1e-9);
     } else {
       EXPECT_GE(r.fitness, 0.0);
       EXPECT_EQ(e.scenario->WorstFitness(), -1.0);

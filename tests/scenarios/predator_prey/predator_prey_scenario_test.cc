@@ -10,12 +10,12 @@
 
 #include "scenarios/predator_prey/predator_prey_episode.h"
 #include "scenarios/registry.h"
-#include "src/eval/evaluator.h"
 #include "src/core/input_error.h"
+#include "src/eval/evaluator.h"
 #include "src/eval/trial.h"
 #include "src/eval/trial_state.h"
-#include "src/run/experiment_config.h"
 #include "src/physics/mujoco_runtime.h"
+#include "src/run/experiment_config.h"
 #include "src/sensors/cone_sensor.h"
 #include "tests/test_util.h"
 
@@ -45,8 +45,10 @@ class Placement {
   // Everybody not placed yet goes to a spot of their own along the south wall, 1 m apart.
   void ParkOthers(int first_predator, int first_prey) {
     int spot = 0;
-    for (int i = first_predator; i < Variant().combination.robots; ++i) Predator(i, -4.5 + spot++, -4.6, 0);
-    for (int j = first_prey; j < Variant().combination.preys; ++j) Prey(j, -4.5 + 0.5 + spot++, 4.6, 0);
+    for (int i = first_predator; i < Variant().combination.robots; ++i)
+      Predator(i, -4.5 + spot++, -4.6, 0);
+    for (int j = first_prey; j < Variant().combination.preys; ++j)
+      Prey(j, -4.5 + 0.5 + spot++, 4.6, 0);
     mj_forward(Variant().model.get(), ep_.data);
   }
   const PredatorPreyVariant& Variant() const { return s_.world().variants[ep_.variant]; }
@@ -77,8 +79,8 @@ TEST(PredatorPrey, SampleKRunsCombinationKModNine) {
     EXPECT_EQ(v.combination.preys, preys[k % 9]) << "sample " << k;
     // the compiled scene holds exactly those robots: world + one body per robot (kinematic)
     EXPECT_EQ(e.scenario->PhysicsModel(ep)->nbody, 1 + robots[k % 9] + preys[k % 9]);
-    EXPECT_EQ(e.scenario->ConditionName(k % 9),
-              std::to_string(robots[k % 9]) + " robots, " + std::to_string(preys[k % 9]) + " preys");
+    EXPECT_EQ(e.scenario->ConditionName(k % 9), std::to_string(robots[k % 9]) + " robots, " +
+                                                    std::to_string(preys[k % 9]) + " preys");
     // predators inside the 0.5 x 0.5 m start square, preys at least 1 m away from it
     for (const DiffDrive& p : v.predators) {
       const Pose2 pose = p.GetPose(ep.data);
@@ -131,9 +133,9 @@ TEST(PredatorPrey, ShowcaseConditionIsTheMostRobotsThenTheMostPreys) {
 void TwoObserversAndAListener(const Experiment& e, PredatorPreyEpisode& ep) {
   Placement place(e, ep);
   place.Prey(0, 0, 0, 0);
-  place.Predator(0, -0.6, 0, 0);          // prey dead ahead, 0.6 m
-  place.Predator(1, 0, -0.6, M_PI / 2);   // prey dead ahead, 0.6 m
-  place.Predator(2, -1.5, 1.0, 0);        // 1.80 m from the prey: beyond its 0.8 m eyes
+  place.Predator(0, -0.6, 0, 0);         // prey dead ahead, 0.6 m
+  place.Predator(1, 0, -0.6, M_PI / 2);  // prey dead ahead, 0.6 m
+  place.Predator(2, -1.5, 1.0, 0);       // 1.80 m from the prey: beyond its 0.8 m eyes
   place.ParkOthers(3, 1);
 }
 
@@ -211,8 +213,8 @@ TEST(PredatorPrey, UnlimitedCommunicationReachesAListenerFarBeyondThreeMetres) {
   // sqrt(4^2 + 4^2) = 5.66 m from it: beyond the thesis' 3 m, inside the original code's
   // unlimited range (the 10 m arena's diagonal + 1 m = 15.142 m)
   for (const bool unlimited : {false, true}) {
-    const Experiment e = Load("collective", {{"jbot_compat.unlimited_communication",
-                                              unlimited ? "true" : "false"}});
+    const Experiment e =
+        Load("collective", {{"jbot_compat.unlimited_communication", unlimited ? "true" : "false"}});
     EXPECT_NEAR(Pp(e).config().comm_range, unlimited ? 10 * std::sqrt(2.0) + 1 : 3.0, 1e-12);
     auto episode = e.scenario->NewEpisode();
     auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
@@ -377,7 +379,8 @@ TEST(PredatorPrey, PreyKeepsSpinningThreeStepsAfterTheWayIsClear) {
   for (int s = 0; s < 5; ++s) {
     // keep the predator 0.3 m straight behind the prey, wherever it turned
     const Pose2 prey = place.Variant().preys[0].GetPose(ep.data);
-    place.Predator(0, prey.x - 0.3 * std::cos(prey.heading), prey.y - 0.3 * std::sin(prey.heading), 0);
+    place.Predator(0, prey.x - 0.3 * std::cos(prey.heading), prey.y - 0.3 * std::sin(prey.heading),
+                   0);
     mj_forward(place.Variant().model.get(), ep.data);
     e.scenario->Step(ep);
     spinning.push_back(ep.prey_wheels[0] != ep.prey_wheels[1]);
@@ -391,7 +394,7 @@ TEST(PredatorPrey, CaptureCountsAndTheCapturedPreyReappearsAwayFromPredators) {
   auto& ep = static_cast<PredatorPreyEpisode&>(*episode);
   e.scenario->Begin(ep, Genome(e.scenario->GenomeLength(), 0.0), TrialId(3, 0));
   Placement place(e, ep);
-  place.Prey(0, 0.12, 0, 0);   // 0.12 m from predator 0: within the 0.15 m capture radius
+  place.Prey(0, 0.12, 0, 0);  // 0.12 m from predator 0: within the 0.15 m capture radius
   place.Predator(0, 0, 0, 0);
   place.ParkOthers(1, 1);
   e.scenario->Step(ep);
@@ -485,7 +488,10 @@ TEST(PredatorPrey, AnArenaWithoutRoomForThePreysIsAnInputErrorNamingTheStartSqua
   } catch (const InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("collective.yaml:"), std::string::npos) << what;
-    EXPECT_NE(what.find(": predator.start_square: the start square (side 0.5 m for 5 robots) leaves no room for preys 1 m from it (predator.prey_clearance)"), std::string::npos) << what;
+    EXPECT_NE(what.find(": predator.start_square: the start square (side 0.5 m for 5 robots) "
+                        "leaves no room for preys 1 m from it (predator.prey_clearance)"),
+              std::string::npos)
+        << what;
   }
 }
 
