@@ -1,0 +1,82 @@
+"""Issue 30.3's transfer study of one campaign whose run folders hold transfer cards
+(scripts/transfer-study.sh writes them): which thesis orderings survive each target, how the
+setups' ranking moves (Kendall's tau), and which controllers break.
+
+  /usr/bin/python3 report/transfer_study.py CAMPAIGN_DIR OUT_DIR
+
+writes into OUT_DIR (and prints as markdown):
+  transfer_runs.csv       every card row of every run: setup, run, then the card's columns
+  transfer_breaks.csv     per setup and target: runs, mean fitness over runs, mean and median
+                          drop, and how many runs lose (p < 0.05 and A12 < 0.5) or gain
+                          (p < 0.05 and A12 > 0.5) against their own evolved-in fidelity
+  transfer_orderings.csv  transfer_tables.ordering_rows (run-level Mann-Whitney per target)
+  transfer_tau.csv        transfer_tables.tau_rows
+Exits 2 with the file and line on a campaign or card that cannot be read."""
+
+import os
+import statistics
+import sys
+
+import transfer_tables
+from campaign_data import DataError, load_campaign
+from checked_csv import InputProblem, read_checked_rows
+from replication_tables import write_table
+
+SIGNIFICANT = transfer_tables.SIGNIFICANT
+
+
+def run_card_rows(setup, run):
+    """The card of one run as dicts (setup, run, then the card's columns, numbers as floats)."""
+    path = os.path.join(run.dir, "transfer_card.csv")
+    rows = []
+    for line, row in read_checked_rows(path, transfer_tables.CARD_HEADER, "a transfer card"):
+        try:
+            numbers = {k: float(row[k]) for k in transfer_tables.CARD_HEADER[2:]}
+        except ValueError:
+            raise InputProblem("%s:%d: a column is not a number" % (path, line))
+        rows.append({"setup": setup.name, "run": run.run, "target": row["target"],
+                     "kind": row["kind"], **numbers})
+    return rows
+
+
+def break_rows(card_rows):
+    """Per (setup, target) in first-seen order: runs, mean fitness, mean and median drop, and
+    the runs that lose or gain significantly against their evolved-in fidelity."""
+    groups = {}
+    for row in card_rows:
+        groups.setdefault((row["setup"], row["target"], row["kind"]), []).append(row)
+    out = []
+    for (setup, target, kind), rows in groups.items():
+        drops = [r["drop"] for r in rows]
+        out.append({"setup": setup, "target": target, "kind": kind, "runs": len(rows),
+                    "mean": statistics.fmean(r["mean"] for r in rows),
+                    "mean_drop": statistics.fmean(drops), "median_drop": statistics.median(drops),
+                    "runs_losing": sum(r["p"] < SIGNIFICANT and r["a12"] < 0.5 for r in rows),
+                    "runs_gaining": sum(r["p"] < SIGNIFICANT and r["a12"] > 0.5 for r in rows)})
+    return out
+
+
+def main():
+    if len(sys.argv) != 3:
+        raise SystemExit(__doc__)
+    campaign_dir, out_dir = sys.argv[1], sys.argv[2]
+    try:
+        setups = load_campaign(campaign_dir)
+        cards = [r for s in setups for run in s.runs for r in run_card_rows(s, run)]
+        every = transfer_tables.setup_cards(setups)
+    except (DataError, InputProblem) as e:
+        print("transfer_study: %s" % e, file=sys.stderr)
+        sys.exit(2)
+    os.makedirs(out_dir, exist_ok=True)
+    write_table(os.path.join(out_dir, "transfer_runs.csv"), cards)
+    write_table(os.path.join(out_dir, "transfer_breaks.csv"), break_rows(cards))
+    orderings = transfer_tables.ordering_rows(setups, every)
+    if orderings:
+        write_table(os.path.join(out_dir, "transfer_orderings.csv"), orderings)
+    taus = transfer_tables.tau_rows(setups, every)
+    if taus:
+        write_table(os.path.join(out_dir, "transfer_tau.csv"), taus)
+
+
+if __name__ == "__main__":
+    main()
