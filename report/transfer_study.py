@@ -9,6 +9,10 @@ writes into OUT_DIR (and prints as markdown):
   transfer_breaks.csv     per setup and target: runs, mean fitness over runs, mean and median
                           drop, and how many runs lose (p < 0.05 and A12 < 0.5) or gain
                           (p < 0.05 and A12 > 0.5) against their own evolved-in fidelity
+  transfer_pairs.csv      every pair of setups (in campaign order) in every fidelity both
+                          have, and over the realities where both evolved in one fidelity:
+                          run means of each, run-level Mann-Whitney u, p and A12 of the second
+                          against the first
   transfer_orderings.csv  transfer_tables.ordering_rows (run-level Mann-Whitney per target)
   transfer_tau.csv        transfer_tables.tau_rows
 Exits 2 with the file and line on a campaign or card that cannot be read."""
@@ -21,6 +25,7 @@ import transfer_tables
 from campaign_data import DataError, load_campaign
 from checked_csv import InputProblem, read_checked_rows
 from replication_tables import write_table
+from report_stats import mann_whitney, mean_sd
 
 SIGNIFICANT = transfer_tables.SIGNIFICANT
 
@@ -56,6 +61,29 @@ def break_rows(card_rows):
     return out
 
 
+def pair_rows(setups, cards):
+    """Every pair of setups with cards (the earlier one first) in every target both have: a
+    fidelity, or the mean over the realities when both evolved in the same fidelity (their
+    realities are then the same draws)."""
+    named = [s.name for s in setups if s.name in cards]
+    rows = []
+    for i, first in enumerate(named):
+        for second in named[i + 1:]:
+            a, b = cards[first], cards[second]
+            same_home = len({c[transfer_tables.EVOLVED] for c in a + b}) == 1
+            shared = [t for t in transfer_tables.targets_of(a) if t in transfer_tables.targets_of(b)]
+            for target in shared:
+                if target == transfer_tables.REALITIES and not same_home:
+                    continue
+                x, y = [c[target] for c in a], [c[target] for c in b]
+                test = mann_whitney(y, x)
+                rows.append({"first": first, "second": second, "target": target,
+                             "runs_first": len(x), "runs_second": len(y),
+                             "mean_first": mean_sd(x)[0], "mean_second": mean_sd(y)[0],
+                             "u": test["u"], "p": test["p"], "a12": test["a12"]})
+    return rows
+
+
 def main():
     if len(sys.argv) != 3:
         raise SystemExit(__doc__)
@@ -70,6 +98,9 @@ def main():
     os.makedirs(out_dir, exist_ok=True)
     write_table(os.path.join(out_dir, "transfer_runs.csv"), cards)
     write_table(os.path.join(out_dir, "transfer_breaks.csv"), break_rows(cards))
+    pairs = pair_rows(setups, every)
+    if pairs:
+        write_table(os.path.join(out_dir, "transfer_pairs.csv"), pairs)
     orderings = transfer_tables.ordering_rows(setups, every)
     if orderings:
         write_table(os.path.join(out_dir, "transfer_orderings.csv"), orderings)

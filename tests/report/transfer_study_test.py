@@ -47,6 +47,37 @@ class BreakRowsTest(unittest.TestCase):
         self.assertEqual((out[2]["runs_losing"], out[2]["runs_gaining"]), (0, 1))
 
 
+class Named:
+    def __init__(self, name):
+        self.name = name
+
+
+def home_card(home, kinematic, wheeled, realities):
+    return {"evolved_in": home, "kinematic": kinematic, "wheeled": wheeled,
+            "pseudo_realities": realities}
+
+
+class PairRowsTest(unittest.TestCase):
+    def test_pairs_by_hand(self):
+        cards = {"kin": [home_card("kinematic", 10, 1, 7), home_card("kinematic", 11, 2, 8)],
+                 "whe": [home_card("wheeled", 0, 3, 0), home_card("wheeled", 0, 4, 0)],
+                 "ran": [home_card("kinematic", 9, 5, 5), home_card("kinematic", 8, 6, 6)]}
+        rows = transfer_study.pair_rows([Named("kin"), Named("whe"), Named("ran")], cards)
+        got = {(r["first"], r["second"], r["target"]): r for r in rows}
+        # kin and whe evolved in different fidelities: their realities are not compared
+        self.assertEqual(sorted(got), [
+            ("kin", "ran", "kinematic"), ("kin", "ran", "pseudo_realities"), ("kin", "ran", "wheeled"),
+            ("kin", "whe", "kinematic"), ("kin", "whe", "wheeled"),
+            ("whe", "ran", "kinematic"), ("whe", "ran", "wheeled")])
+        # wheeled: whe's 3, 4 above kin's 1, 2 in all 4 pairs; exact two-sided p = 2 / 6
+        wheeled = got[("kin", "whe", "wheeled")]
+        self.assertEqual((wheeled["mean_first"], wheeled["mean_second"]), (1.5, 3.5))
+        self.assertEqual((wheeled["u"], wheeled["a12"]), (4.0, 1.0))
+        self.assertAlmostEqual(wheeled["p"], 1 / 3)
+        # the realities: ran's 5, 6 below kin's 7, 8: A12 0
+        self.assertEqual(got[("kin", "ran", "pseudo_realities")]["a12"], 0.0)
+
+
 class RunCardRowsTest(unittest.TestCase):
     def setUp(self):
         self.root = tempfile.mkdtemp()
