@@ -91,6 +91,7 @@ add_library(swarmsense_core STATIC
   src/eval/trial.cc
   src/eval/external_trial.cc
   src/eval/evaluator.cc
+  src/eval/reality_pool.cc
   src/mpi/trial_chunks.cc
   src/mpi/result_codec.cc
   src/mpi/generation_codec.cc

@@ -169,7 +169,7 @@ class PyExperiment {
     if (!evaluator_ || count != pool_threads_) {
       evaluator_.reset();
       pool_ = std::make_unique<ThreadPool>(count);
-      evaluator_ = std::make_unique<Evaluator>(*e_.scenario, *pool_);
+      evaluator_ = std::make_unique<Evaluator>(e_.EvolutionScenario(), *pool_);
       pool_threads_ = count;
     }
     return *evaluator_;

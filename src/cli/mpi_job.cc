@@ -133,7 +133,7 @@ int RunMpiJob(const MpiJob& job, const CliArgs& args) {
     if (mpi.rank() == 0) return RunOnRankZero(job, mpi, liveness);
     // a worker: the trials on its own thread pool (threads from the config or --threads)
     ThreadPool pool(experiment->threads);
-    return ServeTrials(*experiment->scenario, pool, liveness);
+    return ServeTrials(experiment->EvolutionScenario(), pool, liveness);
   } catch (const InputError& error) {
     PrintInputError(error);
     return 2;

@@ -2,11 +2,13 @@
 //
 //   evolution: {algorithm: ga, population: 100, generations: 1000, samples: 10,
 //               initial_sd: 2, gene_limit: 10,             # every algorithm
-//               elites: 5, mutation_rate: 0.1, mutation_sd: 1}   # ga only
+//               elites: 5, mutation_rate: 0.1, mutation_sd: 1,   # ga only
+//               pseudo_realities: 16, reality_seed: 2}            # optional, every algorithm
 //
 // A key that does not belong to the chosen algorithm is refused (src/run/experiment_config.cc).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -46,8 +48,15 @@ struct EvolutionConfig {
   OpenAiEsConfig openai_es;
   MapElitesConfig map_elites;
   NoveltyConfig novelty;
+  // evolution across pseudo-realities (src/eval/reality_pool.h): each trial runs in one of
+  // `pseudo_realities` realities drawn from `reality_seed`; 0: the model's own physics
+  int pseudo_realities = 0;
+  uint64_t reality_seed = 2;  // transfer-card's default draws from 1, so its realities differ
   std::string where_algorithm, where_grid;  // "file:line: key" of those keys, for messages
 };
+
+// The most realities `evolution.pseudo_realities` takes (each is a compiled scenario).
+inline constexpr int kMaxPoolRealities = 100;
 
 // The names `evolution.algorithm` accepts.
 inline std::vector<std::string> EvolutionAlgorithms() {

@@ -83,7 +83,7 @@ static void RunGenerations(const Experiment& e, const RunPaths& paths, Checkpoin
   TrialBatchRunner* runner = options.runner;
   if (!runner) {
     pool = std::make_unique<ThreadPool>(e.threads);
-    local = std::make_unique<InterruptibleRunner>(*e.scenario, *pool);
+    local = std::make_unique<InterruptibleRunner>(e.EvolutionScenario(), *pool);
     runner = local.get();
   }
   log.Line(runner->Describe());

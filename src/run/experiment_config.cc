@@ -2,9 +2,12 @@
 
 #include "src/core/files.h"
 #include "src/core/input_error.h"
+#include "src/eval/reality_pool.h"
 #include "src/evolution/checkpoint.h"
 #include "src/evolution/cmaes.h"
 #include "src/evolution/optimizer.h"
+#include "src/physics/diff_drive.h"
+#include "src/physics/pseudo_reality.h"
 
 namespace swarmsense {
 
@@ -81,6 +84,34 @@ static void ReadNovelty(ConfigNode& node, EvolutionConfig& c) {
   n.fitness_weight = node.Number("fitness_weight", n.fitness_weight, 0, 1);
 }
 
+// Evolution across pseudo-realities, read only when given (a config without the keys is
+// recorded as before).
+static void ReadRealityPool(ConfigNode& node, EvolutionConfig& c) {
+  if (!node.Has("pseudo_realities") && !node.Has("reality_seed")) return;
+  c.pseudo_realities = static_cast<int>(node.Integer("pseudo_realities", 0, 0, kMaxPoolRealities));
+  c.reality_seed = static_cast<uint64_t>(node.Integer("reality_seed", 2, 0, INT64_MAX));
+}
+
+// The scenario evolution runs in under evolution.pseudo_realities K: the config under reality
+// k of evolution.reality_seed (drawn as transfer-card draws its own), each loaded whole.
+static std::unique_ptr<Scenario> BuildRealityPool(const Experiment& e,
+                                                  const ConfigOverrides& overrides,
+                                                  const std::vector<std::string>& scenario_names,
+                                                  const ScenarioFactory& factory) {
+  const Fidelity fidelity =
+      FidelityFromName(e.effective["fidelity"].as<std::string>(), e.source + ": fidelity");
+  std::vector<std::unique_ptr<Scenario>> realities;
+  for (int k = 0; k < e.evolution.pseudo_realities; ++k) {
+    const DrawnReality drawn = DrawPseudoReality(e.evolution.reality_seed, k, fidelity);
+    ConfigOverrides with = overrides;
+    with.push_back({"evolution.pseudo_realities", "0", "evolution.pseudo_realities (the pool)"});
+    for (const auto& [key, value] : RealityOverrides(drawn))
+      with.push_back({key, value, "evolution.pseudo_realities (" + drawn.name + ")"});
+    realities.push_back(LoadExperiment(e.source, with, scenario_names, factory).scenario);
+  }
+  return std::make_unique<RealityPool>(std::move(realities));
+}
+
 // The `evolution:` section: the algorithm, then the keys that belong to it (any other key is
 // refused by Finish, which lists the ones allowed).
 static EvolutionConfig ReadEvolution(ConfigNode node) {
@@ -92,6 +123,7 @@ static EvolutionConfig ReadEvolution(ConfigNode node) {
   if (c.algorithm == "openai_es") ReadOpenAiEs(node, c);
   if (c.algorithm == "map_elites") ReadMapElites(node, c);
   if (c.algorithm == "novelty") ReadNovelty(node, c);
+  ReadRealityPool(node, c);
   return c;
 }
 
@@ -182,6 +214,9 @@ Experiment LoadExperiment(const std::string& path, const ConfigOverrides& overri
     e.effective["evolution"]["population"] = std::to_string(e.evolution.population);
   }
   RequireFeasibleRun(e);
+  // evolution across pseudo-realities: the pool its trials run in
+  if (e.evolution.pseudo_realities > 0)
+    e.evolution_scenario = BuildRealityPool(e, overrides, scenario_names, factory);
   return e;
 }
 

@@ -45,8 +45,17 @@ struct Experiment {
   uint64_t seed = 1;
   int threads = 0;
   EvolutionConfig evolution;
-  std::unique_ptr<Scenario> scenario;
+  std::unique_ptr<Scenario> scenario;  // the task in the config's physics
+  // under evolution.pseudo_realities: the pool of realities evolution's trials run in
+  // (src/eval/reality_pool.h); null otherwise
+  std::unique_ptr<Scenario> evolution_scenario;
   YAML::Node effective;  // every key with defaults filled in
+
+  // What evolution's trials run in: the pool, else the scenario. Post-evaluation, replays,
+  // renders and transfer cards use `scenario`, the config's own physics.
+  const Scenario& EvolutionScenario() const {
+    return evolution_scenario ? *evolution_scenario : *scenario;
+  }
 };
 
 // Reads, validates and compiles an experiment. `scenario_names` lists the names the factory
