@@ -15,6 +15,7 @@ writes into OUT_DIR (and prints as markdown):
                           against the first
   transfer_orderings.csv  transfer_tables.ordering_rows (run-level Mann-Whitney per target)
   transfer_tau.csv        transfer_tables.tau_rows
+  transfer_study.png/.svg the drop of every setup in every target (mean +- sd over runs)
 Exits 2 with the file and line on a campaign or card that cannot be read."""
 
 import os
@@ -84,6 +85,43 @@ def pair_rows(setups, cards):
     return rows
 
 
+def drops_by_setup(card_rows):
+    """{setup: {target: [drop of each run]}}, setups and targets in first-seen order."""
+    out = {}
+    for row in card_rows:
+        out.setdefault(row["setup"], {}).setdefault(row["target"], []).append(row["drop"])
+    return out
+
+
+def study_figure(card_rows, prefix):
+    """PREFIX.png and .svg: per target (x), each setup's drop in percent, mean +- sd over its
+    runs, in the setup's colour of every other figure (C0, C1, ... in campaign order)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from atomic_files import save_figure
+
+    drops = drops_by_setup(card_rows)
+    targets = list(dict.fromkeys(r["target"] for r in card_rows))
+    fig, ax = plt.subplots(figsize=(max(6, 0.75 * len(targets) + 2), 3.8))
+    width = 0.8 / max(1, len(drops))
+    for k, (setup, by_target) in enumerate(drops.items()):
+        xs = [i - 0.4 + width * (k + 0.5) for i, t in enumerate(targets) if t in by_target]
+        stats = [mean_sd([100 * d for d in by_target[t]]) for t in targets if t in by_target]
+        ax.errorbar(xs, [m for m, _ in stats], yerr=[sd for _, sd in stats], fmt="o", capsize=3,
+                    color="C%d" % k, label="%s (%d runs)" % (setup, len(next(iter(by_target.values())))))
+    ax.axhline(0, color="black", linewidth=0.8)
+    ax.set_xticks(range(len(targets)))
+    ax.set_xticklabels(targets, rotation=30, ha="right")
+    ax.set_ylabel("drop against the evolved-in fidelity, %")
+    ax.grid(axis="y", alpha=0.3)
+    ax.legend(fontsize=8, frameon=False)
+    fig.tight_layout()
+    paths = save_figure(fig, prefix)
+    plt.close(fig)
+    return paths
+
+
 def main():
     if len(sys.argv) != 3:
         raise SystemExit(__doc__)
@@ -98,6 +136,7 @@ def main():
     os.makedirs(out_dir, exist_ok=True)
     write_table(os.path.join(out_dir, "transfer_runs.csv"), cards)
     write_table(os.path.join(out_dir, "transfer_breaks.csv"), break_rows(cards))
+    study_figure(cards, os.path.join(out_dir, "transfer_study"))
     pairs = pair_rows(setups, every)
     if pairs:
         write_table(os.path.join(out_dir, "transfer_pairs.csv"), pairs)

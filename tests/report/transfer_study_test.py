@@ -57,6 +57,17 @@ def home_card(home, kinematic, wheeled, realities):
             "pseudo_realities": realities}
 
 
+class DropsBySetupTest(unittest.TestCase):
+    def test_groups_in_first_seen_order(self):
+        rows = [row("fix", 1, "wheeled", "fidelity", 1, 0.25, 0.5, 1),
+                row("dyn", 1, "wheeled", "fidelity", 1, 0.5, 0.5, 1),
+                row("fix", 2, "wheeled", "fidelity", 1, -0.25, 0.5, 1),
+                row("fix", 1, "aquatic", "fidelity", 1, 0.75, 0.5, 1)]
+        drops = transfer_study.drops_by_setup(rows)
+        self.assertEqual(list(drops), ["fix", "dyn"])
+        self.assertEqual(drops["fix"], {"wheeled": [0.25, -0.25], "aquatic": [0.75]})
+
+
 class PairRowsTest(unittest.TestCase):
     def test_pairs_by_hand(self):
         cards = {"kin": [home_card("kinematic", 10, 1, 7), home_card("kinematic", 11, 2, 8)],
