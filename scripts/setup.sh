@@ -12,10 +12,11 @@ packages=(
   slurm-wlm munge
   libhdf5-dev zlib1g-dev
   python3 python3-matplotlib python3-scipy python3-h5py chromium nodejs
-  pybind11-dev python3-dev python3-numpy python3-deap
+  pybind11-dev python3-dev python3-numpy python3-deap python3-torch
 )
-# python3-torch (examples/python/torch_policy.py) is left out: about 110 packages and 470 MB
-# (Qt, OpenCV, GDAL among them); without it that example is skipped (docs/python.md).
+# python3-torch is for examples/python/torch_policy.py alone (issue 33 wants all three examples
+# run in CI): about 110 packages and 470 MB, Qt, OpenCV and GDAL among them, some 5 minutes on
+# a fresh machine; without it that example is skipped (docs/python.md).
 
 missing=()
 for p in "${packages[@]}"; do
