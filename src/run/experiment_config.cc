@@ -88,6 +88,11 @@ static void ReadNovelty(ConfigNode& node, EvolutionConfig& c) {
 // recorded as before).
 static void ReadRealityPool(ConfigNode& node, EvolutionConfig& c) {
   if (!node.Has("pseudo_realities") && !node.Has("reality_seed")) return;
+  if (!node.Has("pseudo_realities"))
+    node.Fail("reality_seed",
+              "draws the realities of evolution.pseudo_realities, which is not "
+              "given (0 to " +
+                  std::to_string(kMaxPoolRealities) + ")");
   c.pseudo_realities = static_cast<int>(node.Integer("pseudo_realities", 0, 0, kMaxPoolRealities));
   c.reality_seed = static_cast<uint64_t>(node.Integer("reality_seed", 2, 0, INT64_MAX));
 }
