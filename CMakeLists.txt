@@ -179,6 +179,7 @@ add_executable(swarmsense
   src/cli/transfer_card_command.cc
   src/cli/figure_script.cc
   src/cli/view_command.cc
+  src/cli/scenarios_command.cc
 )
 target_link_libraries(swarmsense PRIVATE swarmsense_scenarios swarmsense_renderers swarmsense_record)
 add_dependencies(swarmsense swarmsense_git_revision)

@@ -12,6 +12,7 @@ from atomic_files import save_figure  # noqa: E402
 import palette  # noqa: E402
 from report_stats import mean_sd  # noqa: E402
 from report_tables import task_factor  # noqa: E402
+from scenario_table import fitness_unit  # noqa: E402
 from thesis_values import RANGE_GAP_M, thesis_result, thesis_trial_seconds  # noqa: E402
 
 WINDOW_S = 30.0  # Figure 3.4's window
@@ -20,12 +21,6 @@ WINDOW_S = 30.0  # Figure 3.4's window
 MARKERS = "osD^vP*Xph<>"
 LINESTYLES = ["-", "--", "-.", ":"]
 
-# what the fitness counts, per scenario (its unit)
-FITNESS_UNIT = {"foraging": "preys consumed + bootstrap",
-                "predator_prey": "preys per robot + bootstrap",
-                "nest_foraging": "units foraged + bootstrap"}
-TASK_NAME = {"foraging": "preys consumed", "predator_prey": "preys consumed",
-             "nest_foraging": "units foraged"}
 
 
 def _style(k):
@@ -68,8 +63,9 @@ def trial_seconds(setups):
 
 
 def fitness_label(setups, prefix="fitness"):
-    """The fitness axis label with its unit and trial length."""
-    unit = _one(FITNESS_UNIT.get(s.scenario) for s in setups)
+    """The fitness axis label with its unit (the scenarios' row, scenario_table.py) and trial
+    length."""
+    unit = _one(fitness_unit(s.scenario) for s in setups)
     seconds = trial_seconds(setups)
     what = unit or "see the scenario"
     if seconds:

@@ -4,7 +4,8 @@ import itertools
 import os
 
 from report_stats import mann_whitney, mean_sd
-from thesis_values import (TASK_TERM, thesis_claim, thesis_other_config_result, thesis_result,
+import scenario_table
+from thesis_values import (thesis_claim, thesis_other_config_result, thesis_result,
                            thesis_scale, thesis_trial_seconds)
 
 # at most this many setups are compared pairwise; beyond it, only the thesis' setups and the
@@ -14,7 +15,7 @@ MAX_ALL_PAIRS = 6
 
 def _task_means(setup):
     """Per run: mean of the scenario's task term (preys, foraged) over post-evaluation."""
-    term = TASK_TERM.get(setup.scenario)
+    term = scenario_table.task_term(setup.scenario)
     if not term:
         return []
     return [mean_sd(row[term] for row in run.evaluation())[0] for run in setup.runs]
@@ -110,7 +111,7 @@ def performance_table(setups):
     for s in setups:
         runs_mean, runs_sd = mean_sd(s.run_means())
         best = s.best()
-        task_term = TASK_TERM.get(s.scenario, "")
+        task_term = scenario_table.task_term(s.scenario)
         best_rows = best.evaluation()
         task_mean, task_sd = mean_sd(_task_means(s)) if task_term else ("", "")
         best_task = mean_sd(r[task_term] for r in best_rows) if task_term else ("", "")
@@ -210,7 +211,7 @@ def other_evaluation_table(setups):
     counts rescaled to the thesis' trial length by the evaluation's own trial_steps."""
     rows = []
     for s in setups:
-        term = TASK_TERM.get(s.scenario, "")
+        term = scenario_table.task_term(s.scenario)
         thesis_steps = (thesis_scale(s.scenario) or {}).get("steps")
         for run in s.runs:
             for e in run.other_evaluations():

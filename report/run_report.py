@@ -17,6 +17,7 @@ import os
 import gap_per_generation
 import report_figures
 import report_html
+import scenario_table
 from campaign_data import (EVALUATION_HEADER, GENERATIONS_HEADER, TRACE_HEADER, DataError,
                            read_numeric_csv, read_yaml)
 from report_format import display_columns
@@ -124,7 +125,7 @@ def write_run_report(run_dir, out_dir, final_dir):
     figures_dir = os.path.join(out_dir, "figures")
     os.makedirs(figures_dir)
     name = os.path.basename(os.path.abspath(run_dir))
-    unit = report_figures.FITNESS_UNIT.get(scenario, "see the scenario")
+    unit = scenario_table.fitness_unit(scenario) or "see the scenario"
     steps, dt = _number(config, "trial.steps"), _number(config, "trial.control_dt")
     trial_s = steps * dt if steps != "" and dt != "" else ""
     if trial_s != "":

@@ -6,9 +6,6 @@ Each entry: (scenario, variant, hidden neurons or None for any) -> fitness and t
 
 import os
 
-# the task count each scenario's table shows beside the fitness (a term of evaluation.csv)
-TASK_TERM = {"foraging": "preys", "predator_prey": "preys", "nest_foraging": "foraged"}
-
 RESULTS = {
     ("foraging", "dynamic", "3"): {"fitness": (25.06, 2.27), "task": (25.00, 2.29), "source": "ch. 3.3.1"},
     ("foraging", "fixed", "6"): {"fitness": (23.35, 1.07), "task": (23.27, 1.07), "source": "ch. 3.3.1"},

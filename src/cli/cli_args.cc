@@ -95,8 +95,8 @@ CliArgs ParseCli(int argc, const char* const* argv) {
     const std::string flag =
         word.substr(2, equals == std::string::npos ? std::string::npos : equals - 2);
     if (args.Has(flag)) throw InputError(CappedText("--" + flag) + " is given twice; give it once");
-    const bool is_switch =
-        flag == "mpi" || flag == "help" || flag == "slurm" || flag == "dry-run" || flag == "finish";
+    const bool is_switch = flag == "mpi" || flag == "help" || flag == "slurm" ||
+                           flag == "dry-run" || flag == "finish" || flag == "json";
     if (is_switch && equals != std::string::npos)
       throw InputError("--" + flag + " takes no value, got " + QuotedValue(word));
     if (is_switch) {

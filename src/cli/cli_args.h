@@ -38,7 +38,7 @@ struct CliArgs {
 std::string FlagOrigin(const CliArgs& args, const std::string& flag);
 
 // Splits argv; every flag takes one value, as `--flag value` or `--flag=value`, except the
-// switches --mpi, --help, --slurm, --dry-run and --finish (stored as "on"; -h anywhere is
+// switches --mpi, --help, --slurm, --dry-run, --finish and --json (stored as "on"; -h anywhere is
 // --help). `-o PATH` is --out PATH for evolve, campaign, report, evaluate, scene and transfer-card
 // (render, snapshot, view and robustness take their -o themselves). Throws InputError, before any
 // command runs, for: a flag given twice, an empty argument or value (""), and an output path that

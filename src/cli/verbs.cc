@@ -2,9 +2,11 @@
 
 #include <mujoco/mujoco.h>
 
+#include "scenarios/registry.h"
 #include "src/cli/commands.h"
 #include "src/cli/git_revision.h"
 #include "src/cli/render_commands.h"
+#include "src/cli/scenarios_command.h"
 
 namespace swarmsense {
 
@@ -27,16 +29,19 @@ const std::vector<Verb>& Verbs() {
        "DIR]\n"
        "                           [--algorithm ga|cmaes|sep_cmaes|openai_es|map_elites|novelty]\n"
        "      evolve controllers; writes DIR (default runs/<config>-seed<seed>); fidelity F is\n"
-       "      kinematic, wheeled or aquatic; scenarios: foraging, predator_prey, nest_foraging, "
-       "intruder\n"
-       "  swarmsense evolve --resume RUN_DIR [--threads N] [--generations N]\n"
-       "      continue an interrupted run from its last complete generation; --generations N:\n"
-       "      extend it (finished or not) to N, as if started with N (noted in config.yaml, "
-       "log.txt)\n"
-       "  mpirun -np N swarmsense evolve CONFIG [flags] --mpi | evolve --resume RUN_DIR --mpi\n"
-       "      the same run with its trials on MPI ranks 1..N-1 (identical results; rank 0 "
-       "writes);\n"
-       "      --mpi-timeout S (default 60): a worker silent that long ends the job, named\n",
+       "      kinematic, wheeled or aquatic; scenarios (`swarmsense scenarios` says what each "
+       "is):\n"
+       "      " +
+           JoinedScenarioNames() +
+           "\n"
+           "  swarmsense evolve --resume RUN_DIR [--threads N] [--generations N]\n"
+           "      continue an interrupted run from its last complete generation; --generations N:\n"
+           "      extend it (finished or not) to N, as if started with N (noted in config.yaml, "
+           "log.txt)\n"
+           "  mpirun -np N swarmsense evolve CONFIG [flags] --mpi | evolve --resume RUN_DIR --mpi\n"
+           "      the same run with its trials on MPI ranks 1..N-1 (identical results; rank 0 "
+           "writes);\n"
+           "      --mpi-timeout S (default 60): a worker silent that long ends the job, named\n",
        CommandEvolve},
       {"evaluate",
        "  swarmsense evaluate RUN_DIR [--samples 100] [--genome FILE] [--config FILE] [--threads "
@@ -145,6 +150,13 @@ const std::vector<Verb>& Verbs() {
        "  swarmsense campaign FILE.yaml --only-run SETUP:RUN [--threads N] [--mpi] | --finish\n"
        "      what the jobs run: one run (evolve, post-evaluate), or the final step\n",
        CommandCampaign},
+      {"scenarios",
+       "  swarmsense scenarios [--json]\n"
+       "      the scenarios a config's scenario: key names, each with its fidelities and what it "
+       "is;\n"
+       "      --json: the same as JSON with the report's labels (report/scenario_table.py reads "
+       "it)\n",
+       CommandScenarios},
       {"report",
        "  swarmsense report CAMPAIGN_DIR|RUN_DIR [--out DIR]\n"
        "      tables, Mann-Whitney U tests, figures (PNG, SVG) and index.html of a finished "

@@ -11,7 +11,7 @@ namespace swarmsense {
 
 struct Verb {
   const char* name;
-  const char* usage;  // synopsis and explanation, as `help` prints them (indented lines)
+  std::string usage;  // synopsis and explanation, as `help` prints them (indented lines)
   int (*run)(const CliArgs& args);
 };
 

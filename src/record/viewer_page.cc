@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "src/core/files.h"
+#include "src/core/json_text.h"
 #include "src/core/palette.h"
 
 namespace swarmsense {
@@ -72,29 +73,6 @@ std::vector<double> Transposed(const std::vector<double>& values, size_t rows, s
   for (size_t r = 0; r < rows; ++r)
     for (size_t c = 0; c < columns; ++c) out[c * rows + r] = values[r * columns + c];
   return out;
-}
-
-// JSON text of a string (quotes, backslashes, control characters and "</" escaped).
-std::string Json(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\')
-      out += '\\', out += c;
-    else if (c == '/')
-      out += "\\/";
-    else if (static_cast<unsigned char>(c) < 0x20)
-      out += ' ';
-    else
-      out += c;
-  }
-  return out + "\"";
-}
-std::string Json(double value) { return std::isfinite(value) ? ExactDouble(value) : "null"; }
-template <typename T>
-std::string Json(const std::vector<T>& values) {
-  std::string out = "[";
-  for (size_t i = 0; i < values.size(); ++i) out += (i ? "," : "") + Json(values[i]);
-  return out + "]";
 }
 
 // The page's data elements: one <script type="application/octet-stream"> per array, its

@@ -8,14 +8,10 @@
 #   bash campaign_damaged_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: campaign_damaged_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: campaign_damaged_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+start_test "$@"
 # the CI campaign (seconds)
 CAMPAIGN=$SRC/configs/campaigns/ci_tiny.yaml
-
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
-listing() { (cd "$1" && find . | sort && find . -type f | sort | xargs md5sum); }
 
 REF=$TMP/reference
 "$BIN" campaign "$CAMPAIGN" --threads 2 --out "$REF" >"$TMP/reference.log" 2>&1 ||
@@ -24,19 +20,8 @@ REF=$TMP/reference
 # Damages a copy with COMMAND (run in it), re-runs the campaign into it, expects exit 2 with
 # exactly MESSAGE ({C}: the copy) and every file unchanged.
 expect_refused() {
-  local name=$1 command=$2 message=$3
-  local c=$TMP/$name
-  cp -r "$REF" "$c"
-  (cd "$c" && eval "$command") || fail "$name: could not damage the copy"
-  listing "$c" >"$TMP/$name.before"
-  "$BIN" campaign "$CAMPAIGN" --threads 2 --out "$c" >"$TMP/$name.out" 2>"$TMP/$name.err"
-  local rc=$?
-  [ "$rc" -eq 2 ] || fail "$name: exit $rc, not 2: $(cat "$TMP/$name.err")"
-  [ "$(cat "$TMP/$name.err")" = "swarmsense: ${message//\{C\}/$c}" ] ||
-    fail "$name: said '$(cat "$TMP/$name.err")'"
-  listing "$c" >"$TMP/$name.after"
-  diff "$TMP/$name.before" "$TMP/$name.after" >/dev/null || fail "$name: the campaign folder changed"
-  rm -rf "$c"
+  refused_on_damaged_copy "$1" "$REF" "$2" "$3" campaign "$CAMPAIGN" --threads 2 --out "{C}"
+  rm -rf "$C"
 }
 
 expect_refused text_fitness "sed -i '3s/^\\([^,]*,[^,]*,\\)[^,]*/\\1abc/' dynamic/run_1/evaluation.csv" \

@@ -8,21 +8,15 @@
 #   bash campaign_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: campaign_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: campaign_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+start_test "$@"
 SETUPS=(dynamic fixed)
 RUNS=2
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
 # ci_tiny with 1,000-step trials: a generation takes long enough (about 60 ms) for the kills
 # below to land inside a run, however fast the kinematic fidelity gets
 CAMPAIGN=$TMP/ci_tiny_1000.yaml
 sed 's/trial.steps: 200$/trial.steps: 1000/' "$SRC/configs/campaigns/ci_tiny.yaml" >"$CAMPAIGN"
-PID=
-on_exit() {
-  if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
-}
 on_fail() { show_tails 20 "$TMP"/*.log; }
 
 # --- 1. the uninterrupted campaign ------------------------------------------------------------
@@ -73,17 +67,8 @@ done
 KILLED=$TMP/killed
 # Waits until FILE exists while PID runs, then kill -9s it.
 kill_when() {
-  local file=$1 waited=0
-  while [ ! -e "$file" ]; do
-    kill -0 "$PID" 2>/dev/null || fail "the campaign ended before $file appeared"
-    waited=$((waited + 1))
-    [ "$waited" -lt 6000 ] || fail "no $file after 60 s"
-    sleep 0.01
-  done
-  kill -9 "$PID"
-  wait "$PID" 2>/dev/null
-  [ $? -eq 137 ] || fail "the campaign was not killed by SIGKILL"
-  PID=
+  wait_for 60 "$1" test -e "$1"
+  kill9 "the campaign"
 }
 "$BIN" campaign "$CAMPAIGN" --threads 2 --out "$KILLED" >"$TMP/killed1.log" 2>&1 &
 PID=$!

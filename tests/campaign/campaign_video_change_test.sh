@@ -7,10 +7,8 @@
 #   bash campaign_video_change_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: campaign_video_change_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: campaign_video_change_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
 on_fail() { show_tails 10 "$TMP"/*.log; }
 
 # $1 the video: line; writes the tiny campaign file (tests/campaign/tiny_campaign.yaml), 2 runs

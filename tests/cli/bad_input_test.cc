@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/registry.h"
 #include "src/core/files.h"
 #include "tests/cli/cli_runner.h"
 #include "tests/test_util.h"
@@ -21,10 +22,10 @@ namespace swarmsense {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::LineOf;
 using testing::Outcome;
 using testing::ReadText;
 using testing::RunSwarmsense;
-using testing::ShellWord;
 using testing::SourcePath;
 using testing::TempDir;
 using testing::WriteText;
@@ -46,18 +47,6 @@ std::string Replace(std::string text, const std::string& from, const std::string
   return text;
 }
 
-// 1-based line of the first line of `text` that starts with `line_start`.
-int LineOf(const std::string& text, const std::string& line_start) {
-  std::istringstream in(text);
-  int n = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++n;
-    if (line.rfind(line_start, 0) == 0) return n;
-  }
-  ADD_FAILURE() << "no line starts with '" << line_start << "'";
-  return -1;
-}
-
 // Scale flags of a tiny run; the population only when asked (a --population flag would hide
 // a bad population in the file).
 const std::vector<std::string> kSmall = {"--generations", "1",  "--samples", "1",
@@ -77,33 +66,28 @@ std::vector<std::string> Evolve(const std::string& config, const std::string& ou
 // test in its own process); the tests that damage a run copy it first.
 class BadInput : public ::testing::Test {
  protected:
-  static void TearDownTestSuite() {
-    if (root_) fs::remove_all(*root_);
-    delete root_;
-    root_ = nullptr;
-    delete run_files_;
-    run_files_ = nullptr;
-  }
-  static std::string Run() {
-    if (!root_) {
-      root_ = new std::string(fs::temp_directory_path() /
-                              ("swarmsense_badinput_run_" + std::to_string(::getpid())));
-      fs::remove_all(*root_);
-      fs::create_directories(*root_);
-      const std::string run = *root_ + "/run";
-      const Outcome o = RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), run),
-                                      *root_ + "/setup");
+  // The shared run's folder, and every file of it as it was made.
+  static testing::SharedFolder& Shared() {
+    static testing::SharedFolder shared("swarmsense_badinput_run", [](const std::string& root) {
+      const std::string run = root + "/run";
+      const Outcome o =
+          RunSwarmsense(Evolve(SourcePath("configs/foraging/dynamic.yaml"), run), root + "/setup");
       EXPECT_EQ(o.code, 0) << o.err;
       EXPECT_TRUE(PathExists(run + "/best.txt"));
-      run_files_ = new std::map<std::string, std::string>(Snapshot(run));
-    }
-    return *root_ + "/run";
+      RunFiles() = Snapshot(run);
+    });
+    return shared;
   }
+  static std::map<std::string, std::string>& RunFiles() {
+    static std::map<std::string, std::string> files;
+    return files;
+  }
+  static std::string Run() { return Shared().path() + "/run"; }
 
   void TearDown() override {
     // no test may have touched the shared run
-    if (run_files_) {
-      EXPECT_EQ(Snapshot(Run()), *run_files_) << "the shared run folder was changed";
+    if (Shared().made()) {
+      EXPECT_EQ(Snapshot(Run()), RunFiles()) << "the shared run folder was changed";
     }
   }
 
@@ -126,13 +110,18 @@ class BadInput : public ::testing::Test {
     EXPECT_FALSE(PathExists(out)) << "an output folder was created for a bad config";
   }
 
+  // The dynamic config with `from` replaced by `to` makes evolve fail with
+  // "FILE:LINE: `message`", LINE the first that starts with `line_start`.
+  void ExpectEditFailsAt(const std::string& from, const std::string& to,
+                         const std::string& line_start, const std::string& message) {
+    const std::string path = BadConfig(from, to);
+    ExpectEvolveFails(
+        path, path + ":" + std::to_string(LineOf(config_text_, line_start)) + ": " + message);
+  }
+
   TempDir tmp_;
   std::string config_text_;
-  static std::string* root_;
-  static std::map<std::string, std::string>* run_files_;
 };
-std::string* BadInput::root_ = nullptr;
-std::map<std::string, std::string>* BadInput::run_files_ = nullptr;
 
 TEST_F(BadInput, SharedRunIsValid) {
   // the good case, so that the failures below are the bad input's doing
@@ -144,13 +133,11 @@ TEST_F(BadInput, SharedRunIsValid) {
 }
 
 TEST_F(BadInput, UnknownYamlKey) {
-  const std::string path = BadConfig("  population: 100\n", "  population: 100\n  popsize: 50\n");
-  const int line = LineOf(config_text_, "  popsize:");
-  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": unknown key 'evolution.popsize'; allowed here: algorithm, "
-                              "elites, gene_limit, generations, initial_sd, mutation_rate, "
-                              "mutation_sd, "
-                              "population, samples");
+  ExpectEditFailsAt("  population: 100\n", "  population: 100\n  popsize: 50\n", "  popsize:",
+                    "unknown key 'evolution.popsize'; allowed here: algorithm, "
+                    "elites, gene_limit, generations, initial_sd, mutation_rate, "
+                    "mutation_sd, "
+                    "population, samples");
 }
 
 TEST_F(BadInput, UnknownTopLevelKey) {
@@ -169,42 +156,31 @@ TEST_F(BadInput, UnknownTopLevelKey) {
 }
 
 TEST_F(BadInput, WrongType) {
-  const std::string path = BadConfig("  population: 100", "  population: many");
-  const int line = LineOf(config_text_, "  population:");
-  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": evolution.population: must be an integer in [2, 100000], got "
-                              "'many'");
+  ExpectEditFailsAt("  population: 100", "  population: many", "  population:",
+                    "evolution.population: must be an integer in [2, 100000], got "
+                    "'many'");
 }
 
 // A bad value given by a flag is the command line's fault, not the file's: the message must
 // not point at the line of the file whose (good) value the flag replaced.
 TEST_F(BadInput, WrongTypeOnTheCommandLine) {
   const std::string out = tmp_.path("out");
-  // a key the file lacks
-  const std::string lacking = BadConfig("  population: 100\n", "");
-  const Outcome n =
-      RunSwarmsense({"evolve", lacking, "--population", "many", "--out", out}, tmp_.path("cli"));
-  EXPECT_EQ(n.code, 2);
-  EXPECT_EQ(n.err, "swarmsense: " + lacking +
-                       " (--population many): evolution.population: must be an integer in [2, "
-                       "100000], got 'many'\n");
-  EXPECT_FALSE(PathExists(out));
-  // a key the file has (population: 100 on line 11)
-  const std::string config = SourcePath("configs/foraging/dynamic.yaml");
-  const Outcome o =
-      RunSwarmsense({"evolve", config, "--population", "many", "--out", out}, tmp_.path("cli"));
-  EXPECT_EQ(o.code, 2);
-  EXPECT_EQ(o.err, "swarmsense: " + config +
-                       " (--population many): evolution.population: must be an integer in [2, "
-                       "100000], got 'many'\n");
-  EXPECT_FALSE(PathExists(out));
+  // a key the file lacks, and one it has (population: 100 on line 11)
+  for (const std::string& config :
+       {BadConfig("  population: 100\n", ""), SourcePath("configs/foraging/dynamic.yaml")}) {
+    const Outcome o =
+        RunSwarmsense({"evolve", config, "--population", "many", "--out", out}, tmp_.path("cli"));
+    EXPECT_EQ(o.code, 2);
+    EXPECT_EQ(o.err, "swarmsense: " + config +
+                         " (--population many): evolution.population: must be an integer in [2, "
+                         "100000], got 'many'\n");
+    EXPECT_FALSE(PathExists(out));
+  }
 }
 
 TEST_F(BadInput, OutOfRangeValue) {
-  const std::string path = BadConfig("  samples: 10\n", "  samples: 10\n  mutation_rate: 2\n");
-  const int line = LineOf(config_text_, "  mutation_rate:");
-  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": evolution.mutation_rate: must be in [0, 1], got 2");
+  ExpectEditFailsAt("  samples: 10\n", "  samples: 10\n  mutation_rate: 2\n",
+                    "  mutation_rate:", "evolution.mutation_rate: must be in [0, 1], got 2");
 }
 
 TEST_F(BadInput, ElitesNotBelowPopulation) {
@@ -217,21 +193,15 @@ TEST_F(BadInput, ElitesNotBelowPopulation) {
 }
 
 TEST_F(BadInput, UnknownSetup) {
-  const std::string path = BadConfig("setup: dynamic", "setup: dynamc");
-  const int line = LineOf(config_text_, "setup:");
-  ExpectEvolveFails(
-      path, path + ":" + std::to_string(line) +
-                ": setup: unknown value 'dynamc' (did you mean 'dynamic'?); allowed: fixed, "
-                "genome, dynamic");
+  ExpectEditFailsAt("setup: dynamic", "setup: dynamc", "setup:",
+                    "setup: unknown value 'dynamc' (did you mean 'dynamic'?); allowed: fixed, "
+                    "genome, dynamic");
 }
 
 TEST_F(BadInput, UnknownFidelity) {
-  const std::string path = BadConfig("fidelity: kinematic ", "fidelity: wheely ");
-  const int line = LineOf(config_text_, "fidelity:");
-  ExpectEvolveFails(path,
-                    path + ":" + std::to_string(line) +
-                        ": fidelity: unknown value 'wheely' (did you mean 'wheeled'?); allowed: "
-                        "kinematic, wheeled, aquatic");
+  ExpectEditFailsAt("fidelity: kinematic ", "fidelity: wheely ", "fidelity:",
+                    "fidelity: unknown value 'wheely' (did you mean 'wheeled'?); allowed: "
+                    "kinematic, wheeled, aquatic");
 }
 
 TEST_F(BadInput, UnknownFidelityFlag) {
@@ -244,18 +214,13 @@ TEST_F(BadInput, UnknownFidelityFlag) {
 }
 
 TEST_F(BadInput, UnknownScenario) {
-  const std::string path = BadConfig("scenario: foraging", "scenario: forage");
-  const int line = LineOf(config_text_, "scenario:");
-  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": scenario: unknown value 'forage'; allowed: foraging, "
-                              "predator_prey, nest_foraging, intruder");
+  ExpectEditFailsAt("scenario: foraging", "scenario: forage", "scenario:",
+                    "scenario: unknown value 'forage'; allowed: " + JoinedScenarioNames());
 }
 
 TEST_F(BadInput, MissingScenarioKey) {
   const std::string path = BadConfig("scenario: foraging\n", "");
-  ExpectEvolveFails(
-      path,
-      path + ": scenario: is required; allowed: foraging, predator_prey, nest_foraging, intruder");
+  ExpectEvolveFails(path, path + ": scenario: is required; allowed: " + JoinedScenarioNames());
 }
 
 TEST_F(BadInput, MissingConfigFile) {
@@ -273,11 +238,9 @@ TEST_F(BadInput, YamlSyntaxError) {
 }
 
 TEST_F(BadInput, MissingMjcfModel) {
-  const std::string path = BadConfig("robot:\n", "robot:\n  kinematic_model: models/nope.xml\n");
-  const int line = LineOf(config_text_, "  kinematic_model:");
-  ExpectEvolveFails(path, path + ":" + std::to_string(line) +
-                              ": robot.kinematic_model: MJCF model file not found: " +
-                              SourcePath("models/nope.xml"));
+  ExpectEditFailsAt(
+      "robot:\n", "robot:\n  kinematic_model: models/nope.xml\n", "  kinematic_model:",
+      "robot.kinematic_model: MJCF model file not found: " + SourcePath("models/nope.xml"));
 }
 
 TEST_F(BadInput, EvaluateOnAFolderThatIsNotARun) {

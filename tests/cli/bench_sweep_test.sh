@@ -7,10 +7,8 @@
 #   bash bench_sweep_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: bench_sweep_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: bench_sweep_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
 
 "$BIN" bench "$SRC/configs/predator_prey/collective.yaml" --seconds 1 --sweep robots=80 >"$TMP/sweep.log" 2>&1 ||
   fail "bench --sweep exited with $?: $(cat "$TMP/sweep.log")"

@@ -6,10 +6,8 @@
 #   bash bench_threads_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: bench_threads_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: bench_threads_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
 
 "$BIN" bench "$SRC/configs/foraging/fixed.yaml" --seconds 0.5 --threads 2 --fidelity kinematic \
   >"$TMP/bench.log" 2>&1 || fail "bench exited with $?: $(cat "$TMP/bench.log")"

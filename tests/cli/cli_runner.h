@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,19 @@ inline void WriteText(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
   ASSERT_TRUE(out.good()) << path;
+}
+
+// 1-based line of the first line of `text` that starts with `line_start` (-1 and a test
+// failure if none does).
+inline int LineOf(const std::string& text, const std::string& line_start) {
+  std::istringstream in(text);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (line.rfind(line_start, 0) == 0) return n;
+  }
+  ADD_FAILURE() << "no line starts with '" << line_start << "'";
+  return -1;
 }
 
 // `word` quoted for the shell.

@@ -5,13 +5,9 @@
 #   bash evaluate_replay_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: evaluate_replay_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: evaluate_replay_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-CONFIG=$SRC/configs/foraging/dynamic.yaml
-STEPS=200
-
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
+STEPS=200
 
 RUN=$TMP/run
 "$BIN" evolve "$CONFIG" --population 10 --generations 2 --samples 2 --steps "$STEPS" \

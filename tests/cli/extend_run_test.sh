@@ -9,13 +9,10 @@
 #   bash extend_run_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: extend_run_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: extend_run_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-CONFIG=$SRC/configs/foraging/dynamic.yaml
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+start_test "$@"
 FLAGS=(--population 8 --samples 2 --steps 100 --threads 2)
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
 strip_seconds() { awk '/^history /{h=$2; print; next} h>0 {$7="S"; h--} {print}' "$1" | grep -v '^checksum '; }
 snapshot() { (cd "$1" && find . -type f ! -name log.txt | sort | xargs md5sum); }
 

@@ -6,10 +6,8 @@
 #   bash help_version_progress_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: help_version_progress_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: help_version_progress_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
 
 # --- help: `VERB --help`, `VERB -h` and `help VERB` print that verb's usage, exit 0 ---------
 for form in "evolve --help" "evolve -h" "help evolve"; do
@@ -23,7 +21,7 @@ done
 "$BIN" evaluate RUN_DIR_THAT_DOES_NOT_EXIST --help >/dev/null ||
   fail "--help must win over a missing run folder"
 # every verb in `help` has its own help
-for verb in evolve evaluate replay view transfer robustness scene bench render snapshot bench-render campaign report; do
+for verb in evolve evaluate replay view transfer robustness scene bench render snapshot bench-render campaign scenarios report; do
   "$BIN" help "$verb" | grep -q "swarmsense $verb" || fail "help $verb"
   "$BIN" help | grep -q "swarmsense $verb" || fail "help lists no $verb"
 done

@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "scenarios/registry.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
 #include "src/evolution/genome.h"
@@ -31,12 +32,12 @@ namespace swarmsense {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::InputErrorOf;
+using testing::LineOf;
 using testing::Outcome;
 using testing::ReadText;
 using testing::RunSwarmsense;
-using testing::ShellWord;
 using testing::SourcePath;
-using testing::TempDir;
 using testing::WriteText;
 
 // Every entry below `dir` (names only).
@@ -48,42 +49,21 @@ std::vector<std::string> Listing(const std::string& dir) {
   return names;
 }
 
-// 1-based line of the first line of `text` that starts with `line_start`.
-int LineOf(const std::string& text, const std::string& line_start) {
-  std::istringstream in(text);
-  int n = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++n;
-    if (line.rfind(line_start, 0) == 0) return n;
-  }
-  ADD_FAILURE() << "no line starts with '" << line_start << "'";
-  return -1;
-}
-
 const std::vector<std::string> kTiny = {"--generations", "1", "--samples",    "1", "--steps", "20",
                                         "--threads",     "1", "--population", "10"};
 
 // A tiny finished run shared by the tests, made on first use; tests never change it.
 class InputHardening : public ::testing::Test {
  protected:
-  static void TearDownTestSuite() {
-    if (root_) fs::remove_all(*root_);
-    delete root_;
-    root_ = nullptr;
-  }
   static std::string Run() {
-    if (!root_) {
-      root_ = new std::string(fs::temp_directory_path() /
-                              ("swarmsense_hardening_run_" + std::to_string(::getpid())));
-      fs::remove_all(*root_);
-      fs::create_directories(*root_);
+    static testing::SharedFolder shared("swarmsense_hardening_run", [](const std::string& root) {
       std::vector<std::string> args = {"evolve", Config()};
       args.insert(args.end(), kTiny.begin(), kTiny.end());
-      args.insert(args.end(), {"--out", *root_ + "/run"});
-      const Outcome o = RunSwarmsense(args, *root_ + "/setup");
+      args.insert(args.end(), {"--out", root + "/run"});
+      const Outcome o = RunSwarmsense(args, root + "/setup");
       EXPECT_EQ(o.code, 0) << o.err;
-    }
-    return *root_ + "/run";
+    });
+    return shared.path() + "/run";
   }
   static std::string Config() { return SourcePath("configs/foraging/dynamic.yaml"); }
 
@@ -116,7 +96,7 @@ class InputHardening : public ::testing::Test {
   }
 
   // inputs and captured output; the commands run in work_, which must stay empty
-  TempDir scratch_;
+  testing::TempDir scratch_;
   struct WorkDir {
     explicit WorkDir(const std::string& dir) : dir_(dir) { fs::create_directories(dir); }
     std::string path(const std::string& child = "") const {
@@ -125,9 +105,7 @@ class InputHardening : public ::testing::Test {
     std::string dir_;
   } work_{scratch_.path("work")};
   std::string config_text_;
-  static std::string* root_;
 };
-std::string* InputHardening::root_ = nullptr;
 
 // --- command-line arguments ---------------------------------------------------------------------
 
@@ -334,7 +312,7 @@ TEST_F(InputHardening, DeepAndHugeYaml) {
   const Outcome o = Evolve(huge, {"--out", "a"});
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err, "swarmsense: " + huge + ":1: scenario: unknown value '" + std::string(80, 'f') +
-                       "...'; allowed: foraging, predator_prey, nest_foraging, intruder\n");
+                       "...'; allowed: " + JoinedScenarioNames() + "\n");
 }
 
 TEST_F(InputHardening, FlagOverAMalformedConfig) {
@@ -361,27 +339,21 @@ TEST_F(InputHardening, CampaignVideoSizeIsRangeChecked) {
     const std::string campaign = scratch_.path("campaign.yaml");
     WriteText(campaign, std::string("setups:\n  a:\n    config: configs/foraging/dynamic.yaml\n") +
                             "video: {size: " + size + "}\n");
-    try {
-      LoadCampaign(campaign);
-      ADD_FAILURE() << size << " was accepted";
-    } catch (const InputError& e) {
-      EXPECT_EQ(std::string(e.what()),
-                campaign +
-                    ":4: video.size: must be WIDTHxHEIGHT, both even and in 16..4096 "
-                    "(e.g. 1280x720) or auto, got '" +
-                    size + "'");
-    }
+    EXPECT_EQ(InputErrorOf([&] { LoadCampaign(campaign); }),
+              campaign +
+                  ":4: video.size: must be WIDTHxHEIGHT, both even and in 16..4096 "
+                  "(e.g. 1280x720) or auto, got '" +
+                  size + "'")
+        << size;
   }
 }
 
 TEST_F(InputHardening, HugeGenomeLineIsCutInTheMessage) {
-  try {
-    ParseGenomeFile("genes: 1\n0 " + std::string(1 << 20, '9') + "x\n", "g.txt", 10);
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "g.txt:2: not a valid genome file: gene value '" +
-                                         std::string(80, '9') + "...' is not a number");
-  }
+  EXPECT_EQ(InputErrorOf([] {
+              ParseGenomeFile("genes: 1\n0 " + std::string(1 << 20, '9') + "x\n", "g.txt", 10);
+            }),
+            "g.txt:2: not a valid genome file: gene value '" + std::string(80, '9') +
+                "...' is not a number");
 }
 
 // --- MJCF

@@ -7,13 +7,9 @@
 #   bash internal_error_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: internal_error_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: internal_error_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-CONFIG=$SRC/configs/foraging/dynamic.yaml
-LIMIT_KB=700000
-
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
+LIMIT_KB=700000
 
 # under the limit a tiny run works (else this machine needs more to start at all: skip)
 (ulimit -v $LIMIT_KB; "$BIN" evolve "$CONFIG" --generations 1 --population 6 --samples 1 \

@@ -7,20 +7,10 @@
 #   bash kill_resume_optimizers_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: kill_resume_optimizers_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: kill_resume_optimizers_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-CONFIG=$SRC/configs/foraging/dynamic.yaml
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+start_test "$@"
 GENERATIONS=6
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
-PID=
-on_exit() {
-  if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
-}
-generations_done() {
-  sed -n 's/^generations_done \([0-9][0-9]*\)$/\1/p' "$1/checkpoint.txt" 2>/dev/null
-}
 # the checkpoint from "population " to its checksum line (the history has wall-clock seconds)
 state_of() { sed -n '/^population /,/^checksum /p' "$1/checkpoint.txt" | grep -v '^checksum '; }
 
@@ -30,17 +20,8 @@ for algorithm in cmaes map_elites; do
   killed=$TMP/killed_$algorithm reference=$TMP/reference_$algorithm
   "$BIN" evolve "$CONFIG" "${flags[@]}" --out "$killed" >"$TMP/start.log" 2>&1 &
   PID=$!
-  waited=0
-  while n=$(generations_done "$killed"); [ -z "$n" ] || [ "$n" -lt 2 ]; do
-    kill -0 "$PID" 2>/dev/null || fail "$algorithm: evolve ended before 2 generations"
-    waited=$((waited + 1))
-    [ "$waited" -lt 12000 ] || fail "$algorithm: no 2 generations after 120 s"
-    sleep 0.01
-  done
-  kill -9 "$PID"
-  wait "$PID" 2>/dev/null
-  [ $? -eq 137 ] || fail "$algorithm: evolve was not killed by SIGKILL"
-  PID=
+  wait_for 120 "2 generations of $algorithm" has_generations "$killed" 2
+  kill9 "$algorithm's evolve"
   n=$(generations_done "$killed")
   [ "$n" -lt "$GENERATIONS" ] || fail "$algorithm: finished before kill -9 (make it bigger)"
   echo "$algorithm: killed with $n of $GENERATIONS generations done"

@@ -8,45 +8,22 @@
 #   bash kill_resume_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: kill_resume_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: kill_resume_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-CONFIG=$SRC/configs/foraging/dynamic.yaml
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+start_test "$@"
 GENERATIONS=6
 # 1,500-step trials: a generation takes about 0.2 s, long enough for the kills to land in a run
 FLAGS=(--population 20 --generations "$GENERATIONS" --samples 2 --steps 1500 --threads 2)
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
-PID=
-on_exit() {
-  if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
-}
 on_fail() { show_tails 0 "$TMP"/*.log; }
-
-# generations_done of a run folder's checkpoint ("" while there is none)
-generations_done() {
-  sed -n 's/^generations_done \([0-9][0-9]*\)$/\1/p' "$1/checkpoint.txt" 2>/dev/null
-}
 
 # Waits until RUN's checkpoint shows >= N generations done while PID runs, then kill -9s it
 # and checks it is gone and the run is unfinished.
 kill_after() {
-  local run=$1 want=$2 waited=0 n
-  while :; do
-    n=$(generations_done "$run")
-    if [ -n "$n" ] && [ "$n" -ge "$want" ]; then break; fi
-    kill -0 "$PID" 2>/dev/null || fail "evolve ended before $want generations were done"
-    waited=$((waited + 1))
-    [ "$waited" -lt 12000 ] || fail "no $want generations after 120 s"
-    sleep 0.01
-  done
-  kill -9 "$PID"
-  wait "$PID" 2>/dev/null
-  local rc=$?
-  [ "$rc" -eq 137 ] || fail "evolve exited with $rc, not killed by SIGKILL (137)"
-  if kill -0 "$PID" 2>/dev/null; then fail "process $PID still alive after kill -9"; fi
-  if ps -p "$PID" >/dev/null 2>&1; then fail "process $PID still listed after kill -9"; fi
-  PID=
+  local run=$1 want=$2 pid=$PID n
+  wait_for 120 "$want generations done" has_generations "$run" "$want"
+  kill9 evolve
+  if kill -0 "$pid" 2>/dev/null; then fail "process $pid still alive after kill -9"; fi
+  if ps -p "$pid" >/dev/null 2>&1; then fail "process $pid still listed after kill -9"; fi
   n=$(generations_done "$run")
   [ -n "$n" ] || fail "no readable checkpoint after kill -9"
   [ "$n" -lt "$GENERATIONS" ] || fail "the run finished before kill -9 (make it bigger)"

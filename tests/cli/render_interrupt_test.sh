@@ -6,12 +6,8 @@
 set -u
 set -m  # a background job of its own, which does not ignore SIGINT
 
-BIN=${1:?usage: render_interrupt_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: render_interrupt_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
-PID=
-on_exit() { if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi; }
+start_test "$@"
 
 "$BIN" evolve "$SRC/configs/foraging/dynamic.yaml" --population 6 --generations 1 --samples 1 \
   --steps 200000 --threads 2 --out "$TMP/run" >"$TMP/evolve.log" 2>&1 || fail "evolve exited with $?"

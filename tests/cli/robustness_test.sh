@@ -7,10 +7,8 @@
 #   bash robustness_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: robustness_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: robustness_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
 # experiment B with 4 m eyes, so that predators see preys (and faults matter) in 300 steps
 CONFIG=$TMP/collective.yaml
 sed 's/eyes: {range: 0.8,/eyes: {range: 4,/' "$SRC/configs/predator_prey/collective.yaml" >"$CONFIG"

@@ -8,38 +8,16 @@
 #   bash run_lock_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: run_lock_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: run_lock_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-CONFIG=$SRC/configs/foraging/dynamic.yaml
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+start_test "$@"
 TINY=(--population 6 --samples 1 --steps 20 --threads 1)
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
-PID=
-on_exit() {
-  if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
-}
 on_fail() { show_tails 5 "$TMP"/*.log; }
 
 # Waits until DIR/.lock names process PID (the holder has taken the lock).
-wait_for_lock() {
-  local dir=$1 pid=$2 waited=0
-  until grep -qx "pid $pid" "$dir/.lock" 2>/dev/null; do
-    kill -0 "$pid" 2>/dev/null || fail "process $pid ended before it locked $dir"
-    waited=$((waited + 1))
-    [ "$waited" -lt 1200 ] || fail "$dir/.lock does not name $pid after 60 s"
-    sleep 0.05
-  done
-}
+wait_for_lock() { wait_for 60 "$1/.lock naming $2" grep -qx "pid $2" "$1/.lock"; }
 # Waits until RUN's checkpoint shows at least one generation done.
-wait_for_generation() {
-  local waited=0
-  until grep -q '^generations_done [1-9]' "$1/checkpoint.txt" 2>/dev/null; do
-    waited=$((waited + 1))
-    [ "$waited" -lt 1200 ] || fail "no generation done in $1 after 60 s"
-    sleep 0.05
-  done
-}
+wait_for_generation() { wait_for 60 "a generation done in $1" has_generations "$1" 1; }
 # Runs swarmsense ARGS..., expects exit 2 and the message naming holder PID for DIR.
 expect_locked() {
   local dir=$1 pid=$2 name=$3

@@ -8,33 +8,15 @@
 set -u
 set -m  # background jobs of their own, which do not ignore SIGINT
 
-BIN=${1:?usage: signals_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: signals_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-CONFIG=$SRC/configs/foraging/dynamic.yaml
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+start_test "$@"
 # 1,500-step trials: each generation long enough for a signal to land inside the run
 FLAGS=(--population 10 --samples 2 --steps 1500 --threads 2)
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
-PID=
-on_exit() {
-  if [ -n "$PID" ] && kill -0 "$PID" 2>/dev/null; then kill -9 "$PID" 2>/dev/null; fi
-}
 on_fail() { show_tails 5 "$TMP"/*.err; }
 
-generations_done() { sed -n 's/^generations_done \([0-9][0-9]*\)$/\1/p' "$1/checkpoint.txt" 2>/dev/null; }
 # Waits until RUN's checkpoint shows at least N generations done while PID runs.
-wait_for_generations() {
-  local run=$1 want=$2 waited=0 n
-  while :; do
-    n=$(generations_done "$run")
-    if [ -n "$n" ] && [ "$n" -ge "$want" ]; then return; fi
-    kill -0 "$PID" 2>/dev/null || fail "the process ended before $want generations in $run"
-    waited=$((waited + 1))
-    [ "$waited" -lt 1200 ] || fail "no $want generations in $run after 60 s"
-    sleep 0.05
-  done
-}
+wait_for_generations() { wait_for 60 "$2 generations in $1" has_generations "$1" "$2"; }
 # Sends SIGNAL to PID, expects exit code RC, and sets ERR_LINE to its one line of stderr.
 stop_with() {
   local signal=$1 rc=$2 err=$3

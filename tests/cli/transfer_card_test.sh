@@ -8,10 +8,8 @@
 #   bash transfer_card_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: transfer_card_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: transfer_card_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
 on_fail() { show_tails 20 "$TMP"/*.log; }
 
 RUN=$TMP/run

@@ -6,10 +6,9 @@
 #   bash unreadable_run_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=$(readlink -f "${1:?usage: unreadable_run_test.sh SWARMSENSE_BINARY SOURCE_DIR}")
-SRC=${2:?usage: unreadable_run_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
+BIN=$(readlink -f "$BIN")
 on_exit() { chmod -R u+rwx "$TMP" 2>/dev/null; }
 chmod 755 "$TMP"
 AS=()

@@ -7,23 +7,15 @@
 #include <string>
 
 #include "src/core/input_error.h"
+#include "tests/test_util.h"
 
 namespace swarmsense {
 namespace {
 
+using testing::InputErrorOf;
+
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-// The message of the InputError thrown by `f` (a failure if none is thrown).
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return "";
-}
 
 ConfigNode Parse(const std::string& text, const std::string& file = "exp.yaml") {
   return ConfigNode(ParseYaml(text, file), file);
@@ -113,7 +105,7 @@ TEST(ConfigNode, UnknownKeyListsAllowedKeys) {
   ConfigNode evolution = root.Child("evolution");
   evolution.Integer("population", 100, 6, 1000);
   evolution.Integer("elites", 5, 1, 100);
-  const std::string message = ErrorOf([&] { root.Finish(); });
+  const std::string message = InputErrorOf([&] { root.Finish(); });
   EXPECT_THAT(message, HasSubstr("exp.yaml:3:"));
   EXPECT_THAT(message, HasSubstr("unknown key 'evolution.populaton'"));
   EXPECT_THAT(message, HasSubstr("allowed here: elites, population"));
@@ -122,7 +114,7 @@ TEST(ConfigNode, UnknownKeyListsAllowedKeys) {
 TEST(ConfigNode, UnknownTopLevelKey) {
   ConfigNode root = Parse("seed: 1\nsede: 2\n");
   root.Integer("seed", 0, 0, 10);
-  const std::string message = ErrorOf([&] { root.Finish(); });
+  const std::string message = InputErrorOf([&] { root.Finish(); });
   EXPECT_THAT(message, HasSubstr("exp.yaml:2:"));
   EXPECT_THAT(message, HasSubstr("unknown key 'sede'; allowed here: seed"));
 }
@@ -130,32 +122,32 @@ TEST(ConfigNode, UnknownTopLevelKey) {
 TEST(ConfigNode, UnreadChildMapIsUnknown) {
   ConfigNode root = Parse("seed: 1\nextra:\n  a: 1\n");
   root.Integer("seed", 0, 0, 10);
-  EXPECT_THAT(ErrorOf([&] { root.Finish(); }), HasSubstr("unknown key 'extra'"));
+  EXPECT_THAT(InputErrorOf([&] { root.Finish(); }), HasSubstr("unknown key 'extra'"));
 }
 
 TEST(ConfigNode, WrongTypeForANumber) {
   ConfigNode root = Parse("evolution:\n  mutation_rate: abc\n");
   ConfigNode evolution = root.Child("evolution");
-  const std::string message = ErrorOf([&] { evolution.Number("mutation_rate", 0.1, 0, 1); });
+  const std::string message = InputErrorOf([&] { evolution.Number("mutation_rate", 0.1, 0, 1); });
   EXPECT_THAT(message, HasSubstr("exp.yaml:2: evolution.mutation_rate:"));
   EXPECT_THAT(message, HasSubstr("must be a number in [0, 1], got 'abc'"));
 }
 
 TEST(ConfigNode, TrailingGarbageIsNotANumber) {
   ConfigNode root = Parse("a: 1.5x\nb: 2.5\nc: many\n");
-  EXPECT_THAT(ErrorOf([&] { root.Number("a", 0, 0, 10); }), HasSubstr("got '1.5x'"));
-  const std::string message = ErrorOf([&] { root.Integer("b", 0, 0, 10); });
+  EXPECT_THAT(InputErrorOf([&] { root.Number("a", 0, 0, 10); }), HasSubstr("got '1.5x'"));
+  const std::string message = InputErrorOf([&] { root.Integer("b", 0, 0, 10); });
   EXPECT_THAT(message, HasSubstr("exp.yaml:2: b: must be an integer in [0, 10], got '2.5'"));
-  EXPECT_THAT(ErrorOf([&] { root.Integer("c", 0, 0, 10); }), HasSubstr("got 'many'"));
+  EXPECT_THAT(InputErrorOf([&] { root.Integer("c", 0, 0, 10); }), HasSubstr("got 'many'"));
 }
 
 TEST(ConfigNode, OutOfRange) {
   ConfigNode root = Parse("evolution:\n  population: 5\n  mutation_rate: 1.5\n");
   ConfigNode evolution = root.Child("evolution");
-  EXPECT_THAT(ErrorOf([&] { evolution.Integer("population", 100, 6, 100000); }),
+  EXPECT_THAT(InputErrorOf([&] { evolution.Integer("population", 100, 6, 100000); }),
               HasSubstr("exp.yaml:2: evolution.population: must be an integer in [6, 100000], "
                         "got 5"));
-  EXPECT_THAT(ErrorOf([&] { evolution.Number("mutation_rate", 0.1, 0, 1); }),
+  EXPECT_THAT(InputErrorOf([&] { evolution.Number("mutation_rate", 0.1, 0, 1); }),
               HasSubstr("exp.yaml:3: evolution.mutation_rate: must be in [0, 1], got 1.5"));
   // the limits themselves are allowed
   ConfigNode edge = Parse("lo: 6\nhi: 1\n");
@@ -165,23 +157,23 @@ TEST(ConfigNode, OutOfRange) {
 
 TEST(ConfigNode, MapOrListWhereAValueIsExpected) {
   ConfigNode root = Parse("rate:\n  a: 1\nlist: [1, 2]\n");
-  const std::string message = ErrorOf([&] { root.Number("rate", 0, 0, 1); });
+  const std::string message = InputErrorOf([&] { root.Number("rate", 0, 0, 1); });
   EXPECT_THAT(message, HasSubstr("exp.yaml:"));
   EXPECT_THAT(message, HasSubstr("rate: must be a single value, not a list or map"));
-  EXPECT_THAT(ErrorOf([&] { root.Text("list", ""); }),
+  EXPECT_THAT(InputErrorOf([&] { root.Text("list", ""); }),
               HasSubstr("exp.yaml:3: list: must be a single value"));
 }
 
 TEST(ConfigNode, ValueWhereAMapIsExpected) {
   ConfigNode root = Parse("evolution: 5\n");
-  EXPECT_THAT(ErrorOf([&] { root.Child("evolution"); }),
+  EXPECT_THAT(InputErrorOf([&] { root.Child("evolution"); }),
               HasSubstr("exp.yaml:1: evolution: must be a map of keys"));
 }
 
 TEST(ConfigNode, FlagMustBeTrueOrFalse) {
   ConfigNode root = Parse("a:\n  b: yes\n");
   ConfigNode a = root.Child("a");
-  EXPECT_THAT(ErrorOf([&] { a.Flag("b", false); }),
+  EXPECT_THAT(InputErrorOf([&] { a.Flag("b", false); }),
               HasSubstr("exp.yaml:2: a.b: must be true or false, got 'yes'"));
 }
 
@@ -189,7 +181,7 @@ TEST(ConfigNode, UnknownChoiceListsAllowedValues) {
   ConfigNode root = Parse("physics:\n  dynamics: wheeled\n  engine: magic\n");
   ConfigNode physics = root.Child("physics");
   EXPECT_EQ(physics.Choice("dynamics", "", {"kinematic", "wheeled", "aquatic"}), "wheeled");
-  EXPECT_THAT(ErrorOf([&] {
+  EXPECT_THAT(InputErrorOf([&] {
                 physics.Choice("engine", "euler", {"euler", "rk4"});
               }),
               HasSubstr("exp.yaml:3: physics.engine: unknown value 'magic'; allowed: euler, rk4"));
@@ -198,7 +190,7 @@ TEST(ConfigNode, UnknownChoiceListsAllowedValues) {
 TEST(ConfigNode, MissingRequiredChoice) {
   ConfigNode root = Parse("physics:\n  other: 1\n");
   ConfigNode physics = root.Child("physics");
-  const std::string message = ErrorOf([&] {
+  const std::string message = InputErrorOf([&] {
     physics.Choice("dynamics", "", {"kinematic", "wheeled", "aquatic"});
   });
   EXPECT_THAT(message, HasSubstr("exp.yaml"));
@@ -207,7 +199,7 @@ TEST(ConfigNode, MissingRequiredChoice) {
 }
 
 TEST(ConfigNode, TopLevelMustBeAMap) {
-  EXPECT_THAT(ErrorOf([] { Parse("- a\n- b\n"); }),
+  EXPECT_THAT(InputErrorOf([] { Parse("- a\n- b\n"); }),
               HasSubstr("exp.yaml:1: the top level must be a map"));
   // an empty document is an empty map
   ConfigNode empty = Parse("");
@@ -216,7 +208,7 @@ TEST(ConfigNode, TopLevelMustBeAMap) {
 }
 
 TEST(ConfigNode, YamlSyntaxErrorNamesFileAndLine) {
-  const std::string message = ErrorOf([] {
+  const std::string message = InputErrorOf([] {
     ParseYaml(
         "a: 1\n"
         "b: [1, 2\n"
@@ -226,7 +218,7 @@ TEST(ConfigNode, YamlSyntaxErrorNamesFileAndLine) {
   });
   EXPECT_THAT(message, HasSubstr("configs/broken.yaml:"));
   EXPECT_THAT(message, HasSubstr("YAML syntax error"));
-  const std::string indent = ErrorOf([] {
+  const std::string indent = InputErrorOf([] {
     ParseYaml(
         "a: 1\n"
         "b: 2\n"
@@ -306,15 +298,15 @@ TEST(ConfigNode, ListOverridesReplaceAList) {
 // A flag never hides a malformed file: what is not a map on the way is the file's error.
 TEST(ConfigNode, SetYamlPathRefusesAScalarOrListOnTheWay) {
   YAML::Node scalar = ParseYaml("seed: 1\nphysics: fast\n", "exp.yaml");
-  EXPECT_EQ(ErrorOf([&] { SetYamlPath(scalar, "physics.timestep", "0.5", "exp.yaml"); }),
+  EXPECT_EQ(InputErrorOf([&] { SetYamlPath(scalar, "physics.timestep", "0.5", "exp.yaml"); }),
             "exp.yaml:2: physics: must be a map of keys, not a single value (the command line "
             "sets physics.timestep)");
   YAML::Node list = ParseYaml("scenario: foraging\nevolution:\n  - 1\n", "exp.yaml");
-  EXPECT_EQ(ErrorOf([&] { SetYamlPath(list, "evolution.generations", "5", "exp.yaml"); }),
+  EXPECT_EQ(InputErrorOf([&] { SetYamlPath(list, "evolution.generations", "5", "exp.yaml"); }),
             "exp.yaml:3: evolution: must be a map of keys, not a list (the command line sets "
             "evolution.generations)");
   YAML::Node leaf = ParseYaml("evolution:\n  generations: {a: 1}\n", "exp.yaml");
-  EXPECT_EQ(ErrorOf([&] { SetYamlPath(leaf, "evolution.generations", "5", "exp.yaml"); }),
+  EXPECT_EQ(InputErrorOf([&] { SetYamlPath(leaf, "evolution.generations", "5", "exp.yaml"); }),
             "exp.yaml:2: evolution.generations: must be a single value, not a map (the command "
             "line sets evolution.generations)");
   // an empty section is no mistake: it becomes a map
@@ -326,11 +318,11 @@ TEST(ConfigNode, SetYamlPathRefusesAScalarOrListOnTheWay) {
 TEST(ConfigNode, SetYamlPathRefusesATopLevelThatIsNoMap) {
   // was yaml-cpp's "operator[] call on a scalar"
   YAML::Node scalar = ParseYaml("hello\n", "exp.yaml");
-  EXPECT_EQ(ErrorOf([&] { SetYamlPath(scalar, "evolution.generations", "5", "exp.yaml"); }),
+  EXPECT_EQ(InputErrorOf([&] { SetYamlPath(scalar, "evolution.generations", "5", "exp.yaml"); }),
             "exp.yaml:1: the top level must be a map of keys, not a single value (the command "
             "line sets evolution.generations)");
   YAML::Node list = ParseYaml("- a\n- b\n", "exp.yaml");
-  EXPECT_EQ(ErrorOf([&] { SetYamlPath(list, "seed", "5", "exp.yaml"); }),
+  EXPECT_EQ(InputErrorOf([&] { SetYamlPath(list, "seed", "5", "exp.yaml"); }),
             "exp.yaml:1: the top level must be a map of keys, not a list (the command line sets "
             "seed)");
 }
@@ -340,10 +332,10 @@ TEST(ConfigNode, OverriddenNewKeyReportsCommandLine) {
   SetYamlPath(document, "evolution.samples", "0", "exp.yaml");
   SetYamlPath(document, "physics.timestep", "fast", "exp.yaml");
   ConfigNode root(document, "exp.yaml");
-  EXPECT_THAT(ErrorOf([&] { root.Child("evolution").Integer("samples", 10, 1, 100); }),
+  EXPECT_THAT(InputErrorOf([&] { root.Child("evolution").Integer("samples", 10, 1, 100); }),
               HasSubstr("exp.yaml (command line): evolution.samples: must be an integer in "
                         "[1, 100], got 0"));
-  EXPECT_THAT(ErrorOf([&] { root.Child("physics").Number("timestep", 0.002, 0, 1); }),
+  EXPECT_THAT(InputErrorOf([&] { root.Child("physics").Number("timestep", 0.002, 0, 1); }),
               HasSubstr("exp.yaml (command line): physics.timestep: must be a number"));
 }
 
@@ -353,7 +345,7 @@ TEST(ConfigNode, OverriddenExistingValueReportsCommandLine) {
   SetYamlPath(document, "evolution.population", "many", "exp.yaml");
   ConfigNode root(document, "exp.yaml");
   ConfigNode evolution = root.Child("evolution");
-  const std::string message = ErrorOf([&] { evolution.Integer("population", 100, 6, 1000); });
+  const std::string message = InputErrorOf([&] { evolution.Integer("population", 100, 6, 1000); });
   EXPECT_THAT(message, HasSubstr("got 'many'"));
   EXPECT_THAT(message, HasSubstr("exp.yaml (command line): evolution.population:"));
   EXPECT_THAT(message, Not(HasSubstr("exp.yaml:2")));
@@ -370,15 +362,15 @@ TEST(ConfigNode, WhereNamesFileLineAndPath) {
 
 TEST(ConfigNode, DuplicateKeyNamesBothLines) {
   // yaml-cpp keeps both; a read would take the first one silently
-  EXPECT_EQ(ErrorOf([] { ParseYaml("runs: 1\nseed: 2\nruns: 3\n", "c.yaml"); }),
+  EXPECT_EQ(InputErrorOf([] { ParseYaml("runs: 1\nseed: 2\nruns: 3\n", "c.yaml"); }),
             "c.yaml:3: duplicate key 'runs' (first at c.yaml:1); each key may appear once in a "
             "map");
-  EXPECT_EQ(ErrorOf([] {
+  EXPECT_EQ(InputErrorOf([] {
               ParseYaml("evolution:\n  population: 10\n  samples: 2\n  population: 20\n", "c.yaml");
             }),
             "c.yaml:4: duplicate key 'evolution.population' (first at c.yaml:2); each key may "
             "appear once in a map");
-  EXPECT_EQ(ErrorOf([] { ParseYaml("sensors:\n  prey: {count: 4, count: 5}\n", "c.yaml"); }),
+  EXPECT_EQ(InputErrorOf([] { ParseYaml("sensors:\n  prey: {count: 4, count: 5}\n", "c.yaml"); }),
             "c.yaml:2: duplicate key 'sensors.prey.count' (first at c.yaml:2); each key may "
             "appear once in a map");
   // the same key in two maps is fine
@@ -387,13 +379,13 @@ TEST(ConfigNode, DuplicateKeyNamesBothLines) {
 
 TEST(ConfigNode, DeepNestingIsRefusedWithFileAndLine) {
   // flow lists past yaml-cpp's own guard (500 levels) and past ours (64)
-  const std::string message =
-      ErrorOf([] { ParseYaml("seed: 1\nscenario: " + std::string(100000, '['), "deep.yaml"); });
+  const std::string message = InputErrorOf(
+      [] { ParseYaml("seed: 1\nscenario: " + std::string(100000, '['), "deep.yaml"); });
   EXPECT_EQ(message,
             "deep.yaml:2: lists and maps nested more than 64 levels deep (a swarmsense "
             "file needs a few)");
   // the line where the 65th level opens, over several lines
-  EXPECT_EQ(ErrorOf([] {
+  EXPECT_EQ(InputErrorOf([] {
               ParseYaml("a: [\n" + std::string(70, '[') + std::string(71, ']') + "\n", "d.yaml");
             }),
             "d.yaml:2: lists and maps nested more than 64 levels deep (a swarmsense file needs a "
@@ -405,7 +397,7 @@ TEST(ConfigNode, DeepNestingIsRefusedWithFileAndLine) {
   // block maps, one level a line
   std::string block;
   for (int i = 0; i < 80; ++i) block += std::string(2 * i, ' ') + "k" + std::to_string(i) + ":\n";
-  EXPECT_THAT(ErrorOf([&] { ParseYaml(block + std::string(160, ' ') + "x: 1\n", "b.yaml"); }),
+  EXPECT_THAT(InputErrorOf([&] { ParseYaml(block + std::string(160, ' ') + "x: 1\n", "b.yaml"); }),
               HasSubstr("b.yaml:65: k0.k1."));
   // 60 levels are fine
   EXPECT_NO_THROW(ParseYaml("a: " + std::string(60, '[') + std::string(60, ']') + "\n", "ok.yaml"));
@@ -427,19 +419,19 @@ TEST(ConfigNode, AliasesAreWalkedOnce) {
 
 TEST(ConfigNode, HugeValueIsCutInMessages) {
   const std::string huge(1000000, '7');
-  const std::string message = ErrorOf([&] {
+  const std::string message = InputErrorOf([&] {
     ConfigNode root(ParseYaml("seed: x" + huge + "\n", "big.yaml"), "big.yaml");
     root.Integer("seed", 1, 0, 10);
   });
   EXPECT_EQ(message, "big.yaml:1: seed: must be an integer in [0, 10], got 'x" +
                          std::string(79, '7') + "...'");
   // an unknown key's name, and line breaks in a value
-  const std::string key = ErrorOf([&] {
+  const std::string key = InputErrorOf([&] {
     ConfigNode root(ParseYaml("k" + huge + ": 1\n", "big.yaml"), "big.yaml");
     root.Finish();
   });
   EXPECT_LT(key.size(), 300u) << key.substr(0, 300);
-  EXPECT_EQ(ErrorOf([] {
+  EXPECT_EQ(InputErrorOf([] {
               ConfigNode root(ParseYaml("mode: |\n  one\n  two\n", "m.yaml"), "m.yaml");
               root.Choice("mode", "a", {"a", "b"});
             }),
@@ -447,12 +439,12 @@ TEST(ConfigNode, HugeValueIsCutInMessages) {
 }
 
 TEST(ConfigNode, SecondDocumentIsRefused) {
-  EXPECT_EQ(ErrorOf([] { ParseYaml("seed: 1\n---\nseed: 2\n", "two.yaml"); }),
+  EXPECT_EQ(InputErrorOf([] { ParseYaml("seed: 1\n---\nseed: 2\n", "two.yaml"); }),
             "two.yaml:3: a second YAML document (after '---'); a swarmsense file holds one");
 }
 
 TEST(ConfigNode, TopLevelScalarNamesItsLine) {
-  EXPECT_EQ(ErrorOf([] { Parse("\nhello\n", "s.yaml"); }),
+  EXPECT_EQ(InputErrorOf([] { Parse("\nhello\n", "s.yaml"); }),
             "s.yaml:2: the top level must be a map of keys");
 }
 

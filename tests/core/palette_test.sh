@@ -6,10 +6,8 @@
 #   bash palette_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: palette_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: palette_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
 
 "$BIN" evolve "$SRC/configs/foraging/dynamic.yaml" --population 6 --generations 1 --samples 1 \
   --steps 20 --threads 1 --out "$TMP/a" >"$TMP/evolve.log" 2>&1 || fail "evolve: $(cat "$TMP/evolve.log")"

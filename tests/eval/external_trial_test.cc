@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -91,21 +92,32 @@ TEST_P(ExternalTrialTest, OutsideNetworksGiveRunTrialsTrial) {
   EXPECT_EQ(std::count(got_trace.begin(), got_trace.end(), '\n'), 61);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    EveryScenario, ExternalTrialTest,
-    ::testing::Values(Case{"configs/foraging/dynamic.yaml", {}, 0},
-                      Case{"configs/foraging/genome.yaml", {}, 0},
-                      Case{"configs/predator_prey/collective.yaml",
-                           {{"arena.size", "4"}, {"sensors.eyes.range", "2"}},
-                           1},
-                      Case{"configs/nest_foraging/collective.yaml", {{"world.area", "12"}}, 0},
-                      Case{"configs/intruder/collective.yaml", {}, 0}),
-    [](const ::testing::TestParamInfo<Case>& info) {
-      // "foraging_dynamic" for configs/foraging/dynamic.yaml
-      std::string name = info.param.config.substr(8, info.param.config.size() - 8 - 5);
-      std::replace(name.begin(), name.end(), '/', '_');
-      return name;
-    });
+// Every registered scenario's first config, with the keys that make its 60 steps eventful
+// where its own are not (experiment B in a 4 m arena with 2 m eyes, on condition 1: 5 robots,
+// 5 preys; experiment C's clusters within 6 m), then experiment A's genome-encoded sensors.
+std::vector<Case> Cases() {
+  const std::map<std::string, Case> eventful = {
+      {"predator_prey", {"", {{"arena.size", "4"}, {"sensors.eyes.range", "2"}}, 1}},
+      {"nest_foraging", {"", {{"world.area", "12"}}, 0}}};
+  std::vector<Case> cases;
+  for (const ScenarioRow& row : ScenarioTable()) {
+    const auto it = eventful.find(row.name);
+    Case c = it == eventful.end() ? Case{"", {}, 0} : it->second;
+    c.config = testing::ScenarioConfigs(row.name).at(0);
+    cases.push_back(c);
+  }
+  cases.push_back({"configs/foraging/genome.yaml", {}, 0});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryScenario, ExternalTrialTest, ::testing::ValuesIn(Cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           // "foraging_dynamic" for configs/foraging/dynamic.yaml
+                           std::string name =
+                               info.param.config.substr(8, info.param.config.size() - 8 - 5);
+                           std::replace(name.begin(), name.end(), '/', '_');
+                           return name;
+                         });
 
 TEST(ExternalTrial, SizesFollowTheCondition) {
   // experiment B's condition 1 is "5 robots, 5 preys" (the robots its predators), 2 wheel outputs

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "src/core/input_error.h"
+#include "tests/test_util.h"
 
 namespace swarmsense {
 namespace {
@@ -57,13 +58,7 @@ void ExpectSameGenome(const Genome& a, const Genome& b) {
 
 // The message of the InputError thrown when parsing `text`.
 std::string ParseError(const std::string& text) {
-  try {
-    ParseCheckpoint(text, "run/checkpoint.txt");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError for:\n" << text;
-  return "";
+  return testing::InputErrorOf([&] { ParseCheckpoint(text, "run/checkpoint.txt"); });
 }
 
 // FNV-1a 64 as documented in the header, to build a body with a valid checksum by hand.
@@ -241,12 +236,7 @@ TEST(Checkpoint, CountsMustFitTheConfig) {
   const std::string text = SerializeCheckpoint(Sample());
   EXPECT_EQ(ParseCheckpoint(text, "c.txt", SampleFits()).population.size(), 3u);
   auto error = [&](CheckpointExpected e) {
-    try {
-      ParseCheckpoint(text, "run/checkpoint.txt", e);
-    } catch (const InputError& error) {
-      return std::string(error.what());
-    }
-    return std::string("no InputError");
+    return testing::InputErrorOf([&] { ParseCheckpoint(text, "run/checkpoint.txt", e); });
   };
   CheckpointExpected e = SampleFits();
   e.population = 1000;
@@ -266,25 +256,18 @@ TEST(Checkpoint, AnotherRunsCheckpointIsRefused) {
   const std::string text = SerializeCheckpoint(Sample());
   CheckpointExpected e = SampleFits();
   e.seed = 7;
-  try {
-    ParseCheckpoint(text, "run/checkpoint.txt", e);
-    ADD_FAILURE() << "another seed accepted";
-  } catch (const InputError& error) {
-    EXPECT_EQ(std::string(error.what()),
-              "run/checkpoint.txt:2: checkpoint of a run with seed 18446744073709551615, but "
-              "run/config.yaml has seed 7: it is not this run's checkpoint");
-  }
+  const auto error = [&] {
+    return testing::InputErrorOf([&] { ParseCheckpoint(text, "run/checkpoint.txt", e); });
+  };
+  EXPECT_EQ(error(),
+            "run/checkpoint.txt:2: checkpoint of a run with seed 18446744073709551615, but "
+            "run/config.yaml has seed 7: it is not this run's checkpoint");
   e = SampleFits();
   e.config_id = "fedcba9876543210";
-  try {
-    ParseCheckpoint(text, "run/checkpoint.txt", e);
-    ADD_FAILURE() << "another config accepted";
-  } catch (const InputError& error) {
-    EXPECT_EQ(std::string(error.what()),
-              "run/checkpoint.txt:3: checkpoint of a run with another config than "
-              "run/config.yaml (fingerprint 0123456789abcdef, the config's fedcba9876543210): "
-              "it is not this run's checkpoint");
-  }
+  EXPECT_EQ(error(),
+            "run/checkpoint.txt:3: checkpoint of a run with another config than "
+            "run/config.yaml (fingerprint 0123456789abcdef, the config's fedcba9876543210): "
+            "it is not this run's checkpoint");
 }
 
 TEST(Checkpoint, VersionOneFilesStillLoad) {

@@ -21,20 +21,14 @@
 #include "src/eval/thread_pool.h"
 #include "src/run/experiment_config.h"
 #include "src/run/post_evaluation.h"
+#include "tests/faults/fixed_genome.h"
 #include "tests/test_util.h"
 
 namespace swarmsense {
 namespace {
 
+using testing::FixedGenome;
 using testing::SourcePath;
-
-// A fixed genome: gene i = 2 N(0, 1) from Rng(5) (src/core/rng.h, the same on every machine).
-Genome FixedGenome(int length) {
-  Genome g(length);
-  Rng rng(5);
-  for (int i = 0; i < length; ++i) g[i] = 2 * rng.Normal();
-  return g;
-}
 
 // Fitness then terms of each trial, as exact doubles, one trial per line.
 std::string Numbers(const std::string& config, const ConfigOverrides& extra, int samples,

@@ -21,21 +21,15 @@
 #include "src/run/experiment_config.h"
 #include "src/run/faults_file.h"
 #include "src/run/post_evaluation.h"
+#include "tests/faults/fixed_genome.h"
 #include "tests/test_util.h"
 
 namespace swarmsense {
 namespace {
 
+using testing::FixedGenome;
 using testing::SourcePath;
 using testing::TempDir;
-
-// The genome of no_fault_baseline_test.cc: gene i = 2 N(0, 1) from Rng(5).
-Genome FixedGenome(int length) {
-  Genome g(length);
-  Rng rng(5);
-  for (int i = 0; i < length; ++i) g[i] = 2 * rng.Normal();
-  return g;
-}
 
 // Short trials; B's eyes and C's world as in no_fault_baseline_test.cc, so that predators see
 // preys and robots see clusters, and share them, within them.
@@ -80,12 +74,17 @@ const ConfigOverrides kEveryFault = {
     {"faults.communication.delay", "1"},      {"faults.actuators.dead_wheel_probability", "0.3"},
     {"faults.actuators.wheel_noise", "0.1"}};
 
-const char* const kConfigs[] = {
-    "configs/foraging/dynamic.yaml", "configs/predator_prey/collective.yaml",
-    "configs/nest_foraging/collective.yaml", "configs/intruder/collective.yaml"};
+// Each registered scenario's first config (foraging's dynamic, the others' collective).
+std::vector<std::string> FirstConfigs() {
+  std::vector<std::string> configs;
+  for (const ScenarioRow& row : ScenarioTable())
+    configs.push_back(testing::ScenarioConfigs(row.name).at(0));
+  return configs;
+}
+const std::vector<std::string> kConfigs = FirstConfigs();
 
 TEST(ScenarioFaults, FaultyTrialsDoNotDependOnThreadsAndChangeResults) {
-  for (const char* config : kConfigs) {
+  for (const std::string& config : kConfigs) {
     const std::string one = Numbers(config, kEveryFault, 1);
     EXPECT_EQ(one, Numbers(config, kEveryFault, 2)) << config;
     EXPECT_NE(one, Numbers(config, {})) << config;
@@ -101,7 +100,7 @@ TEST(ScenarioFaults, FaultsSectionWithNoFaultChangesNothing) {
                                 {"faults.communication.delay", "0"},
                                 {"faults.actuators.wheel_noise", "0.05"},
                                 {"faults.actuators.dead_wheel_probability", "0"}};
-  for (const char* config : kConfigs)
+  for (const std::string& config : kConfigs)
     EXPECT_EQ(Numbers(config, zero), Numbers(config, {})) << config;
 }
 
@@ -254,7 +253,7 @@ TEST(FaultsFile, MergesAsOverridesAndEveryKeyIsChecked) {
 TEST(FaultsFile, TheExampleFileFitsEveryScenario) {
   const ConfigOverrides example = ReadFaultsFile(SourcePath("configs/faults/example.yaml"));
   EXPECT_EQ(example.size(), 13u);  // every key: sensors 6, robots 2, communication 3, actuators 2
-  for (const char* config : kConfigs) {
+  for (const std::string& config : kConfigs) {
     const Experiment e = Load(config, example);
     EXPECT_EQ(e.effective["faults"]["communication"]["delay"].as<int>(), 1) << config;
     EXPECT_EQ(e.effective["faults"]["sensors"]["failure_mode"].as<std::string>(), "dead") << config;

@@ -6,9 +6,8 @@
 #   bash clang_format_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-SRC=${2:?usage: clang_format_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+start_test "$@"
 command -v clang-format >/dev/null || fail "clang-format: not installed (scripts/setup.sh installs it)"
-make_temp_dir
 
 # the tracked C++ files (git ls-files; a source tree without .git lists them with find)
 if git -C "$SRC" rev-parse --git-dir >/dev/null 2>&1; then

@@ -8,9 +8,7 @@
 #   bash stepping_path_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-BIN=${1:?usage: stepping_path_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: stepping_path_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-make_temp_dir
+start_test "$@"
 COMMANDS=$(dirname "$BIN")/compile_commands.json
 [ -f "$COMMANDS" ] || fail "$COMMANDS: missing (CMAKE_EXPORT_COMPILE_COMMANDS is on in CMakeLists.txt)"
 

@@ -6,16 +6,11 @@
 #   bash mpi_evolve_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: mpi_evolve_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: mpi_evolve_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-CONFIG=$SRC/configs/foraging/dynamic.yaml
-# CI runs as root; loopback only
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-export OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+start_test "$@"
+local_mpi  # as root (CI), on the loopback interface
 MPIRUN=(mpirun --oversubscribe)
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
 JOB=
 on_exit() {
   # the killed job's process group, if it is still there
@@ -105,13 +100,7 @@ setsid "${MPIRUN[@]}" -np 3 "$BIN" evolve "$CONFIG" "${BIG[@]}" --threads 1 --mp
 JOB=$!
 # the job's rank 1 process: its command line names the run folder and Open MPI sets
 # OMPI_COMM_WORLD_RANK in its environment
-worker_pid() {
-  local p
-  for p in $(pgrep -f -- "--out $TMP/killed"); do
-    tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1' &&
-      { echo "$p"; return; }
-  done
-}
+worker_pid() { mpi_rank_pid "--out $TMP/killed" 1; }
 # wait for one generation done, then a little into the next
 start=$SECONDS
 until grep -q '^generations_done [1-9]' "$TMP/killed/checkpoint.txt" 2>/dev/null; do

@@ -7,10 +7,8 @@
 #   bash mpi_golden_hash_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: mpi_golden_hash_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: mpi_golden_hash_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
 # the message of every case that failed, then the logs' ends
 on_fail() {
   [ -f "$TMP/mpi.log" ] && grep -A 12 'Failure$' "$TMP/mpi.log" >&2
@@ -18,9 +16,7 @@ on_fail() {
 }
 # the GoogleTest binary beside the swarmsense binary's build folder (tests/CMakeLists.txt)
 TESTS=$(dirname "$BIN")/tests/swarmsense_tests
-# CI runs as root; loopback only
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-export OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
+local_mpi  # as root (CI), on the loopback interface
 
 "$BIN" evolve "$SRC/configs/foraging/dynamic.yaml" --mpi >"$TMP/single.log" 2>&1
 if grep -q "built without MPI" "$TMP/single.log"; then

@@ -8,16 +8,12 @@
 #   bash mpi_hang_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: mpi_hang_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: mpi_hang_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-CONFIG=$SRC/configs/foraging/dynamic.yaml
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-export OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+start_test "$@"
+local_mpi  # as root (CI), on the loopback interface
 MPIRUN=(mpirun --oversubscribe -np 3)
 TIMEOUT=3
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
 JOB=
 on_exit() {
   # a job still there, and every process of it, stopped ones included
@@ -47,13 +43,7 @@ grep -q -- "--mpi-timeout must be an integer in \[1, 86400\], got '0'" "$TMP/zer
 [ ! -e "$TMP/zero" ] || fail "a refused --mpi-timeout wrote $TMP/zero"
 
 # the pid of rank R of the job working on $TMP/hung
-rank_pid() {
-  local p
-  for p in $(pgrep -f -- "$TMP/hung"); do
-    tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$1" &&
-      { echo "$p"; return; }
-  done
-}
+rank_pid() { mpi_rank_pid "$TMP/hung" "$1"; }
 # waits until the run has `generations_done` of at least $1 (while job $JOB runs)
 wait_for_generation() {
   local start=$SECONDS

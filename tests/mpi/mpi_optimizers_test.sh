@@ -6,13 +6,10 @@
 #   bash mpi_optimizers_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: mpi_optimizers_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: mpi_optimizers_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-export OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
-
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
+local_mpi  # as root (CI), on the loopback interface
+
 for algorithm in cmaes sep_cmaes openai_es map_elites novelty; do
   flags=(--algorithm "$algorithm" --population 8 --generations 3 --samples 2 --steps 150 --seed 3)
   nice "$BIN" evolve "$SRC/configs/foraging/dynamic.yaml" "${flags[@]}" --threads 2 \

@@ -15,6 +15,7 @@
 namespace swarmsense {
 namespace {
 
+using testing::InputErrorOf;
 using testing::TempDir;
 
 constexpr const char* kScene =
@@ -224,25 +225,19 @@ TEST(MjcfComposer, AppendToMissingBodyIsAnInputError) {
   TempDir dir;
   MjcfComposer scene(kScene, "my scene");
   scene.AddInstance(WriteFile(dir, "robot.xml", kRobot), "a_");
-  try {
-    scene.AppendToBody("base", "<site name=\"s\"/>");  // not prefixed: no such body
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'base'"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("my scene"), std::string::npos) << e.what();
-  }
+  // not prefixed: no such body
+  const std::string message =
+      InputErrorOf([&] { scene.AppendToBody("base", "<site name=\"s\"/>"); });
+  EXPECT_NE(message.find("'base'"), std::string::npos) << message;
+  EXPECT_NE(message.find("my scene"), std::string::npos) << message;
 }
 
 TEST(MjcfComposer, MissingModelFileIsAnInputErrorNamingThePath) {
   TempDir dir;
   const std::string path = dir.path("no_such_robot.xml");
   MjcfComposer scene(kScene, "test scene");
-  try {
-    scene.AddInstance(path, "a_");
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-  }
+  const std::string message = InputErrorOf([&] { scene.AddInstance(path, "a_"); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
 }
 
 TEST(MjcfComposer, NonXmlModelFileIsAnInputErrorWithALineNumber) {
@@ -255,57 +250,39 @@ TEST(MjcfComposer, NonXmlModelFileIsAnInputErrorWithALineNumber) {
                                      "  </worldbody>\n"
                                      "</mujoco>\n");
   MjcfComposer scene(kScene, "test scene");
-  try {
-    scene.AddInstance(path, "a_");
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    // "<path>:<line>: not valid XML: ..."
-    ASSERT_EQ(message.rfind(path + ":", 0), 0u) << message;
-    const std::string rest = message.substr(path.size() + 1);
-    ASSERT_FALSE(rest.empty());
-    EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(rest[0]))) << message;
-    const int line = std::stoi(rest);
-    EXPECT_GE(line, 3) << message;
-    EXPECT_LE(line, 5) << message;
-  }
+  const std::string message = InputErrorOf([&] { scene.AddInstance(path, "a_"); });
+  // "<path>:<line>: not valid XML: ..."
+  ASSERT_EQ(message.rfind(path + ":", 0), 0u) << message;
+  const std::string rest = message.substr(path.size() + 1);
+  ASSERT_FALSE(rest.empty());
+  EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(rest[0]))) << message;
+  const int line = std::stoi(rest);
+  EXPECT_GE(line, 3) << message;
+  EXPECT_LE(line, 5) << message;
 }
 
 TEST(MjcfComposer, PlainTextModelFileIsAnInputErrorWithALineNumber) {
   TempDir dir;
   const std::string path = WriteFile(dir, "notes.xml", "just some words\nand <more\n");
   MjcfComposer scene(kScene, "test scene");
-  try {
-    scene.AddInstance(path, "a_");
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    ASSERT_EQ(message.rfind(path + ":", 0), 0u) << message;
-    EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(message[path.size() + 1]))) << message;
-  }
+  const std::string message = InputErrorOf([&] { scene.AddInstance(path, "a_"); });
+  ASSERT_EQ(message.rfind(path + ":", 0), 0u) << message;
+  EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(message[path.size() + 1]))) << message;
 }
 
 TEST(MjcfComposer, XmlWithoutMujocoRootIsAnInputError) {
   TempDir dir;
   const std::string path = WriteFile(dir, "other.xml", "<robot><link name=\"x\"/></robot>");
   MjcfComposer scene(kScene, "test scene");
-  try {
-    scene.AddInstance(path, "a_");
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("<mujoco>"), std::string::npos) << e.what();
-  }
+  const std::string message = InputErrorOf([&] { scene.AddInstance(path, "a_"); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("<mujoco>"), std::string::npos) << message;
 }
 
 TEST(MjcfComposer, BadSceneIsAnInputErrorNamingTheSource) {
   EXPECT_THROW(MjcfComposer("<mujoco><worldbody></mujoco>", "bad scene"), InputError);
-  try {
-    MjcfComposer("<notmujoco/>", "the skeleton");
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("the skeleton"), std::string::npos) << e.what();
-  }
+  const std::string message = InputErrorOf([] { MjcfComposer("<notmujoco/>", "the skeleton"); });
+  EXPECT_NE(message.find("the skeleton"), std::string::npos) << message;
 }
 
 }  // namespace

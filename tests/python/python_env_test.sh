@@ -8,13 +8,10 @@
 #   bash python_env_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: python_env_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: python_env_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-
 . "$(dirname "${BASH_SOURCE[0]}")/python_lib.sh"
+start_test "$@"
 
 require_python_module "$BIN"
-make_temp_dir
 on_fail() { show_tails 0 "$TMP"/*.log; }
 
 for test in test_env_parity test_envs; do

@@ -9,14 +9,11 @@
 #   bash python_examples_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: python_examples_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: python_examples_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+. "$(dirname "${BASH_SOURCE[0]}")/python_lib.sh"
+start_test "$@"
 EXAMPLES=$SRC/examples/python
 
-. "$(dirname "${BASH_SOURCE[0]}")/python_lib.sh"
-
 require_python_module "$BIN"
-make_temp_dir
 on_fail() { show_tails 30 "$TMP"/*.log; }
 export PYTHONPATH=$MODULE_DIR PYTHONDONTWRITEBYTECODE=1
 

@@ -8,14 +8,10 @@
 #   bash python_module_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: python_module_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: python_module_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-CONFIG=$SRC/configs/foraging/dynamic.yaml
-
 . "$(dirname "${BASH_SOURCE[0]}")/python_lib.sh"
+start_test "$@"
 
 require_python_module "$BIN"
-make_temp_dir
 on_fail() { show_tails 20 "$TMP"/*.log; }
 
 # a tiny run: generation 0 of 6 genomes x 2 samples of 100 steps, then 3 post-evaluation samples

@@ -10,16 +10,10 @@
 #   bash record_disk_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: record_disk_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: record_disk_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
 MNT=$TMP/mnt
-PID=
-on_exit() {
-  [ -n "$PID" ] && kill -9 "$PID" 2>/dev/null
-  mountpoint -q "$MNT" && umount "$MNT"
-}
+on_exit() { mountpoint -q "$MNT" && umount "$MNT"; }
 
 # a tiny run of 1,000-step trials
 "$BIN" evolve "$SRC/configs/foraging/dynamic.yaml" --population 6 --generations 1 --samples 1 \

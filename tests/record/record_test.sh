@@ -8,13 +8,11 @@
 #   bash record_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: record_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: record_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+start_test "$@"
 PY=/usr/bin/python3
 CHECK=$SRC/tests/record/check_record.py
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
 $PY -c 'import h5py' 2>/dev/null || fail "python3-h5py is missing (scripts/setup.sh)"
 
 # $1 config, $2 run folder, $3 steps: a tiny evolution
@@ -67,16 +65,23 @@ assert f["time"][1] == f.attrs["dt"]
 PYEOF
 }
 
+# check_and_tamper FILE.h5 CHECK PYTHON WHAT: check_record.py CHECK passes FILE.h5 (its report
+# printed), and fails a copy that PYTHON (with f, the copy opened for writing) changed: WHAT.
+check_and_tamper() {
+  local file=$1 check=$2 tamper=$3 what=$4
+  $PY "$CHECK" "$check" "$file" >"$TMP/check.log" 2>&1 || fail "$(cat "$TMP/check.log")"
+  cat "$TMP/check.log"
+  cp "$file" "${file%.h5}_moved.h5"
+  $PY -c "import sys, h5py; f = h5py.File(sys.argv[1], 'r+'); $tamper" "${file%.h5}_moved.h5"
+  $PY "$CHECK" "$check" "${file%.h5}_moved.h5" >/dev/null 2>&1 && fail "check_record.py passed a file with $what"
+}
+
 # --- experiment A: prey sensors ----------------------------------------------------------------
 evolve configs/foraging/dynamic.yaml "$TMP/a" 300
 record "$TMP/a" "$TMP/a.h5"
 has_arrays "$TMP/a.h5" "robots/sensor_range robots/sensor_opening preys/x preys/y preys/state counters/preys"
-$PY "$CHECK" foraging "$TMP/a.h5" >"$TMP/check.log" 2>&1 || fail "$(cat "$TMP/check.log")"
-cat "$TMP/check.log"
 # moved preys: the reader must notice
-cp "$TMP/a.h5" "$TMP/a_moved.h5"
-$PY -c 'import sys, h5py; f = h5py.File(sys.argv[1], "r+"); f["preys/x"][...] = f["preys/x"][:] + 0.01' "$TMP/a_moved.h5"
-$PY "$CHECK" foraging "$TMP/a_moved.h5" >/dev/null 2>&1 && fail "check_record.py passed a file with moved preys"
+check_and_tamper "$TMP/a.h5" foraging 'f["preys/x"][...] = f["preys/x"][:] + 0.01' "moved preys"
 
 # --- experiment B: messages, with a genome that drives straight ahead (output biases 3) --------
 evolve configs/predator_prey/collective.yaml "$TMP/b" 600
@@ -85,11 +90,7 @@ sed -E 's/^([0-9]+) [^ ]+  # (bias out:.*)$/\1 3  # \2/; t; s/^([0-9]+) [^ ]+  #
 [ "$(grep -c '^[0-9]* 3  # bias out' "$TMP/straight.txt")" -eq 2 ] || fail "could not write the straight genome"
 record "$TMP/b" "$TMP/b.h5" --genome "$TMP/straight.txt" --sample 8
 has_arrays "$TMP/b.h5" "robots/posted preys/x preys/heading preys/state messages/step messages/sender messages/receiver messages/distance estimates/robot estimates/x estimates/y counters/preys"
-$PY "$CHECK" messages "$TMP/b.h5" >"$TMP/check.log" 2>&1 || fail "$(cat "$TMP/check.log")"
-cat "$TMP/check.log"
-cp "$TMP/b.h5" "$TMP/b_moved.h5"
-$PY -c 'import sys, h5py; f = h5py.File(sys.argv[1], "r+"); f["messages/distance"][0] += 0.01' "$TMP/b_moved.h5"
-$PY "$CHECK" messages "$TMP/b_moved.h5" >/dev/null 2>&1 && fail "check_record.py passed a file with a wrong distance"
+check_and_tamper "$TMP/b.h5" messages 'f["messages/distance"][0] += 0.01' "a wrong distance"
 
 # --- experiment C and the intruder: memories, clusters, the nest; the intruder -----------------
 evolve configs/nest_foraging/collective.yaml "$TMP/c" 100

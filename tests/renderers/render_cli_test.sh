@@ -7,11 +7,8 @@
 #   bash render_cli_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: render_cli_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: render_cli_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
 
 RUN=$TMP/run
 "$BIN" evolve "$SRC/configs/foraging/dynamic.yaml" --population 6 --generations 1 --samples 1 \

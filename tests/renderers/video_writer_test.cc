@@ -27,6 +27,8 @@ extern "C" {
 namespace swarmsense {
 namespace {
 
+using testing::InputErrorOf;
+
 namespace fs = std::filesystem;
 using testing::TempDir;
 
@@ -146,17 +148,6 @@ TEST(VideoWriter, BadCodecPathOrContainerAreInputErrors) {
 
 // --- what a video may be, and what an interrupted one leaves -------------------------------------
 
-// The message of the InputError thrown by `f` (a failure if none is thrown).
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return "";
-}
-
 VideoSettings Small() {
   VideoSettings settings;
   settings.width = 32;
@@ -168,22 +159,22 @@ VideoSettings Small() {
 TEST(VideoWriter, OnlyMp4AndTheListedEncoders) {
   TempDir dir;
   // -o x.avi silently wrote MP4; --codec mjpeg said "Invalid argument"
-  EXPECT_EQ(ErrorOf([&] { VideoWriter(dir.path("x.avi"), Small()); }),
+  EXPECT_EQ(InputErrorOf([&] { VideoWriter(dir.path("x.avi"), Small()); }),
             dir.path("x.avi") +
                 ": videos are written as MP4 only; name the file *.mp4 (got "
                 "'.avi')");
-  EXPECT_EQ(ErrorOf([&] { CheckVideoRequest(dir.path("x"), Small()); }),
+  EXPECT_EQ(InputErrorOf([&] { CheckVideoRequest(dir.path("x"), Small()); }),
             dir.path("x") +
                 ": videos are written as MP4 only; name the file *.mp4 (got no "
                 "extension)");
   VideoSettings mjpeg = Small();
   mjpeg.codec = "mjpeg";
-  EXPECT_EQ(ErrorOf([&] { VideoWriter(dir.path("x.mp4"), mjpeg); }),
+  EXPECT_EQ(InputErrorOf([&] { VideoWriter(dir.path("x.mp4"), mjpeg); }),
             "unknown video codec 'mjpeg'; allowed: libx264 (H.264, the default), mpeg4 "
             "(MPEG-4 Part 2)");
   VideoSettings odd = Small();
   odd.width = 33;
-  EXPECT_EQ(ErrorOf([&] { CheckVideoRequest(dir.path("x.mp4"), odd); }),
+  EXPECT_EQ(InputErrorOf([&] { CheckVideoRequest(dir.path("x.mp4"), odd); }),
             "video size 33x32: must be WIDTHxHEIGHT, both even and in 16..4096 (e.g. 1280x720)");
   EXPECT_EQ(FilesIn(dir.path()), 0);
   // every listed encoder writes a file that decodes; upper-case .MP4 is an MP4 too

@@ -8,10 +8,9 @@
 #   bash optimizer_benchmark_figure_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-SRC=${2:?usage: optimizer_benchmark_figure_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-PYTHON=${SWARMSENSE_PYTHON:-/usr/bin/python3}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
+PYTHON=${SWARMSENSE_PYTHON:-/usr/bin/python3}
 
 cat >"$TMP/benchmark.csv" <<'CSV'
 experiment,algorithm,evaluations,seeds,median,q1,q3

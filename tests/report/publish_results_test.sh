@@ -7,9 +7,8 @@
 #   bash publish_results_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-SRC=${2:?usage: publish_results_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
 PUBLISH=$SRC/scripts/publish-results.sh
 
 C=$TMP/campaign

@@ -6,10 +6,8 @@
 #
 #   bash replication_tools_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
-BIN=${1:?usage: replication_tools_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: replication_tools_test.sh SWARMSENSE_BINARY SOURCE_DIR}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
 cd "$SRC" || fail "no source folder $SRC"
 RUN=results/experiment_a_powered/dynamic_h3/run_4
 export PYTHONDONTWRITEBYTECODE=1

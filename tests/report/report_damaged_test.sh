@@ -7,41 +7,27 @@
 #   bash report_damaged_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: report_damaged_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: report_damaged_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
 
 # a campaign and its report
 GOOD=$TMP/good
 "$BIN" campaign "$SRC/configs/campaigns/ci_tiny.yaml" --threads 2 --out "$GOOD" \
   >"$TMP/campaign.log" 2>&1 || fail "campaign exited with $?: $(tail -n 5 "$TMP/campaign.log")"
 "$BIN" report "$GOOD" >"$TMP/report.log" 2>&1 || fail "report exited with $?: $(cat "$TMP/report.log")"
-listing() { (cd "$1" && find . | sort && find . -type f | sort | xargs md5sum); }
 
 # Damages a copy of the campaign with COMMAND (run in it), reports it, and expects exit 2
 # with exactly MESSAGE ({C} = the copy), its report untouched and nothing else written.
 expect_refused() {
-  local name=$1 command=$2 message=$3
-  local c=$TMP/$name
-  cp -r "$GOOD" "$c"
-  (cd "$c" && eval "$command") || fail "$name: could not damage the copy"
-  listing "$c" >"$TMP/$name.before"
-  "$BIN" report "$c" >"$TMP/$name.out" 2>"$TMP/$name.err"
-  local rc=$?
-  [ "$rc" -eq 2 ] || fail "$name: exit $rc, not 2: $(cat "$TMP/$name.err")"
-  [ "$(cat "$TMP/$name.err")" = "swarmsense: ${message//\{C\}/$c}" ] ||
-    fail "$name: said '$(cat "$TMP/$name.err")'"
-  listing "$c" >"$TMP/$name.after"
-  diff "$TMP/$name.before" "$TMP/$name.after" >/dev/null || fail "$name: the campaign folder changed"
-  [ -z "$(ls -d "$TMP/$name"/report.* 2>/dev/null)" ] || fail "$name: a temporary report folder was left"
+  local name=$1
+  refused_on_damaged_copy "$name" "$GOOD" "$2" "$3" report "{C}"
+  [ -z "$(ls -d "$C"/report.* 2>/dev/null)" ] || fail "$name: a temporary report folder was left"
   # into a new folder (once): not even the folder appears
   if [ "$name" = short_row ]; then
-    "$BIN" report "$c" --out "$TMP/$name.new" >/dev/null 2>&1
+    "$BIN" report "$C" --out "$TMP/$name.new" >/dev/null 2>&1
     [ -e "$TMP/$name.new" ] && fail "$name: --out NEW was created for damaged data"
   fi
-  rm -rf "$c"
+  rm -rf "$C"
 }
 
 # runs.csv: a row cut short, text for a number, a run of an unknown setup, no rows at all

@@ -7,13 +7,11 @@
 #   bash report_page_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: report_page_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: report_page_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+start_test "$@"
 CHROMIUM=/usr/bin/chromium
 SCREENSHOT=$PWD/report_page_screenshot.png
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
 [ -x "$CHROMIUM" ] || fail "$CHROMIUM is missing (Debian package chromium, scripts/setup.sh)"
 
 # Chromium without a profile, network or background services; $1: extra flags, $2: page

@@ -9,11 +9,9 @@
 #   bash report_run_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: report_run_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: report_run_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
+start_test "$@"
+
 TINY=(--generations 3 --population 6 --samples 1 --steps 200 --threads 1)
 
 # 1. a tiny dynamic run and its report

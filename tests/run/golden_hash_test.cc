@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <ostream>
@@ -100,25 +101,22 @@ ConfigOverrides EventfulKeys(const std::string& scenario, const std::string& con
   return {};
 }
 
-// Every setup of every scenario in each of its fidelities, then the campaigns' variants (the
-// scanner, dynamic walls, fused estimates, heterogeneous swarms, faults) in the kinematic one.
+// Configs of configs/<scenario>/ left out, as when the hashes were first committed: experiment
+// B's scaled scene (100 robots, 50 preys) would be the slowest case by far (StartAndSpeed and
+// the bench run it).
+bool Unhashed(const std::string& config) { return config == "configs/predator_prey/scaled.yaml"; }
+
+// Every config of every registered scenario (scenarios/registry.h) in each of the row's
+// fidelities, then the campaigns' variants (the scanner, dynamic walls, fused estimates,
+// heterogeneous swarms, faults) in the kinematic one.
 std::vector<GoldenCase> GoldenCases() {
-  struct ScenarioSetups {
-    std::string name;
-    std::vector<std::string> setups, fidelities;
-  };
-  const std::vector<std::string> all = {"kinematic", "wheeled", "aquatic"};
-  const std::vector<ScenarioSetups> scenarios = {
-      {"foraging", {"dynamic", "fixed", "genome"}, all},
-      {"predator_prey", {"collective", "onboard", "ideal"}, all},
-      {"nest_foraging", {"collective", "onboard", "ideal"}, all},
-      {"intruder", {"collective", "onboard"}, {"kinematic", "aquatic"}},
-  };
   std::vector<GoldenCase> cases;
-  for (const ScenarioSetups& s : scenarios)
-    for (const std::string& fidelity : s.fidelities)
-      for (const std::string& setup : s.setups)
-        cases.push_back({s.name, fidelity, setup, "configs/" + s.name + "/" + setup + ".yaml", {}});
+  for (const ScenarioRow& row : ScenarioTable())
+    for (const std::string& fidelity : row.fidelities)
+      for (const std::string& config : testing::ScenarioConfigs(row.name))
+        if (!Unhashed(config))
+          cases.push_back(
+              {row.name, fidelity, std::filesystem::path(config).stem().string(), config, {}});
   // the variants, each on the config it modifies
   const auto variant = [&](const std::string& scenario, const std::string& name,
                            const std::string& setup, ConfigOverrides keys) {
@@ -151,10 +149,11 @@ std::vector<GoldenCase> GoldenCases() {
       {"faults.robots.stop_fraction", "0.25"}, {"faults.robots.mute_fraction", "0.25"},
       {"faults.communication.loss", "0.1"},    {"faults.communication.range_sd", "0.5"},
       {"faults.communication.delay", "1"},     {"faults.actuators.dead_wheel_probability", "0.05"}};
-  variant("foraging", "faults", "dynamic", faults);
-  variant("predator_prey", "faults", "collective", faults);
-  variant("nest_foraging", "faults", "collective", faults);
-  variant("intruder", "faults", "collective", faults);
+  // ... on each scenario's first config (foraging's dynamic, the others' collective)
+  for (const ScenarioRow& row : ScenarioTable())
+    variant(row.name, "faults",
+            std::filesystem::path(testing::ScenarioConfigs(row.name).at(0)).stem().string(),
+            faults);
   for (GoldenCase& c : cases) {
     const ConfigOverrides eventful = EventfulKeys(c.scenario, c.config);
     c.variant.insert(c.variant.begin(), eventful.begin(), eventful.end());

@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +8,12 @@
 
 namespace swarmsense {
 namespace {
+
+using ::testing::DoubleEq;
+using ::testing::Pointwise;
+
+// mean, sd, median, min, max, to compare in one assertion.
+std::vector<double> Fields(const Statistics& s) { return {s.mean, s.sd, s.median, s.min, s.max}; }
 
 TEST(Describe, EvenCount) {
   // {1, 2, 3, 4} (given unsorted): mean 10/4 = 2.5; squared deviations 2.25 + 0.25 + 0.25 +
@@ -23,12 +30,8 @@ TEST(Describe, EvenCount) {
 TEST(Describe, OddCount) {
   // {5, 1, 3}: mean 3; deviations 4 + 4 + 0 = 8, sd = sqrt(8 / 2) = 2; median 3 (middle value,
   // not the middle position of the unsorted input, which holds 1)
-  const Statistics s = Describe({5.0, 1.0, 3.0});
-  EXPECT_DOUBLE_EQ(s.mean, 3.0);
-  EXPECT_DOUBLE_EQ(s.sd, 2.0);
-  EXPECT_DOUBLE_EQ(s.median, 3.0);
-  EXPECT_DOUBLE_EQ(s.min, 1.0);
-  EXPECT_DOUBLE_EQ(s.max, 5.0);
+  EXPECT_THAT(Fields(Describe({5.0, 1.0, 3.0})),
+              Pointwise(DoubleEq(), std::vector<double>{3.0, 2.0, 3.0, 1.0, 5.0}));
 }
 
 TEST(Describe, SkewedSampleMedianDiffersFromMean) {
@@ -45,30 +48,17 @@ TEST(Describe, SkewedSampleMedianDiffersFromMean) {
 
 TEST(Describe, NegativeEvenPair) {
   // {-1, -3}: mean -2, sd sqrt((1 + 1) / 1) = sqrt(2), median -2
-  const Statistics s = Describe({-1.0, -3.0});
-  EXPECT_DOUBLE_EQ(s.mean, -2.0);
-  EXPECT_DOUBLE_EQ(s.sd, std::sqrt(2.0));
-  EXPECT_DOUBLE_EQ(s.median, -2.0);
-  EXPECT_DOUBLE_EQ(s.min, -3.0);
-  EXPECT_DOUBLE_EQ(s.max, -1.0);
+  EXPECT_THAT(Fields(Describe({-1.0, -3.0})),
+              Pointwise(DoubleEq(), std::vector<double>{-2.0, std::sqrt(2.0), -2.0, -3.0, -1.0}));
 }
 
 TEST(Describe, SingleValueHasZeroSd) {
-  const Statistics s = Describe({7.5});
-  EXPECT_EQ(s.mean, 7.5);
-  EXPECT_EQ(s.sd, 0.0);
-  EXPECT_EQ(s.median, 7.5);
-  EXPECT_EQ(s.min, 7.5);
-  EXPECT_EQ(s.max, 7.5);
+  // mean, sd, median, min, max exactly
+  EXPECT_EQ(Fields(Describe({7.5})), (std::vector<double>{7.5, 0.0, 7.5, 7.5, 7.5}));
 }
 
 TEST(Describe, EmptySampleIsAllZero) {
-  const Statistics s = Describe({});
-  EXPECT_EQ(s.mean, 0.0);
-  EXPECT_EQ(s.sd, 0.0);
-  EXPECT_EQ(s.median, 0.0);
-  EXPECT_EQ(s.min, 0.0);
-  EXPECT_EQ(s.max, 0.0);
+  EXPECT_EQ(Fields(Describe({})), std::vector<double>(5, 0.0));
 }
 
 }  // namespace

@@ -27,21 +27,26 @@
 namespace swarmsense {
 namespace {
 
+using testing::InputErrorOf;
+
 namespace fs = std::filesystem;
 using testing::SourcePath;
 using testing::TempDir;
 
 constexpr int kGenerations = 5;
 
-Experiment FiveGenerations(int threads) {
-  return LoadExperiment(SourcePath("configs/foraging/dynamic.yaml"),
-                        {{"evolution.population", "10"},
-                         {"evolution.elites", "2"},
-                         {"evolution.generations", std::to_string(kGenerations)},
-                         {"evolution.samples", "2"},
-                         {"trial.steps", "150"},
-                         {"threads", std::to_string(threads)}},
-                        ScenarioNames(), MakeScenario);
+// Experiment A's dynamic setup, 5 generations of 10 genomes x 2 samples of 150 steps, with
+// `extra` keys on top.
+Experiment FiveGenerations(int threads, const ConfigOverrides& extra = {}) {
+  ConfigOverrides keys = {{"evolution.population", "10"},
+                          {"evolution.elites", "2"},
+                          {"evolution.generations", std::to_string(kGenerations)},
+                          {"evolution.samples", "2"},
+                          {"trial.steps", "150"},
+                          {"threads", std::to_string(threads)}};
+  keys.insert(keys.end(), extra.begin(), extra.end());
+  return LoadExperiment(SourcePath("configs/foraging/dynamic.yaml"), keys, ScenarioNames(),
+                        MakeScenario);
 }
 
 // The run's own config, as `swarmsense evolve --resume` loads it.
@@ -114,27 +119,29 @@ void ExpectSameRun(const RunPaths& resumed, const RunPaths& reference) {
   }
 }
 
-// An uninterrupted 5-generation run shared by the tests of this file, made on first use.
+// An uninterrupted 5-generation run shared by the tests of this file, made on first use; and
+// runs of the test's own, stopped after a number of generations.
 class Resume : public ::testing::Test {
  protected:
-  static void TearDownTestSuite() {
-    if (reference_dir_) fs::remove_all(*reference_dir_);
-    delete reference_dir_;
-    reference_dir_ = nullptr;
-  }
   static RunPaths Reference() {
-    if (!reference_dir_) {
-      reference_dir_ = new std::string(fs::temp_directory_path() / ("swarmsense_resume_reference_" +
-                                                                    std::to_string(::getpid())));
-      fs::remove_all(*reference_dir_);
-      const Checkpoint c = StartEvolution(FiveGenerations(1), RunPaths(*reference_dir_), {});
-      EXPECT_EQ(c.generations_done, kGenerations);
-    }
-    return RunPaths(*reference_dir_);
+    static testing::SharedFolder reference(
+        "swarmsense_resume_reference", [](const std::string& dir) {
+          const Checkpoint c = StartEvolution(FiveGenerations(1), RunPaths(dir + "/run"), {});
+          EXPECT_EQ(c.generations_done, kGenerations);
+        });
+    return RunPaths(reference.path() + "/run");
   }
-  static std::string* reference_dir_;
+  // FiveGenerations(1) started in the test's folder, stopped after `generations` (-1: none).
+  RunPaths Stopped(int generations) {
+    const RunPaths paths(tmp_.path("run"));
+    EvolveOptions stop;
+    stop.stop_after = generations;
+    EXPECT_EQ(StartEvolution(FiveGenerations(1), paths, stop).generations_done,
+              generations < 0 ? kGenerations : generations);
+    return paths;
+  }
+  TempDir tmp_;
 };
-std::string* Resume::reference_dir_ = nullptr;
 
 TEST_F(Resume, ReferenceRunIsComplete) {
   const RunPaths ref = Reference();
@@ -155,12 +162,7 @@ TEST_F(Resume, ReferenceRunIsComplete) {
 }
 
 TEST_F(Resume, StopAfterTwoThenResumeMatchesUninterrupted) {
-  TempDir tmp;
-  const RunPaths paths(tmp.path("run"));
-  EvolveOptions stop;
-  stop.stop_after = 2;
-  const Checkpoint first = StartEvolution(FiveGenerations(1), paths, stop);
-  EXPECT_EQ(first.generations_done, 2);
+  const RunPaths paths = Stopped(2);
   // the folder after the interruption: two generations recorded, no more
   const Checkpoint on_disk = LoadCheckpoint(paths);
   EXPECT_EQ(on_disk.generations_done, 2);
@@ -179,11 +181,9 @@ TEST_F(Resume, StopAfterTwoThenResumeMatchesUninterrupted) {
 
 TEST_F(Resume, ManyInterruptionsWithOtherThreadCounts) {
   // one generation per session, each session with another thread count
-  TempDir tmp;
-  const RunPaths paths(tmp.path("run"));
+  const RunPaths paths = Stopped(1);
   EvolveOptions one;
   one.stop_after = 1;
-  EXPECT_EQ(StartEvolution(FiveGenerations(1), paths, one).generations_done, 1);
   // resume's --threads: an override on top of the run's config.yaml (which keeps threads: 1)
   const int threads[] = {2, 8, 1, 2};
   for (int session = 0; session < 4; ++session) {
@@ -197,14 +197,11 @@ TEST_F(Resume, ManyInterruptionsWithOtherThreadCounts) {
 TEST_F(Resume, KilledBetweenGenomeAndCheckpointWrites) {
   // generation 2's genome files (and generations.csv) are on disk but the checkpoint still
   // says 2 generations: the state a kill leaves between those writes
-  TempDir tmp;
-  const RunPaths paths(tmp.path("run"));
-  EvolveOptions stop;
-  stop.stop_after = 2;
-  StartEvolution(FiveGenerations(1), paths, stop);
+  const RunPaths paths = Stopped(2);
   const std::string checkpoint_after_2 = Read(paths.checkpoint());
-  stop.stop_after = 1;
-  EXPECT_EQ(ResumeEvolution(FromRunDir(paths), paths, stop).generations_done, 3);
+  EvolveOptions one;
+  one.stop_after = 1;
+  EXPECT_EQ(ResumeEvolution(FromRunDir(paths), paths, one).generations_done, 3);
   ASSERT_TRUE(PathExists(paths.generation_genome(2)));
   WriteFileAtomically(paths.checkpoint(), checkpoint_after_2);
   EXPECT_EQ(LoadCheckpoint(paths).generations_done, 2);
@@ -215,11 +212,7 @@ TEST_F(Resume, KilledBetweenGenomeAndCheckpointWrites) {
 
 TEST_F(Resume, LaggingGenerationsCsvIsRepaired) {
   // killed after the checkpoint but before generations.csv was rewritten
-  TempDir tmp;
-  const RunPaths paths(tmp.path("run"));
-  EvolveOptions stop;
-  stop.stop_after = 3;
-  StartEvolution(FiveGenerations(1), paths, stop);
+  const RunPaths paths = Stopped(3);
   const std::string csv = Read(paths.generations_csv());
   std::istringstream in(csv);
   std::string header, row0;
@@ -232,9 +225,7 @@ TEST_F(Resume, LaggingGenerationsCsvIsRepaired) {
 }
 
 TEST_F(Resume, ResumingAFinishedRunChangesNothing) {
-  TempDir tmp;
-  const RunPaths paths(tmp.path("run"));
-  StartEvolution(FiveGenerations(1), paths, {});
+  const RunPaths paths = Stopped(-1);
   const std::map<std::string, std::string> before = Files(paths.dir);
   const Checkpoint c = ResumeEvolution(FromRunDir(paths), paths, {});
   EXPECT_EQ(c.generations_done, kGenerations);
@@ -243,38 +234,24 @@ TEST_F(Resume, ResumingAFinishedRunChangesNothing) {
 }
 
 TEST_F(Resume, CheckpointThatDoesNotFitTheConfigIsRejected) {
-  TempDir tmp;
-  const RunPaths paths(tmp.path("run"));
-  EvolveOptions stop;
-  stop.stop_after = 1;
-  StartEvolution(FiveGenerations(1), paths, stop);
+  const RunPaths paths = Stopped(1);
   const std::string checkpoint = Read(paths.checkpoint());
-  // another population size
-  try {
+  // another population size; another genome length (more hidden neurons)
+  const std::string population = InputErrorOf([&] {
     ResumeEvolution(FromRunDir(paths, {{"evolution.population", "12"}}), paths, {});
-    ADD_FAILURE() << "no InputError for a population mismatch";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("holds 10 genomes but the config's population is 12"),
-              std::string::npos)
-        << error.what();
-  }
-  // another genome length (more hidden neurons)
-  try {
+  });
+  EXPECT_NE(population.find("holds 10 genomes but the config's population is 12"),
+            std::string::npos)
+      << population;
+  const std::string length = InputErrorOf([&] {
     ResumeEvolution(FromRunDir(paths, {{"controller.hidden", "4"}}), paths, {});
-    ADD_FAILURE() << "no InputError for a genome length mismatch";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("genome of 59 genes"), std::string::npos)
-        << error.what();
-  }
+  });
+  EXPECT_NE(length.find("genome of 59 genes"), std::string::npos) << length;
   EXPECT_EQ(Read(paths.checkpoint()), checkpoint);
 }
 
 TEST_F(Resume, CorruptCheckpointIsRejected) {
-  TempDir tmp;
-  const RunPaths paths(tmp.path("run"));
-  EvolveOptions stop;
-  stop.stop_after = 1;
-  StartEvolution(FiveGenerations(1), paths, stop);
+  const RunPaths paths = Stopped(1);
   const std::string good = Read(paths.checkpoint());
   const Experiment e = FromRunDir(paths);
   // an edited value, a truncated file, a missing checksum
@@ -285,14 +262,8 @@ TEST_F(Resume, CorruptCheckpointIsRejected) {
   for (const std::string& bad :
        {edited, good.substr(0, good.size() / 2), good.substr(0, good.rfind("checksum "))}) {
     WriteFileAtomically(paths.checkpoint(), bad);
-    try {
-      ResumeEvolution(e, paths, {});
-      ADD_FAILURE() << "no InputError for a corrupt checkpoint";
-    } catch (const InputError& error) {
-      EXPECT_NE(std::string(error.what()).find(paths.checkpoint() + ": corrupt checkpoint"),
-                std::string::npos)
-          << error.what();
-    }
+    const std::string error = InputErrorOf([&] { ResumeEvolution(e, paths, {}); });
+    EXPECT_NE(error.find(paths.checkpoint() + ": corrupt checkpoint"), std::string::npos) << error;
     EXPECT_EQ(Read(paths.checkpoint()), bad) << "a rejected checkpoint was rewritten";
     EXPECT_FALSE(PathExists(paths.generation_genome(1)));
   }
@@ -305,25 +276,9 @@ TEST_F(Resume, StartRefusesAFolderThatHoldsARun) {
   EXPECT_EQ(Files(Reference().dir), before);
 }
 
-// The message of the InputError that `run` throws ("" and a failure if none).
-template <typename F>
-std::string InputErrorOf(F run) {
-  try {
-    run();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
-}
-
 TEST_F(Resume, KilledBeforeItsFirstCheckpointResumesFromGenerationZero) {
   // a start killed after config.yaml but before checkpoint.txt (or out of disk there)
-  TempDir tmp;
-  const RunPaths paths(tmp.path("run"));
-  EvolveOptions none;
-  none.stop_after = 0;
-  StartEvolution(FiveGenerations(1), paths, none);
+  const RunPaths paths = Stopped(0);
   fs::remove(paths.checkpoint());
   fs::remove(paths.log());
   fs::remove_all(paths.genomes_dir());
@@ -367,26 +322,8 @@ TEST_F(Resume, CheckpointOfAnotherRunIsRejected) {
   StartEvolution(FiveGenerations(1), mine, stop);
   const std::string checkpoint = Read(mine.checkpoint());
   // the same config with seed 2, or another mutation rate
-  StartEvolution(LoadExperiment(SourcePath("configs/foraging/dynamic.yaml"),
-                                {{"evolution.population", "10"},
-                                 {"evolution.elites", "2"},
-                                 {"evolution.generations", std::to_string(kGenerations)},
-                                 {"evolution.samples", "2"},
-                                 {"trial.steps", "150"},
-                                 {"threads", "1"},
-                                 {"seed", "2"}},
-                                ScenarioNames(), MakeScenario),
-                 other_seed, stop);
-  StartEvolution(LoadExperiment(SourcePath("configs/foraging/dynamic.yaml"),
-                                {{"evolution.population", "10"},
-                                 {"evolution.elites", "2"},
-                                 {"evolution.generations", std::to_string(kGenerations)},
-                                 {"evolution.samples", "2"},
-                                 {"evolution.mutation_rate", "0.2"},
-                                 {"trial.steps", "150"},
-                                 {"threads", "1"}},
-                                ScenarioNames(), MakeScenario),
-                 other_config, stop);
+  StartEvolution(FiveGenerations(1, {{"seed", "2"}}), other_seed, stop);
+  StartEvolution(FiveGenerations(1, {{"evolution.mutation_rate", "0.2"}}), other_config, stop);
   WriteFileAtomically(mine.checkpoint(), Read(other_seed.checkpoint()));
   EXPECT_EQ(InputErrorOf([&] { ResumeEvolution(FromRunDir(mine), mine, {}); }),
             mine.checkpoint() + ":2: checkpoint of a run with seed 2, but " + mine.config() +
@@ -406,11 +343,7 @@ TEST_F(Resume, CheckpointOfAnotherRunIsRejected) {
 }
 
 TEST_F(Resume, ALockedFolderIsRefusedNamingItsHolder) {
-  TempDir tmp;
-  const RunPaths paths(tmp.path("run"));
-  EvolveOptions stop;
-  stop.stop_after = 1;
-  StartEvolution(FiveGenerations(1), paths, stop);
+  const RunPaths paths = Stopped(1);
   const std::map<std::string, std::string> before = Files(paths.dir);
   {
     const FolderLock holder(paths.dir);
@@ -432,11 +365,7 @@ TEST_F(Resume, ALockedFolderIsRefusedNamingItsHolder) {
 }
 
 TEST_F(Resume, SignalStopsTheRunWithItsLastGenerationKept) {
-  TempDir tmp;
-  const RunPaths paths(tmp.path("run"));
-  EvolveOptions stop;
-  stop.stop_after = 2;
-  StartEvolution(FiveGenerations(1), paths, stop);
+  const RunPaths paths = Stopped(2);
   const std::map<std::string, std::string> before = Files(paths.dir);
   {
     const InterruptHandlers handlers;
@@ -471,11 +400,7 @@ class FailingRunner : public TrialBatchRunner {
 };
 
 TEST_F(Resume, InternalErrorIsLoggedAndShownAsOneLine) {
-  TempDir tmp;
-  const RunPaths paths(tmp.path("run"));
-  EvolveOptions stop;
-  stop.stop_after = 1;
-  StartEvolution(FiveGenerations(1), paths, stop);
+  const RunPaths paths = Stopped(1);
   const std::map<std::string, std::string> before = Files(paths.dir);
   FailingRunner failing;
   EvolveOptions options;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "src/core/input_error.h"
+#include "tests/run/fitness_trials.h"
 
 namespace swarmsense {
 namespace {
@@ -50,15 +51,7 @@ TEST(FaultSweep, CsvRowsAgainstTheFirstLevel) {
   // levels 0 and 0.5 with fitnesses {1, 2, 3} and {0, 1, 2}: means 2 and 1, drop 50 %;
   // U of {0, 1, 2} against {1, 2, 3}: pairs won 0 + 0.5 + 0.5 + 1 + 0.5 + ... see below
   const FaultSweep sweep = ParseFaultSweep("communication.loss=0,0.5");
-  const auto trials = [](std::vector<double> fitness) {
-    std::vector<TrialResult> out;
-    for (double f : fitness) {
-      TrialResult t;
-      t.fitness = f;
-      out.push_back(t);
-    }
-    return out;
-  };
+  const auto trials = testing::FitnessTrials;
   std::vector<TransferRow> rows;
   rows.push_back(CompareTransfer("0", trials({1, 2, 3}), nullptr));
   rows.push_back(CompareTransfer("0.5", trials({0, 1, 2}), &rows[0]));

@@ -6,6 +6,7 @@
 #include "src/eval/thread_pool.h"
 #include "src/run/experiment_config.h"
 #include "src/run/post_evaluation.h"
+#include "tests/run/fitness_trials.h"
 #include "tests/test_util.h"
 
 namespace swarmsense {
@@ -70,15 +71,7 @@ TEST(Transfer, AquaticTrialsRepeatExactly) {
 
 TEST(Transfer, DropAndTestAgainstTheEvolvedRow) {
   // evolved fitnesses {2, 4}, transferred {1, 1}: drop (3 - 1) / 3 = 66.7 %, U = 0
-  auto trials = [](std::initializer_list<double> fitness) {
-    std::vector<TrialResult> out;
-    for (double f : fitness) {
-      TrialResult r;
-      r.fitness = f;
-      out.push_back(r);
-    }
-    return out;
-  };
+  const auto trials = testing::FitnessTrials;
   const TransferRow home = CompareTransfer("kinematic", trials({2, 4}), nullptr);
   const TransferRow moved = CompareTransfer("wheeled", trials({1, 1}), &home);
   EXPECT_NEAR(moved.drop_percent, 100.0 * 2 / 3, 1e-12);

@@ -19,10 +19,9 @@ set -u
 BIN=$(readlink -f "${1:?usage: slurm_cluster_test.sh SWARMSENSE_BINARY SOURCE_DIR}")
 SRC=$(readlink -f "${2:?usage: slurm_cluster_test.sh SWARMSENSE_BINARY SOURCE_DIR}")
 HELPER=$SRC/tests/slurm/slurm_cluster.sh
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-export OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
 
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+local_mpi  # as root (CI), on the loopback interface
 make_temp_dir
 CLUSTER=$TMP/cluster
 on_exit() {

@@ -11,15 +11,13 @@
 #   bash view_test.sh SWARMSENSE_BINARY SOURCE_DIR
 set -u
 
-BIN=${1:?usage: view_test.sh SWARMSENSE_BINARY SOURCE_DIR}
-SRC=${2:?usage: view_test.sh SWARMSENSE_BINARY SOURCE_DIR}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+start_test "$@"
 PY=/usr/bin/python3
 STEP=300
 ROBOT=3
 SCREENSHOT=$PWD/view_page_screenshot.png
 
-. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
-make_temp_dir
 [ -x /usr/bin/chromium ] || fail "/usr/bin/chromium is missing (Debian package chromium, scripts/setup.sh)"
 command -v node >/dev/null || fail "node is missing (Debian package nodejs, scripts/setup.sh)"
 $PY -c 'import h5py' 2>/dev/null || fail "python3-h5py is missing (scripts/setup.sh)"
