@@ -590,7 +590,7 @@ TEST_F(BadInput, UnknownCommand) {
   EXPECT_EQ(o.err,
             "swarmsense: unknown command 'evolv' (did you mean 'evolve'?); allowed: "
             "evolve, evaluate, replay, view, transfer, transfer-card, robustness, scene, "
-            "bench, render, snapshot, bench-render, campaign, report, help (`swarmsense "
+            "bench, render, snapshot, bench-render, campaign, scenarios, report, help (`swarmsense "
             "help` lists what "
             "each does)\n");
   EXPECT_EQ(o.out, "");

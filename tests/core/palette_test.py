@@ -28,10 +28,11 @@ def snake(name):
     return re.sub(r"(?<!^)([A-Z])", r"_\1", name).lower()
 
 
-# the header: every `inline constexpr Rgb kName = {r, g, b};`, and the kPalette table's names
+# the header: every `inline constexpr Rgb kName = {r, g, b};` (clang-format may break it after
+# a comma), and the kPalette table's names
 header = open(os.path.join(SRC, "src/core/palette.h")).read()
 constants = {snake(n): tuple(float(v) for v in rgb) for n, *rgb in re.findall(
-    r"inline constexpr Rgb k(\w+) = \{([\d.]+)f, ([\d.]+)f, ([\d.]+)f\};", header)}
+    r"inline constexpr Rgb k(\w+) = \{([\d.]+)f,\s*([\d.]+)f,\s*([\d.]+)f\};", header)}
 table = re.findall(r'\{"(\w+)", k(\w+)\}', header)
 check(len(constants) >= 20, "the header has %d colours; its format changed?" % len(constants))
 check(sorted(n for n, _ in table) == sorted(constants),
