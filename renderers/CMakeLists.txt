@@ -7,6 +7,7 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 
 add_library(swarmsense_renderers STATIC
   offscreen_context.cc
+  flat_cylinder.cc
   render_style.cc
   sector_meshes.cc
   trails.cc

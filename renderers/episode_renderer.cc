@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "renderers/annotations.h"
+#include "renderers/flat_cylinder.h"
 #include "renderers/offscreen_context.h"
 #include "renderers/overlays.h"
 #include "renderers/sector_meshes.h"
@@ -192,6 +193,7 @@ struct EpisodeRenderer::Impl {
   std::vector<int> mocap_body;                // per mocap index: its body
   std::vector<char> hidden;                   // per body: a hidden marker this frame
   std::vector<uint8_t> bottom_up;             // pixels as OpenGL reads them
+  std::vector<uint8_t> rgba;                  // fast quality: the buffer as OSMesa holds it
   std::vector<uint8_t> plain, overlaid;  // nice quality: without shadows, without/with overlays
   Image image;
   VideoContents fixed_contents, frame_contents;  // FixContents()'s, or this frame's own
@@ -214,6 +216,7 @@ struct EpisodeRenderer::Impl {
   void PaintBands();
   void DrawAnnotations(const SceneView& view, int step);
   void Draw(const SceneView& view, int step, std::vector<uint8_t>* pixels, bool shadows = false);
+  void ReadImage();  // the fast quality's single-sampled buffer into `image`
   double HalfHeight(const SceneView& view) const;
   double CameraHeight(const SceneView& view) const;
   void SetCameraAndLight(const SceneView& view);
@@ -249,6 +252,9 @@ EpisodeRenderer::EpisodeRenderer(const std::string& scene_xml, int width, int he
   m->vis.quality.offsamples = style.nice ? 4 : 0;
   r.gl = std::make_unique<OffscreenContext>(width, height);
   mjr_makeContext(m, &r.context, FontScale(height));
+  // fast: cylinders with fewer triangles (flat_cylinder.h); not on water, where thrust arrows
+  // lie on their side, their bands shaded across the slices
+  if (!style.nice && !r.on_water) FlattenCylinderList(m, r.context);
   mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
   if (r.context.currentBuffer != mjFB_OFFSCREEN || r.context.offWidth != width ||
       r.context.offHeight != height)
@@ -304,21 +310,23 @@ const Image& EpisodeRenderer::Render(const mjData* state, const SceneView& view,
   r.SetCameraAndLight(view);
   const int model_geoms = r.scene.ngeom;
   if (!r.style.nice) {
-    // fast: one pass with the overlays and the text
+    // fast: one pass with the overlays and the text, read straight into the image (the fast
+    // quality's buffer is never multisampled: mjr_makeContext got offsamples 0)
     r.AddOverlays(view);
-    r.Draw(view, step, &r.bottom_up);
-  } else {
-    // nice: MuJoCo 2.2.2 lets every geom cast shadows, sectors on the ground included, so the
-    // overlays are added to the shadowed picture as the difference they make without shadows
-    r.Draw(view, -1, &r.plain);
-    r.AddOverlays(view);
-    r.Draw(view, -1, &r.overlaid);
-    r.scene.ngeom = model_geoms;
-    r.Draw(view, step, &r.bottom_up, true);
-    for (size_t i = 0; i < r.bottom_up.size(); ++i)
-      r.bottom_up[i] =
-          static_cast<uint8_t>(std::clamp(r.bottom_up[i] + r.overlaid[i] - r.plain[i], 0, 255));
+    r.Draw(view, step, nullptr);
+    r.ReadImage();
+    return r.image;
   }
+  // nice: MuJoCo 2.2.2 lets every geom cast shadows, sectors on the ground included, so the
+  // overlays are added to the shadowed picture as the difference they make without shadows
+  r.Draw(view, -1, &r.plain);
+  r.AddOverlays(view);
+  r.Draw(view, -1, &r.overlaid);
+  r.scene.ngeom = model_geoms;
+  r.Draw(view, step, &r.bottom_up, true);
+  for (size_t i = 0; i < r.bottom_up.size(); ++i)
+    r.bottom_up[i] =
+        static_cast<uint8_t>(std::clamp(r.bottom_up[i] + r.overlaid[i] - r.plain[i], 0, 255));
   // OpenGL rows run bottom-up
   const size_t row = static_cast<size_t>(r.width) * 3;
   for (int y = 0; y < r.height; ++y)
@@ -328,20 +336,40 @@ const Image& EpisodeRenderer::Render(const mjData* state, const SceneView& view,
 
 void EpisodeRenderer::Impl::Draw(const SceneView& view, int step, std::vector<uint8_t>* pixels,
                                  bool shadows) {
-  // render (shadows only when asked), the text on top unless step < 0, read back
+  // render (shadows only when asked), the text on top unless step < 0, read back as RGB when
+  // `pixels` is given
   const mjrRect viewport = {0, 0, width, height};
   scene.flags[mjRND_SHADOW] = shadows;
   scene.lights[0].castshadow = shadows;
   mjr_render(viewport, &scene, &context);
   PaintBands();
   if (style.text && step >= 0) DrawAnnotations(view, step);
+  if (!pixels) return;
   pixels->resize(static_cast<size_t>(width) * height * 3);
   mjr_readPixels(pixels->data(), nullptr, viewport, &context);
 }
 
+void EpisodeRenderer::Impl::ReadImage() {
+  // the off-screen buffer (single-sampled, bound for reading since mjr_setBuffer) as OSMesa
+  // holds it, RGBA bottom row first, then each row's RGB into the image top row first: one
+  // pass, where mjr_readPixels' RGB makes OSMesa convert every pixel and a flip copies again
+  rgba.resize(static_cast<size_t>(width) * height * 4);
+  gl->ReadRgba(width, height, rgba.data());
+  for (int y = 0; y < height; ++y) {
+    const uint8_t* from = rgba.data() + static_cast<size_t>(height - 1 - y) * width * 4;
+    uint8_t* to = image.rgb.data() + static_cast<size_t>(y) * width * 3;
+    for (int x = 0; x < width; ++x, from += 4, to += 3)
+      to[0] = from[0], to[1] = from[1], to[2] = from[2];
+  }
+}
+
 void EpisodeRenderer::Impl::AddBackground(const SceneView& view) {
-  // the picture's ground beyond the scene's floor
-  const double half_height = HalfHeight(view), half_width = half_height * width / height;
+  // the picture's ground beyond the scene's floor; in the fast quality over the world between
+  // the annotation bands only (PaintBands covers the bands: shading the ground under them cost
+  // 45 % of a 1280 x 720 frame's pixels for a square arena; the nice quality's tilted light
+  // shades the plane's vertices apart, so its plane keeps its size)
+  const double half_height = HalfHeight(view),
+               half_width = half_height * (width - (style.nice ? 0 : 2 * band)) / height;
   swarmsense::AddBackground(view.frame_center, 1.2 * half_width, 1.2 * half_height, kBackgroundRgba,
                             &scene);
 }

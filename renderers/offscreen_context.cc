@@ -22,6 +22,8 @@ struct OsMesaApi {
   decltype(&OSMesaDestroyContext) destroy = nullptr;
   decltype(&OSMesaMakeCurrent) make_current = nullptr;
   decltype(&glGetString) get_string = nullptr;
+  decltype(&glReadPixels) read_pixels = nullptr;
+  decltype(&glPixelStorei) pixel_store = nullptr;
 };
 
 const OsMesaApi& OsMesa() {
@@ -35,13 +37,16 @@ const OsMesaApi& OsMesa() {
               " (is libosmesa6 installed?): " + dlerror();
       return;
     }
-    // the four functions the context uses
+    // the functions the context uses
     api.create = reinterpret_cast<decltype(api.create)>(dlsym(library, "OSMesaCreateContextExt"));
     api.destroy = reinterpret_cast<decltype(api.destroy)>(dlsym(library, "OSMesaDestroyContext"));
     api.make_current =
         reinterpret_cast<decltype(api.make_current)>(dlsym(library, "OSMesaMakeCurrent"));
     api.get_string = reinterpret_cast<decltype(api.get_string)>(dlsym(library, "glGetString"));
-    if (!api.create || !api.destroy || !api.make_current || !api.get_string)
+    api.read_pixels = reinterpret_cast<decltype(api.read_pixels)>(dlsym(library, "glReadPixels"));
+    api.pixel_store = reinterpret_cast<decltype(api.pixel_store)>(dlsym(library, "glPixelStorei"));
+    if (!api.create || !api.destroy || !api.make_current || !api.get_string || !api.read_pixels ||
+        !api.pixel_store)
       error = std::string(kOsMesaLibrary) + " lacks an OSMesa or GL entry point";
   });
   if (!error.empty()) throw std::runtime_error(error);
@@ -49,6 +54,13 @@ const OsMesaApi& OsMesa() {
 }
 
 }  // namespace
+
+void* GlFunction(const char* name) {
+  OsMesa();  // loads the library, or throws
+  void* function = dlsym(RTLD_DEFAULT, name);
+  if (!function) throw std::runtime_error(std::string(kOsMesaLibrary) + " lacks " + name);
+  return function;
+}
 
 struct OffscreenContext::Impl {
   OSMesaContext context = nullptr;
@@ -78,6 +90,12 @@ void OffscreenContext::MakeCurrent() {
     throw std::runtime_error("cannot make the OSMesa context current (" +
                              std::to_string(impl_->width) + "x" + std::to_string(impl_->height) +
                              ")");
+}
+
+void OffscreenContext::ReadRgba(int width, int height, unsigned char* rgba) const {
+  // rows of 4-byte pixels, packed
+  OsMesa().pixel_store(GL_PACK_ALIGNMENT, 4);
+  OsMesa().read_pixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
 }
 
 const char* OffscreenContext::RendererName() const {

@@ -10,6 +10,10 @@
 
 namespace swarmsense {
 
+// The OpenGL function `name` of the OSMesa library (loading it on first use); throws
+// std::runtime_error when the library or the function is missing.
+void* GlFunction(const char* name);
+
 class OffscreenContext {
  public:
   // A context with an RGBA colour buffer of `width` x `height` pixels and a 24-bit depth
@@ -21,6 +25,11 @@ class OffscreenContext {
 
   // Makes the context current on the calling thread.
   void MakeCurrent();
+
+  // Reads the `width` x `height` pixels of the bound read framebuffer (bottom row first) as
+  // RGBA into `rgba` (4 * width * height bytes): the buffer's own layout, which OSMesa copies
+  // without converting each pixel as it does for RGB.
+  void ReadRgba(int width, int height, unsigned char* rgba) const;
 
   // The GL renderer's name, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   const char* RendererName() const;

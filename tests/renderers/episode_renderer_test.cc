@@ -107,6 +107,20 @@ TEST_F(EpisodeRendererTest, RobotPreyWallAndBackgroundWhereTheCameraPutsThem) {
   ExpectColour(image, PixelOf(-1 + 0.15, 0.5, 0), 0.8, 0.8, 0.8, "floor beside the robot");
 }
 
+TEST_F(EpisodeRendererTest, WithBandsTheBackgroundReachesTheWorldsCorners) {
+  // the fast quality's background plane covers only the world between the bands: each of the
+  // world's corner pixels is beyond the floor (the frame's half extents, 1.03 x 2 m at least,
+  // exceed the floor's 2 m on both axes) and must show the white background, not the clear's black
+  RenderStyle style = Bare();
+  style.text = true;
+  EpisodeRenderer renderer(kScene, kWidth, kHeight, style);
+  const Image& image = renderer.Render(data_.get(), view_, 0);
+  const int band = renderer.layout().band;
+  ASSERT_GT(band, 0);
+  for (const int u : {band, kWidth - band - 1})
+    for (const int v : {0, kHeight - 1}) ExpectColour(image, {u, v}, 1, 1, 1, "world's corner");
+}
+
 TEST_F(EpisodeRendererTest, HiddenMarkersAndCarryingRobots) {
   EpisodeRenderer renderer(kScene, kWidth, kHeight, Bare());
   view_.markers[0].visible = false;
