@@ -159,7 +159,6 @@ TEST(FlatCylinder, SamePixelsAsMuJoCosCylinderButEdgeOnSides) {
       EXPECT_TRUE(on_outline) << "pixel (" << u << ", " << v << ") differs off every outline";
     }
   EXPECT_LE(differing, 5) << "of " << kWidth * kHeight << " pixels";
-  std::printf("%d of %d pixels differ\n", differing, kWidth * kHeight);
 }
 
 }  // namespace
