@@ -18,6 +18,7 @@ constexpr const char* kOsMesaLibrary = "libOSMesa.so.8";
 // llvmpipe and LLVM (about 45 MB resident), which commands that never render should not carry.
 // RTLD_GLOBAL lets MuJoCo's own GL loader find the GL functions, as if linked.
 struct OsMesaApi {
+  void* library = nullptr;
   decltype(&OSMesaCreateContextExt) create = nullptr;
   decltype(&OSMesaDestroyContext) destroy = nullptr;
   decltype(&OSMesaMakeCurrent) make_current = nullptr;
@@ -31,7 +32,7 @@ const OsMesaApi& OsMesa() {
   static std::once_flag once;
   static std::string error;
   std::call_once(once, [] {
-    void* library = dlopen(kOsMesaLibrary, RTLD_NOW | RTLD_GLOBAL);
+    void* library = api.library = dlopen(kOsMesaLibrary, RTLD_NOW | RTLD_GLOBAL);
     if (!library) {
       error = std::string("cannot load ") + kOsMesaLibrary +
               " (is libosmesa6 installed?): " + dlerror();
@@ -56,8 +57,7 @@ const OsMesaApi& OsMesa() {
 }  // namespace
 
 void* GlFunction(const char* name) {
-  OsMesa();  // loads the library, or throws
-  void* function = dlsym(RTLD_DEFAULT, name);
+  void* function = dlsym(OsMesa().library, name);  // OsMesa() loads the library, or throws
   if (!function) throw std::runtime_error(std::string(kOsMesaLibrary) + " lacks " + name);
   return function;
 }
