@@ -68,8 +68,8 @@ std::vector<DescriptorAxis> ForagingScenario::DescriptorAxes() const {
 
 Descriptor ForagingScenario::TrialDescriptor(const TrialResult& result) const {
   // a trial that failed before its result may lack its terms: the axes' low ends
-  if (result.terms.size() < 6) return {0, 0};
-  return {result.terms[4], result.terms[5]};
+  if (result.terms.size() < foraging_term::kCount) return {0, 0};
+  return {result.terms[foraging_term::kMeanRange], result.terms[foraging_term::kMeanOpening]};
 }
 
 double ForagingScenario::WorstFitness() const {

@@ -31,16 +31,18 @@
 
 namespace swarmsense {
 
-// Fitness terms, in the order of TrialResult::terms.
-enum ForagingTerm {
-  kTermPreys,             // preys consumed (phi)
-  kTermBootstrap,         // Psi, eq. 3.4
-  kTermCollisionPenalty,  // Theta, eq. 3.5
-  kTermCollisionSteps,    // control steps in contact with a wall
-  kTermMeanRange,         // m, mean prey-sensor range over the trial
-  kTermMeanOpening,       // deg, mean prey-sensor opening over the trial
-  kForagingTermCount
+// Fitness terms: their indices in TrialResult::terms (terms[foraging_term::kPreys]).
+namespace foraging_term {
+enum {
+  kPreys,             // preys consumed (phi)
+  kBootstrap,         // Psi, eq. 3.4
+  kCollisionPenalty,  // Theta, eq. 3.5
+  kCollisionSteps,    // control steps in contact with a wall
+  kMeanRange,         // m, mean prey-sensor range over the trial
+  kMeanOpening,       // deg, mean prey-sensor opening over the trial
+  kCount
 };
+}  // namespace foraging_term
 
 class ForagingScenario : public Scenario {
  public:
@@ -53,7 +55,8 @@ class ForagingScenario : public Scenario {
   int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;
   double WorstFitness() const override;
-  // (mean prey-sensor range in m, mean opening in degrees) over the trial: terms 4 and 5
+  // (mean prey-sensor range in m, mean opening in degrees) over the trial: its terms
+  // foraging_term::kMeanRange and foraging_term::kMeanOpening
   std::vector<DescriptorAxis> DescriptorAxes() const override;
   Descriptor TrialDescriptor(const TrialResult& result) const override;
 

@@ -65,8 +65,8 @@ std::vector<DescriptorAxis> IntruderScenario::DescriptorAxes() const {
 
 Descriptor IntruderScenario::TrialDescriptor(const TrialResult& result) const {
   // a trial that failed before its result may lack its terms: the axes' low ends
-  if (result.terms.size() < kIntruderTermCount) return {0, 0};
-  return {result.terms[kIntruderTermDispersion], result.terms[kIntruderTermCloseness]};
+  if (result.terms.size() < intruder_term::kCount) return {0, 0};
+  return {result.terms[intruder_term::kDispersion], result.terms[intruder_term::kCloseness]};
 }
 
 std::unique_ptr<Episode> IntruderScenario::NewEpisode() const {
@@ -318,7 +318,7 @@ void IntruderScenario::View(const Episode& episode, SceneView* view) const {
   char caption[128];
   std::snprintf(caption, sizeof(caption), "%s  %d drones  covered %.0f%%",
                 config_.setup_name.c_str(), config_.drones,
-                100 * Result(episode).terms[kIntruderTermCovered]);
+                100 * Result(episode).terms[intruder_term::kCovered]);
   view->caption = caption;
   std::snprintf(caption, sizeof(caption), "intruder sensors %.3g m", config_.intruder_range);
   view->sector_names[0] = caption;
@@ -340,7 +340,7 @@ void IntruderScenario::TraceRow(const Episode& episode, std::vector<double>* row
   const TrialResult result = Result(episode);
   *row = {static_cast<double>(ep.step),
           ep.step * config_.control_dt,
-          result.terms[kIntruderTermCovered],
+          result.terms[intruder_term::kCovered],
           result.fitness,
           intruder.x,
           intruder.y,

@@ -31,14 +31,16 @@
 
 namespace swarmsense {
 
-// Terms of TrialResult, in order.
-enum IntruderTerm {
-  kIntruderTermCovered,         // fraction of steps the intruder was within a drone's range
-  kIntruderTermCloseness,       // mean of max(0, 1 - closest / closeness_range)
-  kIntruderTermFirstDetection,  // s until it was first within range (the trial's length if never)
-  kIntruderTermDispersion,      // mean over steps of the drones' mean distance to their centroid, m
-  kIntruderTermCount
+// Terms of TrialResult: their indices in TrialResult::terms (kCount of them).
+namespace intruder_term {
+enum {
+  kCovered,         // fraction of steps the intruder was within a drone's range
+  kCloseness,       // mean of max(0, 1 - closest / closeness_range)
+  kFirstDetection,  // s until it was first within range (the trial's length if never)
+  kDispersion,      // mean over steps of the drones' mean distance to their centroid, m
+  kCount
 };
+}  // namespace intruder_term
 
 class IntruderScenario : public Scenario {
  public:
@@ -51,7 +53,7 @@ class IntruderScenario : public Scenario {
   int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;
   double WorstFitness() const override { return -1.0; }
-  // (dispersion, closeness): the trial's kIntruderTermDispersion and kIntruderTermCloseness.
+  // (dispersion, closeness): the trial's terms intruder_term::kDispersion and kCloseness.
   std::vector<DescriptorAxis> DescriptorAxes() const override;
   Descriptor TrialDescriptor(const TrialResult& result) const override;
 

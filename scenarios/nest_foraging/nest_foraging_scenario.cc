@@ -73,8 +73,9 @@ std::vector<DescriptorAxis> NestForagingScenario::DescriptorAxes() const {
 
 Descriptor NestForagingScenario::TrialDescriptor(const TrialResult& result) const {
   // a trial that failed before its result may lack its terms: the axes' low ends
-  if (result.terms.size() < kNestForagingTermCount) return {0, 0};
-  return {result.terms[kNfTermNestDistance], result.terms[kNfTermCarrying]};
+  if (result.terms.size() < nest_foraging_term::kCount) return {0, 0};
+  return {result.terms[nest_foraging_term::kNestDistance],
+          result.terms[nest_foraging_term::kCarrying]};
 }
 
 double NestForagingScenario::WorstFitness() const {

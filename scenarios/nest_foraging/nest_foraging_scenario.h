@@ -33,15 +33,18 @@
 
 namespace swarmsense {
 
-enum NestForagingTerm {
-  kNfTermForaged,           // units delivered to the nest (FR)
-  kNfTermBootstrapCluster,  // the not-carrying part of the bootstrap sum
-  kNfTermBootstrapNest,     // the carrying part
-  kNfTermClustersDepleted,  // clusters emptied during the trial
-  kNfTermNestDistance,      // mean over robot-steps of the distance from the nest, m (descriptor)
-  kNfTermCarrying,          // fraction of robot-steps carrying a unit (descriptor)
-  kNestForagingTermCount
+// Terms of TrialResult: their indices in TrialResult::terms (kCount of them).
+namespace nest_foraging_term {
+enum {
+  kForaged,           // units delivered to the nest (FR)
+  kBootstrapCluster,  // the not-carrying part of the bootstrap sum
+  kBootstrapNest,     // the carrying part
+  kClustersDepleted,  // clusters emptied during the trial
+  kNestDistance,      // mean over robot-steps of the distance from the nest, m (descriptor)
+  kCarrying,          // fraction of robot-steps carrying a unit (descriptor)
+  kCount
 };
+}  // namespace nest_foraging_term
 
 class NestForagingScenario : public Scenario {
  public:

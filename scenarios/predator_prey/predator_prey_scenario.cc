@@ -125,8 +125,9 @@ std::vector<DescriptorAxis> PredatorPreyScenario::DescriptorAxes() const {
 
 Descriptor PredatorPreyScenario::TrialDescriptor(const TrialResult& result) const {
   // a trial that failed before its result may lack its terms: the axes' low ends
-  if (result.terms.size() < kPredatorPreyTermCount) return {0, 0};
-  return {result.terms[kPpTermDispersion], result.terms[kPpTermPreyDistance]};
+  if (result.terms.size() < predator_prey_term::kCount) return {0, 0};
+  return {result.terms[predator_prey_term::kDispersion],
+          result.terms[predator_prey_term::kPreyDistance]};
 }
 
 std::string PredatorPreyScenario::ConditionName(int condition) const {

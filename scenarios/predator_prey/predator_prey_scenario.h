@@ -32,16 +32,18 @@
 
 namespace swarmsense {
 
-// Terms of TrialResult, in order.
-enum PredatorPreyTerm {
-  kPpTermCaptured,      // preys consumed (NP)
-  kPpTermBootstrap,     // 1e-5 * sum of max(PL, PR), before dividing by the robots
-  kPpTermRobots,        // NR
-  kPpTermPreys,         // preys in the arena
-  kPpTermDispersion,    // mean over steps of the predators' mean distance to their centroid, m
-  kPpTermPreyDistance,  // mean over steps and predators of the distance to the closest prey, m
-  kPredatorPreyTermCount
+// Terms of TrialResult: their indices in TrialResult::terms (kCount of them).
+namespace predator_prey_term {
+enum {
+  kCaptured,      // preys consumed (NP)
+  kBootstrap,     // 1e-5 * sum of max(PL, PR), before dividing by the robots
+  kRobots,        // NR
+  kPreys,         // preys in the arena
+  kDispersion,    // mean over steps of the predators' mean distance to their centroid, m
+  kPreyDistance,  // mean over steps and predators of the distance to the closest prey, m
+  kCount
 };
+}  // namespace predator_prey_term
 
 class PredatorPreyScenario : public Scenario {
  public:
@@ -56,7 +58,8 @@ class PredatorPreyScenario : public Scenario {
   int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;
   double WorstFitness() const override { return -1.0; }
-  // (dispersion, prey_distance): the trial's kPpTermDispersion and kPpTermPreyDistance.
+  // (dispersion, prey_distance): the trial's terms predator_prey_term::kDispersion and
+  // kPreyDistance.
   std::vector<DescriptorAxis> DescriptorAxes() const override;
   Descriptor TrialDescriptor(const TrialResult& result) const override;
   int Conditions() const override { return static_cast<int>(config_.combinations.size()); }

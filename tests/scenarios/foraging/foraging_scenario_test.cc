@@ -87,7 +87,7 @@ TEST(ForagingScenario, GenomeLengthsAndNames) {
   EXPECT_EQ(genome.GenomeLength(), 119);  // 117 + 2
   EXPECT_EQ(dynamic.Name(), "foraging");
   EXPECT_EQ(genome.Setup(), "genome");
-  EXPECT_EQ(fixed.TermNames().size(), static_cast<size_t>(kForagingTermCount));
+  EXPECT_EQ(fixed.TermNames().size(), static_cast<size_t>(foraging_term::kCount));
   EXPECT_EQ(fixed.TrialSteps(), 3000);
   const std::vector<std::string> roles = genome.GeneRoles();
   ASSERT_EQ(roles.size(), 119u);
@@ -136,8 +136,8 @@ TEST(ForagingScenario, DynamicLimitsIgnoreFarPreysAndRenormaliseToTheCurrentRang
   EXPECT_EQ(t.pose().x, 0.0);
   EXPECT_EQ(t.pose().y, 0.0);
   const TrialResult r = s.Result(t.ep);
-  EXPECT_NEAR(r.terms[kTermMeanRange], 7.0 / 3.0, 1e-12);
-  EXPECT_NEAR(r.terms[kTermMeanOpening], 60.0, 1e-9);
+  EXPECT_NEAR(r.terms[foraging_term::kMeanRange], 7.0 / 3.0, 1e-12);
+  EXPECT_NEAR(r.terms[foraging_term::kMeanOpening], 60.0, 1e-9);
   ExpectNoMujocoWarnings(t.ep.data.get());
 }
 
@@ -172,8 +172,8 @@ TEST(ForagingScenario, GenomeEncodedLimitsAreDecodedFromTheLastTwoGenes) {
   // fixed for the whole trial
   EXPECT_DOUBLE_EQ(t.ep.range, 1.5);
   EXPECT_DOUBLE_EQ(t.ep.opening_used, 90 * kDeg);
-  EXPECT_NEAR(s.Result(t.ep).terms[kTermMeanRange], 1.5, 1e-12);
-  EXPECT_NEAR(s.Result(t.ep).terms[kTermMeanOpening], 90, 1e-9);
+  EXPECT_NEAR(s.Result(t.ep).terms[foraging_term::kMeanRange], 1.5, 1e-12);
+  EXPECT_NEAR(s.Result(t.ep).terms[foraging_term::kMeanOpening], 90, 1e-9);
 }
 
 TEST(ForagingScenario, GenomeEncodedExtremes) {
@@ -214,8 +214,8 @@ TEST(ForagingScenario, FixedSetupKeepsThreeMetresAndNinetyDegrees) {
   EXPECT_NEAR(t.ep.inputs[2], 0.2, 1e-12);
   EXPECT_DOUBLE_EQ(t.ep.range, 3.0);
   EXPECT_DOUBLE_EQ(t.ep.opening, 90 * kDeg);
-  EXPECT_NEAR(s.Result(t.ep).terms[kTermMeanRange], 3.0, 1e-12);
-  EXPECT_NEAR(s.Result(t.ep).terms[kTermMeanOpening], 90.0, 1e-9);
+  EXPECT_NEAR(s.Result(t.ep).terms[foraging_term::kMeanRange], 3.0, 1e-12);
+  EXPECT_NEAR(s.Result(t.ep).terms[foraging_term::kMeanOpening], 90.0, 1e-9);
 }
 
 TEST(ForagingScenario, WallSensorInputsNearTheEastWall) {
@@ -422,9 +422,9 @@ TEST(ForagingScenario, ActiveActuatorConsumesThePreyUnderTheRobotAndReplacesIt) 
   EXPECT_EQ(t.pose().x, 0.0);
   EXPECT_EQ(t.pose().y, 0.0);
   const TrialResult r = s.Result(t.ep);
-  EXPECT_EQ(r.terms[kTermPreys], 2.0);
-  EXPECT_EQ(r.terms[kTermCollisionSteps], 0.0);
-  EXPECT_DOUBLE_EQ(r.fitness, 2.0 + r.terms[kTermBootstrap]);
+  EXPECT_EQ(r.terms[foraging_term::kPreys], 2.0);
+  EXPECT_EQ(r.terms[foraging_term::kCollisionSteps], 0.0);
+  EXPECT_DOUBLE_EQ(r.fitness, 2.0 + r.terms[foraging_term::kBootstrap]);
 }
 
 TEST(ForagingScenario, InactiveActuatorConsumesNothing) {
@@ -470,16 +470,16 @@ TEST(ForagingScenario, BootstrapTermForAConstantClosestDistance) {
     EXPECT_DOUBLE_EQ(t.ep.closest_prey, c);
     const TrialResult r = s.Result(t.ep);
     const double expected = 20 * (1.5 - c) / 1.5 * 5e-6;
-    EXPECT_NEAR(r.terms[kTermBootstrap], expected, 1e-18);
+    EXPECT_NEAR(r.terms[foraging_term::kBootstrap], expected, 1e-18);
     EXPECT_NEAR(r.fitness, expected, 1e-18);  // no prey, no collision
-    EXPECT_EQ(r.terms[kTermPreys], 0.0);
-    EXPECT_EQ(r.terms[kTermCollisionPenalty], 0.0);
+    EXPECT_EQ(r.terms[foraging_term::kPreys], 0.0);
+    EXPECT_EQ(r.terms[foraging_term::kCollisionPenalty], 0.0);
   }
   // C = 1: +3.3333e-5; C = 2: -3.3333e-5 (negative beyond 1.5 m, as eq. 3.4 is written)
   Trial t(s, BiasGenome(s, {}));
   t.ep.preys[0] = {2, 0};
   t.Steps(20);
-  EXPECT_NEAR(s.Result(t.ep).terms[kTermBootstrap], -20.0 / 3.0 * 5e-6, 1e-18);
+  EXPECT_NEAR(s.Result(t.ep).terms[foraging_term::kBootstrap], -20.0 / 3.0 * 5e-6, 1e-18);
 }
 
 TEST(ForagingScenario, DrivingIntoAWallIsPenalisedEveryStep) {
@@ -490,9 +490,9 @@ TEST(ForagingScenario, DrivingIntoAWallIsPenalisedEveryStep) {
   Trial t(s, BiasGenome(s, {{kLeft, 10}, {kRight, 10}}), 1, {4.0 - 0.0375 - 0.0025, 0, 0});
   t.Steps(10);
   const TrialResult r = s.Result(t.ep);
-  EXPECT_EQ(r.terms[kTermCollisionSteps], 10.0);
-  EXPECT_NEAR(r.terms[kTermCollisionPenalty], 10 * 1e-6, 1e-18);
-  EXPECT_NEAR(r.fitness, r.terms[kTermBootstrap] - 10e-6, 1e-18);
+  EXPECT_EQ(r.terms[foraging_term::kCollisionSteps], 10.0);
+  EXPECT_NEAR(r.terms[foraging_term::kCollisionPenalty], 10 * 1e-6, 1e-18);
+  EXPECT_NEAR(r.fitness, r.terms[foraging_term::kBootstrap] - 10e-6, 1e-18);
   EXPECT_NEAR(t.pose().x, 4.0 - 0.0375, 0.005);  // held by the wall
   ExpectNoMujocoWarnings(t.ep.data.get());
 }
@@ -531,7 +531,7 @@ TEST(ForagingScenario, SameSeedSameTrialOtherSeedOtherTrial) {
   const TrialResult other = RunTrial(s, *first, genome, TrialId(8));
   for (const TrialResult* r : {&a, &b, &again, &other}) {
     EXPECT_FALSE(r->failed) << r->failure;
-    ASSERT_EQ(r->terms.size(), static_cast<size_t>(kForagingTermCount));
+    ASSERT_EQ(r->terms.size(), static_cast<size_t>(foraging_term::kCount));
   }
   EXPECT_EQ(a.seed, 7u);
   EXPECT_EQ(a.fitness, b.fitness);
@@ -540,7 +540,7 @@ TEST(ForagingScenario, SameSeedSameTrialOtherSeedOtherTrial) {
   EXPECT_EQ(a.terms, again.terms);
   EXPECT_EQ(first->step, 400);
   // another seed: other preys and noise, so at least the bootstrap term differs
-  EXPECT_NE(a.terms[kTermBootstrap], other.terms[kTermBootstrap]);
+  EXPECT_NE(a.terms[foraging_term::kBootstrap], other.terms[foraging_term::kBootstrap]);
   EXPECT_NE(a.fitness, other.fitness);
   EXPECT_GT(a.fitness, s.WorstFitness());
 }

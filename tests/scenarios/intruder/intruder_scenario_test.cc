@@ -88,16 +88,16 @@ TEST(Intruder, FitnessIsTheCoveredFractionPlusCloseness) {
   Placed p(near, {{0, 0, 0}}, {5, 0, 0});
   for (int s = 0; s < 50; ++s) p.task.Step(p.ep);
   TrialResult r = p.task.Result(p.ep);
-  EXPECT_NEAR(r.terms[kIntruderTermCovered], 1.0, 1e-12);
-  EXPECT_NEAR(r.terms[kIntruderTermCloseness], 1 - 5.0 / 40, 1e-9);
-  EXPECT_NEAR(r.terms[kIntruderTermFirstDetection], 0.1, 1e-12);  // scored after the first step
+  EXPECT_NEAR(r.terms[intruder_term::kCovered], 1.0, 1e-12);
+  EXPECT_NEAR(r.terms[intruder_term::kCloseness], 1 - 5.0 / 40, 1e-9);
+  EXPECT_NEAR(r.terms[intruder_term::kFirstDetection], 0.1, 1e-12);  // scored after the first step
   EXPECT_NEAR(r.fitness, 1 + 0.01 * (1 - 5.0 / 40), 1e-9);
   // 30 m away: never covered, closeness 0.25, first detection = the trial's 5 s
   Placed far(near, {{0, 0, 0}}, {30, 0, 0});
   for (int s = 0; s < 50; ++s) far.task.Step(far.ep);
   r = far.task.Result(far.ep);
-  EXPECT_NEAR(r.terms[kIntruderTermCovered], 0.0, 1e-12);
-  EXPECT_NEAR(r.terms[kIntruderTermFirstDetection], 5.0, 1e-12);
+  EXPECT_NEAR(r.terms[intruder_term::kCovered], 0.0, 1e-12);
+  EXPECT_NEAR(r.terms[intruder_term::kFirstDetection], 5.0, 1e-12);
   EXPECT_NEAR(r.fitness, 0.01 * 0.25, 1e-9);
 }
 

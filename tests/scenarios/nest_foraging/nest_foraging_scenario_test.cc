@@ -198,9 +198,9 @@ TEST(NestForaging, FitnessTermsOfAScriptedTwoRobotTrajectory) {
   t.ep().carrying[0] = 1;
   for (int s = 0; s < 5; ++s) t.Step();
   const TrialResult r = t.e.scenario->Result(*t.episode);
-  EXPECT_EQ(r.terms[kNfTermForaged], 0);
-  EXPECT_NEAR(r.terms[kNfTermBootstrapNest], 5 * (120.0 - 10) / 120 * 1e-5, 1e-18);
-  EXPECT_NEAR(r.terms[kNfTermBootstrapCluster], 5 * (120.0 - 20) / 120 * 1e-6, 1e-18);
+  EXPECT_EQ(r.terms[nest_foraging_term::kForaged], 0);
+  EXPECT_NEAR(r.terms[nest_foraging_term::kBootstrapNest], 5 * (120.0 - 10) / 120 * 1e-5, 1e-18);
+  EXPECT_NEAR(r.terms[nest_foraging_term::kBootstrapCluster], 5 * (120.0 - 20) / 120 * 1e-6, 1e-18);
   EXPECT_NEAR(r.fitness, 5 * (110.0 / 120 * 1e-5 + 100.0 / 120 * 1e-6), 1e-18);
 }
 
@@ -256,7 +256,8 @@ TEST(NestForaging, ARobotFarFromTheClusterEarnsNothingAndLosesNothing) {
     for (int s = 0; s < 4; ++s) t.Step();
     const TrialResult r = t.e.scenario->Result(*t.episode);
     const double far = literal ? 4 * (120.0 - 150) / 120 * 1e-6 : 0.0;
-    EXPECT_NEAR(r.terms[kNfTermBootstrapCluster], far + 4 * (120.0 - 60) / 120 * 1e-6, 1e-18);
+    EXPECT_NEAR(r.terms[nest_foraging_term::kBootstrapCluster], far + 4 * (120.0 - 60) / 120 * 1e-6,
+                1e-18);
   }
 }
 

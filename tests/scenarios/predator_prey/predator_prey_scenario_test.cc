@@ -404,9 +404,9 @@ TEST(PredatorPrey, CaptureCountsAndTheCapturedPreyReappearsAwayFromPredators) {
     EXPECT_GE((p.GetPose(ep.data).position() - prey).norm(), 1.0 - 0.02);
   // fitness (eq. 4.2): (captured + 1e-5 * sum of max eye readings) / robots
   const TrialResult r = e.scenario->Result(ep);
-  EXPECT_NEAR(r.fitness, (1 + r.terms[kPpTermBootstrap]) / 5, 1e-15);
-  EXPECT_EQ(r.terms[kPpTermRobots], 5);
-  EXPECT_EQ(r.terms[kPpTermPreys], 2);
+  EXPECT_NEAR(r.fitness, (1 + r.terms[predator_prey_term::kBootstrap]) / 5, 1e-15);
+  EXPECT_EQ(r.terms[predator_prey_term::kRobots], 5);
+  EXPECT_EQ(r.terms[predator_prey_term::kPreys], 2);
 }
 
 TEST(PredatorPrey, DescriptorIsTheSwarmsDispersionAndItsDistanceToPreys) {
