@@ -120,6 +120,7 @@ target_compile_definitions(swarmsense_core PUBLIC
 add_library(swarmsense_scenarios STATIC
   scenarios/registry.cc
   scenarios/common/scenario_config.cc
+  scenarios/common/common_config.cc
   scenarios/common/robot_sites.cc
   scenarios/common/swarm_scene.cc
   scenarios/common/thrust_view.cc

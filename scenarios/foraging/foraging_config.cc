@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scenarios/common/common_config.h"
 #include "scenarios/common/scenario_config.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
@@ -32,13 +33,8 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   c.setup = c.setup_name == "fixed"    ? SensorSetup::kFixed
             : c.setup_name == "genome" ? SensorSetup::kGenome
                                        : SensorSetup::kDynamic;
-  c.fidelity = ReadFidelity(root);
-  c.water = ReadWater(root);
-  // controller
-  ReadController(root, c.setup == SensorSetup::kDynamic ? 3 : 6, &c.hidden, &c.ctrnn);
-  // trial
-  ConfigNode trial = root.Child("trial");
-  ReadTrialLength(trial, &c.steps, &c.control_dt);
+  // fidelity, water, controller, trial
+  ReadCommonSections(root, c.setup == SensorSetup::kDynamic ? 3 : 6, &c);
   // arena
   ConfigNode arena = root.Child("arena");
   c.arena_size = arena.Number("size", c.arena_size, 0.5, 1000);
@@ -47,11 +43,7 @@ ForagingConfig ReadForagingConfig(ConfigNode& root) {
   c.preys = static_cast<int>(arena.Integer("preys", c.preys, 1, 10000));
   // robot
   ConfigNode robot = root.Child("robot");
-  c.model_path = ReadModelPath(robot, c.fidelity, "foraging_robot");
-  c.max_speed = robot.Number("max_speed", c.max_speed, 1e-4, 100);
-  c.wheel_noise = robot.Number("wheel_noise", c.wheel_noise, 0, 1);
-  c.faults = ReadFaults(root, c.wheel_noise);  // faults.actuators.wheel_noise wins
-  c.wheel_noise = c.faults.actuators.wheel_noise;
+  ReadRobotDrive(robot, root, "foraging_robot", &c.model_path, &c.max_speed, &c);
   c.consume_radius = robot.Number("consume_radius", c.consume_radius, 0, 100);
   // sensors
   ConfigNode sensors = root.Child("sensors");

@@ -5,10 +5,8 @@
 
 #include <string>
 
+#include "scenarios/common/common_config.h"
 #include "src/config/config_node.h"
-#include "src/control/ctrnn.h"
-#include "src/faults/fault_config.h"
-#include "src/physics/diff_drive.h"
 #include "src/sensors/ray_scanner.h"
 
 namespace swarmsense {
@@ -20,17 +18,12 @@ enum class SensorSetup {
   kDynamic,  // two extra network outputs, every control step
 };
 
-struct ForagingConfig {
+// The common sections (fidelity, water, controller, trial, wheel noise, faults, physics step:
+// scenarios/common/common_config.h) and the task's own keys.
+struct ForagingConfig : CommonConfig {
+  ForagingConfig() : CommonConfig(/*hidden=*/3, /*steps=*/3000) {}
   SensorSetup setup = SensorSetup::kDynamic;
   std::string setup_name = "dynamic";
-  Fidelity fidelity = Fidelity::kKinematic;
-  Water water;  // the aquatic fidelity's
-  // controller
-  int hidden = 3;
-  CtrnnOptions ctrnn;
-  // trial
-  int steps = 3000;
-  double control_dt = 0.1;  // s
   // arena
   double arena_size = 8.0;       // m, inner side of the square
   double wall_thickness = 0.05;  // m
@@ -39,8 +32,6 @@ struct ForagingConfig {
   // robot
   std::string model_path;           // MJCF of the robot for the fidelity
   double max_speed = 0.1;           // m/s per wheel
-  double wheel_noise = 0.05;        // sd of the multiplicative wheel-speed noise
-  FaultConfig faults;               // the faults: section (src/faults/fault_config.h)
   double consume_radius = 0.15;     // m, centre to centre
   bool stop_while_picking = false;  // jbot_compat.stop_while_picking
   // sensors (angles in radians here, degrees in the file)
@@ -62,9 +53,6 @@ struct ForagingConfig {
   double bootstrap_distance = 1.5;  // m
   double bootstrap_weight = 5e-6;
   double collision_penalty = 1e-6;
-  // physics
-  double timestep =
-      0.1;  // s, MuJoCo step for the fidelity (the kinematic default: one per control step)
 };
 
 // Reads the scenario's keys from the config root (throws InputError on bad input).

@@ -1,5 +1,6 @@
 #include "scenarios/intruder/intruder_config.h"
 
+#include "scenarios/common/common_config.h"
 #include "scenarios/common/scenario_config.h"
 
 namespace swarmsense {
@@ -9,22 +10,13 @@ IntruderConfig ReadIntruderConfig(ConfigNode& root) {
   c.setup_name = root.Choice("setup", "collective", {"collective", "onboard"});
   c.sensing =
       c.setup_name == "collective" ? IntruderSensing::kCollective : IntruderSensing::kOnboard;
-  // boats: a kinematic twin and the hull on water, no wheels
-  c.fidelity = ReadFidelity(root, "intruder", IntruderFidelities());
-  c.water = ReadWater(root);
-  ReadController(root, c.hidden, &c.hidden, &c.ctrnn);
-  // trial and area
-  ConfigNode trial = root.Child("trial");
-  ReadTrialLength(trial, &c.steps, &c.control_dt);
+  // boats: a kinematic twin and the hull on water, no wheels; controller, trial and area
+  ReadCommonSections(root, c.hidden, &c, "intruder", IntruderFidelities());
   c.area_size = root.Child("area").Number("size", c.area_size, 1, 100000);
   // the swarm and the intruder
   ConfigNode drones = root.Child("drones");
   c.drones = static_cast<int>(drones.Integer("count", c.drones, 1, 10000));
-  c.drone_model = ReadModelPath(drones, c.fidelity, "drone");
-  c.drone_speed = drones.Number("max_speed", c.drone_speed, 1e-4, 100);
-  c.wheel_noise = drones.Number("wheel_noise", c.wheel_noise, 0, 1);
-  c.faults = ReadFaults(root, c.wheel_noise);  // faults.actuators.wheel_noise wins
-  c.wheel_noise = c.faults.actuators.wheel_noise;
+  ReadRobotDrive(drones, root, "drone", &c.drone_model, &c.drone_speed, &c);
   c.start_radius = drones.Number("start_radius", c.start_radius, 0, 10000);
   c.start_where = drones.Where("start_radius");
   c.start_spacing = drones.Number("start_spacing", c.start_spacing, 0, 100);

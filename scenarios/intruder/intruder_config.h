@@ -8,10 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/common/common_config.h"
 #include "src/config/config_node.h"
-#include "src/control/ctrnn.h"
-#include "src/faults/fault_config.h"
-#include "src/physics/diff_drive.h"
 
 namespace swarmsense {
 
@@ -30,24 +28,17 @@ enum class IntruderSensing {
 // The intruder's fastest set-point over its cruise speed: it steers with cruise * (1 -+ turn / 2).
 inline constexpr double kIntruderTurnSpeedUp = 1.5;
 
-struct IntruderConfig {
+// The common sections (fidelity, water, controller, trial, wheel noise, faults, physics step:
+// scenarios/common/common_config.h) and the task's own keys; a trial is 3000 steps (300 s).
+struct IntruderConfig : CommonConfig {
+  IntruderConfig() : CommonConfig(/*hidden=*/6, /*steps=*/3000) {}
   IntruderSensing sensing = IntruderSensing::kCollective;
   std::string setup_name = "collective";
-  Fidelity fidelity = Fidelity::kKinematic;
-  Water water;
-  // controller
-  int hidden = 6;
-  CtrnnOptions ctrnn;
-  // trial
-  int steps = 3000;         // 300 s
-  double control_dt = 0.1;  // s
-  double area_size = 80;    // m, the square the intruder's waypoints lie in (open water)
+  double area_size = 80;  // m, the square the intruder's waypoints lie in (open water)
   // drones
   int drones = 8;
   std::string drone_model;
   double drone_speed = 1.5;    // m/s, set-points at most this
-  double wheel_noise = 0.05;   // multiplicative noise on the set-points
-  FaultConfig faults;          // the faults: section (src/faults/fault_config.h)
   double start_radius = 5;     // m, drones start uniformly in this disc at the centre
   double start_spacing = 1.5;  // m, at least this far apart (centre to centre)
   std::string start_where;     // "file:line: drones.start_radius", for messages
@@ -67,8 +58,6 @@ struct IntruderConfig {
   // closeness_weight * the mean over steps of max(0, 1 - closest drone distance / closeness_range)
   double closeness_weight = 0.01;
   double closeness_range = 40;
-  // physics
-  double timestep = 0.1;  // s
 };
 
 // Reads the scenario's keys from the config root (throws InputError on bad input).

@@ -1,5 +1,6 @@
 #include "scenarios/nest_foraging/nest_foraging_config.h"
 
+#include "scenarios/common/common_config.h"
 #include "scenarios/common/scenario_config.h"
 #include "src/core/input_error.h"
 
@@ -13,11 +14,8 @@ NestForagingConfig ReadNestForagingConfig(ConfigNode& root) {
   c.sensing = c.setup_name == "collective" ? ResourceSensing::kCollective
               : c.setup_name == "onboard"  ? ResourceSensing::kOnboard
                                            : ResourceSensing::kIdeal;
-  c.fidelity = ReadFidelity(root);
-  c.water = ReadWater(root);
-  ReadController(root, c.hidden, &c.hidden, &c.ctrnn);
-  ConfigNode trial = root.Child("trial");
-  ReadTrialLength(trial, &c.steps, &c.control_dt);
+  // fidelity, water, controller, trial and its swarm
+  ConfigNode trial = ReadCommonSections(root, c.hidden, &c);
   c.robots = static_cast<int>(trial.Integer("robots", c.robots, 1, 10000));
   c.start_where = trial.Where("robots");
   // the world: nest, clusters and the square they appear in
@@ -28,11 +26,7 @@ NestForagingConfig ReadNestForagingConfig(ConfigNode& root) {
   c.min_units = static_cast<int>(world.Integer("min_units", c.min_units, 1, 100000));
   c.max_units = static_cast<int>(world.Integer("max_units", c.max_units, c.min_units, 100000));
   ConfigNode robot = root.Child("robot");
-  c.model = ReadModelPath(robot, c.fidelity, "forager");
-  c.max_speed = robot.Number("max_speed", c.max_speed, 1e-4, 100);
-  c.wheel_noise = robot.Number("wheel_noise", c.wheel_noise, 0, 1);
-  c.faults = ReadFaults(root, c.wheel_noise);  // faults.actuators.wheel_noise wins
-  c.wheel_noise = c.faults.actuators.wheel_noise;
+  ReadRobotDrive(robot, root, "forager", &c.model, &c.max_speed, &c);
   c.start_gap = robot.Number("start_gap", c.start_gap, 0, 100);
   // sensors
   ConfigNode sensors = root.Child("sensors");

@@ -6,11 +6,9 @@
 
 #include <string>
 
+#include "scenarios/common/common_config.h"
 #include "scenarios/common/sensor_profiles.h"
 #include "src/config/config_node.h"
-#include "src/control/ctrnn.h"
-#include "src/faults/fault_config.h"
-#include "src/physics/diff_drive.h"
 
 namespace swarmsense {
 
@@ -20,18 +18,13 @@ enum class ResourceSensing {
   kIdeal,       // 4 resource sensors of 120 m all around, no memory
 };
 
-struct NestForagingConfig {
+// The common sections (fidelity, water, controller, trial, wheel noise, faults, physics step:
+// scenarios/common/common_config.h) and the task's own keys.
+struct NestForagingConfig : CommonConfig {
+  NestForagingConfig() : CommonConfig(/*hidden=*/10, /*steps=*/5000) {}
   ResourceSensing sensing = ResourceSensing::kCollective;
   std::string setup_name = "collective";
-  Fidelity fidelity = Fidelity::kKinematic;
-  Water water;  // the aquatic fidelity's
-  // controller
-  int hidden = 10;
-  CtrnnOptions ctrnn;
-  // trial
-  int steps = 5000;
-  double control_dt = 0.1;  // s
-  int robots = 10;
+  int robots = 10;  // trial.robots
   // world (m)
   double area = 120.0;  // side of the square around the nest where clusters appear
   double nest_radius = 3.0;
@@ -39,9 +32,7 @@ struct NestForagingConfig {
   int min_units = 5, max_units = 15;
   // robot
   std::string model;
-  double max_speed = 1.0;  // m/s
-  double wheel_noise = 0.05;
-  FaultConfig faults;       // the faults: section (src/faults/fault_config.h)
+  double max_speed = 1.0;   // m/s
   double start_gap = 0.1;   // m, least gap between two robots at the start
   std::string start_where;  // "file:line: trial.robots", for messages
   // sensors (angles in radians here, degrees in the file)
@@ -61,8 +52,6 @@ struct NestForagingConfig {
   // fitness (eq. 4.4-4.5)
   double cluster_weight = 1e-6, nest_weight = 1e-5;
   bool literal_bootstrap = false;  // true: (S - D) / S as written, negative beyond S
-  // physics
-  double timestep = 0.1;
 };
 
 // Reads the scenario's keys from the config root (throws InputError on bad input).

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "scenarios/common/common_config.h"
 #include "scenarios/common/scenario_config.h"
 #include "src/core/files.h"
 #include "src/core/input_error.h"
@@ -45,12 +46,8 @@ PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
   c.sensing = c.setup_name == "collective" ? PreySensing::kCollective
               : c.setup_name == "onboard"  ? PreySensing::kOnboard
                                            : PreySensing::kIdeal;
-  c.fidelity = ReadFidelity(root);
-  c.water = ReadWater(root);
-  ReadController(root, c.hidden, &c.hidden, &c.ctrnn);
-  // trial and its (robots, preys) combinations
-  ConfigNode trial = root.Child("trial");
-  ReadTrialLength(trial, &c.steps, &c.control_dt);
+  // fidelity, water, controller, trial and its (robots, preys) combinations
+  ReadCommonSections(root, c.hidden, &c);
   ConfigNode combos = root.Child("combinations");
   const std::vector<int64_t> robots = combos.IntegerList("robots", {5, 10, 20}, 1, 10000);
   const std::vector<int64_t> preys = combos.IntegerList("preys", {2, 5, 10}, 1, 10000);
@@ -62,11 +59,7 @@ PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
   c.wall_height = arena.Number("wall_height", c.wall_height, 0.01, 10);
   // predators and preys
   ConfigNode predator = root.Child("predator");
-  c.predator_model = ReadModelPath(predator, c.fidelity, "epuck");
-  c.predator_speed = predator.Number("max_speed", c.predator_speed, 1e-4, 100);
-  c.wheel_noise = predator.Number("wheel_noise", c.wheel_noise, 0, 1);
-  c.faults = ReadFaults(root, c.wheel_noise);  // faults.actuators.wheel_noise wins
-  c.wheel_noise = c.faults.actuators.wheel_noise;
+  ReadRobotDrive(predator, root, "epuck", &c.predator_model, &c.predator_speed, &c);
   c.capture_radius = predator.Number("capture_radius", c.capture_radius, 0, 100);
   c.start_square = predator.Number("start_square", c.start_square, 0, 1000);
   c.start_where = predator.Where("start_square");

@@ -7,11 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/common/common_config.h"
 #include "scenarios/common/sensor_profiles.h"
 #include "src/config/config_node.h"
-#include "src/control/ctrnn.h"
-#include "src/faults/fault_config.h"
-#include "src/physics/diff_drive.h"
 #include "src/sensors/bearing_tracker.h"
 
 namespace swarmsense {
@@ -29,17 +27,12 @@ struct Combination {
   int preys = 2;
 };
 
-struct PredatorPreyConfig {
+// The common sections (fidelity, water, controller, trial, wheel noise, faults, physics step:
+// scenarios/common/common_config.h) and the task's own keys.
+struct PredatorPreyConfig : CommonConfig {
+  PredatorPreyConfig() : CommonConfig(/*hidden=*/10, /*steps=*/5000) {}
   PreySensing sensing = PreySensing::kCollective;
   std::string setup_name = "collective";
-  Fidelity fidelity = Fidelity::kKinematic;
-  Water water;  // the aquatic fidelity's
-  // controller
-  int hidden = 10;
-  CtrnnOptions ctrnn;
-  // trial
-  int steps = 5000;
-  double control_dt = 0.1;                // s
   std::vector<Combination> combinations;  // robots-major order of the two lists
   // arena
   double arena_size = 10.0;  // m
@@ -47,9 +40,7 @@ struct PredatorPreyConfig {
   double wall_height = 0.1;
   // predators
   std::string predator_model;
-  double predator_speed = 0.1;  // m/s
-  double wheel_noise = 0.05;
-  FaultConfig faults;            // the faults: section (src/faults/fault_config.h)
+  double predator_speed = 0.1;   // m/s
   double capture_radius = 0.15;  // m, centre to centre
   double start_square = 0.5;     // m, side of the start square at the centre (grows for
                                  // swarms that do not fit: scenarios/common/start_layout.h)
@@ -86,8 +77,6 @@ struct PredatorPreyConfig {
   double track_timeout = 1.0;  // s: a track nobody saw for longer is dropped
   // fitness (eq. 4.2-4.3)
   double bootstrap_weight = 1e-5;
-  // physics
-  double timestep = 0.1;  // s
 };
 
 // Reads the scenario's keys from the config root (throws InputError on bad input).
