@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "src/config/config_node.h"
@@ -10,6 +11,19 @@
 #include "src/physics/diff_drive.h"
 
 namespace swarmsense {
+
+// `setup:` at the config's root: one of the names of `setups` (default `default_name`), into
+// `name`; returns the setup of that name.
+template <typename Setup>
+Setup ReadSetup(ConfigNode& root, const std::string& default_name,
+                const std::vector<std::pair<std::string, Setup>>& setups, std::string* name) {
+  std::vector<std::string> names;
+  for (const auto& setup : setups) names.push_back(setup.first);
+  *name = root.Choice("setup", default_name, names);
+  for (const auto& setup : setups)
+    if (setup.first == *name) return setup.second;
+  return setups.front().second;  // not reached: Choice allows only the names
+}
 
 // `controller: {hidden, euler_step}`: the hidden layer's size (default `default_hidden`) and
 // the CTRNN's integration step, into `hidden` and `options`.

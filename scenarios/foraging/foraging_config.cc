@@ -29,10 +29,11 @@ static void ReadScanner(ConfigNode node, ForagingConfig& c) {
 
 ForagingConfig ReadForagingConfig(ConfigNode& root) {
   ForagingConfig c;
-  c.setup_name = root.Choice("setup", "dynamic", {"fixed", "genome", "dynamic"});
-  c.setup = c.setup_name == "fixed"    ? SensorSetup::kFixed
-            : c.setup_name == "genome" ? SensorSetup::kGenome
-                                       : SensorSetup::kDynamic;
+  c.setup = ReadSetup<SensorSetup>(root, "dynamic",
+                                   {{"fixed", SensorSetup::kFixed},
+                                    {"genome", SensorSetup::kGenome},
+                                    {"dynamic", SensorSetup::kDynamic}},
+                                   &c.setup_name);
   // fidelity, water, controller, trial
   ReadCommonSections(root, c.setup == SensorSetup::kDynamic ? 3 : 6, &c);
   // arena

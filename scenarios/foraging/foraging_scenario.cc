@@ -16,13 +16,10 @@ namespace {
 
 constexpr double kPreyMargin = 0.05;  // m, closest a prey centre comes to a wall's inner face
 
-ForagingEpisode& Cast(Episode& e) { return static_cast<ForagingEpisode&>(e); }
-const ForagingEpisode& Cast(const Episode& e) { return static_cast<const ForagingEpisode&>(e); }
-
 }  // namespace
 
 ForagingScenario::ForagingScenario(const ForagingConfig& config)
-    : config_(config), world_(BuildForagingWorld(config)) {
+    : SingleSceneScenario("foraging", config, BuildForagingWorld) {
   layout_.inputs =
       config.prey_sensors + config.wall_sensors + (config.scanner_on ? config.scanner.bins : 0);
   layout_.hidden = config.hidden;
@@ -81,10 +78,9 @@ double ForagingScenario::WorstFitness() const {
 }
 
 std::unique_ptr<Episode> ForagingScenario::NewEpisode() const {
-  auto episode = std::make_unique<ForagingEpisode>();
-  episode->data = MakeData(world_.model.get());
-  episode->preys.resize(config_.preys);
-  episode->inputs.resize(layout_.inputs);
+  std::unique_ptr<Episode> episode = SingleSceneScenario::NewEpisode();
+  Cast(*episode).preys.resize(config_.preys);
+  Cast(*episode).inputs.resize(layout_.inputs);
   return episode;
 }
 
@@ -101,16 +97,11 @@ static Vec2 FreePosition(const ForagingConfig& c, Rng& rng, const Vec2& robot) {
 
 void ForagingScenario::Begin(Episode& episode, std::span<const double> genome,
                              const TrialId& trial) const {
-  const uint64_t seed = trial.seed;
   ForagingEpisode& ep = Cast(episode);
   const mjModel* m = world_.model.get();
   mjData* d = ep.data.get();
-  // fresh state, streams and controller
-  mj_resetData(m, d);
-  ep.step = 0;
-  ep.world_rng = Rng(DeriveSeed(seed, RngPurpose::kTrialWorld, {}));
-  ep.noise_rng = Rng(DeriveSeed(seed, RngPurpose::kTrialNoise, {}));
-  ep.faults.Draw(config_.faults, seed, 1, input_kinds_, config_.steps, config_.control_dt);
+  // fresh state, streams, faults and controller
+  BeginTrial(ep, m, d, trial, 1);
   ep.network = Ctrnn(layout_, config_.ctrnn, genome);
   // robot at the centre with a random heading, preys uniform
   world_.robot.SetPose(m, d, {0, 0, ep.world_rng.Uniform(-M_PI, M_PI)});
@@ -218,15 +209,17 @@ void ForagingScenario::Act(Episode& episode, std::span<const double> outputs) co
     ep.scan_turn = (out[scan_output_ + 1] - 0.5) * 2 * M_PI;
   }
   // simulate, noting any contact with a wall
-  bool touched_wall = false;
-  for (int i = 0; i < world_.substeps; ++i) {
-    world_.robot.Drive(d, ep.wheel_left, ep.wheel_right);
-    const bool stopped = world_.walls.Clip(m, d);
-    mj_step(m, d);
-    world_.speed_limit.Apply(m, d);
-    touched_wall =
-        touched_wall || stopped || TouchesGroup(m, d, world_.robot.base_body(), kWallGroup);
-  }
+  bool touched_wall = false, stopped = false;
+  StepPhysics(
+      m, d, world_.speed_limit,
+      [&] {
+        world_.robot.Drive(d, ep.wheel_left, ep.wheel_right);
+        stopped = world_.walls.Clip(m, d);
+      },
+      [&] {
+        touched_wall =
+            touched_wall || stopped || TouchesGroup(m, d, world_.robot.base_body(), kWallGroup);
+      });
   // score at the new position
   const Vec2 robot = world_.robot.GetPose(d).position();
   double closest2 = INFINITY;
@@ -240,14 +233,6 @@ void ForagingScenario::Act(Episode& episode, std::span<const double> outputs) co
   ep.wall_range_sum += ep.wall_range_used;
   ep.scan_fov_sum += ep.scan_fov_used;
   ++ep.step;
-}
-
-std::span<const double> ForagingScenario::Inputs(const Episode& episode) const {
-  return Cast(episode).inputs;
-}
-
-std::string ForagingScenario::Problem(const Episode& episode) const {
-  return SimulationProblem(world_.model.get(), Cast(episode).data.get());
 }
 
 TrialResult ForagingScenario::Result(const Episode& episode) const {
@@ -265,10 +250,6 @@ TrialResult ForagingScenario::Result(const Episode& episode) const {
   if (config_.scanner_on) r.terms.push_back(ep.scan_fov_sum / steps * 180 / M_PI);
   r.fitness = ep.preys_consumed + ep.bootstrap - penalty;
   return r;
-}
-
-const mjData* ForagingScenario::PhysicsState(const Episode& episode) const {
-  return Cast(episode).data.get();
 }
 
 void ForagingScenario::View(const Episode& episode, SceneView* view) const {
@@ -358,31 +339,23 @@ void ForagingScenario::TraceRow(const Episode& episode, std::vector<double>* row
 }
 
 TrialStateLayout ForagingScenario::StateLayout(const Episode&) const {
-  TrialStateLayout layout;
-  const std::vector<std::string> columns = TraceColumns();
   // inputs as in the trace (prey_k, wall_k), outputs as in the header
-  for (int k = 0; k < layout_.inputs; ++k) layout.input_names.push_back(columns[11 + k]);
-  layout.output_names = OutputNames();
-  layout.hidden = layout_.hidden;
-  layout.control_dt = config_.control_dt;
-  layout.counter_names = TermNames();
-  layout.counter_names.push_back("fitness");
+  const std::vector<std::string> columns = TraceColumns();
+  TrialStateLayout layout = CommonStateLayout(
+      std::vector<std::string>(columns.begin() + 11, columns.begin() + 11 + layout_.inputs),
+      OutputNames());
   layout.constants = {{"arena_size", config_.arena_size},
                       {"consume_radius", config_.consume_radius},
                       {"max_prey_range", config_.prey_range},
                       {"max_prey_opening", config_.prey_opening},
                       {"wall_range", config_.wall_range}};
-  for (const SensorMount& mount : world_.prey_mounts)
-    layout.sector_directions.push_back(mount.direction);
-  layout.sector_range = config_.prey_range;
-  layout.sector_opening = config_.prey_opening;
+  SetSectors(world_.prey_mounts, config_.prey_range, config_.prey_opening, &layout);
   return layout;
 }
 
 void ForagingScenario::State(const Episode& episode, TrialState* state) const {
   const ForagingEpisode& ep = Cast(episode);
-  *state = TrialState();
-  state->step = ep.step;
+  ResetState(episode, state);
   // the robot: pose, wheels, network, the limits its prey sensors sensed with
   state->robots.push_back(world_.robot.GetPose(ep.data.get()));
   state->wheels = {ep.wheel_left, ep.wheel_right};
@@ -394,9 +367,7 @@ void ForagingScenario::State(const Episode& episode, TrialState* state) const {
     state->preys.push_back({ep.preys[i].x(), ep.preys[i].y(), 0});
     state->prey_state.push_back(i == ep.consumed ? 1 : 0);
   }
-  const TrialResult result = Result(episode);
-  state->counters = result.terms;
-  state->counters.push_back(result.fitness);
+  AddCounters(episode, state);
 }
 
 }  // namespace swarmsense

@@ -24,10 +24,10 @@
 
 #include <memory>
 
+#include "scenarios/common/scenario_base.h"
 #include "scenarios/foraging/foraging_config.h"
+#include "scenarios/foraging/foraging_episode.h"
 #include "scenarios/foraging/foraging_world.h"
-#include "src/eval/scenario.h"
-#include "src/faults/trial_faults.h"
 
 namespace swarmsense {
 
@@ -44,15 +44,14 @@ enum {
 };
 }  // namespace foraging_term
 
-class ForagingScenario : public Scenario {
+// The base (scenarios/common/scenario_base.h) answers the name, setup, trial and genome
+// length, inputs, problems and the one scene's model, state and MJCF.
+class ForagingScenario
+    : public SingleSceneScenario<ForagingConfig, ForagingWorld, ForagingEpisode> {
  public:
   explicit ForagingScenario(const ForagingConfig& config);
 
-  std::string Name() const override { return "foraging"; }
-  std::string Setup() const override { return config_.setup_name; }
-  int GenomeLength() const override { return layout_.GenomeLength(); }
   std::vector<std::string> GeneRoles() const override;
-  int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;
   double WorstFitness() const override;
   // (mean prey-sensor range in m, mean opening in degrees) over the trial: its terms
@@ -60,36 +59,24 @@ class ForagingScenario : public Scenario {
   std::vector<DescriptorAxis> DescriptorAxes() const override;
   Descriptor TrialDescriptor(const TrialResult& result) const override;
 
+  // A fresh episode, its preys and inputs sized.
   std::unique_ptr<Episode> NewEpisode() const override;
   void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;
   void Sense(Episode& episode) const override;
   void Act(Episode& episode, std::span<const double> outputs) const override;
-  std::span<const double> Inputs(const Episode& episode) const override;
-  std::string Problem(const Episode& episode) const override;
   TrialResult Result(const Episode& episode) const override;
 
-  std::string SceneXml(int) const override { return world_.display_xml; }
-  const mjModel* PhysicsModel(const Episode&) const override { return world_.model.get(); }
-  const mjData* PhysicsState(const Episode& episode) const override;
   void View(const Episode& episode, SceneView* view) const override;
   std::vector<std::string> TraceColumns() const override;
   void TraceRow(const Episode& episode, std::vector<double>* row) const override;
   TrialStateLayout StateLayout(const Episode& episode) const override;
   void State(const Episode& episode, TrialState* state) const override;
 
-  const ForagingConfig& config() const { return config_; }
-  const ForagingWorld& world() const { return world_; }
-  const CtrnnLayout& layout() const { return layout_; }
-
  private:
   // The network's output names, in order (the header's list).
   std::vector<std::string> OutputNames() const;
 
-  ForagingConfig config_;
-  ForagingWorld world_;
-  CtrnnLayout layout_;
   int wall_output_ = -1, scan_output_ = -1;  // index of the wall range / scanner fov output
-  std::vector<InputKind> input_kinds_;       // of every input, for the sensor faults
 };
 
 }  // namespace swarmsense

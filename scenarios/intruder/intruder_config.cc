@@ -7,9 +7,10 @@ namespace swarmsense {
 
 IntruderConfig ReadIntruderConfig(ConfigNode& root) {
   IntruderConfig c;
-  c.setup_name = root.Choice("setup", "collective", {"collective", "onboard"});
-  c.sensing =
-      c.setup_name == "collective" ? IntruderSensing::kCollective : IntruderSensing::kOnboard;
+  c.sensing = ReadSetup<IntruderSensing>(
+      root, "collective",
+      {{"collective", IntruderSensing::kCollective}, {"onboard", IntruderSensing::kOnboard}},
+      &c.setup_name);
   // boats: a kinematic twin and the hull on water, no wheels; controller, trial and area
   ReadCommonSections(root, c.hidden, &c, "intruder", IntruderFidelities());
   c.area_size = root.Child("area").Number("size", c.area_size, 1, 100000);

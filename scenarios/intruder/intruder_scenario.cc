@@ -17,9 +17,6 @@ namespace swarmsense {
 
 namespace {
 
-IntruderEpisode& Cast(Episode& e) { return static_cast<IntruderEpisode&>(e); }
-const IntruderEpisode& Cast(const Episode& e) { return static_cast<const IntruderEpisode&>(e); }
-
 // A uniform waypoint in the area.
 Vec2 RandomWaypoint(const IntruderConfig& c, Rng& rng) {
   const double half = 0.5 * c.area_size;
@@ -29,11 +26,8 @@ Vec2 RandomWaypoint(const IntruderConfig& c, Rng& rng) {
 }  // namespace
 
 IntruderScenario::IntruderScenario(const IntruderConfig& config)
-    : config_(config), world_(BuildIntruderWorld(config)) {
-  layout_.inputs = static_cast<int>(InputNames().size());
-  layout_.hidden = config.hidden;
-  layout_.outputs = 2;
-  input_kinds_ = InputKindsFromNames(InputNames());
+    : SingleSceneScenario("intruder", config, BuildIntruderWorld) {
+  SetSwarmNetwork(InputNames(), 2);
   // the drones fit in their start disc (InputError before any trial otherwise)
   Rng probe(0);
   SpreadStarts(world_.start, config.drones, config.start_spacing, probe, config.start_where);
@@ -69,12 +63,6 @@ Descriptor IntruderScenario::TrialDescriptor(const TrialResult& result) const {
   return {result.terms[intruder_term::kDispersion], result.terms[intruder_term::kCloseness]};
 }
 
-std::unique_ptr<Episode> IntruderScenario::NewEpisode() const {
-  auto episode = std::make_unique<IntruderEpisode>();
-  episode->data = MakeData(world_.model.get());
-  return episode;
-}
-
 void IntruderScenario::SteerTowards(const Pose2& pose, const Vec2& waypoint, double cruise,
                                     double* left, double* right) {
   // turn in proportion to the heading error, fully at 45 deg or more
@@ -89,12 +77,8 @@ void IntruderScenario::Begin(Episode& episode, std::span<const double> genome,
                              const TrialId& trial) const {
   IntruderEpisode& ep = Cast(episode);
   const mjModel* m = world_.model.get();
-  mj_resetData(m, ep.data.get());
-  ep.step = 0;
-  ep.world_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialWorld, {}));
-  ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
-  ep.faults.Draw(config_.faults, trial.seed, config_.drones, input_kinds_, config_.steps,
-                 config_.control_dt);
+  // fresh state, streams and faults; one network per drone
+  BeginTrial(ep, m, ep.data.get(), trial, config_.drones);
   const int n = config_.drones;
   ep.networks.assign(n, Ctrnn(layout_, config_.ctrnn, genome));
   // drones spread in the start disc (start_layout.h), random headings
@@ -220,8 +204,7 @@ void IntruderScenario::Sense(Episode& episode) const {
   // every drone senses (and broadcasts what it sensed)
   for (int r = 0; r < n; ++r) {
     SenseDrone(config_, world_, ep, r, layout_.inputs);
-    ep.faults.ApplySensors(
-        r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
+    ep.faults.ApplySensors(r, ep.step, RobotInputs(ep, r));
     if (config_.sensing == IntruderSensing::kCollective && ep.senses[r])
       ep.channel.Post(
           r, ep.drones[r],
@@ -235,37 +218,19 @@ void IntruderScenario::Act(Episode& episode, std::span<const double> outputs) co
   mjData* d = ep.data.get();
   const int n = config_.drones;
   // every drone thinks and drives
-  for (int r = 0; r < n; ++r) {
-    const auto out = RobotOutputs(
-        ep.networks[r],
-        std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs), outputs, r);
-    ep.wheels[2 * r] = WheelCommand(out[0], config_.drone_speed, config_.wheel_noise, ep.noise_rng);
-    ep.wheels[2 * r + 1] =
-        WheelCommand(out[1], config_.drone_speed, config_.wheel_noise, ep.noise_rng);
-    ep.faults.ApplyWheels(r, ep.step, &ep.wheels[2 * r], &ep.wheels[2 * r + 1]);
-  }
+  for (int r = 0; r < n; ++r) ThinkAndDrive(ep, outputs, r, config_.drone_speed);
   // the intruder heads for its waypoint, the next one once there
   if ((ep.waypoint - ep.intruder.position()).norm() <= config_.waypoint_radius)
     ep.waypoint = RandomWaypoint(config_, ep.world_rng);
   SteerTowards(ep.intruder, ep.waypoint, config_.intruder_speed, &ep.intruder_left,
                &ep.intruder_right);
   // physics, then the score of the new positions
-  for (int i = 0; i < world_.substeps; ++i) {
+  StepPhysics(m, d, world_.speed_limit, [&] {
     for (int r = 0; r < n; ++r) world_.drones[r].Drive(d, ep.wheels[2 * r], ep.wheels[2 * r + 1]);
     world_.intruder.Drive(d, ep.intruder_left, ep.intruder_right);
-    mj_step(m, d);
-    world_.speed_limit.Apply(m, d);
-  }
+  });
   ++ep.step;
   Score(config_, world_, ep);
-}
-
-std::span<const double> IntruderScenario::Inputs(const Episode& episode) const {
-  return Cast(episode).inputs;
-}
-
-std::string IntruderScenario::Problem(const Episode& episode) const {
-  return SimulationProblem(world_.model.get(), Cast(episode).data.get());
 }
 
 TrialResult IntruderScenario::Result(const Episode& episode) const {
@@ -277,14 +242,6 @@ TrialResult IntruderScenario::Result(const Episode& episode) const {
   r.terms = {covered, closeness, first * config_.control_dt, ep.dispersion_sum / steps};
   r.fitness = covered + config_.closeness_weight * closeness;
   return r;
-}
-
-std::string IntruderScenario::SceneXml(int) const { return world_.display_xml; }
-
-const mjModel* IntruderScenario::PhysicsModel(const Episode&) const { return world_.model.get(); }
-
-const mjData* IntruderScenario::PhysicsState(const Episode& episode) const {
-  return Cast(episode).data.get();
 }
 
 void IntruderScenario::View(const Episode& episode, SceneView* view) const {
@@ -353,39 +310,27 @@ void IntruderScenario::TraceRow(const Episode& episode, std::vector<double>* row
 }
 
 TrialStateLayout IntruderScenario::StateLayout(const Episode&) const {
-  TrialStateLayout layout;
-  layout.input_names = InputNames();
-  layout.output_names = {"left", "right"};
-  layout.hidden = layout_.hidden;
-  layout.control_dt = config_.control_dt;
+  TrialStateLayout layout = CommonStateLayout(InputNames(), {"left", "right"});
   layout.estimates = true;
-  layout.counter_names = TermNames();
-  layout.counter_names.push_back("fitness");
   layout.robot_kind = "drone";
   layout.constants = {
       {"area_size", config_.area_size},
       {"intruder_range", config_.intruder_range},
       {"comm_range", config_.sensing == IntruderSensing::kCollective ? config_.comm_range : 0.0},
       {"waypoint_radius", config_.waypoint_radius}};
-  for (const SensorMount& mount : world_.intruder_sensors)
-    layout.sector_directions.push_back(mount.direction);
-  layout.sector_range = config_.intruder_range;
-  layout.sector_opening = config_.intruder_opening;
+  SetSectors(world_.intruder_sensors, config_.intruder_range, config_.intruder_opening, &layout);
   return layout;
 }
 
 void IntruderScenario::State(const Episode& episode, TrialState* state) const {
   const IntruderEpisode& ep = Cast(episode);
-  const int inputs = layout_.inputs;
   const bool collective = config_.sensing == IntruderSensing::kCollective;
-  *state = TrialState();
-  state->step = ep.step;
+  ResetState(episode, state);
   // drones: pose, set-points, network, broadcast, received, estimated
   state->wheels = ep.wheels;
   for (int r = 0; r < config_.drones; ++r) {
     state->robots.push_back(world_.drones[r].GetPose(ep.data.get()));
-    AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r],
-                    state);
+    AddNetworkState(RobotInputs(ep, r), ep.networks[r], state);
     state->posted.push_back(collective && ep.step > 0 && ep.senses[r] ? 1 : 0);
     for (const Received<IntruderSighting>& m : ep.channel.Inbox(r))
       state->messages.push_back({m.sender, r, m.distance});
@@ -395,9 +340,7 @@ void IntruderScenario::State(const Episode& episode, TrialState* state) const {
   state->has_intruder = true;
   state->intruder = world_.intruder.GetPose(ep.data.get());
   state->waypoint = ep.waypoint;
-  const TrialResult result = Result(episode);
-  state->counters = result.terms;
-  state->counters.push_back(result.fitness);
+  AddCounters(episode, state);
 }
 
 }  // namespace swarmsense

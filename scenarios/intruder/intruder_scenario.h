@@ -24,10 +24,10 @@
 
 #include <memory>
 
+#include "scenarios/common/scenario_base.h"
 #include "scenarios/intruder/intruder_config.h"
+#include "scenarios/intruder/intruder_episode.h"
 #include "scenarios/intruder/intruder_world.h"
-#include "src/eval/scenario.h"
-#include "src/faults/trial_faults.h"
 
 namespace swarmsense {
 
@@ -42,32 +42,25 @@ enum {
 };
 }  // namespace intruder_term
 
-class IntruderScenario : public Scenario {
+// The base (scenarios/common/scenario_base.h) answers the name, setup, trial and genome
+// length, inputs, problems and the one scene's model, state and MJCF.
+class IntruderScenario
+    : public SingleSceneScenario<IntruderConfig, IntruderWorld, IntruderEpisode> {
  public:
   explicit IntruderScenario(const IntruderConfig& config);
 
-  std::string Name() const override { return "intruder"; }
-  std::string Setup() const override { return config_.setup_name; }
-  int GenomeLength() const override { return layout_.GenomeLength(); }
   std::vector<std::string> GeneRoles() const override;
-  int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;
   double WorstFitness() const override { return -1.0; }
   // (dispersion, closeness): the trial's terms intruder_term::kDispersion and kCloseness.
   std::vector<DescriptorAxis> DescriptorAxes() const override;
   Descriptor TrialDescriptor(const TrialResult& result) const override;
 
-  std::unique_ptr<Episode> NewEpisode() const override;
   void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;
   void Sense(Episode& episode) const override;
   void Act(Episode& episode, std::span<const double> outputs) const override;
-  std::span<const double> Inputs(const Episode& episode) const override;
-  std::string Problem(const Episode& episode) const override;
   TrialResult Result(const Episode& episode) const override;
 
-  std::string SceneXml(int condition) const override;
-  const mjModel* PhysicsModel(const Episode& episode) const override;
-  const mjData* PhysicsState(const Episode& episode) const override;
   void View(const Episode& episode, SceneView* view) const override;
 
   std::vector<std::string> TraceColumns() const override;
@@ -75,19 +68,11 @@ class IntruderScenario : public Scenario {
   TrialStateLayout StateLayout(const Episode& episode) const override;
   void State(const Episode& episode, TrialState* state) const override;
 
-  const IntruderConfig& config() const { return config_; }
-  const IntruderWorld& world() const { return world_; }
   // Names of the network inputs, in order.
   std::vector<std::string> InputNames() const;
   // The intruder's set-points (m/s) steering from `pose` towards `waypoint` at `cruise`.
   static void SteerTowards(const Pose2& pose, const Vec2& waypoint, double cruise, double* left,
                            double* right);
-
- private:
-  IntruderConfig config_;
-  IntruderWorld world_;
-  CtrnnLayout layout_;
-  std::vector<InputKind> input_kinds_;  // of every input, for the sensor faults
 };
 
 }  // namespace swarmsense

@@ -10,10 +10,11 @@ static constexpr double kDeg = M_PI / 180;
 
 NestForagingConfig ReadNestForagingConfig(ConfigNode& root) {
   NestForagingConfig c;
-  c.setup_name = root.Choice("setup", "collective", {"collective", "onboard", "ideal"});
-  c.sensing = c.setup_name == "collective" ? ResourceSensing::kCollective
-              : c.setup_name == "onboard"  ? ResourceSensing::kOnboard
-                                           : ResourceSensing::kIdeal;
+  c.sensing = ReadSetup<ResourceSensing>(root, "collective",
+                                         {{"collective", ResourceSensing::kCollective},
+                                          {"onboard", ResourceSensing::kOnboard},
+                                          {"ideal", ResourceSensing::kIdeal}},
+                                         &c.setup_name);
   // fidelity, water, controller, trial and its swarm
   ConfigNode trial = ReadCommonSections(root, c.hidden, &c);
   c.robots = static_cast<int>(trial.Integer("robots", c.robots, 1, 10000));

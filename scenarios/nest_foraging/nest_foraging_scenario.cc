@@ -15,21 +15,11 @@
 
 namespace swarmsense {
 
-namespace {
-
-NestForagingEpisode& Cast(Episode& e) { return static_cast<NestForagingEpisode&>(e); }
-const NestForagingEpisode& Cast(const Episode& e) {
-  return static_cast<const NestForagingEpisode&>(e);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 NestForagingScenario::NestForagingScenario(const NestForagingConfig& config)
-    : config_(config), world_(BuildNestForagingWorld(config)) {
-  layout_.inputs = static_cast<int>(InputNames().size());
-  layout_.hidden = config.hidden;
-  layout_.outputs = 3;
-  input_kinds_ = InputKindsFromNames(InputNames());
+    : SingleSceneScenario("nest_foraging", config, BuildNestForagingWorld) {
+  SetSwarmNetwork(InputNames(), 3);
   // the robots fit in their start area (InputError before any trial otherwise)
   Rng probe(0);
   SpreadStarts(world_.start, config.robots, world_.start_spacing, probe, config.start_where);
@@ -90,12 +80,6 @@ double NestForagingScenario::WorstFitness() const {
          1.0;
 }
 
-std::unique_ptr<Episode> NestForagingScenario::NewEpisode() const {
-  auto episode = std::make_unique<NestForagingEpisode>();
-  episode->data = MakeData(world_.model.get());
-  return episode;
-}
-
 // A new cluster uniform in the square, clear of the nest, with min..max units.
 static ResourceCluster NewCluster(const NestForagingConfig& c, Rng& rng, int id) {
   ResourceCluster cluster;
@@ -111,12 +95,8 @@ void NestForagingScenario::Begin(Episode& episode, std::span<const double> genom
                                  const TrialId& trial) const {
   NestForagingEpisode& ep = Cast(episode);
   const mjModel* m = world_.model.get();
-  mj_resetData(m, ep.data.get());
-  ep.step = 0;
-  ep.world_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialWorld, {}));
-  ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
-  ep.faults.Draw(config_.faults, trial.seed, config_.robots, input_kinds_, config_.steps,
-                 config_.control_dt);
+  // fresh state, streams and faults; the networks of the robots' profiles
+  BeginTrial(ep, m, ep.data.get(), trial, config_.robots);
   const int n = config_.robots;
   ep.profile = config_.profiles.Assign(n);
   ep.networks.clear();
@@ -263,8 +243,7 @@ void NestForagingScenario::Sense(Episode& episode) const {
   // sense, broadcast
   for (int r = 0; r < n; ++r) {
     SenseRobot(config_, world_, ep, r, layout_.inputs);
-    ep.faults.ApplySensors(
-        r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
+    ep.faults.ApplySensors(r, ep.step, RobotInputs(ep, r));
     if (sharing && !ep.memories[r].entries().empty())
       ep.channel.Post(r, ep.poses[r],
                       std::vector<Observation>(ep.memories[r].entries().begin(),
@@ -278,22 +257,12 @@ void NestForagingScenario::Act(Episode& episode, std::span<const double> outputs
   mjData* d = ep.data.get();
   const int n = config_.robots;
   // think, then grip and drive
-  for (int r = 0; r < n; ++r) {
-    const auto out = RobotOutputs(
-        ep.networks[r],
-        std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs), outputs, r);
-    ep.wheels[2 * r] = WheelCommand(out[0], config_.max_speed, config_.wheel_noise, ep.noise_rng);
-    ep.wheels[2 * r + 1] =
-        WheelCommand(out[1], config_.max_speed, config_.wheel_noise, ep.noise_rng);
-    ep.faults.ApplyWheels(r, ep.step, &ep.wheels[2 * r], &ep.wheels[2 * r + 1]);
-    ep.gripper[r] = out[2] > 0.5;
-  }
+  for (int r = 0; r < n; ++r)
+    ep.gripper[r] = ThinkAndDrive(ep, outputs, r, config_.max_speed)[2] > 0.5;
   // physics
-  for (int i = 0; i < world_.substeps; ++i) {
+  StepPhysics(m, d, world_.speed_limit, [&] {
     for (int r = 0; r < n; ++r) world_.robots[r].Drive(d, ep.wheels[2 * r], ep.wheels[2 * r + 1]);
-    mj_step(m, d);
-    world_.speed_limit.Apply(m, d);
-  }
+  });
   // the task at the new positions, then the bootstrap terms
   thread_local std::vector<Vec2> positions;  // no allocation per step
   positions.clear();
@@ -313,14 +282,6 @@ void NestForagingScenario::Act(Episode& episode, std::span<const double> outputs
   ++ep.step;
 }
 
-std::span<const double> NestForagingScenario::Inputs(const Episode& episode) const {
-  return Cast(episode).inputs;
-}
-
-std::string NestForagingScenario::Problem(const Episode& episode) const {
-  return SimulationProblem(world_.model.get(), Cast(episode).data.get());
-}
-
 TrialResult NestForagingScenario::Result(const Episode& episode) const {
   const NestForagingEpisode& ep = Cast(episode);
   TrialResult r;
@@ -333,10 +294,6 @@ TrialResult NestForagingScenario::Result(const Episode& episode) const {
              ep.carrying_sum / robot_steps};
   r.fitness = ep.foraged + ep.bootstrap_cluster + ep.bootstrap_nest;
   return r;
-}
-
-const mjData* NestForagingScenario::PhysicsState(const Episode& episode) const {
-  return Cast(episode).data.get();
 }
 
 namespace {
@@ -440,14 +397,8 @@ void NestForagingScenario::TraceRow(const Episode& episode, std::vector<double>*
 }
 
 TrialStateLayout NestForagingScenario::StateLayout(const Episode&) const {
-  TrialStateLayout layout;
-  layout.input_names = InputNames();
-  layout.output_names = {"left", "right", "gripper"};
-  layout.hidden = layout_.hidden;
-  layout.control_dt = config_.control_dt;
+  TrialStateLayout layout = CommonStateLayout(InputNames(), {"left", "right", "gripper"});
   layout.memories = true;
-  layout.counter_names = TermNames();
-  layout.counter_names.push_back("fitness");
   layout.constants = {
       {"nest_x", 0.0},
       {"nest_y", 0.0},
@@ -456,19 +407,14 @@ TrialStateLayout NestForagingScenario::StateLayout(const Episode&) const {
       {"area", config_.area},
       {"comm_range", config_.sensing == ResourceSensing::kCollective ? config_.comm_range : 0.0},
       {"seconds_per_unit", config_.seconds_per_unit}};
-  for (const SensorMount& mount : world_.onboard)
-    layout.sector_directions.push_back(mount.direction);
-  layout.sector_range = config_.onboard_range;
-  layout.sector_opening = config_.onboard_opening;
+  SetSectors(world_.onboard, config_.onboard_range, config_.onboard_opening, &layout);
   return layout;
 }
 
 void NestForagingScenario::State(const Episode& episode, TrialState* state) const {
   const NestForagingEpisode& ep = Cast(episode);
-  const int inputs = layout_.inputs;
   const bool sharing = config_.sensing == ResourceSensing::kCollective;
-  *state = TrialState();
-  state->step = ep.step;
+  ResetState(episode, state);
   // robots: pose, wheels, network, load, memory, what they broadcast and received
   state->wheels = ep.wheels;
   for (int r = 0; r < config_.robots; ++r) {
@@ -478,8 +424,7 @@ void NestForagingScenario::State(const Episode& episode, TrialState* state) cons
       state->sensor_range.push_back(own.range);
       state->sensor_opening.push_back(own.opening);
     }
-    AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r],
-                    state);
+    AddNetworkState(RobotInputs(ep, r), ep.networks[r], state);
     state->carrying.push_back(ep.carrying[r]);
     const std::span<const Observation> entries = ep.memories[r].entries();
     state->posted.push_back(sharing && ep.step > 0 && !entries.empty() ? 1 : 0);
@@ -490,9 +435,7 @@ void NestForagingScenario::State(const Episode& episode, TrialState* state) cons
   }
   // the cluster of the moment
   state->clusters.push_back({ep.cluster.id, ep.cluster.units, ep.cluster.position});
-  const TrialResult result = Result(episode);
-  state->counters = result.terms;
-  state->counters.push_back(result.fitness);
+  AddCounters(episode, state);
 }
 
 }  // namespace swarmsense

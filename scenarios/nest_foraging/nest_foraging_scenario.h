@@ -26,10 +26,10 @@
 
 #include <memory>
 
+#include "scenarios/common/scenario_base.h"
 #include "scenarios/nest_foraging/nest_foraging_config.h"
+#include "scenarios/nest_foraging/nest_foraging_episode.h"
 #include "scenarios/nest_foraging/nest_foraging_world.h"
-#include "src/eval/scenario.h"
-#include "src/faults/trial_faults.h"
 
 namespace swarmsense {
 
@@ -46,17 +46,14 @@ enum {
 };
 }  // namespace nest_foraging_term
 
-class NestForagingScenario : public Scenario {
+// The base (scenarios/common/scenario_base.h) answers the name, setup, trial and genome
+// length, inputs, problems and the one scene's model, state and MJCF.
+class NestForagingScenario
+    : public SingleSceneScenario<NestForagingConfig, NestForagingWorld, NestForagingEpisode> {
  public:
   explicit NestForagingScenario(const NestForagingConfig& config);
 
-  std::string Name() const override { return "nest_foraging"; }
-  std::string Setup() const override { return config_.setup_name; }
-  int GenomeLength() const override {
-    return config_.profiles.GenomeLength(layout_.GenomeLength());
-  }
   std::vector<std::string> GeneRoles() const override;
-  int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;
   double WorstFitness() const override;
   // (nest_distance, carrying): the mean distance of the robots from the nest (m) and the
@@ -64,33 +61,19 @@ class NestForagingScenario : public Scenario {
   std::vector<DescriptorAxis> DescriptorAxes() const override;
   Descriptor TrialDescriptor(const TrialResult& result) const override;
 
-  std::unique_ptr<Episode> NewEpisode() const override;
   void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;
   void Sense(Episode& episode) const override;
   void Act(Episode& episode, std::span<const double> outputs) const override;
-  std::span<const double> Inputs(const Episode& episode) const override;
-  std::string Problem(const Episode& episode) const override;
   TrialResult Result(const Episode& episode) const override;
 
-  std::string SceneXml(int) const override { return world_.display_xml; }
-  const mjModel* PhysicsModel(const Episode&) const override { return world_.model.get(); }
-  const mjData* PhysicsState(const Episode& episode) const override;
   void View(const Episode& episode, SceneView* view) const override;
   std::vector<std::string> TraceColumns() const override;
   void TraceRow(const Episode& episode, std::vector<double>* row) const override;
   TrialStateLayout StateLayout(const Episode& episode) const override;
   void State(const Episode& episode, TrialState* state) const override;
 
-  const NestForagingConfig& config() const { return config_; }
-  const NestForagingWorld& world() const { return world_; }
   // Names of the network inputs, in order.
   std::vector<std::string> InputNames() const;
-
- private:
-  NestForagingConfig config_;
-  NestForagingWorld world_;
-  CtrnnLayout layout_;
-  std::vector<InputKind> input_kinds_;  // of every input, for the sensor faults
 };
 
 }  // namespace swarmsense

@@ -42,10 +42,11 @@ static void ReadFusion(ConfigNode& comm, PredatorPreyConfig& c) {
 
 PredatorPreyConfig ReadPredatorPreyConfig(ConfigNode& root) {
   PredatorPreyConfig c;
-  c.setup_name = root.Choice("setup", "collective", {"collective", "onboard", "ideal"});
-  c.sensing = c.setup_name == "collective" ? PreySensing::kCollective
-              : c.setup_name == "onboard"  ? PreySensing::kOnboard
-                                           : PreySensing::kIdeal;
+  c.sensing = ReadSetup<PreySensing>(root, "collective",
+                                     {{"collective", PreySensing::kCollective},
+                                      {"onboard", PreySensing::kOnboard},
+                                      {"ideal", PreySensing::kIdeal}},
+                                     &c.setup_name);
   // fidelity, water, controller, trial and its (robots, preys) combinations
   ReadCommonSections(root, c.hidden, &c);
   ConfigNode combos = root.Child("combinations");

@@ -20,11 +20,6 @@ namespace swarmsense {
 
 namespace {
 
-PredatorPreyEpisode& Cast(Episode& e) { return static_cast<PredatorPreyEpisode&>(e); }
-const PredatorPreyEpisode& Cast(const Episode& e) {
-  return static_cast<const PredatorPreyEpisode&>(e);
-}
-
 constexpr int kPreyAttempts = 1000;  // uniform draws for a prey's free place
 
 // True if `p` is at least `spacing` from every one of `others`.
@@ -80,11 +75,8 @@ void PlaceStarts(const PredatorPreyConfig& c, const PredatorPreyWorld& w,
 }  // namespace
 
 PredatorPreyScenario::PredatorPreyScenario(const PredatorPreyConfig& config)
-    : config_(config), world_(BuildPredatorPreyWorld(config)) {
-  layout_.inputs = static_cast<int>(InputNames().size());
-  layout_.hidden = config.hidden;
-  layout_.outputs = 2;
-  input_kinds_ = InputKindsFromNames(InputNames());
+    : ScenarioBase("predator_prey", config, BuildPredatorPreyWorld) {
+  SetSwarmNetwork(InputNames(), 2);
   // every combination's start fits (InputError before any trial otherwise)
   for (const PredatorPreyVariant& v : world_.variants) {
     Rng probe(0);
@@ -159,13 +151,8 @@ void PredatorPreyScenario::Begin(Episode& episode, std::span<const double> genom
   const PredatorPreyVariant& v = world_.variants[ep.variant];
   const mjModel* m = v.model.get();
   ep.data = ep.variant_data[ep.variant].get();
-  mj_resetData(m, ep.data);
-  ep.step = 0;
-  ep.world_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialWorld, {}));
-  ep.noise_rng = Rng(DeriveSeed(trial.seed, RngPurpose::kTrialNoise, {}));
   const int robots = v.combination.robots, preys = v.combination.preys;
-  ep.faults.Draw(config_.faults, trial.seed, robots, input_kinds_, config_.steps,
-                 config_.control_dt);
+  BeginTrial(ep, m, ep.data, trial, robots);
   ep.profile = config_.profiles.Assign(robots);
   ep.networks.clear();
   for (int r = 0; r < robots; ++r)
@@ -435,8 +422,7 @@ void PredatorPreyScenario::Sense(Episode& episode) const {
   // every predator senses (and broadcasts what it saw)
   for (int r = 0; r < robots; ++r) {
     SensePredator(config_, world_, v, ep, r, layout_.inputs);
-    ep.faults.ApplySensors(
-        r, ep.step, std::span<double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs));
+    ep.faults.ApplySensors(r, ep.step, RobotInputs(ep, r));
     if (config_.sensing == PreySensing::kCollective && ep.sightings[r].prey >= 0)
       ep.channel.Post(r, ep.predators[r], ep.sightings[r]);
   }
@@ -448,27 +434,16 @@ void PredatorPreyScenario::Act(Episode& episode, std::span<const double> outputs
   const mjModel* m = v.model.get();
   const int robots = v.combination.robots, preys = v.combination.preys;
   // every predator thinks and drives
-  for (int r = 0; r < robots; ++r) {
-    const auto out = RobotOutputs(
-        ep.networks[r],
-        std::span<const double>(ep.inputs.data() + r * layout_.inputs, layout_.inputs), outputs, r);
-    ep.wheels[2 * r] =
-        WheelCommand(out[0], config_.predator_speed, config_.wheel_noise, ep.noise_rng);
-    ep.wheels[2 * r + 1] =
-        WheelCommand(out[1], config_.predator_speed, config_.wheel_noise, ep.noise_rng);
-    ep.faults.ApplyWheels(r, ep.step, &ep.wheels[2 * r], &ep.wheels[2 * r + 1]);
-  }
+  for (int r = 0; r < robots; ++r) ThinkAndDrive(ep, outputs, r, config_.predator_speed);
   for (int j = 0; j < preys; ++j) PreyDecides(config_, world_, v, ep, j);
   // physics
-  for (int i = 0; i < world_.substeps; ++i) {
+  StepPhysics(m, ep.data, v.speed_limit, [&] {
     for (int r = 0; r < robots; ++r)
       v.predators[r].Drive(ep.data, ep.wheels[2 * r], ep.wheels[2 * r + 1]);
     for (int j = 0; j < preys; ++j)
       v.preys[j].Drive(ep.data, ep.prey_wheels[2 * j], ep.prey_wheels[2 * j + 1]);
     v.walls.Clip(m, ep.data);
-    mj_step(m, ep.data);
-    v.speed_limit.Apply(m, ep.data);
-  }
+  });
   // captures at the new positions; a captured prey reappears away from every predator
   std::vector<Vec2>& predators_now = ep.predators_now;
   std::vector<Vec2>& preys_now = ep.preys_now;
@@ -495,15 +470,6 @@ void PredatorPreyScenario::Act(Episode& episode, std::span<const double> outputs
   ep.dispersion_sum += MeanDistanceToCentroid(predators_now);
   ep.prey_distance_sum += MeanDistanceToClosest(predators_now, preys_now);
   ++ep.step;
-}
-
-std::span<const double> PredatorPreyScenario::Inputs(const Episode& episode) const {
-  return Cast(episode).inputs;
-}
-
-std::string PredatorPreyScenario::Problem(const Episode& episode) const {
-  const PredatorPreyEpisode& ep = Cast(episode);
-  return SimulationProblem(world_.variants[ep.variant].model.get(), ep.data);
 }
 
 TrialResult PredatorPreyScenario::Result(const Episode& episode) const {
@@ -593,14 +559,8 @@ void PredatorPreyScenario::TraceRow(const Episode& episode, std::vector<double>*
 }
 
 TrialStateLayout PredatorPreyScenario::StateLayout(const Episode&) const {
-  TrialStateLayout layout;
-  layout.input_names = InputNames();
-  layout.output_names = {"left", "right"};
-  layout.hidden = layout_.hidden;
-  layout.control_dt = config_.control_dt;
+  TrialStateLayout layout = CommonStateLayout(InputNames(), {"left", "right"});
   layout.estimates = true;
-  layout.counter_names = TermNames();
-  layout.counter_names.push_back("fitness");
   layout.robot_kind = "predator";
   layout.prey_kind = "prey robot";
   const bool ideal = config_.sensing == PreySensing::kIdeal;
@@ -612,20 +572,17 @@ TrialStateLayout PredatorPreyScenario::StateLayout(const Episode&) const {
       {"eye_opening", config_.eye_opening},
       {"collective_range", config_.collective_range},
       {"robot_range", config_.robot_range}};
-  for (const SensorMount& mount : ideal ? world_.ideal : world_.eyes)
-    layout.sector_directions.push_back(mount.direction);
-  layout.sector_range = ideal ? config_.ideal_range : config_.eye_range;
-  layout.sector_opening = ideal ? config_.ideal_opening : config_.eye_opening;
+  SetSectors(ideal ? world_.ideal : world_.eyes, ideal ? config_.ideal_range : config_.eye_range,
+             ideal ? config_.ideal_opening : config_.eye_opening, &layout);
   return layout;
 }
 
 void PredatorPreyScenario::State(const Episode& episode, TrialState* state) const {
   const PredatorPreyEpisode& ep = Cast(episode);
   const PredatorPreyVariant& v = world_.variants[ep.variant];
-  const int robots = v.combination.robots, inputs = layout_.inputs;
+  const int robots = v.combination.robots;
   const bool collective = config_.sensing == PreySensing::kCollective;
-  *state = TrialState();
-  state->step = ep.step;
+  ResetState(episode, state);
   // predators: pose, wheels, network, broadcast, what they received and estimated
   state->wheels = ep.wheels;
   for (int r = 0; r < robots; ++r) {
@@ -635,8 +592,7 @@ void PredatorPreyScenario::State(const Episode& episode, TrialState* state) cons
       state->sensor_range.push_back(own.range);
       state->sensor_opening.push_back(own.opening);
     }
-    AddNetworkState(std::span<const double>(ep.inputs.data() + r * inputs, inputs), ep.networks[r],
-                    state);
+    AddNetworkState(RobotInputs(ep, r), ep.networks[r], state);
     state->posted.push_back(collective && ep.step > 0 && ep.sightings[r].prey >= 0 ? 1 : 0);
     for (const Received<PreySighting>& m : ep.channel.Inbox(r))
       state->messages.push_back({m.sender, r, m.distance});
@@ -647,9 +603,7 @@ void PredatorPreyScenario::State(const Episode& episode, TrialState* state) cons
     state->preys.push_back(v.preys[j].GetPose(ep.data));
     state->prey_state.push_back(ep.captured_now[j]);
   }
-  const TrialResult result = Result(episode);
-  state->counters = result.terms;
-  state->counters.push_back(result.fitness);
+  AddCounters(episode, state);
 }
 
 }  // namespace swarmsense

@@ -25,10 +25,10 @@
 
 #include <memory>
 
+#include "scenarios/common/scenario_base.h"
 #include "scenarios/predator_prey/predator_prey_config.h"
+#include "scenarios/predator_prey/predator_prey_episode.h"
 #include "scenarios/predator_prey/predator_prey_world.h"
-#include "src/eval/scenario.h"
-#include "src/faults/trial_faults.h"
 
 namespace swarmsense {
 
@@ -45,17 +45,14 @@ enum {
 };
 }  // namespace predator_prey_term
 
-class PredatorPreyScenario : public Scenario {
+// The base (scenarios/common/scenario_base.h) answers the name, setup, trial and genome
+// length, inputs and problems; the scenario has one compiled scene per combination.
+class PredatorPreyScenario
+    : public ScenarioBase<PredatorPreyConfig, PredatorPreyWorld, PredatorPreyEpisode> {
  public:
   explicit PredatorPreyScenario(const PredatorPreyConfig& config);
 
-  std::string Name() const override { return "predator_prey"; }
-  std::string Setup() const override { return config_.setup_name; }
-  int GenomeLength() const override {
-    return config_.profiles.GenomeLength(layout_.GenomeLength());
-  }
   std::vector<std::string> GeneRoles() const override;
-  int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;
   double WorstFitness() const override { return -1.0; }
   // (dispersion, prey_distance): the trial's terms predator_prey_term::kDispersion and
@@ -71,8 +68,6 @@ class PredatorPreyScenario : public Scenario {
   void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;
   void Sense(Episode& episode) const override;
   void Act(Episode& episode, std::span<const double> outputs) const override;
-  std::span<const double> Inputs(const Episode& episode) const override;
-  std::string Problem(const Episode& episode) const override;
   TrialResult Result(const Episode& episode) const override;
 
   std::string SceneXml(int condition) const override;
@@ -84,16 +79,8 @@ class PredatorPreyScenario : public Scenario {
   TrialStateLayout StateLayout(const Episode& episode) const override;
   void State(const Episode& episode, TrialState* state) const override;
 
-  const PredatorPreyConfig& config() const { return config_; }
-  const PredatorPreyWorld& world() const { return world_; }
   // Names of the network inputs, in order.
   std::vector<std::string> InputNames() const;
-
- private:
-  PredatorPreyConfig config_;
-  PredatorPreyWorld world_;
-  CtrnnLayout layout_;
-  std::vector<InputKind> input_kinds_;  // of every input, for the sensor faults
 };
 
 }  // namespace swarmsense
