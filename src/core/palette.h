@@ -21,9 +21,9 @@ inline constexpr Rgb kBackground = {1.0f, 1.0f, 1.0f};  // beyond the floor
 inline constexpr Rgb kRobot = {0.95f, 0.55f, 0.10f};     // every robot: A, B's predators, C, drones
 inline constexpr Rgb kCarrying = {0.05f, 0.05f, 0.05f};  // a robot carrying a resource unit (C)
 inline constexpr Rgb kPrey = {0.10f, 0.65f, 0.10f};      // preys: A's markers, B's prey robots
-inline constexpr Rgb kResource = {0.10f, 0.65f,
-                                  0.10f};            // C's resource cluster: collected, as preys
-inline constexpr Rgb kNest = {0.48f, 0.31f, 0.84f};  // C's nest disc
+// C's resource cluster: collected, as preys
+inline constexpr Rgb kResource = {0.10f, 0.65f, 0.10f};
+inline constexpr Rgb kNest = {0.48f, 0.31f, 0.84f};      // C's nest disc
 inline constexpr Rgb kIntruder = {0.75f, 0.10f, 0.10f};  // the intruder boat
 // overlays
 inline constexpr Rgb kTargetSector = {0.10f, 0.35f, 0.95f};  // prey / resource / intruder sensors
@@ -34,8 +34,8 @@ inline constexpr Rgb kLink = {0.00f, 0.60f, 0.55f};          // a message: teal,
 inline constexpr Rgb kEstimate = {0.90f, 0.00f, 0.75f};      // an estimated target position
 inline constexpr Rgb kMemory = {0.55f, 0.35f, 0.00f};        // a remembered place (C)
 inline constexpr Rgb kInk = {0.08f, 0.08f, 0.08f};  // rings, heading marks, rims, scale bar
-inline constexpr Rgb kHighlight = {0.88f, 0.06f,
-                                   0.18f};  // viewer: the selected robot, an eaten prey
+// viewer: the selected robot, an eaten prey
+inline constexpr Rgb kHighlight = {0.88f, 0.06f, 0.18f};
 // over water (kWater), where grey trails and teal links would not read
 inline constexpr Rgb kWaterTrail = {0.92f, 0.95f, 1.00f};     // white wakes
 inline constexpr Rgb kWaterLink = {0.30f, 0.95f, 0.40f};      // green
