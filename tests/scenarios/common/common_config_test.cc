@@ -16,6 +16,8 @@ namespace {
 
 using ::testing::EndsWith;
 using ::testing::HasSubstr;
+using ::testing::StrEq;
+using ::testing::ThrowsMessage;
 
 enum class Sensing { kCollective, kOnboard };
 
@@ -38,14 +40,8 @@ TaskConfig Read(const std::string& yaml, const std::vector<std::string>& support
   return c;
 }
 
-std::string Error(const std::string& yaml, const std::vector<std::string>& supported = {}) {
-  try {
-    Read(yaml, supported);
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "(accepted)";
-}
+// Matches a call that throws InputError with exactly `message`.
+auto Refused(const std::string& message) { return ThrowsMessage<InputError>(StrEq(message)); }
 
 TEST(CommonConfig, AnEmptyFileGivesTheTasksDefaults) {
   const TaskConfig c = Read("{}");
@@ -96,13 +92,17 @@ TEST(CommonConfig, SectionsAreRecordedInTheOrderEveryScenarioHadThem) {
 }
 
 TEST(CommonConfig, ErrorsNameTheKey) {
-  EXPECT_EQ(Error("fidelity: wheeled\n", {"kinematic", "aquatic"}),
-            "t.yaml:1: fidelity: the intruder scenario has no wheeled fidelity; it has: "
-            "kinematic, aquatic");
-  EXPECT_EQ(Error("robot: {max_speed: 0}\n"),
-            "t.yaml:1: robot.max_speed: must be in [1e-04, 100], got 0");
-  EXPECT_THAT(Error("trial: {steps: 0}\n"),
-              HasSubstr("t.yaml:1: trial.steps: must be an integer in [1, 10000000]"));
+  EXPECT_THAT(
+      [] {
+        Read("fidelity: wheeled\n", {"kinematic", "aquatic"});
+      },
+      Refused("t.yaml:1: fidelity: the intruder scenario has no wheeled fidelity; it "
+              "has: kinematic, aquatic"));
+  EXPECT_THAT([] { Read("robot: {max_speed: 0}\n"); },
+              Refused("t.yaml:1: robot.max_speed: must be in [1e-04, 100], got 0"));
+  EXPECT_THAT([] { Read("trial: {steps: 0}\n"); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("t.yaml:1: trial.steps: must be an integer in [1, 10000000]")));
 }
 
 // ReadSetup on `yaml`: the setup's value and name.
@@ -118,13 +118,10 @@ std::pair<Sensing, std::string> SetupOf(const std::string& yaml) {
 TEST(ReadSetup, TheNamedSetupOrTheDefault) {
   EXPECT_EQ(SetupOf("{}"), std::make_pair(Sensing::kCollective, std::string("collective")));
   EXPECT_EQ(SetupOf("setup: onboard"), std::make_pair(Sensing::kOnboard, std::string("onboard")));
-  try {
-    SetupOf("setup: ideal");
-    FAIL() << "an unknown setup was accepted";
-  } catch (const InputError& error) {
-    EXPECT_THAT(error.what(), HasSubstr("t.yaml:1: setup: unknown value"));
-    EXPECT_THAT(error.what(), HasSubstr("; allowed: collective, onboard"));
-  }
+  EXPECT_THAT([] { SetupOf("setup: ideal"); },
+              ThrowsMessage<InputError>(HasSubstr("t.yaml:1: setup: unknown value")));
+  EXPECT_THAT([] { SetupOf("setup: ideal"); },
+              ThrowsMessage<InputError>(HasSubstr("; allowed: collective, onboard")));
 }
 
 }  // namespace
