@@ -24,48 +24,43 @@
 
 #include <memory>
 
+#include "scenarios/common/scenario_base.h"
 #include "scenarios/intruder/intruder_config.h"
+#include "scenarios/intruder/intruder_episode.h"
 #include "scenarios/intruder/intruder_world.h"
-#include "src/eval/scenario.h"
-#include "src/faults/trial_faults.h"
 
 namespace swarmsense {
 
-// Terms of TrialResult, in order.
-enum IntruderTerm {
-  kIntruderTermCovered,         // fraction of steps the intruder was within a drone's range
-  kIntruderTermCloseness,       // mean of max(0, 1 - closest / closeness_range)
-  kIntruderTermFirstDetection,  // s until it was first within range (the trial's length if never)
-  kIntruderTermDispersion,      // mean over steps of the drones' mean distance to their centroid, m
-  kIntruderTermCount
+// Terms of TrialResult: their indices in TrialResult::terms (kCount of them).
+namespace intruder_term {
+enum {
+  kCovered,         // fraction of steps the intruder was within a drone's range
+  kCloseness,       // mean of max(0, 1 - closest / closeness_range)
+  kFirstDetection,  // s until it was first within range (the trial's length if never)
+  kDispersion,      // mean over steps of the drones' mean distance to their centroid, m
+  kCount
 };
+}  // namespace intruder_term
 
-class IntruderScenario : public Scenario {
+// The base (scenarios/common/scenario_base.h) answers the name, setup, trial and genome
+// length, inputs, problems and the one scene's model, state and MJCF.
+class IntruderScenario
+    : public SingleSceneScenario<IntruderConfig, IntruderWorld, IntruderEpisode> {
  public:
   explicit IntruderScenario(const IntruderConfig& config);
 
-  std::string Name() const override { return "intruder"; }
-  std::string Setup() const override { return config_.setup_name; }
-  int GenomeLength() const override { return layout_.GenomeLength(); }
   std::vector<std::string> GeneRoles() const override;
-  int TrialSteps() const override { return config_.steps; }
   std::vector<std::string> TermNames() const override;
   double WorstFitness() const override { return -1.0; }
-  // (dispersion, closeness): the trial's kIntruderTermDispersion and kIntruderTermCloseness.
+  // (dispersion, closeness): the trial's terms intruder_term::kDispersion and kCloseness.
   std::vector<DescriptorAxis> DescriptorAxes() const override;
   Descriptor TrialDescriptor(const TrialResult& result) const override;
 
-  std::unique_ptr<Episode> NewEpisode() const override;
   void Begin(Episode& episode, std::span<const double> genome, const TrialId& trial) const override;
   void Sense(Episode& episode) const override;
   void Act(Episode& episode, std::span<const double> outputs) const override;
-  std::span<const double> Inputs(const Episode& episode) const override;
-  std::string Problem(const Episode& episode) const override;
   TrialResult Result(const Episode& episode) const override;
 
-  std::string SceneXml(int condition) const override;
-  const mjModel* PhysicsModel(const Episode& episode) const override;
-  const mjData* PhysicsState(const Episode& episode) const override;
   void View(const Episode& episode, SceneView* view) const override;
 
   std::vector<std::string> TraceColumns() const override;
@@ -73,19 +68,11 @@ class IntruderScenario : public Scenario {
   TrialStateLayout StateLayout(const Episode& episode) const override;
   void State(const Episode& episode, TrialState* state) const override;
 
-  const IntruderConfig& config() const { return config_; }
-  const IntruderWorld& world() const { return world_; }
   // Names of the network inputs, in order.
   std::vector<std::string> InputNames() const;
   // The intruder's set-points (m/s) steering from `pose` towards `waypoint` at `cruise`.
   static void SteerTowards(const Pose2& pose, const Vec2& waypoint, double cruise, double* left,
                            double* right);
-
- private:
-  IntruderConfig config_;
-  IntruderWorld world_;
-  CtrnnLayout layout_;
-  std::vector<InputKind> input_kinds_;  // of every input, for the sensor faults
 };
 
 }  // namespace swarmsense
