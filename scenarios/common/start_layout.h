@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "src/core/pose2.h"
 #include "src/core/rng.h"
-#include "src/physics/pose2.h"
 
 namespace swarmsense {
 

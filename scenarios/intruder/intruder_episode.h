@@ -6,11 +6,11 @@
 #include "src/comm/neighbor_grid.h"
 #include "src/comm/situated_channel.h"
 #include "src/control/ctrnn.h"
+#include "src/core/pose2.h"
 #include "src/core/rng.h"
 #include "src/eval/scenario.h"
 #include "src/faults/trial_faults.h"
 #include "src/physics/mujoco_runtime.h"
-#include "src/physics/pose2.h"
 
 namespace swarmsense {
 

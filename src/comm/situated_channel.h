@@ -21,8 +21,8 @@
 
 #include "src/comm/channel_faults.h"
 #include "src/comm/neighbor_grid.h"
+#include "src/core/pose2.h"
 #include "src/core/rng.h"
-#include "src/physics/pose2.h"
 
 namespace swarmsense {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "src/physics/pose2.h"
+#include "src/core/pose2.h"
 
 namespace swarmsense {
 

@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "src/physics/pose2.h"
+#include "src/core/pose2.h"
 
 namespace swarmsense {
 

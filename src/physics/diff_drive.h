@@ -44,9 +44,9 @@
 #include <string>
 #include <vector>
 
+#include "src/core/pose2.h"
 #include "src/core/rng.h"
 #include "src/physics/hull_hydrostatics.h"
-#include "src/physics/pose2.h"
 #include "src/physics/water.h"
 
 namespace swarmsense {

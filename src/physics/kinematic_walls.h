@@ -15,8 +15,8 @@
 
 #include <vector>
 
+#include "src/core/pose2.h"
 #include "src/physics/diff_drive.h"
-#include "src/physics/pose2.h"
 
 namespace swarmsense {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "src/physics/pose2.h"
+#include "src/core/pose2.h"
 
 namespace swarmsense {
 

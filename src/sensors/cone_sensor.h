@@ -12,7 +12,7 @@
 
 #include <span>
 
-#include "src/physics/pose2.h"
+#include "src/core/pose2.h"
 #include "src/sensors/sensor_mount.h"
 
 namespace swarmsense {

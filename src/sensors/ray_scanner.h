@@ -15,7 +15,7 @@
 #include <span>
 #include <vector>
 
-#include "src/physics/pose2.h"
+#include "src/core/pose2.h"
 #include "src/sensors/wall_sensor.h"
 
 namespace swarmsense {

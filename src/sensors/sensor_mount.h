@@ -10,7 +10,7 @@
 #include <cmath>
 #include <string>
 
-#include "src/physics/pose2.h"
+#include "src/core/pose2.h"
 
 namespace swarmsense {
 

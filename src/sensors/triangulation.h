@@ -9,7 +9,7 @@
 
 #include <span>
 
-#include "src/physics/pose2.h"
+#include "src/core/pose2.h"
 
 namespace swarmsense {
 

@@ -23,8 +23,8 @@ namespace {
 // Experiment A's dynamic setup, 300 control steps, with extra overrides.
 Experiment LoadA(ConfigOverrides extra) {
   extra.push_back({"trial.steps", "300"});
-  return LoadExperiment(testing::SourcePath("configs/foraging/dynamic.yaml"), extra, ScenarioNames(),
-                        MakeScenario);
+  return LoadExperiment(testing::SourcePath("configs/foraging/dynamic.yaml"), extra,
+                        ScenarioNames(), MakeScenario);
 }
 
 // A genome that drives: every gene 0.5.
