@@ -60,30 +60,14 @@ FaultSweep ParseFaultSweep(const std::string& text) {
 }
 
 std::string RobustnessCsv(const FaultSweep& sweep, const std::vector<TransferRow>& rows) {
-  std::ostringstream out;
-  out << "key,level,samples,failed,mean,sd,median,drop_percent,u,p,effect\n";
+  std::string out = "key,level,samples,failed,mean,sd,median,drop_percent,u,p,effect\n";
   for (const TransferRow& r : rows)
-    out << sweep.key << "," << r.fidelity << "," << r.trials.size() << "," << r.failed << ","
-        << ExactDouble(r.fitness.mean) << "," << ExactDouble(r.fitness.sd) << ","
-        << ExactDouble(r.fitness.median) << "," << ExactDouble(r.drop_percent) << ","
-        << ExactDouble(r.test.u) << "," << ExactDouble(r.test.p) << ","
-        << ExactDouble(r.test.effect) << "\n";
-  return out.str();
+    out += sweep.key + "," + r.fidelity + "," + TransferCsvFields(r);
+  return out;
 }
 
 std::string RobustnessTable(const FaultSweep& sweep, const std::vector<TransferRow>& rows) {
-  std::ostringstream out;
-  char line[256];
-  std::snprintf(line, sizeof(line), "%-24s %8s %12s %12s %9s %10s %10s\n", sweep.key.c_str(),
-                "samples", "mean", "sd", "drop", "U", "p");
-  out << line;
-  for (const TransferRow& r : rows) {
-    std::snprintf(line, sizeof(line), "%-24s %8zu %12.5g %12.5g %8.1f%% %10.1f %10.3g\n",
-                  r.fidelity.c_str(), r.trials.size(), r.fitness.mean, r.fitness.sd, r.drop_percent,
-                  r.test.u, r.test.p);
-    out << line;
-  }
-  return out.str();
+  return TransferTable(rows, sweep.key, 24);
 }
 
 }  // namespace swarmsense

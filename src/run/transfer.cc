@@ -31,31 +31,39 @@ TransferRow CompareTransfer(const std::string& fidelity, std::vector<TrialResult
   return row;
 }
 
-std::string TransferCsv(const std::vector<TransferRow>& rows) {
+std::string TransferCsvFields(const TransferRow& r) {
   std::ostringstream out;
-  out << "fidelity,samples,failed,mean,sd,median,drop_percent,u,p,effect\n";
-  for (const TransferRow& r : rows)
-    out << r.fidelity << "," << r.trials.size() << "," << r.failed << ","
-        << ExactDouble(r.fitness.mean) << "," << ExactDouble(r.fitness.sd) << ","
-        << ExactDouble(r.fitness.median) << "," << ExactDouble(r.drop_percent) << ","
-        << ExactDouble(r.test.u) << "," << ExactDouble(r.test.p) << ","
-        << ExactDouble(r.test.effect) << "\n";
+  out << r.trials.size() << "," << r.failed << "," << ExactDouble(r.fitness.mean) << ","
+      << ExactDouble(r.fitness.sd) << "," << ExactDouble(r.fitness.median) << ","
+      << ExactDouble(r.drop_percent) << "," << ExactDouble(r.test.u) << "," << ExactDouble(r.test.p)
+      << "," << ExactDouble(r.test.effect) << "\n";
   return out.str();
 }
 
-std::string TransferTable(const std::vector<TransferRow>& rows) {
+std::string TransferCsv(const std::vector<TransferRow>& rows) {
+  std::string out = "fidelity,samples,failed,mean,sd,median,drop_percent,u,p,effect\n";
+  for (const TransferRow& r : rows) out += r.fidelity + "," + TransferCsvFields(r);
+  return out;
+}
+
+std::string TransferTable(const std::vector<TransferRow>& rows, const std::string& heading,
+                          int width) {
   std::ostringstream out;
   char line[256];
-  std::snprintf(line, sizeof(line), "%-10s %8s %12s %12s %9s %10s %10s\n", "fidelity", "samples",
-                "mean", "sd", "drop", "U", "p");
+  std::snprintf(line, sizeof(line), "%-*s %8s %12s %12s %9s %10s %10s\n", width, heading.c_str(),
+                "samples", "mean", "sd", "drop", "U", "p");
   out << line;
   for (const TransferRow& r : rows) {
-    std::snprintf(line, sizeof(line), "%-10s %8zu %12.5g %12.5g %8.1f%% %10.1f %10.3g\n",
+    std::snprintf(line, sizeof(line), "%-*s %8zu %12.5g %12.5g %8.1f%% %10.1f %10.3g\n", width,
                   r.fidelity.c_str(), r.trials.size(), r.fitness.mean, r.fitness.sd, r.drop_percent,
                   r.test.u, r.test.p);
     out << line;
   }
   return out.str();
+}
+
+std::string TransferTable(const std::vector<TransferRow>& rows) {
+  return TransferTable(rows, "fidelity", 10);
 }
 
 }  // namespace swarmsense

@@ -32,5 +32,10 @@ TransferRow CompareTransfer(const std::string& fidelity, std::vector<TrialResult
 // transfer.csv, and the same as a short text table.
 std::string TransferCsv(const std::vector<TransferRow>& rows);
 std::string TransferTable(const std::vector<TransferRow>& rows);
+// A row's CSV fields after its name, from `samples` to `effect` and the line's end; the text
+// table with `heading` over the names, `width` characters wide (robustness sweeps share both).
+std::string TransferCsvFields(const TransferRow& row);
+std::string TransferTable(const std::vector<TransferRow>& rows, const std::string& heading,
+                          int width);
 
 }  // namespace swarmsense
