@@ -65,26 +65,26 @@ void TextAttribute(hid_t object, const std::string& name, const std::string& val
   Check(H5Awrite(a.get(), type.get(), &text), "write attribute " + name, where);
 }
 
+// A scalar attribute stored as `file_type`, written from `value` in `memory_type`.
+void ScalarAttribute(hid_t object, const std::string& name, hid_t file_type, hid_t memory_type,
+                     const void* value, const std::string& where) {
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle a(Check(H5Acreate2(object, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                 "create attribute " + name, where),
+           H5Aclose);
+  Check(H5Awrite(a.get(), memory_type, value), "write attribute " + name, where);
+}
+
 // A scalar integer attribute (int64).
 void IntegerAttribute(hid_t object, const std::string& name, int64_t value,
                       const std::string& where) {
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(
-      Check(H5Acreate2(object, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-            "create attribute " + name, where),
-      H5Aclose);
-  Check(H5Awrite(a.get(), H5T_NATIVE_INT64, &value), "write attribute " + name, where);
+  ScalarAttribute(object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &value, where);
 }
 
 // A scalar number attribute.
 void NumberAttribute(hid_t object, const std::string& name, double value,
                      const std::string& where) {
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(
-      Check(H5Acreate2(object, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-            "create attribute " + name, where),
-      H5Aclose);
-  Check(H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &value), "write attribute " + name, where);
+  ScalarAttribute(object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, where);
 }
 
 // A 1-D attribute of variable-length texts (h5py reads it as an array of str).
