@@ -25,7 +25,9 @@ mkdir -p "$work"
 (cd "$campaign" && find . -type f ! -name '*.mp4' ! -name '*.html' ! -name 'best_trace.csv' \
   ! -path './report/*' ! -path '*/genomes/*' ! -name 'checkpoint*' -print0) |
   while IFS= read -r -d '' f; do
-    [ -f "$work/$f" ] || { mkdir -p "$work/$(dirname "$f")" && cp "$campaign/$f" "$work/$f"; }
+    # copied beside its place and renamed, so a stopped copy leaves no half file to skip later
+    [ -f "$work/$f" ] || { mkdir -p "$work/$(dirname "$f")" && cp "$campaign/$f" "$work/$f.part" &&
+      mv "$work/$f.part" "$work/$f"; }
   done
 
 # a card in every run folder listed in runs.csv (its run_dir column)

@@ -3,7 +3,7 @@
 // drawn pseudo-realities, src/run/experiment_config.cc), the one chosen by the trial's seed.
 // So each sample of each generation meets its own draw from the pool, every genome of a
 // generation meets the same draws (they share the sample seeds), and a seed always meets the
-// same reality, whatever the thread count or the MPI rank.
+// same reality, whatever the thread count or the MPI rank (the choice reads the seed alone).
 #pragma once
 
 #include <cstdint>
